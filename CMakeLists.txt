@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.22)
+project(leggo VERSION 0.1.0 LANGUAGES CXX)
+
+# Anything timed is measured in Release; a plain `cmake -B build` gets it too.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(LEGGO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LEGGO_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/LeggoWarnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Layers of DESIGN.md, one target each; arrows only point down.
+add_subdirectory(src/model)    # core: robot model and leg kinematics (Eigen only)
+add_subdirectory(src/config)   # validated YAML parameters -> core model types
+add_subdirectory(apps/leggo)   # the `leggo` command line
+
+if(LEGGO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(LEGGO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,14 @@
+#pragma once
+// One file per subcommand; each registers its options on the CLI11 app and
+// returns the process exit status when run (see exit_codes.hpp).
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace leggo::app {
+
+using Runner = std::function<int()>;
+
+Runner addModelCommand(CLI::App& app);
+
+}  // namespace leggo::app

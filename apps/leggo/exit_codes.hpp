@@ -1,0 +1,8 @@
+#pragma once
+// Exit status, a contract with scripts (DESIGN.md, "The command line").
+
+namespace leggo::app {
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitFell = 3;
+}  // namespace leggo::app

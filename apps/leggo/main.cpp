@@ -1,0 +1,30 @@
+// leggo: one command line, one subcommand per job (DESIGN.md, "The command line").
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"leggo — locomotion stack and simulator for the hexapod Bruce"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "leggo 0.1.0");
+
+  const leggo::app::Runner model = leggo::app::addModelCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and usage
+    return leggo::app::kExitBadInput;
+  }
+
+  if (app.got_subcommand("model")) return model();
+  return leggo::app::kExitBadInput;
+}

@@ -1,0 +1,69 @@
+#pragma once
+// Validated reading of YAML parameter files (the ros2_control idea: every key
+// has a type, unit, allowed range and a one-line description). A Section
+// wraps one YAML mapping; each getter consumes a key, and finish() rejects any
+// key nobody asked for. Every failure is a ConfigError naming file, line, key.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "leggo/config/config_error.hpp"
+
+namespace leggo::config {
+
+/// Allowed interval of a number. Exclusive bounds let "positive" mean (0, max].
+struct Range {
+  double min;
+  double max;
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  bool contains(double v) const;
+  std::string describe() const;
+};
+
+inline Range positive(double max) { return {0.0, max, true, false}; }
+inline Range nonNegative(double max) { return {0.0, max}; }
+
+class Section {
+ public:
+  /// Parse a whole document; the root must be a mapping.
+  static Section parseFile(const std::string& path);
+  static Section parseString(const std::string& text, const std::string& name);
+
+  double number(std::string_view key, Range range, std::string_view unit,
+                std::string_view description);
+  std::string text(std::string_view key, std::string_view description);
+  Eigen::Vector3d vector3(std::string_view key, Range range, std::string_view unit,
+                          std::string_view description);
+  Section section(std::string_view key, std::string_view description);
+  bool has(std::string_view key) const;
+
+  /// Reject keys that were never read; call after the last getter.
+  void finish() const;
+
+  /// Raise a ConfigError at `key` (at this section's line when the key is absent).
+  [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+
+  std::string path(std::string_view key) const;
+  const std::string& file() const { return *file_; }
+
+ private:
+  Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string prefix, int line);
+  YAML::Node require(std::string_view key, std::string_view description);
+  int lineOf(const YAML::Node& node) const;
+
+  std::shared_ptr<const std::string> file_;
+  YAML::Node node_;
+  std::string prefix_;
+  int line_;  // of this section's own key (1 for the document), for 'missing' errors
+  std::vector<std::string> keys_;   // in file order
+  std::set<std::string> consumed_;
+};
+
+}  // namespace leggo::config

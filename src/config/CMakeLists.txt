@@ -1,0 +1,8 @@
+# Validated YAML parameter files -> core model types. Depends on the core.
+add_library(leggo_config
+  config_error.cpp
+  yaml_section.cpp
+  robot_loader.cpp)
+add_library(leggo::config ALIAS leggo_config)
+target_include_directories(leggo_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(leggo_config PUBLIC leggo_model yaml-cpp PRIVATE leggo_warnings)

@@ -1,0 +1,240 @@
+#include "leggo/config/robot_loader.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "leggo/config/yaml_section.hpp"
+#include "leggo/model/leg_kinematics.hpp"
+
+namespace leggo::config {
+namespace {
+
+using model::kJointsPerLeg;
+using model::kNumLegs;
+
+constexpr double kPi = std::numbers::pi;
+const Range kLength = positive(5.0);         // m; no hexapod link is longer
+const Range kMass = positive(1000.0);        // kg
+const Range kAngle = {-kPi, kPi};            // rad
+const Range kTorque = positive(10000.0);     // N·m
+const Range kJointSpeed = positive(1000.0);  // rad/s
+
+struct RowSpec {
+  double mount_yaw = 0.0;
+  double foothold_reach = 0.0;
+  double foothold_splay = 0.0;
+};
+
+model::JointSpec readJoint(Section s) {
+  model::JointSpec j;
+  j.min = s.number("min", kAngle, "rad", "lower position limit");
+  j.max = s.number("max", kAngle, "rad", "upper position limit");
+  if (!(j.max > j.min)) {
+    std::ostringstream msg;
+    msg << "upper limit " << j.max << " rad must be above the lower limit " << j.min << " rad";
+    s.fail("max", msg.str());
+  }
+  j.peak_torque = s.number("peak_torque", kTorque, "N·m", "peak joint torque");
+  j.continuous_torque = s.number("continuous_torque", kTorque, "N·m", "continuous joint torque");
+  if (j.continuous_torque > j.peak_torque) {
+    s.fail("continuous_torque", "continuous torque must not exceed peak_torque");
+  }
+  j.max_speed = s.number("max_speed", kJointSpeed, "rad/s", "maximum joint speed");
+  s.finish();
+  return j;
+}
+
+RowSpec readRow(Section s) {
+  RowSpec r;
+  r.mount_yaw = s.number("mount_yaw", {-kPi / 2, kPi / 2}, "rad",
+                         "coxa zero turned from straight sideways towards this row's end");
+  r.foothold_reach = s.number("foothold_reach", kLength, "m",
+                              "nominal foothold's lateral distance from the coxa pivot");
+  r.foothold_splay = s.number("foothold_splay", {-2.0, 2.0}, "m",
+                              "nominal foothold's fore-aft offset from the pivot, outwards");
+  s.finish();
+  return r;
+}
+
+// Uniform rod of radius r along x: the shape we assume for every leg link.
+model::LinkInertia rodInertia(double mass, double length, double radius) {
+  model::LinkInertia li;
+  li.mass = mass;
+  li.com = Eigen::Vector3d(0.5 * length, 0.0, 0.0);
+  const double transverse = mass * (3.0 * radius * radius + length * length) / 12.0;
+  li.inertia = Eigen::Vector3d(0.5 * mass * radius * radius, transverse, transverse);
+  return li;
+}
+
+model::RobotModel build(Section root) {
+  model::RobotModel robot;
+  robot.source = root.file();
+  robot.name = root.text("name", "robot name");
+
+  {
+    Section s = root.section("mass", "masses of the whole robot");
+    robot.mass.with_battery = s.number("with_battery", kMass, "kg", "total mass with battery");
+    robot.mass.without_battery =
+        s.number("without_battery", kMass, "kg", "total mass without battery");
+    if (robot.mass.without_battery > robot.mass.with_battery) {
+      s.fail("without_battery", "must not exceed with_battery");
+    }
+    robot.mass.payload = s.number("payload", nonNegative(1000.0), "kg", "nominal payload");
+    robot.mass.payload_max = s.number("payload_max", nonNegative(1000.0), "kg", "largest payload");
+    if (robot.mass.payload > robot.mass.payload_max) s.fail("payload", "must not exceed payload_max");
+    s.finish();
+  }
+
+  {
+    Section s = root.section("reference", "the paper's overall figures, for comparison");
+    auto& p = robot.paper;
+    p.body_length = s.number("body_length", kLength, "m", "L_B, length in stance");
+    p.stance_width = s.number("stance_width", kLength, "m", "W_B, width in stance");
+    p.body_height = s.number("body_height", kLength, "m", "H_B, body height");
+    p.stance_overall_height =
+        s.number("stance_overall_height", kLength, "m", "H_S, overall height in stance");
+    p.workspace_length = s.number("workspace_length", kLength, "m", "designed tip workspace length");
+    p.kinematic_top_speed =
+        s.number("kinematic_top_speed", positive(20.0), "m/s", "tripod kinematic top speed");
+    p.design_speed = s.number("design_speed", positive(20.0), "m/s", "design walking speed");
+    s.finish();
+  }
+
+  {
+    Section s = root.section("actuator", "linear series elastic actuator (paper Table II)");
+    robot.actuator.peak_force = s.number("peak_force", positive(1e6), "N", "peak force");
+    robot.actuator.continuous_force =
+        s.number("continuous_force", positive(1e6), "N", "continuous force");
+    if (robot.actuator.continuous_force > robot.actuator.peak_force) {
+      s.fail("continuous_force", "must not exceed peak_force");
+    }
+    robot.actuator.max_linear_speed =
+        s.number("max_linear_speed", positive(100.0), "m/s", "maximum linear speed");
+    s.finish();
+  }
+
+  Eigen::Vector3d body_box, body_centre, body_com;
+  {
+    Section s = root.section("body", "the central body");
+    body_box = s.vector3("box_size", kLength, "m", "body box size");
+    body_centre = s.vector3("box_centre", {-5.0, 5.0}, "m", "body box centre in the body frame");
+    body_com = s.vector3("com", {-5.0, 5.0}, "m", "body centre of mass in the body frame");
+    s.finish();
+  }
+
+  double stance_height = 0.0;
+  {
+    Section s = root.section("stance", "nominal standing posture");
+    stance_height = s.number("height", kLength, "m", "body frame origin above flat ground");
+    robot.neighbour_buffer = s.number("neighbour_buffer", nonNegative(5.0), "m",
+                                      "clearance kept between neighbouring tip workspaces");
+    s.finish();
+  }
+  robot.stance_height = stance_height;
+
+  Section legs = root.section("legs", "leg layout, links and joints");
+  const double spacing = legs.number("pivot_spacing", kLength, "m",
+                                     "fore-aft distance between neighbouring coxa pivots");
+  const double half_width = legs.number("pivot_half_width", nonNegative(5.0), "m",
+                                        "lateral distance of the coxa pivots from the centre line");
+  const double pivot_z = legs.number("pivot_height", {-5.0, 5.0}, "m", "coxa pivot z in the body frame");
+  robot.foot_radius = legs.number("foot_radius", kLength, "m", "radius of the spherical foot");
+
+  model::LinkLengths links;
+  {
+    Section s = legs.section("links", "link lengths (paper Table I)");
+    links.coxa = s.number("coxa", kLength, "m", "coxa length");
+    links.femur = s.number("femur", kLength, "m", "femur length");
+    links.tibia = s.number("tibia", kLength, "m", "tibia length");
+    s.finish();
+  }
+  std::array<model::JointSpec, kJointsPerLeg> joints;
+  {
+    Section s = legs.section("joints", "joint limits and ratings (paper Tables I and III)");
+    for (int k = 0; k < kJointsPerLeg; ++k) {
+      joints[static_cast<std::size_t>(k)] =
+          readJoint(s.section(model::kJointNames[static_cast<std::size_t>(k)], "one joint"));
+    }
+    s.finish();
+  }
+  std::array<double, kJointsPerLeg> link_mass{};
+  double link_radius = 0.0;
+  {
+    Section s = legs.section("link_masses", "mass of each link");
+    for (int k = 0; k < kJointsPerLeg; ++k) {
+      link_mass[static_cast<std::size_t>(k)] =
+          s.number(model::kJointNames[static_cast<std::size_t>(k)], kMass, "kg", "link mass");
+    }
+    s.finish();
+    link_radius = legs.number("link_radius", kLength, "m", "link radius for rod inertias");
+  }
+  std::array<RowSpec, 3> rows;
+  {
+    Section s = legs.section("rows", "per row of legs (left and right are mirrored)");
+    for (std::size_t r = 0; r < 3; ++r) rows[r] = readRow(s.section(model::kRowNames[r], "one row"));
+    s.finish();
+  }
+  legs.finish();
+  root.finish();
+
+  // Mirror the rows into six legs. Row sign: the direction that is "outwards"
+  // along x for that row (the middle row counts as front).
+  const std::array<double, 3> row_x = {spacing, 0.0, -spacing};
+  const std::array<double, 3> row_sign = {1.0, 1.0, -1.0};
+  const std::array<double, 3> lengths = {links.coxa, links.femur, links.tibia};
+  for (int i = 0; i < kNumLegs; ++i) {
+    const std::size_t r = static_cast<std::size_t>(i % 3);
+    const double side = model::isLeft(i) ? 1.0 : -1.0;
+    auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    leg.id = static_cast<model::LegId>(i);
+    leg.pivot = Eigen::Vector3d(row_x[r], side * half_width, pivot_z);
+    leg.mount_yaw = side * (kPi / 2 - row_sign[r] * rows[r].mount_yaw);
+    leg.links = links;
+    leg.joints = joints;
+    for (std::size_t k = 0; k < 3; ++k) leg.inertia[k] = rodInertia(link_mass[k], lengths[k], link_radius);
+    leg.nominal_foothold =
+        Eigen::Vector3d(row_x[r] + row_sign[r] * rows[r].foothold_splay,
+                        side * (half_width + rows[r].foothold_reach), -stance_height + robot.foot_radius);
+  }
+
+  // The body carries whatever the legs do not: one number for the total mass.
+  robot.body.box_size = body_box;
+  robot.body.box_centre = body_centre;
+  robot.body.com = body_com;
+  robot.body.mass = robot.mass.with_battery - kNumLegs * robot.legMass();
+  if (!(robot.body.mass > 0.0)) {
+    std::ostringstream msg;
+    msg << "six legs of " << robot.legMass() << " kg outweigh the robot's " << robot.mass.with_battery
+        << " kg: the body would have no mass";
+    legs.fail("link_masses", msg.str());
+  }
+  const Eigen::Vector3d sq = body_box.cwiseProduct(body_box);
+  robot.body.inertia = robot.body.mass / 12.0 * Eigen::Vector3d(sq.y() + sq.z(), sq.x() + sq.z(), sq.x() + sq.y());
+
+  // Every nominal foothold must be reachable inside the joint limits, or the
+  // robot cannot even stand.
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    const auto ik = model::inverseKinematics(leg, leg.nominal_foothold);
+    if (ik.status != model::IkStatus::Ok) {
+      std::ostringstream msg;
+      msg << "the nominal foothold of " << model::kLegNames[static_cast<std::size_t>(i)] << " ("
+          << leg.nominal_foothold.transpose() << " m) is not reachable inside the joint limits ("
+          << model::toString(ik.status) << ", " << ik.error << " m off); check stance.height and "
+          << "legs.rows";
+      legs.fail("rows", msg.str());
+    }
+  }
+  return robot;
+}
+
+}  // namespace
+
+model::RobotModel loadRobot(const std::string& path) { return build(Section::parseFile(path)); }
+
+model::RobotModel loadRobotFromString(const std::string& text, const std::string& name) {
+  return build(Section::parseString(text, name));
+}
+
+}  // namespace leggo::config

@@ -1,0 +1,178 @@
+#include "leggo/config/yaml_section.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace leggo::config {
+namespace {
+
+std::string formatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+std::string scalarText(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  const bool above = min_exclusive ? v > min : v >= min;
+  const bool below = max_exclusive ? v < max : v <= max;
+  return above && below;
+}
+
+std::string Range::describe() const {
+  return std::string(min_exclusive ? "(" : "[") + formatNumber(min) + ", " + formatNumber(max) +
+         (max_exclusive ? ")" : "]");
+}
+
+Section::Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string prefix,
+                 int line)
+    : file_(std::move(file)), node_(std::move(node)), prefix_(std::move(prefix)), line_(line) {
+  std::set<std::string> seen;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (!seen.insert(key).second) {
+      throw ConfigError(*file_, lineOf(entry.first), path(key), "key given twice");
+    }
+    keys_.push_back(key);
+  }
+}
+
+Section Section::parseString(const std::string& text, const std::string& name) {
+  auto file = std::make_shared<const std::string>(name);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (root.IsNull()) throw ConfigError(name, 0, "", "the file is empty");
+  if (!root.IsMap()) throw ConfigError(name, root.Mark().line + 1, "", "expected a mapping of keys at the top level");
+  return Section(file, root, "", std::max(1, root.Mark().line + 1));
+}
+
+Section Section::parseFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path, 0, "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseString(text.str(), path);
+}
+
+std::string Section::path(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+int Section::lineOf(const YAML::Node& node) const {
+  const int line = node.Mark().line;
+  return line >= 0 ? line + 1 : 0;
+}
+
+bool Section::has(std::string_view key) const {
+  for (const auto& k : keys_)
+    if (k == key) return true;
+  return false;
+}
+
+void Section::fail(std::string_view key, const std::string& message) const {
+  for (const auto& entry : node_) {
+    if (entry.first.Scalar() == key) {
+      const int value_line = lineOf(entry.second);
+      throw ConfigError(*file_, value_line > 0 ? value_line : lineOf(entry.first), path(key),
+                        message);
+    }
+  }
+  throw ConfigError(*file_, line_, path(key), message);
+}
+
+YAML::Node Section::require(std::string_view key, std::string_view description) {
+  if (!has(key)) {
+    fail(key, "missing (" + std::string(description) + ")");
+  }
+  consumed_.insert(std::string(key));
+  return node_[std::string(key)];
+}
+
+double Section::number(std::string_view key, Range range, std::string_view unit,
+                       std::string_view description) {
+  const YAML::Node value = require(key, description);
+  const std::string expected = "expected " + std::string(description) + " in " + range.describe() +
+                               (unit.empty() ? "" : " " + std::string(unit));
+  double v = 0.0;
+  if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
+  try {
+    v = value.as<double>();
+  } catch (const YAML::BadConversion&) {
+    fail(key, expected + ", got " + scalarText(value));
+  }
+  if (!range.contains(v)) fail(key, expected + ", got " + formatNumber(v));
+  return v;
+}
+
+std::string Section::text(std::string_view key, std::string_view description) {
+  const YAML::Node value = require(key, description);
+  if (!value.IsScalar() || value.Scalar().empty()) {
+    fail(key, "expected " + std::string(description) + " as text, got " + scalarText(value));
+  }
+  return value.Scalar();
+}
+
+Eigen::Vector3d Section::vector3(std::string_view key, Range range, std::string_view unit,
+                                 std::string_view description) {
+  const YAML::Node value = require(key, description);
+  const std::string expected = "expected " + std::string(description) + " as [x, y, z], each in " +
+                               range.describe() + (unit.empty() ? "" : " " + std::string(unit));
+  if (!value.IsSequence() || value.size() != 3) fail(key, expected + ", got " + scalarText(value));
+  Eigen::Vector3d out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    double v = 0.0;
+    try {
+      v = value[i].as<double>();
+    } catch (const YAML::BadConversion&) {
+      fail(key, expected + ", got " + scalarText(value[i]) + " at index " + std::to_string(i));
+    }
+    if (!range.contains(v)) {
+      fail(key, expected + ", got " + formatNumber(v) + " at index " + std::to_string(i));
+    }
+    out[static_cast<Eigen::Index>(i)] = v;
+  }
+  return out;
+}
+
+Section Section::section(std::string_view key, std::string_view description) {
+  const YAML::Node value = require(key, description);
+  if (!value.IsMap()) {
+    fail(key, "expected a mapping (" + std::string(description) + "), got " + scalarText(value));
+  }
+  int key_line = line_;
+  for (const auto& entry : node_)
+    if (entry.first.Scalar() == key) key_line = lineOf(entry.first);
+  return Section(file_, value, path(key), key_line);
+}
+
+void Section::finish() const {
+  for (const auto& key : keys_) {
+    if (consumed_.count(key) == 0) {
+      std::string allowed;
+      for (const auto& k : consumed_) allowed += (allowed.empty() ? "" : ", ") + k;
+      for (const auto& entry : node_) {
+        if (entry.first.Scalar() == key) {
+          throw ConfigError(*file_, lineOf(entry.first), path(key),
+                            "unknown key (known here: " + allowed + ")");
+        }
+      }
+    }
+  }
+}
+
+}  // namespace leggo::config

@@ -1,0 +1,8 @@
+# Core layer: Eigen only. No MuJoCo, DDS, file or logging headers here.
+add_library(leggo_model
+  robot_model.cpp
+  leg_kinematics.cpp
+  capability.cpp)
+add_library(leggo::model ALIAS leggo_model)
+target_include_directories(leggo_model PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(leggo_model PUBLIC Eigen3::Eigen PRIVATE leggo_warnings)

@@ -1,0 +1,142 @@
+#include "leggo/model/capability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "leggo/model/leg_kinematics.hpp"
+
+namespace leggo::model {
+namespace {
+
+bool feasible(const LegModel& leg, const Eigen::Vector3d& target) {
+  return inverseKinematics(leg, target).status == IkStatus::Ok;
+}
+
+// Distance from the foothold along `direction` (±x) that stays feasible.
+double reachAlong(const LegModel& leg, double direction) {
+  constexpr double kStep = 1e-3;
+  constexpr double kMaxReach = 5.0;  // m; far beyond any leg, bounds the march
+  const Eigen::Vector3d origin = leg.nominal_foothold;
+  auto at = [&](double s) {
+    return Eigen::Vector3d(origin.x() + direction * s, origin.y(), origin.z());
+  };
+  if (!feasible(leg, origin)) return 0.0;
+  double good = 0.0;
+  while (good < kMaxReach && feasible(leg, at(good + kStep))) good += kStep;
+  double bad = good + kStep;
+  while (bad - good > 1e-6) {
+    const double mid = 0.5 * (good + bad);
+    (feasible(leg, at(mid)) ? good : bad) = mid;
+  }
+  return good;
+}
+
+// Joint rates per unit of tip speed along x, divided by the joint's limit:
+// the largest entry over the path tells how fast the tip may go.
+struct RateScan {
+  double worst = 0.0;
+  int joint = 0;
+};
+
+void scanPoint(const LegModel& leg, const Eigen::Vector3d& p, double speed_factor,
+               RateScan& scan) {
+  const IkResult ik = inverseKinematics(leg, p);
+  JointVector qd;
+  jointVelocities(leg, ik.q, Eigen::Vector3d(speed_factor, 0.0, 0.0), qd);
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const double ratio = std::abs(qd[k]) / leg.joints[static_cast<std::size_t>(k)].max_speed;
+    if (ratio > scan.worst) scan = {ratio, k};
+  }
+}
+
+}  // namespace
+
+Capability analyseCapability(const RobotModel& robot, const CapabilityOptions& options) {
+  Capability cap;
+  cap.valid = true;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    auto& ws = cap.workspace[static_cast<std::size_t>(i)];
+    if (!feasible(leg, leg.nominal_foothold)) cap.valid = false;
+    ws.reach_forward = reachAlong(leg, +1.0);
+    ws.reach_backward = reachAlong(leg, -1.0);
+    ws.neighbour_limit = kInf;
+  }
+
+  // Neighbours on one side: front–middle and middle–rear.
+  for (int side = 0; side < 2; ++side) {
+    for (int row = 0; row < 2; ++row) {
+      const int a = side * 3 + row, b = a + 1;  // a is ahead of b
+      const auto& fa = robot.legs[static_cast<std::size_t>(a)].nominal_foothold;
+      const auto& fb = robot.legs[static_cast<std::size_t>(b)].nominal_foothold;
+      const double dy = std::abs(fa.y() - fb.y());
+      if (dy >= robot.neighbour_buffer) continue;  // side by side, never closer than the buffer
+      const double clearance = std::sqrt(robot.neighbour_buffer * robot.neighbour_buffer - dy * dy);
+      const double half = std::max(0.0, 0.5 * ((fa.x() - fb.x()) - clearance));
+      for (int k : {a, b}) {
+        auto& lim = cap.workspace[static_cast<std::size_t>(k)].neighbour_limit;
+        lim = std::min(lim, half);
+      }
+    }
+  }
+
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    auto& ws = cap.workspace[static_cast<std::size_t>(i)];
+    const double reach = std::min(ws.reach_forward, ws.reach_backward);
+    const double half = std::min(reach, ws.neighbour_limit);
+    ws.limited_by_neighbour = ws.neighbour_limit < reach;
+    ws.x_min = leg.nominal_foothold.x() - half;
+    ws.x_max = leg.nominal_foothold.x() + half;
+  }
+
+  // All legs walk one stride at one frequency: the shortest workspace sets it.
+  double stride = kInf;
+  for (const auto& ws : cap.workspace) stride = std::min(stride, ws.length());
+  if (!(stride > 0.0)) {
+    cap.valid = false;
+    return cap;
+  }
+
+  double best_ratio = 0.0;
+  const double beta = options.duty_factor;
+  const int n = std::max(2, options.samples_per_phase);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d base = leg.nominal_foothold;
+    const double front = base.x() + 0.5 * stride;
+    const double back = base.x() - 0.5 * stride;
+    RateScan stance, swing;
+    for (int s = 0; s <= n; ++s) {
+      const double u = static_cast<double>(s) / n;
+      // Stance: front of the stride to the back at the body speed (per unit v: -1).
+      scanPoint(leg, {front - u * stride, base.y(), base.z()}, -1.0, stance);
+      // Swing: back to front along a minimum-jerk profile.
+      const double progress = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+      const double speed = beta / (1.0 - beta) * 30.0 * u * u * (1.0 - u) * (1.0 - u);
+      scanPoint(leg, {back + progress * stride, base.y(), base.z()}, speed, swing);
+    }
+    const bool in_swing = swing.worst > stance.worst;
+    const RateScan& worst = in_swing ? swing : stance;
+    if (worst.worst > best_ratio) {
+      best_ratio = worst.worst;
+      cap.speed.limiting_leg = i;
+      cap.speed.limiting_joint = worst.joint;
+      cap.speed.limited_in_swing = in_swing;
+    }
+  }
+
+  if (best_ratio > 0.0) {
+    cap.speed.top_speed = 1.0 / best_ratio;
+    cap.speed.stride = stride;
+    cap.speed.step_frequency = cap.speed.top_speed * beta / stride;
+  } else {
+    cap.valid = false;
+  }
+  return cap;
+}
+
+}  // namespace leggo::model

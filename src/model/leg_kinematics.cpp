@@ -1,0 +1,209 @@
+#include "leggo/model/leg_kinematics.hpp"
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace leggo::model {
+namespace {
+
+Eigen::Matrix3d yawRotation(double yaw) {
+  const double c = std::cos(yaw);
+  const double s = std::sin(yaw);
+  Eigen::Matrix3d r;
+  r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  return r;
+}
+
+Eigen::Matrix3d jacobianInLegFrame(const LegModel& leg, const JointVector& q) {
+  const auto& l = leg.links;
+  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double c23 = std::cos(q[1] - q[2]), s23 = std::sin(q[1] - q[2]);
+  const double r = l.coxa + l.femur * c2 + l.tibia * c23;
+  const double dr_dq2 = -l.femur * s2 - l.tibia * s23;
+  const double dz_dq2 = l.femur * c2 + l.tibia * c23;
+  const double dr_dq3 = l.tibia * s23;
+  const double dz_dq3 = -l.tibia * c23;
+  Eigen::Matrix3d j;
+  j << -r * s1, dr_dq2 * c1, dr_dq3 * c1,  //
+      r * c1, dr_dq2 * s1, dr_dq3 * s1,    //
+      0.0, dz_dq2, dz_dq3;
+  return j;
+}
+
+bool allFinite(const Eigen::Vector3d& v) { return v.allFinite(); }
+
+struct PlanarSolution {
+  double q2 = 0.0;
+  double q3 = 0.0;
+  bool reachable = false;
+};
+
+// Femur–tibia as a planar two-link chain from the femur pivot to a point at
+// radial distance r (from the coxa axis) and height z, knee-up branch.
+PlanarSolution solvePlanar(const LinkLengths& l, double r, double z) {
+  const double rho = r - l.coxa;
+  const double d2 = rho * rho + z * z;
+  const double cos_knee = (d2 - l.femur * l.femur - l.tibia * l.tibia) / (2.0 * l.femur * l.tibia);
+  PlanarSolution s;
+  s.reachable = cos_knee >= -1.0 && cos_knee <= 1.0;
+  // Knee-up: q3 = +acos(.) folds the tibia below the femur's line.
+  s.q3 = std::acos(std::clamp(cos_knee, -1.0, 1.0));
+  s.q2 = std::atan2(z, rho) + std::atan2(l.tibia * std::sin(s.q3), l.femur + l.tibia * std::cos(s.q3));
+  return s;
+}
+
+// Projected damped Gauss–Newton on the box of joint limits: minimises the tip
+// distance to the target when the exact solution is unreachable or outside the
+// limits. A joint pinned at a bound by a step that pushes outwards is frozen for
+// that step so the remaining joints still make progress. Fixed iteration budget:
+// bounded time inside the tick.
+JointVector refineWithinLimits(const LegModel& leg, const Eigen::Vector3d& target_leg,
+                               JointVector q) {
+  constexpr int kIterations = 40;
+  constexpr double kDamping = 1e-4;  // m; keeps the step finite near singularities
+  for (int it = 0; it < kIterations; ++it) {
+    const Eigen::Vector3d e = target_leg - tipInLegFrame(leg, q);
+    if (e.squaredNorm() < 1e-26) break;
+    Eigen::Matrix3d j = jacobianInLegFrame(leg, q);
+    const Eigen::Vector3d gradient = j.transpose() * e;  // descent direction in q
+    for (int k = 0; k < kJointsPerLeg; ++k) {
+      const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+      const bool at_min = q[k] <= lim.min && gradient[k] < 0.0;
+      const bool at_max = q[k] >= lim.max && gradient[k] > 0.0;
+      if (at_min || at_max) j.col(k).setZero();
+    }
+    const Eigen::Matrix3d h = j.transpose() * j + kDamping * kDamping * Eigen::Matrix3d::Identity();
+    const JointVector dq = h.partialPivLu().solve(j.transpose() * e);
+    const JointVector next = clampToLimits(leg, q + dq);
+    if ((next - q).squaredNorm() < 1e-30) break;
+    q = next;
+  }
+  return q;
+}
+
+}  // namespace
+
+std::string_view toString(IkStatus status) {
+  switch (status) {
+    case IkStatus::Ok: return "ok";
+    case IkStatus::OutOfReach: return "out_of_reach";
+    case IkStatus::JointLimited: return "joint_limited";
+    case IkStatus::InvalidTarget: return "invalid_target";
+  }
+  return "unknown";
+}
+
+Eigen::Vector3d tipInLegFrame(const LegModel& leg, const JointVector& q) {
+  const auto& l = leg.links;
+  const double r = l.coxa + l.femur * std::cos(q[1]) + l.tibia * std::cos(q[1] - q[2]);
+  const double z = l.femur * std::sin(q[1]) + l.tibia * std::sin(q[1] - q[2]);
+  return {r * std::cos(q[0]), r * std::sin(q[0]), z};
+}
+
+Eigen::Vector3d tipPosition(const LegModel& leg, const JointVector& q) {
+  return leg.pivot + yawRotation(leg.mount_yaw) * tipInLegFrame(leg, q);
+}
+
+Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q) {
+  return yawRotation(leg.mount_yaw) * jacobianInLegFrame(leg, q);
+}
+
+JointVector clampToLimits(const LegModel& leg, const JointVector& q) {
+  JointVector out;
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+    out[k] = std::clamp(q[k], lim.min, lim.max);
+  }
+  return out;
+}
+
+bool withinLimits(const LegModel& leg, const JointVector& q, double tolerance) {
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+    if (!(q[k] >= lim.min - tolerance && q[k] <= lim.max + tolerance)) return false;
+  }
+  return true;
+}
+
+IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_body) {
+  IkResult result;
+  if (!allFinite(target_body)) {
+    for (int k = 0; k < kJointsPerLeg; ++k) {
+      const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+      result.q[k] = 0.5 * (lim.min + lim.max);
+    }
+    result.status = IkStatus::InvalidTarget;
+    result.error = std::numeric_limits<double>::infinity();
+    return result;
+  }
+
+  const Eigen::Vector3d p = yawRotation(-leg.mount_yaw) * (target_body - leg.pivot);
+  const double horizontal = std::hypot(p.x(), p.y());
+  // The coxa puts the target in the leg plane either in front of its axis or,
+  // turned by pi, behind it (a folded leg, r < 0). Try both knee-up solutions.
+  std::array<JointVector, 2> starts;
+  bool reachable = false;
+  for (int candidate = 0; candidate < 2; ++candidate) {
+    const double sign = candidate == 0 ? 1.0 : -1.0;
+    const double q1 = std::atan2(sign * p.y(), sign * p.x());
+    const auto planar = solvePlanar(leg.links, sign * horizontal, p.z());
+    const JointVector q(q1, planar.q2, planar.q3);
+    if (planar.reachable && withinLimits(leg, q)) {
+      result.q = q;
+      result.status = IkStatus::Ok;
+      result.error = (tipInLegFrame(leg, q) - p).norm();
+      return result;
+    }
+    reachable = reachable || planar.reachable;
+    starts[static_cast<std::size_t>(candidate)] = clampToLimits(leg, q);
+  }
+
+  // No exact solution inside the limits: the nearest feasible point, refined
+  // from both clamped candidates.
+  double best_error = std::numeric_limits<double>::infinity();
+  for (const auto& start : starts) {
+    const JointVector q = refineWithinLimits(leg, p, start);
+    const double e = (tipInLegFrame(leg, q) - p).norm();
+    if (e < best_error) {
+      best_error = e;
+      result.q = q;
+    }
+  }
+  result.error = (tipInLegFrame(leg, result.q) - p).norm();
+  if (result.error < 1e-9) {
+    result.status = IkStatus::Ok;  // a feasible exact solution exists after all
+  } else {
+    result.status = reachable ? IkStatus::JointLimited : IkStatus::OutOfReach;
+  }
+  return result;
+}
+
+VelocityStatus jointVelocities(const LegModel& leg, const JointVector& q,
+                               const Eigen::Vector3d& tip_velocity_body, JointVector& qd) {
+  if (!q.allFinite() || !tip_velocity_body.allFinite()) {
+    qd.setZero();
+    return VelocityStatus::Invalid;
+  }
+  const Eigen::Matrix3d j = tipJacobian(leg, q);
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Vector3d sigma = svd.singularValues();
+  // Below ~1 mm of tip motion per radian the exact inverse would command
+  // joint rates far beyond any actuator; damp instead (Nakamura–Hanafusa).
+  constexpr double kSingularThreshold = 1e-3;  // m/rad
+  constexpr double kDamping = 1e-2;            // m/rad
+  Eigen::Vector3d inv_sigma;
+  const bool near_singular = sigma[2] < kSingularThreshold;
+  for (int k = 0; k < 3; ++k) {
+    inv_sigma[k] = near_singular ? sigma[k] / (sigma[k] * sigma[k] + kDamping * kDamping)
+                                 : 1.0 / sigma[k];
+  }
+  qd = svd.matrixV() * inv_sigma.asDiagonal() * svd.matrixU().transpose() * tip_velocity_body;
+  return near_singular ? VelocityStatus::NearSingular : VelocityStatus::Ok;
+}
+
+}  // namespace leggo::model

@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+find_package(orocos_kdl REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers: the counting allocator and paths to test data.
+add_library(leggo_test_support STATIC support/alloc_counter.cpp)
+target_include_directories(leggo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(leggo_test_support PRIVATE leggo_warnings)
+
+function(leggo_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE leggo_config leggo_model leggo_test_support
+    GTest::gtest GTest::gtest_main leggo_warnings)
+  target_compile_definitions(${name} PRIVATE
+    LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LEGGO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+leggo_test(test_leg_kinematics model/test_leg_kinematics.cpp)
+leggo_test(test_kinematics_kdl model/test_kinematics_kdl.cpp)
+target_include_directories(test_kinematics_kdl SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(test_kinematics_kdl PRIVATE ${orocos_kdl_LIBRARIES})
+leggo_test(test_capability model/test_capability.cpp)
+leggo_test(test_robot_loader config/test_robot_loader.cpp)
+
+# The command line: exit codes and output of `leggo model`.
+add_test(NAME cli.model_json COMMAND leggo model --json
+  --robot ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml)
+set_tests_properties(cli.model_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"kinematic_top_speed_mps\"")
+add_test(NAME cli.model_bad_robot COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DROBOT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robots/negative_femur.yaml
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
