@@ -1,6 +1,7 @@
 // `leggo model [--robot FILE] [--json]`: the robot's kinematic capability —
 // each leg's tip workspace at stance height and the tripod's kinematic top
 // speed — computed from the description, beside the paper's figures.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -22,6 +23,63 @@ struct ModelOptions {
 };
 
 double percentDiff(double ours, double paper) { return 100.0 * (ours - paper) / paper; }
+
+// What the description implies for the paper's overall figures.
+struct ImpliedDimensions {
+  double stance_length = 0.0;  ///< m, foot to foot front to aft, feet included
+  double stance_width = 0.0;   ///< m, foot to foot across
+  double overall_height = 0.0; ///< m, ground to the top of the body box
+  double body_height = 0.0;    ///< m, body box height
+};
+
+ImpliedDimensions impliedDimensions(const model::RobotModel& robot) {
+  double x_min = 1e9, x_max = -1e9, y_min = 1e9, y_max = -1e9;
+  for (const auto& leg : robot.legs) {
+    x_min = std::min(x_min, leg.nominal_foothold.x());
+    x_max = std::max(x_max, leg.nominal_foothold.x());
+    y_min = std::min(y_min, leg.nominal_foothold.y());
+    y_max = std::max(y_max, leg.nominal_foothold.y());
+  }
+  ImpliedDimensions d;
+  d.stance_length = x_max - x_min + 2.0 * robot.foot_radius;
+  d.stance_width = y_max - y_min + 2.0 * robot.foot_radius;
+  d.overall_height = robot.stance_height + robot.body.box_centre.z() + 0.5 * robot.body.box_size.z();
+  d.body_height = robot.body.box_size.z();
+  return d;
+}
+
+// A linear actuator on a lever: torque = force × arm, so the arm that turns
+// the peak force into the joint's peak torque also turns the actuator's linear
+// speed into a joint speed. DESIGN.md notes the paper's speeds look swapped.
+struct ActuatorImplied {
+  double moment_arm = 0.0;          ///< m, peak torque / peak force
+  double continuous_torque = 0.0;   ///< N·m, continuous force × arm
+  double joint_speed = 0.0;         ///< rad/s, linear speed / arm
+};
+
+ActuatorImplied actuatorImplied(const model::RobotModel& robot, int joint) {
+  const auto& j = robot.legs[0].joints[static_cast<std::size_t>(joint)];
+  ActuatorImplied a;
+  a.moment_arm = j.peak_torque / robot.actuator.peak_force;
+  a.continuous_torque = robot.actuator.continuous_force * a.moment_arm;
+  a.joint_speed = robot.actuator.max_linear_speed / a.moment_arm;
+  return a;
+}
+
+// The same analysis with each joint's speed limit taken from the actuator.
+model::Capability capabilityWithActuatorSpeeds(const model::RobotModel& robot) {
+  model::RobotModel derived = robot;
+  for (auto& leg : derived.legs)
+    for (int k = 0; k < model::kJointsPerLeg; ++k)
+      leg.joints[static_cast<std::size_t>(k)].max_speed = actuatorImplied(robot, k).joint_speed;
+  return model::analyseCapability(derived);
+}
+
+std::string limiterText(const model::SpeedLimit& s) {
+  return std::string(model::kLegNames[static_cast<std::size_t>(s.limiting_leg)]) + " " +
+         std::string(model::kJointNames[static_cast<std::size_t>(s.limiting_joint)]) + " in " +
+         (s.limited_in_swing ? "swing" : "stance");
+}
 
 nlohmann::json toJson(const model::RobotModel& robot, const model::Capability& cap) {
   nlohmann::json out;
@@ -49,6 +107,24 @@ nlohmann::json toJson(const model::RobotModel& robot, const model::Capability& c
       {"leg", model::kLegNames[static_cast<std::size_t>(cap.speed.limiting_leg)]},
       {"joint", model::kJointNames[static_cast<std::size_t>(cap.speed.limiting_joint)]},
       {"phase", cap.speed.limited_in_swing ? "swing" : "stance"}};
+  const ImpliedDimensions dims = impliedDimensions(robot);
+  out["dimensions_m"] = {
+      {"stance_length", {{"ours", dims.stance_length}, {"paper", robot.paper.body_length}}},
+      {"stance_width", {{"ours", dims.stance_width}, {"paper", robot.paper.stance_width}}},
+      {"body_height", {{"ours", dims.body_height}, {"paper", robot.paper.body_height}}},
+      {"overall_height", {{"ours", dims.overall_height}, {"paper", robot.paper.stance_overall_height}}}};
+  nlohmann::json joints;
+  for (int k = 0; k < model::kJointsPerLeg; ++k) {
+    const auto& j = robot.legs[0].joints[static_cast<std::size_t>(k)];
+    const ActuatorImplied a = actuatorImplied(robot, k);
+    joints[std::string(model::kJointNames[static_cast<std::size_t>(k)])] = {
+        {"moment_arm_m", a.moment_arm},
+        {"continuous_torque_nm", {{"from_actuator", a.continuous_torque}, {"paper", j.continuous_torque}}},
+        {"max_speed_radps", {{"from_actuator", a.joint_speed}, {"paper", j.max_speed}}}};
+  }
+  out["joints_from_actuator"] = joints;
+  const model::Capability with_actuator = capabilityWithActuatorSpeeds(robot);
+  out["kinematic_top_speed_actuator_speeds_mps"] = with_actuator.speed.top_speed;
   out["mass_kg"] = {{"total", robot.totalMass()},
                     {"body", robot.body.mass},
                     {"leg", robot.legMass()}};
@@ -64,6 +140,31 @@ void printHuman(const model::RobotModel& robot, const model::Capability& cap) {
   std::printf("%s (%s)\n", robot.name.c_str(), robot.source.c_str());
   std::printf("  mass %.2f kg = body %.2f kg + 6 legs x %.2f kg (paper: %.2f kg with battery)\n",
               robot.totalMass(), robot.body.mass, robot.legMass(), robot.mass.with_battery);
+  const ImpliedDimensions dims = impliedDimensions(robot);
+  std::printf("\nDimensions in the nominal stance     ours     paper\n");
+  std::printf("  length, foot to foot [m]          %6.3f   %6.3f (L_B)\n", dims.stance_length,
+              robot.paper.body_length);
+  std::printf("  width, foot to foot [m]           %6.3f   %6.3f (W_B)\n", dims.stance_width,
+              robot.paper.stance_width);
+  std::printf("  body height [m]                   %6.3f   %6.3f (H_B)\n", dims.body_height,
+              robot.paper.body_height);
+  std::printf("  overall height [m]                %6.3f   %6.3f (H_S)\n", dims.overall_height,
+              robot.paper.stance_overall_height);
+
+  std::printf("\nJoints from the actuator (%.0f N peak, %.0f N continuous, %.3f m/s)\n",
+              robot.actuator.peak_force, robot.actuator.continuous_force,
+              robot.actuator.max_linear_speed);
+  std::printf("  joint  arm [mm]  continuous [N·m] ours/paper  max speed [rad/s] ours/paper\n");
+  for (int k = 0; k < model::kJointsPerLeg; ++k) {
+    const auto& j = robot.legs[0].joints[static_cast<std::size_t>(k)];
+    const ActuatorImplied a = actuatorImplied(robot, k);
+    std::printf("  %-5s  %8.1f  %12.1f / %-12.1f  %10.2f / %.2f\n",
+                std::string(model::kJointNames[static_cast<std::size_t>(k)]).c_str(),
+                1000.0 * a.moment_arm, a.continuous_torque, j.continuous_torque, a.joint_speed,
+                j.max_speed);
+  }
+  std::printf("  (the top speed below uses the paper's joint speeds)\n");
+
   std::printf("\nTip workspace front to aft at stance height (body %.3f m above ground)\n",
               robot.stance_height);
   std::printf("paper: %.2f m per leg, %.2f m kept between neighbours\n",
@@ -77,15 +178,15 @@ void printHuman(const model::RobotModel& robot, const model::Capability& cap) {
                 ws.limited_by_neighbour ? "neighbour" : "reach/joint limits");
   }
   std::printf("\nKinematic top speed, tripod (duty 0.5, stride %.3f m):\n", cap.speed.stride);
-  std::printf("  ours  %.3f m/s at %.3f Hz, limited by %s %s in %s\n", cap.speed.top_speed,
-              cap.speed.step_frequency,
-              std::string(model::kLegNames[static_cast<std::size_t>(cap.speed.limiting_leg)]).c_str(),
-              std::string(model::kJointNames[static_cast<std::size_t>(cap.speed.limiting_joint)]).c_str(),
-              cap.speed.limited_in_swing ? "swing" : "stance");
+  std::printf("  ours  %.3f m/s at %.3f Hz, limited by %s\n", cap.speed.top_speed,
+              cap.speed.step_frequency, limiterText(cap.speed).c_str());
   std::printf("  paper %.3f m/s  (difference %+.1f %%); design speed %.2f m/s\n",
               robot.paper.kinematic_top_speed,
               percentDiff(cap.speed.top_speed, robot.paper.kinematic_top_speed),
               robot.paper.design_speed);
+  const model::Capability with_actuator = capabilityWithActuatorSpeeds(robot);
+  std::printf("  with the actuator-derived joint speeds: %.3f m/s, limited by %s\n",
+              with_actuator.speed.top_speed, limiterText(with_actuator.speed).c_str());
   if (!cap.valid) std::printf("\nwarning: some nominal foothold is unreachable; figures incomplete\n");
 }
 

@@ -16,7 +16,7 @@ std::string formatNumber(double v) {
 
 std::string scalarText(const YAML::Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
+  if (node.IsSequence()) return "a list of " + std::to_string(node.size());
   if (node.IsMap()) return "a mapping";
   return "nothing";
 }
@@ -86,11 +86,9 @@ bool Section::has(std::string_view key) const {
 
 void Section::fail(std::string_view key, const std::string& message) const {
   for (const auto& entry : node_) {
-    if (entry.first.Scalar() == key) {
-      const int value_line = lineOf(entry.second);
-      throw ConfigError(*file_, value_line > 0 ? value_line : lineOf(entry.first), path(key),
-                        message);
-    }
+    // The key's own line: for a scalar it holds the value too, and for a
+    // nested section it is the line a reader looks for.
+    if (entry.first.Scalar() == key) throw ConfigError(*file_, lineOf(entry.first), path(key), message);
   }
   throw ConfigError(*file_, line_, path(key), message);
 }

@@ -57,7 +57,7 @@ Expectation expectedError(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::string text;
   int n = 0;
-  const std::regex marker("# expect-error: ([A-Za-z0-9_.]+)");
+  const std::regex marker("# expect-error: ([A-Za-z0-9_.-]+)");
   while (std::getline(in, text)) {
     ++n;
     std::smatch m;
@@ -81,11 +81,16 @@ TEST(RobotLoader, EveryMalformedFileIsRejectedWithFileLineAndKey) {
       EXPECT_EQ(e.file(), entry.path().string());
       const std::string msg = e.what();
       EXPECT_NE(msg.find(entry.path().string()), std::string::npos) << msg;
-      if (want.line > 0) {
+      ASSERT_GT(want.line, 0) << "the bad file lacks its '# expect-error:' marker";
+      if (want.key == "-") {
+        // A syntax error has no key; the parser notices it on the marked line or the next.
+        EXPECT_GE(e.line(), want.line) << msg;
+        EXPECT_LE(e.line(), want.line + 1) << msg;
+      } else {
         EXPECT_EQ(e.line(), want.line) << msg;
         EXPECT_NE(msg.find(":" + std::to_string(want.line) + ":"), std::string::npos) << msg;
       }
-      if (!want.key.empty() && want.key != "-") {
+      if (want.key != "-") {
         EXPECT_EQ(e.key(), want.key) << msg;
         EXPECT_NE(msg.find("'" + want.key + "'"), std::string::npos) << msg;
       }

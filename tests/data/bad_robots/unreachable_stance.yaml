@@ -34,9 +34,9 @@ actuator:                   # Apptronik P170 Orion linear SEA, paper Table II
 
 body:
   # assumed: a box of the paper's body length L_B and height H_B, as wide as
-  # the coxa pivots, whose top stands at the paper's overall stance height
+  # the coxa pivots are apart, whose top stands at the paper's overall stance height
   # H_S = 0.8 m (0.39 m pivot height + 0.41 m).
-  box_size: [1.0, 0.4, 0.55]
+  box_size: [1.0, 0.35, 0.55]
   box_centre: [0.0, 0.0, 0.135]  # assumed: see box_size (top at z = 0.41 m)
   com: [0.0, 0.0, 0.05]          # assumed: battery and actuators sit low in the body
 
@@ -49,7 +49,7 @@ stance:
 
 legs:
   pivot_spacing: 0.3      # m, coxa pivots apart front to aft, paper "Morphology Requirements"
-  pivot_half_width: 0.2   # assumed: W_B = 1.08 m = 2 x (0.2 m + 0.34 m foothold reach)
+  pivot_half_width: 0.175 # assumed: W_B = 1.08 m = 2 x (0.175 m + 0.34 m reach + 0.025 m foot)
   pivot_height: 0.0       # m, the body frame's origin is the pivot plane (convention)
   foot_radius: 0.025      # assumed: a rubber foot of 50 mm diameter
   links:                  # paper Table I
@@ -85,11 +85,14 @@ legs:
   rows:  # expect-error: legs.rows
     # Rectilinear layout (paper): every coxa points straight sideways at q1 = 0.
     # The foothold splay moves front and rear footholds outwards along x so
-    # that neighbouring workspaces keep the paper's 0.1 m buffer.
+    # that neighbouring workspaces can grow while keeping the paper's 0.1 m
+    # buffer. The paper's 0.5 m per leg is out of reach with these links and
+    # limits (README, "leggo model"); 0.21 m gives the longest common
+    # workspace, 0.41 m: beyond it the front and rear legs' own reach binds.
     front:
-      mount_yaw: 0.0        # rad, rectilinear
-      foothold_reach: 0.34  # assumed: see pivot_half_width
-      foothold_splay: 0.1   # assumed: largest splay keeping the 0.5 m design workspace length reachable
+      mount_yaw: 0.0          # rad, rectilinear
+      foothold_reach: 0.34    # assumed: see pivot_half_width
+      foothold_splay: 0.21    # assumed: see above
     middle:
       mount_yaw: 0.0
       foothold_reach: 0.34
@@ -97,4 +100,4 @@ legs:
     rear:
       mount_yaw: 0.0
       foothold_reach: 0.34
-      foothold_splay: 0.1
+      foothold_splay: 0.21    # assumed: mirrors the front row
