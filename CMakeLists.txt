@@ -21,7 +21,10 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
 # Layers of DESIGN.md, one target each; arrows only point down.
-add_subdirectory(src/model)    # core: robot model and leg kinematics (Eigen only)
+add_subdirectory(src/model)        # core: robot model and leg kinematics (Eigen only)
+add_subdirectory(src/gait)         # core: gait generator
+add_subdirectory(src/trajectory)   # core: stance flow and swing Bézier curves
+add_subdirectory(src/locomotion)   # core: the Locomotion Engine
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
 add_subdirectory(apps/leggo)   # the `leggo` command line
 

@@ -10,5 +10,6 @@ namespace leggo::app {
 using Runner = std::function<int()>;
 
 Runner addModelCommand(CLI::App& app);
+Runner addGaitCommand(CLI::App& app);
 
 }  // namespace leggo::app

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "leggo 0.1.0");
 
   const leggo::app::Runner model = leggo::app::addModelCommand(app);
+  const leggo::app::Runner gait = leggo::app::addGaitCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -26,5 +27,6 @@ int main(int argc, char** argv) {
   }
 
   if (app.got_subcommand("model")) return model();
+  if (app.got_subcommand("gait")) return gait();
   return leggo::app::kExitBadInput;
 }

@@ -2,7 +2,9 @@
 add_library(leggo_config
   config_error.cpp
   yaml_section.cpp
-  robot_loader.cpp)
+  robot_loader.cpp
+  gait_loader.cpp
+  controller_loader.cpp)
 add_library(leggo::config ALIAS leggo_config)
 target_include_directories(leggo_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(leggo_config PUBLIC leggo_model yaml-cpp PRIVATE leggo_warnings)
+target_link_libraries(leggo_config PUBLIC leggo_model leggo_gait leggo_locomotion yaml-cpp PRIVATE leggo_warnings)

@@ -117,6 +117,11 @@ double Section::number(std::string_view key, Range range, std::string_view unit,
   return v;
 }
 
+double Section::numberOr(std::string_view key, double fallback, Range range, std::string_view unit,
+                         std::string_view description) {
+  return has(key) ? number(key, range, unit, description) : fallback;
+}
+
 std::string Section::text(std::string_view key, std::string_view description) {
   const YAML::Node value = require(key, description);
   if (!value.IsScalar() || value.Scalar().empty()) {

@@ -13,14 +13,12 @@ bool feasible(const LegModel& leg, const Eigen::Vector3d& target) {
   return inverseKinematics(leg, target).status == IkStatus::Ok;
 }
 
-// Distance from the foothold along `direction` (±x) that stays feasible.
-double reachAlong(const LegModel& leg, double direction) {
+// Distance from the foothold along a horizontal unit `direction` that stays feasible.
+double reachAlong(const LegModel& leg, const Eigen::Vector3d& direction) {
   constexpr double kStep = 1e-3;
   constexpr double kMaxReach = 5.0;  // m; far beyond any leg, bounds the march
   const Eigen::Vector3d origin = leg.nominal_foothold;
-  auto at = [&](double s) {
-    return Eigen::Vector3d(origin.x() + direction * s, origin.y(), origin.z());
-  };
+  auto at = [&](double s) -> Eigen::Vector3d { return origin + direction * s; };
   if (!feasible(leg, origin)) return 0.0;
   double good = 0.0;
   while (good < kMaxReach && feasible(leg, at(good + kStep))) good += kStep;
@@ -61,8 +59,11 @@ Capability analyseCapability(const RobotModel& robot, const CapabilityOptions& o
     const auto& leg = robot.legs[static_cast<std::size_t>(i)];
     auto& ws = cap.workspace[static_cast<std::size_t>(i)];
     if (!feasible(leg, leg.nominal_foothold)) cap.valid = false;
-    ws.reach_forward = reachAlong(leg, +1.0);
-    ws.reach_backward = reachAlong(leg, -1.0);
+    const double outward = isLeft(i) ? 1.0 : -1.0;
+    ws.reach_forward = reachAlong(leg, Eigen::Vector3d::UnitX());
+    ws.reach_backward = reachAlong(leg, -Eigen::Vector3d::UnitX());
+    ws.reach_outward = reachAlong(leg, outward * Eigen::Vector3d::UnitY());
+    ws.reach_inward = reachAlong(leg, -outward * Eigen::Vector3d::UnitY());
     ws.neighbour_limit = kInf;
   }
 

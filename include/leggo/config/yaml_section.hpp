@@ -41,8 +41,13 @@ class Section {
   std::string text(std::string_view key, std::string_view description);
   Eigen::Vector3d vector3(std::string_view key, Range range, std::string_view unit,
                           std::string_view description);
+  /// Like number(), but `fallback` when the key is absent.
+  double numberOr(std::string_view key, double fallback, Range range, std::string_view unit,
+                  std::string_view description);
   Section section(std::string_view key, std::string_view description);
   bool has(std::string_view key) const;
+  /// Keys of this mapping in file order (for tables keyed by name).
+  const std::vector<std::string>& keys() const { return keys_; }
 
   /// Reject keys that were never read; call after the last getter.
   void finish() const;

@@ -38,6 +38,10 @@ struct LegWorkspace {
   double reach_forward = 0.0;   ///< m, from the foothold along +x, IK exact within limits
   double reach_backward = 0.0;  ///< m, from the foothold along −x
   double neighbour_limit = 0.0; ///< m, largest half-length the neighbours leave (inf if none)
+  double reach_outward = 0.0;   ///< m, from the foothold sideways away from the body
+  double reach_inward = 0.0;    ///< m, from the foothold sideways towards the body
+  /// Sideways workspace, centred on the foothold like the fore–aft one.
+  double lateralLength() const { return 2.0 * (reach_outward < reach_inward ? reach_outward : reach_inward); }
   double x_min = 0.0;           ///< m, body frame, usable workspace
   double x_max = 0.0;           ///< m, body frame
   double length() const { return x_max - x_min; }

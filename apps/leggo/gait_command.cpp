@@ -1,0 +1,143 @@
+// `leggo gait`: the commanded tip trajectories of the Locomotion Engine at the
+// 800 Hz control rate, from standing, as CSV (and optionally a plot).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "default_paths.hpp"
+#include "exit_codes.hpp"
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/gait_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
+#include "leggo/locomotion/locomotion_engine.hpp"
+
+namespace leggo::app {
+namespace {
+
+constexpr double kControlRate = 800.0;  // Hz, the paper's control loop
+
+struct GaitOptions {
+  std::string robot, gaits, controller;
+  std::string gait = "tripod";
+  double vx = 0.0, vy = 0.0, wz = 0.0;
+  double frequency = std::nan("");
+  int cycles = 3;
+  std::string csv, plot;
+};
+
+int badInput(const std::string& message) {
+  std::cerr << "leggo gait: " << message << "\n";
+  return kExitBadInput;
+}
+
+int run(const GaitOptions& o) {
+  model::RobotModel robot;
+  gait::GaitTable gaits;
+  config::ControllerConfig controller;
+  try {
+    robot = config::loadRobot(o.robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : o.robot);
+    gaits = config::loadGaits(o.gaits.empty() ? defaultConfigPath("config/gaits.yaml") : o.gaits);
+    controller = config::loadController(o.controller.empty() ? defaultConfigPath("config/controller.yaml")
+                                                             : o.controller);
+  } catch (const config::ConfigError& e) {
+    return badInput(e.what());
+  }
+  if (gaits.find(o.gait) == nullptr) {
+    std::string names;
+    for (const auto& g : gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
+    return badInput("--gait '" + o.gait + "' is not in the gait table (" + names + ")");
+  }
+  const auto& lp = controller.locomotion;
+  const double f = std::isnan(o.frequency) ? lp.step_frequency : o.frequency;
+  if (!(f >= lp.min_frequency && f <= lp.max_frequency)) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "--frequency %g Hz is outside the allowed [%g, %g] Hz", f,
+                  lp.min_frequency, lp.max_frequency);
+    return badInput(msg);
+  }
+  for (const auto& [name, value] : {std::pair{"--vx", o.vx}, {"--vy", o.vy}, {"--wz", o.wz}}) {
+    if (!std::isfinite(value)) return badInput(std::string(name) + " must be a finite number");
+  }
+
+  locomotion::LocomotionEngine engine(robot, lp, gaits, o.gait);
+  engine.setFrequency(f);
+  engine.setTwist({o.vx, o.vy, o.wz});
+
+  AtomicFile csv(o.csv);
+  if (!csv.ok()) return badInput("cannot write --csv " + o.csv);
+  auto& out = csv.stream();
+  out << "t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az\n";
+  char line[320];
+  auto writeRows = [&](double t, const locomotion::LocomotionOutput& lo) {
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const auto& leg = lo.legs[static_cast<std::size_t>(i)];
+      const auto& p = leg.tip.position;
+      const auto& v = leg.tip.velocity;
+      const auto& a = leg.tip.acceleration;
+      std::snprintf(line, sizeof line, "%.6f,%s,%s,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", t,
+                    std::string(model::kLegNames[static_cast<std::size_t>(i)]).c_str(),
+                    std::string(gait::toString(leg.signal)).c_str(), p.x(), p.y(), p.z(), v.x(),
+                    v.y(), v.z(), a.x(), a.y(), a.z());
+      out << line;
+    }
+  };
+
+  const double dt = 1.0 / kControlRate;
+  const long ticks = std::lround(o.cycles / f * kControlRate);
+  locomotion::LocomotionOutput lo;
+  engine.tick(0.0, lo);  // the standing start, t = 0
+  writeRows(0.0, lo);
+  for (long k = 1; k <= ticks; ++k) {
+    engine.tick(dt, lo);
+    writeRows(static_cast<double>(k) * dt, lo);
+  }
+  if (!csv.commit()) return badInput("failed writing --csv " + o.csv);
+
+  const auto& lim = lo.limit;
+  std::printf("gait %s at %.3f Hz, %d cycles, %ld ticks at %.0f Hz -> %s\n", o.gait.c_str(), f,
+              o.cycles, ticks + 1, kControlRate, o.csv.c_str());
+  std::printf("twist requested (vx %.3f m/s, vy %.3f m/s, wz %.3f rad/s)\n", lim.requested.vx,
+              lim.requested.vy, lim.requested.wz);
+  if (lim.clamped()) {
+    std::printf("twist clamped by %s to (vx %.3f m/s, vy %.3f m/s, wz %.3f rad/s), scale %.3f\n",
+                locomotion::toString(lim.limiter), lim.limited.vx, lim.limited.vy, lim.limited.wz,
+                lim.scale);
+  }
+
+  if (!o.plot.empty()) {
+    const std::string script = defaultConfigPath("tools/plot_gait.py");
+    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + o.csv + "' '" + o.plot + "'";
+    if (std::system(cmd.c_str()) != 0) {
+      std::cerr << "leggo gait: plotting failed (" << cmd << ")\n";
+      return 1;
+    }
+    std::printf("plot -> %s\n", o.plot.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addGaitCommand(CLI::App& app) {
+  auto o = std::make_shared<GaitOptions>();
+  CLI::App* cmd = app.add_subcommand("gait", "commanded tip trajectories of a gait, as CSV");
+  cmd->add_option("--gait", o->gait, "gait name from the gait table")->capture_default_str();
+  cmd->add_option("--vx", o->vx, "forward velocity, m/s")->required();
+  cmd->add_option("--vy", o->vy, "leftward velocity, m/s")->capture_default_str();
+  cmd->add_option("--wz", o->wz, "yaw rate, rad/s")->capture_default_str();
+  cmd->add_option("--frequency", o->frequency, "step frequency, Hz (default: controller.yaml)");
+  cmd->add_option("--cycles", o->cycles, "step cycles to generate")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--csv", o->csv, "output CSV: t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az")->required();
+  cmd->add_option("--plot", o->plot, "output PNG: tip paths and gait diagram");
+  cmd->add_option("--robot", o->robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
+  cmd->add_option("--gaits", o->gaits, "gait table YAML")->default_str("config/gaits.yaml");
+  cmd->add_option("--controller", o->controller, "controller YAML")->default_str("config/controller.yaml");
+  return [o]() { return run(*o); };
+}
+
+}  // namespace leggo::app

@@ -1,0 +1,48 @@
+#include "leggo/config/controller_loader.hpp"
+
+#include "leggo/config/yaml_section.hpp"
+
+namespace leggo::config {
+namespace {
+
+locomotion::LocomotionParams readLocomotion(Section s) {
+  locomotion::LocomotionParams p;
+  p.swing_height = s.number("swing_height", positive(1.0), "m", "foot clearance at mid-swing");
+  p.min_frequency = s.number("min_frequency", positive(10.0), "Hz", "lowest step frequency");
+  p.max_frequency = s.number("max_frequency", positive(10.0), "Hz", "highest step frequency");
+  if (p.max_frequency < p.min_frequency) s.fail("max_frequency", "must not be below min_frequency");
+  p.step_frequency = s.number("step_frequency", {p.min_frequency, p.max_frequency}, "Hz",
+                              "step frequency until a command sets another");
+  p.frequency_rate = s.number("frequency_rate", positive(100.0), "Hz/s", "largest rate of change of the step frequency");
+  p.linear_acceleration = s.number("linear_acceleration", positive(100.0), "m/s²",
+                                   "limit on the commanded linear velocity's rate of change");
+  p.angular_acceleration = s.number("angular_acceleration", positive(100.0), "rad/s²",
+                                    "limit on the commanded yaw rate's rate of change");
+  p.transition_cycles = s.number("transition_cycles", {1.0, 100.0}, "cycles",
+                                 "step cycles a gait change blends over");
+  p.stride_margin = s.number("stride_margin", {0.0, 1.0, true, false}, "",
+                             "share of the tip workspace one stance may use");
+  p.speed_margin = s.number("speed_margin", {0.0, 1.0, true, false}, "",
+                            "share of the joint-speed-limited top speed allowed");
+  p.stance_height = s.numberOr("stance_height", 0.0, positive(5.0), "m",
+                               "body height above ground (absent: the robot description's)");
+  s.finish();
+  return p;
+}
+
+ControllerConfig build(Section root) {
+  ControllerConfig c;
+  c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
+  root.finish();
+  return c;
+}
+
+}  // namespace
+
+ControllerConfig loadController(const std::string& path) { return build(Section::parseFile(path)); }
+
+ControllerConfig loadControllerFromString(const std::string& text, const std::string& name) {
+  return build(Section::parseString(text, name));
+}
+
+}  // namespace leggo::config

@@ -1,0 +1,63 @@
+#include "leggo/config/gait_loader.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "leggo/config/yaml_section.hpp"
+
+namespace leggo::config {
+namespace {
+
+gait::GaitSpec readGait(const std::string& name, Section s) {
+  gait::GaitSpec g;
+  g.name = name;
+  g.duty_factor = s.number("duty_factor", {0.0, 1.0, true, true}, "",
+                           "share of the step cycle in stance");
+  {
+    Section offsets = s.section("offsets", "phase offset of each leg in the step cycle");
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      g.offset[static_cast<std::size_t>(i)] = offsets.number(
+          model::kLegNames[static_cast<std::size_t>(i)], {0.0, 1.0, false, true}, "cycles",
+          "phase offset");
+    }
+    offsets.finish();
+  }
+  {
+    Section swing = s.section("swing", "how swing splits into liftoff, midswing and touchdown");
+    const Range share{0.0, 1.0, true, true};
+    g.split.liftoff = swing.number("liftoff", share, "", "share of swing in liftoff");
+    g.split.midswing = swing.number("midswing", share, "", "share of swing in midswing");
+    g.split.touchdown = swing.number("touchdown", share, "", "share of swing in touchdown");
+    const double sum = g.split.liftoff + g.split.midswing + g.split.touchdown;
+    if (std::abs(sum - 1.0) > 1e-9) {
+      std::ostringstream msg;
+      msg << "liftoff + midswing + touchdown must be 1, got " << sum;
+      swing.fail("touchdown", msg.str());
+    }
+    swing.finish();
+  }
+  s.finish();
+  return g;
+}
+
+gait::GaitTable build(Section root) {
+  gait::GaitTable table;
+  Section gaits = root.section("gaits", "the gait table, one entry per gait name");
+  for (const std::string& name : gaits.keys()) {
+    table.gaits.push_back(readGait(name, gaits.section(name, "one gait")));
+  }
+  if (table.gaits.empty()) gaits.fail("gaits", "the table has no gait");
+  gaits.finish();
+  root.finish();
+  return table;
+}
+
+}  // namespace
+
+gait::GaitTable loadGaits(const std::string& path) { return build(Section::parseFile(path)); }
+
+gait::GaitTable loadGaitsFromString(const std::string& text, const std::string& name) {
+  return build(Section::parseString(text, name));
+}
+
+}  // namespace leggo::config

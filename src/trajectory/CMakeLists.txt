@@ -1,0 +1,4 @@
+# Core: the Trajectory Engine's curves (stance flow, swing Béziers). Eigen only.
+add_library(leggo_trajectory stance_motion.cpp swing_plan.cpp)
+target_include_directories(leggo_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(leggo_trajectory PUBLIC leggo_gait PRIVATE leggo_warnings)
