@@ -9,7 +9,8 @@ target_link_libraries(leggo_test_support PRIVATE leggo_warnings)
 
 function(leggo_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE leggo_config leggo_model leggo_test_support
+  target_link_libraries(${name} PRIVATE leggo_config leggo_locomotion leggo_trajectory leggo_gait
+    leggo_model leggo_test_support
     GTest::gtest GTest::gtest_main leggo_warnings)
   target_compile_definitions(${name} PRIVATE
     LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -23,6 +24,10 @@ target_include_directories(test_kinematics_kdl SYSTEM PRIVATE ${orocos_kdl_INCLU
 target_link_libraries(test_kinematics_kdl PRIVATE ${orocos_kdl_LIBRARIES})
 leggo_test(test_capability model/test_capability.cpp)
 leggo_test(test_robot_loader config/test_robot_loader.cpp)
+leggo_test(test_gait_loader config/test_gait_loader.cpp)
+leggo_test(test_curves trajectory/test_curves.cpp)
+leggo_test(test_gait_generator gait/test_gait_generator.cpp)
+leggo_test(test_locomotion_engine locomotion/test_locomotion_engine.cpp)
 
 # The command line: exit codes and output of `leggo model`.
 add_test(NAME cli.model_json COMMAND leggo model --json

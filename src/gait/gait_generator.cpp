@@ -45,16 +45,23 @@ void GaitGenerator::start(const GaitSpec& gait, double frequency) {
   frequency_ = target_frequency_ = frequency;
   const double beta = gait.duty_factor;
 
-  // Candidate start phases: the instant each leg lifts off. Keep the one that
-  // catches the fewest swing-window legs, and those the least far in.
+  // The feet all stand on their nominal footholds, which is where a stance
+  // leg should be at mid-stance. Pick the start phase that leaves the least
+  // stance still to walk (a leg early in stance walks back furthest), among
+  // those where every leg caught in its swing window still has at least half
+  // its swing to go (a first step from rest needs the time).
   double best_phase = 0.0, best_cost = 1e9;
-  for (int j = 0; j < model::kNumLegs; ++j) {
-    const double candidate = gait.offset[static_cast<std::size_t>(j)] + beta;
+  constexpr int kCandidates = 720;
+  for (int c = 0; c < kCandidates; ++c) {
+    const double candidate = static_cast<double>(c) / kCandidates;
     double cost = 0.0;
     for (int i = 0; i < model::kNumLegs; ++i) {
-      if (i == j) continue;
       const double u = frac(candidate - gait.offset[static_cast<std::size_t>(i)] + 1e-12);
-      if (u >= beta) cost += 1.0 + (u - beta) / (1.0 - beta);
+      if (u < beta) {
+        cost = std::max(cost, (beta - u) / beta);
+      } else if ((u - beta) / (1.0 - beta) > 0.5 + 1e-9) {
+        cost = std::max(cost, 10.0);
+      }
     }
     if (cost < best_cost - 1e-12) {
       best_cost = cost;
@@ -111,10 +118,9 @@ void GaitGenerator::advance(double dt) {
   if (to_ == nullptr || dt <= 0.0) return;
   const double step = frequency_rate_ * dt;
   frequency_ += std::clamp(target_frequency_ - frequency_, -step, step);
-  if (blend_ < 1.0) {
-    // Offsets move at most (1/2)·f/transition_cycles ≤ f/2 cycles per second.
-    blend_ = std::min(1.0, blend_ + frequency_ / transition_cycles_ * dt);
-  }
+  // Offsets move at most (1/2)·f/transition_cycles ≤ f/2 cycles per second.
+  const double blend_rate = blend_ < 1.0 ? frequency_ / transition_cycles_ : 0.0;
+  blend_ = std::min(1.0, blend_ + blend_rate * dt);
   phase_ += frequency_ * dt;
   const double beta = dutyFactor();
 
@@ -147,7 +153,9 @@ void GaitGenerator::advance(double dt) {
       t.touched_down = true;
       t.event_fraction = std::clamp((leg.swing_end - psi_old) / dpsi, 0.0, 1.0);
     }
-    describe(i, dpsi / dt);
+    // The phase rate in closed form: differencing ψ would add rounding noise
+    // that looks like a change of speed to the trajectory engine.
+    describe(i, frequency_ - (blend_ < 1.0 ? blend_rate * offset_delta_[static_cast<std::size_t>(i)] : 0.0));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "leggo/model/leg_kinematics.hpp"
 #include "leggo/trajectory/stance_motion.hpp"
 
 namespace leggo::locomotion {
@@ -67,6 +68,39 @@ void LocomotionEngine::setFrequency(double hz) {
   if (!standing_) generator_.setFrequency(frequency_, params_.frequency_rate);
 }
 
+bool LocomotionEngine::walkable(const Twist& twist, const gait::GaitSpec& gait, double frequency) const {
+  // The steady-state step with its stance stretched by 1/stride_margin (room
+  // for transients): every point of the stance arc and of the swing that
+  // returns along it must lie inside the leg's fore–aft workspace (which keeps
+  // the neighbour buffer) and be reachable by exact IK inside the limits.
+  const double stance_time = gait.duty_factor / frequency;
+  const double stretch = 0.5 * stance_time / params_.stride_margin;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto& leg = robot_.legs[static_cast<std::size_t>(i)];
+    const auto& ws = capability_.workspace[static_cast<std::size_t>(i)];
+    const Eigen::Vector3d& nominal = nominal_[static_cast<std::size_t>(i)];
+    auto inside = [&](const Eigen::Vector3d& p) {
+      return p.x() >= ws.x_min - 1e-9 && p.x() <= ws.x_max + 1e-9 &&
+             model::inverseKinematics(leg, p).status == model::IkStatus::Ok;
+    };
+    for (int k = -4; k <= 4; ++k) {
+      if (k != 0 && !inside(flowStance(twist, nominal, 0.25 * k * stretch))) return false;
+    }
+    const TipState liftoff = trajectory::stanceState(twist, nominal, stretch);
+    trajectory::SwingTarget target;
+    target.touchdown = trajectory::stanceState(twist, nominal, -stretch);
+    target.liftoff_point = liftoff.position;
+    target.swing_height = params_.swing_height;
+    trajectory::SwingPlan swing;
+    swing.plan(liftoff, 0.0, frequency / (1.0 - gait.duty_factor), gait.split, target);
+    constexpr int kSwingSamples = 32;
+    for (int k = 1; k < kSwingSamples; ++k) {
+      if (!inside(swing.evaluate(static_cast<double>(k) / kSwingSamples).position)) return false;
+    }
+  }
+  return true;
+}
+
 CommandLimit LocomotionEngine::limitTwist(const Twist& requested, int gait_index,
                                           double frequency) const {
   CommandLimit out;
@@ -76,31 +110,62 @@ CommandLimit LocomotionEngine::limitTwist(const Twist& requested, int gait_index
     out.scale = 0.0;
     return out;  // limited stays zero: a NaN command stops the robot
   }
-  const double beta = gaits_.gaits[static_cast<std::size_t>(gait_index)].duty_factor;
-  const double stance_time = beta / frequency;
+  const auto& gait = gaits_.gaits[static_cast<std::size_t>(gait_index)];
+
+  // Joint speeds: the stance tip speed at every nominal foothold.
   const double top = params_.speed_margin * jointSpeedLimit(gait_index);
-  double worst_workspace = 0.0, worst_speed = 0.0;
-  for (int i = 0; i < model::kNumLegs; ++i) {
-    const auto& ws = capability_.workspace[static_cast<std::size_t>(i)];
-    // Stance tip velocity at the nominal foothold, and the stance's travel.
-    const Eigen::Vector3d u = -stanceVelocity(requested, nominal_[static_cast<std::size_t>(i)]);
-    const double ex = stance_time * u.x() / (params_.stride_margin * ws.length());
-    const double ey = stance_time * u.y() / (params_.stride_margin * ws.lateralLength());
-    worst_workspace = std::max(worst_workspace, std::hypot(ex, ey));
-    worst_speed = std::max(worst_speed, std::hypot(u.x(), u.y()) / top);
+  double fastest = 0.0;
+  for (const auto& nominal : nominal_) {
+    const Eigen::Vector3d u = stanceVelocity(requested, nominal);
+    fastest = std::max(fastest, std::hypot(u.x(), u.y()));
   }
   double k = 1.0;
-  if (worst_workspace > 1.0) {
-    k = 1.0 / worst_workspace;
-    out.limiter = Limiter::Workspace;
-  }
-  if (worst_speed * k > 1.0) {
-    k = 1.0 / worst_speed;
+  if (fastest > top) {
+    k = top / fastest;
     out.limiter = Limiter::JointSpeed;
+  }
+  // Workspace: the largest scale (bisection) at which every leg can walk it.
+  if (!walkable(scaled(requested, k), gait, frequency)) {
+    double lo = 0.0, hi = k;
+    for (int it = 0; it < 14; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (walkable(scaled(requested, mid), gait, frequency) ? lo : hi) = mid;
+    }
+    k = lo;
+    out.limiter = Limiter::Workspace;
   }
   out.scale = k;
   out.limited = scaled(requested, k);
   return out;
+}
+
+double LocomotionEngine::computeStartupScale() const {
+  // A leg that stands at its nominal foothold while its schedule says it is
+  // early in stance would, at the full command, walk more than half a stride
+  // back before its first liftoff. Slow the start until it has lifted off:
+  // the largest scale k whose ramp keeps that travel within half a stance.
+  if (startup_remaining_ <= 0.0 || limit_.limited.isZero()) return 1.0;
+  // Computed once, when walking starts: the travel is counted from there.
+  double tip_speed = 0.0;
+  for (const auto& nominal : nominal_) {
+    const Eigen::Vector3d u = stanceVelocity(limit_.limited, nominal);
+    tip_speed = std::max(tip_speed, std::hypot(u.x(), u.y()));
+  }
+  const double ramp = std::max(std::hypot(limit_.limited.vx, limit_.limited.vy) / params_.linear_acceleration,
+                               std::abs(limit_.limited.wz) / params_.angular_acceleration);
+  const double r = startup_remaining_;
+  const double allowed = 0.5 * startup_stance_time_ * tip_speed;
+  auto travel = [&](double k) {
+    const double t_ramp = k * ramp;  // time to reach k × the command
+    return r >= t_ramp ? k * tip_speed * (r - 0.5 * t_ramp) : tip_speed * r * r / (2.0 * ramp);
+  };
+  if (travel(1.0) <= allowed) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 30; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (travel(mid) <= allowed ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 void LocomotionEngine::rampTwist(const Twist& target, double dt) {
@@ -120,40 +185,58 @@ void LocomotionEngine::rampTwist(const Twist& target, double dt) {
 }
 
 void LocomotionEngine::predictTwist(double horizon, Twist& twist, Twist& rate) const {
-  const Twist& goal = limit_.limited;
-  twist = goal;
-  rate = Twist{};
-  const double dvx = goal.vx - applied_.vx, dvy = goal.vy - applied_.vy;
-  const double dv = std::hypot(dvx, dvy);
-  const double reach_v = params_.linear_acceleration * horizon;
-  if (dv > reach_v) {
-    twist.vx = applied_.vx + dvx * (reach_v / dv);
-    twist.vy = applied_.vy + dvy * (reach_v / dv);
-    rate.vx = dvx / dv * params_.linear_acceleration;
-    rate.vy = dvy / dv * params_.linear_acceleration;
+  // The ramp towards the (startup-scaled) command until the startup scale
+  // lifts, then towards the full command.
+  auto ramp = [&](const Twist& from, const Twist& goal, double t, Twist& out, Twist& out_rate) {
+    out = goal;
+    out_rate = Twist{};
+    const double dvx = goal.vx - from.vx, dvy = goal.vy - from.vy;
+    const double dv = std::hypot(dvx, dvy);
+    const double reach_v = params_.linear_acceleration * t;
+    if (dv > reach_v) {
+      out.vx = from.vx + dvx * (reach_v / dv);
+      out.vy = from.vy + dvy * (reach_v / dv);
+      out_rate.vx = dvx / dv * params_.linear_acceleration;
+      out_rate.vy = dvy / dv * params_.linear_acceleration;
+    }
+    const double dw = goal.wz - from.wz;
+    const double reach_w = params_.angular_acceleration * t;
+    if (std::abs(dw) > reach_w) {
+      out.wz = from.wz + std::copysign(reach_w, dw);
+      out_rate.wz = std::copysign(params_.angular_acceleration, dw);
+    }
+  };
+  const double scale = startupScale();
+  if (scale >= 1.0 || horizon <= startup_remaining_) {
+    ramp(applied_, scaled(limit_.limited, scale), horizon, twist, rate);
+    return;
   }
-  const double dw = goal.wz - applied_.wz;
-  const double reach_w = params_.angular_acceleration * horizon;
-  if (std::abs(dw) > reach_w) {
-    twist.wz = applied_.wz + std::copysign(reach_w, dw);
-    rate.wz = std::copysign(params_.angular_acceleration, dw);
-  }
+  Twist at_release, unused;
+  ramp(applied_, scaled(limit_.limited, scale), startup_remaining_, at_release, unused);
+  ramp(at_release, limit_.limited, horizon - startup_remaining_, twist, rate);
 }
 
 trajectory::SwingTarget LocomotionEngine::touchdownTarget(int leg, const gait::LegTiming& timing,
                                                           const Eigen::Vector3d* frozen_position) const {
   // Land where the coming stance passes the nominal foothold at its midpoint:
   // the nominal foothold run back through half a stance (for a straight walk,
-  // the nominal foothold plus half the stride), with the twist the ramp will
-  // have reached at touchdown, so that a constant command needs no replanning.
+  // the nominal foothold plus half the stride), and with the velocity of the
+  // twist the ramp will have reached at touchdown, so that a constant command
+  // needs no replanning.
   const double time_left =
       timing.swing_rate > 0.0 ? (1.0 - timing.swing_progress) / timing.swing_rate : 0.0;
-  Twist twist, rate;
+  // The foothold centres the coming stance on the nominal foothold: for a
+  // twist still ramping, the first half of the stance travels (to second
+  // order) what the twist a quarter into the stance would, so no stance of a
+  // speed-up walks further than the steady state at the final speed.
+  Twist twist, rate, quarter, unused;
   predictTwist(time_left, twist, rate);
+  predictTwist(time_left + 0.25 * timing.stance_duration, quarter, unused);
   trajectory::SwingTarget target;
   const Eigen::Vector3d& nominal = nominal_[static_cast<std::size_t>(leg)];
-  target.touchdown.position =
-      frozen_position != nullptr ? *frozen_position : flowStance(twist, nominal, -0.5 * timing.stance_duration);
+  target.touchdown.position = frozen_position != nullptr
+                                  ? *frozen_position
+                                  : flowStance(quarter, nominal, -0.5 * timing.stance_duration);
   target.touchdown.velocity = stanceVelocity(twist, target.touchdown.position);
   target.touchdown.acceleration =
       stanceAcceleration(twist, rate, target.touchdown.position, target.touchdown.velocity);
@@ -197,7 +280,7 @@ void LocomotionEngine::updateLeg(int i, double dt, const Twist& twist_rate) {
     const double moved = (target.touchdown.position - leg.target.touchdown.position).norm() +
                          (target.touchdown.velocity - leg.target.touchdown.velocity).norm();
     const double rate_change = std::abs(t.swing_rate - leg.plan.rate());
-    if (moved > 1e-12 || rate_change > 1e-12 * t.swing_rate) {
+    if (moved > 1e-12 || rate_change > 1e-9 * t.swing_rate) {
       // Replan from where the tip is now, at the speed it is moving now.
       const TipState now = leg.plan.evaluate(t.swing_progress);
       leg.target = target;
@@ -210,10 +293,20 @@ void LocomotionEngine::updateLeg(int i, double dt, const Twist& twist_rate) {
 }
 
 void LocomotionEngine::tick(double dt, LocomotionOutput& out) {
+  // The limit is recomputed only when what it depends on changes: it runs
+  // IK over every leg's stance, which is too costly for every tick.
   const int gait_index = gaits_.indexOf(gait_);
-  limit_ = limitTwist(requested_, gait_index, frequency_);
+  const double f = standing_ ? frequency_ : std::min(frequency_, generator_.frequency());
+  const bool same = requested_.vx == limit_.requested.vx && requested_.vy == limit_.requested.vy &&
+                    requested_.wz == limit_.requested.wz;
+  if (!limit_valid_ || !same || gait_index != limit_gait_ || f != limit_frequency_) {
+    limit_ = limitTwist(requested_, gait_index, f);
+    limit_valid_ = true;
+    limit_gait_ = gait_index;
+    limit_frequency_ = f;
+  }
   const Twist before = applied_;
-  if (dt > 0.0) rampTwist(limit_.limited, dt);
+  if (dt > 0.0) rampTwist(scaled(limit_.limited, startupScale()), dt);
   const Twist rate = dt > 0.0 ? Twist{(applied_.vx - before.vx) / dt, (applied_.vy - before.vy) / dt,
                                       (applied_.wz - before.wz) / dt}
                               : Twist{};
@@ -222,6 +315,15 @@ void LocomotionEngine::tick(double dt, LocomotionOutput& out) {
     generator_.start(*gait_, frequency_);
     generator_.setFrequency(frequency_, params_.frequency_rate);
     standing_ = false;
+    // The longest first stance, walked from the nominal foothold.
+    startup_remaining_ = 0.0;
+    startup_stance_time_ = generator_.leg(0).stance_duration;
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const auto& t = generator_.leg(i);
+      if (t.signal == gait::Signal::Stance)
+        startup_remaining_ = std::max(startup_remaining_, (1.0 - t.progress) * t.stance_duration);
+    }
+    startup_scale_ = computeStartupScale();
   }
 
   if (!standing_) {
@@ -239,6 +341,7 @@ void LocomotionEngine::tick(double dt, LocomotionOutput& out) {
     } else {
       generator_.advance(dt);
       for (int i = 0; i < model::kNumLegs; ++i) updateLeg(i, dt, rate);
+      startup_remaining_ = std::max(0.0, startup_remaining_ - dt);
     }
   }
   if (standing_) {

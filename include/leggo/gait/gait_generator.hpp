@@ -44,11 +44,11 @@ struct LegTiming {
 
 class GaitGenerator {
  public:
-  /// Start the clock with all legs standing. The global phase is chosen so
-  /// that one leg lifts off at once and as few others as possible are caught
-  /// part-way into their swing window; those start their swing from the ground
-  /// at the progress they are at (a shortened first step). `gait` must
-  /// outlive the generator (it is the gait table's entry).
+  /// Start the clock with all legs standing on their nominal footholds. The
+  /// global phase is chosen to leave the least stance still to walk from
+  /// there, with every leg caught in its swing window at most half-way in;
+  /// those swing at once from the ground (a shortened first step). `gait`
+  /// must outlive the generator (it is the gait table's entry).
   void start(const GaitSpec& gait, double frequency);
 
   /// Target step frequency (Hz); reached at `frequency_rate` Hz/s.

@@ -5,19 +5,23 @@
 // acceleration in the body frame together with its gait signal.
 //
 // Commands are limited to what the robot can do: the twist is scaled down
-// (direction kept) until every leg's stance fits `stride_margin` of its tip
-// workspace and every stance tip speed stays within `speed_margin` of the
-// top speed the joint speed limits allow for the gait's duty factor; then it
-// is rate-limited by the acceleration limits, so a step in the command is a
-// ramp in tip velocity. The clamp is reported in every output.
+// (direction kept) until every stance tip speed stays within `speed_margin`
+// of the top speed the joint speed limits allow for the gait's duty factor,
+// and until every leg reaches — by exact IK inside its joint limits — its
+// stance arc stretched by 1/stride_margin and the chord its swing returns
+// along. Then it is rate-limited by the acceleration limits, so a step in the
+// command is a ramp in tip velocity. The clamp is reported in every output.
 //
 // Starting and stopping: a standing robot starts its gait clock when a
-// non-zero twist arrives; its first swings leave from rest. On a zero twist
+// non-zero twist arrives; its first swings leave from rest. Until every leg
+// that started in stance has lifted off, the command is scaled so that none
+// of them walks more than half a stance back from its nominal foothold. On a zero twist
 // each leg's next touchdown is its nominal foothold, legs already there stay
 // down, and once all six stand at their footholds the clock stops.
 //
 // Construction allocates (capability analysis per gait); setters and tick()
-// do not allocate, throw or log.
+// do not allocate, throw or log. A tick in which the command, the gait or the
+// step frequency changed also recomputes the limit (a few hundred IK calls).
 
 #include <array>
 #include <string_view>
@@ -104,10 +108,17 @@ class LocomotionEngine {
   trajectory::SwingTarget touchdownTarget(int leg, const gait::LegTiming& timing,
                                           const Eigen::Vector3d* frozen_position) const;
   /// The applied twist and its rate `horizon` seconds ahead if the limited
-  /// command stays as it is (the acceleration-limited ramp is deterministic).
+  /// command stays as it is (the acceleration-limited ramp is deterministic,
+  /// and so is the end of the startup scale).
   void predictTwist(double horizon, Twist& twist, Twist& rate) const;
   void updateLeg(int i, double dt, const Twist& twist_rate);
   void rampTwist(const Twist& target, double dt);
+  /// Whether every leg can walk this twist in this gait at this frequency (IK checks).
+  bool walkable(const Twist& twist, const gait::GaitSpec& gait, double frequency) const;
+  /// Scale on the command while the first stances, begun at the nominal
+  /// footholds, are still being walked (1 once they all have lifted off).
+  double startupScale() const { return startup_remaining_ > 0.0 ? startup_scale_ : 1.0; }
+  double computeStartupScale() const;
 
   const model::RobotModel& robot_;
   LocomotionParams params_;
@@ -122,6 +133,12 @@ class LocomotionEngine {
   Twist requested_;
   Twist applied_;
   CommandLimit limit_;
+  bool limit_valid_ = false;
+  int limit_gait_ = -1;
+  double limit_frequency_ = 0.0;
+  double startup_remaining_ = 0.0;   // s until the last first-stance leg lifts off
+  double startup_stance_time_ = 0.0;
+  double startup_scale_ = 1.0;
   bool standing_ = true;
 };
 

@@ -1,0 +1,380 @@
+// The Locomotion Engine measured from its output, tick by tick:
+//  - stance feet stay put in the world (the body pose is integrated here, by
+//    RK4, independently of the engine's closed-form stance flow);
+//  - each swing's left and right limits of position, velocity and
+//    acceleration agree at liftoff, at its joins and at touchdown;
+//  - refining the tick tenfold shrinks every per-tick change tenfold (a jump
+//    anywhere would not shrink), through command, frequency and gait changes;
+//  - every commanded tip is reachable by IK at the edges of the speed range;
+//  - start from standing, stop on a zero twist, allocation-free ticks.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "alloc_counter.hpp"
+#include "config_fixtures.hpp"
+#include "leggo/locomotion/locomotion_engine.hpp"
+#include "leggo/model/leg_kinematics.hpp"
+#include "leggo/trajectory/stance_motion.hpp"
+
+namespace leggo::locomotion {
+namespace {
+
+using gait::Signal;
+constexpr double kDt = 1.0 / 800.0;
+
+LocomotionEngine makeEngine(const std::string& gait) {
+  return LocomotionEngine(test::bruce(), test::controllerConfig().locomotion, test::gaitTable(), gait);
+}
+
+struct Pose2 {
+  double x = 0, y = 0, th = 0;
+};
+
+// RK4 on ẋ = R(θ) v, θ̇ = ω with the twist held over the tick.
+Pose2 advancePose(Pose2 p, const Twist& tw, double dt) {
+  const int n = 50;
+  const double h = dt / n;
+  auto f = [&](const Pose2& s) {
+    return Pose2{std::cos(s.th) * tw.vx - std::sin(s.th) * tw.vy,
+                 std::sin(s.th) * tw.vx + std::cos(s.th) * tw.vy, tw.wz};
+  };
+  auto add = [](const Pose2& a, const Pose2& b, double k) { return Pose2{a.x + k * b.x, a.y + k * b.y, a.th + k * b.th}; };
+  for (int i = 0; i < n; ++i) {
+    const Pose2 k1 = f(p), k2 = f(add(p, k1, h / 2)), k3 = f(add(p, k2, h / 2)), k4 = f(add(p, k3, h));
+    p.x += h / 6 * (k1.x + 2 * k2.x + 2 * k3.x + k4.x);
+    p.y += h / 6 * (k1.y + 2 * k2.y + 2 * k3.y + k4.y);
+    p.th += h / 6 * (k1.th + 2 * k2.th + 2 * k3.th + k4.th);
+  }
+  return p;
+}
+
+Eigen::Vector2d toWorld(const Pose2& p, const Eigen::Vector3d& r) {
+  return {p.x + std::cos(p.th) * r.x() - std::sin(p.th) * r.y(), p.y + std::sin(p.th) * r.x() + std::cos(p.th) * r.y()};
+}
+
+const std::vector<std::pair<const char*, Twist>> kTwists = {
+    {"straight", {0.3, 0.0, 0.0}}, {"backward", {-0.2, 0.0, 0.0}}, {"lateral", {0.0, 0.15, 0.0}},
+    {"turning", {0.0, 0.0, 0.3}},  {"combined", {0.25, -0.08, 0.2}}};
+
+using TickFn = std::function<void(int tick, const LocomotionOutput&)>;
+void runFor(LocomotionEngine& e, double seconds, double dt, const TickFn& fn, int tick0 = 0) {
+  LocomotionOutput out;
+  const int n = static_cast<int>(std::lround(seconds / dt));
+  for (int k = 0; k < n; ++k) {
+    e.tick(dt, out);
+    fn(tick0 + k + 1, out);
+  }
+}
+
+TEST(LocomotionEngine, StanceFeetStayFixedInTheWorldAndMoveAtTheTwistVelocity) {
+  for (const auto& gait : test::gaitTable().gaits) {
+    for (const auto& [name, twist] : kTwists) {
+      SCOPED_TRACE(gait.name + " " + name);
+      LocomotionEngine e = makeEngine(gait.name);
+      e.setTwist(twist);
+      Pose2 pose;
+      std::array<Eigen::Vector2d, 6> anchor;
+      std::array<bool, 6> anchored{};
+      std::array<Signal, 6> last{};
+      int checked = 0;
+      runFor(e, 6.0, kDt, [&](int k, const LocomotionOutput& o) {
+        pose = advancePose(pose, o.applied, kDt);
+        for (int i = 0; i < 6; ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          const auto& leg = o.legs[u];
+          const bool stance = leg.signal == Signal::Stance && last[u] == Signal::Stance;
+          if (stance && anchored[u] && k > 1) {
+            EXPECT_LT((toWorld(pose, leg.tip.position) - anchor[u]).norm(), 1e-9);
+            const Eigen::Vector3d expected = trajectory::stanceVelocity(o.applied, leg.tip.position);
+            EXPECT_LT((leg.tip.velocity - expected).norm(), 1e-9);
+            ++checked;
+          }
+          if (leg.signal == Signal::Stance) {
+            if (!stance || !anchored[u]) anchor[u] = toWorld(pose, leg.tip.position);
+            anchored[u] = true;
+          } else {
+            anchored[u] = false;
+          }
+          last[u] = leg.signal;
+        }
+      });
+      EXPECT_GT(checked, 6 * 400);
+    }
+  }
+}
+
+// The analytic stance state at an instant: position from the engine's output,
+// velocity −(v + ω × r), acceleration −ω × ṙ for a held twist.
+trajectory::TipState stanceAt(const Twist& tw, const Eigen::Vector3d& r) {
+  trajectory::TipState s;
+  s.position = r;
+  s.velocity = trajectory::stanceVelocity(tw, r);
+  s.acceleration = trajectory::stanceAcceleration(tw, Twist{}, r, s.velocity);
+  return s;
+}
+
+void expectClose(const trajectory::TipState& a, const trajectory::TipState& b, double tp, double tv, double ta) {
+  EXPECT_LT((a.position - b.position).norm(), tp);
+  EXPECT_LT((a.velocity - b.velocity).norm(), tv);
+  EXPECT_LT((a.acceleration - b.acceleration).norm(), ta);
+}
+
+TEST(LocomotionEngine, TrajectoryIsC2AtLiftoffJoinsAndTouchdownForEveryGaitAndTwist) {
+  for (const auto& gait : test::gaitTable().gaits) {
+    for (const auto& [name, twist] : kTwists) {
+      SCOPED_TRACE(gait.name + " " + name);
+      LocomotionEngine e = makeEngine(gait.name);
+      e.setTwist(twist);
+      std::array<Eigen::Vector3d, 6> previous;
+      int swings = 0;
+      runFor(e, 6.0, kDt, [&](int k, const LocomotionOutput& o) {
+        const bool steady = k * kDt > 1.0;  // the twist ramp is over
+        for (int i = 0; i < 6; ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          const auto& t = e.gaitGenerator().leg(i);
+          if (steady && t.lifted_off) {
+            const auto& plan = e.swingPlan(i);
+            ASSERT_EQ(plan.curveCount(), 3);
+            // Left limit: stance carried to the liftoff instant; right: the swing's start.
+            const Eigen::Vector3d at_liftoff =
+                trajectory::flowStance(o.applied, previous[u], t.event_fraction * kDt);
+            expectClose(plan.evaluate(0.0), stanceAt(o.applied, at_liftoff), 1e-12, 1e-9, 1e-7);
+            // Joins between liftoff|midswing and midswing|touchdown.
+            for (int c = 0; c + 1 < plan.curveCount(); ++c) {
+              const double tl = (plan.curveEnd(c) - plan.curveStart(c)) / plan.rate();
+              const double tr = (plan.curveEnd(c + 1) - plan.curveStart(c + 1)) / plan.rate();
+              const auto& l = plan.curve(c);
+              const auto& r = plan.curve(c + 1);
+              EXPECT_LT((l.position(1) - r.position(0)).norm(), 1e-12);
+              EXPECT_LT((l.derivative(1) / tl - r.derivative(0) / tr).norm(), 1e-9);
+              EXPECT_LT((l.secondDerivative(1) / (tl * tl) - r.secondDerivative(0) / (tr * tr)).norm(), 1e-7);
+            }
+            // Right limit at touchdown: the foothold the twist commands, and
+            // the stance that starts there.
+            const double stance_time = gait.duty_factor / e.targetFrequency();
+            const Eigen::Vector3d foothold = trajectory::flowStance(o.applied, e.nominalFoothold(i), -0.5 * stance_time);
+            expectClose(plan.evaluate(1.0), stanceAt(o.applied, foothold), 1e-12, 1e-9, 1e-7);
+            ++swings;
+          }
+          if (steady && t.touched_down) {
+            // The foot landed on the commanded foothold.
+            const double stance_time = gait.duty_factor / e.targetFrequency();
+            const Eigen::Vector3d foothold = trajectory::flowStance(o.applied, e.nominalFoothold(i), -0.5 * stance_time);
+            const Eigen::Vector3d landed = trajectory::flowStance(o.applied, o.legs[u].tip.position,
+                                                                  -(1.0 - t.event_fraction) * kDt);
+            EXPECT_LT((landed - foothold).norm(), 1e-9);
+          }
+          previous[u] = o.legs[u].tip.position;
+        }
+      });
+      EXPECT_GE(swings, 6 * 3);
+    }
+  }
+}
+
+// Largest per-tick change of position, velocity and acceleration over a run.
+struct Steps {
+  double p = 0, v = 0, a = 0;
+};
+
+Steps maxSteps(const std::function<void(LocomotionEngine&, double t)>& script, const std::string& gait,
+               double dt, double from, double to) {
+  LocomotionEngine e = makeEngine(gait);
+  Steps s;
+  std::array<trajectory::TipState, 6> last;
+  bool have = false;
+  LocomotionOutput o;
+  const int n = static_cast<int>(std::lround(to / dt));
+  for (int k = 1; k <= n; ++k) {
+    const double t = k * dt;
+    script(e, t);
+    e.tick(dt, o);
+    if (t > from && have) {
+      for (std::size_t i = 0; i < 6; ++i) {
+        s.p = std::max(s.p, (o.legs[i].tip.position - last[i].position).norm());
+        s.v = std::max(s.v, (o.legs[i].tip.velocity - last[i].velocity).norm());
+        s.a = std::max(s.a, (o.legs[i].tip.acceleration - last[i].acceleration).norm());
+      }
+    }
+    for (std::size_t i = 0; i < 6; ++i) last[i] = o.legs[i].tip;
+    have = true;
+  }
+  return s;
+}
+
+void expectNoJumps(const std::function<void(LocomotionEngine&, double)>& script, const std::string& gait,
+                   double from, double to, bool acceleration_too) {
+  const Steps coarse = maxSteps(script, gait, 1.0 / 800, from, to);
+  const Steps fine = maxSteps(script, gait, 1.0 / 8000, from, to);
+  // Continuous quantities change ~10× less per tick at a tenfold finer tick.
+  EXPECT_LT(fine.p / coarse.p, 0.15) << "position jumps";
+  EXPECT_LT(fine.v / coarse.v, 0.15) << "velocity jumps";
+  if (acceleration_too) {
+    EXPECT_LT(fine.a / coarse.a, 0.15) << "acceleration jumps";
+  }
+}
+
+TEST(LocomotionEngine, SteadyWalkingIsC2ByTickRefinement) {
+  for (const auto& gait : test::gaitTable().gaits) {
+    for (const auto& [name, twist] : kTwists) {
+      SCOPED_TRACE(gait.name + " " + name);
+      const Twist tw = twist;
+      expectNoJumps([tw](LocomotionEngine& e, double) { e.setTwist(tw); }, gait.name, 1.0, 4.0, true);
+    }
+  }
+}
+
+TEST(LocomotionEngine, CommandFrequencyAndGaitChangesMakeNoJump) {
+  // A twist change in mid-step (t = 1.63 s is inside a tripod swing).
+  expectNoJumps([](LocomotionEngine& e, double t) { e.setTwist(t < 1.63 ? Twist{0.3, 0, 0} : Twist{0.1, 0.1, 0.3}); },
+                "tripod", 0.5, 4.0, false);
+  // A step frequency change while walking.
+  expectNoJumps([](LocomotionEngine& e, double t) {
+                  e.setTwist({0.25, 0, 0});
+                  if (t > 1.37) e.setFrequency(1.6);
+                }, "tripod", 0.5, 4.0, false);
+  // Gait changes while walking, both ways.
+  for (const char* to : {"amble", "ripple", "wave"}) {
+    SCOPED_TRACE(to);
+    const std::string target = to;
+    expectNoJumps([target](LocomotionEngine& e, double t) {
+                    e.setTwist({0.2, 0, 0.1});
+                    if (t > 1.21) e.setGait(target);
+                    if (t > 3.55) e.setGait("tripod");
+                  }, "tripod", 0.5, 6.0, false);
+  }
+}
+
+TEST(LocomotionEngine, EveryTipIsReachableAtTheEdgesOfTheAllowedSpeedRange) {
+  const auto& robot = test::bruce();
+  const std::vector<Twist> huge = {{5, 0, 0}, {-5, 0, 0}, {0, 3, 0}, {0, -3, 0}, {0, 0, 3}, {0, 0, -3},
+                                   {3, 1, 1}, {-2, 2, -1}};
+  for (const auto& gait : test::gaitTable().gaits) {
+    for (double f : {0.5, 1.0, 2.0}) {
+      for (const Twist& tw : huge) {
+        SCOPED_TRACE(gait.name + " f=" + std::to_string(f) + " twist " + std::to_string(tw.vx) + "," +
+                     std::to_string(tw.vy) + "," + std::to_string(tw.wz));
+        LocomotionEngine e = makeEngine(gait.name);
+        e.setFrequency(f);
+        e.setTwist(tw);
+        int unreachable = 0;
+        bool clamped = false;
+        runFor(e, 5.0 / f + 1.0, kDt, [&](int, const LocomotionOutput& o) {
+          clamped = o.limit.clamped();
+          for (int i = 0; i < 6; ++i) {
+            const auto ik = model::inverseKinematics(robot.legs[static_cast<std::size_t>(i)],
+                                                     o.legs[static_cast<std::size_t>(i)].tip.position);
+            if (ik.status != model::IkStatus::Ok) ++unreachable;
+          }
+        });
+        EXPECT_TRUE(clamped);
+        EXPECT_EQ(unreachable, 0);
+      }
+    }
+  }
+}
+
+TEST(LocomotionEngine, ClampKeepsEachStanceInsideItsShareOfTheWorkspace) {
+  LocomotionEngine e = makeEngine("tripod");
+  e.setTwist({4.0, 0.0, 0.0});
+  std::array<double, 6> x_start{}, longest{};
+  std::array<Signal, 6> last{};
+  Twist limited;
+  runFor(e, 6.0, kDt, [&](int k, const LocomotionOutput& o) {
+    limited = o.limit.limited;
+    EXPECT_EQ(o.limit.limiter, Limiter::Workspace);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const auto& leg = o.legs[i];
+      if (leg.signal == Signal::Stance && last[i] != Signal::Stance) x_start[i] = leg.tip.position.x();
+      if (leg.signal == Signal::Stance && k * kDt > 2.0)
+        longest[i] = std::max(longest[i], x_start[i] - leg.tip.position.x());
+      last[i] = leg.signal;
+    }
+  });
+  EXPECT_LT(limited.vx, 4.0);
+  const double margin = test::controllerConfig().locomotion.stride_margin;
+  for (std::size_t i = 0; i < 6; ++i) {
+    const double allowed = margin * e.capability().workspace[i].length();
+    EXPECT_LE(longest[i], allowed + 1e-6);
+    EXPECT_GT(longest[i], 0.9 * allowed);  // and the clamp is not needlessly tight
+  }
+}
+
+TEST(LocomotionEngine, StartsFromRestAndStopsOnItsFootholds) {
+  for (const auto& gait : test::gaitTable().gaits) {
+    SCOPED_TRACE(gait.name);
+    LocomotionEngine e = makeEngine(gait.name);
+    LocomotionOutput o;
+    e.tick(kDt, o);
+    EXPECT_TRUE(o.standing);
+    e.setTwist({0.2, 0.05, 0.1});
+    // First tick: every foot still where it stood, at rest.
+    e.tick(kDt, o);
+    EXPECT_FALSE(o.standing);
+    for (int i = 0; i < 6; ++i) {
+      const auto& tip = o.legs[static_cast<std::size_t>(i)].tip;
+      EXPECT_LT((tip.position - e.nominalFoothold(i)).norm(), 1e-5);
+      EXPECT_LT(tip.velocity.norm(), 0.05);
+    }
+    // Swinging feet are off the ground except at their ends; the ground-level
+    // motion (stance) is world-fixed, checked in the stance test.
+    const double ground = e.nominalFoothold(0).z();
+    runFor(e, 3.0, kDt, [&](int, const LocomotionOutput& out) {
+      for (std::size_t i = 0; i < 6; ++i) {
+        const auto& leg = out.legs[i];
+        if (leg.signal != Signal::Stance && leg.swing_progress > 0.02 && leg.swing_progress < 0.98) {
+          EXPECT_GT(leg.tip.position.z(), ground + 1e-6);
+        }
+        EXPECT_GE(leg.tip.position.z(), ground - 1e-12);
+      }
+    });
+    // Stop: within a few cycles every foot is back on its nominal foothold.
+    e.setTwist({0, 0, 0});
+    bool stood = false;
+    runFor(e, 6.0, kDt, [&](int, const LocomotionOutput& out) { stood = stood || out.standing; });
+    EXPECT_TRUE(stood);
+    e.tick(kDt, o);
+    EXPECT_TRUE(o.standing);
+    for (int i = 0; i < 6; ++i) {
+      const auto& tip = o.legs[static_cast<std::size_t>(i)].tip;
+      EXPECT_LT((tip.position - e.nominalFoothold(i)).norm(), 1e-9);
+      EXPECT_EQ(tip.velocity.norm(), 0.0);
+    }
+  }
+}
+
+TEST(LocomotionEngine, NonFiniteCommandStopsInsteadOfPoisoningTheTrajectory) {
+  LocomotionEngine e = makeEngine("tripod");
+  e.setTwist({0.3, 0, 0});
+  runFor(e, 1.0, kDt, [](int, const LocomotionOutput&) {});
+  e.setTwist({std::nan(""), 0, 0});
+  runFor(e, 4.0, kDt, [&](int, const LocomotionOutput& o) {
+    EXPECT_EQ(o.limit.limiter, Limiter::Invalid);
+    for (const auto& leg : o.legs) EXPECT_TRUE(leg.tip.position.allFinite() && leg.tip.velocity.allFinite());
+  });
+  LocomotionOutput o;
+  e.tick(kDt, o);
+  EXPECT_TRUE(o.standing);
+}
+
+TEST(LocomotionEngine, TicksAllocateNothingThroughTenSecondsOfChanges) {
+  LocomotionEngine e = makeEngine("tripod");
+  LocomotionOutput o;
+  e.setTwist({0.3, 0, 0});
+  e.tick(kDt, o);
+  const test::AllocationCounter counter;
+  for (int k = 0; k < 8000; ++k) {
+    if (k == 1500) e.setTwist({0.2, 0.1, 0.3});
+    if (k == 2500) e.setFrequency(1.5);
+    if (k == 3500) e.setGait("amble");
+    if (k == 5500) e.setGait("tripod");
+    if (k == 7000) e.setTwist({0, 0, 0});
+    e.tick(kDt, o);
+  }
+  EXPECT_EQ(counter.count(), 0u);
+}
+
+}  // namespace
+}  // namespace leggo::locomotion
