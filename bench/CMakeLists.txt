@@ -3,3 +3,8 @@ add_executable(bench_kinematics bench_kinematics.cpp)
 target_link_libraries(bench_kinematics PRIVATE leggo_config leggo_model benchmark::benchmark
   leggo_warnings)
 target_compile_definitions(bench_kinematics PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_locomotion bench_locomotion.cpp)
+target_link_libraries(bench_locomotion PRIVATE leggo_config leggo_locomotion benchmark::benchmark
+  leggo_warnings)
+target_compile_definitions(bench_locomotion PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -19,6 +19,15 @@ bool finite(const Twist& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) 
 
 Twist scaled(const Twist& t, double k) { return {t.vx * k, t.vy * k, t.wz * k}; }
 
+// Whether a = ratio × b for some ratio > 0 (to rounding).
+bool sameDirection(const Twist& a, const Twist& b, double& ratio) {
+  const Eigen::Vector3d va(a.vx, a.vy, a.wz), vb(b.vx, b.vy, b.wz);
+  const double nb = vb.norm();
+  if (nb == 0.0 || va.norm() == 0.0) return false;
+  ratio = va.dot(vb) / (nb * nb);
+  return ratio > 0.0 && (va - ratio * vb).norm() <= 1e-12 * va.norm();
+}
+
 }  // namespace
 
 const char* toString(Limiter l) {
@@ -80,11 +89,10 @@ bool LocomotionEngine::walkable(const Twist& twist, const gait::GaitSpec& gait, 
     const auto& ws = capability_.workspace[static_cast<std::size_t>(i)];
     const Eigen::Vector3d& nominal = nominal_[static_cast<std::size_t>(i)];
     auto inside = [&](const Eigen::Vector3d& p) {
-      return p.x() >= ws.x_min - 1e-9 && p.x() <= ws.x_max + 1e-9 &&
-             model::inverseKinematics(leg, p).status == model::IkStatus::Ok;
+      return p.x() >= ws.x_min - 1e-9 && p.x() <= ws.x_max + 1e-9 && model::reachable(leg, p);
     };
-    for (int k = -4; k <= 4; ++k) {
-      if (k != 0 && !inside(flowStance(twist, nominal, 0.25 * k * stretch))) return false;
+    for (double k : {1.0, -1.0, 0.5, -0.5}) {  // the ends first: they fail first
+      if (!inside(flowStance(twist, nominal, k * stretch))) return false;
     }
     const TipState liftoff = trajectory::stanceState(twist, nominal, stretch);
     trajectory::SwingTarget target;
@@ -93,7 +101,7 @@ bool LocomotionEngine::walkable(const Twist& twist, const gait::GaitSpec& gait, 
     target.swing_height = params_.swing_height;
     trajectory::SwingPlan swing;
     swing.plan(liftoff, 0.0, frequency / (1.0 - gait.duty_factor), gait.split, target);
-    constexpr int kSwingSamples = 32;
+    constexpr int kSwingSamples = 20;
     for (int k = 1; k < kSwingSamples; ++k) {
       if (!inside(swing.evaluate(static_cast<double>(k) / kSwingSamples).position)) return false;
     }
@@ -119,24 +127,35 @@ CommandLimit LocomotionEngine::limitTwist(const Twist& requested, int gait_index
     const Eigen::Vector3d u = stanceVelocity(requested, nominal);
     fastest = std::max(fastest, std::hypot(u.x(), u.y()));
   }
-  double k = 1.0;
-  if (fastest > top) {
-    k = top / fastest;
-    out.limiter = Limiter::JointSpeed;
-  }
+  // The boundary is searched along the ray of the request, so that a later
+  // command of another size in the same direction needs no new search. A
+  // walkable request only records that its own size is allowed (boundary 1,
+  // binding none) rather than paying for a search beyond it.
+  double boundary = fastest > top ? top / fastest : 1.0;
+  out.binding = fastest > top ? Limiter::JointSpeed : Limiter::None;
   // Workspace: the largest scale (bisection) at which every leg can walk it.
-  if (!walkable(scaled(requested, k), gait, frequency)) {
-    double lo = 0.0, hi = k;
-    for (int it = 0; it < 14; ++it) {
+  if (!walkable(scaled(requested, boundary), gait, frequency)) {
+    double lo = 0.0, hi = boundary;
+    for (int it = 0; it < 16 && hi - lo > 2e-3 * hi; ++it) {  // to 0.2 %
       const double mid = 0.5 * (lo + hi);
       (walkable(scaled(requested, mid), gait, frequency) ? lo : hi) = mid;
     }
-    k = lo;
-    out.limiter = Limiter::Workspace;
+    boundary = lo;
+    out.binding = Limiter::Workspace;
   }
-  out.scale = k;
-  out.limited = scaled(requested, k);
-  return out;
+  out.boundary = boundary;
+  return applyBoundary(out, 1.0);
+}
+
+CommandLimit LocomotionEngine::applyBoundary(CommandLimit limit, double ratio) {
+  // `limit.boundary` is in units of the request it was found for; the new
+  // request is `ratio` times that one.
+  limit.boundary /= ratio;
+  limit.scale = std::min(1.0, limit.boundary);
+  limit.limiter = limit.boundary < 1.0 ? limit.binding : Limiter::None;
+  if (limit.binding == Limiter::None) limit.scale = 1.0;  // only called with ratio ≤ 1
+  limit.limited = scaled(limit.requested, limit.scale);
+  return limit;
 }
 
 double LocomotionEngine::computeStartupScale() const {
@@ -300,7 +319,18 @@ void LocomotionEngine::tick(double dt, LocomotionOutput& out) {
   const bool same = requested_.vx == limit_.requested.vx && requested_.vy == limit_.requested.vy &&
                     requested_.wz == limit_.requested.wz;
   if (!limit_valid_ || !same || gait_index != limit_gait_ || f != limit_frequency_) {
-    limit_ = limitTwist(requested_, gait_index, f);
+    double ratio = 0.0;
+    if (limit_valid_ && gait_index == limit_gait_ && f == limit_frequency_ &&
+        limit_.limiter != Limiter::Invalid && sameDirection(requested_, limit_.requested, ratio) &&
+        (limit_.binding != Limiter::None || ratio <= 1.0)) {
+      // Only the size of the command changed: the boundary found along this
+      // ray still holds, no IK needed.
+      CommandLimit next = limit_;
+      next.requested = requested_;
+      limit_ = applyBoundary(next, ratio);
+    } else {
+      limit_ = limitTwist(requested_, gait_index, f);
+    }
     limit_valid_ = true;
     limit_gait_ = gait_index;
     limit_frequency_ = f;

@@ -86,7 +86,35 @@ JointVector refineWithinLimits(const LegModel& leg, const Eigen::Vector3d& targe
   return q;
 }
 
+struct AnalyticSolutions {
+  std::array<JointVector, 2> q;  // knee-up, coxa towards and away from the target
+  int exact = -1;                // index of one reachable and inside the limits
+  bool reachable = false;        // some candidate reaches (limits aside)
+};
+
+// The coxa puts the target in the leg plane either in front of its axis or,
+// turned by pi, behind it (a folded leg, r < 0). Both knee-up solutions.
+AnalyticSolutions solveAnalytic(const LegModel& leg, const Eigen::Vector3d& p) {
+  AnalyticSolutions out;
+  const double horizontal = std::hypot(p.x(), p.y());
+  for (int candidate = 0; candidate < 2; ++candidate) {
+    const double sign = candidate == 0 ? 1.0 : -1.0;
+    const double q1 = std::atan2(sign * p.y(), sign * p.x());
+    const auto planar = solvePlanar(leg.links, sign * horizontal, p.z());
+    const JointVector q(q1, planar.q2, planar.q3);
+    out.q[static_cast<std::size_t>(candidate)] = q;
+    out.reachable = out.reachable || planar.reachable;
+    if (out.exact < 0 && planar.reachable && withinLimits(leg, q)) out.exact = candidate;
+  }
+  return out;
+}
+
 }  // namespace
+
+bool reachable(const LegModel& leg, const Eigen::Vector3d& target_body) {
+  if (!target_body.allFinite()) return false;
+  return solveAnalytic(leg, yawRotation(-leg.mount_yaw) * (target_body - leg.pivot)).exact >= 0;
+}
 
 std::string_view toString(IkStatus status) {
   switch (status) {
@@ -143,25 +171,16 @@ IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_bo
   }
 
   const Eigen::Vector3d p = yawRotation(-leg.mount_yaw) * (target_body - leg.pivot);
-  const double horizontal = std::hypot(p.x(), p.y());
-  // The coxa puts the target in the leg plane either in front of its axis or,
-  // turned by pi, behind it (a folded leg, r < 0). Try both knee-up solutions.
-  std::array<JointVector, 2> starts;
-  bool reachable = false;
-  for (int candidate = 0; candidate < 2; ++candidate) {
-    const double sign = candidate == 0 ? 1.0 : -1.0;
-    const double q1 = std::atan2(sign * p.y(), sign * p.x());
-    const auto planar = solvePlanar(leg.links, sign * horizontal, p.z());
-    const JointVector q(q1, planar.q2, planar.q3);
-    if (planar.reachable && withinLimits(leg, q)) {
-      result.q = q;
-      result.status = IkStatus::Ok;
-      result.error = (tipInLegFrame(leg, q) - p).norm();
-      return result;
-    }
-    reachable = reachable || planar.reachable;
-    starts[static_cast<std::size_t>(candidate)] = clampToLimits(leg, q);
+  const AnalyticSolutions analytic = solveAnalytic(leg, p);
+  if (analytic.exact >= 0) {
+    result.q = analytic.q[static_cast<std::size_t>(analytic.exact)];
+    result.status = IkStatus::Ok;
+    result.error = (tipInLegFrame(leg, result.q) - p).norm();
+    return result;
   }
+  const bool reachable = analytic.reachable;
+  std::array<JointVector, 2> starts;
+  for (std::size_t c = 0; c < 2; ++c) starts[c] = clampToLimits(leg, analytic.q[c]);
 
   // No exact solution inside the limits: the nearest feasible point, refined
   // from both clamped candidates.

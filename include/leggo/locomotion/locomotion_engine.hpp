@@ -48,6 +48,11 @@ struct CommandLimit {
   Twist limited;
   Limiter limiter = Limiter::None;  ///< what scaled it down, if anything
   double scale = 1.0;               ///< limited = scale × requested
+  /// The largest scale of `requested` the limits allow and which limit sets
+  /// it (none: at least 1 is allowed, larger ones unknown); a command along
+  /// the same ray needs no new search.
+  double boundary = 1.0;
+  Limiter binding = Limiter::None;
   bool clamped() const { return limiter != Limiter::None; }
 };
 
@@ -113,6 +118,7 @@ class LocomotionEngine {
   void predictTwist(double horizon, Twist& twist, Twist& rate) const;
   void updateLeg(int i, double dt, const Twist& twist_rate);
   void rampTwist(const Twist& target, double dt);
+  static CommandLimit applyBoundary(CommandLimit limit, double ratio);
   /// Whether every leg can walk this twist in this gait at this frequency (IK checks).
   bool walkable(const Twist& twist, const gait::GaitSpec& gait, double frequency) const;
   /// Scale on the command while the first stances, begun at the nominal

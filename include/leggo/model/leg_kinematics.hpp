@@ -51,6 +51,11 @@ Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q);
 /// stands in. Never returns NaN; never leaves the joint limits.
 IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_body);
 
+/// Whether inverseKinematics() would find an exact solution inside the
+/// joint limits, without computing the nearest feasible point when not
+/// (the cheap test for workspace searches).
+bool reachable(const LegModel& leg, const Eigen::Vector3d& target_body);
+
 /// Joint velocities that produce `tip_velocity_body` at configuration q.
 VelocityStatus jointVelocities(const LegModel& leg, const JointVector& q,
                                const Eigen::Vector3d& tip_velocity_body, JointVector& qd);
