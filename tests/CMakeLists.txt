@@ -37,3 +37,6 @@ set_tests_properties(cli.model_json PROPERTIES
 add_test(NAME cli.model_bad_robot COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DROBOT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robots/negative_femur.yaml
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)
+add_test(NAME cli.gait_csv_and_plot COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/gait_csv.cmake)
