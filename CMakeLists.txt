@@ -25,6 +25,7 @@ add_subdirectory(src/model)        # core: robot model and leg kinematics (Eigen
 add_subdirectory(src/gait)         # core: gait generator
 add_subdirectory(src/trajectory)   # core: stance flow and swing Bézier curves
 add_subdirectory(src/locomotion)   # core: the Locomotion Engine
+add_subdirectory(src/control)      # core: the Tip Controller and the whole controller
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
 add_subdirectory(apps/leggo)   # the `leggo` command line
 

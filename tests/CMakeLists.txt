@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(mujoco REQUIRED)
 include(GoogleTest)
 
 # Shared test helpers: the counting allocator and paths to test data.
@@ -9,7 +10,7 @@ target_link_libraries(leggo_test_support PRIVATE leggo_warnings)
 
 function(leggo_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE leggo_config leggo_locomotion leggo_trajectory leggo_gait
+  target_link_libraries(${name} PRIVATE leggo_config leggo_control leggo_locomotion leggo_trajectory leggo_gait
     leggo_model leggo_test_support
     GTest::gtest GTest::gtest_main leggo_warnings)
   target_compile_definitions(${name} PRIVATE
@@ -28,6 +29,10 @@ leggo_test(test_gait_loader config/test_gait_loader.cpp)
 leggo_test(test_curves trajectory/test_curves.cpp)
 leggo_test(test_gait_generator gait/test_gait_generator.cpp)
 leggo_test(test_locomotion_engine locomotion/test_locomotion_engine.cpp)
+leggo_test(test_stance_force_solver control/test_stance_force_solver.cpp)
+leggo_test(test_tip_controller control/test_tip_controller.cpp)
+leggo_test(test_leg_dynamics_mujoco control/test_leg_dynamics_mujoco.cpp)
+target_link_libraries(test_leg_dynamics_mujoco PRIVATE mujoco::mujoco)
 
 # The command line: exit codes and output of `leggo model`.
 add_test(NAME cli.model_json COMMAND leggo model --json

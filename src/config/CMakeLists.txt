@@ -7,4 +7,4 @@ add_library(leggo_config
   controller_loader.cpp)
 add_library(leggo::config ALIAS leggo_config)
 target_include_directories(leggo_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(leggo_config PUBLIC leggo_model leggo_gait leggo_locomotion yaml-cpp PRIVATE leggo_warnings)
+target_link_libraries(leggo_config PUBLIC leggo_model leggo_gait leggo_locomotion leggo_control yaml-cpp PRIVATE leggo_warnings)

@@ -30,9 +30,36 @@ locomotion::LocomotionParams readLocomotion(Section s) {
   return p;
 }
 
+control::TipControllerParams readTip(Section s) {
+  control::TipControllerParams p;
+  {
+    Section imp = s.section("impedance", "task-frame impedance gains, body axes x, y, z");
+    p.impedance.kp = imp.vector3("kp", nonNegative(1e6), "N/m", "stiffness per axis");
+    p.impedance.kv = imp.vector3("kv", nonNegative(1e5), "N·s/m", "damping per axis");
+    imp.finish();
+  }
+  p.inverse_dynamics = s.boolean("inverse_dynamics", "add the legs' inverse dynamics torques");
+  p.stance_forces = s.boolean("stance_forces", "add the stance force solver's torques");
+  p.load_transition = s.number("load_transition", {0.0, 0.5}, "",
+                               "share of stance over which a foot's load ramps in and out");
+  p.payload = s.number("payload", nonNegative(100.0), "kg", "payload the stance forces carry");
+  {
+    Section sol = s.section("solver", "stance force solver");
+    p.solver.damping = sol.number("damping", positive(1e3), "", "damped least-squares damping");
+    p.solver.tolerance = sol.number("tolerance", positive(1e3), "N, N·m",
+                                    "largest wrench residual still counted as balanced");
+    p.solver.friction = sol.number("friction", positive(10.0), "", "foot-ground friction coefficient");
+    sol.finish();
+  }
+  s.finish();
+  return p;
+}
+
 ControllerConfig build(Section root) {
   ControllerConfig c;
+  c.control_rate = root.number("control_rate", {10.0, 10000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
+  c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
   root.finish();
   return c;
 }

@@ -122,6 +122,16 @@ double Section::numberOr(std::string_view key, double fallback, Range range, std
   return has(key) ? number(key, range, unit, description) : fallback;
 }
 
+bool Section::boolean(std::string_view key, std::string_view description) {
+  const YAML::Node value = require(key, description);
+  const std::string expected = "expected " + std::string(description) + " as true or false";
+  if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
+  const std::string& v = value.Scalar();
+  if (v == "true" || v == "True" || v == "yes") return true;
+  if (v == "false" || v == "False" || v == "no") return false;
+  fail(key, expected + ", got " + scalarText(value));
+}
+
 std::string Section::text(std::string_view key, std::string_view description) {
   const YAML::Node value = require(key, description);
   if (!value.IsScalar() || value.Scalar().empty()) {

@@ -141,6 +141,27 @@ Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q) {
   return yawRotation(leg.mount_yaw) * jacobianInLegFrame(leg, q);
 }
 
+Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd) {
+  // Time derivative of each Jacobian column (see jacobianInLegFrame), times q̇.
+  const auto& l = leg.links;
+  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double c23 = std::cos(q[1] - q[2]), s23 = std::sin(q[1] - q[2]);
+  const double w1 = qd[0], w2 = qd[1], w3 = qd[2], wt = qd[1] - qd[2];
+  const double r = l.coxa + l.femur * c2 + l.tibia * c23;
+  const double a = -l.femur * s2 - l.tibia * s23;  // dr/dq2
+  const double c = l.tibia * s23;                  // dr/dq3
+  const double r_dot = a * w2 + c * w3;
+  const double a_dot = -l.femur * c2 * w2 - l.tibia * c23 * wt;
+  const double b_dot = -l.femur * s2 * w2 - l.tibia * s23 * wt;
+  const double c_dot = l.tibia * c23 * wt;
+  const double d_dot = l.tibia * s23 * wt;
+  const Eigen::Vector3d col1(-r_dot * s1 - r * c1 * w1, r_dot * c1 - r * s1 * w1, 0.0);
+  const Eigen::Vector3d col2(a_dot * c1 - a * s1 * w1, a_dot * s1 + a * c1 * w1, b_dot);
+  const Eigen::Vector3d col3(c_dot * c1 - c * s1 * w1, c_dot * s1 + c * c1 * w1, d_dot);
+  return yawRotation(leg.mount_yaw) * (col1 * w1 + col2 * w2 + col3 * w3);
+}
+
 JointVector clampToLimits(const LegModel& leg, const JointVector& q) {
   JointVector out;
   for (int k = 0; k < kJointsPerLeg; ++k) {

@@ -1,16 +1,15 @@
 #pragma once
-// Loads controller parameters (config/controller.yaml).
+// Loads controller parameters (config/controller.yaml). Throws ConfigError
+// naming file, line and key for any invalid value.
 
 #include <string>
 
 #include "leggo/config/config_error.hpp"
-#include "leggo/locomotion/locomotion_params.hpp"
+#include "leggo/control/controller_params.hpp"
 
 namespace leggo::config {
 
-struct ControllerConfig {
-  locomotion::LocomotionParams locomotion;
-};
+using ControllerConfig = control::ControllerParams;
 
 ControllerConfig loadController(const std::string& path);
 ControllerConfig loadControllerFromString(const std::string& text, const std::string& name);

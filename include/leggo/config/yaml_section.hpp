@@ -39,6 +39,7 @@ class Section {
   double number(std::string_view key, Range range, std::string_view unit,
                 std::string_view description);
   std::string text(std::string_view key, std::string_view description);
+  bool boolean(std::string_view key, std::string_view description);
   Eigen::Vector3d vector3(std::string_view key, Range range, std::string_view unit,
                           std::string_view description);
   /// Like number(), but `fallback` when the key is absent.

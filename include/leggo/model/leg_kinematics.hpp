@@ -47,6 +47,10 @@ Eigen::Vector3d tipPosition(const LegModel& leg, const JointVector& q);
 /// d(tip in body frame)/dq, 3×3.
 Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q);
 
+/// J̇(q, q̇) q̇ in the body frame: the tip acceleration at zero joint
+/// acceleration (so that ẍ = J q̈ + J̇ q̇). Closed form.
+Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd);
+
 /// Analytic inverse kinematics on the knee-up branch (q3 > 0), the one Bruce
 /// stands in. Never returns NaN; never leaves the joint limits.
 IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_body);

@@ -1,0 +1,49 @@
+#pragma once
+// The whole controller: Locomotion Engine plus Tip Controller, one object,
+// one call per control tick:
+//     tick(const PlantState&, const Twist&, JointCommand&)
+// It follows the paper: a feed-forward central pattern generator with
+// per-leg task-frame impedance, inverse dynamics and stance forces; it uses
+// the joints' measured positions and velocities and nothing else from the
+// plant (no contact detection, no body-attitude feedback). Construction
+// allocates; tick() does not allocate, throw or log.
+
+#include <string_view>
+
+#include "leggo/control/controller_params.hpp"
+#include "leggo/control/tip_controller.hpp"
+#include "leggo/locomotion/locomotion_engine.hpp"
+#include "leggo/plant/plant_state.hpp"
+
+namespace leggo::control {
+
+class Controller {
+ public:
+  /// Throws std::invalid_argument for an unknown gait. `robot` and `gaits`
+  /// must outlive the controller.
+  Controller(const model::RobotModel& robot, const ControllerParams& params, const gait::GaitTable& gaits,
+             std::string_view gait);
+
+  void tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out);
+
+  double period() const { return 1.0 / params_.control_rate; }
+  locomotion::LocomotionEngine& locomotion() { return engine_; }
+  const locomotion::LocomotionOutput& locomotionOutput() const { return loco_; }
+  const TipController& tipController() const { return tip_; }
+  const ControllerParams& params() const { return params_; }
+
+  /// The joint positions of the nominal stance (IK of the nominal footholds).
+  plant::JointVector standingPosture() const;
+
+ private:
+  const model::RobotModel& robot_;
+  ControllerParams params_;
+  locomotion::LocomotionEngine engine_;
+  TipController tip_;
+  locomotion::LocomotionOutput loco_;
+  trajectory::Twist last_applied_;
+  std::array<LegCommandInput, model::kNumLegs> commands_;
+  std::array<model::JointVector, model::kNumLegs> q_, qd_;
+};
+
+}  // namespace leggo::control

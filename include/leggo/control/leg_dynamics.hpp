@@ -1,0 +1,37 @@
+#pragma once
+// Inverse dynamics of one leg with orocos-KDL's recursive Newton–Euler
+// solver, the chain built from the robot description (body frame base, coxa
+// yaw, femur and tibia pitch; the link inertias of the description). The body
+// is the fixed base: the torques hold and accelerate the leg's own links.
+// All KDL storage is made at construction; torques() allocates nothing.
+
+#include <kdl/chain.hpp>
+#include <kdl/chainidsolver_recursive_newton_euler.hpp>
+#include <kdl/jntarray.hpp>
+#include <memory>
+
+#include "leggo/model/leg_kinematics.hpp"
+
+namespace leggo::control {
+
+/// The KDL chain of one leg: shared with the tests that cross-check it.
+KDL::Chain legChain(const model::LegModel& leg);
+
+class LegDynamics {
+ public:
+  LegDynamics(const model::LegModel& leg, const Eigen::Vector3d& gravity_body);
+  LegDynamics(const LegDynamics&) = delete;
+  LegDynamics& operator=(const LegDynamics&) = delete;
+
+  /// τ = M(q) q̈ + C(q, q̇) q̇ + G(q), N·m. Returns false (τ zero) if KDL fails.
+  bool torques(const model::JointVector& q, const model::JointVector& qd,
+               const model::JointVector& qdd, model::JointVector& tau);
+
+ private:
+  KDL::Chain chain_;
+  std::unique_ptr<KDL::ChainIdSolver_RNE> solver_;
+  KDL::JntArray q_, qd_, qdd_, tau_;
+  KDL::Wrenches external_;
+};
+
+}  // namespace leggo::control

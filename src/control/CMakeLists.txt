@@ -1,0 +1,12 @@
+# Core: the Tip Controller and the whole controller. Eigen and orocos-KDL
+# (inverse dynamics); no files, no logging.
+find_package(orocos_kdl REQUIRED)
+add_library(leggo_control
+  stance_force_solver.cpp
+  leg_dynamics.cpp
+  tip_controller.cpp
+  controller.cpp)
+target_include_directories(leggo_control PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(leggo_control SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(leggo_control PUBLIC leggo_locomotion leggo_model ${orocos_kdl_LIBRARIES}
+  PRIVATE leggo_warnings)

@@ -1,0 +1,102 @@
+// Inverse dynamics (orocos-KDL recursive Newton–Euler) against MuJoCo's
+// mj_inverse on a fixed-base single-leg model written here from the same
+// robot description: two independent dynamics engines.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <cstring>
+#include <memory>
+#include <random>
+#include <sstream>
+
+#include "bruce.hpp"
+#include "leggo/control/leg_dynamics.hpp"
+
+namespace leggo::control {
+namespace {
+
+std::string singleLegMjcf(const model::LegModel& leg) {
+  std::ostringstream x;
+  x.precision(17);
+  auto inertial = [&](const model::LinkInertia& li) {
+    x << "<inertial pos='" << li.com.x() << " " << li.com.y() << " " << li.com.z() << "' mass='" << li.mass
+      << "' diaginertia='" << li.inertia.x() << " " << li.inertia.y() << " " << li.inertia.z() << "'/>";
+  };
+  x << "<mujoco model='leg'><compiler angle='radian' autolimits='true'/>"
+    << "<option gravity='0 0 -9.81' timestep='0.00125'/><worldbody>"
+    << "<body name='coxa' pos='" << leg.pivot.x() << " " << leg.pivot.y() << " " << leg.pivot.z()
+    << "' euler='0 0 " << leg.mount_yaw << "'>";
+  inertial(leg.inertia[0]);
+  x << "<joint name='coxa' type='hinge' axis='0 0 1'/>"
+    << "<body name='femur' pos='" << leg.links.coxa << " 0 0'>";
+  inertial(leg.inertia[1]);
+  x << "<joint name='femur' type='hinge' axis='0 -1 0'/>"
+    << "<body name='tibia' pos='" << leg.links.femur << " 0 0'>";
+  inertial(leg.inertia[2]);
+  x << "<joint name='tibia' type='hinge' axis='0 1 0'/>"
+    << "</body></body></body></worldbody></mujoco>";
+  return x.str();
+}
+
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+
+std::unique_ptr<mjModel, MjModelDeleter> loadFromString(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  mj_makeEmptyFileVFS(vfs.get(), "leg.xml", static_cast<int>(xml.size()));
+  const int i = mj_findFileVFS(vfs.get(), "leg.xml");
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML("leg.xml", vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) ADD_FAILURE() << "MuJoCo: " << error;
+  return std::unique_ptr<mjModel, MjModelDeleter>(m);
+}
+
+TEST(LegDynamicsVsMuJoCo, InverseDynamicsAgreesWithMjInverse) {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> rate(-8.0, 8.0), accel(-200.0, 200.0);
+  int checked = 0;
+  for (const auto& leg : test::bruce().legs) {
+    auto m = loadFromString(singleLegMjcf(leg));
+    ASSERT_NE(m, nullptr);
+    ASSERT_EQ(m->nv, 3);
+    std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
+    LegDynamics kdl(leg, Eigen::Vector3d(0, 0, -9.81));
+    for (int n = 0; n < 300; ++n) {
+      model::JointVector q, qd, qdd, tau;
+      for (int k = 0; k < 3; ++k) {
+        const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+        q[k] = std::uniform_real_distribution<double>(lim.min, lim.max)(rng);
+        qd[k] = rate(rng);
+        qdd[k] = accel(rng);
+        d->qpos[k] = q[k];
+        d->qvel[k] = qd[k];
+        d->qacc[k] = qdd[k];
+      }
+      mj_inverse(m.get(), d.get());
+      ASSERT_TRUE(kdl.torques(q, qd, qdd, tau));
+      for (int k = 0; k < 3; ++k) ASSERT_NEAR(tau[k], d->qfrc_inverse[k], 1e-6) << "joint " << k;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 6 * 300);
+}
+
+TEST(LegDynamicsVsMuJoCo, GravityTermHoldsTheLegStill) {
+  // Zero velocity and acceleration: only gravity, and it must be non-trivial.
+  const auto& leg = test::bruce().leg(model::LegId::ML);
+  LegDynamics kdl(leg, Eigen::Vector3d(0, 0, -9.81));
+  model::JointVector tau;
+  ASSERT_TRUE(kdl.torques({0.0, 0.0, M_PI / 2}, model::JointVector::Zero(), model::JointVector::Zero(), tau));
+  EXPECT_NEAR(tau[0], 0.0, 1e-12);  // the coxa's axis is vertical
+  EXPECT_GT(std::abs(tau[1]), 0.5);  // the femur holds the leg's weight
+}
+
+}  // namespace
+}  // namespace leggo::control

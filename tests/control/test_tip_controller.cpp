@@ -1,0 +1,143 @@
+// The Tip Controller: impedance torques against a case derived by hand,
+// saturation, and the whole controller over a simulated 10 s walk on a
+// kinematic plant (the plant follows the commanded joints) — no allocation,
+// no exception, finite torques within the ratings.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "alloc_counter.hpp"
+#include "config_fixtures.hpp"
+#include "leggo/control/controller.hpp"
+#include "leggo/control/tip_controller.hpp"
+
+namespace leggo::control {
+namespace {
+
+TEST(TipController, ImpedanceTorqueMatchesAHandDerivedCase) {
+  // Middle-left leg, femur level, tibia vertical: q = (0, 0, π/2). In the leg
+  // frame (x out along the coxa, z up) the Jacobian columns are
+  //   ∂p/∂q1 = (0, l1 + l2, 0), ∂p/∂q2 = (l3, 0, l2), ∂p/∂q3 = (−l3, 0, 0).
+  // The ML leg frame's x is the body's +y (mount yaw π/2), its y the body's −x.
+  const auto& leg = test::bruce().leg(model::LegId::ML);
+  const double l1 = leg.links.coxa, l2 = leg.links.femur, l3 = leg.links.tibia;
+  const model::JointVector q(0.0, 0.0, M_PI / 2);
+  const model::JointVector qd(0.2, -0.1, 0.3);
+  // Leg frame Jacobian and its body-frame version, by hand.
+  Eigen::Matrix3d j_leg;
+  j_leg << 0.0, l3, -l3,  //
+      l1 + l2, 0.0, 0.0,  //
+      0.0, l2, 0.0;
+  Eigen::Matrix3d leg_to_body;
+  leg_to_body << 0, -1, 0, 1, 0, 0, 0, 0, 1;  // Rz(π/2)
+  const Eigen::Matrix3d j = leg_to_body * j_leg;
+  const Eigen::Vector3d x = leg.pivot + leg_to_body * Eigen::Vector3d(l1 + l2, 0.0, -l3);
+
+  trajectory::TipState desired;
+  desired.position = x + Eigen::Vector3d(0.01, -0.02, 0.005);
+  desired.velocity = Eigen::Vector3d(0.1, 0.0, -0.05);
+  ImpedanceParams gains;
+  gains.kp = Eigen::Vector3d(1000, 2000, 3000);
+  gains.kv = Eigen::Vector3d(10, 20, 30);
+  const Eigen::Vector3d xdot = j * qd;
+  const Eigen::Vector3d f(1000 * 0.01 + 10 * (0.1 - xdot.x()), 2000 * -0.02 + 20 * (0.0 - xdot.y()),
+                          3000 * 0.005 + 30 * (-0.05 - xdot.z()));
+  const model::JointVector expected = j.transpose() * f;
+  Eigen::Vector3d force;
+  const model::JointVector tau = TipController::impedanceTorque(leg, q, qd, desired, gains, &force);
+  EXPECT_LT((force - f).norm(), 1e-9);
+  EXPECT_LT((tau - expected).norm(), 1e-9);
+  // The numbers themselves, for the record: coxa gets only the y force times
+  // the horizontal reach, femur l3·F_leg_x + l2·F_z, tibia −l3·F_leg_x.
+  EXPECT_NEAR(tau[0], -(l1 + l2) * f.x(), 1e-9);
+  EXPECT_NEAR(tau[1], l3 * f.y() + l2 * f.z(), 1e-9);
+  EXPECT_NEAR(tau[2], -l3 * f.y(), 1e-9);
+}
+
+TEST(LegKinematics, JacobianRateMatchesFiniteDifferences) {
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (const auto& leg : test::bruce().legs) {
+    for (int n = 0; n < 200; ++n) {
+      const model::JointVector q(0.8 * u(rng), -0.2 + 0.5 * u(rng), 1.4 + 0.8 * u(rng));
+      const model::JointVector qd(5 * u(rng), 5 * u(rng), 5 * u(rng));
+      constexpr double h = 1e-6;
+      const Eigen::Vector3d fd =
+          (model::tipJacobian(leg, q + h * qd) - model::tipJacobian(leg, q - h * qd)) / (2 * h) * qd;
+      EXPECT_LT((fd - model::tipJacobianRateTimesQd(leg, q, qd)).norm(), 1e-6);
+    }
+  }
+}
+
+Controller makeController(const std::string& gait = "tripod") {
+  return Controller(test::bruce(), test::controllerConfig(), test::gaitTable(), gait);
+}
+
+TEST(Controller, StandingFeedForwardCarriesTheWeight) {
+  Controller c = makeController();
+  plant::PlantState s;
+  s.q = c.standingPosture();
+  plant::JointCommand cmd;
+  c.tick(s, {0, 0, 0}, cmd);
+  const auto& forces = c.tipController().stanceForces();
+  EXPECT_EQ(forces.status, StanceStatus::Balanced);
+  double up = 0.0;
+  for (const auto& f : forces.force) up += f.z();
+  EXPECT_NEAR(up, test::bruce().totalMass() * 9.81, 1e-3);
+  // With the feet where commanded the impedance adds nothing.
+  for (int i = 0; i < 6; ++i) EXPECT_LT(c.tipController().leg(i).tau_impedance.norm(), 1e-6);
+  // The femurs carry the load: about a sixth of the weight times the reach.
+  for (int i = 0; i < 6; ++i) EXPECT_GT(std::abs(cmd.tau[3 * i + 1]), 10.0);
+}
+
+TEST(Controller, SaturatesAtPeakTorque) {
+  Controller c = makeController();
+  plant::PlantState s;
+  s.q = c.standingPosture();
+  s.q[1] += 0.5;  // FL femur far from its command: a huge impedance force
+  plant::JointCommand cmd;
+  c.tick(s, {0, 0, 0}, cmd);
+  for (int i = 0; i < 6; ++i)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LE(std::abs(cmd.tau[3 * i + k]), test::bruce().legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].peak_torque);
+  EXPECT_GT(c.tipController().leg(0).saturated, 0);
+}
+
+TEST(Controller, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing) {
+  Controller c = makeController();
+  plant::PlantState s;
+  s.q = c.standingPosture();
+  plant::JointCommand cmd;
+  c.tick(s, {0.5, 0, 0}, cmd);  // first tick outside the count: nothing lazy left
+  const test::AllocationCounter counter;
+  bool threw = false;
+  double worst_ratio = 0.0;
+  try {
+    for (int k = 0; k < 8000; ++k) {
+      const trajectory::Twist twist = k < 4000 ? trajectory::Twist{0.5, 0, 0} : trajectory::Twist{0.3, 0.05, 0.2};
+      s.time += c.period();
+      c.tick(s, twist, cmd);
+      // The plant does what was asked: joints at the commanded positions.
+      for (int i = 0; i < 6; ++i) {
+        s.q.segment<3>(3 * i) = c.tipController().leg(i).q_des;
+        s.qd.segment<3>(3 * i) = c.tipController().leg(i).qd_des;
+        for (int j = 0; j < 3; ++j) {
+          const double peak = test::bruce().legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(j)].peak_torque;
+          worst_ratio = std::max(worst_ratio, std::abs(cmd.tau[3 * i + j]) / peak);
+        }
+      }
+      if (!cmd.tau.allFinite()) break;
+    }
+  } catch (...) {
+    threw = true;
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_FALSE(threw);
+  EXPECT_TRUE(cmd.tau.allFinite());
+  EXPECT_LE(worst_ratio, 1.0);
+  EXPECT_GT(worst_ratio, 0.05);
+}
+
+}  // namespace
+}  // namespace leggo::control
