@@ -3,10 +3,10 @@ find_package(orocos_kdl REQUIRED)
 find_package(mujoco REQUIRED)
 include(GoogleTest)
 
-# Shared test helpers: the counting allocator and paths to test data.
-add_library(leggo_test_support STATIC support/alloc_counter.cpp)
-target_include_directories(leggo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(leggo_test_support PRIVATE leggo_warnings)
+# Shared test helpers (headers): the shipped configuration, paths to test data.
+add_library(leggo_test_support INTERFACE)
+target_include_directories(leggo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(leggo_test_support INTERFACE leggo_alloc_counter)
 
 function(leggo_test name)
   add_executable(${name} ${ARGN})

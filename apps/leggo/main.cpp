@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
 
   const leggo::app::Runner model = leggo::app::addModelCommand(app);
   const leggo::app::Runner gait = leggo::app::addGaitCommand(app);
+  const leggo::app::Runner bench = leggo::app::addBenchCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -28,5 +29,6 @@ int main(int argc, char** argv) {
 
   if (app.got_subcommand("model")) return model();
   if (app.got_subcommand("gait")) return gait();
+  if (app.got_subcommand("bench")) return bench();
   return leggo::app::kExitBadInput;
 }

@@ -230,12 +230,19 @@ VelocityStatus jointVelocities(const LegModel& leg, const JointVector& q,
     return VelocityStatus::Invalid;
   }
   const Eigen::Matrix3d j = tipJacobian(leg, q);
+  // Well away from singularities (the usual case in a tick) a direct solve;
+  // below ~1 mm of tip motion per radian the exact inverse would command
+  // joint rates far beyond any actuator, so damp instead (Nakamura–Hanafusa).
+  constexpr double kSingularThreshold = 1e-3;  // m/rad, smallest singular value
+  constexpr double kDamping = 1e-2;            // m/rad
+  // |det J| = σ1 σ2 σ3 ≤ σ_min ‖J‖²: a determinant this large guarantees σ_min above threshold.
+  const double scale = j.squaredNorm();
+  if (std::abs(j.determinant()) > 10.0 * kSingularThreshold * scale) {
+    qd = j.partialPivLu().solve(tip_velocity_body);
+    return VelocityStatus::Ok;
+  }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Eigen::Vector3d sigma = svd.singularValues();
-  // Below ~1 mm of tip motion per radian the exact inverse would command
-  // joint rates far beyond any actuator; damp instead (Nakamura–Hanafusa).
-  constexpr double kSingularThreshold = 1e-3;  // m/rad
-  constexpr double kDamping = 1e-2;            // m/rad
   Eigen::Vector3d inv_sigma;
   const bool near_singular = sigma[2] < kSingularThreshold;
   for (int k = 0; k < 3; ++k) {

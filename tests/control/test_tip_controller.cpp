@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "alloc_counter.hpp"
+#include "leggo/diagnostics/alloc_counter.hpp"
 #include "config_fixtures.hpp"
 #include "leggo/control/controller.hpp"
 #include "leggo/control/tip_controller.hpp"
@@ -110,7 +110,7 @@ TEST(Controller, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing) {
   s.q = c.standingPosture();
   plant::JointCommand cmd;
   c.tick(s, {0.5, 0, 0}, cmd);  // first tick outside the count: nothing lazy left
-  const test::AllocationCounter counter;
+  const diagnostics::AllocationCounter counter;
   bool threw = false;
   double worst_ratio = 0.0;
   try {

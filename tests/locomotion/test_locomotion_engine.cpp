@@ -12,7 +12,7 @@
 #include <cmath>
 #include <functional>
 
-#include "alloc_counter.hpp"
+#include "leggo/diagnostics/alloc_counter.hpp"
 #include "config_fixtures.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
 #include "leggo/model/leg_kinematics.hpp"
@@ -364,7 +364,7 @@ TEST(LocomotionEngine, TicksAllocateNothingThroughTenSecondsOfChanges) {
   LocomotionOutput o;
   e.setTwist({0.3, 0, 0});
   e.tick(kDt, o);
-  const test::AllocationCounter counter;
+  const diagnostics::AllocationCounter counter;
   for (int k = 0; k < 8000; ++k) {
     if (k == 1500) e.setTwist({0.2, 0.1, 0.3});
     if (k == 2500) e.setFrequency(1.5);

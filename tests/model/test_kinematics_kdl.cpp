@@ -1,6 +1,7 @@
 // Forward kinematics and the tip Jacobian against orocos-KDL chains built
-// from the same robot description: an independent implementation of the
-// same geometry (KDL composes frames; leggo uses closed-form expressions).
+// from the same robot description (control::legChain, the chain the inverse
+// dynamics uses): an independent implementation of the same geometry (KDL
+// composes frames and joint twists; leggo uses closed-form expressions).
 #include <gtest/gtest.h>
 
 #include <kdl/chain.hpp>
@@ -9,35 +10,17 @@
 #include <random>
 
 #include "bruce.hpp"
+#include "leggo/control/leg_dynamics.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::model {
 namespace {
 
-// Body frame -> coxa pivot (fixed) -> coxa yaw -> femur pitch -> tibia pitch -> foot.
-// Femur pitch is positive upwards: a rotation about the leg frame's -y axis.
-// The knee bends the tibia downwards: a rotation about +y.
-KDL::Chain kdlChain(const LegModel& leg) {
-  KDL::Chain chain;
-  chain.addSegment(KDL::Segment(
-      "mount", KDL::Joint(KDL::Joint::None),
-      KDL::Frame(KDL::Rotation::RotZ(leg.mount_yaw),
-                 KDL::Vector(leg.pivot.x(), leg.pivot.y(), leg.pivot.z()))));
-  const KDL::Vector origin(0, 0, 0);
-  chain.addSegment(KDL::Segment("coxa", KDL::Joint("q1", origin, KDL::Vector(0, 0, 1), KDL::Joint::RotAxis),
-                                KDL::Frame(KDL::Vector(leg.links.coxa, 0, 0))));
-  chain.addSegment(KDL::Segment("femur", KDL::Joint("q2", origin, KDL::Vector(0, -1, 0), KDL::Joint::RotAxis),
-                                KDL::Frame(KDL::Vector(leg.links.femur, 0, 0))));
-  chain.addSegment(KDL::Segment("tibia", KDL::Joint("q3", origin, KDL::Vector(0, 1, 0), KDL::Joint::RotAxis),
-                                KDL::Frame(KDL::Vector(leg.links.tibia, 0, 0))));
-  return chain;
-}
-
 TEST(KinematicsVsKdl, ForwardKinematicsAndJacobianAgreeOnEveryLeg) {
   std::mt19937_64 rng(2024);
   int checked = 0;
   for (const LegModel& leg : test::bruce().legs) {
-    const KDL::Chain chain = kdlChain(leg);
+    const KDL::Chain chain = control::legChain(leg);
     ASSERT_EQ(chain.getNrOfJoints(), 3u);
     KDL::ChainFkSolverPos_recursive fk(chain);
     KDL::ChainJntToJacSolver jac(chain);

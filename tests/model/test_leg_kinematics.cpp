@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "alloc_counter.hpp"
+#include "leggo/diagnostics/alloc_counter.hpp"
 #include "bruce.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
@@ -171,7 +171,7 @@ TEST(LegKinematics, PerTickCallsAllocateNothing) {
   std::vector<JointVector> configs;
   for (int n = 0; n < 200; ++n) configs.push_back(randomInLimits(robot.legs[0], rng));
   double sink = 0.0;
-  const test::AllocationCounter counter;
+  const diagnostics::AllocationCounter counter;
   for (const JointVector& q : configs) {
     for (const LegModel& leg : robot.legs) {
       const Eigen::Vector3d tip = tipPosition(leg, q);
@@ -190,7 +190,7 @@ TEST(LegKinematics, PerTickCallsAllocateNothing) {
 }  // namespace
 }  // namespace leggo::model
 
-namespace leggo::test {
+namespace leggo::diagnostics {
 namespace {
 // The allocation test above means something only if the counter sees allocations.
 TEST(AllocationCounter, SeesAHeapAllocation) {
@@ -200,4 +200,4 @@ TEST(AllocationCounter, SeesAHeapAllocation) {
   EXPECT_EQ(counter.count(), 1u);
 }
 }  // namespace
-}  // namespace leggo::test
+}  // namespace leggo::diagnostics

@@ -1,4 +1,4 @@
-#include "alloc_counter.hpp"
+#include "leggo/diagnostics/alloc_counter.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -23,9 +23,9 @@ void* allocateAligned(std::size_t size, std::align_val_t align) {
 }
 }  // namespace
 
-namespace leggo::test {
+namespace leggo::diagnostics {
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
-}  // namespace leggo::test
+}  // namespace leggo::diagnostics
 
 void* operator new(std::size_t size) { return allocate(size); }
 void* operator new[](std::size_t size) { return allocate(size); }

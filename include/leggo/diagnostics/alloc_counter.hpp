@@ -1,11 +1,12 @@
 #pragma once
-// A counting global operator new for tests: proves that code which must run
-// inside the control tick allocates nothing. Linking leggo_test_support
-// replaces the global allocation functions for the whole test binary.
+// A counting global operator new: proves (tests) and measures (`leggo bench
+// tick`) that code which must run inside the control tick allocates nothing.
+// Linking leggo_alloc_counter replaces the global allocation functions of the
+// whole program with ones that count (one relaxed atomic increment each).
 
 #include <cstddef>
 
-namespace leggo::test {
+namespace leggo::diagnostics {
 
 /// Heap allocations made by this process so far (every operator new variant).
 std::size_t allocationCount();
@@ -20,4 +21,4 @@ class AllocationCounter {
   std::size_t start_;
 };
 
-}  // namespace leggo::test
+}  // namespace leggo::diagnostics

@@ -1,0 +1,137 @@
+// `leggo bench tick [--json] [--ticks N]`: the cost of one full six-leg
+// controller tick (Locomotion Engine + Tip Controller), timed tick by tick on
+// a kinematic plant walking the tripod gait at 0.5 m/s, with the heap
+// allocations made inside the ticks counted. Build type Release for numbers
+// worth quoting.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "default_paths.hpp"
+#include "exit_codes.hpp"
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/gait_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
+#include "leggo/control/controller.hpp"
+#include "leggo/diagnostics/alloc_counter.hpp"
+#include "leggo/runtime/realtime.hpp"
+
+namespace leggo::app {
+namespace {
+
+struct BenchOptions {
+  bool json = false;
+  bool realtime = true;
+  int ticks = 40000;
+  std::string robot, gaits, controller;
+};
+
+double percentile(std::vector<double> sorted, double p) {
+  const auto i = static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1) + 0.5);
+  return sorted[std::min(i, sorted.size() - 1)];
+}
+
+int runTick(const BenchOptions& o) {
+  model::RobotModel robot;
+  gait::GaitTable gaits;
+  config::ControllerConfig params;
+  try {
+    robot = config::loadRobot(o.robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : o.robot);
+    gaits = config::loadGaits(o.gaits.empty() ? defaultConfigPath("config/gaits.yaml") : o.gaits);
+    params = config::loadController(o.controller.empty() ? defaultConfigPath("config/controller.yaml") : o.controller);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "leggo bench: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  control::Controller controller(robot, params, gaits, "tripod");
+  plant::PlantState state;
+  state.q = controller.standingPosture();
+  plant::JointCommand command;
+  const trajectory::Twist twist{0.5, 0.0, 0.0};
+
+  // The plant follows the commanded joints, so the controller sees a walk.
+  auto step = [&]() {
+    state.time += controller.period();
+    controller.tick(state, twist, command);
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      state.q.segment<3>(3 * i) = controller.tipController().leg(i).q_des;
+      state.qd.segment<3>(3 * i) = controller.tipController().leg(i).qd_des;
+    }
+  };
+  for (int k = 0; k < 2000; ++k) step();  // start-up and warm caches
+
+  // As the control loop would run: locked memory, SCHED_FIFO (when allowed).
+  runtime::RealTimeStatus rt;
+  if (o.realtime) rt = runtime::enableRealTime();
+  if (o.realtime && !rt.message.empty()) std::cerr << "leggo bench: " << rt.message << "\n";
+
+  std::vector<double> micros;
+  micros.reserve(static_cast<std::size_t>(o.ticks));
+  std::size_t allocations = 0;
+  using Clock = std::chrono::steady_clock;
+  for (int k = 0; k < o.ticks; ++k) {
+    const std::size_t before = diagnostics::allocationCount();
+    const auto t0 = Clock::now();
+    state.time += controller.period();
+    controller.tick(state, twist, command);
+    const auto t1 = Clock::now();
+    allocations += diagnostics::allocationCount() - before;
+    micros.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      state.q.segment<3>(3 * i) = controller.tipController().leg(i).q_des;
+      state.qd.segment<3>(3 * i) = controller.tipController().leg(i).qd_des;
+    }
+  }
+  std::sort(micros.begin(), micros.end());
+  const double per_tick = static_cast<double>(allocations) / o.ticks;
+  nlohmann::json out = {{"median_us", percentile(micros, 0.5)},
+                        {"p99_us", percentile(micros, 0.99)},
+                        {"p999_us", percentile(micros, 0.999)},
+                        {"max_us", micros.back()},
+                        {"allocations_per_tick", per_tick},
+                        {"ticks", o.ticks},
+                        {"budget_us", 1e6 / params.control_rate},
+                        {"sched_fifo", rt.fifo},
+                        {"memory_locked", rt.memory_locked},
+#ifdef NDEBUG
+                        {"build", "release"}
+#else
+                        {"build", "debug"}
+#endif
+  };
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::printf("controller tick, six legs, tripod 0.5 m/s on a kinematic plant, %d ticks\n", o.ticks);
+    std::printf("  median %.2f us, p99 %.2f us, p99.9 %.2f us, max %.2f us (budget %.0f us at %.0f Hz)\n",
+                out["median_us"].get<double>(), out["p99_us"].get<double>(), out["p999_us"].get<double>(),
+                out["max_us"].get<double>(), out["budget_us"].get<double>(), params.control_rate);
+    std::printf("  allocations per tick: %g; SCHED_FIFO %s, memory %s\n", per_tick, rt.fifo ? "yes" : "no",
+                rt.memory_locked ? "locked" : "not locked");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addBenchCommand(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks");
+  bench->require_subcommand(1);
+  CLI::App* tick = bench->add_subcommand("tick", "time one full six-leg controller tick");
+  tick->add_flag("--json", o->json, "print machine-readable JSON");
+  tick->add_flag("!--no-realtime", o->realtime, "skip SCHED_FIFO and mlockall");
+  tick->add_option("--ticks", o->ticks, "ticks to time")->check(CLI::Range(100, 10000000))->capture_default_str();
+  tick->add_option("--robot", o->robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
+  tick->add_option("--gaits", o->gaits, "gait table YAML")->default_str("config/gaits.yaml");
+  tick->add_option("--controller", o->controller, "controller YAML")->default_str("config/controller.yaml");
+  return [o, tick]() { return tick->parsed() ? runTick(*o) : kExitBadInput; };
+}
+
+}  // namespace leggo::app
