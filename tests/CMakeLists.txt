@@ -45,3 +45,10 @@ add_test(NAME cli.model_bad_robot COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.gait_csv_and_plot COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/gait_csv.cmake)
+# `leggo bench tick --json` reports the documented keys and no allocation in a
+# tick (a functional check: the timings are quoted, never asserted).
+add_test(NAME cli.bench_tick_json COMMAND leggo bench tick --json --ticks 2000 --no-realtime
+  --robot ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml --gaits ${PROJECT_SOURCE_DIR}/config/gaits.yaml
+  --controller ${PROJECT_SOURCE_DIR}/config/controller.yaml)
+set_tests_properties(cli.bench_tick_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"allocations_per_tick\": 0\\.0,[^}]*\"median_us\"[^}]*\"p999_us\"[^}]*\"p99_us\"")
