@@ -189,7 +189,7 @@ model::RobotModel build(Section root) {
     auto& leg = robot.legs[static_cast<std::size_t>(i)];
     leg.id = static_cast<model::LegId>(i);
     leg.pivot = Eigen::Vector3d(row_x[r], side * half_width, pivot_z);
-    leg.mount_yaw = side * (kPi / 2 - row_sign[r] * rows[r].mount_yaw);
+    leg.setMountYaw(side * (kPi / 2 - row_sign[r] * rows[r].mount_yaw));
     leg.links = links;
     leg.joints = joints;
     for (std::size_t k = 0; k < 3; ++k) leg.inertia[k] = rodInertia(link_mass[k], lengths[k], link_radius);

@@ -22,7 +22,7 @@ KDL::Chain legChain(const model::LegModel& leg) {
   // (positive lifts: about −y) -> tibia pitch (positive folds down: about +y).
   KDL::Chain chain;
   chain.addSegment(KDL::Segment("mount", KDL::Joint(KDL::Joint::None),
-                                KDL::Frame(KDL::Rotation::RotZ(leg.mount_yaw),
+                                KDL::Frame(KDL::Rotation::RotZ(leg.mountYaw()),
                                            KDL::Vector(leg.pivot.x(), leg.pivot.y(), leg.pivot.z()))));
   const KDL::Vector origin(0, 0, 0);
   chain.addSegment(KDL::Segment("coxa", KDL::Joint("coxa", origin, KDL::Vector(0, 0, 1), KDL::Joint::RotAxis),

@@ -18,8 +18,13 @@ model::JointVector TipController::impedanceTorque(const model::LegModel& leg, co
                                                   const model::JointVector& qd,
                                                   const trajectory::TipState& desired,
                                                   const ImpedanceParams& gains, Eigen::Vector3d* force) {
-  const Eigen::Matrix3d j = model::tipJacobian(leg, q);
-  const Eigen::Vector3d x = model::tipPosition(leg, q);
+  return impedanceTorque(model::tipJacobian(leg, q), model::tipPosition(leg, q), qd, desired, gains, force);
+}
+
+model::JointVector TipController::impedanceTorque(const Eigen::Matrix3d& j, const Eigen::Vector3d& x,
+                                                  const model::JointVector& qd,
+                                                  const trajectory::TipState& desired,
+                                                  const ImpedanceParams& gains, Eigen::Vector3d* force) {
   const Eigen::Vector3d xd = j * qd;
   const Eigen::Vector3d f = gains.kp.cwiseProduct(desired.position - x) + gains.kv.cwiseProduct(desired.velocity - xd);
   if (force != nullptr) *force = f;
@@ -46,7 +51,8 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     const auto& leg = robot_.legs[i];
     legs_[i].tip = model::tipPosition(leg, q[i]);
-    legs_[i].tip_velocity = model::tipJacobian(leg, q[i]) * qd[i];
+    jacobian_[i] = model::tipJacobian(leg, q[i]);
+    legs_[i].tip_velocity = jacobian_[i] * qd[i];
     solver_input.foot[i] = legs_[i].tip;
     solver_input.weight[i] = params_.stance_forces ? stanceWeight(commands[i]) : 0.0;
   }
@@ -63,17 +69,18 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
     const model::IkResult ik = model::inverseKinematics(leg, desired.position);
     out.ik = ik.status;
     out.q_des = ik.q;
-    model::jointVelocities(leg, out.q_des, desired.velocity, out.qd_des);
+    const Eigen::Matrix3d j_des = model::tipJacobian(leg, out.q_des);
+    model::jointVelocities(j_des, desired.velocity, out.qd_des);
     const Eigen::Vector3d bias = model::tipJacobianRateTimesQd(leg, out.q_des, out.qd_des);
-    model::jointVelocities(leg, out.q_des, desired.acceleration - bias, out.qdd_des);
+    model::jointVelocities(j_des, desired.acceleration - bias, out.qdd_des);
 
     if (params_.inverse_dynamics) {
       dynamics_[i]->torques(out.q_des, out.qd_des, out.qdd_des, out.tau_id);
     } else {
       out.tau_id.setZero();
     }
-    out.tau_impedance = impedanceTorque(leg, q[i], qd[i], desired, params_.impedance, &out.impedance_force);
-    out.tau_stance = -(model::tipJacobian(leg, q[i]).transpose() * stance_.force[i]);
+    out.tau_impedance = impedanceTorque(jacobian_[i], out.tip, qd[i], desired, params_.impedance, &out.impedance_force);
+    out.tau_stance = -(jacobian_[i].transpose() * stance_.force[i]);
 
     out.saturated = 0;
     const model::JointVector total = out.tau_impedance + out.tau_id + out.tau_stance;

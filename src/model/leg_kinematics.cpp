@@ -10,13 +10,14 @@
 namespace leggo::model {
 namespace {
 
-Eigen::Matrix3d yawRotation(double yaw) {
-  const double c = std::cos(yaw);
-  const double s = std::sin(yaw);
+// Leg frame to body frame (mount yaw), and its inverse.
+Eigen::Matrix3d legToBody(const LegModel& leg) {
+  const double c = leg.mountCos(), s = leg.mountSin();
   Eigen::Matrix3d r;
   r << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
   return r;
 }
+Eigen::Matrix3d bodyToLeg(const LegModel& leg) { return legToBody(leg).transpose(); }
 
 Eigen::Matrix3d jacobianInLegFrame(const LegModel& leg, const JointVector& q) {
   const auto& l = leg.links;
@@ -113,7 +114,7 @@ AnalyticSolutions solveAnalytic(const LegModel& leg, const Eigen::Vector3d& p) {
 
 bool reachable(const LegModel& leg, const Eigen::Vector3d& target_body) {
   if (!target_body.allFinite()) return false;
-  return solveAnalytic(leg, yawRotation(-leg.mount_yaw) * (target_body - leg.pivot)).exact >= 0;
+  return solveAnalytic(leg, bodyToLeg(leg) * (target_body - leg.pivot)).exact >= 0;
 }
 
 std::string_view toString(IkStatus status) {
@@ -134,11 +135,11 @@ Eigen::Vector3d tipInLegFrame(const LegModel& leg, const JointVector& q) {
 }
 
 Eigen::Vector3d tipPosition(const LegModel& leg, const JointVector& q) {
-  return leg.pivot + yawRotation(leg.mount_yaw) * tipInLegFrame(leg, q);
+  return leg.pivot + legToBody(leg) * tipInLegFrame(leg, q);
 }
 
 Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q) {
-  return yawRotation(leg.mount_yaw) * jacobianInLegFrame(leg, q);
+  return legToBody(leg) * jacobianInLegFrame(leg, q);
 }
 
 Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd) {
@@ -159,7 +160,7 @@ Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q
   const Eigen::Vector3d col1(-r_dot * s1 - r * c1 * w1, r_dot * c1 - r * s1 * w1, 0.0);
   const Eigen::Vector3d col2(a_dot * c1 - a * s1 * w1, a_dot * s1 + a * c1 * w1, b_dot);
   const Eigen::Vector3d col3(c_dot * c1 - c * s1 * w1, c_dot * s1 + c * c1 * w1, d_dot);
-  return yawRotation(leg.mount_yaw) * (col1 * w1 + col2 * w2 + col3 * w3);
+  return legToBody(leg) * (col1 * w1 + col2 * w2 + col3 * w3);
 }
 
 JointVector clampToLimits(const LegModel& leg, const JointVector& q) {
@@ -191,7 +192,7 @@ IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_bo
     return result;
   }
 
-  const Eigen::Vector3d p = yawRotation(-leg.mount_yaw) * (target_body - leg.pivot);
+  const Eigen::Vector3d p = bodyToLeg(leg) * (target_body - leg.pivot);
   const AnalyticSolutions analytic = solveAnalytic(leg, p);
   if (analytic.exact >= 0) {
     result.q = analytic.q[static_cast<std::size_t>(analytic.exact)];
@@ -225,11 +226,19 @@ IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_bo
 
 VelocityStatus jointVelocities(const LegModel& leg, const JointVector& q,
                                const Eigen::Vector3d& tip_velocity_body, JointVector& qd) {
-  if (!q.allFinite() || !tip_velocity_body.allFinite()) {
+  if (!q.allFinite()) {
     qd.setZero();
     return VelocityStatus::Invalid;
   }
-  const Eigen::Matrix3d j = tipJacobian(leg, q);
+  return jointVelocities(tipJacobian(leg, q), tip_velocity_body, qd);
+}
+
+VelocityStatus jointVelocities(const Eigen::Matrix3d& j, const Eigen::Vector3d& tip_velocity_body,
+                               JointVector& qd) {
+  if (!j.allFinite() || !tip_velocity_body.allFinite()) {
+    qd.setZero();
+    return VelocityStatus::Invalid;
+  }
   // Well away from singularities (the usual case in a tick) a direct solve;
   // below ~1 mm of tip motion per radian the exact inverse would command
   // joint rates far beyond any actuator, so damp instead (Nakamura–Hanafusa).

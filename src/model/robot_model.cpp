@@ -1,6 +1,14 @@
 #include "leggo/model/robot_model.hpp"
 
+#include <cmath>
+
 namespace leggo::model {
+
+void LegModel::setMountYaw(double yaw) {
+  mount_yaw_ = yaw;
+  mount_cos_ = std::cos(yaw);
+  mount_sin_ = std::sin(yaw);
+}
 
 double RobotModel::legMass() const {
   double m = 0.0;

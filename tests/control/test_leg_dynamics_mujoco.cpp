@@ -25,7 +25,7 @@ std::string singleLegMjcf(const model::LegModel& leg) {
   x << "<mujoco model='leg'><compiler angle='radian' autolimits='true'/>"
     << "<option gravity='0 0 -9.81' timestep='0.00125'/><worldbody>"
     << "<body name='coxa' pos='" << leg.pivot.x() << " " << leg.pivot.y() << " " << leg.pivot.z()
-    << "' euler='0 0 " << leg.mount_yaw << "'>";
+    << "' euler='0 0 " << leg.mountYaw() << "'>";
   inertial(leg.inertia[0]);
   x << "<joint name='coxa' type='hinge' axis='0 0 1'/>"
     << "<body name='femur' pos='" << leg.links.coxa << " 0 0'>";

@@ -62,6 +62,10 @@ class TipController {
   static model::JointVector impedanceTorque(const model::LegModel& leg, const model::JointVector& q,
                                             const model::JointVector& qd, const trajectory::TipState& desired,
                                             const ImpedanceParams& gains, Eigen::Vector3d* force = nullptr);
+  /// The same from the measured tip position and the Jacobian at the measured joints.
+  static model::JointVector impedanceTorque(const Eigen::Matrix3d& jacobian, const Eigen::Vector3d& tip,
+                                            const model::JointVector& qd, const trajectory::TipState& desired,
+                                            const ImpedanceParams& gains, Eigen::Vector3d* force = nullptr);
 
  private:
   double stanceWeight(const LegCommandInput& c) const;
@@ -70,6 +74,7 @@ class TipController {
   TipControllerParams params_;
   std::array<std::unique_ptr<LegDynamics>, model::kNumLegs> dynamics_;
   std::array<LegControl, model::kNumLegs> legs_;
+  std::array<Eigen::Matrix3d, model::kNumLegs> jacobian_;  // at the measured joints, this tick
   StanceForces stance_;
 };
 

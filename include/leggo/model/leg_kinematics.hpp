@@ -64,6 +64,10 @@ bool reachable(const LegModel& leg, const Eigen::Vector3d& target_body);
 VelocityStatus jointVelocities(const LegModel& leg, const JointVector& q,
                                const Eigen::Vector3d& tip_velocity_body, JointVector& qd);
 
+/// The same from a Jacobian already at hand (J = tipJacobian(leg, q)).
+VelocityStatus jointVelocities(const Eigen::Matrix3d& jacobian, const Eigen::Vector3d& tip_velocity_body,
+                               JointVector& qd);
+
 /// Clamp each joint to its position limits.
 JointVector clampToLimits(const LegModel& leg, const JointVector& q);
 bool withinLimits(const LegModel& leg, const JointVector& q, double tolerance = 0.0);

@@ -55,11 +55,22 @@ struct LinkInertia {
 struct LegModel {
   LegId id = LegId::FL;
   Eigen::Vector3d pivot = Eigen::Vector3d::Zero();  ///< coxa pivot in the body frame, m
-  double mount_yaw = 0.0;  ///< rad, heading of the leg frame's x axis (coxa zero) in the body
   LinkLengths links;
   std::array<JointSpec, kJointsPerLeg> joints;
   std::array<LinkInertia, kJointsPerLeg> inertia;  ///< coxa, femur, tibia
   Eigen::Vector3d nominal_foothold = Eigen::Vector3d::Zero();  ///< foot centre, body frame, m
+
+  /// Heading of the leg frame's x axis (coxa zero) in the body, rad. Its
+  /// cosine and sine are kept with it: every kinematics call needs them.
+  void setMountYaw(double yaw);
+  double mountYaw() const { return mount_yaw_; }
+  double mountCos() const { return mount_cos_; }
+  double mountSin() const { return mount_sin_; }
+
+ private:
+  double mount_yaw_ = 0.0;
+  double mount_cos_ = 1.0;
+  double mount_sin_ = 0.0;
 };
 
 struct ActuatorSpec {
