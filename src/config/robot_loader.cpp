@@ -111,6 +111,12 @@ model::RobotModel build(Section root) {
     }
     robot.actuator.max_linear_speed =
         s.number("max_linear_speed", positive(100.0), "m/s", "maximum linear speed");
+    robot.actuator.force_bandwidth = s.number("force_bandwidth", positive(1000.0), "Hz", "closed force-loop bandwidth");
+    robot.actuator.mount_distance =
+        s.number("mount_distance", positive(5.0), "m", "joint axis to the actuator's fixed end");
+    robot.actuator.thermal_time_constant =
+        s.number("thermal_time_constant", positive(1e5), "s", "winding thermal time constant");
+    robot.actuator.armature = s.number("armature", nonNegative(10.0), "kg·m²", "reflected inertia at each joint");
     s.finish();
   }
 

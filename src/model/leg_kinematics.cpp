@@ -105,7 +105,10 @@ AnalyticSolutions solveAnalytic(const LegModel& leg, const Eigen::Vector3d& p) {
     const JointVector q(q1, planar.q2, planar.q3);
     out.q[static_cast<std::size_t>(candidate)] = q;
     out.reachable = out.reachable || planar.reachable;
-    if (out.exact < 0 && planar.reachable && withinLimits(leg, q)) out.exact = candidate;
+    if (planar.reachable && withinLimits(leg, q)) {
+      out.exact = candidate;
+      break;  // the usual case: the first candidate, no need for the folded one
+    }
   }
   return out;
 }

@@ -77,6 +77,10 @@ struct ActuatorSpec {
   double peak_force = 0.0;        ///< N (paper Table II)
   double continuous_force = 0.0;  ///< N (paper Table II)
   double max_linear_speed = 0.0;  ///< m/s (paper Table II)
+  double force_bandwidth = 0.0;   ///< Hz, closed force loop (first order)
+  double mount_distance = 0.0;    ///< m, joint axis to the actuator's fixed end (linkage side a)
+  double thermal_time_constant = 0.0;  ///< s, first-order winding temperature
+  double armature = 0.0;          ///< kg·m², reflected inertia at each joint
 };
 
 /// The paper's overall figures, kept to be compared with what the model implies.

@@ -31,6 +31,16 @@ actuator:                   # Apptronik P170 Orion linear SEA, paper Table II
   peak_force: 3200          # N
   continuous_force: 847     # N
   max_linear_speed: 0.277   # m/s
+  # assumed: 20-40 Hz is what published linear SEAs of this class reach
+  # (UT-SEA, Paine et al.); DESIGN.md takes 30 Hz as the default.
+  force_bandwidth: 30       # Hz
+  # assumed: the actuator's fixed end 0.25 m from the joint; the lever is the
+  # arm that turns peak force into peak torque (25 mm coxa and tibia, 35 mm
+  # femur), perpendicular to the actuator at mid-range. The arm, and with it
+  # the available torque, falls towards the joint limits.
+  mount_distance: 0.25      # m
+  thermal_time_constant: 60 # s; assumed: a minute, typical of BLDC windings
+  armature: 0.01            # kg·m²; assumed: the spring decouples most of the rotor's inertia
 
 body:
   # assumed: a box of the paper's body length L_B and height H_B, as wide as

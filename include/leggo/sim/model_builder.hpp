@@ -1,0 +1,35 @@
+#pragma once
+// The MuJoCo model (MJCF text) and a URDF, generated from the robot
+// description — no dimension is restated anywhere else.
+//
+// Collision layout (contype/conaffinity bits): the ground is 1/1; the body
+// box 2/1 (touches the ground); leg links 4/5 (touch the ground and other
+// legs' links, not the body they hang from). Feet are spheres.
+
+#include <string>
+
+#include "leggo/model/robot_model.hpp"
+#include "leggo/sim/terrain.hpp"
+
+namespace leggo::sim {
+
+struct ModelOptions {
+  double timestep = 1.0 / 1600.0;  ///< s, physics step
+  bool leg_collisions = true;      ///< legs can hit each other
+  double payload = 0.0;            ///< kg added at the body's centre of mass
+  double joint_damping = 0.1;      ///< N·m·s/rad, linkage friction (assumed)
+  double ground_timeconst = 0.004; ///< s, MuJoCo solref time constant of firm ground (assumed)
+};
+
+/// MJCF of the robot on the terrain. The heightfield's heights are not in the
+/// text (MuJoCo 2.2 fills them through mjModel::hfield_data after loading).
+std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
+                      const ModelOptions& options);
+
+/// The robot alone, for ROS users' tools (links, joints, limits, inertias).
+std::string buildUrdf(const model::RobotModel& robot);
+
+/// Names used in both: "FL_coxa" etc.
+std::string jointName(int leg, int joint);
+
+}  // namespace leggo::sim

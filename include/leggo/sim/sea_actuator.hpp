@@ -1,0 +1,66 @@
+#pragma once
+// Series elastic actuator model of one joint, between the controller's torque
+// command and the physics (no MuJoCo here: plain, testable arithmetic).
+//
+// Linkage. A linear actuator of length L(θ) = √(a² + b² − 2ab cos θ) between
+// a fixed point at distance a from the joint and a lever of length b turns
+// force into torque with the moment arm r(θ) = ab sin θ / L(θ), θ = q + φ0.
+// The arm peaks at b when the actuator is perpendicular to the lever
+// (cos θ = b/a); b is the arm that turns the peak force into the joint's
+// rated peak torque and φ0 puts that optimum at mid-range, so available
+// torque F·r and speed v/r both vary with angle, the torque falling towards
+// the joint limits (paper, "Actuator Selection").
+//
+// Limits, in order: the command is saturated at the available torque — peak
+// force times the arm, reduced linearly to zero at the speed limit v_max/r
+// when the joint moves in the direction of the torque (a torque–speed
+// envelope; braking keeps the full peak) — and then tracked by a first-order
+// force loop of the given bandwidth. A first-order thermal state, whose
+// steady state at the continuous force is 1, tracks continuous overload.
+
+namespace leggo::sim {
+
+struct SeaParams {
+  double peak_force = 3200.0;        ///< N
+  double continuous_force = 847.0;   ///< N
+  double max_linear_speed = 0.277;   ///< m/s
+  double bandwidth = 30.0;           ///< Hz
+  double mount_distance = 0.25;      ///< m, a
+  double lever = 0.025;              ///< m, b
+  double mid_angle = 0.0;            ///< rad, joint angle where the arm is largest
+  double thermal_time_constant = 60.0;  ///< s
+};
+
+class SeaActuator {
+ public:
+  explicit SeaActuator(const SeaParams& params);
+
+  double momentArm(double q) const;        ///< m
+  double peakTorque(double q) const;       ///< N·m, peak force × arm
+  double continuousTorque(double q) const; ///< N·m
+  double maxSpeed(double q) const;         ///< rad/s, linear speed / arm
+  /// Largest torque of the sign of `direction` the actuator can give at (q, q̇).
+  double availableTorque(double q, double qd, double direction) const;
+
+  /// Advance by dt with the commanded torque; returns the torque applied.
+  double step(double command, double q, double qd, double dt);
+
+  double applied() const { return applied_; }
+  double thermalLoad() const { return thermal_; }  ///< 1 = at the continuous rating's steady state
+  double saturation() const { return saturation_; }  ///< |command| − available when clipped, else 0
+  void reset() { applied_ = thermal_ = saturation_ = 0.0; }
+
+ private:
+  double availableTorqueWithArm(double arm, double qd, double direction) const;
+
+  SeaParams p_;
+  double phi0_;
+  double last_dt_ = -1.0;  // the loop and thermal factors below are for this step
+  double loop_alpha_ = 0.0;
+  double thermal_alpha_ = 0.0;
+  double applied_ = 0.0;
+  double thermal_ = 0.0;
+  double saturation_ = 0.0;
+};
+
+}  // namespace leggo::sim

@@ -1,0 +1,114 @@
+#pragma once
+// The MuJoCo plant: Bruce on a terrain, driven through the series elastic
+// actuator model, sensed through noisy joint encoders, SEA torque and a
+// 100 Hz IMU. Ground truth (body pose and twist, foot contacts and contact
+// forces) is available for logs and metrics; the paper-faithful controller
+// never sees it.
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "leggo/model/robot_model.hpp"
+#include "leggo/plant/plant_state.hpp"
+#include "leggo/sim/model_builder.hpp"
+#include "leggo/sim/sea_actuator.hpp"
+#include "leggo/sim/terrain.hpp"
+
+namespace leggo::sim {
+
+class SimError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Standard deviations of the sensor noise (and IMU biases), SI units.
+struct NoiseSpec {
+  double joint_position = 0.0;   ///< rad
+  double joint_velocity = 0.0;   ///< rad/s
+  double joint_torque = 0.0;     ///< N·m
+  double imu_orientation = 0.0;  ///< rad, per axis
+  double imu_gyro = 0.0;         ///< rad/s
+  double imu_accel = 0.0;        ///< m/s²
+  double imu_gyro_bias = 0.0;    ///< rad/s, drawn once per run
+  double imu_accel_bias = 0.0;   ///< m/s², drawn once per run
+};
+
+struct SimOptions {
+  ModelOptions model;
+  double control_rate = 800.0;  ///< Hz; the physics step must divide its period
+  double imu_rate = 100.0;      ///< Hz
+  NoiseSpec noise;
+  std::uint64_t seed = 1;
+};
+
+struct GroundTruth {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();        ///< body frame origin, world, m
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   ///< world, m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< body frame, rad/s
+  std::array<Eigen::Vector3d, model::kNumLegs> tip;            ///< foot centres in the body frame
+  std::array<bool, model::kNumLegs> contact{};
+  std::array<double, model::kNumLegs> normal_force{};          ///< N, foot–ground
+};
+
+class Simulator {
+ public:
+  Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Put the robot at rest in the given joint posture with its lowest foot
+  /// just touching the ground under it.
+  void reset(const plant::JointVector& q);
+
+  /// The sensors as the controller sees them now (noise applied; the IMU
+  /// sample is held between its 100 Hz updates).
+  const plant::PlantState& sense();
+
+  /// One control period: the torque command through the SEAs, physics substeps.
+  void step(const plant::JointCommand& command);
+
+  GroundTruth truth() const;
+  double time() const { return data_->time; }
+  int substeps() const { return substeps_; }
+  const std::array<SeaActuator, plant::kNumJoints>& actuators() const { return sea_; }
+  const plant::JointVector& appliedTorque() const { return applied_; }
+  double stepWallSeconds() const { return step_wall_; }  ///< spent inside mj_step so far
+  const mjModel* model() const { return model_; }
+  mjData* data() { return data_; }
+  const Heightfield& heightfield() const { return field_; }
+  /// Ground height under a world (x, y), m.
+  double groundHeight(double x, double y) const;
+
+ private:
+  const model::RobotModel& robot_;
+  TerrainSpec terrain_;
+  SimOptions options_;
+  Heightfield field_;
+  mjModel* model_ = nullptr;
+  mjData* data_ = nullptr;
+  int substeps_ = 2;
+  std::array<SeaActuator, plant::kNumJoints> sea_;
+  plant::JointVector applied_ = plant::JointVector::Zero();
+  std::array<int, model::kNumLegs> foot_geom_{};
+  std::array<int, model::kNumLegs> tip_site_{};
+  int body_id_ = -1, imu_quat_adr_ = -1, imu_gyro_adr_ = -1, imu_accel_adr_ = -1;
+  plant::PlantState sensed_;
+  int ticks_since_imu_ = 0;
+  int ticks_per_imu_ = 8;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();
+  double step_wall_ = 0.0;
+};
+
+/// SEA parameters of joint k of a leg, from the robot description.
+SeaParams seaParams(const model::RobotModel& robot, int joint);
+
+}  // namespace leggo::sim

@@ -1,0 +1,180 @@
+#include "leggo/sim/model_builder.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace leggo::sim {
+namespace {
+
+std::ostream& vec(std::ostream& o, const Eigen::Vector3d& v) { return o << v.x() << ' ' << v.y() << ' ' << v.z(); }
+
+const char* kAxes[3] = {"0 0 1", "0 -1 0", "0 1 0"};  // coxa yaw, femur pitch up, tibia fold down
+
+void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const ModelOptions& opt) {
+  const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+  const std::array<double, 3> len = {leg.links.coxa, leg.links.femur, leg.links.tibia};
+  const double r = 0.5 * robot.foot_radius;  // link capsules thinner than the foot
+  const char* contact = opt.leg_collisions ? "contype='4' conaffinity='5'" : "contype='4' conaffinity='1'";
+  x << "<body name='" << model::kLegNames[static_cast<std::size_t>(i)] << "_coxa' pos='";
+  vec(x, leg.pivot) << "' euler='0 0 " << leg.mountYaw() << "'>";
+  for (int k = 0; k < 3; ++k) {
+    const auto& in = leg.inertia[static_cast<std::size_t>(k)];
+    const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+    if (k > 0) x << "<body name='" << jointName(i, k) << "' pos='" << len[static_cast<std::size_t>(k - 1)] << " 0 0'>";
+    x << "<inertial pos='";
+    vec(x, in.com) << "' mass='" << in.mass << "' diaginertia='";
+    vec(x, in.inertia) << "'/>";
+    x << "<joint name='" << jointName(i, k) << "' type='hinge' axis='" << kAxes[k] << "' range='" << lim.min << ' '
+      << lim.max << "' damping='" << opt.joint_damping << "' armature='" << robot.actuator.armature << "'/>";
+    const double end = k == 2 ? len[2] - robot.foot_radius : len[static_cast<std::size_t>(k)];
+    x << "<geom name='" << jointName(i, k) << "_link' type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << r
+      << "' mass='0' " << contact << "/>";
+  }
+  const std::string name(model::kLegNames[static_cast<std::size_t>(i)]);
+  x << "<geom name='" << name << "_foot' type='sphere' pos='" << len[2] << " 0 0' size='" << robot.foot_radius
+    << "' mass='0' " << contact << " condim='3'/>";
+  x << "<site name='" << name << "_tip' pos='" << len[2] << " 0 0'/>";
+  x << "</body></body></body>";
+}
+
+}  // namespace
+
+std::string jointName(int leg, int joint) {
+  return std::string(model::kLegNames[static_cast<std::size_t>(leg)]) + "_" +
+         std::string(model::kJointNames[static_cast<std::size_t>(joint)]);
+}
+
+std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
+                      const ModelOptions& opt) {
+  std::ostringstream x;
+  x << std::setprecision(17);
+  x << "<mujoco model='" << robot.name << "'>"
+    << "<compiler angle='radian' autolimits='true'/>"
+    << "<option timestep='" << opt.timestep << "' gravity='0 0 -9.81' integrator='Euler'/>"
+    << "<size njmax='4000' nconmax='800'/>"
+    << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
+    << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction
+    << " 0.005 0.0001'/></default>"
+    << "<asset><texture name='grid' type='2d' builtin='checker' rgb1='.55 .55 .5' rgb2='.45 .45 .42' width='512' height='512'/>"
+    << "<material name='ground' texture='grid' texrepeat='8 8' reflectance='0'/>";
+  if (field.rows > 0) {
+    x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
+      << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
+  }
+  x << "</asset><worldbody>"
+    << "<light name='sun' pos='0 0 6' dir='0 0.3 -1' directional='true' castshadow='false'/>";
+  // Ground: a plane everywhere (under the heightfield too, as a floor).
+  x << "<geom name='floor' type='plane' size='0 0 1' material='ground' contype='1' conaffinity='1'";
+  if (terrain.type == "grass") {
+    x << " solref='" << terrain.grass_softness << " 1' solimp='0.7 0.95 " << terrain.grass_depth << "'";
+  }
+  x << " pos='0 0 " << (field.rows > 0 ? field.base_z - 0.001 : 0.0) << "'/>";
+  if (field.rows > 0) {
+    x << "<geom name='terrain' type='hfield' hfield='terrain' pos='" << field.x0 << ' ' << field.y0 << ' '
+      << field.base_z << "' material='ground' contype='1' conaffinity='1'/>";
+  }
+  // Grass segments of a course: soft slabs whose top is the firm ground's level.
+  if (terrain.type == "course") {
+    double start = terrain.start_pad;
+    for (const auto& seg : terrain.segments) {
+      if (seg.surface == SurfaceType::Grass) {
+        x << "<geom type='box' pos='" << start + 0.5 * seg.length << " 0 " << -0.5 * terrain.grass_depth
+          << "' size='" << 0.5 * seg.length << ' ' << 0.5 * terrain.width << ' ' << 0.5 * terrain.grass_depth
+          << "' rgba='.3 .55 .25 1' contype='1' conaffinity='1' solref='" << terrain.grass_softness
+          << " 1' solimp='0.7 0.95 " << terrain.grass_depth << "'/>";
+      }
+      start += seg.length;
+    }
+  }
+  if (terrain.type == "tunnel") {
+    const double len = terrain.start_pad + terrain.length + 2.0;
+    for (double side : {1.0, -1.0}) {
+      x << "<geom type='box' pos='" << 0.5 * len - 1.0 << ' ' << side * (0.5 * terrain.width + 0.1) << ' '
+        << 0.5 * terrain.wall_height << "' size='" << 0.5 * len << " 0.1 " << 0.5 * terrain.wall_height
+        << "' rgba='.5 .45 .4 1' contype='1' conaffinity='1'/>";
+    }
+  }
+
+  // The robot, standing with its feet on the ground.
+  const double mass = robot.body.mass + opt.payload;
+  x << "<body name='body' pos='0 0 " << robot.stance_height << "'><freejoint name='root'/>"
+    << "<inertial pos='";
+  vec(x, robot.body.com) << "' mass='" << mass << "' diaginertia='";
+  vec(x, robot.body.inertia * (mass / robot.body.mass)) << "'/>";
+  x << "<geom name='body' type='box' pos='";
+  vec(x, robot.body.box_centre) << "' size='";
+  vec(x, 0.5 * robot.body.box_size) << "' mass='0' rgba='.2 .3 .45 1' contype='2' conaffinity='1'/>";
+  x << "<site name='imu' pos='";
+  vec(x, robot.body.com) << "'/>";
+  x << "<camera name='follow' mode='trackcom' pos='-2.2 -2.6 1.6' xyaxes='0.76 -0.65 0 0.3 0.35 0.89'/>";
+  for (int i = 0; i < model::kNumLegs; ++i) legMjcf(x, robot, i, opt);
+  x << "</body></worldbody>";
+  // A leg's coxa and tibia never touch; keep MuJoCo from testing it.
+  x << "<contact>";
+  for (int i = 0; i < model::kNumLegs; ++i)
+    x << "<exclude body1='" << jointName(i, 0) << "' body2='" << jointName(i, 2) << "'/>";
+  x << "</contact>";
+  x << "<sensor><framequat name='imu_quat' objtype='site' objname='imu'/><gyro name='imu_gyro' site='imu'/>"
+    << "<accelerometer name='imu_accel' site='imu'/></sensor></mujoco>";
+  return x.str();
+}
+
+std::string buildUrdf(const model::RobotModel& robot) {
+  std::ostringstream x;
+  x << std::setprecision(17);
+  auto inertial = [&](const model::LinkInertia& in) {
+    x << "    <inertial><origin xyz='";
+    vec(x, in.com) << "' rpy='0 0 0'/><mass value='" << in.mass << "'/><inertia ixx='" << in.inertia.x()
+                   << "' ixy='0' ixz='0' iyy='" << in.inertia.y() << "' iyz='0' izz='" << in.inertia.z()
+                   << "'/></inertial>\n";
+  };
+  x << "<?xml version='1.0'?>\n<!-- Generated by leggo from " << robot.source << "; do not edit. -->\n"
+    << "<robot name='" << robot.name << "'>\n  <link name='base_link'>\n";
+  model::LinkInertia body;
+  body.mass = robot.body.mass;
+  body.com = robot.body.com;
+  body.inertia = robot.body.inertia;
+  inertial(body);
+  x << "    <visual><origin xyz='";
+  vec(x, robot.body.box_centre) << "'/><geometry><box size='";
+  vec(x, robot.body.box_size) << "'/></geometry></visual>\n    <collision><origin xyz='";
+  vec(x, robot.body.box_centre) << "'/><geometry><box size='";
+  vec(x, robot.body.box_size) << "'/></geometry></collision>\n  </link>\n";
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    const std::array<double, 3> len = {leg.links.coxa, leg.links.femur, leg.links.tibia};
+    std::string parent = "base_link";
+    for (int k = 0; k < 3; ++k) {
+      const std::string name = jointName(i, k);
+      const auto& lim = leg.joints[static_cast<std::size_t>(k)];
+      x << "  <link name='" << name << "'>\n";
+      inertial(leg.inertia[static_cast<std::size_t>(k)]);
+      x << "    <visual><origin xyz='" << 0.5 * len[static_cast<std::size_t>(k)]
+        << " 0 0' rpy='0 1.5707963267948966 0'/><geometry><cylinder radius='" << 0.5 * robot.foot_radius
+        << "' length='" << len[static_cast<std::size_t>(k)] << "'/></geometry></visual>\n";
+      if (k == 2) {
+        x << "    <collision><origin xyz='" << len[2] << " 0 0'/><geometry><sphere radius='" << robot.foot_radius
+          << "'/></geometry></collision>\n";
+      }
+      x << "  </link>\n  <joint name='" << name << "' type='revolute'>\n    <parent link='" << parent
+        << "'/><child link='" << name << "'/>\n    <origin xyz='";
+      if (k == 0) {
+        vec(x, leg.pivot) << "' rpy='0 0 " << leg.mountYaw() << "'/>\n";
+      } else {
+        x << len[static_cast<std::size_t>(k - 1)] << " 0 0' rpy='0 0 0'/>\n";
+      }
+      x << "    <axis xyz='" << kAxes[k] << "'/>\n    <limit lower='" << lim.min << "' upper='" << lim.max
+        << "' effort='" << lim.peak_torque << "' velocity='" << lim.max_speed << "'/>\n  </joint>\n";
+      parent = name;
+    }
+    // The foot centre, as a frame for tools that want the tip.
+    const std::string tip = std::string(model::kLegNames[static_cast<std::size_t>(i)]) + "_tip";
+    x << "  <link name='" << tip << "'/>\n  <joint name='" << tip << "_fixed' type='fixed'>\n    <parent link='"
+      << parent << "'/><child link='" << tip << "'/>\n    <origin xyz='" << len[2] << " 0 0'/>\n  </joint>\n";
+  }
+  x << "</robot>\n";
+  return x.str();
+}
+
+}  // namespace leggo::sim

@@ -1,0 +1,180 @@
+#include "leggo/sim/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+namespace leggo::sim {
+namespace {
+
+mjModel* loadFromText(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  if (mj_makeEmptyFileVFS(vfs.get(), "robot.xml", static_cast<int>(xml.size())) != 0) {
+    throw SimError("MuJoCo: cannot make the model file in the VFS");
+  }
+  const int i = mj_findFileVFS(vfs.get(), "robot.xml");
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  char error[1024] = "";
+  mjModel* m = mj_loadXML("robot.xml", vfs.get(), error, sizeof error);
+  mj_deleteVFS(vfs.get());
+  if (m == nullptr) throw SimError(std::string("MuJoCo rejected the generated model: ") + error);
+  return m;
+}
+
+std::array<SeaActuator, plant::kNumJoints> makeActuators(const model::RobotModel& robot) {
+  auto make = [&](std::size_t j) { return SeaActuator(seaParams(robot, static_cast<int>(j % 3))); };
+  return {make(0), make(1), make(2), make(3), make(4), make(5), make(6), make(7), make(8),
+          make(9), make(10), make(11), make(12), make(13), make(14), make(15), make(16), make(17)};
+}
+
+}  // namespace
+
+SeaParams seaParams(const model::RobotModel& robot, int joint) {
+  const auto& j = robot.legs[0].joints[static_cast<std::size_t>(joint)];
+  SeaParams p;
+  p.peak_force = robot.actuator.peak_force;
+  p.continuous_force = robot.actuator.continuous_force;
+  p.max_linear_speed = robot.actuator.max_linear_speed;
+  p.bandwidth = robot.actuator.force_bandwidth;
+  p.mount_distance = robot.actuator.mount_distance;
+  p.lever = j.peak_torque / robot.actuator.peak_force;  // the arm that gives the rated peak torque
+  p.mid_angle = 0.5 * (j.min + j.max);
+  p.thermal_time_constant = robot.actuator.thermal_time_constant;
+  return p;
+}
+
+Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options)
+    : robot_(robot), terrain_(terrain), options_(options), sea_(makeActuators(robot)), rng_(options.seed) {
+  field_ = buildHeightfield(terrain, options.seed);
+  model_ = loadFromText(buildMjcf(robot, terrain, field_, options.model));
+  if (field_.rows > 0) {
+    const int id = mj_name2id(model_, mjOBJ_HFIELD, "terrain");
+    const double scale = model_->hfield_size[4 * id + 2];
+    // MuJoCo's rows run along y, columns along x, both from the negative end.
+    for (int k = 0; k < field_.rows * field_.cols; ++k) {
+      model_->hfield_data[model_->hfield_adr[id] + k] =
+          static_cast<float>(static_cast<double>(field_.height[static_cast<std::size_t>(k)]) / scale);
+    }
+  }
+  data_ = mj_makeData(model_);
+  const double period = 1.0 / options.control_rate;
+  substeps_ = static_cast<int>(std::lround(period / model_->opt.timestep));
+  if (substeps_ < 1 || std::abs(substeps_ * model_->opt.timestep - period) > 1e-9) {
+    throw SimError("the physics step must divide the control period");
+  }
+  ticks_per_imu_ = std::max(1, static_cast<int>(std::lround(options.control_rate / options.imu_rate)));
+  body_id_ = mj_name2id(model_, mjOBJ_BODY, "body");
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const std::string leg(model::kLegNames[static_cast<std::size_t>(i)]);
+    foot_geom_[static_cast<std::size_t>(i)] = mj_name2id(model_, mjOBJ_GEOM, (leg + "_foot").c_str());
+    tip_site_[static_cast<std::size_t>(i)] = mj_name2id(model_, mjOBJ_SITE, (leg + "_tip").c_str());
+  }
+  auto sensor = [&](const char* name) { return model_->sensor_adr[mj_name2id(model_, mjOBJ_SENSOR, name)]; };
+  imu_quat_adr_ = sensor("imu_quat");
+  imu_gyro_adr_ = sensor("imu_gyro");
+  imu_accel_adr_ = sensor("imu_accel");
+  const auto& n = options.noise;
+  gyro_bias_ = n.imu_gyro_bias * Eigen::Vector3d(gauss_(rng_), gauss_(rng_), gauss_(rng_));
+  accel_bias_ = n.imu_accel_bias * Eigen::Vector3d(gauss_(rng_), gauss_(rng_), gauss_(rng_));
+}
+
+Simulator::~Simulator() {
+  if (data_ != nullptr) mj_deleteData(data_);
+  if (model_ != nullptr) mj_deleteModel(model_);
+}
+
+double Simulator::groundHeight(double x, double y) const {
+  return field_.rows > 0 ? std::max(field_.at(x, y), field_.base_z) : 0.0;
+}
+
+void Simulator::reset(const plant::JointVector& q) {
+  mj_resetData(model_, data_);
+  for (int k = 0; k < plant::kNumJoints; ++k) data_->qpos[7 + k] = q[k];
+  data_->qpos[2] = robot_.stance_height;
+  mj_kinematics(model_, data_);
+  // Lower or raise the body so that the lowest foot touches the ground.
+  double gap = 1e9;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const mjtNum* p = data_->site_xpos + 3 * tip_site_[static_cast<std::size_t>(i)];
+    gap = std::min(gap, p[2] - robot_.foot_radius - groundHeight(p[0], p[1]));
+  }
+  data_->qpos[2] -= gap - 1e-4;
+  mj_forward(model_, data_);
+  for (auto& a : sea_) a.reset();
+  applied_.setZero();
+  ticks_since_imu_ = ticks_per_imu_;  // an IMU sample at once
+  step_wall_ = 0.0;
+}
+
+const plant::PlantState& Simulator::sense() {
+  const auto& n = options_.noise;
+  // A draw only where there is noise: a noiseless run costs nothing here.
+  auto noise = [&](double sigma) { return sigma > 0.0 ? sigma * gauss_(rng_) : 0.0; };
+  sensed_.time = data_->time;
+  for (int k = 0; k < plant::kNumJoints; ++k) {
+    sensed_.q[k] = data_->qpos[7 + k] + noise(n.joint_position);
+    sensed_.qd[k] = data_->qvel[6 + k] + noise(n.joint_velocity);
+    sensed_.tau[k] = applied_[k] + noise(n.joint_torque);
+  }
+  if (++ticks_since_imu_ >= ticks_per_imu_) {
+    ticks_since_imu_ = 0;
+    const mjtNum* q = data_->sensordata + imu_quat_adr_;
+    const Eigen::Vector3d tilt(noise(n.imu_orientation), noise(n.imu_orientation), noise(n.imu_orientation));
+    const Eigen::Quaterniond truth(q[0], q[1], q[2], q[3]);
+    sensed_.imu.orientation = (truth * Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? tilt.normalized() : Eigen::Vector3d::UnitZ()))).normalized();
+    const mjtNum* g = data_->sensordata + imu_gyro_adr_;
+    const mjtNum* a = data_->sensordata + imu_accel_adr_;
+    sensed_.imu.angular_velocity = Eigen::Vector3d(g[0], g[1], g[2]) + gyro_bias_ +
+                                   Eigen::Vector3d(noise(n.imu_gyro), noise(n.imu_gyro), noise(n.imu_gyro));
+    sensed_.imu.linear_acceleration = Eigen::Vector3d(a[0], a[1], a[2]) + accel_bias_ +
+                                      Eigen::Vector3d(noise(n.imu_accel), noise(n.imu_accel), noise(n.imu_accel));
+    sensed_.imu.stamp = data_->time;
+  }
+  return sensed_;
+}
+
+void Simulator::step(const plant::JointCommand& command) {
+  const double dt = model_->opt.timestep;
+  for (int s = 0; s < substeps_; ++s) {
+    for (int k = 0; k < plant::kNumJoints; ++k) {
+      applied_[k] = sea_[static_cast<std::size_t>(k)].step(command.tau[k], data_->qpos[7 + k], data_->qvel[6 + k], dt);
+      data_->qfrc_applied[6 + k] = applied_[k];
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    mj_step(model_, data_);
+    step_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+}
+
+GroundTruth Simulator::truth() const {
+  GroundTruth g;
+  const mjtNum* q = data_->qpos;
+  g.position = Eigen::Vector3d(q[0], q[1], q[2]);
+  g.orientation = Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
+  g.linear_velocity = Eigen::Vector3d(data_->qvel[0], data_->qvel[1], data_->qvel[2]);
+  g.angular_velocity = Eigen::Vector3d(data_->qvel[3], data_->qvel[4], data_->qvel[5]);  // free joint: body frame
+  const Eigen::Matrix3d r = g.orientation.toRotationMatrix();
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const mjtNum* p = data_->site_xpos + 3 * tip_site_[static_cast<std::size_t>(i)];
+    g.tip[static_cast<std::size_t>(i)] = r.transpose() * (Eigen::Vector3d(p[0], p[1], p[2]) - g.position);
+  }
+  for (int c = 0; c < data_->ncon; ++c) {
+    const mjContact& con = data_->contact[c];
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const int foot = foot_geom_[static_cast<std::size_t>(i)];
+      if (con.geom1 != foot && con.geom2 != foot) continue;
+      const int other = con.geom1 == foot ? con.geom2 : con.geom1;
+      if (model_->geom_bodyid[other] != 0) continue;  // only the ground (world body) counts
+      mjtNum force[6];
+      mj_contactForce(model_, data_, c, force);
+      g.contact[static_cast<std::size_t>(i)] = true;
+      g.normal_force[static_cast<std::size_t>(i)] += force[0];
+    }
+  }
+  return g;
+}
+
+}  // namespace leggo::sim

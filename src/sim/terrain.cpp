@@ -1,0 +1,114 @@
+#include "leggo/sim/terrain.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace leggo::sim {
+
+const char* toString(SurfaceType s) {
+  switch (s) {
+    case SurfaceType::Flat: return "flat";
+    case SurfaceType::Rock: return "rock";
+    case SurfaceType::Dirt: return "dirt";
+    case SurfaceType::Grass: return "grass";
+  }
+  return "unknown";
+}
+
+SurfaceType surfaceAt(const TerrainSpec& t, double x) {
+  if (x < t.start_pad) return SurfaceType::Flat;
+  if (t.type == "rough" || t.type == "tunnel") return x < t.start_pad + t.length ? SurfaceType::Rock : SurfaceType::Flat;
+  if (t.type == "grass") return SurfaceType::Grass;
+  if (t.type != "course") return SurfaceType::Flat;
+  double start = t.start_pad;
+  for (const auto& seg : t.segments) {
+    if (x < start + seg.length) return seg.surface;
+    start += seg.length;
+  }
+  return SurfaceType::Flat;
+}
+
+double Heightfield::at(double x, double y) const {
+  if (rows < 2 || cols < 2) return base_z;
+  const double u = std::clamp((x - (x0 - half_x)) / (2 * half_x) * (cols - 1), 0.0, cols - 1.0);
+  const double v = std::clamp((y - (y0 - half_y)) / (2 * half_y) * (rows - 1), 0.0, rows - 1.0);
+  const int c = std::min(static_cast<int>(u), cols - 2), r = std::min(static_cast<int>(v), rows - 2);
+  const double fu = u - c, fv = v - r;
+  auto h = [&](int rr, int cc) { return static_cast<double>(height[static_cast<std::size_t>(rr * cols + cc)]); };
+  return base_z + (1 - fv) * ((1 - fu) * h(r, c) + fu * h(r, c + 1)) + fv * ((1 - fu) * h(r + 1, c) + fu * h(r + 1, c + 1));
+}
+
+Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
+  Heightfield hf;
+  if (t.type == "flat" || t.type == "grass") return hf;
+  constexpr double kResolution = 0.04;  // m between samples: a foot is 5 cm across
+  const double x_start = -1.0, x_end = t.start_pad + t.length + 2.0;
+  hf.half_x = 0.5 * (x_end - x_start);
+  hf.half_y = 0.5 * t.width;
+  hf.x0 = 0.5 * (x_start + x_end);
+  hf.y0 = 0.0;
+  hf.cols = static_cast<int>(std::ceil(2 * hf.half_x / kResolution)) + 1;
+  hf.rows = static_cast<int>(std::ceil(2 * hf.half_y / kResolution)) + 1;
+  // Grass lies lower than firm ground by its depth: a soft plane sits on top.
+  hf.base_z = t.type == "course" ? -t.grass_depth : 0.0;
+  const float firm = static_cast<float>(t.type == "course" ? t.grass_depth : 0.0);
+  hf.height.assign(static_cast<std::size_t>(hf.rows * hf.cols), firm);
+
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto xOf = [&](int c) { return hf.x0 - hf.half_x + 2 * hf.half_x * c / (hf.cols - 1); };
+  auto yOf = [&](int r) { return hf.y0 - hf.half_y + 2 * hf.half_y * r / (hf.rows - 1); };
+
+  // Dirt: a gentle random undulation (sum of a few sine waves).
+  std::array<double, 8> kx{}, ky{}, ph{};
+  for (std::size_t k = 0; k < kx.size(); ++k) {
+    kx[k] = 2 * std::numbers::pi * (0.3 + 1.5 * unit(rng));
+    ky[k] = 2 * std::numbers::pi * (0.3 + 1.5 * unit(rng));
+    ph[k] = 2 * std::numbers::pi * unit(rng);
+  }
+  for (int r = 0; r < hf.rows; ++r) {
+    for (int c = 0; c < hf.cols; ++c) {
+      const double x = xOf(c), y = yOf(r);
+      const SurfaceType s = surfaceAt(t, x);
+      auto& h = hf.height[static_cast<std::size_t>(r * hf.cols + c)];
+      if (s == SurfaceType::Grass) {
+        h = 0.0f;
+      } else if (s == SurfaceType::Dirt || (s == SurfaceType::Rock && t.type == "tunnel")) {
+        double z = 0;
+        for (std::size_t k = 0; k < kx.size(); ++k) z += std::sin(kx[k] * x + ph[k]) * std::cos(ky[k] * y);
+        h = firm + static_cast<float>(t.dirt_height * (0.5 + 0.5 * z / kx.size()));
+      }
+    }
+  }
+
+  // Rocks: rounded bumps of random size and height, seeded, on rock surfaces.
+  const double area = (x_end - x_start) * t.width;
+  const int rocks = static_cast<int>(t.rock_density * area);
+  for (int k = 0; k < rocks; ++k) {
+    const double cx = x_start + unit(rng) * (x_end - x_start);
+    const double cy = hf.y0 - hf.half_y + unit(rng) * 2 * hf.half_y;
+    const double radius = 0.05 + 0.2 * unit(rng);
+    const double peak = t.rock_height * (0.3 + 0.7 * unit(rng));
+    if (surfaceAt(t, cx) != SurfaceType::Rock) continue;
+    const int c0 = std::max(0, static_cast<int>((cx - radius - (hf.x0 - hf.half_x)) / kResolution));
+    const int c1 = std::min(hf.cols - 1, static_cast<int>((cx + radius - (hf.x0 - hf.half_x)) / kResolution) + 1);
+    const int r0 = std::max(0, static_cast<int>((cy - radius - (hf.y0 - hf.half_y)) / kResolution));
+    const int r1 = std::min(hf.rows - 1, static_cast<int>((cy + radius - (hf.y0 - hf.half_y)) / kResolution) + 1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const double d = std::hypot(xOf(c) - cx, yOf(r) - cy) / radius;
+        if (d >= 1.0 || surfaceAt(t, xOf(c)) != SurfaceType::Rock) continue;
+        const float z = firm + static_cast<float>(peak * std::sqrt(1.0 - d * d));  // a half-ellipsoid
+        auto& h = hf.height[static_cast<std::size_t>(r * hf.cols + c)];
+        h = std::max(h, z);
+      }
+    }
+  }
+  for (float h : hf.height) hf.max_height = std::max(hf.max_height, static_cast<double>(h));
+  return hf;
+}
+
+}  // namespace leggo::sim
