@@ -12,5 +12,6 @@ using Runner = std::function<int()>;
 Runner addModelCommand(CLI::App& app);
 Runner addGaitCommand(CLI::App& app);
 Runner addBenchCommand(CLI::App& app);
+Runner addRunCommand(CLI::App& app);
 
 }  // namespace leggo::app

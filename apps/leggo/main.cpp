@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   const leggo::app::Runner model = leggo::app::addModelCommand(app);
   const leggo::app::Runner gait = leggo::app::addGaitCommand(app);
   const leggo::app::Runner bench = leggo::app::addBenchCommand(app);
+  const leggo::app::Runner run = leggo::app::addRunCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -30,5 +31,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("model")) return model();
   if (app.got_subcommand("gait")) return gait();
   if (app.got_subcommand("bench")) return bench();
+  if (app.got_subcommand("run")) return run();
   return leggo::app::kExitBadInput;
 }

@@ -173,6 +173,23 @@ Section Section::section(std::string_view key, std::string_view description) {
   return Section(file_, value, path(key), key_line);
 }
 
+std::vector<Section> Section::list(std::string_view key, std::string_view description) {
+  const YAML::Node value = require(key, description);
+  if (!value.IsSequence()) {
+    fail(key, "expected a list (" + std::string(description) + "), got " + scalarText(value));
+  }
+  std::vector<Section> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node item = value[i];
+    const std::string name = path(key) + "[" + std::to_string(i) + "]";
+    if (!item.IsMap()) {
+      throw ConfigError(*file_, lineOf(item), name, "expected a mapping (" + std::string(description) + "), got " + scalarText(item));
+    }
+    out.push_back(Section(file_, item, name, lineOf(item)));
+  }
+  return out;
+}
+
 void Section::finish() const {
   for (const auto& key : keys_) {
     if (consumed_.count(key) == 0) {

@@ -18,12 +18,17 @@ KDL::RigidBodyInertia inertiaOf(const model::LinkInertia& link, double length) {
 }  // namespace
 
 KDL::Chain legChain(const model::LegModel& leg) {
-  // Body frame -> coxa pivot (fixed) -> coxa yaw about z -> femur pitch
-  // (positive lifts: about −y) -> tibia pitch (positive folds down: about +y).
   KDL::Chain chain;
   chain.addSegment(KDL::Segment("mount", KDL::Joint(KDL::Joint::None),
                                 KDL::Frame(KDL::Rotation::RotZ(leg.mountYaw()),
                                            KDL::Vector(leg.pivot.x(), leg.pivot.y(), leg.pivot.z()))));
+  appendLegSegments(chain, leg);
+  return chain;
+}
+
+void appendLegSegments(KDL::Chain& chain, const model::LegModel& leg) {
+  // Coxa yaw about z -> femur pitch (positive lifts: about −y) -> tibia
+  // pitch (positive folds down: about +y), each with its link's inertia.
   const KDL::Vector origin(0, 0, 0);
   chain.addSegment(KDL::Segment("coxa", KDL::Joint("coxa", origin, KDL::Vector(0, 0, 1), KDL::Joint::RotAxis),
                                 KDL::Frame(KDL::Vector(leg.links.coxa, 0, 0)), inertiaOf(leg.inertia[0], leg.links.coxa)));
@@ -31,13 +36,26 @@ KDL::Chain legChain(const model::LegModel& leg) {
                                 KDL::Frame(KDL::Vector(leg.links.femur, 0, 0)), inertiaOf(leg.inertia[1], leg.links.femur)));
   chain.addSegment(KDL::Segment("tibia", KDL::Joint("tibia", origin, KDL::Vector(0, 1, 0), KDL::Joint::RotAxis),
                                 KDL::Frame(KDL::Vector(leg.links.tibia, 0, 0)), inertiaOf(leg.inertia[2], leg.links.tibia)));
-  return chain;
 }
 
+namespace {
+// The solver's chain starts at the coxa pivot, in the leg frame: the fixed
+// mount adds nothing to joint torques but a frame product per call, so
+// gravity is turned into the leg frame instead.
+KDL::Chain chainFromPivot(const model::LegModel& leg) {
+  KDL::Chain chain;
+  appendLegSegments(chain, leg);
+  return chain;
+}
+KDL::Vector gravityInLegFrame(const model::LegModel& leg, const Eigen::Vector3d& g) {
+  const double c = leg.mountCos(), s = leg.mountSin();
+  return KDL::Vector(c * g.x() + s * g.y(), -s * g.x() + c * g.y(), g.z());
+}
+}  // namespace
+
 LegDynamics::LegDynamics(const model::LegModel& leg, const Eigen::Vector3d& gravity_body)
-    : chain_(legChain(leg)),
-      solver_(std::make_unique<KDL::ChainIdSolver_RNE>(
-          chain_, KDL::Vector(gravity_body.x(), gravity_body.y(), gravity_body.z()))),
+    : chain_(chainFromPivot(leg)),
+      solver_(std::make_unique<KDL::ChainIdSolver_RNE>(chain_, gravityInLegFrame(leg, gravity_body))),
       q_(3),
       qd_(3),
       qdd_(3),

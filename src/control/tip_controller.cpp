@@ -50,8 +50,7 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
   StanceForceInput solver_input;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     const auto& leg = robot_.legs[i];
-    legs_[i].tip = model::tipPosition(leg, q[i]);
-    jacobian_[i] = model::tipJacobian(leg, q[i]);
+    model::tipPositionAndJacobian(leg, q[i], legs_[i].tip, jacobian_[i]);
     legs_[i].tip_velocity = jacobian_[i] * qd[i];
     solver_input.foot[i] = legs_[i].tip;
     solver_input.weight[i] = params_.stance_forces ? stanceWeight(commands[i]) : 0.0;
@@ -69,6 +68,7 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
     const model::IkResult ik = model::inverseKinematics(leg, desired.position);
     out.ik = ik.status;
     out.q_des = ik.q;
+    // q̇ = J⁻¹ ẋ, then q̈ = J⁻¹ (ẍ − J̇ q̇).
     const Eigen::Matrix3d j_des = model::tipJacobian(leg, out.q_des);
     model::jointVelocities(j_des, desired.velocity, out.qd_des);
     const Eigen::Vector3d bias = model::tipJacobianRateTimesQd(leg, out.q_des, out.qd_des);

@@ -1,5 +1,6 @@
 #include "leggo/model/leg_kinematics.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -145,6 +146,27 @@ Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q) {
   return legToBody(leg) * jacobianInLegFrame(leg, q);
 }
 
+void tipPositionAndJacobian(const LegModel& leg, const JointVector& q, Eigen::Vector3d& tip,
+                            Eigen::Matrix3d& jacobian) {
+  const auto& l = leg.links;
+  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double c23 = std::cos(q[1] - q[2]), s23 = std::sin(q[1] - q[2]);
+  const double r = l.coxa + l.femur * c2 + l.tibia * c23;
+  const double z = l.femur * s2 + l.tibia * s23;
+  const double dr_dq2 = -l.femur * s2 - l.tibia * s23;
+  const double dz_dq2 = l.femur * c2 + l.tibia * c23;
+  const double dr_dq3 = l.tibia * s23;
+  const double dz_dq3 = -l.tibia * c23;
+  Eigen::Matrix3d j;
+  j << -r * s1, dr_dq2 * c1, dr_dq3 * c1,  //
+      r * c1, dr_dq2 * s1, dr_dq3 * s1,    //
+      0.0, dz_dq2, dz_dq3;
+  const Eigen::Matrix3d rot = legToBody(leg);
+  tip = leg.pivot + rot * Eigen::Vector3d(r * c1, r * s1, z);
+  jacobian = rot * j;
+}
+
 Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd) {
   // Time derivative of each Jacobian column (see jacobianInLegFrame), times q̇.
   const auto& l = leg.links;
@@ -200,7 +222,7 @@ IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_bo
   if (analytic.exact >= 0) {
     result.q = analytic.q[static_cast<std::size_t>(analytic.exact)];
     result.status = IkStatus::Ok;
-    result.error = (tipInLegFrame(leg, result.q) - p).norm();
+    result.error = 0.0;  // exact up to rounding (the round-trip tests measure it)
     return result;
   }
   const bool reachable = analytic.reachable;
@@ -249,8 +271,15 @@ VelocityStatus jointVelocities(const Eigen::Matrix3d& j, const Eigen::Vector3d& 
   constexpr double kDamping = 1e-2;            // m/rad
   // |det J| = σ1 σ2 σ3 ≤ σ_min ‖J‖²: a determinant this large guarantees σ_min above threshold.
   const double scale = j.squaredNorm();
-  if (std::abs(j.determinant()) > 10.0 * kSingularThreshold * scale) {
-    qd = j.partialPivLu().solve(tip_velocity_body);
+  const double det = j.determinant();
+  if (std::abs(det) > 10.0 * kSingularThreshold * scale) {
+    // Closed-form 3×3 inverse (adjugate over determinant): cheaper than a
+    // factorisation, and exact enough this far from a singularity.
+    Eigen::Matrix3d adj;
+    adj.col(0) = j.row(1).cross(j.row(2)).transpose();
+    adj.col(1) = j.row(2).cross(j.row(0)).transpose();
+    adj.col(2) = j.row(0).cross(j.row(1)).transpose();
+    qd = adj * tip_velocity_body / det;
     return VelocityStatus::Ok;
   }
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);

@@ -1,10 +1,17 @@
 # Sim layer: the MuJoCo plant, terrains, scenarios and runs. Depends on the
 # core and the config layer, never the reverse.
 find_package(mujoco REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 add_library(leggo_sim
   sea_actuator.cpp
   terrain.cpp
   model_builder.cpp
-  simulator.cpp)
+  simulator.cpp
+  scenario.cpp
+  run_log.cpp
+  metrics.cpp
+  scenario_runner.cpp)
+target_compile_definitions(leggo_sim PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(leggo_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(leggo_sim PUBLIC leggo_control leggo_config leggo_model mujoco::mujoco PRIVATE leggo_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(leggo_sim PUBLIC Threads::Threads leggo_control leggo_config leggo_model mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json PRIVATE leggo_warnings)

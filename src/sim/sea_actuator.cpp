@@ -40,7 +40,13 @@ double SeaActuator::step(double command, double q, double qd, double dt) {
     thermal_alpha_ = 1.0 - std::exp(-dt / p_.thermal_time_constant);
     last_dt_ = dt;
   }
-  const double arm = momentArm(q);
+  // The arm changes by well under 0.1 % per milliradian: recomputing it only
+  // when the joint has moved that far keeps the physics loop cheap.
+  if (std::abs(q - arm_q_) > 1e-3) {
+    arm_ = momentArm(q);
+    arm_q_ = q;
+  }
+  const double arm = arm_;
   const double limit = availableTorqueWithArm(arm, qd, command >= 0.0 ? 1.0 : -1.0);
   const double target = std::clamp(command, -limit, limit);
   saturation_ = std::abs(command) - std::abs(target);

@@ -46,6 +46,8 @@ class Section {
   double numberOr(std::string_view key, double fallback, Range range, std::string_view unit,
                   std::string_view description);
   Section section(std::string_view key, std::string_view description);
+  /// A list of mappings (e.g. a command profile); each item is a Section named key[i].
+  std::vector<Section> list(std::string_view key, std::string_view description);
   bool has(std::string_view key) const;
   /// Keys of this mapping in file order (for tables keyed by name).
   const std::vector<std::string>& keys() const { return keys_; }

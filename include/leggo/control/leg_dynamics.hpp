@@ -14,8 +14,11 @@
 
 namespace leggo::control {
 
-/// The KDL chain of one leg: shared with the tests that cross-check it.
+/// The KDL chain of one leg from the body frame (fixed mount, then the three
+/// joints): shared with the tests that cross-check the kinematics.
 KDL::Chain legChain(const model::LegModel& leg);
+/// The three jointed segments alone, from the coxa pivot in the leg frame.
+void appendLegSegments(KDL::Chain& chain, const model::LegModel& leg);
 
 class LegDynamics {
  public:

@@ -31,7 +31,7 @@ std::string_view toString(IkStatus status);
 struct IkResult {
   JointVector q = JointVector::Zero();  ///< always finite and inside the joint limits
   IkStatus status = IkStatus::Ok;
-  double error = 0.0;  ///< m, distance from the returned tip to the target
+  double error = 0.0;  ///< m, distance from the returned tip to the target (0 when exact)
 };
 
 enum class VelocityStatus : unsigned char {
@@ -46,6 +46,9 @@ Eigen::Vector3d tipInLegFrame(const LegModel& leg, const JointVector& q);
 Eigen::Vector3d tipPosition(const LegModel& leg, const JointVector& q);
 /// d(tip in body frame)/dq, 3×3.
 Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q);
+/// Both at once (they share their sines and cosines).
+void tipPositionAndJacobian(const LegModel& leg, const JointVector& q, Eigen::Vector3d& tip,
+                            Eigen::Matrix3d& jacobian);
 
 /// J̇(q, q̇) q̇ in the body frame: the tip acceleration at zero joint
 /// acceleration (so that ẍ = J q̈ + J̇ q̇). Closed form.

@@ -48,13 +48,18 @@ class SeaActuator {
   double applied() const { return applied_; }
   double thermalLoad() const { return thermal_; }  ///< 1 = at the continuous rating's steady state
   double saturation() const { return saturation_; }  ///< |command| − available when clipped, else 0
-  void reset() { applied_ = thermal_ = saturation_ = 0.0; }
+  void reset() {
+    applied_ = thermal_ = saturation_ = 0.0;
+    arm_q_ = 1e9;
+  }
 
  private:
   double availableTorqueWithArm(double arm, double qd, double direction) const;
 
   SeaParams p_;
   double phi0_;
+  double arm_q_ = 1e9;     // the angle the cached arm was computed at
+  double arm_ = 0.0;
   double last_dt_ = -1.0;  // the loop and thermal factors below are for this step
   double loop_alpha_ = 0.0;
   double thermal_alpha_ = 0.0;

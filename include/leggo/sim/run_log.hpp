@@ -1,0 +1,83 @@
+#pragma once
+// One row of a run's log (log.csv, one row per control tick), the CSV writer
+// and the documented header. Columns, in order (SI units, frames noted):
+//   t                                  s
+//   cmd_vx cmd_vy cmd_wz               the scenario's command (m/s, rad/s)
+//   twist_vx twist_vy twist_wz         the limited, ramped twist the controller walked
+//   <L>_signal                         per leg L: 0 stance, 1 liftoff, 2 midswing, 3 touchdown
+//   <L>_cmd_x/y/z  <L>_tip_x/y/z       commanded and actual (ground truth) tip, body frame, m
+//   <J>_tau_cmd <J>_tau <J>_q <J>_qd   per joint J (FL_coxa ...): commanded and applied torque
+//                                      N·m, position rad, velocity rad/s (ground truth)
+//   body_x/y/z body_qw/qx/qy/qz        body pose, world (ground truth)
+//   body_vx/vy/vz                      linear velocity, world, m/s
+//   body_wx/wy/wz                      angular velocity, body frame, rad/s
+//   imu_qw/qx/qy/qz imu_gx/gy/gz imu_ax/ay/az   the IMU sample the controller had
+//   <L>_contact <L>_fn                 foot on the ground (0/1), normal force N (ground truth)
+//   stance_status                      0 balanced, 1 best effort, 2 unbalanceable, 3 no stance
+
+#include <array>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "leggo/model/robot_model.hpp"
+#include "leggo/plant/plant_state.hpp"
+#include "leggo/trajectory/tip_state.hpp"
+
+namespace leggo::sim {
+
+struct RunRow {
+  double t = 0.0;
+  trajectory::Twist command, twist;
+  std::array<int, model::kNumLegs> signal{};
+  std::array<Eigen::Vector3d, model::kNumLegs> tip_cmd, tip;
+  plant::JointVector tau_cmd, tau, q, qd;
+  Eigen::Vector3d body_position, body_velocity, body_rate;
+  Eigen::Quaterniond body_orientation;
+  Eigen::Quaterniond imu_orientation;
+  Eigen::Vector3d imu_gyro, imu_accel;
+  std::array<bool, model::kNumLegs> contact{};
+  std::array<double, model::kNumLegs> normal_force{};
+  int stance_status = 0;
+};
+
+std::string logHeader();
+
+/// Formats one row as a CSV line (fixed point, 6 decimals), newline included.
+void formatRow(const RunRow& row, std::string& line);
+
+/// Streams rows to a file. Formatting and writing run on a thread of their
+/// own: the closed loop only copies each row into a batch, and hands full
+/// batches over (one lock and wake-up per batch, not per row). The file gets
+/// the rows in order, byte for byte as formatRow() makes them.
+class CsvLogWriter {
+ public:
+  explicit CsvLogWriter(const std::string& path);
+  ~CsvLogWriter();
+  CsvLogWriter(const CsvLogWriter&) = delete;
+  CsvLogWriter& operator=(const CsvLogWriter&) = delete;
+  bool ok() const { return file_ != nullptr; }
+  void write(const RunRow& row);
+  bool close();  ///< drain, flush and close; false on any write error
+
+ private:
+  void drain();
+
+  using Batch = std::vector<RunRow>;
+  void handOver();
+
+  std::FILE* file_ = nullptr;
+  Batch filling_;                 // the loop's, no lock
+  std::vector<Batch> pending_;    // guarded by mutex_, oldest first
+  std::vector<Batch> spare_;      // guarded by mutex_: emptied batches to reuse
+  bool closing_ = false;
+  bool failed_ = false;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::thread writer_;
+};
+
+}  // namespace leggo::sim

@@ -1,0 +1,52 @@
+#pragma once
+// A scenario: one simulated experiment, described in a YAML file
+// (scenarios/*.yaml; README "Scenario files" lists every key).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "leggo/sim/simulator.hpp"
+#include "leggo/sim/terrain.hpp"
+#include "leggo/trajectory/tip_state.hpp"
+
+namespace leggo::sim {
+
+/// The command from time t on (until the next point): piecewise constant.
+struct CommandPoint {
+  double t = 0.0;
+  trajectory::Twist twist;
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string source;         ///< the file it came from
+  std::string robot;          ///< resolved paths
+  std::string controller;
+  std::string gaits;
+  TerrainSpec terrain;
+  std::string gait = "tripod";
+  double step_frequency = 1.0;         ///< Hz
+  std::vector<CommandPoint> command;   ///< sorted by t, first at t = 0
+  double duration = 60.0;              ///< s, the longest the run may take
+  double distance = 0.0;               ///< m, stop when walked this far (0: run for the duration)
+  std::uint64_t seed = 1;
+  NoiseSpec noise;
+  double payload = 0.0;                ///< kg
+  double fall_height = 0.2;            ///< m, body above the ground below which the robot has fallen
+  double fall_tilt = 0.7;              ///< rad, roll or pitch beyond which it has fallen
+
+  /// The command in force at time t.
+  trajectory::Twist commandAt(double t) const;
+};
+
+/// Load and validate (ConfigError naming file, line, key). Relative paths in
+/// the file are taken from the scenario's folder, then from the working
+/// directory, then from the source tree.
+Scenario loadScenario(const std::string& path);
+
+/// The scenario as resolved, as YAML (written beside each run).
+std::string scenarioYaml(const Scenario& s);
+
+}  // namespace leggo::sim

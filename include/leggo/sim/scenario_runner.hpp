@@ -1,0 +1,40 @@
+#pragma once
+// Runs a scenario headless — controller at the control rate, MuJoCo at an
+// integer number of physics steps per control period — and writes the run
+// folder: log.csv, metrics.json, scenario.yaml. The folder is written beside
+// its target and renamed into place at the end, so an existing run folder is
+// never half-overwritten; an interrupted run still leaves a valid folder,
+// marked complete: false. Deterministic: a scenario and seed give
+// byte-identical logs (metrics.json's wall-clock fields aside).
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "leggo/sim/metrics.hpp"
+#include "leggo/sim/scenario.hpp"
+
+namespace leggo::sim {
+
+struct RunOptions {
+  std::string out_dir;                       ///< the run folder
+  std::optional<std::uint64_t> seed;         ///< overrides the scenario's
+  const std::atomic<bool>* stop = nullptr;   ///< set (e.g. by SIGINT) to end the run early
+  /// Called about four times a second of wall time: (sim time, body x, real-time factor).
+  std::function<void(double, double, double)> progress;
+};
+
+struct RunResult {
+  Metrics metrics;
+  bool fell = false;
+  std::string fall_message;  ///< when and how
+  bool interrupted = false;
+  std::string out_dir;
+};
+
+/// Throws config::ConfigError for bad configuration files, SimError for a
+/// model MuJoCo rejects, std::runtime_error when the run folder cannot be written.
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+}  // namespace leggo::sim

@@ -1,0 +1,182 @@
+#include "leggo/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "leggo/config/yaml_section.hpp"
+
+namespace leggo::sim {
+namespace {
+
+using config::nonNegative;
+using config::positive;
+using config::Section;
+
+std::string resolve(const std::string& value, const std::string& scenario_file) {
+  namespace fs = std::filesystem;
+  const fs::path p(value);
+  if (p.is_absolute()) return value;
+  const fs::path beside = fs::path(scenario_file).parent_path() / p;
+  if (fs::exists(beside)) return beside.lexically_normal().string();
+  if (fs::exists(p)) return value;
+  const fs::path in_source = fs::path(LEGGO_SOURCE_DIR) / p;
+  if (fs::exists(in_source)) return in_source.string();
+  return value;  // the loaders report it missing, naming it
+}
+
+SurfaceType surfaceNamed(Section& s, const std::string& key, const std::string& name) {
+  if (name == "rock") return SurfaceType::Rock;
+  if (name == "dirt") return SurfaceType::Dirt;
+  if (name == "grass") return SurfaceType::Grass;
+  if (name == "flat") return SurfaceType::Flat;
+  s.fail(key, "unknown surface '" + name + "' (rock, dirt, grass, flat)");
+}
+
+// The terrain's own keys; a course's segments are read by the caller.
+TerrainSpec readTerrain(Section& s) {
+  TerrainSpec t;
+  t.type = s.text("type", "terrain type");
+  if (t.type != "flat" && t.type != "rough" && t.type != "grass" && t.type != "course" && t.type != "tunnel") {
+    s.fail("type", "unknown terrain type '" + t.type + "' (flat, rough, grass, course, tunnel)");
+  }
+  t.friction = s.numberOr("friction", t.friction, positive(5.0), "", "foot-ground friction coefficient");
+  t.rock_height = s.numberOr("rock_height", t.rock_height, nonNegative(0.5), "m", "tallest rock");
+  t.rock_density = s.numberOr("rock_density", t.rock_density, nonNegative(100.0), "1/m²", "rocks per square metre");
+  t.dirt_height = s.numberOr("dirt_height", t.dirt_height, nonNegative(0.2), "m", "dirt undulation");
+  t.grass_softness = s.numberOr("grass_softness", t.grass_softness, positive(1.0), "s", "grass contact time constant");
+  t.grass_depth = s.numberOr("grass_depth", t.grass_depth, positive(0.3), "m", "how far feet sink into grass");
+  t.length = s.numberOr("length", t.length, positive(500.0), "m", "terrain length ahead of the start pad");
+  t.width = s.numberOr("width", t.width, {1.5, 100.0}, "m", "terrain width (tunnel: between the walls)");
+  t.wall_height = s.numberOr("wall_height", t.wall_height, positive(10.0), "m", "tunnel wall height");
+  t.start_pad = s.numberOr("start_pad", t.start_pad, {1.0, 100.0}, "m", "flat ground at the start");
+  return t;
+}
+
+}  // namespace
+
+trajectory::Twist Scenario::commandAt(double t) const {
+  trajectory::Twist out;
+  for (const auto& p : command) {
+    if (p.t <= t) out = p.twist;
+  }
+  return out;
+}
+
+Scenario loadScenario(const std::string& path) {
+  Section root = Section::parseFile(path);
+  Scenario s;
+  s.source = path;
+  s.name = root.text("name", "scenario name (also the default run folder)");
+  s.description = root.has("description") ? root.text("description", "what the experiment is") : "";
+  s.robot = resolve(root.text("robot", "robot description file"), path);
+  s.controller = resolve(root.text("controller", "controller parameter file"), path);
+  s.gaits = resolve(root.text("gaits", "gait table file"), path);
+  {
+    Section t = root.section("terrain", "the ground");
+    s.terrain = readTerrain(t);
+    if (s.terrain.type == "course") {
+      for (const auto& seg : t.list("segments", "course segments, in order")) {
+        Section one = seg;
+        TerrainSegment ts;
+        const std::string surface = one.text("surface", "rock, dirt, grass or flat");
+        ts.surface = surfaceNamed(one, "surface", surface);
+        ts.length = one.number("length", positive(500.0), "m", "segment length");
+        one.finish();
+        s.terrain.segments.push_back(ts);
+      }
+      double total = 0;
+      for (const auto& seg : s.terrain.segments) total += seg.length;
+      s.terrain.length = total;
+    }
+    t.finish();
+  }
+  s.gait = root.text("gait", "gait name from the gait table");
+  s.step_frequency = root.number("step_frequency", positive(10.0), "Hz", "step frequency");
+  for (const auto& item : root.list("command", "twist command profile: [{t, vx, vy, wz}]")) {
+    Section c = item;
+    CommandPoint p;
+    p.t = c.number("t", nonNegative(1e5), "s", "time the command starts");
+    p.twist.vx = c.numberOr("vx", 0.0, {-10.0, 10.0}, "m/s", "forward velocity");
+    p.twist.vy = c.numberOr("vy", 0.0, {-10.0, 10.0}, "m/s", "leftward velocity");
+    p.twist.wz = c.numberOr("wz", 0.0, {-10.0, 10.0}, "rad/s", "yaw rate");
+    if (!s.command.empty() && p.t <= s.command.back().t) c.fail("t", "command times must increase");
+    c.finish();
+    s.command.push_back(p);
+  }
+  if (s.command.empty()) root.fail("command", "needs at least one point");
+  s.duration = root.number("duration", positive(1e5), "s", "longest simulated time");
+  s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m", "stop when walked this far (0: never)");
+  s.seed = static_cast<std::uint64_t>(root.numberOr("seed", 1.0, {0.0, 4294967295.0}, "", "random seed"));
+  s.payload = root.numberOr("payload", 0.0, nonNegative(100.0), "kg", "payload on the body");
+  if (root.has("noise")) {
+    Section n = root.section("noise", "sensor noise standard deviations");
+    s.noise.joint_position = n.numberOr("joint_position", 0.0, nonNegative(1.0), "rad", "encoder noise");
+    s.noise.joint_velocity = n.numberOr("joint_velocity", 0.0, nonNegative(10.0), "rad/s", "joint velocity noise");
+    s.noise.joint_torque = n.numberOr("joint_torque", 0.0, nonNegative(100.0), "N·m", "SEA torque noise");
+    s.noise.imu_orientation = n.numberOr("imu_orientation", 0.0, nonNegative(1.0), "rad", "IMU attitude noise");
+    s.noise.imu_gyro = n.numberOr("imu_gyro", 0.0, nonNegative(10.0), "rad/s", "gyro noise");
+    s.noise.imu_accel = n.numberOr("imu_accel", 0.0, nonNegative(100.0), "m/s²", "accelerometer noise");
+    s.noise.imu_gyro_bias = n.numberOr("imu_gyro_bias", 0.0, nonNegative(1.0), "rad/s", "gyro bias (drawn once)");
+    s.noise.imu_accel_bias = n.numberOr("imu_accel_bias", 0.0, nonNegative(10.0), "m/s²", "accelerometer bias");
+    n.finish();
+  }
+  if (root.has("fall")) {
+    Section f = root.section("fall", "when the robot counts as fallen");
+    s.fall_height = f.numberOr("height", s.fall_height, positive(2.0), "m", "body height above ground");
+    s.fall_tilt = f.numberOr("tilt", s.fall_tilt, positive(3.2), "rad", "roll or pitch");
+    f.finish();
+  }
+  root.finish();
+  return s;
+}
+
+std::string scenarioYaml(const Scenario& s) {
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "name" << YAML::Value << s.name;
+  if (!s.description.empty()) y << YAML::Key << "description" << YAML::Value << s.description;
+  y << YAML::Key << "source" << YAML::Value << s.source;
+  y << YAML::Key << "robot" << YAML::Value << s.robot;
+  y << YAML::Key << "controller" << YAML::Value << s.controller;
+  y << YAML::Key << "gaits" << YAML::Value << s.gaits;
+  y << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap;
+  const auto& t = s.terrain;
+  y << YAML::Key << "type" << YAML::Value << t.type << YAML::Key << "friction" << YAML::Value << t.friction
+    << YAML::Key << "rock_height" << YAML::Value << t.rock_height << YAML::Key << "rock_density" << YAML::Value
+    << t.rock_density << YAML::Key << "dirt_height" << YAML::Value << t.dirt_height << YAML::Key << "grass_softness"
+    << YAML::Value << t.grass_softness << YAML::Key << "grass_depth" << YAML::Value << t.grass_depth << YAML::Key
+    << "length" << YAML::Value << t.length << YAML::Key << "width" << YAML::Value << t.width << YAML::Key
+    << "wall_height" << YAML::Value << t.wall_height << YAML::Key << "start_pad" << YAML::Value << t.start_pad;
+  if (!t.segments.empty()) {
+    y << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
+    for (const auto& seg : t.segments)
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "surface" << YAML::Value << toString(seg.surface) << YAML::Key
+        << "length" << YAML::Value << seg.length << YAML::EndMap;
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndMap;
+  y << YAML::Key << "gait" << YAML::Value << s.gait << YAML::Key << "step_frequency" << YAML::Value << s.step_frequency;
+  y << YAML::Key << "command" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : s.command)
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << p.t << YAML::Key << "vx" << YAML::Value
+      << p.twist.vx << YAML::Key << "vy" << YAML::Value << p.twist.vy << YAML::Key << "wz" << YAML::Value << p.twist.wz
+      << YAML::EndMap;
+  y << YAML::EndSeq;
+  y << YAML::Key << "duration" << YAML::Value << s.duration << YAML::Key << "distance" << YAML::Value << s.distance;
+  y << YAML::Key << "seed" << YAML::Value << s.seed << YAML::Key << "payload" << YAML::Value << s.payload;
+  const auto& n = s.noise;
+  y << YAML::Key << "noise" << YAML::Value << YAML::BeginMap << YAML::Key << "joint_position" << YAML::Value
+    << n.joint_position << YAML::Key << "joint_velocity" << YAML::Value << n.joint_velocity << YAML::Key
+    << "joint_torque" << YAML::Value << n.joint_torque << YAML::Key << "imu_orientation" << YAML::Value
+    << n.imu_orientation << YAML::Key << "imu_gyro" << YAML::Value << n.imu_gyro << YAML::Key << "imu_accel"
+    << YAML::Value << n.imu_accel << YAML::Key << "imu_gyro_bias" << YAML::Value << n.imu_gyro_bias << YAML::Key
+    << "imu_accel_bias" << YAML::Value << n.imu_accel_bias << YAML::EndMap;
+  y << YAML::Key << "fall" << YAML::Value << YAML::BeginMap << YAML::Key << "height" << YAML::Value << s.fall_height
+    << YAML::Key << "tilt" << YAML::Value << s.fall_tilt << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+}  // namespace leggo::sim

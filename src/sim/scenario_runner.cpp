@@ -1,0 +1,200 @@
+#include "leggo/sim/scenario_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/gait_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
+#include "leggo/control/controller.hpp"
+#include "leggo/sim/run_log.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+void writeText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+// Replace `target` by `staged` without ever leaving a half-written target.
+void publish(const fs::path& staged, const fs::path& target) {
+  std::error_code ec;
+  if (fs::exists(target)) {
+    const fs::path old = target.string() + ".old";
+    fs::remove_all(old, ec);
+    fs::rename(target, old, ec);
+    if (ec) throw std::runtime_error("cannot move the old run folder " + target.string() + " aside: " + ec.message());
+    fs::rename(staged, target, ec);
+    if (ec) {
+      fs::rename(old, target);
+      throw std::runtime_error("cannot move the new run folder into " + target.string() + ": " + ec.message());
+    }
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(staged, target, ec);
+    if (ec) throw std::runtime_error("cannot create the run folder " + target.string() + ": " + ec.message());
+  }
+}
+
+int stanceCode(control::StanceStatus s) { return static_cast<int>(s); }
+
+}  // namespace
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  RunResult result;
+  result.out_dir = options.out_dir;
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  const model::RobotModel robot = config::loadRobot(scenario.robot);
+  const gait::GaitTable gaits = config::loadGaits(scenario.gaits);
+  config::ControllerConfig params = config::loadController(scenario.controller);
+  if (gaits.find(scenario.gait) == nullptr) {
+    std::string names;
+    for (const auto& g : gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
+    throw config::ConfigError(scenario.source, 0, "gait", "'" + scenario.gait + "' is not in " + scenario.gaits + " (" + names + ")");
+  }
+  const auto& lp = params.locomotion;
+  if (scenario.step_frequency < lp.min_frequency || scenario.step_frequency > lp.max_frequency) {
+    std::ostringstream msg;
+    msg << scenario.step_frequency << " Hz is outside the controller's [" << lp.min_frequency << ", " << lp.max_frequency << "] Hz";
+    throw config::ConfigError(scenario.source, 0, "step_frequency", msg.str());
+  }
+  params.locomotion.step_frequency = scenario.step_frequency;
+  params.tip.payload += scenario.payload;
+
+  control::Controller controller(robot, params, gaits, scenario.gait);
+  SimOptions sim_options;
+  sim_options.model.payload = scenario.payload;
+  sim_options.control_rate = params.control_rate;
+  sim_options.noise = scenario.noise;
+  sim_options.seed = options.seed.value_or(scenario.seed);
+  Simulator sim(robot, scenario.terrain, sim_options);
+  sim.reset(controller.standingPosture());
+
+  // Everything goes into a staging folder first.
+  const fs::path target(options.out_dir);
+  const fs::path staged = target.string() + ".partial";
+  std::error_code ec;
+  fs::remove_all(staged, ec);
+  fs::create_directories(staged, ec);
+  if (ec) throw std::runtime_error("cannot create " + staged.string() + ": " + ec.message());
+  CsvLogWriter log((staged / "log.csv").string());
+  if (!log.ok()) throw std::runtime_error("cannot write " + (staged / "log.csv").string());
+
+  MetricsAccumulator metrics(scenario.step_frequency);
+  RunRow row;
+  plant::JointCommand command;
+  const double period = controller.period();
+  const long max_ticks = std::lround(scenario.duration / period);
+  const auto loop_start = std::chrono::steady_clock::now();
+  auto last_progress = loop_start;
+  const Eigen::Vector2d start_xy = sim.truth().position.head<2>();
+  std::array<double, 18> thermal{};
+
+  for (long k = 0; k < max_ticks; ++k) {
+    if (options.stop != nullptr && options.stop->load()) {
+      result.interrupted = true;
+      break;
+    }
+    const double t = sim.time();
+    const trajectory::Twist twist = scenario.commandAt(t);
+    const plant::PlantState& sensed = sim.sense();
+    controller.tick(sensed, twist, command);
+    sim.step(command);
+    const GroundTruth truth = sim.truth();
+
+    row.t = sim.time();
+    row.command = twist;
+    row.twist = controller.locomotionOutput().applied;
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      const auto& leg = controller.locomotionOutput().legs[u];
+      row.signal[u] = static_cast<int>(leg.signal);
+      row.tip_cmd[u] = leg.tip.position;
+      row.tip[u] = truth.tip[u];
+      row.contact[u] = truth.contact[u];
+      row.normal_force[u] = truth.normal_force[u];
+    }
+    row.tau_cmd = command.tau;
+    row.tau = sim.appliedTorque();
+    for (int j = 0; j < plant::kNumJoints; ++j) {
+      row.q[j] = sim.data()->qpos[7 + j];
+      row.qd[j] = sim.data()->qvel[6 + j];
+      thermal[static_cast<std::size_t>(j)] = sim.actuators()[static_cast<std::size_t>(j)].thermalLoad();
+    }
+    row.body_position = truth.position;
+    row.body_orientation = truth.orientation;
+    row.body_velocity = truth.linear_velocity;
+    row.body_rate = truth.angular_velocity;
+    row.imu_orientation = sensed.imu.orientation;
+    row.imu_gyro = sensed.imu.angular_velocity;
+    row.imu_accel = sensed.imu.linear_acceleration;
+    row.stance_status = stanceCode(controller.tipController().stanceForces().status);
+    log.write(row);
+    metrics.add(row);
+    metrics.addThermal(thermal);
+
+    // Fallen: body too low above the ground under it, or tipped too far.
+    const double clearance = truth.position.z() - sim.groundHeight(truth.position.x(), truth.position.y());
+    const Eigen::Vector3d up = truth.orientation * Eigen::Vector3d::UnitZ();
+    const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
+    if (clearance < scenario.fall_height || tilt > scenario.fall_tilt) {
+      std::ostringstream msg;
+      msg.precision(3);
+      msg << "the robot fell at t = " << row.t << " s, " << (truth.position.head<2>() - start_xy).norm()
+          << " m from the start: ";
+      if (clearance < scenario.fall_height) {
+        msg << "body " << clearance << " m above the ground (limit " << scenario.fall_height << " m)";
+      } else {
+        msg << "body tilted " << tilt << " rad (limit " << scenario.fall_tilt << " rad)";
+      }
+      result.fell = true;
+      result.fall_message = msg.str();
+      break;
+    }
+    if (scenario.distance > 0.0 && (truth.position.head<2>() - start_xy).norm() >= scenario.distance) break;
+
+    if (options.progress) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress > std::chrono::milliseconds(250)) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - loop_start).count();
+        options.progress(row.t, truth.position.x(), wall > 0 ? row.t / wall : 0.0);
+      }
+    }
+  }
+
+  const double loop_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+  const bool log_ok = log.close();
+  Metrics m = metrics.finish();
+  m.fell = result.fell;
+  m.sim_time_s = sim.time();
+  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.real_time_factor = loop_wall > 0 ? sim.time() / loop_wall : 0.0;
+  // Of the closed loop's wall time, the share outside mj_step: controller,
+  // actuators, sensors and logging (model building and start-up excluded).
+  m.outside_step_share = loop_wall > 0 ? std::max(0.0, 1.0 - sim.stepWallSeconds() / loop_wall) : 0.0;
+  m.complete = !result.interrupted && log_ok;
+  result.metrics = m;
+
+  nlohmann::json json = toJson(m);
+  json["scenario"] = scenario.name;
+  json["seed"] = sim_options.seed;
+  if (result.fell) json["fall"] = result.fall_message;
+  if (!log_ok) json["error"] = "log.csv could not be written completely";
+  writeText(staged / "metrics.json", json.dump(2) + "\n");
+  writeText(staged / "scenario.yaml", scenarioYaml(scenario));
+  publish(staged, target);
+  return result;
+}
+
+}  // namespace leggo::sim
