@@ -33,6 +33,12 @@ leggo_test(test_stance_force_solver control/test_stance_force_solver.cpp)
 leggo_test(test_tip_controller control/test_tip_controller.cpp)
 leggo_test(test_leg_dynamics_mujoco control/test_leg_dynamics_mujoco.cpp)
 target_link_libraries(test_leg_dynamics_mujoco PRIVATE mujoco::mujoco)
+leggo_test(test_sim_model sim/test_sim_model.cpp)
+leggo_test(test_sea_actuator sim/test_sea_actuator.cpp)
+leggo_test(test_scenario_run sim/test_scenario_run.cpp)
+foreach(t test_sim_model test_sea_actuator test_scenario_run)
+  target_link_libraries(${t} PRIVATE leggo_sim)
+endforeach()
 
 # The command line: exit codes and output of `leggo model`.
 add_test(NAME cli.model_json COMMAND leggo model --json

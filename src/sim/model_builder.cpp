@@ -122,7 +122,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
 
 std::string buildUrdf(const model::RobotModel& robot) {
   std::ostringstream x;
-  x << std::setprecision(17);
+  x << std::setprecision(15);  // round-trips the description's decimals as written
   auto inertial = [&](const model::LinkInertia& in) {
     x << "    <inertial><origin xyz='";
     vec(x, in.com) << "' rpy='0 0 0'/><mass value='" << in.mass << "'/><inertia ixx='" << in.inertia.x()

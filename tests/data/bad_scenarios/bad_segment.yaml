@@ -1,0 +1,13 @@
+name: bad
+robot: ../../../config/robots/bruce.yaml
+controller: ../../../config/controller.yaml
+gaits: ../../../config/gaits.yaml
+terrain:
+  type: course
+  segments:
+    - {surface: ice, length: 5.0}
+gait: tripod
+step_frequency: 1.0
+command:
+  - {t: 0.0, vx: 0.3}
+duration: 5.0

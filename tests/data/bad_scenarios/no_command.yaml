@@ -1,0 +1,9 @@
+name: bad
+robot: ../../../config/robots/bruce.yaml
+controller: ../../../config/controller.yaml
+gaits: ../../../config/gaits.yaml
+terrain:
+  type: flat
+gait: tripod
+step_frequency: 1.0
+duration: 5.0

@@ -1,0 +1,147 @@
+// Scenario files and runs: validation messages, byte-identical logs for a
+// scenario and seed, the interrupted run's folder, and the log's schema.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "bruce.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/sim/scenario_runner.hpp"
+
+namespace leggo::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("leggo_test_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string readAll(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A short walk: the shipped flat scenario, cut to a few seconds.
+Scenario shortWalk(double seconds) {
+  Scenario s = loadScenario(test::sourcePath("scenarios/flat_tripod.yaml"));
+  s.duration = seconds;
+  s.distance = 0.0;
+  return s;
+}
+
+TEST(ScenarioRun, SameScenarioAndSeedGiveByteIdenticalLogs) {
+  const fs::path dir = scratch("determinism");
+  const Scenario s = shortWalk(2.5);
+  RunOptions a, b;
+  a.out_dir = (dir / "a").string();
+  b.out_dir = (dir / "b").string();
+  runScenario(s, a);
+  runScenario(s, b);
+  const std::string la = readAll(dir / "a" / "log.csv"), lb = readAll(dir / "b" / "log.csv");
+  EXPECT_GT(la.size(), 1000000u);
+  EXPECT_EQ(la, lb);
+  // Another seed draws other sensor noise: another log.
+  RunOptions c = a;
+  c.out_dir = (dir / "c").string();
+  c.seed = 7;
+  runScenario(s, c);
+  EXPECT_NE(readAll(dir / "c" / "log.csv"), la);
+  fs::remove_all(dir);
+}
+
+TEST(ScenarioRun, RunFolderHasLogMetricsAndScenarioAndReplacesAnOldOneWhole) {
+  const fs::path dir = scratch("folder");
+  RunOptions o;
+  o.out_dir = (dir / "run").string();
+  fs::create_directories(o.out_dir);
+  std::ofstream(dir / "run" / "stale.txt") << "from an older run";
+  const RunResult r = runScenario(shortWalk(2.0), o);
+  EXPECT_FALSE(fs::exists(dir / "run" / "stale.txt"));
+  EXPECT_FALSE(fs::exists(dir / "run.partial"));
+  const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
+  for (const char* key : {"distance_m", "commanded_speed_mps", "mean_speed_mps", "lateral_velocity_rms_mps",
+                          "body_height_p2p_m", "tip_tracking_rms_m", "joint_torque_peak_nm", "joint_torque_rms_nm",
+                          "fell", "sim_time_s", "wall_time_s", "real_time_factor", "outside_step_share", "complete"}) {
+    EXPECT_TRUE(metrics.contains(key)) << key;
+  }
+  EXPECT_TRUE(metrics["complete"].get<bool>());
+  EXPECT_FALSE(metrics["fell"].get<bool>());
+  EXPECT_NEAR(metrics["sim_time_s"].get<double>(), 2.0, 1e-6);
+  for (const char* j : {"coxa", "femur", "tibia"}) EXPECT_TRUE(metrics["joint_torque_peak_nm"].contains(j));
+  // The log: the documented header, one row per control tick.
+  std::ifstream log(dir / "run" / "log.csv");
+  std::string header, line;
+  std::getline(log, header);
+  EXPECT_EQ(header, logHeader());
+  int rows = 0;
+  while (std::getline(log, line)) ++rows;
+  EXPECT_EQ(rows, 1600);
+  EXPECT_TRUE(fs::exists(dir / "run" / "scenario.yaml"));
+  EXPECT_FALSE(r.fell);
+  fs::remove_all(dir);
+}
+
+TEST(ScenarioRun, AnInterruptedRunLeavesAValidFolderMarkedIncomplete) {
+  const fs::path dir = scratch("interrupt");
+  std::atomic<bool> stop{true};
+  RunOptions o;
+  o.out_dir = (dir / "run").string();
+  o.stop = &stop;
+  const RunResult r = runScenario(shortWalk(5.0), o);
+  EXPECT_TRUE(r.interrupted);
+  const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
+  EXPECT_FALSE(metrics["complete"].get<bool>());
+  EXPECT_EQ(readAll(dir / "run" / "log.csv").substr(0, 2), "t,");
+  fs::remove_all(dir);
+}
+
+struct BadScenario {
+  const char* file;
+  int line;
+  const char* key;
+};
+
+TEST(ScenarioFiles, InvalidScenariosAreRejectedWithLineAndKey) {
+  const std::vector<BadScenario> cases = {
+      {"unknown_key.yaml", 6, "colour"},
+      {"bad_terrain.yaml", 6, "terrain.type"},
+      {"command_order.yaml", 11, "command[1].t"},
+      {"negative_duration.yaml", 11, "duration"},
+      {"no_command.yaml", 1, "command"},
+      {"bad_segment.yaml", 8, "terrain.segments[0].surface"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.file);
+    const std::string path = std::string(LEGGO_TEST_DATA) + "/bad_scenarios/" + c.file;
+    try {
+      loadScenario(path);
+      ADD_FAILURE() << "accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.line(), c.line) << e.what();
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+}
+
+TEST(ScenarioFiles, ShippedScenariosLoad) {
+  for (const char* name : {"flat_tripod", "qualification_course", "tunnel_amble"}) {
+    const Scenario s = loadScenario(test::sourcePath(std::string("scenarios/") + name + ".yaml"));
+    EXPECT_EQ(s.name, name);
+    EXPECT_FALSE(s.command.empty());
+  }
+  const Scenario course = loadScenario(test::sourcePath("scenarios/qualification_course.yaml"));
+  EXPECT_NEAR(course.terrain.length, 25.0, 1e-12);
+  EXPECT_EQ(course.terrain.segments.size(), 3u);
+}
+
+}  // namespace
+}  // namespace leggo::sim

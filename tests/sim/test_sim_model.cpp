@@ -1,0 +1,112 @@
+// The generated MuJoCo model held against the robot description: masses,
+// joint ranges, and tip positions from MuJoCo's kinematics against leggo's
+// FK; the heightfield as MuJoCo sees it (rays) against the terrain sampler.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "bruce.hpp"
+#include "leggo/model/leg_kinematics.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::sim {
+namespace {
+
+TEST(SimModel, MassesAndJointRangesComeFromTheDescription) {
+  const auto& robot = test::bruce();
+  Simulator sim(robot, TerrainSpec{}, SimOptions{});
+  const mjModel* m = sim.model();
+  double total = 0.0;
+  for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
+  EXPECT_NEAR(total, 50.5, 1e-9);
+  EXPECT_NEAR(total, robot.mass.with_battery, 1e-9);
+  ASSERT_EQ(m->nu, 0);
+  ASSERT_EQ(m->njnt, 1 + 18);
+  for (int i = 0; i < 6; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      const int id = mj_name2id(m, mjOBJ_JOINT, jointName(i, k).c_str());
+      ASSERT_GE(id, 0);
+      EXPECT_EQ(m->jnt_qposadr[id], 7 + 3 * i + k);
+      EXPECT_DOUBLE_EQ(m->jnt_range[2 * id], robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].min);
+      EXPECT_DOUBLE_EQ(m->jnt_range[2 * id + 1], robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].max);
+    }
+  }
+  SimOptions with_payload;
+  with_payload.model.payload = 3.2;
+  Simulator loaded(robot, TerrainSpec{}, with_payload);
+  double total_loaded = 0.0;
+  for (int b = 1; b < loaded.model()->nbody; ++b) total_loaded += loaded.model()->body_mass[b];
+  EXPECT_NEAR(total_loaded, 50.5 + 3.2, 1e-9);
+}
+
+TEST(SimModel, TipsFromMuJoCoKinematicsMatchLeggoFk) {
+  const auto& robot = test::bruce();
+  Simulator sim(robot, TerrainSpec{}, SimOptions{});
+  const mjModel* m = sim.model();
+  mjData* d = sim.data();
+  std::mt19937_64 rng(12);
+  int checked = 0;
+  for (int n = 0; n < 500; ++n) {
+    mj_resetData(m, d);  // body at the origin, level: world = body frame
+    d->qpos[2] = 0.0;
+    std::array<model::JointVector, 6> q;
+    for (int i = 0; i < 6; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const auto& lim = robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)];
+        q[static_cast<std::size_t>(i)][k] = std::uniform_real_distribution<double>(lim.min, lim.max)(rng);
+        d->qpos[7 + 3 * i + k] = q[static_cast<std::size_t>(i)][k];
+      }
+    }
+    mj_kinematics(m, d);
+    const GroundTruth truth = sim.truth();
+    for (int i = 0; i < 6; ++i) {
+      const Eigen::Vector3d fk = model::tipPosition(robot.legs[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(i)]);
+      ASSERT_LT((truth.tip[static_cast<std::size_t>(i)] - fk).norm(), 1e-9);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3000);
+}
+
+TEST(SimModel, HeightfieldSeenByMuJoCoIsTheGeneratedTerrain) {
+  TerrainSpec t;
+  t.type = "rough";
+  t.length = 6.0;
+  t.rock_height = 0.08;
+  t.rock_density = 4.0;
+  Simulator sim(test::bruce(), t, SimOptions{});
+  const Heightfield& hf = sim.heightfield();
+  mj_forward(sim.model(), sim.data());
+  ASSERT_GT(hf.max_height, 0.03);
+  std::mt19937_64 rng(3);
+  int hits = 0;
+  double sum_error = 0.0;
+  for (int n = 0; n < 300; ++n) {
+    const double x = std::uniform_real_distribution<double>(t.start_pad, t.start_pad + t.length)(rng);
+    const double y = std::uniform_real_distribution<double>(-1.5, 1.5)(rng);
+    const mjtNum from[3] = {x, y, 1.0}, down[3] = {0, 0, -1};
+    int geom = -1;
+    const mjtNum dist = mj_ray(sim.model(), sim.data(), from, down, nullptr, 1, -1, &geom);
+    ASSERT_GE(dist, 0.0);
+    // MuJoCo draws each grid cell as two triangles, the sampler interpolates
+    // bilinearly: they part by millimetres on steep rock flanks only. A
+    // transposed or mirrored field would be off by centimetres.
+    EXPECT_NEAR(1.0 - dist, hf.at(x, y), 6e-3) << x << " " << y;
+    sum_error += std::abs(1.0 - dist - hf.at(x, y));
+    ++hits;
+  }
+  EXPECT_EQ(hits, 300);
+  EXPECT_LT(sum_error / hits, 1.5e-3);
+}
+
+TEST(SimModel, UrdfHasEveryJointWithItsLimits) {
+  const std::string urdf = buildUrdf(test::bruce());
+  int revolute = 0;
+  for (std::size_t p = urdf.find("type='revolute'"); p != std::string::npos; p = urdf.find("type='revolute'", p + 1)) ++revolute;
+  EXPECT_EQ(revolute, 18);
+  EXPECT_NE(urdf.find("<joint name='FL_femur' type='revolute'>"), std::string::npos);
+  EXPECT_NE(urdf.find("lower='-1.1' upper='0.6' effort='112' velocity='11'"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace leggo::sim
