@@ -58,3 +58,6 @@ add_test(NAME cli.bench_tick_json COMMAND leggo bench tick --json --ticks 2000 -
   --controller ${PROJECT_SOURCE_DIR}/config/controller.yaml)
 set_tests_properties(cli.bench_tick_json PROPERTIES
   PASS_REGULAR_EXPRESSION "\"allocations_per_tick\": 0\\.0,[^}]*\"median_us\"[^}]*\"p999_us\"[^}]*\"p99_us\"")
+add_test(NAME cli.run_exit_codes COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_exit.cmake)

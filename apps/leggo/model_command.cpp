@@ -1,6 +1,7 @@
-// `leggo model [--robot FILE] [--json]`: the robot's kinematic capability —
-// each leg's tip workspace at stance height and the tripod's kinematic top
-// speed — computed from the description, beside the paper's figures.
+// `leggo model [--robot FILE] [--json] [--mjcf OUT] [--urdf OUT]`: the
+// robot's kinematic capability — each leg's tip workspace at stance height
+// and the tripod's kinematic top speed — computed from the description,
+// beside the paper's figures; and the generated MuJoCo model and URDF.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -8,11 +9,13 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/model/capability.hpp"
+#include "leggo/sim/model_builder.hpp"
 
 namespace leggo::app {
 namespace {
@@ -20,7 +23,19 @@ namespace {
 struct ModelOptions {
   std::string robot;
   bool json = false;
+  std::string mjcf, urdf;
 };
+
+// Write a generated model beside its target and rename it into place.
+bool exportText(const std::string& path, const std::string& text, const char* what) {
+  AtomicFile file(path);
+  if (file.ok()) file.stream() << text;
+  if (!file.ok() || !file.commit()) {
+    std::cerr << "leggo model: cannot write the " << what << " to " << path << "\n";
+    return false;
+  }
+  return true;
+}
 
 double percentDiff(double ours, double paper) { return 100.0 * (ours - paper) / paper; }
 
@@ -198,6 +213,8 @@ Runner addModelCommand(CLI::App& app) {
   cmd->add_option("--robot", opts->robot, "robot description YAML")
       ->default_str("config/robots/bruce.yaml");
   cmd->add_flag("--json", opts->json, "print machine-readable JSON");
+  cmd->add_option("--mjcf", opts->mjcf, "write the MuJoCo model (MJCF, flat ground) to this file");
+  cmd->add_option("--urdf", opts->urdf, "write a URDF of the robot to this file");
 
   return [opts]() {
     const std::string path =
@@ -209,6 +226,11 @@ Runner addModelCommand(CLI::App& app) {
       std::cerr << "leggo model: " << e.what() << "\n";
       return kExitBadInput;
     }
+    if (!opts->mjcf.empty() &&
+        !exportText(opts->mjcf, sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, sim::ModelOptions{}), "MJCF")) {
+      return kExitBadInput;
+    }
+    if (!opts->urdf.empty() && !exportText(opts->urdf, sim::buildUrdf(robot), "URDF")) return kExitBadInput;
     const model::Capability cap = model::analyseCapability(robot);
     if (opts->json) {
       std::cout << toJson(robot, cap).dump(2) << "\n";

@@ -288,6 +288,10 @@ void LocomotionEngine::updateLeg(int i, double dt, const Twist& twist_rate) {
     const Eigen::Vector3d landed = leg.plan.evaluate(1.0).position;
     leg.swinging = false;
     leg.tip = stanceTip(flowStance(applied_, landed, (1.0 - t.event_fraction) * dt));
+  } else if (leg.swinging && steady_ && t.swing_rate == leg.plan.rate()) {
+    // Walking steadily (command reached, no start-up scale, same timing): the
+    // target cannot have moved since the plan was made.
+    leg.tip = leg.plan.evaluate(t.swing_progress);
   } else if (leg.swinging) {
     // Once the touchdown curve has begun the foothold stays put: moving it
     // with little time left would take unbounded accelerations, whereas a
@@ -312,6 +316,12 @@ void LocomotionEngine::updateLeg(int i, double dt, const Twist& twist_rate) {
 }
 
 void LocomotionEngine::tick(double dt, LocomotionOutput& out) {
+  // Steady means the touchdown targets depend on nothing that changes: the
+  // ramp has reached the limited command and no start-up scale is pending.
+  const Twist& goal = limit_.limited;
+  steady_ = startup_remaining_ <= 0.0 && applied_.vx == goal.vx && applied_.vy == goal.vy &&
+            applied_.wz == goal.wz && !generator_.transitioning() &&
+            generator_.frequency() == generator_.targetFrequency();
   // The limit is recomputed only when what it depends on changes: it runs
   // IK over every leg's stance, which is too costly for every tick.
   const int gait_index = gaits_.indexOf(gait_);

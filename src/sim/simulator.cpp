@@ -47,7 +47,7 @@ SeaParams seaParams(const model::RobotModel& robot, int joint) {
 }
 
 Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options)
-    : robot_(robot), terrain_(terrain), options_(options), sea_(makeActuators(robot)), rng_(options.seed) {
+    : robot_(robot), terrain_(terrain), options_(options), sea_(makeActuators(robot)), gauss_(options.seed) {
   field_ = buildHeightfield(terrain, options.seed);
   model_ = loadFromText(buildMjcf(robot, terrain, field_, options.model));
   if (field_.rows > 0) {
@@ -77,8 +77,8 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
   imu_gyro_adr_ = sensor("imu_gyro");
   imu_accel_adr_ = sensor("imu_accel");
   const auto& n = options.noise;
-  gyro_bias_ = n.imu_gyro_bias * Eigen::Vector3d(gauss_(rng_), gauss_(rng_), gauss_(rng_));
-  accel_bias_ = n.imu_accel_bias * Eigen::Vector3d(gauss_(rng_), gauss_(rng_), gauss_(rng_));
+  gyro_bias_ = n.imu_gyro_bias * Eigen::Vector3d(gauss_(), gauss_(), gauss_());
+  accel_bias_ = n.imu_accel_bias * Eigen::Vector3d(gauss_(), gauss_(), gauss_());
 }
 
 Simulator::~Simulator() {
@@ -112,7 +112,7 @@ void Simulator::reset(const plant::JointVector& q) {
 const plant::PlantState& Simulator::sense() {
   const auto& n = options_.noise;
   // A draw only where there is noise: a noiseless run costs nothing here.
-  auto noise = [&](double sigma) { return sigma > 0.0 ? sigma * gauss_(rng_) : 0.0; };
+  auto noise = [&](double sigma) { return sigma > 0.0 ? sigma * gauss_() : 0.0; };
   sensed_.time = data_->time;
   for (int k = 0; k < plant::kNumJoints; ++k) {
     sensed_.q[k] = data_->qpos[7 + k] + noise(n.joint_position);

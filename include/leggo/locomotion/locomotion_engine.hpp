@@ -146,6 +146,7 @@ class LocomotionEngine {
   double startup_stance_time_ = 0.0;
   double startup_scale_ = 1.0;
   bool standing_ = true;
+  bool steady_ = false;  // this tick's swings need no target update (see tick())
 };
 
 }  // namespace leggo::locomotion

@@ -10,12 +10,12 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <stdexcept>
 #include <string>
 
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
+#include "leggo/sim/gaussian_noise.hpp"
 #include "leggo/sim/model_builder.hpp"
 #include "leggo/sim/sea_actuator.hpp"
 #include "leggo/sim/terrain.hpp"
@@ -102,8 +102,7 @@ class Simulator {
   plant::PlantState sensed_;
   int ticks_since_imu_ = 0;
   int ticks_per_imu_ = 8;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> gauss_{0.0, 1.0};
+  GaussianNoise gauss_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();
   double step_wall_ = 0.0;
 };

@@ -1,0 +1,27 @@
+# `leggo run`: exit 3 and a "fell" run folder when the robot falls; exit 2 and
+# no run folder for a malformed scenario.
+file(REMOVE_RECURSE ${WORK}/fall_run ${WORK}/bad_run)
+execute_process(COMMAND ${LEGGO} run ${DATA}/scenarios/fall_at_once.yaml --out ${WORK}/fall_run
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 3)
+  message(FATAL_ERROR "a fall should exit 3, got ${rc}: ${out} ${err}")
+endif()
+if(NOT err MATCHES "fell at t = ")
+  message(FATAL_ERROR "the message does not say when it fell: ${err}")
+endif()
+file(READ ${WORK}/fall_run/metrics.json metrics)
+if(NOT metrics MATCHES "\"fell\": true")
+  message(FATAL_ERROR "metrics.json does not record the fall: ${metrics}")
+endif()
+execute_process(COMMAND ${LEGGO} run ${DATA}/bad_scenarios/bad_terrain.yaml --out ${WORK}/bad_run
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "a bad scenario should exit 2, got ${rc}: ${err}")
+endif()
+if(NOT err MATCHES "bad_terrain.yaml:6: key 'terrain.type'")
+  message(FATAL_ERROR "the message does not name file, line and key: ${err}")
+endif()
+if(EXISTS ${WORK}/bad_run)
+  message(FATAL_ERROR "a rejected scenario left a run folder")
+endif()
+message(STATUS "ok")
