@@ -1,3 +1,5 @@
+// `leggo bench sim [SCENARIO...]`: real-time factor and the share of time
+// spent outside mj_step, medians over repeated runs.
 // `leggo bench tick [--json] [--ticks N]`: the cost of one full six-leg
 // controller tick (Locomotion Engine + Tip Controller), timed tick by tick on
 // a kinematic plant walking the tripod gait at 0.5 m/s, with the heap
@@ -21,6 +23,9 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
 #include "leggo/runtime/realtime.hpp"
+#include "leggo/sim/scenario_runner.hpp"
+#include <filesystem>
+#include <unistd.h>
 
 namespace leggo::app {
 namespace {
@@ -118,6 +123,69 @@ int runTick(const BenchOptions& o) {
   return kExitOk;
 }
 
+struct SimBenchOptions {
+  std::vector<std::string> scenarios;
+  int repeats = 3;
+  bool json = false;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// `leggo bench sim`: each scenario run `repeats` times headless into a
+// scratch folder; the medians of the real-time factor and of the share of the
+// closed loop's wall time spent outside mj_step.
+int runSim(const SimBenchOptions& o) {
+  std::vector<std::string> scenarios = o.scenarios;
+  if (scenarios.empty()) {
+    scenarios = {defaultConfigPath("scenarios/flat_tripod.yaml"), defaultConfigPath("scenarios/rough_terrain.yaml")};
+  }
+  nlohmann::json out = nlohmann::json::object();
+  const std::filesystem::path scratch =
+      std::filesystem::temp_directory_path() / ("leggo_bench_sim_" + std::to_string(::getpid()));
+  for (const auto& path : scenarios) {
+    sim::Scenario scenario;
+    try {
+      scenario = sim::loadScenario(path);
+    } catch (const config::ConfigError& e) {
+      std::cerr << "leggo bench: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    std::vector<double> rtf, outside;
+    bool fell = false;
+    for (int r = 0; r < o.repeats; ++r) {
+      sim::RunOptions options;
+      options.out_dir = (scratch / scenario.name).string();
+      try {
+        const sim::RunResult result = sim::runScenario(scenario, options);
+        fell = fell || result.fell;
+        rtf.push_back(result.metrics.real_time_factor);
+        outside.push_back(result.metrics.outside_step_share);
+      } catch (const std::exception& e) {
+        std::cerr << "leggo bench: " << e.what() << "\n";
+        return kExitBadInput;
+      }
+    }
+    out[scenario.name] = {{"real_time_factor_median", median(rtf)},
+                          {"outside_step_share_median", median(outside)},
+                          {"real_time_factor", rtf},
+                          {"outside_step_share", outside},
+                          {"fell", fell}};
+    if (!o.json) {
+      std::printf("%-22s real-time factor %5.1f (median of %d: %s), outside mj_step %4.1f %% (%s)\n",
+                  scenario.name.c_str(), median(rtf), o.repeats, nlohmann::json(rtf).dump().c_str(),
+                  100.0 * median(outside), nlohmann::json(outside).dump().c_str());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(scratch, ec);
+  if (o.json) std::cout << out.dump(2) << "\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 Runner addBenchCommand(CLI::App& app) {
@@ -131,7 +199,16 @@ Runner addBenchCommand(CLI::App& app) {
   tick->add_option("--robot", o->robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
   tick->add_option("--gaits", o->gaits, "gait table YAML")->default_str("config/gaits.yaml");
   tick->add_option("--controller", o->controller, "controller YAML")->default_str("config/controller.yaml");
-  return [o, tick]() { return tick->parsed() ? runTick(*o) : kExitBadInput; };
+  auto so = std::make_shared<SimBenchOptions>();
+  CLI::App* simb = bench->add_subcommand("sim", "real-time factor and time outside mj_step of scenarios");
+  simb->add_option("scenarios", so->scenarios, "scenario files (default: flat_tripod and rough_terrain)");
+  simb->add_option("--repeats", so->repeats, "runs per scenario")->check(CLI::Range(1, 50))->capture_default_str();
+  simb->add_flag("--json", so->json, "print machine-readable JSON");
+  return [o, so, tick, simb]() {
+    if (tick->parsed()) return runTick(*o);
+    if (simb->parsed()) return runSim(*so);
+    return kExitBadInput;
+  };
 }
 
 }  // namespace leggo::app

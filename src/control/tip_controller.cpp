@@ -69,9 +69,10 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
     out.ik = ik.status;
     out.q_des = ik.q;
     // q̇ = J⁻¹ ẋ, then q̈ = J⁻¹ (ẍ − J̇ q̇).
-    const Eigen::Matrix3d j_des = model::tipJacobian(leg, out.q_des);
+    const model::LegTrig trig(out.q_des);
+    const Eigen::Matrix3d j_des = model::tipJacobian(leg, trig);
     model::jointVelocities(j_des, desired.velocity, out.qd_des);
-    const Eigen::Vector3d bias = model::tipJacobianRateTimesQd(leg, out.q_des, out.qd_des);
+    const Eigen::Vector3d bias = model::tipJacobianRateTimesQd(leg, trig, out.qd_des);
     model::jointVelocities(j_des, desired.acceleration - bias, out.qdd_des);
 
     if (params_.inverse_dynamics) {

@@ -20,21 +20,22 @@ Eigen::Matrix3d legToBody(const LegModel& leg) {
 }
 Eigen::Matrix3d bodyToLeg(const LegModel& leg) { return legToBody(leg).transpose(); }
 
-Eigen::Matrix3d jacobianInLegFrame(const LegModel& leg, const JointVector& q) {
+Eigen::Matrix3d jacobianInLegFrame(const LegModel& leg, const LegTrig& t) {
   const auto& l = leg.links;
-  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
-  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
-  const double c23 = std::cos(q[1] - q[2]), s23 = std::sin(q[1] - q[2]);
-  const double r = l.coxa + l.femur * c2 + l.tibia * c23;
-  const double dr_dq2 = -l.femur * s2 - l.tibia * s23;
-  const double dz_dq2 = l.femur * c2 + l.tibia * c23;
-  const double dr_dq3 = l.tibia * s23;
-  const double dz_dq3 = -l.tibia * c23;
+  const double r = l.coxa + l.femur * t.c2 + l.tibia * t.c23;
+  const double dr_dq2 = -l.femur * t.s2 - l.tibia * t.s23;
+  const double dz_dq2 = l.femur * t.c2 + l.tibia * t.c23;
+  const double dr_dq3 = l.tibia * t.s23;
+  const double dz_dq3 = -l.tibia * t.c23;
   Eigen::Matrix3d j;
-  j << -r * s1, dr_dq2 * c1, dr_dq3 * c1,  //
-      r * c1, dr_dq2 * s1, dr_dq3 * s1,    //
+  j << -r * t.s1, dr_dq2 * t.c1, dr_dq3 * t.c1,  //
+      r * t.c1, dr_dq2 * t.s1, dr_dq3 * t.s1,    //
       0.0, dz_dq2, dz_dq3;
   return j;
+}
+
+Eigen::Matrix3d jacobianInLegFrame(const LegModel& leg, const JointVector& q) {
+  return jacobianInLegFrame(leg, LegTrig(q));
 }
 
 bool allFinite(const Eigen::Vector3d& v) { return v.allFinite(); }
@@ -142,8 +143,20 @@ Eigen::Vector3d tipPosition(const LegModel& leg, const JointVector& q) {
   return leg.pivot + legToBody(leg) * tipInLegFrame(leg, q);
 }
 
+LegTrig::LegTrig(const JointVector& q)
+    : c1(std::cos(q[0])),
+      s1(std::sin(q[0])),
+      c2(std::cos(q[1])),
+      s2(std::sin(q[1])),
+      c23(std::cos(q[1] - q[2])),
+      s23(std::sin(q[1] - q[2])) {}
+
 Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q) {
   return legToBody(leg) * jacobianInLegFrame(leg, q);
+}
+
+Eigen::Matrix3d tipJacobian(const LegModel& leg, const LegTrig& trig) {
+  return legToBody(leg) * jacobianInLegFrame(leg, trig);
 }
 
 void tipPositionAndJacobian(const LegModel& leg, const JointVector& q, Eigen::Vector3d& tip,
@@ -167,12 +180,10 @@ void tipPositionAndJacobian(const LegModel& leg, const JointVector& q, Eigen::Ve
   jacobian = rot * j;
 }
 
-Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd) {
+Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const LegTrig& t, const JointVector& qd) {
   // Time derivative of each Jacobian column (see jacobianInLegFrame), times q̇.
   const auto& l = leg.links;
-  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
-  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
-  const double c23 = std::cos(q[1] - q[2]), s23 = std::sin(q[1] - q[2]);
+  const double c1 = t.c1, s1 = t.s1, c2 = t.c2, s2 = t.s2, c23 = t.c23, s23 = t.s23;
   const double w1 = qd[0], w2 = qd[1], w3 = qd[2], wt = qd[1] - qd[2];
   const double r = l.coxa + l.femur * c2 + l.tibia * c23;
   const double a = -l.femur * s2 - l.tibia * s23;  // dr/dq2
@@ -186,6 +197,10 @@ Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q
   const Eigen::Vector3d col2(a_dot * c1 - a * s1 * w1, a_dot * s1 + a * c1 * w1, b_dot);
   const Eigen::Vector3d col3(c_dot * c1 - c * s1 * w1, c_dot * s1 + c * c1 * w1, d_dot);
   return legToBody(leg) * (col1 * w1 + col2 * w2 + col3 * w3);
+}
+
+Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd) {
+  return tipJacobianRateTimesQd(leg, LegTrig(q), qd);
 }
 
 JointVector clampToLimits(const LegModel& leg, const JointVector& q) {

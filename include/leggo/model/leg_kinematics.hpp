@@ -50,6 +50,14 @@ Eigen::Matrix3d tipJacobian(const LegModel& leg, const JointVector& q);
 void tipPositionAndJacobian(const LegModel& leg, const JointVector& q, Eigen::Vector3d& tip,
                             Eigen::Matrix3d& jacobian);
 
+/// Sines and cosines of a leg's joint angles, for calls that share them.
+struct LegTrig {
+  double c1, s1, c2, s2, c23, s23;  ///< of q1, q2 and q2 − q3
+  explicit LegTrig(const JointVector& q);
+};
+Eigen::Matrix3d tipJacobian(const LegModel& leg, const LegTrig& trig);
+Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const LegTrig& trig, const JointVector& qd);
+
 /// J̇(q, q̇) q̇ in the body frame: the tip acceleration at zero joint
 /// acceleration (so that ẍ = J q̈ + J̇ q̇). Closed form.
 Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd);
