@@ -3,7 +3,9 @@ add_executable(leggo
   model_command.cpp
   gait_command.cpp
   bench_command.cpp
-  run_command.cpp)
+  run_command.cpp
+  report_command.cpp
+  suite_command.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_sim CLI11::CLI11 nlohmann_json::nlohmann_json
   leggo_warnings)

@@ -13,5 +13,7 @@ Runner addModelCommand(CLI::App& app);
 Runner addGaitCommand(CLI::App& app);
 Runner addBenchCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
+Runner addReportCommand(CLI::App& app);
+Runner addSuiteCommand(CLI::App& app);
 
 }  // namespace leggo::app

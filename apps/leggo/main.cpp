@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   const leggo::app::Runner gait = leggo::app::addGaitCommand(app);
   const leggo::app::Runner bench = leggo::app::addBenchCommand(app);
   const leggo::app::Runner run = leggo::app::addRunCommand(app);
+  const leggo::app::Runner report = leggo::app::addReportCommand(app);
+  const leggo::app::Runner suite = leggo::app::addSuiteCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -32,5 +34,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("gait")) return gait();
   if (app.got_subcommand("bench")) return bench();
   if (app.got_subcommand("run")) return run();
+  if (app.got_subcommand("report")) return report();
+  if (app.got_subcommand("suite")) return suite();
   return leggo::app::kExitBadInput;
 }

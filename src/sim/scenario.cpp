@@ -14,15 +14,17 @@ using config::nonNegative;
 using config::positive;
 using config::Section;
 
+// An absolute path, so that the resolved scenario (scenario.yaml in a run
+// folder, or one a suite writes) names the same files from anywhere.
 std::string resolve(const std::string& value, const std::string& scenario_file) {
   namespace fs = std::filesystem;
   const fs::path p(value);
   if (p.is_absolute()) return value;
   const fs::path beside = fs::path(scenario_file).parent_path() / p;
-  if (fs::exists(beside)) return beside.lexically_normal().string();
-  if (fs::exists(p)) return value;
+  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal().string();
+  if (fs::exists(p)) return fs::absolute(p).lexically_normal().string();
   const fs::path in_source = fs::path(LEGGO_SOURCE_DIR) / p;
-  if (fs::exists(in_source)) return in_source.string();
+  if (fs::exists(in_source)) return in_source.lexically_normal().string();
   return value;  // the loaders report it missing, naming it
 }
 
@@ -134,10 +136,11 @@ Scenario loadScenario(const std::string& path) {
 
 std::string scenarioYaml(const Scenario& s) {
   YAML::Emitter y;
+  y.SetDoublePrecision(15);
+  y << YAML::Comment("resolved by leggo from " + s.source);
   y << YAML::BeginMap;
   y << YAML::Key << "name" << YAML::Value << s.name;
   if (!s.description.empty()) y << YAML::Key << "description" << YAML::Value << s.description;
-  y << YAML::Key << "source" << YAML::Value << s.source;
   y << YAML::Key << "robot" << YAML::Value << s.robot;
   y << YAML::Key << "controller" << YAML::Value << s.controller;
   y << YAML::Key << "gaits" << YAML::Value << s.gaits;

@@ -1,0 +1,59 @@
+// `leggo report RUN... [--out DIR]`: the paper's figures (PNG and SVG) and
+// report.html from run folders, made by tools/report/report.py (matplotlib,
+// run with Debian's /usr/bin/python3, which sees python3-matplotlib).
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "default_paths.hpp"
+#include "exit_codes.hpp"
+#include "report.hpp"
+
+namespace leggo::app {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+int makeReport(const std::vector<std::string>& runs, const std::string& out) {
+  if (runs.empty()) {
+    std::cerr << "leggo report: no run folders to report on\n";
+    return kExitBadInput;
+  }
+  for (const auto& run : runs) {
+    if (!std::filesystem::exists(std::filesystem::path(run) / "metrics.json")) {
+      std::cerr << "leggo report: " << run << " is not a run folder (no metrics.json)\n";
+      return kExitBadInput;
+    }
+  }
+  std::string cmd = "/usr/bin/python3 " + quoted(defaultConfigPath("tools/report/report.py")) + " --out " + quoted(out);
+  for (const auto& run : runs) cmd += " " + quoted(run);
+  const int status = std::system(cmd.c_str());
+  if (status != 0) {
+    std::cerr << "leggo report: the report tool failed (" << cmd << ")\n";
+    return WIFEXITED(status) && WEXITSTATUS(status) == 2 ? kExitBadInput : 1;
+  }
+  return kExitOk;
+}
+
+Runner addReportCommand(CLI::App& app) {
+  auto runs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>("report");
+  CLI::App* cmd = app.add_subcommand("report", "figures and report.html from run folders");
+  cmd->add_option("runs", *runs, "run folders")->required();
+  cmd->add_option("--out", *out, "report folder")->capture_default_str();
+  return [runs, out]() { return makeReport(*runs, *out); };
+}
+
+}  // namespace leggo::app

@@ -1,0 +1,188 @@
+// `leggo suite paper [--out DIR] [--jobs N]`: every experiment of the paper
+// (scenarios/paper/suite.yaml), run in parallel as `leggo run` processes, and
+// one report over all of them.
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.hpp"
+#include "default_paths.hpp"
+#include "exit_codes.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/yaml_section.hpp"
+#include "leggo/sim/scenario.hpp"
+#include "report.hpp"
+
+extern char** environ;
+
+namespace leggo::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SuiteRun {
+  std::string name;
+  fs::path scenario_file;  // the resolved scenario, written by the suite
+};
+
+// The runs a suite manifest asks for, each scenario resolved and written
+// into the suite's folder (seeds and sweep speeds applied).
+std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out) {
+  config::Section root = config::Section::parseFile(manifest);
+  root.text("name", "suite name");
+  const fs::path dir = fs::path(manifest).parent_path();
+  fs::create_directories(out / "scenarios");
+  std::vector<SuiteRun> runs;
+  auto emit = [&](sim::Scenario s, const std::string& name) {
+    s.name = name;
+    const fs::path file = out / "scenarios" / (name + ".yaml");
+    std::ofstream(file) << sim::scenarioYaml(s);
+    runs.push_back({name, file});
+  };
+  for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
+    const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
+    const sim::Scenario base = sim::loadScenario(file);
+    if (item.has("seeds")) {
+      const double count = item.number("seeds", {1.0, 100.0}, "", "number of repeats, seeds 1..N");
+      for (int k = 1; k <= static_cast<int>(count); ++k) {
+        sim::Scenario s = base;
+        s.seed = static_cast<std::uint64_t>(k);
+        emit(s, base.name + "_seed" + std::to_string(k));
+      }
+    } else {
+      emit(base, base.name);
+    }
+    item.finish();
+  }
+  if (root.has("sweep")) {
+    config::Section sweep = root.section("sweep", "the speed sweep");
+    const sim::Scenario base = sim::loadScenario((dir / sweep.text("scenario", "scenario to sweep")).string());
+    const double stride = sweep.number("stride", config::positive(2.0), "m", "stride kept across speeds");
+    const double from = sweep.number("from", config::positive(10.0), "m/s", "first speed");
+    const double to = sweep.number("to", config::positive(10.0), "m/s", "last speed");
+    const double step = sweep.number("step", config::positive(10.0), "m/s", "speed step");
+    sweep.finish();
+    const config::ControllerConfig controller = config::loadController(base.controller);
+    const double duty = 0.5;  // the tripod's: f = v · duty / stride
+    for (double v = from; v <= to + 1e-9; v += step) {
+      sim::Scenario s = base;
+      for (auto& p : s.command)
+        if (p.twist.vx != 0.0) p.twist.vx = v;
+      s.step_frequency = std::clamp(v * duty / stride, controller.locomotion.min_frequency, controller.locomotion.max_frequency);
+      s.seed = 1;
+      char name[32];
+      std::snprintf(name, sizeof name, "sweep_v%.2f", v);
+      emit(s, name);
+    }
+  }
+  root.finish();
+  return runs;
+}
+
+int spawnRun(const std::string& leggo, const SuiteRun& run, const fs::path& out, pid_t& pid) {
+  const std::string scenario = run.scenario_file.string();
+  const std::string folder = (out / "runs" / run.name).string();
+  const std::string log = (out / "runs" / (run.name + ".txt")).string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<std::string> args = {leggo, "run", scenario, "--out", folder};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const int rc = posix_spawn(&pid, leggo.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc;
+}
+
+struct SuiteOptions {
+  std::string name = "paper";
+  std::string out;
+  int jobs = 0;
+};
+
+int runSuite(const SuiteOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out = o.out.empty() ? fs::path("runs") / ("suite_" + o.name) : fs::path(o.out);
+  const std::string manifest = defaultConfigPath("scenarios/" + o.name + "/suite.yaml");
+  std::vector<SuiteRun> runs;
+  try {
+    runs = planSuite(manifest, out);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "leggo suite: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  fs::create_directories(out / "runs");
+  const std::string leggo = fs::read_symlink("/proc/self/exe").string();
+  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::printf("suite %s: %zu runs, %d at a time -> %s\n", o.name.c_str(), runs.size(), jobs, out.string().c_str());
+
+  std::map<pid_t, std::size_t> running;
+  std::vector<int> status(runs.size(), -1);
+  std::size_t next = 0, done = 0;
+  while (done < runs.size()) {
+    while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
+      pid_t pid = 0;
+      if (spawnRun(leggo, runs[next], out, pid) != 0) {
+        std::cerr << "leggo suite: cannot start " << runs[next].name << "\n";
+        status[next] = 1;
+        ++done;
+      } else {
+        running[pid] = next;
+      }
+      ++next;
+    }
+    int ws = 0;
+    const pid_t pid = wait(&ws);
+    if (pid < 0) break;
+    const std::size_t i = running[pid];
+    running.erase(pid);
+    status[i] = WIFEXITED(ws) ? WEXITSTATUS(ws) : 1;
+    ++done;
+    const char* what = status[i] == 0 ? "ok" : status[i] == kExitFell ? "fell" : "FAILED";
+    std::printf("  [%zu/%zu] %-26s %s\n", done, runs.size(), runs[i].name.c_str(), what);
+    std::fflush(stdout);
+  }
+  std::vector<std::string> folders;
+  bool failed = false;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const fs::path folder = out / "runs" / runs[i].name;
+    if (fs::exists(folder / "metrics.json")) folders.push_back(folder.string());
+    failed = failed || (status[i] != 0 && status[i] != kExitFell);
+  }
+  const int report = makeReport(folders, out.string());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("suite %s: %.1f s wall time; report: %s\n", o.name.c_str(), wall, (out / "report.html").string().c_str());
+  if (report != kExitOk) return report;
+  return failed ? 1 : kExitOk;
+}
+
+}  // namespace
+
+Runner addSuiteCommand(CLI::App& app) {
+  auto o = std::make_shared<SuiteOptions>();
+  CLI::App* cmd = app.add_subcommand("suite", "run a suite of experiments in parallel and report on them");
+  cmd->add_option("name", o->name, "suite: scenarios/<name>/suite.yaml")->capture_default_str();
+  cmd->add_option("--out", o->out, "suite folder (default runs/suite_<name>)");
+  cmd->add_option("--jobs", o->jobs, "runs at a time (default: all cores)")->check(CLI::Range(1, 64));
+  return [o]() { return runSuite(*o); };
+}
+
+}  // namespace leggo::app

@@ -1,0 +1,27 @@
+# The paper's simulation test: amble gait at a commanded 0.25 m/s (Fig. 10a,
+# commanded against actual tip position of the middle-right leg). 0.75 Hz.
+name: amble_sim
+description: Amble gait, 0.75 Hz, 0.25 m/s commanded, flat ground
+robot: ../../config/robots/bruce.yaml
+controller: ../../config/controller.yaml
+gaits: ../../config/gaits.yaml
+terrain:
+  type: flat
+  friction: 0.9
+gait: amble
+step_frequency: 0.75
+command:
+  - {t: 0.0}
+  - {t: 1.0, vx: 0.25}
+distance: 10.0
+duration: 60.0
+seed: 1
+noise:
+  joint_position: 1.0e-4
+  joint_velocity: 5.0e-3
+  joint_torque: 0.2
+  imu_orientation: 2.0e-3
+  imu_gyro: 1.0e-3
+  imu_accel: 2.0e-2
+  imu_gyro_bias: 5.0e-4
+  imu_accel_bias: 1.0e-2

@@ -1,0 +1,27 @@
+# The paper's headline experiment: tripod gait at 1.0 Hz, 0.5 m/s commanded,
+# 20 m on flat ground (paper, "Field Experiments").
+name: flat_tripod
+description: Tripod gait, 1.0 Hz, 0.5 m/s commanded, 20 m on flat ground
+robot: ../../config/robots/bruce.yaml
+controller: ../../config/controller.yaml
+gaits: ../../config/gaits.yaml
+terrain:
+  type: flat
+  friction: 0.9
+gait: tripod
+step_frequency: 1.0
+command:
+  - {t: 0.0}                 # stand for a second
+  - {t: 1.0, vx: 0.5}
+distance: 20.0               # m
+duration: 60.0               # s at most
+seed: 1
+noise:
+  joint_position: 1.0e-4     # rad; assumed: a 14-bit absolute encoder
+  joint_velocity: 5.0e-3     # rad/s
+  joint_torque: 0.2          # N·m; assumed: SEA spring deflection sensing
+  imu_orientation: 2.0e-3    # rad; a MicroStrain GX5-class IMU
+  imu_gyro: 1.0e-3           # rad/s
+  imu_accel: 2.0e-2          # m/s²
+  imu_gyro_bias: 5.0e-4
+  imu_accel_bias: 1.0e-2

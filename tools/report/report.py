@@ -1,0 +1,343 @@
+#!/usr/bin/python3
+"""Figures and report.html from leggo run folders (log.csv, metrics.json, scenario.yaml).
+
+Usage: report.py --out DIR RUN [RUN ...]
+
+Makes the paper's figures (PNG and SVG) from the CSV logs, a table of our
+metrics beside the paper's figure for each, the scenarios, and the video if a
+run has one. One run gives that run's figures; a suite's runs give the
+paper's whole evaluation. Written to DIR/report.html (via a .partial file).
+"""
+import argparse
+import csv
+import html
+import json
+import math
+import os
+import shutil
+import statistics
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+LEGS = ["FL", "ML", "RL", "FR", "MR", "RR"]
+JOINTS = ["coxa", "femur", "tibia"]
+# Paper, Table III.
+PEAK = {"coxa": 80.0, "femur": 112.0, "tibia": 80.0}
+CONTINUOUS = {"coxa": 21.0, "femur": 30.0, "tibia": 21.0}
+
+
+class Run:
+    def __init__(self, folder):
+        self.folder = folder
+        with open(os.path.join(folder, "metrics.json")) as f:
+            self.metrics = json.load(f)
+        self.name = self.metrics.get("scenario", os.path.basename(folder.rstrip("/")))
+        self.scenario_text = open(os.path.join(folder, "scenario.yaml")).read()
+        self._columns = None
+
+    def columns(self, wanted):
+        """Columns of log.csv as lists of floats (read once, only those asked)."""
+        if self._columns is None:
+            self._columns = {}
+        missing = [w for w in wanted if w not in self._columns]
+        if missing:
+            with open(os.path.join(self.folder, "log.csv"), newline="") as f:
+                reader = csv.reader(f)
+                header = next(reader)
+                index = {name: i for i, name in enumerate(header)}
+                for w in missing:
+                    if w not in index:
+                        raise SystemExit(f"report: {self.folder}/log.csv has no column '{w}'")
+                data = {w: [] for w in missing}
+                for row in reader:
+                    for w in missing:
+                        data[w].append(float(row[index[w]]))
+            self._columns.update(data)
+        return [self._columns[w] for w in wanted]
+
+    def walking_start(self):
+        t, vx, vy, wz = self.columns(["t", "cmd_vx", "cmd_vy", "cmd_wz"])
+        for i in range(len(t)):
+            if vx[i] or vy[i] or wz[i]:
+                return t[i]
+        return 0.0
+
+    def scenario_value(self, key):
+        for line in self.scenario_text.splitlines():
+            if line.startswith(key + ":"):
+                return line.split(":", 1)[1].strip()
+        return ""
+
+
+def save(fig, out, name):
+    for ext in ("png", "svg"):
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+    plt.close(fig)
+    return f"{name}.png"
+
+
+def window(run, seconds=4.0, skip=3.0):
+    """A few steady cycles, after the start."""
+    t0 = run.walking_start() + skip
+    return t0, t0 + seconds
+
+
+def fig_tip_tracking(run, out, tag):
+    t, cx, cz, ax_, az = run.columns(["t", "MR_cmd_x", "MR_cmd_z", "MR_tip_x", "MR_tip_z"])
+    a, b = window(run)
+    idx = [i for i in range(len(t)) if a <= t[i] <= b]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5), sharex=True, constrained_layout=True)
+    for axis, c, m, label in ((axes[0], cx, ax_, "x (forward)"), (axes[1], cz, az, "z (up)")):
+        axis.plot([t[i] for i in idx], [c[i] for i in idx], label="commanded", linewidth=1.6)
+        axis.plot([t[i] for i in idx], [m[i] for i in idx], label="actual", linewidth=1.2, linestyle="--")
+        axis.set_ylabel(f"tip {label} [m]")
+        axis.grid(True, alpha=0.3)
+    axes[0].legend(loc="upper right")
+    axes[1].set_xlabel("time [s]")
+    fig.suptitle(f"Commanded vs actual tip position, middle-right leg ({run.name})")
+    return save(fig, out, f"tip_tracking_{tag}")
+
+
+def fig_torques(run, out, tag):
+    a, b = window(run, seconds=3.0)
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, constrained_layout=True)
+    for axis, joint in zip(axes, JOINTS):
+        t, tau = run.columns(["t", f"MR_{joint}_tau"])
+        idx = [i for i in range(len(t)) if a <= t[i] <= b]
+        axis.plot([t[i] for i in idx], [tau[i] for i in idx], label=f"MR {joint} torque")
+        for sign in (1, -1):
+            axis.axhline(sign * CONTINUOUS[joint], color="tab:orange", linestyle="--",
+                         label="continuous" if sign > 0 else None)
+            axis.axhline(sign * PEAK[joint], color="tab:red", linestyle=":", label="peak" if sign > 0 else None)
+        axis.set_ylabel(f"{joint} [N·m]")
+        axis.grid(True, alpha=0.3)
+        axis.legend(loc="upper right", fontsize=8)
+    axes[2].set_xlabel("time [s]")
+    fig.suptitle(f"Joint torques against their continuous and peak limits ({run.name})")
+    return save(fig, out, f"torques_{tag}")
+
+
+def fig_body_height(run, out, tag):
+    t, z = run.columns(["t", "body_z"])
+    a, b = window(run, seconds=5.0)
+    idx = [i for i in range(len(t)) if a <= t[i] <= b]
+    mean = statistics.fmean(z[i] for i in idx)
+    fig, axis = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
+    axis.plot([t[i] for i in idx], [1000 * (z[i] - mean) for i in idx])
+    axis.set_xlabel("time [s]")
+    axis.set_ylabel("body height deviation [mm]")
+    axis.set_title(f"Body height deviation during walking ({run.name}); "
+                   f"median peak-to-peak per cycle {1000 * run.metrics['body_height_p2p_m']:.1f} mm")
+    axis.grid(True, alpha=0.3)
+    return save(fig, out, f"body_height_{tag}")
+
+
+def body_velocity(run):
+    t, vx, vy, qw, qx, qy, qz = run.columns(["t", "body_vx", "body_vy", "body_qw", "body_qx", "body_qy", "body_qz"])
+    forward, lateral = [], []
+    for i in range(len(t)):
+        yaw = math.atan2(2 * (qw[i] * qz[i] + qx[i] * qy[i]), 1 - 2 * (qy[i] ** 2 + qz[i] ** 2))
+        c, s = math.cos(yaw), math.sin(yaw)
+        forward.append(c * vx[i] + s * vy[i])
+        lateral.append(-s * vx[i] + c * vy[i])
+    return t, forward, lateral
+
+
+def fig_velocity(run, out, tag):
+    t, forward, _ = body_velocity(run)
+    (cmd,) = run.columns(["cmd_vx"])
+    fig, axis = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
+    axis.plot(t, forward, label="body (ground truth)", linewidth=0.8)
+    axis.plot(t, cmd, label="commanded", linewidth=1.6)
+    axis.set_xlabel("time [s]")
+    axis.set_ylabel("velocity along x [m/s]")
+    axis.set_title(f"Velocity tracking along x ({run.name})")
+    axis.legend(loc="lower right")
+    axis.grid(True, alpha=0.3)
+    return save(fig, out, f"velocity_{tag}")
+
+
+def fig_lateral(runs, out):
+    fig, axis = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
+    for run, label in runs:
+        t, _, lateral = body_velocity(run)
+        a, b = window(run, seconds=6.0)
+        idx = [i for i in range(len(t)) if a <= t[i] <= b]
+        axis.plot([t[i] - a for i in idx], [lateral[i] for i in idx],
+                  label=f"{label}: RMS {run.metrics['lateral_velocity_rms_mps']:.3f} m/s")
+    axis.set_xlabel("time [s]")
+    axis.set_ylabel("lateral velocity [m/s]")
+    axis.set_title("Lateral velocity, tripod at 0.5 m/s: 0.75 Hz against 1.0 Hz")
+    axis.legend(loc="upper right")
+    axis.grid(True, alpha=0.3)
+    return save(fig, out, "lateral_velocity")
+
+
+def fig_sweep(runs, out):
+    speeds = [r.metrics["commanded_speed_mps"] for r in runs]
+    means = [r.metrics["mean_speed_mps"] for r in runs]
+    fell = [r.metrics["fell"] for r in runs]
+    fig, axis = plt.subplots(figsize=(6, 4), constrained_layout=True)
+    axis.plot([0, max(speeds) * 1.05], [0, max(speeds) * 1.05], color="0.7", linestyle="--", label="ideal")
+    axis.scatter([s for s, f in zip(speeds, fell) if not f], [m for m, f in zip(means, fell) if not f],
+                 label="walked 20 m", color="tab:green")
+    axis.scatter([s for s, f in zip(speeds, fell) if f], [m for m, f in zip(means, fell) if f],
+                 label="fell", color="tab:red", marker="x")
+    axis.set_xlabel("commanded speed [m/s]")
+    axis.set_ylabel("mean speed [m/s]")
+    axis.set_title("Speed sweep, tripod")
+    axis.legend()
+    axis.grid(True, alpha=0.3)
+    return save(fig, out, "speed_sweep")
+
+
+def stable(run):
+    m = run.metrics
+    # Walked the whole 20 m without a fall, at the commanded speed within 10 %.
+    return (not m["fell"]) and m["complete"] and m["distance_m"] >= 19.9 and \
+        m["mean_speed_mps"] >= 0.9 * m["commanded_speed_mps"]
+
+
+def table_rows(groups):
+    """(what, paper, ours, difference) for every figure of the paper we have runs for."""
+    rows = []
+    flat = groups.get("flat", [])
+    if flat:
+        ok = sum(1 for r in flat if not r.metrics["fell"] and r.metrics["distance_m"] >= 19.9)
+        rows.append(("Tripod 1.0 Hz, 0.5 m/s commanded, 20 m flat: runs completed", "5 of 5", f"{ok} of {len(flat)}", ""))
+        speeds = [r.metrics["mean_speed_mps"] for r in flat]
+        rows.append(("  mean speed [m/s]", "below 0.5, oscillating (Fig. 12)", f"{statistics.fmean(speeds):.3f}",
+                     f"{statistics.fmean(speeds) - 0.5:+.3f} vs commanded"))
+        p2p = [r.metrics["body_height_p2p_m"] for r in flat]
+        rows.append(("  body height peak-to-peak per cycle [m]", "0.02–0.03", f"{statistics.fmean(p2p):.4f}",
+                     f"{statistics.fmean(p2p) - 0.025:+.4f} vs 0.025"))
+        for joint in JOINTS:
+            peak = max(r.metrics["joint_torque_peak_nm"][joint] for r in flat)
+            rms = statistics.fmean(r.metrics["joint_torque_rms_nm"][joint] for r in flat)
+            claim = ("above continuous (30), below peak (112) in stance" if joint == "femur"
+                     else f"below continuous ({CONTINUOUS[joint]:.0f})")
+            rows.append((f"  {joint} torque: peak / RMS [N·m]", claim, f"{peak:.1f} / {rms:.1f}",
+                         f"peak {peak / PEAK[joint]:.0%} of rated peak, RMS {rms / CONTINUOUS[joint]:.0%} of continuous"))
+        rows.append(("  tip tracking RMS [m]", "(Fig. 10c, not given as a number)",
+                     f"{statistics.fmean(r.metrics['tip_tracking_rms_m'] for r in flat):.4f}", ""))
+    for key, what, paper in (("qualification_course", "Qualification course, 25 m of rock, dirt, grass at 0.3 m/s", "completed"),
+                             ("tunnel_amble", "Tunnel, amble 0.75 Hz at 0.3 m/s: mean speed over 15 m [m/s]", "0.283"),
+                             ("amble_sim", "Simulation test, amble 0.25 m/s: mean speed [m/s]", "(Fig. 10a)")):
+        for r in groups.get(key, []):
+            m = r.metrics
+            if paper == "completed":
+                ours = f"{'fell after' if m['fell'] else 'completed,'} {m['distance_m']:.1f} m, {m['mean_speed_mps']:.3f} m/s"
+                rows.append((what, paper, ours, ""))
+            else:
+                diff = f"{m['mean_speed_mps'] - float(paper):+.3f}" if paper[0].isdigit() else ""
+                rows.append((what, paper, f"{m['mean_speed_mps']:.3f}" + (" (fell)" if m["fell"] else ""), diff))
+    if groups.get("flat") and groups.get("flat_075"):
+        at_1 = groups["flat"][0].metrics["lateral_velocity_rms_mps"]
+        at_075 = groups["flat_075"][0].metrics["lateral_velocity_rms_mps"]
+        rows.append(("Lateral velocity RMS, 0.75 Hz against 1.0 Hz [m/s]", "larger at 0.75 Hz (resonance, Fig. 13)",
+                     f"{at_075:.4f} against {at_1:.4f}", f"ratio {at_075 / at_1:.2f}" if at_1 > 0 else ""))
+    sweep = groups.get("sweep", [])
+    if sweep:
+        best = max((r.metrics["commanded_speed_mps"] for r in sweep if stable(r)), default=0.0)
+        rows.append(("Highest commanded speed walked stably for 20 m, tripod [m/s]", "0.5", f"{best:.2f}", f"{best - 0.5:+.2f}"))
+    return rows
+
+
+def group(runs):
+    groups = {}
+    for r in runs:
+        name = r.name
+        if name.startswith("sweep_"):
+            key = "sweep"
+        elif name.startswith("flat_tripod_0.75hz"):
+            key = "flat_075"
+        elif name.startswith("flat_tripod"):
+            key = "flat"
+        else:
+            key = name
+        groups.setdefault(key, []).append(r)
+    return groups
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--out", required=True)
+    parser.add_argument("runs", nargs="+")
+    args = parser.parse_args()
+    for folder in args.runs:
+        for name in ("metrics.json", "log.csv", "scenario.yaml"):
+            if not os.path.exists(os.path.join(folder, name)):
+                sys.exit(f"report: {folder} is not a run folder (no {name})")
+    os.makedirs(args.out, exist_ok=True)
+    runs = [Run(f) for f in args.runs]
+    groups = group(runs)
+
+    figures = []  # (title, file)
+    main_run = (groups.get("flat") or runs)[0]
+    figures.append(("Commanded vs actual tip position, middle-right leg", fig_tip_tracking(main_run, args.out, "main")))
+    for r in groups.get("amble_sim", []) + groups.get("tunnel_amble", []):
+        figures.append((f"Tip tracking, {r.name}", fig_tip_tracking(r, args.out, r.name)))
+    figures.append(("Joint torques against their limits", fig_torques(main_run, args.out, "main")))
+    figures.append(("Body height deviation", fig_body_height(main_run, args.out, "main")))
+    figures.append(("Velocity tracking along x", fig_velocity(main_run, args.out, "main")))
+    if groups.get("flat") and groups.get("flat_075"):
+        figures.append(("Lateral velocity, 0.75 Hz against 1.0 Hz",
+                        fig_lateral([(groups["flat_075"][0], "0.75 Hz"), (groups["flat"][0], "1.0 Hz")], args.out)))
+    if groups.get("sweep"):
+        figures.append(("Speed sweep", fig_sweep(sorted(groups["sweep"], key=lambda r: r.metrics["commanded_speed_mps"]), args.out)))
+
+    videos = []
+    for r in runs:
+        video = os.path.join(r.folder, "video.mp4")
+        if os.path.exists(video):
+            target = f"video_{r.name}.mp4"
+            shutil.copyfile(video, os.path.join(args.out, target))
+            videos.append((r.name, target))
+
+    rows = table_rows(groups)
+    e = html.escape
+    parts = ["<!doctype html><html><head><meta charset='utf-8'><title>leggo report</title>",
+             "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+             "table{border-collapse:collapse;width:100%}td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;"
+             "vertical-align:top}th{background:#eee}img{max-width:100%}pre{background:#f6f6f6;padding:8px;"
+             "overflow-x:auto}</style></head><body>",
+             "<h1>leggo: Bruce in simulation against the paper</h1>",
+             f"<p>{len(runs)} run(s): {e(', '.join(r.name for r in runs))}.</p>",
+             "<h2>Metrics beside the paper</h2><table><tr><th>figure</th><th>paper</th><th>ours</th><th>difference</th></tr>"]
+    for what, paper, ours, diff in rows:
+        parts.append(f"<tr><td>{e(what)}</td><td>{e(paper)}</td><td>{e(ours)}</td><td>{e(diff)}</td></tr>")
+    parts.append("</table><h2>Runs</h2><table><tr><th>run</th><th>distance [m]</th><th>mean speed [m/s]</th>"
+                 "<th>commanded [m/s]</th><th>lateral RMS [m/s]</th><th>height p2p [m]</th><th>fell</th>"
+                 "<th>real-time factor</th></tr>")
+    for r in runs:
+        m = r.metrics
+        parts.append(f"<tr><td>{e(r.name)}</td><td>{m['distance_m']:.2f}</td><td>{m['mean_speed_mps']:.3f}</td>"
+                     f"<td>{m['commanded_speed_mps']:.3f}</td><td>{m['lateral_velocity_rms_mps']:.4f}</td>"
+                     f"<td>{m['body_height_p2p_m']:.4f}</td><td>{'yes' if m['fell'] else 'no'}</td>"
+                     f"<td>{m['real_time_factor']:.1f}</td></tr>")
+    parts.append("</table><h2>Figures</h2>")
+    for title, name in figures:
+        svg = name.replace(".png", ".svg")
+        parts.append(f"<h3>{e(title)}</h3><p><img src='{e(name)}' alt='{e(title)}'><br>"
+                     f"<a href='{e(svg)}'>SVG</a></p>")
+    if videos:
+        parts.append("<h2>Video</h2>")
+        for name, file in videos:
+            parts.append(f"<h3>{e(name)}</h3><video controls width='800' src='{e(file)}'></video>")
+    parts.append("<h2>Scenarios</h2>")
+    for r in runs:
+        parts.append(f"<h3>{e(r.name)}</h3><pre>{e(r.scenario_text)}</pre>")
+    parts.append("</body></html>\n")
+    partial = os.path.join(args.out, "report.html.partial")
+    with open(partial, "w") as f:
+        f.write("".join(parts))
+    os.replace(partial, os.path.join(args.out, "report.html"))
+    print(os.path.join(args.out, "report.html"))
+
+
+if __name__ == "__main__":
+    main()
