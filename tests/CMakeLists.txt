@@ -36,7 +36,8 @@ target_link_libraries(test_leg_dynamics_mujoco PRIVATE mujoco::mujoco)
 leggo_test(test_sim_model sim/test_sim_model.cpp)
 leggo_test(test_sea_actuator sim/test_sea_actuator.cpp)
 leggo_test(test_scenario_run sim/test_scenario_run.cpp)
-foreach(t test_sim_model test_sea_actuator test_scenario_run)
+leggo_test(test_metrics sim/test_metrics.cpp)
+foreach(t test_sim_model test_sea_actuator test_scenario_run test_metrics)
   target_link_libraries(${t} PRIVATE leggo_sim)
 endforeach()
 
@@ -61,3 +62,6 @@ set_tests_properties(cli.bench_tick_json PROPERTIES
 add_test(NAME cli.run_exit_codes COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_exit.cmake)
+add_test(NAME cli.report_and_video COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_and_video.cmake)

@@ -1,5 +1,6 @@
-// `leggo run SCENARIO [--out DIR] [--seed N]`: one simulated experiment,
-// headless, into a run folder (log.csv, metrics.json, scenario.yaml).
+// `leggo run SCENARIO [--out DIR] [--seed N] [--video]`: one simulated
+// experiment, headless, into a run folder (log.csv, metrics.json,
+// scenario.yaml, and video.mp4 with --video).
 // Exit status: 0 complete, 2 bad input, 3 the robot fell, 130 interrupted.
 #include <unistd.h>
 
@@ -27,6 +28,7 @@ struct RunCliOptions {
   std::string scenario;
   std::string out;
   std::optional<std::uint64_t> seed;
+  bool video = false;
 };
 
 int run(const RunCliOptions& o) {
@@ -40,6 +42,7 @@ int run(const RunCliOptions& o) {
   sim::RunOptions options;
   options.out_dir = o.out.empty() ? "runs/" + scenario.name : o.out;
   options.seed = o.seed;
+  options.video = o.video;
   options.stop = &g_interrupted;
   const bool terminal = isatty(fileno(stderr)) != 0;
   const double expected = scenario.duration;
@@ -70,6 +73,13 @@ int run(const RunCliOptions& o) {
               scenario.name.c_str(), m.distance_m, m.sim_time_s, m.mean_speed_mps, m.commanded_speed_mps,
               m.real_time_factor, 100.0 * m.outside_step_share);
   std::printf("run folder: %s\n", result.out_dir.c_str());
+  if (o.video) {
+    if (result.video_error.empty()) {
+      std::printf("video: %s/video.mp4 (%d frames)\n", result.out_dir.c_str(), result.video_frames);
+    } else {
+      std::fprintf(stderr, "leggo run: no video: %s\n", result.video_error.c_str());
+    }
+  }
   if (result.interrupted) {
     std::fprintf(stderr, "leggo run: interrupted; the run folder is marked complete: false\n");
     return 130;
@@ -89,6 +99,7 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario YAML")->required();
   cmd->add_option("--out", o->out, "run folder (default runs/<scenario name>)");
   cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's");
+  cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
   return [o]() { return run(*o); };
 }
 

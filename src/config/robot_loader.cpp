@@ -174,6 +174,7 @@ model::RobotModel build(Section root) {
     }
     s.finish();
     link_radius = legs.number("link_radius", kLength, "m", "link radius for rod inertias");
+    robot.link_radius = link_radius;
   }
   std::array<RowSpec, 3> rows;
   {

@@ -10,8 +10,10 @@ add_library(leggo_sim
   scenario.cpp
   run_log.cpp
   metrics.cpp
-  scenario_runner.cpp)
+  scenario_runner.cpp
+  video_recorder.cpp)
 target_compile_definitions(leggo_sim PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(leggo_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
-target_link_libraries(leggo_sim PUBLIC Threads::Threads leggo_control leggo_config leggo_model mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json PRIVATE leggo_warnings)
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+target_link_libraries(leggo_sim PUBLIC Threads::Threads OpenGL::EGL leggo_control leggo_config leggo_model mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json PRIVATE leggo_warnings)

@@ -30,6 +30,9 @@ void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const Model
     const double end = k == 2 ? len[2] - robot.foot_radius : len[static_cast<std::size_t>(k)];
     x << "<geom name='" << jointName(i, k) << "_link' type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << r
       << "' mass='0' " << contact << "/>";
+    // The printed link as it looks (for video only: no contact, no mass).
+    x << "<geom type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << 0.6 * robot.link_radius
+      << "' mass='0' contype='0' conaffinity='0' rgba='.75 .72 .65 1'/>";
   }
   const std::string name(model::kLegNames[static_cast<std::size_t>(i)]);
   x << "<geom name='" << name << "_foot' type='sphere' pos='" << len[2] << " 0 0' size='" << robot.foot_radius

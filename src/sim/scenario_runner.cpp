@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +14,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/sim/run_log.hpp"
 #include "leggo/sim/simulator.hpp"
+#include "leggo/sim/video_recorder.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -90,6 +92,15 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   CsvLogWriter log((staged / "log.csv").string());
   if (!log.ok()) throw std::runtime_error("cannot write " + (staged / "log.csv").string());
 
+  std::unique_ptr<VideoRecorder> video;
+  if (options.video) {
+    try {
+      video = std::make_unique<VideoRecorder>(sim.model(), (staged / "video.mp4").string());
+    } catch (const VideoError& e) {
+      result.video_error = e.what();
+    }
+  }
+
   MetricsAccumulator metrics(scenario.step_frequency);
   RunRow row;
   plant::JointCommand command;
@@ -140,6 +151,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     row.imu_accel = sensed.imu.linear_acceleration;
     row.stance_status = stanceCode(controller.tipController().stanceForces().status);
     log.write(row);
+    if (video) video->capture(sim.model(), sim.data());
     metrics.add(row);
     metrics.addThermal(thermal);
 
@@ -175,6 +187,11 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
   const double loop_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
   const bool log_ok = log.close();
+  if (video) {
+    result.video_frames = video->frames();
+    if (!video->finish()) result.video_error = "ffmpeg failed to encode the video";
+    video.reset();
+  }
   Metrics m = metrics.finish();
   m.fell = result.fell;
   m.sim_time_s = sim.time();
@@ -191,6 +208,10 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   json["seed"] = sim_options.seed;
   if (result.fell) json["fall"] = result.fall_message;
   if (!log_ok) json["error"] = "log.csv could not be written completely";
+  if (options.video) {
+    json["video"] = result.video_error.empty();
+    if (!result.video_error.empty()) json["video_error"] = result.video_error;
+  }
   writeText(staged / "metrics.json", json.dump(2) + "\n");
   writeText(staged / "scenario.yaml", scenarioYaml(scenario));
   publish(staged, target);

@@ -117,6 +117,7 @@ struct RobotModel {
   ActuatorSpec actuator;
   PaperFigures paper;
   double foot_radius = 0.0;       ///< m
+  double link_radius = 0.0;       ///< m, the links' (rod) radius
   double stance_height = 0.0;     ///< m, body frame origin above flat ground
   double neighbour_buffer = 0.0;  ///< m, clearance kept between neighbouring tip workspaces
   std::array<LegModel, kNumLegs> legs;

@@ -1,7 +1,7 @@
 #pragma once
 // Runs a scenario headless — controller at the control rate, MuJoCo at an
 // integer number of physics steps per control period — and writes the run
-// folder: log.csv, metrics.json, scenario.yaml. The folder is written beside
+// folder: log.csv, metrics.json, scenario.yaml (and video.mp4 on request). The folder is written beside
 // its target and renamed into place at the end, so an existing run folder is
 // never half-overwritten; an interrupted run still leaves a valid folder,
 // marked complete: false. Deterministic: a scenario and seed give
@@ -21,6 +21,7 @@ struct RunOptions {
   std::string out_dir;                       ///< the run folder
   std::optional<std::uint64_t> seed;         ///< overrides the scenario's
   const std::atomic<bool>* stop = nullptr;   ///< set (e.g. by SIGINT) to end the run early
+  bool video = false;                        ///< also render video.mp4 (slows the run)
   /// Called about four times a second of wall time: (sim time, body x, real-time factor).
   std::function<void(double, double, double)> progress;
 };
@@ -31,6 +32,8 @@ struct RunResult {
   std::string fall_message;  ///< when and how
   bool interrupted = false;
   std::string out_dir;
+  int video_frames = 0;
+  std::string video_error;  ///< why no video was made, when one was asked for
 };
 
 /// Throws config::ConfigError for bad configuration files, SimError for a
