@@ -39,6 +39,7 @@ namespace fs = std::filesystem;
 struct SuiteRun {
   std::string name;
   fs::path scenario_file;  // the resolved scenario, written by the suite
+  bool video = false;
 };
 
 // The runs a suite manifest asks for, each scenario resolved and written
@@ -49,24 +50,25 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   const fs::path dir = fs::path(manifest).parent_path();
   fs::create_directories(out / "scenarios");
   std::vector<SuiteRun> runs;
-  auto emit = [&](sim::Scenario s, const std::string& name) {
+  auto emit = [&](sim::Scenario s, const std::string& name, bool video) {
     s.name = name;
     const fs::path file = out / "scenarios" / (name + ".yaml");
     std::ofstream(file) << sim::scenarioYaml(s);
-    runs.push_back({name, file});
+    runs.push_back({name, file, video});
   };
   for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
     const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
     const sim::Scenario base = sim::loadScenario(file);
+    const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
     if (item.has("seeds")) {
       const double count = item.number("seeds", {1.0, 100.0}, "", "number of repeats, seeds 1..N");
       for (int k = 1; k <= static_cast<int>(count); ++k) {
         sim::Scenario s = base;
         s.seed = static_cast<std::uint64_t>(k);
-        emit(s, base.name + "_seed" + std::to_string(k));
+        emit(s, base.name + "_seed" + std::to_string(k), video && k == 1);
       }
     } else {
-      emit(base, base.name);
+      emit(base, base.name, video);
     }
     item.finish();
   }
@@ -88,7 +90,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
       s.seed = 1;
       char name[32];
       std::snprintf(name, sizeof name, "sweep_v%.2f", v);
-      emit(s, name);
+      emit(s, name, false);
     }
   }
   root.finish();
@@ -104,6 +106,7 @@ int spawnRun(const std::string& leggo, const SuiteRun& run, const fs::path& out,
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   std::vector<std::string> args = {leggo, "run", scenario, "--out", folder};
+  if (run.video) args.push_back("--video");
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -130,6 +133,8 @@ int runSuite(const SuiteOptions& o) {
     return kExitBadInput;
   }
   fs::create_directories(out / "runs");
+  // The longest runs (with video) first, so that they do not trail at the end.
+  std::stable_partition(runs.begin(), runs.end(), [](const SuiteRun& r) { return r.video; });
   const std::string leggo = fs::read_symlink("/proc/self/exe").string();
   const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::printf("suite %s: %zu runs, %d at a time -> %s\n", o.name.c_str(), runs.size(), jobs, out.string().c_str());

@@ -2,7 +2,7 @@
 # `leggo suite paper`. Scenario paths are relative to this file.
 name: paper
 runs:
-  - {scenario: flat_tripod.yaml, seeds: 5}                 # 20 m at 0.5 m/s, five repeats (seeds 1-5)
+  - {scenario: flat_tripod.yaml, seeds: 5, video: true}    # 20 m at 0.5 m/s, five repeats (seeds 1-5); video of the first
   - {scenario: amble_sim.yaml}                             # the simulation test, amble 0.25 m/s
   - {scenario: qualification_course.yaml}                  # 25 m of rock, dirt, grass at 0.3 m/s
   - {scenario: tunnel_amble.yaml}                          # 15 m of tunnel, amble 0.75 Hz at 0.3 m/s

@@ -202,19 +202,22 @@ def stable(run):
         m["mean_speed_mps"] >= 0.9 * m["commanded_speed_mps"]
 
 
+NOT_RUN = "not in these runs (leggo suite paper runs it)"
+
+
 def table_rows(groups):
-    """(what, paper, ours, difference) for every figure of the paper we have runs for."""
+    """(what, paper, ours, difference) for every figure of the paper's evaluation."""
     rows = []
     flat = groups.get("flat", [])
+    ok = sum(1 for r in flat if not r.metrics["fell"] and r.metrics["distance_m"] >= 19.9)
+    rows.append(("Tripod 1.0 Hz, 0.5 m/s commanded, 20 m flat: runs completed", "5 of 5",
+                 f"{ok} of {len(flat)}" if flat else NOT_RUN, ""))
     if flat:
-        ok = sum(1 for r in flat if not r.metrics["fell"] and r.metrics["distance_m"] >= 19.9)
-        rows.append(("Tripod 1.0 Hz, 0.5 m/s commanded, 20 m flat: runs completed", "5 of 5", f"{ok} of {len(flat)}", ""))
         speeds = [r.metrics["mean_speed_mps"] for r in flat]
-        rows.append(("  mean speed [m/s]", "below 0.5, oscillating (Fig. 12)", f"{statistics.fmean(speeds):.3f}",
-                     f"{statistics.fmean(speeds) - 0.5:+.3f} vs commanded"))
-        p2p = [r.metrics["body_height_p2p_m"] for r in flat]
-        rows.append(("  body height peak-to-peak per cycle [m]", "0.02–0.03", f"{statistics.fmean(p2p):.4f}",
-                     f"{statistics.fmean(p2p) - 0.025:+.4f} vs 0.025"))
+        mean = statistics.fmean(speeds)
+        rows.append(("  mean speed [m/s]", "below 0.5, oscillating (Fig. 12)", f"{mean:.3f}", f"{mean - 0.5:+.3f} vs commanded"))
+        p2p = statistics.fmean(r.metrics["body_height_p2p_m"] for r in flat)
+        rows.append(("  body height peak-to-peak per cycle [m]", "0.02–0.03", f"{p2p:.4f}", f"{p2p - 0.025:+.4f} vs 0.025"))
         for joint in JOINTS:
             peak = max(r.metrics["joint_torque_peak_nm"][joint] for r in flat)
             rms = statistics.fmean(r.metrics["joint_torque_rms_nm"][joint] for r in flat)
@@ -222,15 +225,18 @@ def table_rows(groups):
                      else f"below continuous ({CONTINUOUS[joint]:.0f})")
             rows.append((f"  {joint} torque: peak / RMS [N·m]", claim, f"{peak:.1f} / {rms:.1f}",
                          f"peak {peak / PEAK[joint]:.0%} of rated peak, RMS {rms / CONTINUOUS[joint]:.0%} of continuous"))
-        rows.append(("  tip tracking RMS [m]", "(Fig. 10c, not given as a number)",
+        rows.append(("  tip tracking RMS, all legs [m]", "(Fig. 10c, no number given)",
                      f"{statistics.fmean(r.metrics['tip_tracking_rms_m'] for r in flat):.4f}", ""))
     for key, what, paper in (("qualification_course", "Qualification course, 25 m of rock, dirt, grass at 0.3 m/s", "completed"),
                              ("tunnel_amble", "Tunnel, amble 0.75 Hz at 0.3 m/s: mean speed over 15 m [m/s]", "0.283"),
-                             ("amble_sim", "Simulation test, amble 0.25 m/s: mean speed [m/s]", "(Fig. 10a)")):
-        for r in groups.get(key, []):
+                             ("amble_sim", "Simulation test, amble 0.25 m/s: mean speed [m/s] (Fig. 10a)", "—")):
+        found = groups.get(key, [])
+        if not found:
+            rows.append((what, paper, NOT_RUN, ""))
+        for r in found:
             m = r.metrics
             if paper == "completed":
-                ours = f"{'fell after' if m['fell'] else 'completed,'} {m['distance_m']:.1f} m, {m['mean_speed_mps']:.3f} m/s"
+                ours = f"{'fell after' if m['fell'] else 'completed,'} {m['distance_m']:.1f} m at {m['mean_speed_mps']:.3f} m/s"
                 rows.append((what, paper, ours, ""))
             else:
                 diff = f"{m['mean_speed_mps'] - float(paper):+.3f}" if paper[0].isdigit() else ""
@@ -240,10 +246,14 @@ def table_rows(groups):
         at_075 = groups["flat_075"][0].metrics["lateral_velocity_rms_mps"]
         rows.append(("Lateral velocity RMS, 0.75 Hz against 1.0 Hz [m/s]", "larger at 0.75 Hz (resonance, Fig. 13)",
                      f"{at_075:.4f} against {at_1:.4f}", f"ratio {at_075 / at_1:.2f}" if at_1 > 0 else ""))
+    else:
+        rows.append(("Lateral velocity RMS, 0.75 Hz against 1.0 Hz [m/s]", "larger at 0.75 Hz (resonance, Fig. 13)", NOT_RUN, ""))
     sweep = groups.get("sweep", [])
     if sweep:
         best = max((r.metrics["commanded_speed_mps"] for r in sweep if stable(r)), default=0.0)
         rows.append(("Highest commanded speed walked stably for 20 m, tripod [m/s]", "0.5", f"{best:.2f}", f"{best - 0.5:+.2f}"))
+    else:
+        rows.append(("Highest commanded speed walked stably for 20 m, tripod [m/s]", "0.5", NOT_RUN, ""))
     return rows
 
 
