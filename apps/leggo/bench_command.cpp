@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "config_files.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/controller_loader.hpp"
@@ -34,7 +35,7 @@ struct BenchOptions {
   bool json = false;
   bool realtime = true;
   int ticks = 40000;
-  std::string robot, gaits, controller;
+  ConfigFiles files;
 };
 
 double percentile(std::vector<double> sorted, double p) {
@@ -43,18 +44,16 @@ double percentile(std::vector<double> sorted, double p) {
 }
 
 int runTick(const BenchOptions& o) {
-  model::RobotModel robot;
-  gait::GaitTable gaits;
-  config::ControllerConfig params;
+  Configuration loaded;
   try {
-    robot = config::loadRobot(o.robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : o.robot);
-    gaits = config::loadGaits(o.gaits.empty() ? defaultConfigPath("config/gaits.yaml") : o.gaits);
-    params = config::loadController(o.controller.empty() ? defaultConfigPath("config/controller.yaml") : o.controller);
+    loaded = loadConfiguration(o.files);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo bench: " << e.what() << "\n";
     return kExitBadInput;
   }
-  control::Controller controller(robot, params, gaits, "tripod");
+  const model::RobotModel& robot = loaded.robot;
+  const config::ControllerConfig& params = loaded.controller;
+  control::Controller controller(robot, params, loaded.gaits, "tripod");
   plant::PlantState state;
   state.q = controller.standingPosture();
   plant::JointCommand command;
@@ -196,9 +195,9 @@ Runner addBenchCommand(CLI::App& app) {
   tick->add_flag("--json", o->json, "print machine-readable JSON");
   tick->add_flag("!--no-realtime", o->realtime, "skip SCHED_FIFO and mlockall");
   tick->add_option("--ticks", o->ticks, "ticks to time")->check(CLI::Range(100, 10000000))->capture_default_str();
-  tick->add_option("--robot", o->robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
-  tick->add_option("--gaits", o->gaits, "gait table YAML")->default_str("config/gaits.yaml");
-  tick->add_option("--controller", o->controller, "controller YAML")->default_str("config/controller.yaml");
+  tick->add_option("--robot", o->files.robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
+  tick->add_option("--gaits", o->files.gaits, "gait table YAML")->default_str("config/gaits.yaml");
+  tick->add_option("--controller", o->files.controller, "controller YAML")->default_str("config/controller.yaml");
   auto so = std::make_shared<SimBenchOptions>();
   CLI::App* simb = bench->add_subcommand("sim", "real-time factor and time outside mj_step of scenarios");
   simb->add_option("scenarios", so->scenarios, "scenario files (default: flat_tripod and rough_terrain)");

@@ -9,6 +9,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "config_files.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/controller_loader.hpp"
@@ -22,7 +23,7 @@ namespace {
 constexpr double kControlRate = 800.0;  // Hz, the paper's control loop
 
 struct GaitOptions {
-  std::string robot, gaits, controller;
+  ConfigFiles files;
   std::string gait = "tripod";
   double vx = 0.0, vy = 0.0, wz = 0.0;
   double frequency = std::nan("");
@@ -36,17 +37,15 @@ int badInput(const std::string& message) {
 }
 
 int run(const GaitOptions& o) {
-  model::RobotModel robot;
-  gait::GaitTable gaits;
-  config::ControllerConfig controller;
+  Configuration loaded;
   try {
-    robot = config::loadRobot(o.robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : o.robot);
-    gaits = config::loadGaits(o.gaits.empty() ? defaultConfigPath("config/gaits.yaml") : o.gaits);
-    controller = config::loadController(o.controller.empty() ? defaultConfigPath("config/controller.yaml")
-                                                             : o.controller);
+    loaded = loadConfiguration(o.files);
   } catch (const config::ConfigError& e) {
     return badInput(e.what());
   }
+  const model::RobotModel& robot = loaded.robot;
+  const gait::GaitTable& gaits = loaded.gaits;
+  const config::ControllerConfig& controller = loaded.controller;
   if (gaits.find(o.gait) == nullptr) {
     std::string names;
     for (const auto& g : gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
@@ -134,9 +133,9 @@ Runner addGaitCommand(CLI::App& app) {
   cmd->add_option("--cycles", o->cycles, "step cycles to generate")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--csv", o->csv, "output CSV: t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az")->required();
   cmd->add_option("--plot", o->plot, "output PNG: tip paths and gait diagram");
-  cmd->add_option("--robot", o->robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
-  cmd->add_option("--gaits", o->gaits, "gait table YAML")->default_str("config/gaits.yaml");
-  cmd->add_option("--controller", o->controller, "controller YAML")->default_str("config/controller.yaml");
+  cmd->add_option("--robot", o->files.robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
+  cmd->add_option("--gaits", o->files.gaits, "gait table YAML")->default_str("config/gaits.yaml");
+  cmd->add_option("--controller", o->files.controller, "controller YAML")->default_str("config/controller.yaml");
   return [o]() { return run(*o); };
 }
 

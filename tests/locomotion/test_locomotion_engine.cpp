@@ -17,6 +17,7 @@
 #include "leggo/locomotion/locomotion_engine.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 #include "leggo/trajectory/stance_motion.hpp"
+#include "swing_checks.hpp"
 
 namespace leggo::locomotion {
 namespace {
@@ -142,15 +143,7 @@ TEST(LocomotionEngine, TrajectoryIsC2AtLiftoffJoinsAndTouchdownForEveryGaitAndTw
                 trajectory::flowStance(o.applied, previous[u], t.event_fraction * kDt);
             expectClose(plan.evaluate(0.0), stanceAt(o.applied, at_liftoff), 1e-12, 1e-9, 1e-7);
             // Joins between liftoff|midswing and midswing|touchdown.
-            for (int c = 0; c + 1 < plan.curveCount(); ++c) {
-              const double tl = (plan.curveEnd(c) - plan.curveStart(c)) / plan.rate();
-              const double tr = (plan.curveEnd(c + 1) - plan.curveStart(c + 1)) / plan.rate();
-              const auto& l = plan.curve(c);
-              const auto& r = plan.curve(c + 1);
-              EXPECT_LT((l.position(1) - r.position(0)).norm(), 1e-12);
-              EXPECT_LT((l.derivative(1) / tl - r.derivative(0) / tr).norm(), 1e-9);
-              EXPECT_LT((l.secondDerivative(1) / (tl * tl) - r.secondDerivative(0) / (tr * tr)).norm(), 1e-7);
-            }
+            test::expectC2AtJoins(plan);
             // Right limit at touchdown: the foothold the twist commands, and
             // the stance that starts there.
             const double stance_time = gait.duty_factor / e.targetFrequency();

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "leggo/trajectory/bezier.hpp"
+#include "swing_checks.hpp"
 #include "leggo/trajectory/stance_motion.hpp"
 #include "leggo/trajectory/swing_plan.hpp"
 
@@ -92,18 +93,7 @@ void expectSameState(const TipState& a, const TipState& b, double tol_p, double 
   EXPECT_LT((a.acceleration - b.acceleration).norm(), tol_a);
 }
 
-// Left and right limits at a join, from the curves on either side.
-void expectC2AtJoins(const SwingPlan& plan) {
-  for (int i = 0; i + 1 < plan.curveCount(); ++i) {
-    const double t_left = (plan.curveEnd(i) - plan.curveStart(i)) / plan.rate();
-    const double t_right = (plan.curveEnd(i + 1) - plan.curveStart(i + 1)) / plan.rate();
-    const auto& l = plan.curve(i);
-    const auto& r = plan.curve(i + 1);
-    EXPECT_LT((l.position(1) - r.position(0)).norm(), 1e-12);
-    EXPECT_LT((l.derivative(1) / t_left - r.derivative(0) / t_right).norm(), 1e-9);
-    EXPECT_LT((l.secondDerivative(1) / (t_left * t_left) - r.secondDerivative(0) / (t_right * t_right)).norm(), 1e-7);
-  }
-}
+using test::expectC2AtJoins;
 
 TEST(SwingPlan, FullSwingIsC2AtBothEndsAndJoinsAndReachesSwingHeight) {
   std::mt19937_64 rng(9);

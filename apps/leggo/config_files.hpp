@@ -1,0 +1,36 @@
+#pragma once
+// The three configuration files most subcommands take (--robot, --gaits,
+// --controller), loaded with their defaults.
+
+#include <string>
+
+#include "default_paths.hpp"
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/gait_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
+
+namespace leggo::app {
+
+struct ConfigFiles {
+  std::string robot, gaits, controller;  ///< empty: the defaults
+};
+
+struct Configuration {
+  model::RobotModel robot;
+  gait::GaitTable gaits;
+  config::ControllerConfig controller;
+};
+
+/// Throws config::ConfigError naming file, line and key.
+inline Configuration loadConfiguration(const ConfigFiles& files) {
+  auto pick = [](const std::string& given, const char* fallback) {
+    return given.empty() ? defaultConfigPath(fallback) : given;
+  };
+  Configuration c;
+  c.robot = config::loadRobot(pick(files.robot, "config/robots/bruce.yaml"));
+  c.gaits = config::loadGaits(pick(files.gaits, "config/gaits.yaml"));
+  c.controller = config::loadController(pick(files.controller, "config/controller.yaml"));
+  return c;
+}
+
+}  // namespace leggo::app
