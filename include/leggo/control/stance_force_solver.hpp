@@ -7,13 +7,16 @@
 // With A the 6 × 3n map from foot forces to the wrench about the CoM (rows:
 // Σ f_i and Σ (r_i − c) × f_i) and W the required wrench, the solution
 //     f = D Aᵀ (A D Aᵀ + λ² I)⁻¹ W
-// minimises Σ |f_i|²/w_i + |A f − W|²/λ². D = diag(w_i) weights each leg's
-// share: 1 in stance, 0 in swing (no force), in between while a leg's load
-// is handed over. λ (damping) keeps the solve finite for one or two legs or
-// collinear feet, where the wrench cannot be met: then the result is the best
-// effort and the status says so. A foot the minimum-norm solution would have
-// pull on the ground is released and the others solved again (active set),
-// so every foot pushes. Fixed-size throughout: no allocation.
+// minimises Σ f_iᵀ D_i⁻¹ f_i + |A f − W|²/λ², D = diag(D_i) per foot and
+// axis. D_i = w_i I first, w_i each leg's share: 1 in stance, 0 in swing (no
+// force), in between while a leg's load is handed over. A second solve
+// scales each foot's horizontal weights by its normal load from the first,
+// so lightly loaded feet are not asked to grip as hard as loaded ones. λ
+// (damping) keeps the solve finite for one or two legs or collinear feet,
+// where the wrench cannot be met: then the result is the best effort and the
+// status says so. A foot the solution would have pull on the ground is
+// released and the others solved again (active set), so every foot pushes.
+// Fixed-size throughout: no allocation.
 
 #include <Eigen/Core>
 #include <array>
