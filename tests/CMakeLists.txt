@@ -37,9 +37,11 @@ leggo_test(test_sim_model sim/test_sim_model.cpp)
 leggo_test(test_sea_actuator sim/test_sea_actuator.cpp)
 leggo_test(test_scenario_run sim/test_scenario_run.cpp)
 leggo_test(test_metrics sim/test_metrics.cpp)
-foreach(t test_sim_model test_sea_actuator test_scenario_run test_metrics)
+leggo_test(test_runtime runtime/test_runtime.cpp)
+foreach(t test_sim_model test_sea_actuator test_scenario_run test_metrics test_runtime)
   target_link_libraries(${t} PRIVATE leggo_sim)
 endforeach()
+target_link_libraries(test_runtime PRIVATE leggo_runtime)
 
 # The command line: exit codes and output of `leggo model`.
 add_test(NAME cli.model_json COMMAND leggo model --json

@@ -45,7 +45,7 @@ double TipController::stanceWeight(const LegCommandInput& c) const {
 void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& commands,
                          const std::array<model::JointVector, model::kNumLegs>& q,
                          const std::array<model::JointVector, model::kNumLegs>& qd,
-                         const Eigen::Vector3d& body_acceleration) {
+                         const Eigen::Vector3d& body_acceleration, double load_share) {
   // Measured tips first: the stance solve needs all of them.
   StanceForceInput solver_input;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
@@ -56,7 +56,7 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
     solver_input.weight[i] = params_.stance_forces ? stanceWeight(commands[i]) : 0.0;
   }
   solver_input.com = robot_.body.com;
-  solver_input.mass = robot_.totalMass() + params_.payload;
+  solver_input.mass = (robot_.totalMass() + params_.payload) * load_share;
   solver_input.acceleration = body_acceleration;
   stance_ = solveStanceForces(solver_input, params_.solver);
 

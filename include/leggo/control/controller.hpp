@@ -30,6 +30,7 @@ class Controller {
   locomotion::LocomotionEngine& locomotion() { return engine_; }
   const locomotion::LocomotionOutput& locomotionOutput() const { return loco_; }
   const TipController& tipController() const { return tip_; }
+  TipController& tipController() { return tip_; }
   const ControllerParams& params() const { return params_; }
 
   /// The joint positions of the nominal stance (IK of the nominal footholds).

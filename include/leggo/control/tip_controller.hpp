@@ -48,11 +48,12 @@ class TipController {
  public:
   TipController(const model::RobotModel& robot, const TipControllerParams& params);
 
-  /// One tick for all legs. q, qd: measured, per leg.
+  /// One tick for all legs. q, qd: measured, per leg. `load_share` scales
+  /// the weight the stance forces carry (1 walking; ramped while standing up).
   void tick(const std::array<LegCommandInput, model::kNumLegs>& commands,
             const std::array<model::JointVector, model::kNumLegs>& q,
             const std::array<model::JointVector, model::kNumLegs>& qd,
-            const Eigen::Vector3d& body_acceleration);
+            const Eigen::Vector3d& body_acceleration, double load_share = 1.0);
 
   const LegControl& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }
   const StanceForces& stanceForces() const { return stance_; }

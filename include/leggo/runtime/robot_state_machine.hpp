@@ -1,0 +1,60 @@
+#pragma once
+// The robot's states around the controller:
+//   Idle -> StandingUp -> Standing <-> Walking,  Standing -> SittingDown -> Idle,
+//   and EStop from anywhere (joints in a damping mode) until reset().
+// Standing up and sitting down move the body straight up or down over the
+// nominal footholds: the feet keep their body-frame x and y, so they do not
+// slide, and the stance forces carry the robot's weight throughout. Safety: a
+// body tilt beyond `max_tilt` or a joint beyond its range by `joint_margin`
+// stops the robot (EStop) and says why. tick() allocates nothing.
+
+#include <string_view>
+
+#include "leggo/control/controller.hpp"
+#include "leggo/plant/plant_state.hpp"
+
+namespace leggo::runtime {
+
+enum class RobotState : unsigned char { Idle, StandingUp, Standing, Walking, SittingDown, EStop };
+const char* toString(RobotState s);
+
+struct StateMachineParams {
+  double transition_time = 3.0;  ///< s to stand up or sit down
+  double sit_height = 0.25;      ///< m, body above ground when sitting (assumed: the femur limit allows no lower at the footholds)
+  double estop_damping = 5.0;    ///< N·m·s/rad, joint damping in EStop
+  double max_tilt = 0.7;         ///< rad, roll or pitch that stops the robot
+  double joint_margin = 0.15;    ///< rad beyond a joint's range that stops the robot
+};
+
+class RobotStateMachine {
+ public:
+  RobotStateMachine(control::Controller& controller, const model::RobotModel& robot, const StateMachineParams& params);
+
+  void requestStand();  ///< from Idle
+  void requestSit();    ///< from Standing
+  void estop(const char* reason);
+  void reset();         ///< EStop -> Idle
+
+  /// One control tick: the command for the plant given the guarded twist.
+  void tick(const plant::PlantState& state, const trajectory::Twist& twist, plant::JointCommand& out);
+
+  RobotState state() const { return state_; }
+  const char* stopReason() const { return reason_; }
+  /// The joint posture of sitting (for a plant that starts there).
+  plant::JointVector sittingPosture() const;
+
+ private:
+  void crouch(const plant::PlantState& state, double height, double load_share, plant::JointCommand& out);
+  bool unsafe(const plant::PlantState& state);
+
+  control::Controller& controller_;
+  const model::RobotModel& robot_;
+  StateMachineParams params_;
+  RobotState state_ = RobotState::Idle;
+  double phase_ = 0.0;  // 0 → 1 through a transition
+  const char* reason_ = "";
+  std::array<control::LegCommandInput, model::kNumLegs> commands_{};
+  std::array<model::JointVector, model::kNumLegs> q_, qd_;
+};
+
+}  // namespace leggo::runtime

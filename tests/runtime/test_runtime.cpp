@@ -1,0 +1,129 @@
+// Runtime pieces: the command guard's counts and watchdog, the periodic
+// loop's deadlines (lower bounds only: no timing target is asserted), and the
+// robot state machine standing up and sitting down on the MuJoCo plant
+// without the feet sliding.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "config_fixtures.hpp"
+#include "leggo/runtime/command_guard.hpp"
+#include "leggo/runtime/periodic_loop.hpp"
+#include "leggo/runtime/robot_state_machine.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::runtime {
+namespace {
+
+TEST(CommandGuard, RejectsNonFiniteClampsExcessAndStopsWhenCommandsStop) {
+  CommandGuard g({1.0, 1.0, 0.5});
+  EXPECT_EQ(g.current(0.0).vx, 0.0);  // nothing yet: stand
+  EXPECT_TRUE(g.submit({0.3, 0.0, 0.1}, 0.0));
+  EXPECT_DOUBLE_EQ(g.current(0.1).vx, 0.3);
+  EXPECT_FALSE(g.submit({std::nan(""), 0.0, 0.0}, 0.2));
+  EXPECT_FALSE(g.submit({0.0, INFINITY, 0.0}, 0.2));
+  EXPECT_DOUBLE_EQ(g.current(0.2).vx, 0.3);  // the last valid one stands
+  EXPECT_TRUE(g.submit({3.0, 4.0, -5.0}, 0.3));
+  const auto t = g.current(0.3);
+  EXPECT_NEAR(std::hypot(t.vx, t.vy), 1.0, 1e-12);
+  EXPECT_NEAR(t.vx / t.vy, 0.75, 1e-12);  // direction kept
+  EXPECT_DOUBLE_EQ(t.wz, -1.0);
+  EXPECT_EQ(g.counters().rejected, 2u);
+  EXPECT_EQ(g.counters().clamped, 1u);
+  EXPECT_EQ(g.counters().accepted, 2u);
+  // Silence for longer than the timeout: zero, counted once.
+  EXPECT_EQ(g.current(0.81).vx, 0.0);
+  EXPECT_EQ(g.current(0.9).vx, 0.0);
+  EXPECT_EQ(g.counters().timeouts, 1u);
+  EXPECT_TRUE(g.timedOut());
+  g.submit({0.2, 0.0, 0.0}, 1.0);
+  EXPECT_DOUBLE_EQ(g.current(1.0).vx, 0.2);
+}
+
+TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {
+  PeriodicLoop loop(0.002, 1000);
+  const auto start = std::chrono::steady_clock::now();
+  for (int k = 0; k < 100; ++k) loop.wait();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(elapsed, 0.199);  // never faster than the deadlines
+  EXPECT_EQ(loop.statistics().periods, 100u);
+  for (int k = 0; k < 20; ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));  // work longer than the period
+    loop.wait();
+  }
+  EXPECT_GE(loop.statistics().overruns, 19u);
+  EXPECT_GE(loop.statistics().jitter_max_us, 0.0);
+}
+
+struct Rig {
+  control::Controller controller{test::bruce(), test::controllerConfig(), test::gaitTable(), "tripod"};
+  sim::Simulator sim{test::bruce(), sim::TerrainSpec{}, sim::SimOptions{}};
+  RobotStateMachine machine{controller, test::bruce(), StateMachineParams{}};
+  plant::JointCommand cmd;
+  void run(double seconds, const trajectory::Twist& twist = {}) {
+    const int n = static_cast<int>(std::lround(seconds / controller.period()));
+    for (int k = 0; k < n; ++k) {
+      machine.tick(sim.sense(), twist, cmd);
+      sim.step(cmd);
+    }
+  }
+  Eigen::Vector2d footWorld(int i) const {
+    const auto g = sim.truth();
+    return (g.position + g.orientation * g.tip[static_cast<std::size_t>(i)]).head<2>();
+  }
+};
+
+TEST(RobotStateMachine, StandsUpWalksAndSitsDownWithoutSlidingItsFeet) {
+  Rig rig;
+  rig.sim.reset(rig.machine.sittingPosture());
+  const double sit = rig.sim.truth().position.z();
+  EXPECT_NEAR(sit, StateMachineParams{}.sit_height, 0.01);
+  std::array<Eigen::Vector2d, 6> feet;
+  for (int i = 0; i < 6; ++i) feet[static_cast<std::size_t>(i)] = rig.footWorld(i);
+
+  rig.machine.requestStand();
+  EXPECT_EQ(rig.machine.state(), RobotState::StandingUp);
+  rig.run(StateMachineParams{}.transition_time + 1.0);
+  EXPECT_EQ(rig.machine.state(), RobotState::Standing);
+  EXPECT_NEAR(rig.sim.truth().position.z(), test::bruce().stance_height, 0.015);
+  for (int i = 0; i < 6; ++i) EXPECT_LT((rig.footWorld(i) - feet[static_cast<std::size_t>(i)]).norm(), 0.005) << i;
+
+  rig.run(2.0, {0.3, 0.0, 0.0});
+  EXPECT_EQ(rig.machine.state(), RobotState::Walking);
+  rig.run(4.0);
+  EXPECT_EQ(rig.machine.state(), RobotState::Standing);
+
+  for (int i = 0; i < 6; ++i) feet[static_cast<std::size_t>(i)] = rig.footWorld(i);
+  rig.machine.requestSit();
+  EXPECT_EQ(rig.machine.state(), RobotState::SittingDown);
+  rig.run(StateMachineParams{}.transition_time + 0.005);
+  EXPECT_EQ(rig.machine.state(), RobotState::Idle);
+  EXPECT_NEAR(rig.sim.truth().position.z(), StateMachineParams{}.sit_height, 0.015);
+  for (int i = 0; i < 6; ++i) EXPECT_LT((rig.footWorld(i) - feet[static_cast<std::size_t>(i)]).norm(), 0.005) << i;
+}
+
+TEST(RobotStateMachine, EStopDampsTheJointsAndATiltStopsTheRobot) {
+  Rig rig;
+  plant::PlantState s;
+  s.q = rig.controller.standingPosture();
+  s.qd.setConstant(0.4);
+  rig.machine.requestStand();
+  rig.machine.estop("test");
+  plant::JointCommand cmd;
+  rig.machine.tick(s, {}, cmd);
+  EXPECT_EQ(rig.machine.state(), RobotState::EStop);
+  for (int j = 0; j < 18; ++j) EXPECT_DOUBLE_EQ(cmd.tau[j], -StateMachineParams{}.estop_damping * 0.4);
+  rig.machine.reset();
+  EXPECT_EQ(rig.machine.state(), RobotState::Idle);
+  // Tipped over while standing up: a safe stop, with the reason.
+  rig.machine.requestStand();
+  s.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitX()));
+  rig.machine.tick(s, {}, cmd);
+  EXPECT_EQ(rig.machine.state(), RobotState::EStop);
+  EXPECT_NE(std::string(rig.machine.stopReason()).find("tilt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace leggo::runtime
