@@ -42,6 +42,8 @@ foreach(t test_sim_model test_sea_actuator test_scenario_run test_metrics test_r
   target_link_libraries(${t} PRIVATE leggo_sim)
 endforeach()
 target_link_libraries(test_runtime PRIVATE leggo_runtime)
+leggo_test(test_ros_messages runtime/test_ros_messages.cpp)
+target_link_libraries(test_ros_messages PRIVATE leggo_runtime)
 
 # The command line: exit codes and output of `leggo model`.
 add_test(NAME cli.model_json COMMAND leggo model --json

@@ -1,0 +1,79 @@
+#pragma once
+// ROS 2 message types on the wire, with no ROS 2 installed: the fields of
+// geometry_msgs/Twist, sensor_msgs/Imu, sensor_msgs/JointState and
+// nav_msgs/Odometry, and their CDR encoding exactly as ROS 2 (rmw_fastrtps)
+// puts it on DDS: little-endian XCDR1 with the 4-byte encapsulation header
+// 00 01 00 00, each primitive aligned to its size from the end of that header.
+// DDS topic and type names follow ROS 2's mangling (rt/..., pkg::msg::dds_::T_).
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace leggo::runtime::ros {
+
+using Bytes = std::vector<std::uint8_t>;
+
+struct Time {
+  std::int32_t sec = 0;
+  std::uint32_t nanosec = 0;
+  static Time fromSeconds(double t);
+};
+struct Header {
+  Time stamp;
+  std::string frame_id;
+};
+struct Vector3 {
+  double x = 0, y = 0, z = 0;
+};
+struct Quaternion {
+  double x = 0, y = 0, z = 0, w = 1;
+};
+struct Twist {
+  Vector3 linear, angular;
+};
+struct Imu {
+  Header header;
+  Quaternion orientation;
+  std::array<double, 9> orientation_covariance{};
+  Vector3 angular_velocity;
+  std::array<double, 9> angular_velocity_covariance{};
+  Vector3 linear_acceleration;
+  std::array<double, 9> linear_acceleration_covariance{};
+};
+struct JointState {
+  Header header;
+  std::vector<std::string> name;
+  std::vector<double> position, velocity, effort;
+};
+struct Odometry {
+  Header header;
+  std::string child_frame_id;
+  Vector3 position;
+  Quaternion orientation;
+  std::array<double, 36> pose_covariance{};
+  Twist twist;
+  std::array<double, 36> twist_covariance{};
+};
+
+// DDS names, as ROS 2 spells them.
+inline constexpr const char* kTwistType = "geometry_msgs::msg::dds_::Twist_";
+inline constexpr const char* kImuType = "sensor_msgs::msg::dds_::Imu_";
+inline constexpr const char* kJointStateType = "sensor_msgs::msg::dds_::JointState_";
+inline constexpr const char* kOdometryType = "nav_msgs::msg::dds_::Odometry_";
+inline constexpr const char* kCmdVelTopic = "rt/cmd_vel";
+inline constexpr const char* kImuTopic = "rt/imu";
+inline constexpr const char* kJointStatesTopic = "rt/joint_states";
+inline constexpr const char* kOdomTopic = "rt/odom";
+
+void encode(const Twist& m, Bytes& out);
+void encode(const Imu& m, Bytes& out);
+void encode(const JointState& m, Bytes& out);
+void encode(const Odometry& m, Bytes& out);
+
+/// False (and `m` untouched) for a sample of the wrong size or encapsulation.
+bool decode(const Bytes& in, Twist& m);
+bool decode(const Bytes& in, Odometry& m);
+
+}  // namespace leggo::runtime::ros

@@ -1,0 +1,166 @@
+// CDR of the ROS 2 messages against reference encodings written out here by
+// hand from the message definitions (offsets and padding counted in the
+// comments), and hostile samples rejected.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "leggo/runtime/ros_messages.hpp"
+
+namespace leggo::runtime::ros {
+namespace {
+
+// Reference bytes, built field by field with the padding spelled out.
+struct Ref {
+  Bytes b{0x00, 0x01, 0x00, 0x00};  // CDR little-endian encapsulation, options 0
+  void f64(double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, 8);
+    for (int i = 0; i < 8; ++i) b.push_back(static_cast<std::uint8_t>(bits >> (8 * i)));
+  }
+  void u32(std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  }
+  void pad(int n) {
+    for (int i = 0; i < n; ++i) b.push_back(0);
+  }
+  void text(const char* s) {  // the characters and the terminating NUL
+    for (const char* c = s; *c; ++c) b.push_back(static_cast<std::uint8_t>(*c));
+    b.push_back(0);
+  }
+};
+
+TEST(RosMessages, TwistIsFiftyTwoBytesOfSixDoubles) {
+  Twist t;
+  t.linear = {0.5, -0.25, 0.0};
+  t.angular = {0.0, 0.0, 0.3};
+  Ref r;
+  for (double v : {0.5, -0.25, 0.0, 0.0, 0.0, 0.3}) r.f64(v);  // offsets 0, 8, ..., 40
+  Bytes out;
+  encode(t, out);
+  EXPECT_EQ(out.size(), 52u);
+  EXPECT_EQ(out, r.b);
+  Twist back;
+  ASSERT_TRUE(decode(out, back));
+  EXPECT_EQ(back.linear.y, -0.25);
+  EXPECT_EQ(back.angular.z, 0.3);
+}
+
+TEST(RosMessages, ImuWithHeaderPaddingMatchesTheReference) {
+  Imu m;
+  m.header.stamp = {12, 500000000};
+  m.header.frame_id = "base_link";  // 9 characters + NUL: forces padding before the doubles
+  m.orientation = {0.0, 0.0, 0.1, 0.995};
+  m.angular_velocity = {0.01, -0.02, 0.03};
+  m.linear_acceleration = {0.1, 0.2, 9.81};
+  m.orientation_covariance[0] = 1e-4;
+  Ref r;
+  r.u32(12);           // stamp.sec        @0
+  r.u32(500000000);    // stamp.nanosec    @4
+  r.u32(10);           // frame_id length  @8
+  r.text("base_link"); // @12..21
+  r.pad(2);            // to @24: doubles align to 8
+  for (double v : {0.0, 0.0, 0.1, 0.995}) r.f64(v);  // orientation x y z w
+  r.f64(1e-4);
+  for (int i = 0; i < 8; ++i) r.f64(0.0);             // orientation_covariance
+  for (double v : {0.01, -0.02, 0.03}) r.f64(v);
+  for (int i = 0; i < 9; ++i) r.f64(0.0);
+  for (double v : {0.1, 0.2, 9.81}) r.f64(v);
+  for (int i = 0; i < 9; ++i) r.f64(0.0);
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+}
+
+TEST(RosMessages, JointStateSequencesMatchTheReference) {
+  JointState m;
+  m.header.stamp = {1, 2};
+  m.header.frame_id = "";
+  m.name = {"FL_coxa", "FL_femur"};
+  m.position = {0.1, -0.2};
+  m.velocity = {1.5, 0.0};
+  m.effort = {3.0, -4.0};
+  Ref r;
+  r.u32(1);
+  r.u32(2);
+  r.u32(1);          // empty frame_id: length 1 (the NUL) @8
+  r.text("");        // @12
+  r.pad(3);          // to @16
+  r.u32(2);          // name: 2 strings @16
+  r.u32(8);          // "FL_coxa" + NUL @20
+  r.text("FL_coxa"); // @24..31
+  r.u32(9);          // @32
+  r.text("FL_femur");// @36..44
+  r.pad(3);          // to @48
+  r.u32(2);          // position: 2 doubles @48
+  r.pad(4);          // to @56
+  r.f64(0.1), r.f64(-0.2);
+  r.u32(2);          // velocity @72
+  r.pad(4);
+  r.f64(1.5), r.f64(0.0);
+  r.u32(2);          // effort @96
+  r.pad(4);
+  r.f64(3.0), r.f64(-4.0);
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+}
+
+TEST(RosMessages, OdometryRoundTripsAndMatchesTheReferenceLayout) {
+  Odometry m;
+  m.header.stamp = Time::fromSeconds(3.25);
+  m.header.frame_id = "odom";
+  m.child_frame_id = "base_link";
+  m.position = {1.0, 2.0, 0.39};
+  m.orientation = {0.0, 0.0, 0.0, 1.0};
+  m.twist.linear = {0.5, 0.0, 0.0};
+  m.pose_covariance[35] = 0.1;
+  Ref r;
+  r.u32(3);
+  r.u32(250000000);
+  r.u32(5);
+  r.text("odom");       // @12..16
+  r.pad(3);             // to @20 for the next length
+  r.u32(10);            // child_frame_id length @20
+  r.text("base_link");  // @24..33
+  r.pad(6);             // to @40
+  for (double v : {1.0, 2.0, 0.39, 0.0, 0.0, 0.0, 1.0}) r.f64(v);
+  for (int i = 0; i < 35; ++i) r.f64(0.0);
+  r.f64(0.1);
+  for (double v : {0.5, 0.0, 0.0, 0.0, 0.0, 0.0}) r.f64(v);
+  for (int i = 0; i < 36; ++i) r.f64(0.0);
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+  Odometry back;
+  ASSERT_TRUE(decode(out, back));
+  EXPECT_EQ(back.child_frame_id, "base_link");
+  EXPECT_EQ(back.position.z, 0.39);
+  EXPECT_EQ(back.pose_covariance[35], 0.1);
+}
+
+TEST(RosMessages, MalformedSamplesAreRejected) {
+  Bytes good;
+  encode(Twist{{0.1, 0, 0}, {0, 0, 0}}, good);
+  Twist t;
+  Bytes short_sample(good.begin(), good.end() - 1);
+  EXPECT_FALSE(decode(short_sample, t));
+  Bytes long_sample = good;
+  long_sample.push_back(0);
+  EXPECT_FALSE(decode(long_sample, t));
+  Bytes big_endian = good;
+  big_endian[1] = 0x00;  // CDR_BE: not what ROS 2 sends on these machines
+  EXPECT_FALSE(decode(big_endian, t));
+  EXPECT_FALSE(decode(Bytes{}, t));
+  // An odometry whose string length runs past the end.
+  Odometry o;
+  Bytes odom;
+  encode(o, odom);
+  odom[12] = 0xff;
+  odom[13] = 0xff;
+  Odometry back;
+  EXPECT_FALSE(decode(odom, back));
+}
+
+}  // namespace
+}  // namespace leggo::runtime::ros
