@@ -44,6 +44,8 @@ endforeach()
 target_link_libraries(test_runtime PRIVATE leggo_runtime)
 leggo_test(test_ros_messages runtime/test_ros_messages.cpp)
 target_link_libraries(test_ros_messages PRIVATE leggo_runtime)
+leggo_test(test_dds_bridge runtime/test_dds_bridge.cpp)
+target_link_libraries(test_dds_bridge PRIVATE leggo_runtime)
 
 # The command line: exit codes and output of `leggo model`.
 add_test(NAME cli.model_json COMMAND leggo model --json
@@ -69,3 +71,7 @@ add_test(NAME cli.run_exit_codes COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.report_and_video COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_and_video.cmake)
+add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
+set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES TIMEOUT 90)

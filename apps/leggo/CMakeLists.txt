@@ -5,7 +5,9 @@ add_executable(leggo
   bench_command.cpp
   run_command.cpp
   report_command.cpp
-  suite_command.cpp)
+  suite_command.cpp
+  serve_command.cpp
+  teleop_command.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_sim CLI11::CLI11 nlohmann_json::nlohmann_json
   leggo_warnings)

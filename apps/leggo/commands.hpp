@@ -15,5 +15,7 @@ Runner addBenchCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addSuiteCommand(CLI::App& app);
+Runner addServeCommand(CLI::App& app);
+Runner addTeleopCommand(CLI::App& app);
 
 }  // namespace leggo::app

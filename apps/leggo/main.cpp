@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   const leggo::app::Runner run = leggo::app::addRunCommand(app);
   const leggo::app::Runner report = leggo::app::addReportCommand(app);
   const leggo::app::Runner suite = leggo::app::addSuiteCommand(app);
+  const leggo::app::Runner serve = leggo::app::addServeCommand(app);
+  const leggo::app::Runner teleop = leggo::app::addTeleopCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -36,5 +38,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("run")) return run();
   if (app.got_subcommand("report")) return report();
   if (app.got_subcommand("suite")) return suite();
+  if (app.got_subcommand("serve")) return serve();
+  if (app.got_subcommand("teleop")) return teleop();
   return leggo::app::kExitBadInput;
 }

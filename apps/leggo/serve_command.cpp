@@ -1,0 +1,197 @@
+// `leggo serve --sim SCENARIO [--duration S] [--domain N] [--no-localhost]`:
+// simulated Bruce in real time behind the ROS 2 compatible DDS interface.
+// It stands up, walks the twists that arrive on cmd_vel (guarded: NaN
+// rejected, excess clamped, 0.5 s watchdog) and publishes odom and
+// joint_states at 50 Hz and imu at 100 Hz. At the end it prints the loop's
+// period jitter and the age of commands when the tick used them.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/gait_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
+#include "leggo/runtime/command_guard.hpp"
+#include "leggo/runtime/dds_bridge.hpp"
+#include "leggo/runtime/periodic_loop.hpp"
+#include "leggo/runtime/realtime.hpp"
+#include "leggo/runtime/robot_state_machine.hpp"
+#include "leggo/sim/scenario.hpp"
+#include "leggo/sim/simulator.hpp"
+#include "leggo/sim/model_builder.hpp"
+
+namespace leggo::app {
+namespace {
+
+namespace ros = runtime::ros;
+
+std::atomic<bool> g_stop{false};
+extern "C" void onServeSignal(int) { g_stop.store(true); }
+
+struct ServeOptions {
+  std::string scenario;
+  double duration = 0.0;  // 0: until Ctrl-C
+  int domain = 0;
+  bool localhost = true;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+}
+
+int serve(const ServeOptions& o) {
+  sim::Scenario scenario;
+  model::RobotModel robot;
+  gait::GaitTable gaits;
+  config::ControllerConfig params;
+  try {
+    scenario = sim::loadScenario(o.scenario);
+    robot = config::loadRobot(scenario.robot);
+    gaits = config::loadGaits(scenario.gaits);
+    params = config::loadController(scenario.controller);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "leggo serve: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (gaits.find(scenario.gait) == nullptr) {
+    std::cerr << "leggo serve: gait '" << scenario.gait << "' is not in " << scenario.gaits << "\n";
+    return kExitBadInput;
+  }
+  params.locomotion.step_frequency = scenario.step_frequency;
+  control::Controller controller(robot, params, gaits, scenario.gait);
+  sim::SimOptions sim_options;
+  sim_options.control_rate = params.control_rate;
+  sim_options.noise = scenario.noise;
+  sim_options.seed = scenario.seed;
+  sim::Simulator sim(robot, scenario.terrain, sim_options);
+  runtime::RobotStateMachine machine(controller, robot, runtime::StateMachineParams{});
+  sim.reset(machine.sittingPosture());
+  machine.requestStand();
+
+  std::unique_ptr<runtime::DdsBridge> bridge;
+  try {
+    bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Robot,
+                                                  runtime::DdsOptions{o.domain, o.localhost});
+  } catch (const std::exception& e) {
+    std::cerr << "leggo serve: " << e.what() << "\n";
+    return 1;
+  }
+  runtime::CommandGuard guard(runtime::CommandLimits{});
+  const runtime::RealTimeStatus rt = runtime::enableRealTime();
+  if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";
+  std::printf("leggo serve: %s on %s, DDS domain %d%s; cmd_vel in, odom/joint_states/imu out\n",
+              scenario.name.c_str(), scenario.terrain.type.c_str(), o.domain, o.localhost ? " (localhost only)" : "");
+  std::fflush(stdout);
+
+  const double period = controller.period();
+  const long ticks = o.duration > 0 ? std::lround(o.duration / period) : -1;
+  runtime::PeriodicLoop loop(period, ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600);
+  std::vector<double> command_age_us;
+  command_age_us.reserve(100000);
+  plant::JointCommand command;
+  ros::JointState joints;
+  for (int i = 0; i < model::kNumLegs; ++i)
+    for (int k = 0; k < 3; ++k) joints.name.push_back(sim::jointName(i, k));
+  joints.position.resize(18);
+  joints.velocity.resize(18);
+  joints.effort.resize(18);
+  std::signal(SIGINT, onServeSignal);
+  std::signal(SIGTERM, onServeSignal);
+
+  double last_imu = -1.0;
+  for (long k = 0; (ticks < 0 || k < ticks) && !g_stop.load(); ++k) {
+    const double now = sim.time();
+    ros::Twist incoming;
+    double age = 0.0;
+    if (bridge->takeCommand(incoming, &age)) {
+      guard.submit({incoming.linear.x, incoming.linear.y, incoming.angular.z}, now);
+      if (command_age_us.size() < command_age_us.capacity()) command_age_us.push_back(1e6 * age);
+    }
+    const plant::PlantState& sensed = sim.sense();
+    // Commands only once standing: a twist during stand-up waits.
+    const bool ready = machine.state() == runtime::RobotState::Standing || machine.state() == runtime::RobotState::Walking;
+    machine.tick(sensed, ready ? guard.current(now) : trajectory::Twist{}, command);
+    sim.step(command);
+
+    if (k % 16 == 0) {  // 50 Hz
+      const sim::GroundTruth g = sim.truth();
+      ros::Odometry odom;
+      odom.header.stamp = ros::Time::fromSeconds(sim.time());
+      odom.header.frame_id = "odom";
+      odom.child_frame_id = "base_link";
+      odom.position = {g.position.x(), g.position.y(), g.position.z()};
+      odom.orientation = {g.orientation.x(), g.orientation.y(), g.orientation.z(), g.orientation.w()};
+      const Eigen::Vector3d v = g.orientation.inverse() * g.linear_velocity;  // ROS: twist in the child frame
+      odom.twist.linear = {v.x(), v.y(), v.z()};
+      odom.twist.angular = {g.angular_velocity.x(), g.angular_velocity.y(), g.angular_velocity.z()};
+      bridge->publish(odom);
+      joints.header.stamp = odom.header.stamp;
+      for (int j = 0; j < 18; ++j) {
+        joints.position[static_cast<std::size_t>(j)] = sensed.q[j];
+        joints.velocity[static_cast<std::size_t>(j)] = sensed.qd[j];
+        joints.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
+      }
+      bridge->publish(joints);
+    }
+    if (sensed.imu.stamp != last_imu) {  // each new 100 Hz sample
+      last_imu = sensed.imu.stamp;
+      ros::Imu imu;
+      imu.header.stamp = ros::Time::fromSeconds(sensed.imu.stamp);
+      imu.header.frame_id = "imu";
+      const auto& q = sensed.imu.orientation;
+      imu.orientation = {q.x(), q.y(), q.z(), q.w()};
+      const auto& w = sensed.imu.angular_velocity;
+      const auto& a = sensed.imu.linear_acceleration;
+      imu.angular_velocity = {w.x(), w.y(), w.z()};
+      imu.linear_acceleration = {a.x(), a.y(), a.z()};
+      bridge->publish(imu);
+    }
+    loop.wait();
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  const auto stats = loop.statistics();
+  const auto g = sim.truth();
+  const auto& c = guard.counters();
+  std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m\n", sim.time(), runtime::toString(machine.state()),
+              g.position.x(), g.position.y());
+  std::printf("  loop: %llu periods of %.0f us, jitter p50 %.1f us, p99 %.1f us, max %.1f us, %llu overruns\n",
+              static_cast<unsigned long long>(stats.periods), 1e6 * period, stats.jitter_p50_us, stats.jitter_p99_us,
+              stats.jitter_max_us, static_cast<unsigned long long>(stats.overruns));
+  std::printf("  cmd_vel: %llu accepted, %llu rejected (NaN/inf), %llu clamped, %llu malformed, %llu watchdog stops\n",
+              static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(c.rejected),
+              static_cast<unsigned long long>(c.clamped), static_cast<unsigned long long>(bridge->counters().rejected),
+              static_cast<unsigned long long>(c.timeouts));
+  std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
+              percentile(command_age_us, 0.5), percentile(command_age_us, 1.0));
+  if (machine.state() == runtime::RobotState::EStop) {
+    std::fprintf(stderr, "leggo serve: safe stop: %s\n", machine.stopReason());
+    return kExitFell;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addServeCommand(CLI::App& app) {
+  auto o = std::make_shared<ServeOptions>();
+  CLI::App* cmd = app.add_subcommand("serve", "simulated Bruce in real time behind the DDS interface");
+  cmd->add_option("--sim", o->scenario, "scenario YAML (robot, terrain, gait)")->required();
+  cmd->add_option("--duration", o->duration, "seconds to serve (default: until Ctrl-C)")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1 (default: localhost only)");
+  return [o]() { return serve(*o); };
+}
+
+}  // namespace leggo::app

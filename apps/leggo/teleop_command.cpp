@@ -1,0 +1,126 @@
+// `leggo teleop [--vx V --vy V --wz W --duration S] [--domain N]`: twists on
+// cmd_vel at 20 Hz. With no velocity given and a terminal, the keyboard
+// drives: arrows forward/back and turn, a/d sideways, space stops, q quits.
+// It prints the robot's odometry as it comes back.
+#include <termios.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "leggo/runtime/dds_bridge.hpp"
+
+namespace leggo::app {
+namespace {
+
+namespace ros = runtime::ros;
+
+struct TeleopOptions {
+  std::optional<double> vx, vy, wz;
+  double duration = 0.0;
+  int domain = 0;
+  bool localhost = true;
+};
+
+// Raw, non-blocking terminal input for the keyboard mode; restored on exit.
+class RawTerminal {
+ public:
+  RawTerminal() {
+    tcgetattr(STDIN_FILENO, &saved_);
+    termios raw = saved_;
+    raw.c_lflag &= ~static_cast<tcflag_t>(ICANON | ECHO);
+    raw.c_cc[VMIN] = 0;
+    raw.c_cc[VTIME] = 0;
+    tcsetattr(STDIN_FILENO, TCSANOW, &raw);
+  }
+  ~RawTerminal() { tcsetattr(STDIN_FILENO, TCSANOW, &saved_); }
+  int key() {
+    unsigned char c = 0;
+    if (read(STDIN_FILENO, &c, 1) != 1) return -1;
+    if (c == 27) {  // arrow keys: ESC [ A/B/C/D
+      unsigned char seq[2];
+      if (read(STDIN_FILENO, seq, 2) == 2 && seq[0] == '[') return 256 + seq[1];
+      return 27;
+    }
+    return c;
+  }
+
+ private:
+  termios saved_{};
+};
+
+int teleop(const TeleopOptions& o) {
+  std::unique_ptr<runtime::DdsBridge> bridge;
+  try {
+    bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Operator, runtime::DdsOptions{o.domain, o.localhost});
+  } catch (const std::exception& e) {
+    std::cerr << "leggo teleop: " << e.what() << "\n";
+    return 1;
+  }
+  const bool scripted = o.vx || o.vy || o.wz || isatty(STDIN_FILENO) == 0;
+  ros::Twist twist;
+  twist.linear.x = o.vx.value_or(0.0);
+  twist.linear.y = o.vy.value_or(0.0);
+  twist.angular.z = o.wz.value_or(0.0);
+  std::unique_ptr<RawTerminal> terminal;
+  if (!scripted) {
+    terminal = std::make_unique<RawTerminal>();
+    std::printf("leggo teleop: arrows drive (0.1 m/s, 0.1 rad/s steps), a/d sideways, space stops, q quits\n");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  ros::Odometry odom;
+  int tick = 0;
+  for (;;) {
+    if (o.duration > 0 && elapsed() >= o.duration) break;
+    if (terminal) {
+      for (int k = terminal->key(); k >= 0; k = terminal->key()) {
+        if (k == 'q') return kExitOk;
+        if (k == ' ') twist = ros::Twist{};
+        if (k == 256 + 'A') twist.linear.x += 0.1;
+        if (k == 256 + 'B') twist.linear.x -= 0.1;
+        if (k == 256 + 'C') twist.angular.z -= 0.1;
+        if (k == 256 + 'D') twist.angular.z += 0.1;
+        if (k == 'a') twist.linear.y += 0.05;
+        if (k == 'd') twist.linear.y -= 0.05;
+      }
+    }
+    bridge->publish(twist);
+    if (++tick % 20 == 0 && bridge->latestOdometry(odom)) {
+      std::printf("%s t %6.1f s  cmd (%.2f, %.2f, %.2f)  odom x %6.2f m y %6.2f m%s", terminal ? "\r" : "", elapsed(),
+                  twist.linear.x, twist.linear.y, twist.angular.z, odom.position.x, odom.position.y,
+                  terminal ? "   " : "\n");
+      std::fflush(stdout);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  if (bridge->latestOdometry(odom)) {
+    std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
+  } else {
+    std::printf("leggo teleop: no odometry received\n");
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addTeleopCommand(CLI::App& app) {
+  auto o = std::make_shared<TeleopOptions>();
+  CLI::App* cmd = app.add_subcommand("teleop", "send twists on cmd_vel (keyboard, or fixed with --vx/--vy/--wz)");
+  cmd->add_option("--vx", o->vx, "forward velocity, m/s (scripted mode)");
+  cmd->add_option("--vy", o->vy, "leftward velocity, m/s");
+  cmd->add_option("--wz", o->wz, "yaw rate, rad/s");
+  cmd->add_option("--duration", o->duration, "seconds to run (default: until q)")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1");
+  return [o]() { return teleop(*o); };
+}
+
+}  // namespace leggo::app

@@ -1,0 +1,62 @@
+#pragma once
+// The autonomy computer's interface over Fast-DDS 2.9, speaking ROS 2's
+// wire types with no ROS 2 installed: topics rt/cmd_vel (Twist), rt/odom
+// (Odometry), rt/joint_states (JointState), rt/imu (Imu) with ROS 2's type
+// names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
+// volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
+// the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
+// unicast there. Fast-DDS headers stay out of this header (pimpl).
+
+#include <cstdint>
+#include <memory>
+
+#include "leggo/runtime/ros_messages.hpp"
+
+namespace leggo::runtime {
+
+struct DdsOptions {
+  int domain = 0;
+  bool localhost_only = true;
+};
+
+enum class BridgeRole : unsigned char {
+  Robot,     ///< subscribes cmd_vel; publishes odom, joint_states, imu
+  Operator,  ///< publishes cmd_vel; subscribes odom (teleop, tests)
+};
+
+struct BridgeCounters {
+  std::uint64_t received = 0;  ///< samples that decoded
+  std::uint64_t rejected = 0;  ///< malformed samples (wrong size, encapsulation, ...)
+};
+
+class DdsBridge {
+ public:
+  /// Throws std::runtime_error when DDS cannot be set up.
+  DdsBridge(BridgeRole role, const DdsOptions& options);
+  ~DdsBridge();
+  DdsBridge(const DdsBridge&) = delete;
+  DdsBridge& operator=(const DdsBridge&) = delete;
+
+  void publish(const ros::Twist& m);
+  void publish(const ros::Odometry& m);
+  void publish(const ros::JointState& m);
+  void publish(const ros::Imu& m);
+
+  /// The newest command since the last call (robot role); false if none.
+  /// `age_s`, if given, is how long ago (steady clock) it arrived.
+  bool takeCommand(ros::Twist& out, double* age_s = nullptr);
+  /// The newest odometry received (operator role); false if none yet.
+  bool latestOdometry(ros::Odometry& out);
+  /// Publish raw bytes on cmd_vel (operator role): for hostile-sample tests.
+  void publishRawCommand(const ros::Bytes& bytes);
+
+  BridgeCounters counters() const;
+  /// Matched remote endpoints of our readers and writers (for waiting on discovery).
+  int matched() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace leggo::runtime

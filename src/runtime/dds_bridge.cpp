@@ -1,0 +1,231 @@
+#include "leggo/runtime/dds_bridge.hpp"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/TopicDataType.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+
+namespace leggo::runtime {
+namespace {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::rtps::SerializedPayload_t;
+
+// Type support for bytes already in CDR (ros_messages.cpp makes them): the
+// payload is the sample itself, encapsulation header included.
+class CdrBytesType : public dds::TopicDataType {
+ public:
+  explicit CdrBytesType(const char* name) {
+    setName(name);
+    m_typeSize = 8192;  // the largest message here (JointState of 18 joints) is under 1 kB
+    m_isGetKeyDefined = false;
+  }
+  bool serialize(void* data, SerializedPayload_t* payload) override {
+    const auto* bytes = static_cast<const ros::Bytes*>(data);
+    if (bytes->size() > payload->max_size || bytes->size() < 4) return false;
+    std::memcpy(payload->data, bytes->data(), bytes->size());
+    payload->length = static_cast<uint32_t>(bytes->size());
+    payload->encapsulation = (*bytes)[1] == 0x01 ? CDR_LE : CDR_BE;
+    return true;
+  }
+  bool deserialize(SerializedPayload_t* payload, void* data) override {
+    auto* bytes = static_cast<ros::Bytes*>(data);
+    bytes->assign(payload->data, payload->data + payload->length);
+    return true;
+  }
+  std::function<uint32_t()> getSerializedSizeProvider(void* data) override {
+    return [data]() { return static_cast<uint32_t>(static_cast<const ros::Bytes*>(data)->size()); };
+  }
+  void* createData() override { return new ros::Bytes(); }
+  void deleteData(void* data) override { delete static_cast<ros::Bytes*>(data); }
+  bool getKey(void*, eprosima::fastrtps::rtps::InstanceHandle_t*, bool) override { return false; }
+};
+
+}  // namespace
+
+struct DdsBridge::Impl : public dds::DataReaderListener {
+  dds::DomainParticipant* participant = nullptr;
+  dds::Publisher* publisher = nullptr;
+  dds::Subscriber* subscriber = nullptr;
+  dds::DataWriter* cmd_writer = nullptr;
+  dds::DataWriter* odom_writer = nullptr;
+  dds::DataWriter* joints_writer = nullptr;
+  dds::DataWriter* imu_writer = nullptr;
+  dds::DataReader* reader = nullptr;
+  BridgeRole role = BridgeRole::Robot;
+
+  mutable std::mutex mutex;
+  bool have_command = false, have_odom = false;
+  std::chrono::steady_clock::time_point command_time;
+  ros::Twist command;
+  ros::Odometry odom;
+  std::atomic<std::uint64_t> received{0}, rejected{0};
+  ros::Bytes scratch;
+
+  dds::Topic* topic(const char* name, const char* type) {
+    dds::TypeSupport support(new CdrBytesType(type));
+    support.register_type(participant);
+    return participant->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
+  }
+
+  dds::DataWriter* writer(const char* name, const char* type) {
+    dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
+    qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;  // ROS 2 default
+    qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = 10;
+    return publisher->create_datawriter(topic(name, type), qos);
+  }
+
+  dds::DataReader* readerFor(const char* name, const char* type) {
+    dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
+    qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;  // explicit: 2.9 defaults to best effort
+    qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+    qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
+    qos.history().depth = 10;
+    return subscriber->create_datareader(topic(name, type), qos, this);
+  }
+
+  void on_data_available(dds::DataReader* r) override {
+    dds::SampleInfo info;
+    ros::Bytes bytes;
+    while (r->take_next_sample(&bytes, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      std::lock_guard<std::mutex> lock(mutex);
+      if (role == BridgeRole::Robot) {
+        ros::Twist t;
+        if (ros::decode(bytes, t)) {
+          command = t;
+          have_command = true;
+          command_time = std::chrono::steady_clock::now();
+          ++received;
+        } else {
+          ++rejected;
+        }
+      } else {
+        ros::Odometry o;
+        if (ros::decode(bytes, o)) {
+          odom = o;
+          have_odom = true;
+          ++received;
+        } else {
+          ++rejected;
+        }
+      }
+    }
+  }
+
+  void send(dds::DataWriter* w, ros::Bytes& bytes) {
+    if (w != nullptr) w->write(&bytes);
+  }
+};
+
+DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
+  impl_->role = role;
+  dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
+  qos.name("leggo");
+  if (options.localhost_only) {
+    // Only UDPv4 on the loopback interface; discovery by unicast to 127.0.0.1.
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    qos.transport().user_transports.push_back(udp);
+    qos.transport().use_builtin_transports = false;
+    eprosima::fastrtps::rtps::Locator_t peer;
+    peer.kind = LOCATOR_KIND_UDPv4;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(peer, 127, 0, 0, 1);
+    qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+  }
+  impl_->participant = dds::DomainParticipantFactory::get_instance()->create_participant(
+      static_cast<dds::DomainId_t>(options.domain), qos);
+  if (impl_->participant == nullptr) throw std::runtime_error("Fast-DDS: cannot create the participant");
+  impl_->publisher = impl_->participant->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (role == BridgeRole::Robot) {
+    impl_->odom_writer = impl_->writer(ros::kOdomTopic, ros::kOdometryType);
+    impl_->joints_writer = impl_->writer(ros::kJointStatesTopic, ros::kJointStateType);
+    impl_->imu_writer = impl_->writer(ros::kImuTopic, ros::kImuType);
+    impl_->reader = impl_->readerFor(ros::kCmdVelTopic, ros::kTwistType);
+  } else {
+    impl_->cmd_writer = impl_->writer(ros::kCmdVelTopic, ros::kTwistType);
+    impl_->reader = impl_->readerFor(ros::kOdomTopic, ros::kOdometryType);
+  }
+  if (impl_->reader == nullptr) throw std::runtime_error("Fast-DDS: cannot create the data reader");
+}
+
+DdsBridge::~DdsBridge() {
+  if (impl_->participant != nullptr) {
+    impl_->participant->delete_contained_entities();
+    dds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+  }
+}
+
+void DdsBridge::publish(const ros::Twist& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->cmd_writer, impl_->scratch);
+}
+void DdsBridge::publish(const ros::Odometry& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->odom_writer, impl_->scratch);
+}
+void DdsBridge::publish(const ros::JointState& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->joints_writer, impl_->scratch);
+}
+void DdsBridge::publish(const ros::Imu& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->imu_writer, impl_->scratch);
+}
+void DdsBridge::publishRawCommand(const ros::Bytes& bytes) {
+  ros::Bytes copy = bytes;
+  impl_->send(impl_->cmd_writer, copy);
+}
+
+bool DdsBridge::takeCommand(ros::Twist& out, double* age_s) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have_command) return false;
+  out = impl_->command;
+  if (age_s != nullptr) {
+    *age_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->command_time).count();
+  }
+  impl_->have_command = false;
+  return true;
+}
+
+bool DdsBridge::latestOdometry(ros::Odometry& out) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have_odom) return false;
+  out = impl_->odom;
+  return true;
+}
+
+BridgeCounters DdsBridge::counters() const { return {impl_->received.load(), impl_->rejected.load()}; }
+
+int DdsBridge::matched() const {
+  int n = 0;
+  dds::SubscriptionMatchedStatus sub;
+  if (impl_->reader != nullptr && impl_->reader->get_subscription_matched_status(sub) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+    n += sub.current_count;
+  for (dds::DataWriter* w : {impl_->cmd_writer, impl_->odom_writer}) {
+    dds::PublicationMatchedStatus pub;
+    if (w != nullptr && w->get_publication_matched_status(pub) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      n += pub.current_count;
+  }
+  return n;
+}
+
+}  // namespace leggo::runtime

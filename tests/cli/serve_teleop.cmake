@@ -1,0 +1,19 @@
+# Two processes on loopback only: `leggo serve` runs simulated Bruce behind
+# the DDS interface, `leggo teleop` publishes a forward twist on cmd_vel; the
+# odometry coming back shows the robot walked forward. (teleop outlives serve:
+# serve writes its summary into the pipe between them.)
+execute_process(
+  COMMAND ${LEGGO} serve --sim ${SRC}/scenarios/flat_tripod.yaml --duration 12 --domain 78
+  COMMAND ${LEGGO} teleop --vx 0.3 --duration 16 --domain 78
+  RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+if(NOT rcs STREQUAL "0;0")
+  message(FATAL_ERROR "serve/teleop exited ${rcs}: ${out} ${err}")
+endif()
+if(NOT out MATCHES "last odometry x ([0-9.]+) m")
+  message(FATAL_ERROR "teleop received no odometry: ${out} ${err}")
+endif()
+set(x ${CMAKE_MATCH_1})
+if(x LESS 1.0)
+  message(FATAL_ERROR "the robot moved only ${x} m forward")
+endif()
+message(STATUS "ok: walked ${x} m on cmd_vel")
