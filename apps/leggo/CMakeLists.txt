@@ -7,9 +7,11 @@ add_executable(leggo
   report_command.cpp
   suite_command.cpp
   serve_command.cpp
-  teleop_command.cpp)
+  teleop_command.cpp
+  view_command.cpp)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_sim CLI11::CLI11 nlohmann_json::nlohmann_json
+find_package(glfw3 REQUIRED)
+target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_sim glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json
   leggo_warnings)
 # Where `leggo` looks for config/ when no --robot is given and it is run from
 # outside the source tree.

@@ -17,5 +17,6 @@ Runner addReportCommand(CLI::App& app);
 Runner addSuiteCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);
 Runner addTeleopCommand(CLI::App& app);
+Runner addViewCommand(CLI::App& app);
 
 }  // namespace leggo::app

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   const leggo::app::Runner suite = leggo::app::addSuiteCommand(app);
   const leggo::app::Runner serve = leggo::app::addServeCommand(app);
   const leggo::app::Runner teleop = leggo::app::addTeleopCommand(app);
+  const leggo::app::Runner view = leggo::app::addViewCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -40,5 +41,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("suite")) return suite();
   if (app.got_subcommand("serve")) return serve();
   if (app.got_subcommand("teleop")) return teleop();
+  if (app.got_subcommand("view")) return view();
   return leggo::app::kExitBadInput;
 }
