@@ -3,6 +3,7 @@
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 
 #include <cerrno>
 #include <cstring>
@@ -16,6 +17,8 @@ RealTimeStatus enableRealTime(int priority) {
   } else {
     s.message += std::string("mlockall refused (") + std::strerror(errno) + "); ";
   }
+  // The kernel's default 50 µs timer slack would add itself to every wake-up.
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
   sched_param param{};
   param.sched_priority = priority;
   const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &param);
