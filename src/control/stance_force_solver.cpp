@@ -73,16 +73,18 @@ StanceForces solveStanceForces(const StanceForceInput& in, const StanceForcePara
     // Second solve: horizontal forces shared in proportion to each foot's
     // normal load, so a lightly loaded foot is not asked to grip as hard as a
     // loaded one (the plain minimum-norm split shares them equally).
-    double mean_normal = 0.0, largest_tangential = 0.0;
+    double mean_normal = 0.0, worst_grip = 0.0;  // worst: tangential / normal force of a foot
     for (std::size_t i = 0; i < axis.size(); ++i) {
       if (weight[i] <= 0.0) continue;
       const double normal = out.force[i].dot(up);
       mean_normal += normal;
-      largest_tangential = std::max(largest_tangential, (out.force[i] - normal * up).norm());
+      const double tangential = (out.force[i] - normal * up).norm();
+      worst_grip = std::max(worst_grip, normal > 0.0 ? tangential / normal : 1e9);
     }
     mean_normal /= out.legs;
-    // (Skipped when the feet carry no real horizontal force: nothing to share.)
-    if (mean_normal > 0.0 && largest_tangential > 1e-3 * mean_normal) {
+    // Skipped while every foot is well inside its friction cone (under half
+    // of it): sharing would change nothing that matters.
+    if (mean_normal > 0.0 && worst_grip > 0.5 * params.friction) {
       for (std::size_t i = 0; i < axis.size(); ++i) {
         if (weight[i] <= 0.0) continue;
         const double share = std::clamp(out.force[i].dot(up) / mean_normal, 0.01, 10.0);

@@ -55,8 +55,10 @@ PlanarSolution solvePlanar(const LinkLengths& l, double r, double z) {
   PlanarSolution s;
   s.reachable = cos_knee >= -1.0 && cos_knee <= 1.0;
   // Knee-up: q3 = +acos(.) folds the tibia below the femur's line.
-  s.q3 = std::acos(std::clamp(cos_knee, -1.0, 1.0));
-  s.q2 = std::atan2(z, rho) + std::atan2(l.tibia * std::sin(s.q3), l.femur + l.tibia * std::cos(s.q3));
+  const double c3 = std::clamp(cos_knee, -1.0, 1.0);
+  const double s3 = std::sqrt(1.0 - c3 * c3);  // sin q3 ≥ 0 on this branch
+  s.q3 = std::acos(c3);
+  s.q2 = std::atan2(z, rho) + std::atan2(l.tibia * s3, l.femur + l.tibia * c3);
   return s;
 }
 
