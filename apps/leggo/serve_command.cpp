@@ -16,17 +16,13 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "live_robot.hpp"
 #include "leggo/config/config_error.hpp"
-#include "leggo/config/controller_loader.hpp"
-#include "leggo/config/gait_loader.hpp"
-#include "leggo/config/robot_loader.hpp"
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/dds_bridge.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/realtime.hpp"
-#include "leggo/runtime/robot_state_machine.hpp"
 #include "leggo/sim/scenario.hpp"
-#include "leggo/sim/simulator.hpp"
 #include "leggo/sim/model_builder.hpp"
 
 namespace leggo::app {
@@ -52,32 +48,16 @@ double percentile(std::vector<double> v, double p) {
 
 int serve(const ServeOptions& o) {
   sim::Scenario scenario;
-  model::RobotModel robot;
-  gait::GaitTable gaits;
-  config::ControllerConfig params;
+  std::unique_ptr<LiveRobot> live;
   try {
     scenario = sim::loadScenario(o.scenario);
-    robot = config::loadRobot(scenario.robot);
-    gaits = config::loadGaits(scenario.gaits);
-    params = config::loadController(scenario.controller);
+    live = std::make_unique<LiveRobot>(scenario);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo serve: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (gaits.find(scenario.gait) == nullptr) {
-    std::cerr << "leggo serve: gait '" << scenario.gait << "' is not in " << scenario.gaits << "\n";
-    return kExitBadInput;
-  }
-  params.locomotion.step_frequency = scenario.step_frequency;
-  control::Controller controller(robot, params, gaits, scenario.gait);
-  sim::SimOptions sim_options;
-  sim_options.control_rate = params.control_rate;
-  sim_options.noise = scenario.noise;
-  sim_options.seed = scenario.seed;
-  sim::Simulator sim(robot, scenario.terrain, sim_options);
-  runtime::RobotStateMachine machine(controller, robot, runtime::StateMachineParams{});
-  sim.reset(machine.sittingPosture());
-  machine.requestStand();
+  sim::Simulator& sim = live->sim();
+  const runtime::RobotStateMachine& machine = live->machine();
 
   std::unique_ptr<runtime::DdsBridge> bridge;
   try {
@@ -94,12 +74,11 @@ int serve(const ServeOptions& o) {
               scenario.name.c_str(), scenario.terrain.type.c_str(), o.domain, o.localhost ? " (localhost only)" : "");
   std::fflush(stdout);
 
-  const double period = controller.period();
+  const double period = live->period();
   const long ticks = o.duration > 0 ? std::lround(o.duration / period) : -1;
   runtime::PeriodicLoop loop(period, ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600);
   std::vector<double> command_age_us;
   command_age_us.reserve(100000);
-  plant::JointCommand command;
   ros::JointState joints;
   for (int i = 0; i < model::kNumLegs; ++i)
     for (int k = 0; k < 3; ++k) joints.name.push_back(sim::jointName(i, k));
@@ -118,11 +97,7 @@ int serve(const ServeOptions& o) {
       guard.submit({incoming.linear.x, incoming.linear.y, incoming.angular.z}, now);
       if (command_age_us.size() < command_age_us.capacity()) command_age_us.push_back(1e6 * age);
     }
-    const plant::PlantState& sensed = sim.sense();
-    // Commands only once standing: a twist during stand-up waits.
-    const bool ready = machine.state() == runtime::RobotState::Standing || machine.state() == runtime::RobotState::Walking;
-    machine.tick(sensed, ready ? guard.current(now) : trajectory::Twist{}, command);
-    sim.step(command);
+    const plant::PlantState& sensed = live->tick(guard.current(now));
 
     if (k % 16 == 0) {  // 50 Hz
       const sim::GroundTruth g = sim.truth();

@@ -16,13 +16,9 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "live_robot.hpp"
 #include "leggo/config/config_error.hpp"
-#include "leggo/config/controller_loader.hpp"
-#include "leggo/config/gait_loader.hpp"
-#include "leggo/config/robot_loader.hpp"
-#include "leggo/runtime/robot_state_machine.hpp"
 #include "leggo/sim/scenario.hpp"
-#include "leggo/sim/simulator.hpp"
 
 namespace leggo::app {
 namespace {
@@ -55,31 +51,14 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
 }
 
 int view(const ViewOptions& o) {
-  sim::Scenario scenario;
-  model::RobotModel robot;
-  gait::GaitTable gaits;
-  config::ControllerConfig params;
+  std::unique_ptr<LiveRobot> live;
   try {
-    scenario = sim::loadScenario(o.scenario);
-    robot = config::loadRobot(scenario.robot);
-    gaits = config::loadGaits(scenario.gaits);
-    params = config::loadController(scenario.controller);
+    live = std::make_unique<LiveRobot>(sim::loadScenario(o.scenario));
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo view: " << e.what() << "\n";
     return kExitBadInput;
   }
-  if (gaits.find(scenario.gait) == nullptr) {
-    std::cerr << "leggo view: gait '" << scenario.gait << "' is not in " << scenario.gaits << "\n";
-    return kExitBadInput;
-  }
-  params.locomotion.step_frequency = scenario.step_frequency;
-  control::Controller controller(robot, params, gaits, scenario.gait);
-  sim::SimOptions sim_options;
-  sim_options.control_rate = params.control_rate;
-  sim::Simulator sim(robot, scenario.terrain, sim_options);
-  runtime::RobotStateMachine machine(controller, robot, runtime::StateMachineParams{});
-  sim.reset(machine.sittingPosture());
-  machine.requestStand();
+  sim::Simulator& sim = live->sim();
 
   if (glfwInit() != GLFW_TRUE) {
     std::cerr << "leggo view: cannot open a window (no display? try xvfb-run)\n";
@@ -114,25 +93,20 @@ int view(const ViewOptions& o) {
   camera.azimuth = 135.0;
   camera.elevation = -22.0;
 
-  plant::JointCommand command;
   const auto start = std::chrono::steady_clock::now();
   std::vector<unsigned char> rgb;
   while (glfwWindowShouldClose(window) == 0 && !keys.quit) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (o.seconds > 0 && wall >= o.seconds) break;
     // Simulate up to the wall clock, one control tick at a time.
-    while (sim.time() < wall) {
-      const bool ready = machine.state() == runtime::RobotState::Standing || machine.state() == runtime::RobotState::Walking;
-      machine.tick(sim.sense(), ready ? keys.twist : trajectory::Twist{}, command);
-      sim.step(command);
-    }
+    while (sim.time() < wall) live->tick(keys.twist);
     int w = 0, h = 0;
     glfwGetFramebufferSize(window, &w, &h);
     const mjrRect viewport = {0, 0, w, h};
     mjv_updateScene(sim.model(), sim.data(), &option, nullptr, &camera, mjCAT_ALL, &scene);
     mjr_render(viewport, &scene, &context);
     char status[160];
-    std::snprintf(status, sizeof status, "%s  t %.1f s  vx %.2f  vy %.2f  wz %.2f", runtime::toString(machine.state()),
+    std::snprintf(status, sizeof status, "%s  t %.1f s  vx %.2f  vy %.2f  wz %.2f", runtime::toString(live->machine().state()),
                   sim.time(), keys.twist.vx, keys.twist.vy, keys.twist.wz);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, status, nullptr, &context);
     if (!o.screenshot.empty()) {

@@ -55,11 +55,12 @@ LocomotionEngine::LocomotionEngine(const model::RobotModel& robot, const Locomot
     n.z() = -stance_height + robot.foot_radius;
     legs_[static_cast<std::size_t>(i)].tip.position = n;
   }
+  // The workspace once; the speed limit per gait (it depends on the duty factor).
   capability_ = model::analyseCapability(robot);
   for (const auto& g : gaits.gaits) {
     model::CapabilityOptions options;
     options.duty_factor = g.duty_factor;
-    joint_speed_limit_.push_back(model::analyseCapability(robot, options).speed.top_speed);
+    joint_speed_limit_.push_back(model::speedLimit(robot, capability_.workspace, options).top_speed);
   }
 }
 

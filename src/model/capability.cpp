@@ -94,13 +94,18 @@ Capability analyseCapability(const RobotModel& robot, const CapabilityOptions& o
     ws.x_max = leg.nominal_foothold.x() + half;
   }
 
+  cap.speed = speedLimit(robot, cap.workspace, options);
+  cap.valid = cap.valid && cap.speed.top_speed > 0.0;
+  return cap;
+}
+
+SpeedLimit speedLimit(const RobotModel& robot, const std::array<LegWorkspace, kNumLegs>& workspace,
+                      const CapabilityOptions& options) {
+  SpeedLimit limit;
   // All legs walk one stride at one frequency: the shortest workspace sets it.
-  double stride = kInf;
-  for (const auto& ws : cap.workspace) stride = std::min(stride, ws.length());
-  if (!(stride > 0.0)) {
-    cap.valid = false;
-    return cap;
-  }
+  double stride = std::numeric_limits<double>::infinity();
+  for (const auto& ws : workspace) stride = std::min(stride, ws.length());
+  if (!(stride > 0.0)) return limit;
 
   double best_ratio = 0.0;
   const double beta = options.duty_factor;
@@ -124,20 +129,17 @@ Capability analyseCapability(const RobotModel& robot, const CapabilityOptions& o
     const RateScan& worst = in_swing ? swing : stance;
     if (worst.worst > best_ratio) {
       best_ratio = worst.worst;
-      cap.speed.limiting_leg = i;
-      cap.speed.limiting_joint = worst.joint;
-      cap.speed.limited_in_swing = in_swing;
+      limit.limiting_leg = i;
+      limit.limiting_joint = worst.joint;
+      limit.limited_in_swing = in_swing;
     }
   }
-
   if (best_ratio > 0.0) {
-    cap.speed.top_speed = 1.0 / best_ratio;
-    cap.speed.stride = stride;
-    cap.speed.step_frequency = cap.speed.top_speed * beta / stride;
-  } else {
-    cap.valid = false;
+    limit.top_speed = 1.0 / best_ratio;
+    limit.stride = stride;
+    limit.step_frequency = limit.top_speed * beta / stride;
   }
-  return cap;
+  return limit;
 }
 
 }  // namespace leggo::model

@@ -107,27 +107,21 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
     while (r->take_next_sample(&bytes, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       std::lock_guard<std::mutex> lock(mutex);
-      if (role == BridgeRole::Robot) {
-        ros::Twist t;
-        if (ros::decode(bytes, t)) {
-          command = t;
-          have_command = true;
-          command_time = std::chrono::steady_clock::now();
-          ++received;
-        } else {
-          ++rejected;
-        }
-      } else {
-        ros::Odometry o;
-        if (ros::decode(bytes, o)) {
-          odom = o;
-          have_odom = true;
-          ++received;
-        } else {
-          ++rejected;
-        }
-      }
+      // The robot listens for commands, the operator for odometry.
+      const bool ok = role == BridgeRole::Robot ? keep(bytes, command, have_command) : keep(bytes, odom, have_odom);
+      if (ok && role == BridgeRole::Robot) command_time = std::chrono::steady_clock::now();
+      ++(ok ? received : rejected);
     }
+  }
+
+  // Decode into `latest` (and flag it) when the sample is well formed.
+  template <typename Message>
+  static bool keep(const ros::Bytes& bytes, Message& latest, bool& have) {
+    Message m;
+    if (!ros::decode(bytes, m)) return false;
+    latest = m;
+    have = true;
+    return true;
   }
 
   void send(dds::DataWriter* w, ros::Bytes& bytes) {

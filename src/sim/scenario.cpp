@@ -5,6 +5,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/gait_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
 
 namespace leggo::sim {
@@ -132,6 +135,33 @@ Scenario loadScenario(const std::string& path) {
   }
   root.finish();
   return s;
+}
+
+ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
+  ScenarioSetup setup;
+  setup.robot = config::loadRobot(scenario.robot);
+  setup.gaits = config::loadGaits(scenario.gaits);
+  setup.params = config::loadController(scenario.controller);
+  if (setup.gaits.find(scenario.gait) == nullptr) {
+    std::string names;
+    for (const auto& g : setup.gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
+    throw config::ConfigError(scenario.source, 0, "gait",
+                              "'" + scenario.gait + "' is not in " + scenario.gaits + " (" + names + ")");
+  }
+  auto& lp = setup.params.locomotion;
+  if (scenario.step_frequency < lp.min_frequency || scenario.step_frequency > lp.max_frequency) {
+    std::ostringstream msg;
+    msg << scenario.step_frequency << " Hz is outside the controller's [" << lp.min_frequency << ", "
+        << lp.max_frequency << "] Hz";
+    throw config::ConfigError(scenario.source, 0, "step_frequency", msg.str());
+  }
+  lp.step_frequency = scenario.step_frequency;
+  setup.params.tip.payload += scenario.payload;
+  setup.sim.model.payload = scenario.payload;
+  setup.sim.control_rate = setup.params.control_rate;
+  setup.sim.noise = scenario.noise;
+  setup.sim.seed = scenario.seed;
+  return setup;
 }
 
 std::string scenarioYaml(const Scenario& s) {

@@ -56,28 +56,10 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   result.out_dir = options.out_dir;
   const auto wall_start = std::chrono::steady_clock::now();
 
-  const model::RobotModel robot = config::loadRobot(scenario.robot);
-  const gait::GaitTable gaits = config::loadGaits(scenario.gaits);
-  config::ControllerConfig params = config::loadController(scenario.controller);
-  if (gaits.find(scenario.gait) == nullptr) {
-    std::string names;
-    for (const auto& g : gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
-    throw config::ConfigError(scenario.source, 0, "gait", "'" + scenario.gait + "' is not in " + scenario.gaits + " (" + names + ")");
-  }
-  const auto& lp = params.locomotion;
-  if (scenario.step_frequency < lp.min_frequency || scenario.step_frequency > lp.max_frequency) {
-    std::ostringstream msg;
-    msg << scenario.step_frequency << " Hz is outside the controller's [" << lp.min_frequency << ", " << lp.max_frequency << "] Hz";
-    throw config::ConfigError(scenario.source, 0, "step_frequency", msg.str());
-  }
-  params.locomotion.step_frequency = scenario.step_frequency;
-  params.tip.payload += scenario.payload;
-
-  control::Controller controller(robot, params, gaits, scenario.gait);
-  SimOptions sim_options;
-  sim_options.model.payload = scenario.payload;
-  sim_options.control_rate = params.control_rate;
-  sim_options.noise = scenario.noise;
+  const ScenarioSetup setup = loadScenarioSetup(scenario);
+  const model::RobotModel& robot = setup.robot;
+  control::Controller controller(robot, setup.params, setup.gaits, scenario.gait);
+  SimOptions sim_options = setup.sim;
   sim_options.seed = options.seed.value_or(scenario.seed);
   Simulator sim(robot, scenario.terrain, sim_options);
   sim.reset(controller.standingPosture());

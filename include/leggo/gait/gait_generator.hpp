@@ -67,8 +67,7 @@ class GaitGenerator {
   double dutyFactor() const;            ///< current (blended) duty factor
   bool transitioning() const { return blend_ < 1.0; }
   double phase() const { return phase_; }  ///< global phase Φ, unwrapped (cycles)
-  const GaitSpec* gait() const { return to_; }  ///< the gait in force or being blended to
-  bool started() const { return to_ != nullptr; }
+
 
  private:
   struct LegClock {

@@ -91,7 +91,6 @@ class LocomotionEngine {
 
   const Eigen::Vector3d& nominalFoothold(int leg) const { return nominal_[static_cast<std::size_t>(leg)]; }
   const trajectory::SwingPlan& swingPlan(int leg) const { return legs_[static_cast<std::size_t>(leg)].plan; }
-  bool inSwing(int leg) const { return legs_[static_cast<std::size_t>(leg)].swinging; }
   const gait::GaitGenerator& gaitGenerator() const { return generator_; }
   const gait::GaitSpec& gait() const { return *gait_; }
   double targetFrequency() const { return frequency_; }

@@ -65,4 +65,8 @@ struct Capability {
 
 Capability analyseCapability(const RobotModel& robot, const CapabilityOptions& options = {});
 
+/// Step 3 alone, for workspaces already found (e.g. another duty factor).
+SpeedLimit speedLimit(const RobotModel& robot, const std::array<LegWorkspace, kNumLegs>& workspace,
+                      const CapabilityOptions& options);
+
 }  // namespace leggo::model

@@ -21,12 +21,10 @@ inline constexpr std::array<std::string_view, kNumLegs> kLegNames = {"FL", "ML",
 inline constexpr std::array<std::string_view, kJointsPerLeg> kJointNames = {"coxa", "femur",
                                                                             "tibia"};
 
-// Where a leg sits along the body; the YAML gives one entry per row and the
-// left/right pair is mirrored from it.
-enum class LegRow : std::uint8_t { Front = 0, Middle, Rear };
+// Where a leg sits along the body (leg index % 3); the YAML gives one entry
+// per row and the left/right pair is mirrored from it.
 inline constexpr std::array<std::string_view, 3> kRowNames = {"front", "middle", "rear"};
 
-constexpr LegRow rowOf(int leg) { return static_cast<LegRow>(leg % 3); }
 constexpr bool isLeft(int leg) { return leg < 3; }
 
 struct JointSpec {

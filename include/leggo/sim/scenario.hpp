@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "leggo/control/controller_params.hpp"
+#include "leggo/gait/gait_table.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "leggo/sim/terrain.hpp"
 #include "leggo/trajectory/tip_state.hpp"
@@ -45,6 +47,18 @@ struct Scenario {
 /// the file are taken from the scenario's folder, then from the working
 /// directory, then from the source tree.
 Scenario loadScenario(const std::string& path);
+
+/// What a scenario names, loaded and checked against it: the robot, the gait
+/// table, and the controller's parameters with the scenario's step frequency
+/// and payload in them. Throws config::ConfigError (an unknown gait, a step
+/// frequency outside the controller's range, or a bad file).
+struct ScenarioSetup {
+  model::RobotModel robot;
+  gait::GaitTable gaits;
+  control::ControllerParams params;
+  SimOptions sim;  ///< control rate, noise, seed and payload for the simulator
+};
+ScenarioSetup loadScenarioSetup(const Scenario& scenario);
 
 /// The scenario as resolved, as YAML (written beside each run).
 std::string scenarioYaml(const Scenario& s);
