@@ -27,6 +27,7 @@ add_subdirectory(src/trajectory)   # core: stance flow and swing Bézier curves
 add_subdirectory(src/locomotion)   # core: the Locomotion Engine
 add_subdirectory(src/control)      # core: the Tip Controller and the whole controller
 add_subdirectory(src/diagnostics)  # allocation counting for tests and benchmarks
+add_subdirectory(src/io)           # output files and run folders that never lose data
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
 add_subdirectory(src/sim)          # sim: MuJoCo plant, terrains, scenarios
 add_subdirectory(src/runtime)      # runtime: real-time setup

@@ -42,6 +42,8 @@ foreach(t test_sim_model test_sea_actuator test_scenario_run test_metrics test_r
   target_link_libraries(${t} PRIVATE leggo_sim)
 endforeach()
 target_link_libraries(test_runtime PRIVATE leggo_runtime)
+leggo_test(test_run_folder io/test_run_folder.cpp)
+target_link_libraries(test_run_folder PRIVATE leggo_io)
 leggo_test(test_ros_messages runtime/test_ros_messages.cpp)
 target_link_libraries(test_ros_messages PRIVATE leggo_runtime)
 leggo_test(test_dds_bridge runtime/test_dds_bridge.cpp)
@@ -78,3 +80,8 @@ set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES TIMEOUT 90)
 add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.cmake)
+# Issue 16's data-loss reproducers: nothing that leggo did not create is
+# ever replaced; signals, a full disk and an interrupted publish lose nothing.
+add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_safety.sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "data safety: all checks passed")

@@ -5,16 +5,18 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
-#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "config_files.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "shell_quote.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
+#include "leggo/io/output_file.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
 
 namespace leggo::app {
@@ -67,9 +69,14 @@ int run(const GaitOptions& o) {
   engine.setFrequency(f);
   engine.setTwist({o.vx, o.vy, o.wz});
 
-  AtomicFile csv(o.csv);
-  if (!csv.ok()) return badInput("cannot write --csv " + o.csv);
-  auto& out = csv.stream();
+  std::optional<io::AtomicOutputFile> csv;
+  try {
+    if (!o.plot.empty()) io::requireReplaceableFile(o.plot, "--plot");
+    csv.emplace(o.csv, "--csv");
+  } catch (const io::OutputError& e) {
+    return badInput(e.what());
+  }
+  auto& out = csv->stream();
   out << "t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az\n";
   char line[320];
   auto writeRows = [&](double t, const locomotion::LocomotionOutput& lo) {
@@ -95,7 +102,14 @@ int run(const GaitOptions& o) {
     engine.tick(dt, lo);
     writeRows(static_cast<double>(k) * dt, lo);
   }
-  if (!csv.commit()) return badInput("failed writing --csv " + o.csv);
+  try {
+    csv->commit();
+  } catch (const io::OutputRefused& e) {
+    return badInput(e.what());
+  } catch (const io::OutputError& e) {
+    std::cerr << "leggo gait: " << e.what() << "\n";
+    return 1;
+  }
 
   const auto& lim = lo.limit;
   std::printf("gait %s at %.3f Hz, %d cycles, %ld ticks at %.0f Hz -> %s\n", o.gait.c_str(), f,
@@ -110,7 +124,7 @@ int run(const GaitOptions& o) {
 
   if (!o.plot.empty()) {
     const std::string script = defaultConfigPath("tools/plot_gait.py");
-    const std::string cmd = "/usr/bin/python3 '" + script + "' '" + o.csv + "' '" + o.plot + "'";
+    const std::string cmd = "/usr/bin/python3 " + shellQuoted(script) + " " + shellQuoted(o.csv) + " " + shellQuoted(o.plot);
     if (std::system(cmd.c_str()) != 0) {
       std::cerr << "leggo gait: plotting failed (" << cmd << ")\n";
       return 1;

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "atomic_file.hpp"
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/robot_loader.hpp"
+#include "leggo/io/output_file.hpp"
 #include "leggo/model/capability.hpp"
 #include "leggo/sim/model_builder.hpp"
 
@@ -26,15 +26,19 @@ struct ModelOptions {
   std::string mjcf, urdf;
 };
 
-// Write a generated model beside its target and rename it into place.
-bool exportText(const std::string& path, const std::string& text, const char* what) {
-  AtomicFile file(path);
-  if (file.ok()) file.stream() << text;
-  if (!file.ok() || !file.commit()) {
-    std::cerr << "leggo model: cannot write the " << what << " to " << path << "\n";
-    return false;
+// Write a generated model beside its target and rename it into place; only
+// a regular file (or nothing) is ever replaced.
+int exportText(const std::string& path, const std::string& text, const char* option) {
+  try {
+    io::writeFileAtomically(path, text, option);
+  } catch (const io::OutputRefused& e) {
+    std::cerr << "leggo model: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const io::OutputError& e) {
+    std::cerr << "leggo model: " << e.what() << "\n";
+    return 1;
   }
-  return true;
+  return kExitOk;
 }
 
 double percentDiff(double ours, double paper) { return 100.0 * (ours - paper) / paper; }
@@ -226,11 +230,13 @@ Runner addModelCommand(CLI::App& app) {
       std::cerr << "leggo model: " << e.what() << "\n";
       return kExitBadInput;
     }
-    if (!opts->mjcf.empty() &&
-        !exportText(opts->mjcf, sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, sim::ModelOptions{}), "MJCF")) {
-      return kExitBadInput;
+    if (!opts->mjcf.empty()) {
+      const std::string mjcf = sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, sim::ModelOptions{});
+      if (const int rc = exportText(opts->mjcf, mjcf, "--mjcf"); rc != kExitOk) return rc;
     }
-    if (!opts->urdf.empty() && !exportText(opts->urdf, sim::buildUrdf(robot), "URDF")) return kExitBadInput;
+    if (!opts->urdf.empty()) {
+      if (const int rc = exportText(opts->urdf, sim::buildUrdf(robot), "--urdf"); rc != kExitOk) return rc;
+    }
     const model::Capability cap = model::analyseCapability(robot);
     if (opts->json) {
       std::cout << toJson(robot, cap).dump(2) << "\n";

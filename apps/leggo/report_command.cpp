@@ -14,15 +14,11 @@
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "report.hpp"
+#include "shell_quote.hpp"
 
 namespace leggo::app {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 }  // namespace
 
@@ -37,8 +33,8 @@ int makeReport(const std::vector<std::string>& runs, const std::string& out) {
       return kExitBadInput;
     }
   }
-  std::string cmd = "/usr/bin/python3 " + quoted(defaultConfigPath("tools/report/report.py")) + " --out " + quoted(out);
-  for (const auto& run : runs) cmd += " " + quoted(run);
+  std::string cmd = "/usr/bin/python3 " + shellQuoted(defaultConfigPath("tools/report/report.py")) + " --out " + shellQuoted(out);
+  for (const auto& run : runs) cmd += " " + shellQuoted(run);
   const int status = std::system(cmd.c_str());
   if (status != 0) {
     std::cerr << "leggo report: the report tool failed (" << cmd << ")\n";

@@ -1,11 +1,14 @@
 // `leggo run SCENARIO [--out DIR] [--seed N] [--video]`: one simulated
 // experiment, headless, into a run folder (log.csv, metrics.json,
 // scenario.yaml, and video.mp4 with --video).
-// Exit status: 0 complete, 2 bad input, 3 the robot fell, 130 interrupted.
+// Exit status: 0 complete, 1 the run could not be written (e.g. a full disk),
+// 2 bad input, 3 the robot fell, 128 + N after signal N (SIGINT 130,
+// SIGTERM 143, SIGHUP 129: the run stops and its folder is kept).
 #include <unistd.h>
 
 #include <atomic>
 #include <csignal>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,13 +19,27 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/config_error.hpp"
+#include "leggo/io/output_file.hpp"
 #include "leggo/sim/scenario_runner.hpp"
 
 namespace leggo::app {
 namespace {
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void onSigint(int) { g_interrupted.store(true); }
+std::atomic<int> g_signal{0};
+extern "C" void onStopSignal(int signo) {
+  g_signal.store(signo);
+  g_interrupted.store(true);
+}
+
+// Ctrl-C, `timeout`/schedulers (SIGTERM) and a closed terminal (SIGHUP) all
+// end the run the same way: the loop stops and the folder is published.
+void handleStopSignals(bool on) {
+  struct sigaction sa {};
+  sa.sa_handler = on ? onStopSignal : SIG_DFL;
+  sigemptyset(&sa.sa_mask);
+  for (int signo : {SIGINT, SIGTERM, SIGHUP}) sigaction(signo, &sa, nullptr);
+}
 
 struct RunCliOptions {
   std::string scenario;
@@ -40,6 +57,7 @@ int run(const RunCliOptions& o) {
     return kExitBadInput;
   }
   sim::RunOptions options;
+  // The loader allows only plain names, so the default stays inside runs/.
   options.out_dir = o.out.empty() ? "runs/" + scenario.name : o.out;
   options.seed = o.seed;
   options.video = o.video;
@@ -55,19 +73,23 @@ int run(const RunCliOptions& o) {
       std::fflush(stderr);
     };
   }
-  std::signal(SIGINT, onSigint);
+  handleStopSignals(true);
   sim::RunResult result;
   try {
     result = sim::runScenario(scenario, options);
   } catch (const config::ConfigError& e) {
     std::cerr << (terminal ? "\n" : "") << "leggo run: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const io::OutputRefused& e) {
+    std::cerr << (terminal ? "\n" : "") << "leggo run: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << (terminal ? "\n" : "") << "leggo run: " << e.what() << "\n";
     return 1;
   }
-  std::signal(SIGINT, SIG_DFL);
+  handleStopSignals(false);
   if (terminal) std::fprintf(stderr, "\n");
+  for (const auto& note : result.notes) std::fprintf(stderr, "leggo run: %s\n", note.c_str());
   const auto& m = result.metrics;
   std::printf("%s: %.2f m in %.1f s (mean %.3f m/s, commanded %.3f m/s), %.1fx real time, %.0f %% outside mj_step\n",
               scenario.name.c_str(), m.distance_m, m.sim_time_s, m.mean_speed_mps, m.commanded_speed_mps,
@@ -81,8 +103,15 @@ int run(const RunCliOptions& o) {
     }
   }
   if (result.interrupted) {
-    std::fprintf(stderr, "leggo run: interrupted; the run folder is marked complete: false\n");
-    return 130;
+    const int signo = g_signal.load();
+    if (result.out_dir != result.target) {
+      std::fprintf(stderr, "leggo run: interrupted by %s; the complete run already in %s is kept, "
+                   "this run's partial results are in %s (marked complete: false)\n",
+                   strsignal(signo), result.target.c_str(), result.out_dir.c_str());
+    } else {
+      std::fprintf(stderr, "leggo run: interrupted by %s; the run folder is marked complete: false\n", strsignal(signo));
+    }
+    return 128 + signo;
   }
   if (result.fell) {
     std::fprintf(stderr, "leggo run: %s\n", result.fall_message.c_str());

@@ -16,4 +16,4 @@ target_compile_definitions(leggo_sim PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_
 target_include_directories(leggo_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
-target_link_libraries(leggo_sim PUBLIC Threads::Threads OpenGL::EGL leggo_control leggo_config leggo_model mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json PRIVATE leggo_warnings)
+target_link_libraries(leggo_sim PUBLIC Threads::Threads OpenGL::EGL leggo_control leggo_config leggo_io leggo_model mujoco::mujoco yaml-cpp nlohmann_json::nlohmann_json PRIVATE leggo_warnings)

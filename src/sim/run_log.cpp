@@ -1,6 +1,10 @@
 #include "leggo/sim/run_log.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 
 #include "leggo/sim/model_builder.hpp"
@@ -72,10 +76,17 @@ constexpr std::size_t kMaxPending = 8;   // then the loop waits for the writer
 }  // namespace
 
 CsvLogWriter::CsvLogWriter(const std::string& path) : file_(std::fopen(path.c_str(), "wb")) {
-  if (file_ == nullptr) return;
+  if (file_ == nullptr) {
+    error_ = errno;
+    failed_.store(true);
+    return;
+  }
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
   const std::string header = logHeader() + "\n";
-  failed_ = std::fwrite(header.data(), 1, header.size(), file_) != header.size();
+  if (std::fwrite(header.data(), 1, header.size(), file_) != header.size()) {
+    error_ = errno;
+    failed_.store(true);
+  }
   filling_.reserve(kBatchRows);
   writer_ = std::thread([this] { drain(); });
 }
@@ -117,7 +128,11 @@ void CsvLogWriter::drain() {
     changed_.notify_all();
     for (const RunRow& row : batch) {
       formatRow(row, line);
-      if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) failed_ = true;
+      if (failed_.load()) break;  // the disk is full or gone: stop writing
+      if (std::fwrite(line.data(), 1, line.size(), file_) != line.size()) {
+        error_ = errno;
+        failed_.store(true);
+      }
     }
     batch.clear();
     lock.lock();
@@ -125,8 +140,10 @@ void CsvLogWriter::drain() {
   }
 }
 
+std::string CsvLogWriter::error() const { return std::strerror(error_ != 0 ? error_ : EIO); }
+
 bool CsvLogWriter::close() {
-  if (file_ == nullptr) return false;
+  if (file_ == nullptr) return !failed_.load();
   if (!filling_.empty()) handOver();
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -134,10 +151,20 @@ bool CsvLogWriter::close() {
   }
   changed_.notify_all();
   if (writer_.joinable()) writer_.join();
-  const bool good = !failed_ && std::fflush(file_) == 0;
-  const bool closed = std::fclose(file_) == 0;
+  // Flushed to disk before the folder is published, so a crash after the
+  // publish cannot leave a short log in a folder marked complete.
+  bool good = !failed_.load();
+  if (good && (std::fflush(file_) != 0 || ::fsync(fileno(file_)) != 0)) {
+    error_ = errno;
+    good = false;
+  }
+  if (std::fclose(file_) != 0 && good) {
+    error_ = errno;
+    good = false;
+  }
   file_ = nullptr;
-  return good && closed;
+  failed_.store(!good);
+  return good;
 }
 
 void formatRow(const RunRow& r, std::string& line_) {

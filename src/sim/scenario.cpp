@@ -9,6 +9,7 @@
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/io/run_folder.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -74,6 +75,10 @@ Scenario loadScenario(const std::string& path) {
   Scenario s;
   s.source = path;
   s.name = root.text("name", "scenario name (also the default run folder)");
+  if (!io::isPlainName(s.name)) {
+    root.fail("name", "'" + s.name + "' is not a plain folder name (letters, digits and ._+-, not starting with "
+                      "a dot, at most 128 characters): it names the default run folder runs/<name>");
+  }
   s.description = root.has("description") ? root.text("description", "what the experiment is") : "";
   s.robot = resolve(root.text("robot", "robot description file"), path);
   s.controller = resolve(root.text("controller", "controller parameter file"), path);

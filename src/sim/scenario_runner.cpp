@@ -12,6 +12,7 @@
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/control/controller.hpp"
+#include "leggo/io/run_folder.hpp"
 #include "leggo/sim/run_log.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "leggo/sim/video_recorder.hpp"
@@ -21,41 +22,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
-// Replace `target` by `staged` without ever leaving a half-written target.
-void publish(const fs::path& staged, const fs::path& target) {
-  std::error_code ec;
-  if (fs::exists(target)) {
-    const fs::path old = target.string() + ".old";
-    fs::remove_all(old, ec);
-    fs::rename(target, old, ec);
-    if (ec) throw std::runtime_error("cannot move the old run folder " + target.string() + " aside: " + ec.message());
-    fs::rename(staged, target, ec);
-    if (ec) {
-      fs::rename(old, target);
-      throw std::runtime_error("cannot move the new run folder into " + target.string() + ": " + ec.message());
-    }
-    fs::remove_all(old, ec);
-  } else {
-    fs::rename(staged, target, ec);
-    if (ec) throw std::runtime_error("cannot create the run folder " + target.string() + ": " + ec.message());
-  }
-}
-
 int stanceCode(control::StanceStatus s) { return static_cast<int>(s); }
 
-}  // namespace
-
-RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
-  RunResult result;
-  result.out_dir = options.out_dir;
-  const auto wall_start = std::chrono::steady_clock::now();
-
+void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOptions& options,
+             std::chrono::steady_clock::time_point wall_start, RunResult& result) {
   const ScenarioSetup setup = loadScenarioSetup(scenario);
   const model::RobotModel& robot = setup.robot;
   control::Controller controller(robot, setup.params, setup.gaits, scenario.gait);
@@ -64,15 +34,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   Simulator sim(robot, scenario.terrain, sim_options);
   sim.reset(controller.standingPosture());
 
-  // Everything goes into a staging folder first.
-  const fs::path target(options.out_dir);
-  const fs::path staged = target.string() + ".partial";
-  std::error_code ec;
-  fs::remove_all(staged, ec);
-  fs::create_directories(staged, ec);
-  if (ec) throw std::runtime_error("cannot create " + staged.string() + ": " + ec.message());
+  const fs::path staged = folder.staging();
   CsvLogWriter log((staged / "log.csv").string());
-  if (!log.ok()) throw std::runtime_error("cannot write " + (staged / "log.csv").string());
+  if (!log.ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + log.error());
 
   std::unique_ptr<VideoRecorder> video;
   if (options.video) {
@@ -98,6 +62,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
       result.interrupted = true;
       break;
     }
+    if (!log.ok()) break;  // a full disk: no point simulating what cannot be kept
     const double t = sim.time();
     const trajectory::Twist twist = scenario.commandAt(t);
     const plant::PlantState& sensed = sim.sense();
@@ -168,10 +133,17 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   }
 
   const double loop_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  const bool log_ok = log.close();
+  if (!log.close()) {
+    throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + log.error() +
+                          "; nothing was published, " + folder.target().string() + " is unchanged");
+  }
   if (video) {
     result.video_frames = video->frames();
-    if (!video->finish()) result.video_error = "ffmpeg failed to encode the video";
+    if (!video->finish()) {
+      result.video_error = "ffmpeg failed to encode the video";
+      std::error_code ec;
+      fs::remove(staged / "video.mp4", ec);  // a cut video is no result
+    }
     video.reset();
   }
   Metrics m = metrics.finish();
@@ -182,22 +154,40 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   // Of the closed loop's wall time, the share outside mj_step: controller,
   // actuators, sensors and logging (model building and start-up excluded).
   m.outside_step_share = loop_wall > 0 ? std::max(0.0, 1.0 - sim.stepWallSeconds() / loop_wall) : 0.0;
-  m.complete = !result.interrupted && log_ok;
+  m.complete = !result.interrupted;
   result.metrics = m;
 
   nlohmann::json json = toJson(m);
   json["scenario"] = scenario.name;
   json["seed"] = sim_options.seed;
   if (result.fell) json["fall"] = result.fall_message;
-  if (!log_ok) json["error"] = "log.csv could not be written completely";
   if (options.video) {
     json["video"] = result.video_error.empty();
     if (!result.video_error.empty()) json["video_error"] = result.video_error;
   }
-  writeText(staged / "metrics.json", json.dump(2) + "\n");
-  writeText(staged / "scenario.yaml", scenarioYaml(scenario));
-  publish(staged, target);
+  io::writeNewFile(staged / "scenario.yaml", scenarioYaml(scenario));
+  // Last, so that a folder with a metrics.json saying complete has all its files.
+  io::writeNewFile(staged / "metrics.json", json.dump(2) + "\n");
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+  RunResult result;
+  const auto wall_start = std::chrono::steady_clock::now();
+  // First, before any work: may the run folder be written at all?
+  io::RunFolder folder(options.out_dir);
+  result.target = result.out_dir = folder.target().string();
+  result.notes = folder.notes();
+  try {
+    runInto(folder, scenario, options, wall_start, result);
+  } catch (...) {
+    folder.discard();  // ours, and unfinished: the target is untouched
+    throw;
+  }
+  result.out_dir = folder.publish(result.metrics.complete).string();
   return result;
 }
 
 }  // namespace leggo::sim
+

@@ -62,10 +62,14 @@ TEST(ScenarioRun, RunFolderHasLogMetricsAndScenarioAndReplacesAnOldOneWhole) {
   const fs::path dir = scratch("folder");
   RunOptions o;
   o.out_dir = (dir / "run").string();
+  // An older run folder, from before the marker: its files only, one of
+  // which (a video) the new run does not write.
   fs::create_directories(o.out_dir);
-  std::ofstream(dir / "run" / "stale.txt") << "from an older run";
+  std::ofstream(dir / "run" / "metrics.json") << R"({"complete": true})";
+  std::ofstream(dir / "run" / "video.mp4") << "from an older run";
   const RunResult r = runScenario(shortWalk(2.0), o);
-  EXPECT_FALSE(fs::exists(dir / "run" / "stale.txt"));
+  EXPECT_FALSE(fs::exists(dir / "run" / "video.mp4"));
+  EXPECT_TRUE(fs::exists(dir / "run" / ".leggo-run"));
   EXPECT_FALSE(fs::exists(dir / "run.partial"));
   const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
   for (const char* key : {"distance_m", "commanded_speed_mps", "mean_speed_mps", "lateral_velocity_rms_mps",
@@ -118,6 +122,7 @@ TEST(ScenarioFiles, InvalidScenariosAreRejectedWithLineAndKey) {
       {"negative_duration.yaml", 11, "duration"},
       {"no_command.yaml", 1, "command"},
       {"bad_segment.yaml", 8, "terrain.segments[0].surface"},
+      {"escaping_name.yaml", 1, "name"},  // would make the default folder runs/../victim
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

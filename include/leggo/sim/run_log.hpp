@@ -16,6 +16,7 @@
 //   stance_status                      0 balanced, 1 best effort, 2 unbalanceable, 3 no stance
 
 #include <array>
+#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <mutex>
@@ -59,9 +60,10 @@ class CsvLogWriter {
   ~CsvLogWriter();
   CsvLogWriter(const CsvLogWriter&) = delete;
   CsvLogWriter& operator=(const CsvLogWriter&) = delete;
-  bool ok() const { return file_ != nullptr; }
+  bool ok() const { return !failed_.load(); }  ///< false once any write failed (e.g. a full disk)
   void write(const RunRow& row);
-  bool close();  ///< drain, flush and close; false on any write error
+  bool close();  ///< drain, flush to disk and close; false on any write error
+  std::string error() const;  ///< why the first write failed (strerror)
 
  private:
   void drain();
@@ -74,7 +76,8 @@ class CsvLogWriter {
   std::vector<Batch> pending_;    // guarded by mutex_, oldest first
   std::vector<Batch> spare_;      // guarded by mutex_: emptied batches to reuse
   bool closing_ = false;
-  bool failed_ = false;
+  std::atomic<bool> failed_{false};  // set by the writer thread, read by the loop
+  int error_ = 0;                     // errno of the first failure
   std::mutex mutex_;
   std::condition_variable changed_;
   std::thread writer_;

@@ -1,16 +1,18 @@
 #pragma once
 // Runs a scenario headless — controller at the control rate, MuJoCo at an
 // integer number of physics steps per control period — and writes the run
-// folder: log.csv, metrics.json, scenario.yaml (and video.mp4 on request). The folder is written beside
-// its target and renamed into place at the end, so an existing run folder is
-// never half-overwritten; an interrupted run still leaves a valid folder,
-// marked complete: false. Deterministic: a scenario and seed give
-// byte-identical logs (metrics.json's wall-clock fields aside).
+// folder: log.csv, metrics.json, scenario.yaml (and video.mp4 on request).
+// The folder is staged beside its target and published at the end by
+// io::RunFolder, which never replaces anything but leggo's own run folders
+// and never a complete run by an interrupted one; an interrupted run still
+// leaves a valid folder, marked complete: false. Deterministic: a scenario
+// and seed give byte-identical logs (metrics.json's wall-clock fields aside).
 
 #include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "leggo/sim/metrics.hpp"
 #include "leggo/sim/scenario.hpp"
@@ -31,13 +33,17 @@ struct RunResult {
   bool fell = false;
   std::string fall_message;  ///< when and how
   bool interrupted = false;
-  std::string out_dir;
+  std::string target;              ///< the run folder asked for, normalised (no trailing slash)
+  std::string out_dir;             ///< where the run is: the target, or <target>.partial (see RunFolder)
+  std::vector<std::string> notes;  ///< what preparing the folder repaired or removed
   int video_frames = 0;
   std::string video_error;  ///< why no video was made, when one was asked for
 };
 
-/// Throws config::ConfigError for bad configuration files, SimError for a
-/// model MuJoCo rejects, std::runtime_error when the run folder cannot be written.
+/// Throws io::OutputRefused (before any simulation) when the run folder may
+/// not be used, config::ConfigError for bad configuration files, SimError for
+/// a model MuJoCo rejects, io::OutputError when the run cannot be written
+/// (a full disk: nothing is published, the target is unchanged).
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
 }  // namespace leggo::sim

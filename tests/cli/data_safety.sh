@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# `leggo run`, `gait` and `model` never destroy what they did not create
+# (issue 16's reproducers, each checked on the file system afterwards):
+# foreign --out targets, escaping names, trailing slashes, SIGTERM/SIGHUP/
+# SIGINT over a complete run, a full disk, and output files over devices,
+# symbolic links and FIFOs.
+# Usage: data_safety.sh LEGGO SOURCE_DIR WORK_DIR
+set -uo pipefail
+leggo=$(realpath "$1") src=$(realpath "$2") work=$(realpath "$3")/data_safety
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect_rc() {  # expect_rc WANT WHAT CMD...
+  local want=$1 what=$2; shift 2
+  "$@" >out.txt 2>err.txt; local rc=$?
+  [ "$rc" -eq "$want" ] || fail "$what: exit $rc, wanted $want ($(cat err.txt))"
+}
+
+scenario() {  # scenario NAME DURATION > file
+  cat <<YAML
+name: $1
+robot: $src/config/robots/bruce.yaml
+controller: $src/config/controller.yaml
+gaits: $src/config/gaits.yaml
+terrain: {type: flat}
+gait: tripod
+step_frequency: 1.0
+command:
+  - {t: 0.0, vx: 0.3}
+duration: $2
+YAML
+}
+scenario short 0.5 > short.yaml
+scenario long 60 > long.yaml
+
+# A regular file and a foreign folder as --out: refused, untouched.
+echo precious > afile
+expect_rc 2 "--out over a regular file" "$leggo" run short.yaml --out afile
+[ "$(cat afile)" = precious ] || fail "--out deleted a regular file"
+grep -q "not a folder" err.txt || fail "no clear message for --out afile: $(cat err.txt)"
+mkdir victim && echo mine > victim/data.txt
+expect_rc 2 "--out over a foreign folder" "$leggo" run short.yaml --out victim
+[ "$(cat victim/data.txt)" = mine ] || fail "--out deleted a foreign folder"
+mkdir victim2.partial && echo mine > victim2.partial/x
+expect_rc 2 "foreign D.partial" "$leggo" run short.yaml --out victim2
+[ -f victim2.partial/x ] || fail "a foreign D.partial was deleted"
+
+# A scenario name that climbs out of runs/.
+mkdir -p runs other && echo mine > other/keep.txt
+sed 's/^name: short/name: ..\/other/' short.yaml > escape.yaml
+expect_rc 2 "an escaping scenario name" "$leggo" run escape.yaml
+[ -f other/keep.txt ] || fail "name: ../other deleted a folder"
+grep -q "key 'name'" err.txt || fail "no key named for name: ../other: $(cat err.txt)"
+
+# A trailing slash names the folder; the run is published there.
+expect_rc 0 "--out D/" "$leggo" run short.yaml --out D/
+grep -q '"complete": true' D/metrics.json || fail "--out D/ did not publish D"
+[ ! -e D.partial ] || fail "--out D/ left D.partial"
+
+# Signals over a complete run: the complete run stays, the partial one is
+# beside it and the message says where.
+for sig in TERM HUP INT; do
+  cp -r D keep
+  "$leggo" run long.yaml --out D >out.txt 2>err.txt &
+  pid=$!
+  # Wait until the run is under way (its staging folder has a log).
+  for _ in $(seq 100); do [ -s D.partial/log.csv ] && break; sleep 0.1; done
+  sleep 0.5
+  kill -s "$sig" "$pid"
+  wait "$pid"; rc=$?
+  case $sig in TERM) want=143 ;; HUP) want=129 ;; INT) want=130 ;; esac
+  # (A background job of a script starts with SIGINT ignored; leggo installs
+  # its own handler, so SIGINT reaches it all the same.)
+  [ "$rc" -eq "$want" ] || fail "SIG$sig: exit $rc, wanted $want ($(cat err.txt))"
+  diff -r keep D >/dev/null || fail "SIG$sig replaced the complete run in D"
+  grep -q '"complete": false' D.partial/metrics.json || fail "SIG$sig left no partial run in D.partial"
+  grep -q "D.partial" err.txt || fail "SIG$sig did not say where the partial run is: $(cat err.txt)"
+  rm -rf keep
+done
+
+# An interrupted publish (a kill between its two renames): the next run
+# restores the previous folder first.
+mv D D.old
+expect_rc 0 "run after an interrupted publish" "$leggo" run short.yaml --out D
+grep -q "restored" err.txt || fail "no note about restoring D from D.old: $(cat err.txt)"
+[ ! -e D.old ] || fail "D.old left behind"
+
+# A full disk: non-zero exit, a message naming the file, the old run intact.
+mkdir full
+trap 'umount "$work/full" 2>/dev/null' EXIT
+if mount -t tmpfs -o size=1m tmpfs full 2>/dev/null; then
+  how="a 1 MiB tmpfs"
+  scenario tiny 0.05 > tiny.yaml
+  scenario fill 3 > fill.yaml  # a ~3 MB log
+  expect_rc 0 "a tiny run on the small disk" "$leggo" run tiny.yaml --out full/D
+  cp -r full/D keep
+  expect_rc 1 "a run that fills the disk" "$leggo" run fill.yaml --out full/D
+  grep -q "No space left on device" err.txt || fail "full disk: unclear message: $(cat err.txt)"
+  diff -r keep full/D >/dev/null || fail "full disk: the previous run folder changed"
+  [ ! -e full/D.partial ] || fail "full disk: D.partial left behind"
+  umount full
+  rm -rf keep
+else
+  # Without mount rights: a file size limit gives the same failed writes.
+  how="ulimit -f"
+  cp -r D keep
+  (trap '' XFSZ; ulimit -f 128; "$leggo" run short.yaml --out D >out.txt 2>err.txt); rc=$?
+  [ "$rc" -eq 1 ] || fail "file size limit: exit $rc ($(cat err.txt))"
+  grep -q "cannot write" err.txt || fail "file size limit: unclear message: $(cat err.txt)"
+  diff -r keep D >/dev/null || fail "file size limit: the previous run folder changed"
+  rm -rf keep
+fi
+echo "full disk checked with $how"
+
+# Output files: never over a device, a symbolic link, a FIFO or a folder.
+expect_rc 2 "--csv /dev/full" "$leggo" gait --vx 0.3 --cycles 1 --csv /dev/full
+[ -c /dev/full ] || fail "/dev/full is no longer a device"
+echo target > target && ln -s target link && mkfifo fifo
+expect_rc 2 "--mjcf over a symbolic link" "$leggo" model --mjcf link
+[ -L link ] && [ "$(cat target)" = target ] || fail "--mjcf replaced a symbolic link"
+expect_rc 2 "--urdf over a FIFO" timeout 20 "$leggo" model --urdf fifo
+[ -p fifo ] || fail "--urdf replaced a FIFO"
+expect_rc 2 "--csv over a folder" "$leggo" gait --vx 0.3 --cycles 1 --csv victim
+[ -f victim/data.txt ] || fail "--csv replaced a folder"
+expect_rc 0 "--mjcf to a new file" "$leggo" model --mjcf model.xml
+grep -q "<mujoco" model.xml || fail "--mjcf wrote no model"
+ls -A | grep -q '^\.model' && fail "a temporary file was left beside model.xml"
+
+if [ "$failures" -eq 0 ]; then echo "data safety: all checks passed"; exit 0; fi
+echo "data safety: $failures checks failed"; exit 1

@@ -1,0 +1,245 @@
+// Run folders and output files never destroy what leggo did not create:
+// every refusal leaves the path byte-for-byte as it was; a complete run is
+// only ever replaced by another complete one; a publish cut short between
+// its two renames is repaired by the next run. Checked on the file system
+// itself (the ground truth), not through the code under test.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "leggo/io/output_file.hpp"
+#include "leggo/io/run_folder.hpp"
+
+namespace leggo::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunFolderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("leggo_test_io_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  // A finished run folder as leggo writes it; `tag` tells two apart.
+  static void makeRun(const fs::path& p, bool complete, const std::string& tag) {
+    fs::create_directories(p);
+    write(p / ".leggo-run", "marker");
+    write(p / "log.csv", "t\n" + tag + "\n");
+    write(p / "metrics.json", std::string("{\"complete\": ") + (complete ? "true" : "false") + "}");
+  }
+  // What a finished RunFolder holds after a run wrote `tag` into it.
+  static fs::path runInto(RunFolder& f, bool complete, const std::string& tag) {
+    write(f.staging() / "log.csv", "t\n" + tag + "\n");
+    write(f.staging() / "metrics.json", std::string("{\"complete\": ") + (complete ? "true" : "false") + "}");
+    return f.publish(complete);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RunFolderTest, RefusesARegularFileAndLeavesItAlone) {
+  write(dir_ / "D", "precious");
+  EXPECT_THROW(RunFolder((dir_ / "D").string()), OutputRefused);
+  EXPECT_EQ(read(dir_ / "D"), "precious");
+  EXPECT_FALSE(fs::exists(dir_ / "D.partial"));
+}
+
+TEST_F(RunFolderTest, RefusesAFolderHoldingAnythingARunDoesNotWrite) {
+  makeRun(dir_ / "D", true, "old");
+  write(dir_ / "D" / "notes.txt", "mine");
+  try {
+    RunFolder f((dir_ / "D").string());
+    ADD_FAILURE() << "accepted";
+  } catch (const OutputRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("notes.txt"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(dir_ / "D" / "notes.txt"), "mine");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nold\n");
+}
+
+TEST_F(RunFolderTest, RefusesAFolderWithoutMarkerOrMetrics) {
+  fs::create_directories(dir_ / "D");
+  write(dir_ / "D" / "log.csv", "somebody's log");
+  EXPECT_THROW(RunFolder((dir_ / "D").string()), OutputRefused);
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "somebody's log");
+}
+
+TEST_F(RunFolderTest, RefusesForeignStagingAndOldSiblings) {
+  fs::create_directories(dir_ / "D.partial");
+  write(dir_ / "D.partial" / "thesis.tex", "mine");
+  EXPECT_THROW(RunFolder((dir_ / "D").string()), OutputRefused);
+  EXPECT_EQ(read(dir_ / "D.partial" / "thesis.tex"), "mine");
+  write(dir_ / "E.old", "mine too");
+  EXPECT_THROW(RunFolder((dir_ / "E").string()), OutputRefused);
+  EXPECT_EQ(read(dir_ / "E.old"), "mine too");
+}
+
+TEST_F(RunFolderTest, RefusesASymbolicLinkToARunFolder) {
+  makeRun(dir_ / "real", true, "old");
+  fs::create_directory_symlink(dir_ / "real", dir_ / "D");
+  EXPECT_THROW(RunFolder((dir_ / "D").string()), OutputRefused);
+  EXPECT_EQ(read(dir_ / "real" / "log.csv"), "t\nold\n");
+}
+
+TEST_F(RunFolderTest, RefusesPathsThatNameNoFolder) {
+  for (const std::string bad : {"", ".", "..", "/", "x/.."}) {
+    SCOPED_TRACE(bad);
+    EXPECT_THROW(RunFolder{bad}, OutputRefused);
+  }
+}
+
+TEST_F(RunFolderTest, TrailingSlashNamesTheFolder) {
+  RunFolder f((dir_ / "D").string() + "/");
+  EXPECT_EQ(f.target(), dir_ / "D");
+  EXPECT_EQ(f.staging(), fs::path((dir_ / "D").string() + ".partial"));
+  EXPECT_EQ(runInto(f, true, "new"), dir_ / "D");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nnew\n");
+  EXPECT_FALSE(fs::exists(f.staging()));
+}
+
+TEST_F(RunFolderTest, AnEmptyFolderIsUsed) {
+  fs::create_directories(dir_ / "D");
+  RunFolder f((dir_ / "D").string());
+  runInto(f, true, "new");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nnew\n");
+  EXPECT_TRUE(fs::exists(dir_ / "D" / ".leggo-run"));
+}
+
+TEST_F(RunFolderTest, ACompleteRunReplacesACompleteRunWhole) {
+  makeRun(dir_ / "D", true, "old");
+  write(dir_ / "D" / "video.mp4", "old video");
+  RunFolder f((dir_ / "D").string());
+  EXPECT_EQ(runInto(f, true, "new"), dir_ / "D");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nnew\n");
+  EXPECT_FALSE(fs::exists(dir_ / "D" / "video.mp4"));
+  EXPECT_FALSE(fs::exists(dir_ / "D.partial"));
+  EXPECT_FALSE(fs::exists(dir_ / "D.old"));
+}
+
+TEST_F(RunFolderTest, AnInterruptedRunNeverReplacesACompleteOne) {
+  makeRun(dir_ / "D", true, "old");
+  RunFolder f((dir_ / "D").string());
+  const fs::path where = runInto(f, false, "cut short");
+  EXPECT_EQ(where, fs::path((dir_ / "D").string() + ".partial"));
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nold\n");
+  EXPECT_EQ(read(where / "log.csv"), "t\ncut short\n");
+  // The next run clears that partial run, says so, and publishes.
+  RunFolder next((dir_ / "D").string());
+  ASSERT_EQ(next.notes().size(), 1u);
+  EXPECT_NE(next.notes()[0].find("unfinished run"), std::string::npos);
+  runInto(next, true, "new");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nnew\n");
+}
+
+TEST_F(RunFolderTest, AnInterruptedRunReplacesAnIncompleteOne) {
+  makeRun(dir_ / "D", false, "old, also cut short");
+  RunFolder f((dir_ / "D").string());
+  EXPECT_EQ(runInto(f, false, "cut short"), dir_ / "D");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\ncut short\n");
+}
+
+TEST_F(RunFolderTest, AKillBetweenTheTwoRenamesRestoresThePreviousRun) {
+  // target -> target.old done, staging -> target not: an unfinished new run.
+  makeRun(dir_ / "D.old", true, "previous");
+  makeRun(dir_ / "D.partial", false, "unfinished");
+  RunFolder f((dir_ / "D").string());
+  ASSERT_FALSE(f.notes().empty());
+  EXPECT_NE(f.notes()[0].find("restored"), std::string::npos);
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nprevious\n");
+  EXPECT_FALSE(fs::exists(dir_ / "D.old"));
+  f.discard();
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nprevious\n");
+}
+
+TEST_F(RunFolderTest, AKillBetweenTheTwoRenamesFinishesACompleteNewRun) {
+  makeRun(dir_ / "D.old", true, "previous");
+  makeRun(dir_ / "D.partial", true, "finished");
+  RunFolder f((dir_ / "D").string());
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nfinished\n");
+  EXPECT_FALSE(fs::exists(dir_ / "D.old"));
+}
+
+TEST_F(RunFolderTest, ALeftoverOldBesideTheTargetIsRemoved) {
+  makeRun(dir_ / "D", true, "current");
+  makeRun(dir_ / "D.old", true, "superseded");
+  RunFolder f((dir_ / "D").string());
+  EXPECT_FALSE(fs::exists(dir_ / "D.old"));
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\ncurrent\n");
+}
+
+TEST_F(RunFolderTest, ATargetThatChangesDuringTheRunIsNotReplaced) {
+  RunFolder f((dir_ / "D").string());
+  write(dir_ / "D", "made meanwhile");
+  EXPECT_THROW(runInto(f, true, "new"), OutputRefused);
+  EXPECT_EQ(read(dir_ / "D"), "made meanwhile");
+  EXPECT_EQ(read(f.staging() / "log.csv"), "t\nnew\n");
+}
+
+TEST(PlainNames, OnlySinglePathComponents) {
+  for (const char* ok : {"flat_tripod", "sweep_v1.20", "a-b+c"}) EXPECT_TRUE(isPlainName(ok)) << ok;
+  for (const char* bad : {"", ".", "..", "../victim", "a/b", ".hidden", "a b", "/abs", "x\\y"}) {
+    EXPECT_FALSE(isPlainName(bad)) << bad;
+  }
+  EXPECT_FALSE(isPlainName(std::string(129, 'a')));
+}
+
+class OutputFileTest : public RunFolderTest {};
+
+TEST_F(OutputFileTest, ReplacesOnlyRegularFiles) {
+  write(dir_ / "target", "keep");
+  fs::create_symlink(dir_ / "target", dir_ / "link");
+  fs::create_directories(dir_ / "folder");
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  for (const char* name : {"link", "folder", "fifo"}) {
+    SCOPED_TRACE(name);
+    EXPECT_THROW(writeFileAtomically(dir_ / name, "new", "--out"), OutputRefused);
+    EXPECT_THROW(AtomicOutputFile(dir_ / name, "--out"), OutputRefused);
+  }
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link"));
+  EXPECT_EQ(read(dir_ / "target"), "keep");
+  EXPECT_THROW(writeFileAtomically("/dev/null", "x", "--csv"), OutputRefused);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  writeFileAtomically(dir_ / "target", "new", "--out");
+  EXPECT_EQ(read(dir_ / "target"), "new");
+  // Nothing is left beside it.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 4);
+}
+
+TEST_F(OutputFileTest, AnUncommittedStreamLeavesTheTargetAndNoTemporary) {
+  write(dir_ / "target", "keep");
+  {
+    AtomicOutputFile f(dir_ / "target", "--csv");
+    f.stream() << "half";
+  }
+  EXPECT_EQ(read(dir_ / "target"), "keep");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
+  AtomicOutputFile g(dir_ / "target", "--csv");
+  g.stream() << "whole";
+  g.commit();
+  EXPECT_EQ(read(dir_ / "target"), "whole");
+}
+
+TEST_F(OutputFileTest, NewFilesAreNeverOverwritten) {
+  write(dir_ / "x", "first");
+  EXPECT_THROW(writeNewFile(dir_ / "x", "second"), OutputError);
+  EXPECT_EQ(read(dir_ / "x"), "first");
+}
+
+}  // namespace
+}  // namespace leggo::io
