@@ -5,6 +5,7 @@
 #include <string>
 
 #include "default_paths.hpp"
+#include "leggo/config/consistency.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
@@ -28,8 +29,11 @@ inline Configuration loadConfiguration(const ConfigFiles& files) {
   };
   Configuration c;
   c.robot = config::loadRobot(pick(files.robot, "config/robots/bruce.yaml"));
-  c.gaits = config::loadGaits(pick(files.gaits, "config/gaits.yaml"));
-  c.controller = config::loadController(pick(files.controller, "config/controller.yaml"));
+  const std::string gaits = pick(files.gaits, "config/gaits.yaml");
+  const std::string controller = pick(files.controller, "config/controller.yaml");
+  c.gaits = config::loadGaits(gaits);
+  c.controller = config::loadController(controller);
+  config::checkConsistency(c.robot, c.gaits, gaits, c.controller, controller);
   return c;
 }
 

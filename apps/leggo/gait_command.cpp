@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "config_files.hpp"
 #include "default_paths.hpp"
@@ -140,10 +141,10 @@ Runner addGaitCommand(CLI::App& app) {
   auto o = std::make_shared<GaitOptions>();
   CLI::App* cmd = app.add_subcommand("gait", "commanded tip trajectories of a gait, as CSV");
   cmd->add_option("--gait", o->gait, "gait name from the gait table")->capture_default_str();
-  cmd->add_option("--vx", o->vx, "forward velocity, m/s")->required();
-  cmd->add_option("--vy", o->vy, "leftward velocity, m/s")->capture_default_str();
-  cmd->add_option("--wz", o->wz, "yaw rate, rad/s")->capture_default_str();
-  cmd->add_option("--frequency", o->frequency, "step frequency, Hz (default: controller.yaml)");
+  cmd->add_option("--vx", o->vx, "forward velocity, m/s")->required()->check(finiteIn(-10.0, 10.0));
+  cmd->add_option("--vy", o->vy, "leftward velocity, m/s")->capture_default_str()->check(finiteIn(-10.0, 10.0));
+  cmd->add_option("--wz", o->wz, "yaw rate, rad/s")->capture_default_str()->check(finiteIn(-10.0, 10.0));
+  cmd->add_option("--frequency", o->frequency, "step frequency, Hz (default: controller.yaml)")->check(finiteIn(0.0, 100.0));
   cmd->add_option("--cycles", o->cycles, "step cycles to generate")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--csv", o->csv, "output CSV: t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az")->required();
   cmd->add_option("--plot", o->plot, "output PNG: tip paths and gait diagram");

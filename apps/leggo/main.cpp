@@ -4,6 +4,8 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/io/output_file.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"leggo — locomotion stack and simulator for the hexapod Bruce"};
@@ -33,14 +35,32 @@ int main(int argc, char** argv) {
     return leggo::app::kExitBadInput;
   }
 
-  if (app.got_subcommand("model")) return model();
-  if (app.got_subcommand("gait")) return gait();
-  if (app.got_subcommand("bench")) return bench();
-  if (app.got_subcommand("run")) return run();
-  if (app.got_subcommand("report")) return report();
-  if (app.got_subcommand("suite")) return suite();
-  if (app.got_subcommand("serve")) return serve();
-  if (app.got_subcommand("teleop")) return teleop();
-  if (app.got_subcommand("view")) return view();
+  // Every subcommand handles its own errors; this is the net under them, so
+  // that nothing ends in std::terminate: bad input is exit 2 and names the
+  // file (or path), anything else exit 1 with what went wrong.
+  const std::string name = app.get_subcommands().front()->get_name();
+  try {
+    if (name == "model") return model();
+    if (name == "gait") return gait();
+    if (name == "bench") return bench();
+    if (name == "run") return run();
+    if (name == "report") return report();
+    if (name == "suite") return suite();
+    if (name == "serve") return serve();
+    if (name == "teleop") return teleop();
+    if (name == "view") return view();
+  } catch (const leggo::config::ConfigError& e) {
+    std::cerr << "leggo " << name << ": " << e.what() << "\n";
+    return leggo::app::kExitBadInput;
+  } catch (const leggo::io::OutputRefused& e) {
+    std::cerr << "leggo " << name << ": " << e.what() << "\n";
+    return leggo::app::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "leggo " << name << ": " << e.what() << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << "leggo " << name << ": unexpected error\n";
+    return 1;
+  }
   return leggo::app::kExitBadInput;
 }

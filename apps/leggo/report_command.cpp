@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "leggo/io/output_file.hpp"
 #include "report.hpp"
 #include "shell_quote.hpp"
 
@@ -33,12 +34,24 @@ int makeReport(const std::vector<std::string>& runs, const std::string& out) {
       return kExitBadInput;
     }
   }
+  try {
+    io::claimOutputFolder(out, "--out");
+  } catch (const io::OutputRefused& e) {
+    std::cerr << "leggo report: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const io::OutputError& e) {
+    std::cerr << "leggo report: " << e.what() << "\n";
+    return 1;
+  }
   std::string cmd = "/usr/bin/python3 " + shellQuoted(defaultConfigPath("tools/report/report.py")) + " --out " + shellQuoted(out);
   for (const auto& run : runs) cmd += " " + shellQuoted(run);
   const int status = std::system(cmd.c_str());
   if (status != 0) {
+    // The tool said what was wrong with its input (exit 2); anything else is
+    // its own failure, named with the command to rerun it by hand.
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 2) return kExitBadInput;
     std::cerr << "leggo report: the report tool failed (" << cmd << ")\n";
-    return WIFEXITED(status) && WEXITSTATUS(status) == 2 ? kExitBadInput : 1;
+    return 1;
   }
   return kExitOk;
 }

@@ -16,6 +16,7 @@
 #include <optional>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/config_error.hpp"
@@ -127,7 +128,7 @@ Runner addRunCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "run one simulated experiment into a run folder");
   cmd->add_option("scenario", o->scenario, "scenario YAML")->required();
   cmd->add_option("--out", o->out, "run folder (default runs/<scenario name>)");
-  cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's");
+  cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(sim::kMaxSeed));
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
   return [o]() { return run(*o); };
 }

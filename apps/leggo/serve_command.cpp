@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "live_robot.hpp"
@@ -163,7 +164,7 @@ Runner addServeCommand(CLI::App& app) {
   auto o = std::make_shared<ServeOptions>();
   CLI::App* cmd = app.add_subcommand("serve", "simulated Bruce in real time behind the DDS interface");
   cmd->add_option("--sim", o->scenario, "scenario YAML (robot, terrain, gait)")->required();
-  cmd->add_option("--duration", o->duration, "seconds to serve (default: until Ctrl-C)")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--duration", o->duration, "seconds to serve (default: until Ctrl-C)")->check(finiteIn(0.0, 1e6));
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1 (default: localhost only)");
   return [o]() { return serve(*o); };

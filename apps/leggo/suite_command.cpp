@@ -26,6 +26,7 @@
 #include "leggo/config/config_error.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/io/output_file.hpp"
 #include "leggo/sim/scenario.hpp"
 #include "report.hpp"
 
@@ -44,6 +45,8 @@ struct SuiteRun {
 
 // The runs a suite manifest asks for, each scenario resolved and written
 // into the suite's folder (seeds and sweep speeds applied).
+constexpr int kMaxSweepPoints = 100;
+
 std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out) {
   config::Section root = config::Section::parseFile(manifest);
   root.text("name", "suite name");
@@ -53,7 +56,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   auto emit = [&](sim::Scenario s, const std::string& name, bool video) {
     s.name = name;
     const fs::path file = out / "scenarios" / (name + ".yaml");
-    std::ofstream(file) << sim::scenarioYaml(s);
+    io::writeFileAtomically(file, sim::scenarioYaml(s), "suite scenario");
     runs.push_back({name, file, video});
   };
   for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
@@ -61,7 +64,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     const sim::Scenario base = sim::loadScenario(file);
     const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
     if (item.has("seeds")) {
-      const double count = item.number("seeds", {1.0, 100.0}, "", "number of repeats, seeds 1..N");
+      const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds 1..N");
       for (int k = 1; k <= static_cast<int>(count); ++k) {
         sim::Scenario s = base;
         s.seed = static_cast<std::uint64_t>(k);
@@ -79,10 +82,18 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     const double from = sweep.number("from", config::positive(10.0), "m/s", "first speed");
     const double to = sweep.number("to", config::positive(10.0), "m/s", "last speed");
     const double step = sweep.number("step", config::positive(10.0), "m/s", "speed step");
+    if (to < from) sweep.fail("to", "the last speed must not be below the first");
+    // A bound on the loop, whatever the numbers: at most kMaxSweepPoints runs.
+    if ((to - from) / step + 1.0 > kMaxSweepPoints) {
+      sweep.fail("step", "gives " + std::to_string(static_cast<long long>(std::min((to - from) / step + 1.0, 1e15))) +
+                             " sweep points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
+    }
     sweep.finish();
     const config::ControllerConfig controller = config::loadController(base.controller);
     const double duty = 0.5;  // the tripod's: f = v · duty / stride
-    for (double v = from; v <= to + 1e-9; v += step) {
+    const int points = static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1;
+    for (int k = 0; k < points; ++k) {
+      const double v = from + k * step;
       sim::Scenario s = base;
       for (auto& p : s.command)
         if (p.twist.vx != 0.0) p.twist.vx = v;
@@ -127,12 +138,19 @@ int runSuite(const SuiteOptions& o) {
   const std::string manifest = defaultConfigPath("scenarios/" + o.name + "/suite.yaml");
   std::vector<SuiteRun> runs;
   try {
+    io::claimOutputFolder(out, "--out");
     runs = planSuite(manifest, out);
+    fs::create_directories(out / "runs");
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo suite: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const io::OutputRefused& e) {
+    std::cerr << "leggo suite: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // io::OutputError, fs::filesystem_error
+    std::cerr << "leggo suite: cannot write the suite folder " << out.string() << ": " << e.what() << "\n";
+    return 1;
   }
-  fs::create_directories(out / "runs");
   // The longest runs (with video) first, so that they do not trail at the end.
   std::stable_partition(runs.begin(), runs.end(), [](const SuiteRun& r) { return r.video; });
   const std::string leggo = fs::read_symlink("/proc/self/exe").string();

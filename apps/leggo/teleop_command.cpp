@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "leggo/runtime/dds_bridge.hpp"
@@ -114,10 +115,10 @@ int teleop(const TeleopOptions& o) {
 Runner addTeleopCommand(CLI::App& app) {
   auto o = std::make_shared<TeleopOptions>();
   CLI::App* cmd = app.add_subcommand("teleop", "send twists on cmd_vel (keyboard, or fixed with --vx/--vy/--wz)");
-  cmd->add_option("--vx", o->vx, "forward velocity, m/s (scripted mode)");
-  cmd->add_option("--vy", o->vy, "leftward velocity, m/s");
-  cmd->add_option("--wz", o->wz, "yaw rate, rad/s");
-  cmd->add_option("--duration", o->duration, "seconds to run (default: until q)")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--vx", o->vx, "forward velocity, m/s (scripted mode)")->check(finiteIn(-10.0, 10.0));
+  cmd->add_option("--vy", o->vy, "leftward velocity, m/s")->check(finiteIn(-10.0, 10.0));
+  cmd->add_option("--wz", o->wz, "yaw rate, rad/s")->check(finiteIn(-10.0, 10.0));
+  cmd->add_option("--duration", o->duration, "seconds to run (default: until q)")->check(finiteIn(0.0, 1e6));
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1");
   return [o]() { return teleop(*o); };

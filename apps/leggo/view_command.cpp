@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "live_robot.hpp"
@@ -142,7 +143,7 @@ Runner addViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* cmd = app.add_subcommand("view", "interactive window: drive simulated Bruce with the arrow keys");
   cmd->add_option("scenario", o->scenario, "scenario YAML (robot, terrain, gait)")->required();
-  cmd->add_option("--seconds", o->seconds, "close after this many seconds (default: on Esc)")->check(CLI::Range(0.0, 1e6));
+  cmd->add_option("--seconds", o->seconds, "close after this many seconds (default: on Esc)")->check(finiteIn(0.0, 1e6));
   cmd->add_option("--screenshot", o->screenshot, "save the last frame as PNG");
   return [o]() { return view(*o); };
 }

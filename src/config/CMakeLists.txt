@@ -1,5 +1,5 @@
 # Validated YAML parameter files -> core model types. Depends on the core.
-add_library(leggo_config
+add_library(leggo_config consistency.cpp
   config_error.cpp
   yaml_section.cpp
   robot_loader.cpp

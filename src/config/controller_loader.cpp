@@ -7,7 +7,7 @@ namespace {
 
 locomotion::LocomotionParams readLocomotion(Section s) {
   locomotion::LocomotionParams p;
-  p.swing_height = s.number("swing_height", positive(1.0), "m", "foot clearance at mid-swing");
+  p.swing_height = s.number("swing_height", {0.005, 1.0}, "m", "foot clearance at mid-swing");
   p.min_frequency = s.number("min_frequency", positive(10.0), "Hz", "lowest step frequency");
   p.max_frequency = s.number("max_frequency", positive(10.0), "Hz", "highest step frequency");
   if (p.max_frequency < p.min_frequency) s.fail("max_frequency", "must not be below min_frequency");
@@ -57,7 +57,9 @@ control::TipControllerParams readTip(Section s) {
 
 ControllerConfig build(Section root) {
   ControllerConfig c;
-  c.control_rate = root.number("control_rate", {10.0, 10000.0}, "Hz", "control loop rate");
+  // Below 200 Hz the impedance loop cannot track a step (10 Hz gave 0.42 m
+  // tip error); above 4 kHz no drive or IMU of this class keeps up.
+  c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
   root.finish();

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/gait/gait_support.hpp"
 
 namespace leggo::config {
 namespace {
@@ -37,6 +38,14 @@ gait::GaitSpec readGait(const std::string& name, Section s) {
     swing.finish();
   }
   s.finish();
+  // A walking gait keeps a tripod of feet down at every phase (whether
+  // those feet also hold the robot up is checked against the robot).
+  if (const int fewest = gait::minimumSupport(g); fewest < 3) {
+    std::ostringstream msg;
+    msg << "with these offsets and a duty factor of " << g.duty_factor << ", only " << fewest
+        << " feet are down at some phase; a walking gait keeps at least 3";
+    s.fail("duty_factor", msg.str());
+  }
   return g;
 }
 

@@ -1,10 +1,12 @@
 #include "leggo/config/robot_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/model/capability.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::config {
@@ -14,11 +16,20 @@ using model::kJointsPerLeg;
 using model::kNumLegs;
 
 constexpr double kPi = std::numbers::pi;
-const Range kLength = positive(5.0);         // m; no hexapod link is longer
-const Range kMass = positive(1000.0);        // kg
+// Physical ranges: from a tabletop hexapod (a few hundred grams, 1 cm links)
+// to a large field robot (a tonne, 2 m links). A number outside them is a
+// typo or a unit slip, and would give a model MuJoCo or the controller
+// cannot make sense of (a 1e-12 kg link, a 1e-9 m thick body).
+const Range kLength = positive(5.0);         // m, the paper's reference figures only
+const Range kLinkLength = {0.01, 2.0};       // m
+const Range kBodySize = {0.02, 3.0};         // m, each side of the body box
+const Range kRobotMass = {0.2, 1000.0};      // kg
+const Range kLinkMass = {0.005, 100.0};      // kg
 const Range kAngle = {-kPi, kPi};            // rad
-const Range kTorque = positive(10000.0);     // N·m
-const Range kJointSpeed = positive(1000.0);  // rad/s
+const Range kTorque = {0.01, 10000.0};       // N·m
+const Range kJointSpeed = {0.01, 100.0};     // rad/s
+const Range kForce = {1.0, 1e5};             // N, actuator
+constexpr double kMinWorkspace = 0.01;       // m, the shortest tip workspace a leg can walk with
 
 struct RowSpec {
   double mount_yaw = 0.0;
@@ -74,9 +85,9 @@ model::RobotModel build(Section root) {
 
   {
     Section s = root.section("mass", "masses of the whole robot");
-    robot.mass.with_battery = s.number("with_battery", kMass, "kg", "total mass with battery");
+    robot.mass.with_battery = s.number("with_battery", kRobotMass, "kg", "total mass with battery");
     robot.mass.without_battery =
-        s.number("without_battery", kMass, "kg", "total mass without battery");
+        s.number("without_battery", kRobotMass, "kg", "total mass without battery");
     if (robot.mass.without_battery > robot.mass.with_battery) {
       s.fail("without_battery", "must not exceed with_battery");
     }
@@ -103,57 +114,63 @@ model::RobotModel build(Section root) {
 
   {
     Section s = root.section("actuator", "linear series elastic actuator (paper Table II)");
-    robot.actuator.peak_force = s.number("peak_force", positive(1e6), "N", "peak force");
+    robot.actuator.peak_force = s.number("peak_force", kForce, "N", "peak force");
     robot.actuator.continuous_force =
-        s.number("continuous_force", positive(1e6), "N", "continuous force");
+        s.number("continuous_force", kForce, "N", "continuous force");
     if (robot.actuator.continuous_force > robot.actuator.peak_force) {
       s.fail("continuous_force", "must not exceed peak_force");
     }
     robot.actuator.max_linear_speed =
-        s.number("max_linear_speed", positive(100.0), "m/s", "maximum linear speed");
-    robot.actuator.force_bandwidth = s.number("force_bandwidth", positive(1000.0), "Hz", "closed force-loop bandwidth");
+        s.number("max_linear_speed", {1e-3, 10.0}, "m/s", "maximum linear speed");
+    robot.actuator.force_bandwidth = s.number("force_bandwidth", {0.1, 1000.0}, "Hz", "closed force-loop bandwidth");
     robot.actuator.mount_distance =
-        s.number("mount_distance", positive(5.0), "m", "joint axis to the actuator's fixed end");
+        s.number("mount_distance", {0.005, 2.0}, "m", "joint axis to the actuator's fixed end");
     robot.actuator.thermal_time_constant =
-        s.number("thermal_time_constant", positive(1e5), "s", "winding thermal time constant");
-    robot.actuator.armature = s.number("armature", nonNegative(10.0), "kg·m²", "reflected inertia at each joint");
+        s.number("thermal_time_constant", {1.0, 1e5}, "s", "winding thermal time constant");
+    robot.actuator.armature = s.number("armature", nonNegative(1.0), "kg·m²", "reflected inertia at each joint");
     s.finish();
   }
 
   Eigen::Vector3d body_box, body_centre, body_com;
   {
     Section s = root.section("body", "the central body");
-    body_box = s.vector3("box_size", kLength, "m", "body box size");
-    body_centre = s.vector3("box_centre", {-5.0, 5.0}, "m", "body box centre in the body frame");
-    body_com = s.vector3("com", {-5.0, 5.0}, "m", "body centre of mass in the body frame");
+    body_box = s.vector3("box_size", kBodySize, "m", "body box size");
+    body_centre = s.vector3("box_centre", {-3.0, 3.0}, "m", "body box centre in the body frame");
+    body_com = s.vector3("com", {-3.0, 3.0}, "m", "body centre of mass in the body frame");
+    if (((body_com - body_centre).cwiseAbs() - 0.5 * body_box).maxCoeff() > 0.0) {
+      s.fail("com", "the centre of mass lies outside the body box");
+    }
     s.finish();
   }
 
   double stance_height = 0.0;
   {
     Section s = root.section("stance", "nominal standing posture");
-    stance_height = s.number("height", kLength, "m", "body frame origin above flat ground");
-    robot.neighbour_buffer = s.number("neighbour_buffer", nonNegative(5.0), "m",
+    stance_height = s.number("height", {0.02, 4.0}, "m", "body frame origin above flat ground");
+    robot.neighbour_buffer = s.number("neighbour_buffer", nonNegative(0.5), "m",
                                       "clearance kept between neighbouring tip workspaces");
     s.finish();
   }
   robot.stance_height = stance_height;
 
   Section legs = root.section("legs", "leg layout, links and joints");
-  const double spacing = legs.number("pivot_spacing", kLength, "m",
+  const double spacing = legs.number("pivot_spacing", {0.02, 2.0}, "m",
                                      "fore-aft distance between neighbouring coxa pivots");
-  const double half_width = legs.number("pivot_half_width", nonNegative(5.0), "m",
+  const double half_width = legs.number("pivot_half_width", {0.01, 2.0}, "m",
                                         "lateral distance of the coxa pivots from the centre line");
-  const double pivot_z = legs.number("pivot_height", {-5.0, 5.0}, "m", "coxa pivot z in the body frame");
-  robot.foot_radius = legs.number("foot_radius", kLength, "m", "radius of the spherical foot");
+  const double pivot_z = legs.number("pivot_height", {-2.0, 2.0}, "m", "coxa pivot z in the body frame");
+  robot.foot_radius = legs.number("foot_radius", {0.002, 0.2}, "m", "radius of the spherical foot");
 
   model::LinkLengths links;
   {
     Section s = legs.section("links", "link lengths (paper Table I)");
-    links.coxa = s.number("coxa", kLength, "m", "coxa length");
-    links.femur = s.number("femur", kLength, "m", "femur length");
-    links.tibia = s.number("tibia", kLength, "m", "tibia length");
+    links.coxa = s.number("coxa", kLinkLength, "m", "coxa length");
+    links.femur = s.number("femur", kLinkLength, "m", "femur length");
+    links.tibia = s.number("tibia", kLinkLength, "m", "tibia length");
     s.finish();
+  }
+  if (robot.foot_radius > 0.5 * links.tibia) legs.fail("foot_radius", "the foot is wider than the tibia is long");
+  {
   }
   std::array<model::JointSpec, kJointsPerLeg> joints;
   {
@@ -170,10 +187,16 @@ model::RobotModel build(Section root) {
     Section s = legs.section("link_masses", "mass of each link");
     for (int k = 0; k < kJointsPerLeg; ++k) {
       link_mass[static_cast<std::size_t>(k)] =
-          s.number(model::kJointNames[static_cast<std::size_t>(k)], kMass, "kg", "link mass");
+          s.number(model::kJointNames[static_cast<std::size_t>(k)], kLinkMass, "kg", "link mass");
     }
     s.finish();
-    link_radius = legs.number("link_radius", kLength, "m", "link radius for rod inertias");
+    link_radius = legs.number("link_radius", {0.002, 0.2}, "m", "link radius for rod inertias");
+    if (link_radius > 0.5 * std::min(links.femur, links.tibia)) {
+      legs.fail("link_radius", "a link would be thicker than it is long (femur, tibia)");
+    }
+    if (2.0 * link_radius >= spacing) {
+      legs.fail("link_radius", "neighbouring legs, pivot_spacing apart, would overlap at their pivots");
+    }
     robot.link_radius = link_radius;
   }
   std::array<RowSpec, 3> rows;
@@ -231,6 +254,29 @@ model::RobotModel build(Section root) {
           << model::toString(ik.status) << ", " << ik.error << " m off); check stance.height and "
           << "legs.rows";
       legs.fail("rows", msg.str());
+    }
+  }
+
+  // The body must clear the ground it stands over.
+  const double body_bottom = stance_height + body_centre.z() - 0.5 * body_box.z();
+  if (body_bottom < robot.foot_radius) {
+    std::ostringstream msg;
+    msg << "the body box reaches " << -body_bottom << " m below the ground at stance height " << stance_height
+        << " m";
+    root.fail("body", msg.str());
+  }
+
+  // Every leg needs a workspace to walk in once neighbours keep their buffer.
+  const model::Capability cap = model::analyseCapability(robot);
+  for (int i = 0; i < kNumLegs; ++i) {
+    const auto& w = cap.workspace[static_cast<std::size_t>(i)];
+    if (!(w.length() >= kMinWorkspace)) {
+      std::ostringstream msg;
+      msg << model::kLegNames[static_cast<std::size_t>(i)] << " has a tip workspace of " << std::max(0.0, w.length())
+          << " m (at least " << kMinWorkspace << " m is needed to walk)"
+          << (w.limited_by_neighbour ? ": its neighbours' buffer leaves it none" : "");
+      const std::string key = w.limited_by_neighbour ? "stance.neighbour_buffer" : "legs.rows";
+      throw ConfigError(root.file(), lineOfKey(root.file(), key), key, msg.str());
     }
   }
   return robot;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -52,7 +53,14 @@ Section Section::parseString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // Every document, so that a second one after '---' is an error rather
+    // than silently ignored.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1) {
+      throw ConfigError(name, std::max(1, documents[1].Mark().line + 1), "",
+                        "a second YAML document (after '---'): a leggo file holds exactly one");
+    }
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::ParserException& e) {
     throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
@@ -62,11 +70,27 @@ Section Section::parseString(const std::string& text, const std::string& name) {
 }
 
 Section Section::parseFile(const std::string& path) {
-  std::ifstream in(path);
+  // Checked before reading: a FIFO would block and /dev/zero never ends.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (st.type() == fs::file_type::not_found) throw ConfigError(path, 0, "", "cannot open the file: it does not exist");
+  if (ec) throw ConfigError(path, 0, "", "cannot open the file: " + ec.message());
+  if (st.type() == fs::file_type::directory) throw ConfigError(path, 0, "", "is a folder, not a YAML file");
+  if (st.type() != fs::file_type::regular) {
+    throw ConfigError(path, 0, "", "is not a regular file (a device, FIFO or socket); give a YAML file");
+  }
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw ConfigError(path, 0, "", "cannot read the file size: " + ec.message());
+  if (size > kMaxFileBytes) {
+    throw ConfigError(path, 0, "", "is " + std::to_string(size) + " bytes; a configuration file is at most " +
+                                       std::to_string(kMaxFileBytes) + " bytes");
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, 0, "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parseString(text.str(), path);
+  std::string text(static_cast<std::size_t>(size), '\0');
+  if (!in.read(text.data(), static_cast<std::streamsize>(size))) throw ConfigError(path, 0, "", "cannot read the file");
+  return parseString(text, path);
 }
 
 std::string Section::path(std::string_view key) const {
@@ -114,6 +138,23 @@ double Section::number(std::string_view key, Range range, std::string_view unit,
     fail(key, expected + ", got " + scalarText(value));
   }
   if (!range.contains(v)) fail(key, expected + ", got " + formatNumber(v));
+  return v;
+}
+
+long long Section::integer(std::string_view key, long long min, long long max, std::string_view unit,
+                           std::string_view description) {
+  const YAML::Node value = require(key, description);
+  const std::string expected = "expected " + std::string(description) + " as a whole number in [" +
+                               std::to_string(min) + ", " + std::to_string(max) + "]" +
+                               (unit.empty() ? "" : " " + std::string(unit));
+  if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
+  long long v = 0;
+  try {
+    v = value.as<long long>();  // "1.5", "1e3" and "0x1p3" are not whole numbers here
+  } catch (const YAML::BadConversion&) {
+    fail(key, expected + ", got " + scalarText(value));
+  }
+  if (v < min || v > max) fail(key, expected + ", got " + std::to_string(v));
   return v;
 }
 
@@ -202,6 +243,32 @@ void Section::finish() const {
         }
       }
     }
+  }
+}
+
+int lineOfKey(const std::string& path, std::string_view dotted_key) {
+  try {
+    YAML::Node node = YAML::LoadFile(path);
+    std::string_view rest = dotted_key;
+    int line = 0;
+    while (!rest.empty()) {
+      const std::size_t dot = rest.find('.');
+      const std::string part(rest.substr(0, dot));
+      rest = dot == std::string_view::npos ? std::string_view{} : rest.substr(dot + 1);
+      if (!node.IsMap()) return line;
+      YAML::Node next;
+      for (const auto& entry : node) {
+        if (entry.first.Scalar() == part) {
+          line = entry.first.Mark().line + 1;
+          next = entry.second;
+        }
+      }
+      if (!next.IsDefined()) return line;
+      node = next;
+    }
+    return line;
+  } catch (const YAML::Exception&) {
+    return 0;
   }
 }
 

@@ -110,6 +110,28 @@ void writeNewFile(const fs::path& path, std::string_view text) {
   if (::close(fd) != 0) throw OutputError(systemError("close", path, errno));
 }
 
+void claimOutputFolder(const fs::path& folder, std::string_view what) {
+  constexpr const char* kMarker = ".leggo-folder";
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(folder, ec);
+  if (st.type() == fs::file_type::not_found) {
+    fs::create_directories(folder, ec);
+    if (ec) throw OutputError(std::string(what) + ": cannot create " + folder.string() + ": " + ec.message());
+  } else if (st.type() != fs::file_type::directory) {
+    throw OutputRefused(std::string(what) + " " + folder.string() + " exists and is " + kindOf(st.type()) +
+                        ", not a folder");
+  } else if (!fs::exists(folder / kMarker, ec)) {
+    if (!fs::is_empty(folder, ec) || ec) {
+      throw OutputRefused(std::string(what) + " " + folder.string() +
+                          " exists, is not empty and was not written by leggo (no " + kMarker +
+                          "); give another folder, or an empty one");
+    }
+  }
+  if (!fs::exists(folder / kMarker, ec)) {
+    writeNewFile(folder / kMarker, "written by leggo; leggo replaces its own files here by name\n");
+  }
+}
+
 void syncFolder(const fs::path& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;

@@ -2,9 +2,11 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
+#include "leggo/config/consistency.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
@@ -118,7 +120,7 @@ Scenario loadScenario(const std::string& path) {
   if (s.command.empty()) root.fail("command", "needs at least one point");
   s.duration = root.number("duration", positive(1e5), "s", "longest simulated time");
   s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m", "stop when walked this far (0: never)");
-  s.seed = static_cast<std::uint64_t>(root.numberOr("seed", 1.0, {0.0, 4294967295.0}, "", "random seed"));
+  if (root.has("seed")) s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, kMaxSeed, "", "random seed"));
   s.payload = root.numberOr("payload", 0.0, nonNegative(100.0), "kg", "payload on the body");
   if (root.has("noise")) {
     Section n = root.section("noise", "sensor noise standard deviations");
@@ -159,6 +161,16 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
     msg << scenario.step_frequency << " Hz is outside the controller's [" << lp.min_frequency << ", "
         << lp.max_frequency << "] Hz";
     throw config::ConfigError(scenario.source, 0, "step_frequency", msg.str());
+  }
+  config::checkConsistency(setup.robot, setup.gaits, scenario.gaits, setup.params, scenario.controller);
+  // The simulator runs a whole number of physics steps per control tick.
+  const double steps = 1.0 / (setup.params.control_rate * setup.sim.model.timestep);
+  if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
+    std::ostringstream msg;
+    msg << setup.params.control_rate << " Hz does not divide the simulator's " << 1.0 / setup.sim.model.timestep
+        << " Hz physics rate into whole steps (e.g. 200, 400, 800 or 1600 Hz)";
+    throw config::ConfigError(scenario.controller, config::lineOfKey(scenario.controller, "control_rate"),
+                              "control_rate", msg.str());
   }
   lp.step_frequency = scenario.step_frequency;
   setup.params.tip.payload += scenario.payload;

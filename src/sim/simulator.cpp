@@ -6,10 +6,12 @@
 #include <cstring>
 #include <vector>
 
+#include "leggo/config/config_error.hpp"
+
 namespace leggo::sim {
 namespace {
 
-mjModel* loadFromText(const std::string& xml) {
+mjModel* loadFromText(const std::string& xml, const std::string& robot_file) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), "robot.xml", static_cast<int>(xml.size())) != 0) {
@@ -20,7 +22,12 @@ mjModel* loadFromText(const std::string& xml) {
   char error[1024] = "";
   mjModel* m = mj_loadXML("robot.xml", vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
-  if (m == nullptr) throw SimError(std::string("MuJoCo rejected the generated model: ") + error);
+  // The model is generated from the robot description, so that is the file
+  // to fix: name it (a bad-input error, exit 2), with MuJoCo's own words.
+  if (m == nullptr) {
+    throw config::ConfigError(robot_file, 0, "",
+                              std::string("MuJoCo rejects the model built from this robot description: ") + error);
+  }
   return m;
 }
 
@@ -49,7 +56,7 @@ SeaParams seaParams(const model::RobotModel& robot, int joint) {
 Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options)
     : robot_(robot), terrain_(terrain), options_(options), sea_(makeActuators(robot)), gauss_(options.seed) {
   field_ = buildHeightfield(terrain, options.seed);
-  model_ = loadFromText(buildMjcf(robot, terrain, field_, options.model));
+  model_ = loadFromText(buildMjcf(robot, terrain, field_, options.model), robot.source);
   if (field_.rows > 0) {
     const int id = mj_name2id(model_, mjOBJ_HFIELD, "terrain");
     const double scale = model_->hfield_size[4 * id + 2];

@@ -30,11 +30,20 @@ PEAK = {"coxa": 80.0, "femur": 112.0, "tibia": 80.0}
 CONTINUOUS = {"coxa": 21.0, "femur": 30.0, "tibia": 21.0}
 
 
+class ReportError(Exception):
+    """Bad input (a run folder that is not one): exit 2 with this message."""
+
+
 class Run:
     def __init__(self, folder):
         self.folder = folder
-        with open(os.path.join(folder, "metrics.json")) as f:
-            self.metrics = json.load(f)
+        try:
+            with open(os.path.join(folder, "metrics.json")) as f:
+                self.metrics = json.load(f)
+        except json.JSONDecodeError as e:
+            raise ReportError(f"{folder}/metrics.json:{e.lineno}: not valid JSON ({e.msg})") from None
+        if not isinstance(self.metrics, dict):
+            raise ReportError(f"{folder}/metrics.json: not a JSON object")
         self.name = self.metrics.get("scenario", os.path.basename(folder.rstrip("/")))
         self.scenario_text = open(os.path.join(folder, "scenario.yaml")).read()
         self._columns = None
@@ -51,11 +60,14 @@ class Run:
                 index = {name: i for i, name in enumerate(header)}
                 for w in missing:
                     if w not in index:
-                        raise SystemExit(f"report: {self.folder}/log.csv has no column '{w}'")
+                        raise ReportError(f"{self.folder}/log.csv has no column '{w}'")
                 data = {w: [] for w in missing}
-                for row in reader:
-                    for w in missing:
-                        data[w].append(float(row[index[w]]))
+                for line, row in enumerate(reader, start=2):
+                    try:
+                        for w in missing:
+                            data[w].append(float(row[index[w]]))
+                    except (ValueError, IndexError):
+                        raise ReportError(f"{self.folder}/log.csv:{line}: not a row of numbers") from None
             self._columns.update(data)
         return [self._columns[w] for w in wanted]
 
@@ -81,8 +93,14 @@ def save(fig, out, name):
 
 
 def window(run, seconds=4.0, skip=3.0):
-    """A few steady cycles, after the start."""
+    """A few steady cycles, after the start; for a run too short for that,
+    its last `seconds` (or all of it), so that a short run still plots."""
+    (t,) = run.columns(["t"])
+    if not t:
+        raise ReportError(f"{run.folder}/log.csv has no rows")
     t0 = run.walking_start() + skip
+    if t0 + seconds > t[-1]:
+        t0 = max(t[0], t[-1] - seconds)
     return t0, t0 + seconds
 
 
@@ -125,7 +143,7 @@ def fig_body_height(run, out, tag):
     t, z = run.columns(["t", "body_z"])
     a, b = window(run, seconds=5.0)
     idx = [i for i in range(len(t)) if a <= t[i] <= b]
-    mean = statistics.fmean(z[i] for i in idx)
+    mean = statistics.fmean(z[i] for i in idx) if idx else 0.0
     fig, axis = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
     axis.plot([t[i] for i in idx], [1000 * (z[i] - mean) for i in idx])
     axis.set_xlabel("time [s]")
@@ -274,6 +292,20 @@ def group(runs):
 
 
 def main():
+    try:
+        report()
+    except ReportError as e:
+        print(f"report: {e}", file=sys.stderr)
+        sys.exit(2)
+    except KeyError as e:
+        print(f"report: a run folder's metrics.json lacks the key {e}", file=sys.stderr)
+        sys.exit(2)
+    except OSError as e:
+        print(f"report: {e.filename}: {e.strerror}", file=sys.stderr)
+        sys.exit(1)
+
+
+def report():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True)
     parser.add_argument("runs", nargs="+")
@@ -281,7 +313,7 @@ def main():
     for folder in args.runs:
         for name in ("metrics.json", "log.csv", "scenario.yaml"):
             if not os.path.exists(os.path.join(folder, name)):
-                sys.exit(f"report: {folder} is not a run folder (no {name})")
+                raise ReportError(f"{folder} is not a run folder (no {name})")
     os.makedirs(args.out, exist_ok=True)
     runs = [Run(f) for f in args.runs]
     groups = group(runs)

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
@@ -28,16 +29,23 @@ struct Range {
 };
 
 inline Range positive(double max) { return {0.0, max, true, false}; }
+
+/// Configuration files are small; anything larger is refused unread.
+inline constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
 inline Range nonNegative(double max) { return {0.0, max}; }
 
 class Section {
  public:
-  /// Parse a whole document; the root must be a mapping.
+  /// Parse a whole file: a regular file of at most kMaxFileBytes holding
+  /// exactly one YAML document whose root is a mapping.
   static Section parseFile(const std::string& path);
   static Section parseString(const std::string& text, const std::string& name);
 
   double number(std::string_view key, Range range, std::string_view unit,
                 std::string_view description);
+  /// A whole number (no fraction, no exponent) within [min, max].
+  long long integer(std::string_view key, long long min, long long max, std::string_view unit,
+                    std::string_view description);
   std::string text(std::string_view key, std::string_view description);
   bool boolean(std::string_view key, std::string_view description);
   Eigen::Vector3d vector3(std::string_view key, Range range, std::string_view unit,
@@ -73,5 +81,10 @@ class Section {
   std::vector<std::string> keys_;   // in file order
   std::set<std::string> consumed_;
 };
+
+/// The 1-based line of a dotted key ("locomotion.stance_height") in a YAML
+/// file, or of its deepest existing parent; 0 if none. For checks that span
+/// files and run after the Sections are gone.
+int lineOfKey(const std::string& path, std::string_view dotted_key);
 
 }  // namespace leggo::config

@@ -40,6 +40,12 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view tex
 /// (for files inside a folder leggo is staging). OutputError on any error.
 void writeNewFile(const std::filesystem::path& path, std::string_view text);
 
+/// Make `folder` leggo's to write into (a suite or report folder, whose
+/// files leggo then replaces by name): created when absent; an existing one
+/// must be empty or already carry the marker `.leggo-folder`, else
+/// OutputRefused. Writes the marker. OutputError when it cannot be created.
+void claimOutputFolder(const std::filesystem::path& folder, std::string_view what);
+
 /// Flush a folder's entries (a rename or a new file in it) to disk; best effort.
 void syncFolder(const std::filesystem::path& folder);
 

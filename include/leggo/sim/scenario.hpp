@@ -14,6 +14,9 @@
 
 namespace leggo::sim {
 
+/// Seeds are 32-bit, in the scenario file and on the command line alike.
+inline constexpr long long kMaxSeed = 4294967295LL;
+
 /// The command from time t on (until the next point): piecewise constant.
 struct CommandPoint {
   double t = 0.0;
