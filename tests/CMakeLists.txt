@@ -26,6 +26,7 @@ target_link_libraries(test_kinematics_kdl PRIVATE ${orocos_kdl_LIBRARIES})
 leggo_test(test_capability model/test_capability.cpp)
 leggo_test(test_robot_loader config/test_robot_loader.cpp)
 leggo_test(test_gait_loader config/test_gait_loader.cpp)
+leggo_test(test_physical_checks config/test_physical_checks.cpp)
 leggo_test(test_curves trajectory/test_curves.cpp)
 leggo_test(test_gait_generator gait/test_gait_generator.cpp)
 leggo_test(test_locomotion_engine locomotion/test_locomotion_engine.cpp)
@@ -85,3 +86,8 @@ add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_safety.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "data safety: all checks passed")
+# Issue 16's bad-input reproducers: exit 2 (or 1) with a message, no crash,
+# traceback, hang or silently wrong value.
+add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "bad input: all checks passed")

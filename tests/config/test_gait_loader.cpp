@@ -63,6 +63,10 @@ TEST(GaitLoader, InvalidEntriesAreRejectedWithLineAndKey) {
       {"swing sum", gaitText("0.5", kOffsets, "{liftoff: 0.3, midswing: 0.5, touchdown: 0.25}"), 5,
        "gaits.mine.swing.touchdown"},
       {"empty table", "gaits: {}\n", 1, "gaits.gaits"},
+      {"no support", gaitText("0.5", "{FL: 0.0, ML: 0.0, RL: 0.0, FR: 0.0, MR: 0.0, RR: 0.0}", kSwing), 3,
+       "gaits.mine.duty_factor"},
+      {"duty nearly zero", gaitText("1e-9", kOffsets, kSwing), 3, "gaits.mine.duty_factor"},
+      {"tripod with gaps", gaitText("0.4", kOffsets, kSwing), 3, "gaits.mine.duty_factor"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.what);

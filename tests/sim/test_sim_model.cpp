@@ -6,11 +6,27 @@
 #include <random>
 
 #include "bruce.hpp"
+#include "leggo/config/config_error.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 #include "leggo/sim/simulator.hpp"
 
 namespace leggo::sim {
 namespace {
+
+// A model MuJoCo itself refuses (here a link of zero mass, which no robot
+// file can give since the loader's ranges): the error names the robot file,
+// as bad input, instead of an uncaught exception or a bare MuJoCo message.
+TEST(SimModel, AModelMuJoCoRejectsNamesTheRobotFile) {
+  model::RobotModel robot = test::bruce();
+  for (auto& leg : robot.legs) leg.inertia[2].inertia = Eigen::Vector3d(-1.0, 1.0, 1.0);
+  try {
+    Simulator sim(robot, TerrainSpec{}, SimOptions{});
+    ADD_FAILURE() << "MuJoCo accepted a negative inertia";
+  } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.file(), robot.source) << e.what();
+    EXPECT_NE(std::string(e.what()).find("MuJoCo rejects"), std::string::npos) << e.what();
+  }
+}
 
 TEST(SimModel, MassesAndJointRangesComeFromTheDescription) {
   const auto& robot = test::bruce();

@@ -123,3 +123,71 @@ def _(l):
 def _(l):
     i = find(l, r'^  links:'); j = find(l, r'^  joints:')
     l[i:j] = [mark('  links: 0.7', 'legs.links')]
+
+
+# Physically impossible robots (issue 16): each passed the syntax checks once
+# and then made MuJoCo fail, or simulated nonsense with exit 0.
+@variant('paper_thin_body', 'a body box 1 nm tall')
+def _(l):
+    i = find(l, r'^  box_size:'); l[i] = mark('  box_size: [1.0, 0.35, 1e-9]', 'body.box_size')
+
+
+@variant('huge_body', 'a 5 m body box')
+def _(l):
+    i = find(l, r'^  box_size:'); l[i] = mark('  box_size: [5.0, 5.0, 5.0]', 'body.box_size')
+
+
+@variant('body_underground', 'a body box reaching through the ground at stance height')
+def _(l):
+    i = find(l, r'^  box_size:'); l[i] = '  box_size: [1.0, 0.35, 1.2]'
+    j = find(l, r'^body:'); l[j] = mark(l[j], 'body')
+
+
+@variant('feather_link', 'a link of 1e-12 kg')
+def _(l):
+    i = find(l, r'^  link_masses:'); j = find(l, r'^    tibia: 0\.4$', i)
+    l[j] = mark('    tibia: 1e-12', 'legs.link_masses.tibia')
+
+
+@variant('no_half_width', 'coxa pivots on the centre line')
+def _(l):
+    i = find(l, r'^  pivot_half_width:'); l[i] = mark('  pivot_half_width: 0', 'legs.pivot_half_width')
+
+
+@variant('crowded_pivots', 'coxa pivots 1 mm apart')
+def _(l):
+    i = find(l, r'^  pivot_spacing:'); l[i] = mark('  pivot_spacing: 0.001', 'legs.pivot_spacing')
+
+
+@variant('fat_links', 'links 2 m in radius')
+def _(l):
+    i = find(l, r'^  link_radius:'); l[i] = mark('  link_radius: 2', 'legs.link_radius')
+
+
+@variant('links_overlap', 'links thicker than the pivots are apart')
+def _(l):
+    i = find(l, r'^  pivot_spacing:'); l[i] = '  pivot_spacing: 0.1'
+    j = find(l, r'^  link_radius:'); l[j] = mark('  link_radius: 0.06', 'legs.link_radius')
+
+
+@variant('no_workspace', 'neighbour buffers that leave the front leg no workspace')
+def _(l):
+    i = find(l, r'^  neighbour_buffer:'); l[i] = mark('  neighbour_buffer: 0.3', 'stance.neighbour_buffer')
+    for _ in range(2):
+        j = find(l, r'foothold_splay: 0\.21'); l[j] = '      foothold_splay: 0.0'
+
+
+@variant('buffer_too_wide', 'a 5 m neighbour buffer')
+def _(l):
+    i = find(l, r'^  neighbour_buffer:'); l[i] = mark('  neighbour_buffer: 5', 'stance.neighbour_buffer')
+
+
+@variant('weak_actuator', 'an actuator of 1e-9 N')
+def _(l):
+    i = find(l, r'^  peak_force:'); l[i] = mark('  peak_force: 1e-9', 'actuator.peak_force')
+    j = find(l, r'^  continuous_force:'); l[j] = '  continuous_force: 1e-9'
+
+
+@variant('second_document', 'a second YAML document after ---')
+def _(l):
+    l.extend(['---', mark('name: another', '-')])

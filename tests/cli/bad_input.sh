@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Bad input on the command line and in files ends in exit 2 (or 1 for a
+# system failure) with a message, never a crash, a traceback, a hang or a
+# silently wrong value (issue 16's reproducers).
+# Usage: bad_input.sh LEGGO SOURCE_DIR WORK_DIR
+set -uo pipefail
+leggo=$(realpath "$1") src=$(realpath "$2") work=$(realpath "$3")/bad_input
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect() {  # expect WANT_RC PATTERN WHAT CMD...: exit status and a message matching PATTERN
+  local want=$1 pattern=$2 what=$3; shift 3
+  timeout 60 "$@" >out.txt 2>err.txt; local rc=$?
+  [ "$rc" -eq "$want" ] || fail "$what: exit $rc, wanted $want ($(tail -3 err.txt))"
+  grep -qE -- "$pattern" err.txt out.txt || fail "$what: no message matching '$pattern' ($(tail -3 err.txt))"
+  grep -q "Traceback\|terminate called\|Aborted" err.txt && fail "$what: crashed ($(tail -3 err.txt))"
+}
+
+cat > s.yaml <<YAML
+name: s
+robot: $src/config/robots/bruce.yaml
+controller: $src/config/controller.yaml
+gaits: $src/config/gaits.yaml
+terrain: {type: flat}
+gait: tripod
+step_frequency: 1.0
+command:
+  - {t: 0.0, vx: 0.3}
+duration: 1.5
+YAML
+
+expect 2 "seed" "--seed -1" "$leggo" run s.yaml --seed -1 --out r
+expect 2 "seed" "--seed 1.5" "$leggo" run s.yaml --seed 1.5 --out r
+expect 2 "seed" "--seed 2^32" "$leggo" run s.yaml --seed 4294967296 --out r
+sed 's/^duration: 1.5/duration: 1.5\nseed: 1.5/' s.yaml > seed.yaml
+expect 2 "seed.yaml:11: key 'seed'" "seed: 1.5 in a scenario" "$leggo" run seed.yaml --out r
+[ ! -e r ] || fail "a rejected run left a folder"
+expect 2 "finite" "--frequency nan" "$leggo" gait --vx 0.3 --frequency nan --csv g.csv
+expect 2 "finite" "gait --vx inf" "$leggo" gait --vx inf --csv g.csv
+expect 2 "finite" "teleop --vx nan" "$leggo" teleop --vx nan --duration 1
+expect 2 "finite" "teleop --duration nan" "$leggo" teleop --vx 0.1 --duration nan
+expect 2 "finite" "serve --duration nan" "$leggo" serve --sim s.yaml --duration nan
+expect 2 "not a regular file" "--robot /dev/zero" "$leggo" model --robot /dev/zero
+mkfifo fifo
+expect 2 "not a regular file" "--robot FIFO" "$leggo" model --robot fifo
+printf 'name: x\n---\nname: y\n' > two.yaml
+expect 2 "second YAML document" "two documents" "$leggo" model --robot two.yaml
+
+# The report: a short run reports; unwritable folders fail with a message.
+expect 0 "run folder" "a 1.5 s run" "$leggo" run s.yaml --out short
+expect 0 "report.html" "report of a 1.5 s run" "$leggo" report short --out rep
+grep -q "<img" rep/report.html || fail "the short run's report has no figures"
+echo x > afile
+expect 1 "cannot create" "report --out under a file" "$leggo" report short --out afile/rep
+expect 1 "cannot" "suite --out under a file" "$leggo" suite paper --out afile/suite
+mkdir mine && echo x > mine/thesis.tex
+expect 2 "not empty" "report --out a foreign folder" "$leggo" report short --out mine
+[ -f mine/thesis.tex ] && [ "$(ls mine)" = thesis.tex ] || fail "report wrote into a foreign folder"
+echo '{"complete": tru' > broken.json && cp -r short broken && cp broken.json broken/metrics.json
+expect 2 "metrics.json:1" "report of a broken metrics.json" "$leggo" report broken --out rep
+
+if [ "$failures" -eq 0 ]; then echo "bad input: all checks passed"; exit 0; fi
+echo "bad input: $failures checks failed"; exit 1
