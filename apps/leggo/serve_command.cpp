@@ -90,8 +90,12 @@ int serve(const ServeOptions& o) {
   std::signal(SIGTERM, onServeSignal);
 
   double last_imu = -1.0;
+  // The command watchdog runs on the monotonic clock, not simulated time: a
+  // lost link is a wall-clock fact, and a loop that falls behind must not
+  // stretch the timeout.
+  const auto wall_start = std::chrono::steady_clock::now();
   for (long k = 0; (ticks < 0 || k < ticks) && !g_stop.load(); ++k) {
-    const double now = sim.time();
+    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     ros::Twist incoming;
     double age = 0.0;
     if (bridge->takeCommand(incoming, &age)) {
@@ -142,13 +146,18 @@ int serve(const ServeOptions& o) {
   const auto& c = guard.counters();
   std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m\n", sim.time(), runtime::toString(machine.state()),
               g.position.x(), g.position.y());
-  std::printf("  loop: %llu periods of %.0f us, jitter p50 %.1f us, p99 %.1f us, max %.1f us, %llu overruns\n",
-              static_cast<unsigned long long>(stats.periods), 1e6 * period, stats.jitter_p50_us, stats.jitter_p99_us,
-              stats.jitter_max_us, static_cast<unsigned long long>(stats.overruns));
-  std::printf("  cmd_vel: %llu accepted, %llu rejected (NaN/inf), %llu clamped, %llu malformed, %llu watchdog stops\n",
-              static_cast<unsigned long long>(c.accepted), static_cast<unsigned long long>(c.rejected),
-              static_cast<unsigned long long>(c.clamped), static_cast<unsigned long long>(bridge->counters().rejected),
-              static_cast<unsigned long long>(c.timeouts));
+  const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::printf("  loop: %llu periods of %.0f us, jitter p50 %.1f us, p99 %.1f us, max %.1f us, "
+              "%llu overruns skipping %llu periods\n",
+              u(stats.periods), 1e6 * period, stats.jitter_p50_us, stats.jitter_p99_us, stats.jitter_max_us,
+              u(stats.overruns), u(stats.skipped_periods));
+  const runtime::BridgeCounters b = bridge->counters();
+  std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu from another writer "
+              "(%llu writers, %llu handovers)\n",
+              u(b.received), u(b.accepted), u(b.malformed), u(b.invalid), u(b.other_writer), u(b.writers),
+              u(b.handovers));
+  std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
+              u(c.timeouts));
   std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
               percentile(command_age_us, 0.5), percentile(command_age_us, 1.0));
   if (machine.state() == runtime::RobotState::EStop) {

@@ -1,4 +1,5 @@
 #include "leggo/runtime/dds_bridge.hpp"
+#include "leggo/runtime/command_arbiter.hpp"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -16,6 +17,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -74,7 +76,8 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   std::chrono::steady_clock::time_point command_time;
   ros::Twist command;
   ros::Odometry odom;
-  std::atomic<std::uint64_t> received{0}, rejected{0};
+  BridgeCounters counts;  // guarded by mutex
+  CommandArbiter arbiter{0.5};
   ros::Bytes scratch;
 
   dds::Topic* topic(const char* name, const char* type) {
@@ -107,21 +110,40 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
     while (r->take_next_sample(&bytes, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       std::lock_guard<std::mutex> lock(mutex);
+      ++counts.received;
       // The robot listens for commands, the operator for odometry.
-      const bool ok = role == BridgeRole::Robot ? keep(bytes, command, have_command) : keep(bytes, odom, have_odom);
-      if (ok && role == BridgeRole::Robot) command_time = std::chrono::steady_clock::now();
-      ++(ok ? received : rejected);
+      if (role == BridgeRole::Robot) {
+        keepCommand(bytes, info);
+      } else if (ros::Odometry m; ros::decode(bytes, m)) {
+        odom = m;
+        have_odom = true;
+        ++counts.accepted;
+      } else {
+        ++counts.malformed;
+      }
     }
   }
 
-  // Decode into `latest` (and flag it) when the sample is well formed.
-  template <typename Message>
-  static bool keep(const ros::Bytes& bytes, Message& latest, bool& have) {
-    Message m;
-    if (!ros::decode(bytes, m)) return false;
-    latest = m;
-    have = true;
-    return true;
+  // Decode, validate, arbitrate, and only then replace the latest command.
+  void keepCommand(const ros::Bytes& bytes, const dds::SampleInfo& info) {
+    ros::Twist m;
+    if (!ros::decode(bytes, m)) {
+      ++counts.malformed;
+      return;
+    }
+    for (double v : {m.linear.x, m.linear.y, m.linear.z, m.angular.x, m.angular.y, m.angular.z}) {
+      if (!std::isfinite(v)) {
+        ++counts.invalid;
+        return;
+      }
+    }
+    const auto now = std::chrono::steady_clock::now();
+    WriterId writer{};  // the writer's GUID: the 16 octets of its instance handle
+    for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = info.publication_handle.value[i];
+    if (!arbiter.offer(writer, std::chrono::duration<double>(now.time_since_epoch()).count())) return;
+    command = m;
+    have_command = true;
+    command_time = now;
   }
 
   void send(dds::DataWriter* w, ros::Bytes& bytes) {
@@ -131,12 +153,18 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
 
 DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->role = role;
+  impl_->arbiter = CommandArbiter(options.takeover_after);
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name("leggo");
   if (options.localhost_only) {
     // Only UDPv4 on the loopback interface; discovery by unicast to 127.0.0.1.
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList.emplace_back("127.0.0.1");
+    // Unicast discovery probes this many participant ids per peer address:
+    // Fast-DDS's default of 4 misses the fifth participant on the machine (a
+    // second teleop, an rviz bridge, or the participants of earlier tests in
+    // one process). Loopback announcements to 32 ports cost nothing.
+    udp->maxInitialPeersRange = 32;
     qos.transport().user_transports.push_back(udp);
     qos.transport().use_builtin_transports = false;
     eprosima::fastrtps::rtps::Locator_t peer;
@@ -207,7 +235,16 @@ bool DdsBridge::latestOdometry(ros::Odometry& out) {
   return true;
 }
 
-BridgeCounters DdsBridge::counters() const { return {impl_->received.load(), impl_->rejected.load()}; }
+BridgeCounters DdsBridge::counters() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  BridgeCounters c = impl_->counts;
+  const ArbiterCounters& a = impl_->arbiter.counters();
+  if (impl_->role == BridgeRole::Robot) c.accepted = a.accepted;
+  c.other_writer = a.other_writer;
+  c.handovers = a.handovers;
+  c.writers = a.writers_seen;
+  return c;
+}
 
 int DdsBridge::matched() const {
   int n = 0;

@@ -34,7 +34,10 @@ double PeriodicLoop::wait() {
     // The work overran this deadline: count it and skip ahead rather than
     // run a burst of late periods back to back.
     ++overruns_;
-    while (seconds(now) > seconds(next_)) advance(next_, step);
+    while (seconds(now) > seconds(next_)) {
+      advance(next_, step);
+      ++skipped_;
+    }
   }
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr) == EINTR) {
   }
@@ -49,6 +52,7 @@ LoopStatistics PeriodicLoop::statistics() const {
   LoopStatistics s;
   s.periods = periods_;
   s.overruns = overruns_;
+  s.skipped_periods = skipped_;
   if (lateness_us_.empty()) return s;
   std::vector<double> sorted = lateness_us_;
   std::sort(sorted.begin(), sorted.end());

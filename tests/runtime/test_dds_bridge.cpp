@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "leggo/runtime/dds_bridge.hpp"
@@ -56,9 +57,77 @@ TEST(DdsBridge, TwistOutOdometryBackAndHostileSamplesCounted) {
   ros::Bytes wrong(52, 0);
   wrong[1] = 0x00;
   op.publishRawCommand(wrong);
-  ASSERT_TRUE(waitFor([&] { return robot.counters().rejected >= before.rejected + 2; }, 5.0));
+  ASSERT_TRUE(waitFor([&] { return robot.counters().malformed >= before.malformed + 2; }, 5.0));
   ros::Twist none;
   EXPECT_FALSE(robot.takeCommand(none));  // nothing valid arrived since
+}
+
+// A NaN flood beside a valid publisher: validation in the listener keeps the
+// latest *valid* sample, so the flood can never overwrite it (the tick used
+// to see mostly NaN and walk at a third of the command).
+TEST(DdsBridge, AFloodOfNaNNeverOverwritesTheLastValidCommand) {
+  DdsOptions options;
+  options.domain = 78;
+  DdsBridge robot(BridgeRole::Robot, options);
+  DdsBridge op(BridgeRole::Operator, options);
+  ASSERT_TRUE(waitFor([&] { return robot.matched() >= 2 && op.matched() >= 2; }, 10.0));
+  ros::Twist valid;
+  valid.linear.x = 0.38;
+  ros::Twist got;
+  ASSERT_TRUE(waitFor([&] {
+    op.publish(valid);
+    return robot.takeCommand(got);
+  }, 5.0));
+  op.publish(valid);
+  ros::Twist nan;
+  nan.linear.x = std::nan("");
+  for (int k = 0; k < 300; ++k) {
+    op.publish(nan);
+    if (k % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(waitFor([&] { return robot.counters().invalid >= 50; }, 5.0));
+  ASSERT_TRUE(robot.takeCommand(got));
+  EXPECT_EQ(got.linear.x, 0.38);
+  const BridgeCounters c = robot.counters();
+  EXPECT_EQ(c.received, c.accepted + c.invalid + c.malformed + c.other_writer);
+}
+
+// Two operators at once (+0.5 and −0.5 m/s): the first owns cmd_vel, the
+// second is counted and ignored until the first falls silent, then takes over.
+TEST(DdsBridge, TheFirstActiveWriterOwnsCmdVelUntilItFallsSilent) {
+  DdsOptions options;
+  options.domain = 79;
+  options.takeover_after = 0.3;
+  DdsBridge robot(BridgeRole::Robot, options);
+  DdsBridge first(BridgeRole::Operator, options);
+  DdsBridge second(BridgeRole::Operator, options);
+  ASSERT_TRUE(waitFor([&] { return robot.matched() >= 4 && first.matched() >= 2 && second.matched() >= 2; }, 10.0))
+      << robot.matched() << " " << first.matched() << " " << second.matched();
+  ros::Twist forward, back, got;
+  forward.linear.x = 0.5;
+  back.linear.x = -0.5;
+  ASSERT_TRUE(waitFor([&] {
+    first.publish(forward);
+    return robot.takeCommand(got);
+  }, 5.0));
+  for (int k = 0; k < 20; ++k) {  // both at 100 Hz for 0.2 s
+    first.publish(forward);
+    second.publish(back);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (robot.takeCommand(got)) {
+      EXPECT_EQ(got.linear.x, 0.5) << "the second writer got through at " << k;
+    }
+  }
+  ASSERT_TRUE(waitFor([&] { return robot.counters().other_writer >= 10; }, 5.0));
+  EXPECT_EQ(robot.counters().writers, 2u);
+  EXPECT_EQ(robot.counters().handovers, 0u);
+  // The first falls silent; after takeover_after the second owns cmd_vel.
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ASSERT_TRUE(waitFor([&] {
+    second.publish(back);
+    return robot.takeCommand(got) && got.linear.x == -0.5;
+  }, 5.0));
+  EXPECT_EQ(robot.counters().handovers, 1u);
 }
 
 }  // namespace

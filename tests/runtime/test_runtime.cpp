@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "config_fixtures.hpp"
+#include "leggo/runtime/command_arbiter.hpp"
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
@@ -54,7 +55,24 @@ TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {
     loop.wait();
   }
   EXPECT_GE(loop.statistics().overruns, 19u);
+  // Each 5 ms of work on a 2 ms period passes over at least two deadlines.
+  EXPECT_GE(loop.statistics().skipped_periods, 2 * loop.statistics().overruns);
   EXPECT_GE(loop.statistics().jitter_max_us, 0.0);
+}
+
+TEST(CommandArbiter, FirstWriterOwnsUntilSilentThenHandsOver) {
+  CommandArbiter a(0.5);
+  const WriterId one{1}, two{2};
+  EXPECT_TRUE(a.offer(one, 0.0));
+  EXPECT_FALSE(a.offer(two, 0.1));
+  EXPECT_TRUE(a.offer(one, 0.4));
+  EXPECT_FALSE(a.offer(two, 0.85));  // one spoke 0.45 s ago
+  EXPECT_TRUE(a.offer(two, 0.95));   // 0.55 s of silence: two takes over
+  EXPECT_FALSE(a.offer(one, 1.0));
+  EXPECT_EQ(a.counters().accepted, 3u);
+  EXPECT_EQ(a.counters().other_writer, 3u);
+  EXPECT_EQ(a.counters().handovers, 1u);
+  EXPECT_EQ(a.counters().writers_seen, 2u);
 }
 
 struct Rig {

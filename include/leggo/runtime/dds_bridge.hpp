@@ -5,7 +5,9 @@
 // names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
 // volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
 // the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
-// unicast there. Fast-DDS headers stay out of this header (pimpl).
+// unicast there. Several cmd_vel writers are arbitrated: the first active one
+// owns the topic until silent for takeover_after (command_arbiter.hpp).
+// Fast-DDS headers stay out of this header (pimpl).
 
 #include <cstdint>
 #include <memory>
@@ -17,6 +19,7 @@ namespace leggo::runtime {
 struct DdsOptions {
   int domain = 0;
   bool localhost_only = true;
+  double takeover_after = 0.5;  ///< s of silence before another cmd_vel writer may take over
 };
 
 enum class BridgeRole : unsigned char {
@@ -24,9 +27,16 @@ enum class BridgeRole : unsigned char {
   Operator,  ///< publishes cmd_vel; subscribes odom (teleop, tests)
 };
 
+/// What arrived on the topic the bridge listens to (cmd_vel for the robot,
+/// odom for the operator), every sample counted where the listener saw it.
 struct BridgeCounters {
-  std::uint64_t received = 0;  ///< samples that decoded
-  std::uint64_t rejected = 0;  ///< malformed samples (wrong size, encapsulation, ...)
+  std::uint64_t received = 0;      ///< every sample that arrived
+  std::uint64_t accepted = 0;      ///< kept as the latest valid sample
+  std::uint64_t malformed = 0;     ///< did not decode (wrong size, encapsulation, ...)
+  std::uint64_t invalid = 0;       ///< decoded, but NaN or infinite (cmd_vel)
+  std::uint64_t other_writer = 0;  ///< valid, but another writer owns cmd_vel (CommandArbiter)
+  std::uint64_t handovers = 0;     ///< cmd_vel ownership moved to another writer
+  std::uint64_t writers = 0;       ///< distinct writers of valid cmd_vel samples (up to 16)
 };
 
 class DdsBridge {
@@ -42,8 +52,11 @@ class DdsBridge {
   void publish(const ros::JointState& m);
   void publish(const ros::Imu& m);
 
-  /// The newest command since the last call (robot role); false if none.
-  /// `age_s`, if given, is how long ago (steady clock) it arrived.
+  /// The newest valid command of the owning writer since the last call
+  /// (robot role); false if none. Samples are validated (finite) and
+  /// arbitrated in the listener, so a flood of bad or foreign samples never
+  /// overwrites a good one. `age_s`, if given, is how long ago (steady
+  /// clock) it arrived.
   bool takeCommand(ros::Twist& out, double* age_s = nullptr);
   /// The newest odometry received (operator role); false if none yet.
   bool latestOdometry(ros::Odometry& out);

@@ -10,8 +10,9 @@
 namespace leggo::runtime {
 
 struct LoopStatistics {
-  std::uint64_t periods = 0;
-  std::uint64_t overruns = 0;  ///< work that did not finish before the next deadline
+  std::uint64_t periods = 0;          ///< wake-ups (periods that ran)
+  std::uint64_t overruns = 0;         ///< times the work did not finish before the next deadline
+  std::uint64_t skipped_periods = 0;  ///< deadlines passed over by those overruns: periods that never ran
   double jitter_p50_us = 0, jitter_p99_us = 0, jitter_max_us = 0;  ///< wake-up lateness
 };
 
@@ -29,7 +30,7 @@ class PeriodicLoop {
   double period_;
   timespec next_{};
   std::vector<double> lateness_us_;
-  std::uint64_t periods_ = 0, overruns_ = 0;
+  std::uint64_t periods_ = 0, overruns_ = 0, skipped_ = 0;
 };
 
 }  // namespace leggo::runtime
