@@ -72,8 +72,9 @@ trajectory::Twist Scenario::commandAt(double t) const {
   return out;
 }
 
-Scenario loadScenario(const std::string& path) {
-  Section root = Section::parseFile(path);
+namespace {
+
+Scenario buildScenario(Section root, const std::string& path) {
   Scenario s;
   s.source = path;
   s.name = root.text("name", "scenario name (also the default run folder)");
@@ -142,6 +143,14 @@ Scenario loadScenario(const std::string& path) {
   }
   root.finish();
   return s;
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) { return buildScenario(Section::parseFile(path), path); }
+
+Scenario loadScenarioFromString(const std::string& text, const std::string& name) {
+  return buildScenario(Section::parseString(text, name), name);
 }
 
 ScenarioSetup loadScenarioSetup(const Scenario& scenario) {

@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <string>
 
 #include "bruce.hpp"
@@ -57,11 +56,15 @@ Expectation expectedError(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::string text;
   int n = 0;
-  const std::regex marker("# expect-error: ([A-Za-z0-9_.-]+)");
+  // Plain string search: <regex> trips GCC 12's false -Wmaybe-uninitialized
+  // in the sanitizer build.
+  const std::string marker = "# expect-error: ";
   while (std::getline(in, text)) {
     ++n;
-    std::smatch m;
-    if (std::regex_search(text, m, marker)) return {n, m[1]};
+    const auto at = text.find(marker);
+    if (at == std::string::npos) continue;
+    const std::string key = text.substr(at + marker.size());
+    return {n, key.substr(0, key.find_first_of(" \t\r"))};
   }
   return {};
 }

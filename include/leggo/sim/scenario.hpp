@@ -50,6 +50,9 @@ struct Scenario {
 /// the file are taken from the scenario's folder, then from the working
 /// directory, then from the source tree.
 Scenario loadScenario(const std::string& path);
+/// The same from text (`name` stands for the file in messages; relative
+/// paths resolve from the working directory, then the source tree).
+Scenario loadScenarioFromString(const std::string& text, const std::string& name);
 
 /// What a scenario names, loaded and checked against it: the robot, the gait
 /// table, and the controller's parameters with the scenario's step frequency
