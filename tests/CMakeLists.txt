@@ -8,6 +8,13 @@ add_library(leggo_test_support INTERFACE)
 target_include_directories(leggo_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(leggo_test_support INTERFACE leggo_alloc_counter)
 
+# In the sanitizer build, the two third-party findings that a suppressions
+# file cannot name (tests/sanitizers/README.md), switched off only for the
+# tests that reach that code: Fast-DDS 2.9's new-delete-type-mismatch, and
+# leaks in Mesa's GL driver, which is unloaded before LeakSanitizer reports.
+set(leggo_fastdds_env "ASAN_OPTIONS=string_append::new_delete_type_mismatch=0")
+set(leggo_mesa_env "ASAN_OPTIONS=string_append::detect_leaks=0")
+
 function(leggo_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE leggo_config leggo_control leggo_locomotion leggo_trajectory leggo_gait
@@ -16,7 +23,11 @@ function(leggo_test name)
   target_compile_definitions(${name} PRIVATE
     LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LEGGO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(LEGGO_SANITIZE AND name STREQUAL "test_dds_bridge")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 leggo_test(test_leg_kinematics model/test_leg_kinematics.cpp)
@@ -91,3 +102,9 @@ set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESS
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "bad input: all checks passed")
+
+if(LEGGO_SANITIZE)
+  set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
+  set_tests_properties(cli.report_and_video cli.view_screenshot_under_xvfb PROPERTIES
+    ENVIRONMENT_MODIFICATION "${leggo_mesa_env}")
+endif()

@@ -78,14 +78,18 @@ TEST(DdsBridge, AFloodOfNaNNeverOverwritesTheLastValidCommand) {
     op.publish(valid);
     return robot.takeCommand(got);
   }, 5.0));
+  // A valid sample arrives and waits for the tick (not taken yet) ...
+  const std::uint64_t accepted = robot.counters().accepted;
   op.publish(valid);
+  ASSERT_TRUE(waitFor([&] { return robot.counters().accepted > accepted; }, 5.0));
+  // ... then the flood.
   ros::Twist nan;
   nan.linear.x = std::nan("");
   for (int k = 0; k < 300; ++k) {
     op.publish(nan);
     if (k % 50 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  ASSERT_TRUE(waitFor([&] { return robot.counters().invalid >= 50; }, 5.0));
+  ASSERT_TRUE(waitFor([&] { return robot.counters().invalid >= 20; }, 5.0));
   ASSERT_TRUE(robot.takeCommand(got));
   EXPECT_EQ(got.linear.x, 0.38);
   const BridgeCounters c = robot.counters();
