@@ -22,6 +22,21 @@ std::string scalarText(const YAML::Node& node) {
   return "nothing";
 }
 
+// The line of a '---' (or '...') marker that follows content, or 0.
+int secondDocumentLine(const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  bool content = false;
+  for (int n = 1; std::getline(in, line); ++n) {
+    const bool marker = (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) &&
+                        (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+    if (marker && content) return n;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (!marker && first != std::string::npos && line[first] != '#') content = true;
+  }
+  return 0;
+}
+
 }  // namespace
 
 bool Range::contains(double v) const {
@@ -53,14 +68,15 @@ Section Section::parseString(const std::string& text, const std::string& name) {
   auto file = std::make_shared<const std::string>(name);
   YAML::Node root;
   try {
-    // Every document, so that a second one after '---' is an error rather
-    // than silently ignored.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1) {
-      throw ConfigError(name, std::max(1, documents[1].Mark().line + 1), "",
-                        "a second YAML document (after '---'): a leggo file holds exactly one");
+    // One document only: a second one after '---' would be silently
+    // ignored by YAML::Load. (YAML::LoadAll would see it, but hangs on some
+    // malformed input in yaml-cpp 0.7 — found by fuzz_controller.) A
+    // document marker is '---' at the start of a line; leggo's files have
+    // no block scalars in which such a line could be text.
+    if (const int line = secondDocumentLine(text); line > 0) {
+      throw ConfigError(name, line, "", "a second YAML document (after '---'): a leggo file holds exactly one");
     }
-    if (!documents.empty()) root = documents[0];
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }

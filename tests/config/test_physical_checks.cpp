@@ -168,9 +168,16 @@ TEST(Section, ASecondDocumentIsAnError) {
     Section::parseString("a: 1\n---\nb: 2\n", "two.yaml");
     ADD_FAILURE() << "accepted";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(e.line(), 3) << e.what();
+    EXPECT_EQ(e.line(), 2) << e.what();  // the marker itself
   }
   EXPECT_NO_THROW(Section::parseString("---\na: 1\n", "one.yaml"));  // a leading marker is one document
+}
+
+// Found by fuzz_controller: yaml-cpp 0.7's LoadAll never returns on this
+// input (a NUL byte and a stray '}'); the loader must answer at once.
+TEST(Section, TheInputThatHungYamlLoadAllIsAnswered) {
+  const std::string path = test::sourcePath("fuzz/corpus/controller/loadall_hang.yaml");
+  EXPECT_THROW(loadController(path), ConfigError);
 }
 
 TEST(Section, IntegersMustBeWhole) {

@@ -190,4 +190,4 @@ def _(l):
 
 @variant('second_document', 'a second YAML document after ---')
 def _(l):
-    l.extend(['---', mark('name: another', '-')])
+    l.extend([mark('---', '-'), 'name: another'])

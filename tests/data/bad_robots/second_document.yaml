@@ -112,5 +112,5 @@ legs:
       foothold_reach: 0.34
       foothold_splay: 0.21    # assumed: mirrors the front row
 
----
-name: another  # expect-error: -
+---  # expect-error: -
+name: another
