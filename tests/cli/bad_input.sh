@@ -4,10 +4,10 @@
 # silently wrong value (issue 16's reproducers).
 # Usage: bad_input.sh LEGGO SOURCE_DIR WORK_DIR
 set -uo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 leggo=$(realpath "$1") src=$(realpath "$2") work=$(realpath "$3")/bad_input
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$here/cli_lib.sh"
 expect() {  # expect WANT_RC PATTERN WHAT CMD...: exit status and a message matching PATTERN
   local want=$1 pattern=$2 what=$3; shift 3
   timeout 60 "$@" >out.txt 2>err.txt; local rc=$?
@@ -16,18 +16,7 @@ expect() {  # expect WANT_RC PATTERN WHAT CMD...: exit status and a message matc
   grep -q "Traceback\|terminate called\|Aborted" err.txt && fail "$what: crashed ($(tail -3 err.txt))"
 }
 
-cat > s.yaml <<YAML
-name: s
-robot: $src/config/robots/bruce.yaml
-controller: $src/config/controller.yaml
-gaits: $src/config/gaits.yaml
-terrain: {type: flat}
-gait: tripod
-step_frequency: 1.0
-command:
-  - {t: 0.0, vx: 0.3}
-duration: 1.5
-YAML
+scenario s 1.5 > s.yaml
 
 expect 2 "seed" "--seed -1" "$leggo" run s.yaml --seed -1 --out r
 expect 2 "seed" "--seed 1.5" "$leggo" run s.yaml --seed 1.5 --out r

@@ -6,30 +6,16 @@
 # symbolic links and FIFOs.
 # Usage: data_safety.sh LEGGO SOURCE_DIR WORK_DIR
 set -uo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 leggo=$(realpath "$1") src=$(realpath "$2") work=$(realpath "$3")/data_safety
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$here/cli_lib.sh"
 expect_rc() {  # expect_rc WANT WHAT CMD...
   local want=$1 what=$2; shift 2
   "$@" >out.txt 2>err.txt; local rc=$?
   [ "$rc" -eq "$want" ] || fail "$what: exit $rc, wanted $want ($(cat err.txt))"
 }
 
-scenario() {  # scenario NAME DURATION > file
-  cat <<YAML
-name: $1
-robot: $src/config/robots/bruce.yaml
-controller: $src/config/controller.yaml
-gaits: $src/config/gaits.yaml
-terrain: {type: flat}
-gait: tripod
-step_frequency: 1.0
-command:
-  - {t: 0.0, vx: 0.3}
-duration: $2
-YAML
-}
 scenario short 0.5 > short.yaml
 scenario long 60 > long.yaml
 
