@@ -13,6 +13,7 @@
 #include "config_files.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "output_errors.hpp"
 #include "shell_quote.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/gait_loader.hpp"
@@ -105,11 +106,8 @@ int run(const GaitOptions& o) {
   }
   try {
     csv->commit();
-  } catch (const io::OutputRefused& e) {
-    return badInput(e.what());
   } catch (const io::OutputError& e) {
-    std::cerr << "leggo gait: " << e.what() << "\n";
-    return 1;
+    return reportOutputError("gait", e);
   }
 
   const auto& lim = lo.limit;

@@ -14,6 +14,7 @@
 #include "exit_codes.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/io/output_file.hpp"
+#include "output_errors.hpp"
 #include "leggo/model/capability.hpp"
 #include "leggo/sim/model_builder.hpp"
 
@@ -31,12 +32,8 @@ struct ModelOptions {
 int exportText(const std::string& path, const std::string& text, const char* option) {
   try {
     io::writeFileAtomically(path, text, option);
-  } catch (const io::OutputRefused& e) {
-    std::cerr << "leggo model: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const io::OutputError& e) {
-    std::cerr << "leggo model: " << e.what() << "\n";
-    return 1;
+    return reportOutputError("model", e);
   }
   return kExitOk;
 }

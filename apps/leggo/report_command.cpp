@@ -14,6 +14,7 @@
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/io/output_file.hpp"
+#include "output_errors.hpp"
 #include "report.hpp"
 #include "shell_quote.hpp"
 
@@ -36,12 +37,8 @@ int makeReport(const std::vector<std::string>& runs, const std::string& out) {
   }
   try {
     io::claimOutputFolder(out, "--out");
-  } catch (const io::OutputRefused& e) {
-    std::cerr << "leggo report: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const io::OutputError& e) {
-    std::cerr << "leggo report: " << e.what() << "\n";
-    return 1;
+    return reportOutputError("report", e);
   }
   std::string cmd = "/usr/bin/python3 " + shellQuoted(defaultConfigPath("tools/report/report.py")) + " --out " + shellQuoted(out);
   for (const auto& run : runs) cmd += " " + shellQuoted(run);
