@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "commands.hpp"
@@ -30,7 +31,8 @@ int makeReport(const std::vector<std::string>& runs, const std::string& out) {
     return kExitBadInput;
   }
   for (const auto& run : runs) {
-    if (!std::filesystem::exists(std::filesystem::path(run) / "metrics.json")) {
+    std::error_code ec;  // a name the OS refuses is simply not a run folder
+    if (!std::filesystem::exists(std::filesystem::path(run) / "metrics.json", ec)) {
       std::cerr << "leggo report: " << run << " is not a run folder (no metrics.json)\n";
       return kExitBadInput;
     }

@@ -17,6 +17,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -187,7 +188,8 @@ int runSuite(const SuiteOptions& o) {
   bool failed = false;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const fs::path folder = out / "runs" / runs[i].name;
-    if (fs::exists(folder / "metrics.json")) folders.push_back(folder.string());
+    std::error_code ec;
+    if (fs::exists(folder / "metrics.json", ec)) folders.push_back(folder.string());
     failed = failed || (status[i] != 0 && status[i] != kExitFell);
   }
   const int report = makeReport(folders, out.string());

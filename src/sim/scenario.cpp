@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
 
 #include "leggo/config/consistency.hpp"
 #include "leggo/config/controller_loader.hpp"
@@ -26,11 +27,19 @@ std::string resolve(const std::string& value, const std::string& scenario_file) 
   namespace fs = std::filesystem;
   const fs::path p(value);
   if (p.is_absolute()) return value;
+  // The non-throwing forms: a name the OS refuses (too long, bad bytes) is
+  // simply not found here, and the loader reports it missing by name.
+  std::error_code ec;
+  const auto found = [&ec](const fs::path& candidate) { return fs::exists(candidate, ec) && !ec; };
+  const auto absolute = [&ec](const fs::path& candidate) {
+    const fs::path a = fs::absolute(candidate, ec);
+    return (ec ? candidate : a).lexically_normal().string();
+  };
   const fs::path beside = fs::path(scenario_file).parent_path() / p;
-  if (fs::exists(beside)) return fs::absolute(beside).lexically_normal().string();
-  if (fs::exists(p)) return fs::absolute(p).lexically_normal().string();
+  if (found(beside)) return absolute(beside);
+  if (found(p)) return absolute(p);
   const fs::path in_source = fs::path(LEGGO_SOURCE_DIR) / p;
-  if (fs::exists(in_source)) return in_source.lexically_normal().string();
+  if (found(in_source)) return in_source.lexically_normal().string();
   return value;  // the loaders report it missing, naming it
 }
 

@@ -137,6 +137,25 @@ TEST(ScenarioFiles, InvalidScenariosAreRejectedWithLineAndKey) {
   }
 }
 
+// Found by fuzzing (CI): std::filesystem::exists throws on a name longer
+// than the OS allows, and a scenario naming such a robot file crashed the
+// loader instead of being reported.
+TEST(ScenarioFiles, AFileNameTheOsRefusesIsReportedNotThrown) {
+  const std::string long_name = std::string(5000, 'J') + ".yaml";
+  const std::string text = "name: long\nrobot: " + long_name + "\n"
+                           "controller: ../config/controller.yaml\ngaits: ../config/gaits.yaml\n"
+                           "terrain: {type: flat}\ngait: tripod\nstep_frequency: 1.0\n"
+                           "command: [{t: 0, vx: 0.1}]\nduration: 1\n";
+  const Scenario s = loadScenarioFromString(text, test::sourcePath("scenarios/long.yaml"));
+  EXPECT_EQ(s.robot, long_name);  // not found, left as written
+  try {
+    loadScenarioSetup(s);
+    ADD_FAILURE() << "accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("JJJJ"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ScenarioFiles, ShippedScenariosLoad) {
   for (const char* name : {"flat_tripod", "qualification_course", "tunnel_amble"}) {
     const Scenario s = loadScenario(test::sourcePath(std::string("scenarios/") + name + ".yaml"));
