@@ -17,11 +17,17 @@ locomotion:
 
 tip_controller:
   impedance:                 # task frame = body frame axes x, y, z
-    # assumed: within the 3000-8000 N/m that walked a Bruce-like model in
-    # MuJoCo (DESIGN.md); below ~1000 N/m the body pitches over, above
-    # ~12000 N/m it bounces at touchdown.
-    kp: [5000, 5000, 5000]   # N/m
-    kv: [300, 300, 300]      # N·s/m; assumed: 200-400 worked, 600 chatters at 800 Hz
+    # The series spring bounds the impedance (README, "Choosing the gains"):
+    # a commanded joint stiffness Kp·l² (l the joint-to-foot lever) above the
+    # spring's k·r² is not passive once the SEA's dynamics and the bus delay
+    # are there. Tightest at the tibia: l = 0.365 m against k·r² = 350 kN/m ×
+    # (25 mm)² = 219 N·m/rad, so Kp < 1640 N/m; 1000 N/m keeps a 40 % margin
+    # (133 N·m/rad). Measured on the realistic plant (flat_tripod, seed 1):
+    # Kp 1500 walks at 0.27-0.51 m/s with 90-115 mm height swings, 2000 worse.
+    kp: [1000, 1000, 1000]   # N/m; assumed: from the passivity bound above
+    # Damping acts on velocity from filtered encoder differences, 2.5 ms late:
+    # Kv 50 already gives 60-90 mm height swings (measured as above), 20 gives 10-15 mm.
+    kv: [20, 20, 20]         # N·s/m; assumed: see above
   inverse_dynamics: true     # paper: feed-forward ID torques
   stance_forces: true        # paper: stance force solver feed-forward
   load_transition: 0.0       # paper-faithful: a foot's load switches at touchdown and liftoff

@@ -6,6 +6,7 @@ description: 20 m of rocks up to 5 cm at 0.3 m/s, tripod 1.0 Hz
 robot: ../config/robots/bruce.yaml
 controller: ../config/controller.yaml
 gaits: ../config/gaits.yaml
+plant: ../config/plants/realistic.yaml   # README, "Plant profiles" (ideal.yaml: the paper's equations taken literally)
 terrain:
   type: rough
   friction: 0.9

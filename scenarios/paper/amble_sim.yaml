@@ -5,6 +5,7 @@ description: Amble gait, 0.75 Hz, 0.25 m/s commanded, flat ground
 robot: ../../config/robots/bruce.yaml
 controller: ../../config/controller.yaml
 gaits: ../../config/gaits.yaml
+plant: ../../config/plants/realistic.yaml   # README, "Plant profiles" (ideal.yaml: the paper's equations taken literally)
 terrain:
   type: flat
   friction: 0.9

@@ -5,6 +5,7 @@ description: Tripod gait, 1.0 Hz, 0.5 m/s commanded, 20 m on flat ground
 robot: ../../config/robots/bruce.yaml
 controller: ../../config/controller.yaml
 gaits: ../../config/gaits.yaml
+plant: ../../config/plants/realistic.yaml   # README, "Plant profiles" (ideal.yaml: the paper's equations taken literally)
 terrain:
   type: flat
   friction: 0.9

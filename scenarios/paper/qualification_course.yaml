@@ -5,6 +5,7 @@ description: 25 m course of rock, dirt and grass at 0.3 m/s, tripod 1.0 Hz
 robot: ../../config/robots/bruce.yaml
 controller: ../../config/controller.yaml
 gaits: ../../config/gaits.yaml
+plant: ../../config/plants/realistic.yaml   # README, "Plant profiles" (ideal.yaml: the paper's equations taken literally)
 terrain:
   type: course
   friction: 0.9

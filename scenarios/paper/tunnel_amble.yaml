@@ -5,6 +5,7 @@ description: Mine tunnel, uneven floor and walls, amble 0.75 Hz at 0.3 m/s
 robot: ../../config/robots/bruce.yaml
 controller: ../../config/controller.yaml
 gaits: ../../config/gaits.yaml
+plant: ../../config/plants/realistic.yaml   # README, "Plant profiles" (ideal.yaml: the paper's equations taken literally)
 terrain:
   type: tunnel
   friction: 0.8

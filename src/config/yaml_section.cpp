@@ -124,6 +124,10 @@ bool Section::has(std::string_view key) const {
   return false;
 }
 
+bool Section::isMapping(std::string_view key) const {
+  return has(key) && node_[std::string(key)].IsMap();
+}
+
 void Section::fail(std::string_view key, const std::string& message) const {
   for (const auto& entry : node_) {
     // The key's own line: for a scalar it holds the value too, and for a

@@ -4,6 +4,9 @@ find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(leggo_sim
   sea_actuator.cpp
+  two_mass_sea.cpp
+  plant_loader.cpp
+  model_error.cpp
   terrain.cpp
   model_builder.cpp
   simulator.cpp

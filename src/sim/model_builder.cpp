@@ -26,7 +26,7 @@ void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const Model
     vec(x, in.com) << "' mass='" << in.mass << "' diaginertia='";
     vec(x, in.inertia) << "'/>";
     x << "<joint name='" << jointName(i, k) << "' type='hinge' axis='" << kAxes[k] << "' range='" << lim.min << ' '
-      << lim.max << "' damping='" << opt.joint_damping << "' armature='" << robot.actuator.armature << "'/>";
+      << lim.max << "' damping='" << opt.joint_damping << "' frictionloss='" << opt.joint_frictionloss << "' armature='" << robot.actuator.armature << "'/>";
     const double end = k == 2 ? len[2] - robot.foot_radius : len[static_cast<std::size_t>(k)];
     x << "<geom name='" << jointName(i, k) << "_link' type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << r
       << "' mass='0' " << contact << "/>";
@@ -100,11 +100,20 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   }
 
   // The robot, standing with its feet on the ground.
-  const double mass = robot.body.mass + opt.payload;
+  const bool payload_at_com = opt.payload_position.isZero();
+  const double mass = robot.body.mass + (payload_at_com ? opt.payload : 0.0);
   x << "<body name='body' pos='0 0 " << robot.stance_height << "'><freejoint name='root'/>"
     << "<inertial pos='";
   vec(x, robot.body.com) << "' mass='" << mass << "' diaginertia='";
   vec(x, robot.body.inertia * (mass / robot.body.mass)) << "'/>";
+  if (opt.payload > 0.0 && !payload_at_com) {
+    // assumed: a compact sensor box, 0.2 m a side, fixed to the body.
+    const double i = opt.payload * 0.2 * 0.2 / 6.0;
+    x << "<body name='payload' pos='";
+    vec(x, opt.payload_position) << "'><inertial pos='0 0 0' mass='" << opt.payload << "' diaginertia='" << i << ' '
+                                 << i << ' ' << i << "'/><geom type='box' size='.1 .1 .1' mass='0' contype='0' "
+                                 << "conaffinity='0' rgba='.8 .5 .1 1'/></body>";
+  }
   x << "<geom name='body' type='box' pos='";
   vec(x, robot.body.box_centre) << "' size='";
   vec(x, 0.5 * robot.body.box_size) << "' mass='0' rgba='.2 .3 .45 1' contype='2' conaffinity='1'/>";

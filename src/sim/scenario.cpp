@@ -12,6 +12,7 @@
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/sim/plant_loader.hpp"
 #include "leggo/io/run_folder.hpp"
 
 namespace leggo::sim {
@@ -81,6 +82,14 @@ trajectory::Twist Scenario::commandAt(double t) const {
   return out;
 }
 
+Eigen::Vector3d Scenario::pushAt(double t) const {
+  Eigen::Vector3d f = Eigen::Vector3d::Zero();
+  for (const auto& p : pushes) {
+    if (t >= p.t && t < p.t + p.duration) f += p.force;
+  }
+  return f;
+}
+
 namespace {
 
 Scenario buildScenario(Section root, const std::string& path) {
@@ -95,6 +104,7 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.robot = resolve(root.text("robot", "robot description file"), path);
   s.controller = resolve(root.text("controller", "controller parameter file"), path);
   s.gaits = resolve(root.text("gaits", "gait table file"), path);
+  s.plant = root.has("plant") ? resolve(root.text("plant", "plant profile file"), path) : defaultPlantProfilePath();
   {
     Section t = root.section("terrain", "the ground");
     s.terrain = readTerrain(t);
@@ -131,7 +141,28 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.duration = root.number("duration", positive(1e5), "s", "longest simulated time");
   s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m", "stop when walked this far (0: never)");
   if (root.has("seed")) s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, kMaxSeed, "", "random seed"));
-  s.payload = root.numberOr("payload", 0.0, nonNegative(100.0), "kg", "payload on the body");
+  if (root.isMapping("payload")) {
+    Section pl = root.section("payload", "a mass fixed to the body");
+    s.payload.mass = pl.number("mass", nonNegative(100.0), "kg", "payload mass");
+    if (pl.has("position")) {
+      s.payload.position = pl.vector3("position", {-1.0, 1.0}, "m", "payload position in the body frame");
+    }
+    s.payload.known = pl.has("known") ? pl.boolean("known", "whether the controller is told its mass") : true;
+    pl.finish();
+  } else {
+    s.payload.mass = root.numberOr("payload", 0.0, nonNegative(100.0), "kg", "payload on the body (known, at the CoM)");
+  }
+  if (root.has("pushes")) {
+    for (const auto& item : root.list("pushes", "external forces on the body: [{t, duration, force}]")) {
+      Section ps = item;
+      Push p;
+      p.t = ps.number("t", nonNegative(1e5), "s", "when the push starts");
+      p.duration = ps.number("duration", positive(100.0), "s", "how long it lasts");
+      p.force = ps.vector3("force", {-5000.0, 5000.0}, "N", "force on the body's centre of mass, world frame");
+      ps.finish();
+      s.pushes.push_back(p);
+    }
+  }
   if (root.has("noise")) {
     Section n = root.section("noise", "sensor noise standard deviations");
     s.noise.joint_position = n.numberOr("joint_position", 0.0, nonNegative(1.0), "rad", "encoder noise");
@@ -167,6 +198,7 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   setup.robot = config::loadRobot(scenario.robot);
   setup.gaits = config::loadGaits(scenario.gaits);
   setup.params = config::loadController(scenario.controller);
+  setup.sim.plant = loadPlantProfile(scenario.plant);
   if (setup.gaits.find(scenario.gait) == nullptr) {
     std::string names;
     for (const auto& g : setup.gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
@@ -191,8 +223,9 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
                               "control_rate", msg.str());
   }
   lp.step_frequency = scenario.step_frequency;
-  setup.params.tip.payload += scenario.payload;
-  setup.sim.model.payload = scenario.payload;
+  if (scenario.payload.known) setup.params.tip.payload += scenario.payload.mass;
+  setup.sim.model.payload = scenario.payload.mass;
+  setup.sim.model.payload_position = scenario.payload.position;
   setup.sim.control_rate = setup.params.control_rate;
   setup.sim.noise = scenario.noise;
   setup.sim.seed = scenario.seed;
@@ -209,6 +242,7 @@ std::string scenarioYaml(const Scenario& s) {
   y << YAML::Key << "robot" << YAML::Value << s.robot;
   y << YAML::Key << "controller" << YAML::Value << s.controller;
   y << YAML::Key << "gaits" << YAML::Value << s.gaits;
+  y << YAML::Key << "plant" << YAML::Value << s.plant;
   y << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap;
   const auto& t = s.terrain;
   y << YAML::Key << "type" << YAML::Value << t.type << YAML::Key << "friction" << YAML::Value << t.friction
@@ -233,7 +267,19 @@ std::string scenarioYaml(const Scenario& s) {
       << YAML::EndMap;
   y << YAML::EndSeq;
   y << YAML::Key << "duration" << YAML::Value << s.duration << YAML::Key << "distance" << YAML::Value << s.distance;
-  y << YAML::Key << "seed" << YAML::Value << s.seed << YAML::Key << "payload" << YAML::Value << s.payload;
+  y << YAML::Key << "seed" << YAML::Value << s.seed;
+  y << YAML::Key << "payload" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mass" << YAML::Value
+    << s.payload.mass << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.payload.position.x()
+    << s.payload.position.y() << s.payload.position.z() << YAML::EndSeq << YAML::Key << "known" << YAML::Value
+    << s.payload.known << YAML::EndMap;
+  if (!s.pushes.empty()) {
+    y << YAML::Key << "pushes" << YAML::Value << YAML::BeginSeq;
+    for (const auto& p : s.pushes)
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << p.t << YAML::Key << "duration"
+        << YAML::Value << p.duration << YAML::Key << "force" << YAML::Value << YAML::Flow << YAML::BeginSeq
+        << p.force.x() << p.force.y() << p.force.z() << YAML::EndSeq << YAML::EndMap;
+    y << YAML::EndSeq;
+  }
   const auto& n = s.noise;
   y << YAML::Key << "noise" << YAML::Value << YAML::BeginMap << YAML::Key << "joint_position" << YAML::Value
     << n.joint_position << YAML::Key << "joint_velocity" << YAML::Value << n.joint_velocity << YAML::Key

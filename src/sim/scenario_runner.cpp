@@ -24,6 +24,22 @@ namespace fs = std::filesystem;
 
 int stanceCode(control::StanceStatus s) { return static_cast<int>(s); }
 
+// What this run's plant was: the profile, and what the seed drew.
+nlohmann::json plantJson(const PlantProfile& profile, const Simulator& sim) {
+  const PlantDraw& d = sim.plantDraw();
+  nlohmann::json j;
+  j["profile"] = profile.name;
+  j["source"] = profile.source;
+  j["body_mass_scale"] = d.body_mass_scale;
+  j["com_offset_m"] = {d.com_offset.x(), d.com_offset.y(), d.com_offset.z()};
+  j["body_inertia_scale"] = d.body_inertia_scale;
+  j["link_mass_scale"] = d.link_mass_scale;
+  j["link_inertia_scale"] = d.link_inertia_scale;
+  j["spring_scale"] = d.spring_scale;
+  j["ground_friction"] = sim.groundFriction();
+  return j;
+}
+
 void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOptions& options,
              std::chrono::steady_clock::time_point wall_start, RunResult& result) {
   const ScenarioSetup setup = loadScenarioSetup(scenario);
@@ -67,6 +83,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     const trajectory::Twist twist = scenario.commandAt(t);
     const plant::PlantState& sensed = sim.sense();
     controller.tick(sensed, twist, command);
+    sim.setBodyForce(scenario.pushAt(t));
     sim.step(command);
     const GroundTruth truth = sim.truth();
 
@@ -160,6 +177,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   nlohmann::json json = toJson(m);
   json["scenario"] = scenario.name;
   json["seed"] = sim_options.seed;
+  json["plant"] = plantJson(sim_options.plant, sim);
   if (result.fell) json["fall"] = result.fall_message;
   if (options.video) {
     json["video"] = result.video_error.empty();

@@ -6,7 +6,16 @@
 
 namespace leggo::sim {
 
-SeaActuator::SeaActuator(const SeaParams& params) : p_(params) {
+namespace {
+TwoMassSeaParams withLimits(const SeaParams& p) {
+  TwoMassSeaParams t = p.two_mass;
+  t.peak_force = p.peak_force;  // one source: the robot description's actuator
+  t.max_linear_speed = p.max_linear_speed;
+  return t;
+}
+}  // namespace
+
+SeaActuator::SeaActuator(const SeaParams& params) : p_(params), two_mass_(withLimits(params)) {
   // The arm is largest where cos θ = b/a; put that at the joint's mid-range.
   phi0_ = std::acos(std::clamp(p_.lever / p_.mount_distance, -1.0, 1.0)) - p_.mid_angle;
 }
@@ -15,6 +24,17 @@ double SeaActuator::momentArm(double q) const {
   const double a = p_.mount_distance, b = p_.lever, theta = q + phi0_;
   const double length = std::sqrt(a * a + b * b - 2.0 * a * b * std::cos(theta));
   return std::max(1e-6, a * b * std::sin(theta) / length);
+}
+
+double SeaActuator::length(double q) const {
+  const double a = p_.mount_distance, b = p_.lever, theta = q + phi0_;
+  return std::sqrt(a * a + b * b - 2.0 * a * b * std::cos(theta));
+}
+
+void SeaActuator::reset(double q) {
+  applied_ = thermal_ = saturation_ = spring_force_ = 0.0;
+  arm_q_ = 1e9;
+  two_mass_.reset(length(q));
 }
 
 double SeaActuator::peakTorque(double q) const { return p_.peak_force * momentArm(q); }
@@ -47,15 +67,30 @@ double SeaActuator::step(double command, double q, double qd, double dt) {
     arm_q_ = q;
   }
   const double arm = arm_;
+  double motor_force = 0.0;
+  if (p_.model == SeaModel::FirstOrder) {
+    applied_ = stepFirstOrder(command, arm, qd);
+    spring_force_ = motor_force = applied_ / arm;
+  } else {
+    // The drive turns the torque command into a force target with its own
+    // model of the linkage (exact here), capped at the peak force.
+    const double target = std::clamp(command / arm, -p_.peak_force, p_.peak_force);
+    saturation_ = std::max(0.0, std::abs(command) - p_.peak_force * arm);
+    spring_force_ = two_mass_.step(target, length(q), arm * qd, dt);
+    applied_ = spring_force_ * arm;
+    motor_force = two_mass_.motorForce();
+  }
+  // Thermal: dθ/dt = ((F/F_cont)² − θ)/τ, F the actuator force.
+  const double load = (motor_force / p_.continuous_force) * (motor_force / p_.continuous_force);
+  thermal_ += thermal_alpha_ * (load - thermal_);
+  return applied_;
+}
+
+double SeaActuator::stepFirstOrder(double command, double arm, double qd) {
   const double limit = availableTorqueWithArm(arm, qd, command >= 0.0 ? 1.0 : -1.0);
   const double target = std::clamp(command, -limit, limit);
   saturation_ = std::abs(command) - std::abs(target);
-  applied_ += loop_alpha_ * (target - applied_);
-  // Thermal: dθ/dt = ((F/F_cont)² − θ)/τ, F the actuator force.
-  const double force = applied_ / arm;
-  const double load = (force / p_.continuous_force) * (force / p_.continuous_force);
-  thermal_ += thermal_alpha_ * (load - thermal_);
-  return applied_;
+  return applied_ + loop_alpha_ * (target - applied_);
 }
 
 }  // namespace leggo::sim

@@ -31,8 +31,15 @@ mjModel* loadFromText(const std::string& xml, const std::string& robot_file) {
   return m;
 }
 
-std::array<SeaActuator, plant::kNumJoints> makeActuators(const model::RobotModel& robot) {
-  auto make = [&](std::size_t j) { return SeaActuator(seaParams(robot, static_cast<int>(j % 3))); };
+std::array<SeaActuator, plant::kNumJoints> makeActuators(const model::RobotModel& robot, const PlantProfile& plant,
+                                                        const PlantDraw& draw) {
+  auto make = [&](std::size_t j) {
+    SeaParams p = seaParams(robot, static_cast<int>(j % 3));
+    p.model = plant.actuator == ActuatorModel::TwoMass ? SeaModel::TwoMass : SeaModel::FirstOrder;
+    p.two_mass = plant.two_mass;
+    p.two_mass.spring_stiffness *= draw.spring_scale[j];
+    return SeaActuator(p);
+  };
   return {make(0), make(1), make(2), make(3), make(4), make(5), make(6), make(7), make(8),
           make(9), make(10), make(11), make(12), make(13), make(14), make(15), make(16), make(17)};
 }
@@ -54,9 +61,18 @@ SeaParams seaParams(const model::RobotModel& robot, int joint) {
 }
 
 Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options)
-    : robot_(robot), terrain_(terrain), options_(options), sea_(makeActuators(robot)), gauss_(options.seed) {
+    : options_(options),
+      draw_(drawPlant(options.plant.model_error, options.seed)),
+      robot_(perturbedRobot(robot, draw_)),
+      terrain_(terrain),
+      sea_(makeActuators(robot_, options.plant, draw_)),
+      gauss_(options.seed) {
+  if (draw_.ground_friction > 0.0) terrain_.friction = draw_.ground_friction;
   field_ = buildHeightfield(terrain, options.seed);
-  model_ = loadFromText(buildMjcf(robot, terrain, field_, options.model), robot.source);
+  // The linkages' friction is the plant profile's.
+  options_.model.joint_damping = options.plant.joint_viscous;
+  options_.model.joint_frictionloss = options.plant.joint_coulomb;
+  model_ = loadFromText(buildMjcf(robot_, terrain_, field_, options_.model), robot.source);
   if (field_.rows > 0) {
     const int id = mj_name2id(model_, mjOBJ_HFIELD, "terrain");
     const double scale = model_->hfield_size[4 * id + 2];
@@ -73,6 +89,15 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
     throw SimError("the physics step must divide the control period");
   }
   ticks_per_imu_ = std::max(1, static_cast<int>(std::lround(options.control_rate / options.imu_rate)));
+  const auto& plant = options.plant;
+  if (plant.sensing_delay < 0 || plant.sensing_delay > kMaxDelayTicks || plant.actuation_delay < 0 ||
+      plant.actuation_delay > kMaxDelayTicks) {
+    throw SimError("plant profile: delays must be 0 to " + std::to_string(kMaxDelayTicks) + " ticks");
+  }
+  if (plant.encoder_bits > 0) encoder_quantum_ = 2.0 * 3.14159265358979323846 / std::ldexp(1.0, plant.encoder_bits);
+  if (plant.velocity_filter > 0.0) {
+    velocity_alpha_ = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * plant.velocity_filter / options.control_rate);
+  }
   body_id_ = mj_name2id(model_, mjOBJ_BODY, "body");
   for (int i = 0; i < model::kNumLegs; ++i) {
     const std::string leg(model::kLegNames[static_cast<std::size_t>(i)]);
@@ -110,50 +135,92 @@ void Simulator::reset(const plant::JointVector& q) {
   }
   data_->qpos[2] -= gap - 1e-4;
   mj_forward(model_, data_);
-  for (auto& a : sea_) a.reset();
+  for (int k = 0; k < plant::kNumJoints; ++k) sea_[static_cast<std::size_t>(k)].reset(data_->qpos[7 + k]);
   applied_.setZero();
+  for (auto& c : command_history_) c.setZero();
+  command_head_ = 0;
+  history_empty_ = true;
   ticks_since_imu_ = ticks_per_imu_;  // an IMU sample at once
   step_wall_ = 0.0;
 }
 
-const plant::PlantState& Simulator::sense() {
+plant::PlantState Simulator::measure() {
   const auto& n = options_.noise;
   // A draw only where there is noise: a noiseless run costs nothing here.
   auto noise = [&](double sigma) { return sigma > 0.0 ? sigma * gauss_() : 0.0; };
-  sensed_.time = data_->time;
+  plant::PlantState m = sensed_;  // the IMU sample is held between updates
+  m.time = data_->time;
+  const bool first = history_empty_;
   for (int k = 0; k < plant::kNumJoints; ++k) {
-    sensed_.q[k] = data_->qpos[7 + k] + noise(n.joint_position);
-    sensed_.qd[k] = data_->qvel[6 + k] + noise(n.joint_velocity);
-    sensed_.tau[k] = applied_[k] + noise(n.joint_torque);
+    double q = data_->qpos[7 + k] + noise(n.joint_position);
+    if (encoder_quantum_ > 0.0) q = encoder_quantum_ * std::round(q / encoder_quantum_);
+    m.q[k] = q;
+    if (options_.plant.velocity_filter > 0.0) {
+      // As a drive reports it: differences of successive readings, filtered.
+      const double raw = first ? 0.0 : (q - encoder_prev_[k]) * options_.control_rate;
+      encoder_velocity_[k] += velocity_alpha_ * (raw - encoder_velocity_[k]);
+      m.qd[k] = encoder_velocity_[k];
+    } else {
+      m.qd[k] = data_->qvel[6 + k] + noise(n.joint_velocity);
+    }
+    encoder_prev_[k] = q;
+    // The drive's spring-deflection torque (the applied torque for a first-order SEA).
+    m.tau[k] = applied_[k] + noise(n.joint_torque);
   }
   if (++ticks_since_imu_ >= ticks_per_imu_) {
     ticks_since_imu_ = 0;
     const mjtNum* q = data_->sensordata + imu_quat_adr_;
     const Eigen::Vector3d tilt(noise(n.imu_orientation), noise(n.imu_orientation), noise(n.imu_orientation));
     const Eigen::Quaterniond truth(q[0], q[1], q[2], q[3]);
-    sensed_.imu.orientation = (truth * Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? tilt.normalized() : Eigen::Vector3d::UnitZ()))).normalized();
+    m.imu.orientation = (truth * Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? tilt.normalized() : Eigen::Vector3d::UnitZ()))).normalized();
     const mjtNum* g = data_->sensordata + imu_gyro_adr_;
     const mjtNum* a = data_->sensordata + imu_accel_adr_;
-    sensed_.imu.angular_velocity = Eigen::Vector3d(g[0], g[1], g[2]) + gyro_bias_ +
-                                   Eigen::Vector3d(noise(n.imu_gyro), noise(n.imu_gyro), noise(n.imu_gyro));
-    sensed_.imu.linear_acceleration = Eigen::Vector3d(a[0], a[1], a[2]) + accel_bias_ +
-                                      Eigen::Vector3d(noise(n.imu_accel), noise(n.imu_accel), noise(n.imu_accel));
-    sensed_.imu.stamp = data_->time;
+    m.imu.angular_velocity = Eigen::Vector3d(g[0], g[1], g[2]) + gyro_bias_ +
+                             Eigen::Vector3d(noise(n.imu_gyro), noise(n.imu_gyro), noise(n.imu_gyro));
+    m.imu.linear_acceleration = Eigen::Vector3d(a[0], a[1], a[2]) + accel_bias_ +
+                                Eigen::Vector3d(noise(n.imu_accel), noise(n.imu_accel), noise(n.imu_accel));
+    m.imu.stamp = data_->time;
   }
-  return sensed_;
+  return m;
+}
+
+const plant::PlantState& Simulator::sense() {
+  constexpr int kSlots = kMaxDelayTicks + 1;
+  const plant::PlantState now = measure();
+  sensed_ = now;  // what measure() holds the IMU sample from
+  if (history_empty_) {
+    // Before there is a past, the past is the present (the robot was at rest).
+    for (auto& h : sensed_history_) h = now;
+    sensed_head_ = 0;
+    history_empty_ = false;
+  } else {
+    sensed_head_ = (sensed_head_ + 1) % kSlots;
+    sensed_history_[static_cast<std::size_t>(sensed_head_)] = now;
+  }
+  const int delayed = (sensed_head_ - options_.plant.sensing_delay + kSlots) % kSlots;
+  return sensed_history_[static_cast<std::size_t>(delayed)];
 }
 
 void Simulator::step(const plant::JointCommand& command) {
+  constexpr int kSlots = kMaxDelayTicks + 1;
+  command_head_ = (command_head_ + 1) % kSlots;
+  command_history_[static_cast<std::size_t>(command_head_)] = command.tau;
+  const plant::JointVector& tau =
+      command_history_[static_cast<std::size_t>((command_head_ - options_.plant.actuation_delay + kSlots) % kSlots)];
   const double dt = model_->opt.timestep;
   for (int s = 0; s < substeps_; ++s) {
     for (int k = 0; k < plant::kNumJoints; ++k) {
-      applied_[k] = sea_[static_cast<std::size_t>(k)].step(command.tau[k], data_->qpos[7 + k], data_->qvel[6 + k], dt);
+      applied_[k] = sea_[static_cast<std::size_t>(k)].step(tau[k], data_->qpos[7 + k], data_->qvel[6 + k], dt);
       data_->qfrc_applied[6 + k] = applied_[k];
     }
     const auto t0 = std::chrono::steady_clock::now();
     mj_step(model_, data_);
     step_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
+}
+
+void Simulator::setBodyForce(const Eigen::Vector3d& force) {
+  for (int a = 0; a < 3; ++a) data_->xfrc_applied[6 * body_id_ + a] = force[a];
 }
 
 GroundTruth Simulator::truth() const {

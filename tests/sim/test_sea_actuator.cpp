@@ -42,7 +42,7 @@ TEST(SeaActuator, CommandIsSaturatedAtTheTorqueSpeedEnvelope) {
   for (int n = 0; n < 4000; ++n) sea.step(1000.0, mid, 0.0, 1.0 / 1600);
   EXPECT_NEAR(sea.applied(), 112.0, 1e-6);
   EXPECT_GT(sea.saturation(), 800.0);
-  sea.reset();
+  sea.reset(mid);
   for (int n = 0; n < 4000; ++n) sea.step(-1000.0, mid, 0.0, 1.0 / 1600);
   EXPECT_NEAR(sea.applied(), -112.0, 1e-6);
 }
@@ -69,7 +69,7 @@ TEST(SeaActuator, ThermalStateReachesOneAtTheContinuousRating) {
   const double cont = sea.continuousTorque(mid);
   for (int n = 0; n < 1600 * 600; ++n) sea.step(cont, mid, 0.0, 1.0 / 1600);  // ten time constants
   EXPECT_NEAR(sea.thermalLoad(), 1.0, 1e-3);
-  sea.reset();
+  sea.reset(mid);
   for (int n = 0; n < 1600 * 600; ++n) sea.step(2 * cont, mid, 0.0, 1.0 / 1600);
   EXPECT_NEAR(sea.thermalLoad(), 4.0, 4e-3);  // losses go with force squared
 }

@@ -57,6 +57,8 @@ class Section {
   /// A list of mappings (e.g. a command profile); each item is a Section named key[i].
   std::vector<Section> list(std::string_view key, std::string_view description);
   bool has(std::string_view key) const;
+  /// Present and a mapping (for keys with a short and a long form).
+  bool isMapping(std::string_view key) const;
   /// Keys of this mapping in file order (for tables keyed by name).
   const std::vector<std::string>& keys() const { return keys_; }
 

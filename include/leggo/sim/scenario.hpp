@@ -23,6 +23,20 @@ struct CommandPoint {
   trajectory::Twist twist;
 };
 
+/// A mass fixed to the body; the controller's stance forces carry it only if known.
+struct Payload {
+  double mass = 0.0;                                   ///< kg
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, body frame; zero: at the centre of mass
+  bool known = true;                                   ///< the controller is told its mass
+};
+
+/// An external force on the body's centre of mass, world frame, for a while.
+struct Push {
+  double t = 0.0;         ///< s, when it starts
+  double duration = 0.0;  ///< s
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< N
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -30,6 +44,7 @@ struct Scenario {
   std::string robot;          ///< resolved paths
   std::string controller;
   std::string gaits;
+  std::string plant;          ///< plant profile (absent in the file: config/plants/realistic.yaml)
   TerrainSpec terrain;
   std::string gait = "tripod";
   double step_frequency = 1.0;         ///< Hz
@@ -38,12 +53,15 @@ struct Scenario {
   double distance = 0.0;               ///< m, stop when walked this far (0: run for the duration)
   std::uint64_t seed = 1;
   NoiseSpec noise;
-  double payload = 0.0;                ///< kg
+  Payload payload;
+  std::vector<Push> pushes;
   double fall_height = 0.2;            ///< m, body above the ground below which the robot has fallen
   double fall_tilt = 0.7;              ///< rad, roll or pitch beyond which it has fallen
 
   /// The command in force at time t.
   trajectory::Twist commandAt(double t) const;
+  /// The sum of the pushes acting at time t, N.
+  Eigen::Vector3d pushAt(double t) const;
 };
 
 /// Load and validate (ConfigError naming file, line, key). Relative paths in

@@ -11,14 +11,23 @@
 // torque F·r and speed v/r both vary with angle, the torque falling towards
 // the joint limits (paper, "Actuator Selection").
 //
-// Limits, in order: the command is saturated at the available torque — peak
-// force times the arm, reduced linearly to zero at the speed limit v_max/r
-// when the joint moves in the direction of the torque (a torque–speed
-// envelope; braking keeps the full peak) — and then tracked by a first-order
-// force loop of the given bandwidth. A first-order thermal state, whose
-// steady state at the continuous force is 1, tracks continuous overload.
+// Two force paths (the plant profile chooses):
+// - first order (the ideal plant): the command is saturated at the available
+//   torque — peak force times the arm, reduced linearly to zero at the speed
+//   limit v_max/r when the joint moves in the direction of the torque (a
+//   torque–speed envelope; braking keeps the full peak) — and tracked by a
+//   first-order force loop of the given bandwidth;
+// - two mass (the realistic plant): the command becomes a spring-force target
+//   for the drive's own force loop through the series spring (two_mass_sea.hpp);
+//   the envelope then acts on the motor, and the joint feels spring force × arm.
+// A first-order thermal state, whose steady state at the continuous force is
+// 1, tracks continuous overload (of the motor's force).
+
+#include "leggo/sim/two_mass_sea.hpp"
 
 namespace leggo::sim {
+
+enum class SeaModel { FirstOrder, TwoMass };
 
 struct SeaParams {
   double peak_force = 3200.0;        ///< N
@@ -29,6 +38,8 @@ struct SeaParams {
   double lever = 0.025;              ///< m, b
   double mid_angle = 0.0;            ///< rad, joint angle where the arm is largest
   double thermal_time_constant = 60.0;  ///< s
+  SeaModel model = SeaModel::FirstOrder;
+  TwoMassSeaParams two_mass;  ///< when model is TwoMass (its force and speed limits are set from the above)
 };
 
 class SeaActuator {
@@ -36,6 +47,7 @@ class SeaActuator {
   explicit SeaActuator(const SeaParams& params);
 
   double momentArm(double q) const;        ///< m
+  double length(double q) const;           ///< m, actuator length L(q); dL/dq = momentArm(q)
   double peakTorque(double q) const;       ///< N·m, peak force × arm
   double continuousTorque(double q) const; ///< N·m
   double maxSpeed(double q) const;         ///< rad/s, linear speed / arm
@@ -45,18 +57,21 @@ class SeaActuator {
   /// Advance by dt with the commanded torque; returns the torque applied.
   double step(double command, double q, double qd, double dt);
 
-  double applied() const { return applied_; }
+  double applied() const { return applied_; }  ///< N·m, on the joint (spring force × arm when two-mass)
+  double springForce() const { return spring_force_; }  ///< N, the force along the actuator
+  double deflection() const { return two_mass_.deflection(); }  ///< m, spring deflection (two-mass; 0 otherwise)
   double thermalLoad() const { return thermal_; }  ///< 1 = at the continuous rating's steady state
   double saturation() const { return saturation_; }  ///< |command| − available when clipped, else 0
-  void reset() {
-    applied_ = thermal_ = saturation_ = 0.0;
-    arm_q_ = 1e9;
-  }
+  /// At rest at joint angle q, no force, the spring relaxed.
+  void reset(double q);
 
  private:
   double availableTorqueWithArm(double arm, double qd, double direction) const;
 
+  double stepFirstOrder(double command, double arm, double qd);
+
   SeaParams p_;
+  TwoMassSea two_mass_;
   double phi0_;
   double arm_q_ = 1e9;     // the angle the cached arm was computed at
   double arm_ = 0.0;
@@ -66,6 +81,7 @@ class SeaActuator {
   double applied_ = 0.0;
   double thermal_ = 0.0;
   double saturation_ = 0.0;
+  double spring_force_ = 0.0;
 };
 
 }  // namespace leggo::sim

@@ -17,6 +17,8 @@
 #include "leggo/plant/plant_state.hpp"
 #include "leggo/sim/gaussian_noise.hpp"
 #include "leggo/sim/model_builder.hpp"
+#include "leggo/sim/model_error.hpp"
+#include "leggo/sim/plant_profile.hpp"
 #include "leggo/sim/sea_actuator.hpp"
 #include "leggo/sim/terrain.hpp"
 
@@ -40,6 +42,7 @@ struct NoiseSpec {
 
 struct SimOptions {
   ModelOptions model;
+  PlantProfile plant;  ///< actuators, latency, encoders, joint friction (default: the ideal plant)
   double control_rate = 800.0;  ///< Hz; the physics step must divide its period
   double imu_rate = 100.0;      ///< Hz
   NoiseSpec noise;
@@ -58,6 +61,8 @@ struct GroundTruth {
 
 class Simulator {
  public:
+  /// `robot` is the description the controller uses; the simulated robot is
+  /// it with the plant profile's model error drawn from the seed.
   Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options);
   ~Simulator();
   Simulator(const Simulator&) = delete;
@@ -67,11 +72,13 @@ class Simulator {
   /// just touching the ground under it.
   void reset(const plant::JointVector& q);
 
-  /// The sensors as the controller sees them now (noise applied; the IMU
-  /// sample is held between its 100 Hz updates).
+  /// The sensors as the controller sees them now: noise, encoder
+  /// quantization and the profile's sensing delay applied (the IMU sample is
+  /// held between its 100 Hz updates). Call once per control tick.
   const plant::PlantState& sense();
 
-  /// One control period: the torque command through the SEAs, physics substeps.
+  /// One control period: the command (after the profile's actuation delay)
+  /// through the SEAs, physics substeps.
   void step(const plant::JointCommand& command);
 
   GroundTruth truth() const;
@@ -79,6 +86,12 @@ class Simulator {
   int substeps() const { return substeps_; }
   const std::array<SeaActuator, plant::kNumJoints>& actuators() const { return sea_; }
   const plant::JointVector& appliedTorque() const { return applied_; }
+  /// What the seed drew for this plant (model error), and the ground's μ.
+  const PlantDraw& plantDraw() const { return draw_; }
+  double groundFriction() const { return terrain_.friction; }
+  /// An external force on the body at its centre of mass, world frame, N,
+  /// held until changed (pushes).
+  void setBodyForce(const Eigen::Vector3d& force);
   double stepWallSeconds() const { return step_wall_; }  ///< spent inside mj_step so far
   const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
@@ -87,9 +100,10 @@ class Simulator {
   double groundHeight(double x, double y) const;
 
  private:
-  const model::RobotModel& robot_;
-  TerrainSpec terrain_;
   SimOptions options_;
+  PlantDraw draw_;
+  model::RobotModel robot_;  // the plant's: the description with the draw applied
+  TerrainSpec terrain_;
   Heightfield field_;
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
@@ -99,7 +113,18 @@ class Simulator {
   std::array<int, model::kNumLegs> foot_geom_{};
   std::array<int, model::kNumLegs> tip_site_{};
   int body_id_ = -1, imu_quat_adr_ = -1, imu_gyro_adr_ = -1, imu_accel_adr_ = -1;
+  plant::PlantState measure();
+
+  // Latency: the last kMaxDelayTicks + 1 measurements and commands, newest at head.
+  std::array<plant::PlantState, kMaxDelayTicks + 1> sensed_history_;
+  std::array<plant::JointVector, kMaxDelayTicks + 1> command_history_;
+  int sensed_head_ = 0, command_head_ = 0;
+  bool history_empty_ = true;
   plant::PlantState sensed_;
+  plant::JointVector encoder_prev_ = plant::JointVector::Zero();  // last quantized angle
+  plant::JointVector encoder_velocity_ = plant::JointVector::Zero();
+  double encoder_quantum_ = 0.0;  // rad per count; 0: exact
+  double velocity_alpha_ = 1.0;   // the velocity filter's factor per tick
   int ticks_since_imu_ = 0;
   int ticks_per_imu_ = 8;
   GaussianNoise gauss_;

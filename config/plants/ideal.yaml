@@ -1,0 +1,22 @@
+# The ideal plant: the paper's equations taken literally. Each SEA is a
+# first-order torque lag (the robot description's force_bandwidth), sensing
+# and command take effect in the same tick, encoders are exact, and the
+# simulated robot is exactly the description the controller uses. Kept for
+# regression and unit tests; results on it say little about the robot
+# (README, "Plant profiles").
+name: ideal
+
+actuator:
+  model: first_order        # assumed: the simplest SEA model, for comparison only
+
+latency:
+  sensing_ticks: 0          # ticks; assumed: none (the ideal case)
+  actuation_ticks: 0        # ticks; assumed: none
+
+encoder:
+  bits: 0                   # bits; assumed: exact angles (scenario noise still applies)
+  velocity_filter: 0        # Hz; assumed: the true joint velocity (plus scenario noise)
+
+joint_friction:
+  coulomb: 0.0              # N·m; assumed: none
+  viscous: 0.1              # N·m·s/rad; assumed: a trace of linkage damping, as before profiles existed

@@ -1,0 +1,47 @@
+#pragma once
+// What the simulated plant is like beyond the robot description: how the
+// series elastic actuators behave, how late sensing and commands are, what
+// the encoders resolve, the joints' friction, and how far the simulated robot
+// may differ from the description the controller uses (config/plants/*.yaml,
+// README "Plant profiles"). `ideal` is the plant of the paper's equations;
+// `realistic` is the default for every shipped scenario.
+
+#include <string>
+
+#include "leggo/sim/two_mass_sea.hpp"
+
+namespace leggo::sim {
+
+enum class ActuatorModel { FirstOrder, TwoMass };
+
+/// Ranges around the description the controller uses; each run's seed draws
+/// the plant within them (model_error.hpp). Zero: no error.
+struct ModelErrorSpec {
+  double body_mass = 0.0;        ///< ± fraction of the body's mass
+  double com = 0.0;              ///< ± m, body centre of mass, per horizontal axis
+  double com_height = 0.0;       ///< ± m, body centre of mass, vertical
+  double link_mass = 0.0;        ///< ± fraction of each link's mass
+  double inertia = 0.0;          ///< ± fraction of each body's and link's inertia
+  double spring = 0.0;           ///< ± fraction of each SEA's spring stiffness
+  double ground_friction_min = 0.0;  ///< foot–ground μ drawn in [min, max]; both 0: the terrain's
+  double ground_friction_max = 0.0;
+};
+
+struct PlantProfile {
+  std::string name = "ideal";
+  std::string source;  ///< the file it came from, for messages
+  ActuatorModel actuator = ActuatorModel::FirstOrder;
+  TwoMassSeaParams two_mass;  ///< when actuator is TwoMass (force and speed limits: the robot's)
+  int sensing_delay = 0;      ///< control ticks between a measurement and the controller reading it
+  int actuation_delay = 0;    ///< control ticks between a command and the drives taking it
+  int encoder_bits = 0;       ///< absolute encoder resolution per turn; 0: exact angle
+  double velocity_filter = 0.0;  ///< Hz, first-order filter on encoder differences; 0: true velocity
+  double joint_coulomb = 0.0;    ///< N·m, friction in each joint's linkage
+  double joint_viscous = 0.1;    ///< N·m·s/rad
+  ModelErrorSpec model_error;
+};
+
+/// Longest configurable delay, in control ticks (a 10 ms loop at 800 Hz).
+inline constexpr int kMaxDelayTicks = 8;
+
+}  // namespace leggo::sim

@@ -1,0 +1,106 @@
+#include "leggo/sim/plant_loader.hpp"
+
+#include <filesystem>
+
+#include "leggo/config/yaml_section.hpp"
+
+namespace leggo::sim {
+namespace {
+
+using config::nonNegative;
+using config::positive;
+using config::Section;
+
+void readTwoMass(Section& a, TwoMassSeaParams& t) {
+  // Ranges: what published linear SEAs and ball-screw drives span, widely.
+  t.spring_stiffness = a.number("spring_stiffness", {1e4, 1e7}, "N/m", "series spring stiffness");
+  t.spring_damping = a.number("spring_damping", nonNegative(1e5), "N·s/m", "series spring damping");
+  t.reflected_mass = a.number("reflected_mass", {1.0, 5000.0}, "kg", "motor and nut mass reflected through the screw");
+  t.loop_frequency = a.number("force_loop_frequency", {1.0, 200.0}, "Hz", "closed force loop natural frequency");
+  t.loop_damping = a.number("force_loop_damping", {0.05, 3.0}, "", "closed force loop damping ratio");
+  t.drive_rate = a.number("drive_rate", {800.0, 100000.0}, "Hz", "the drive's force-loop rate");
+  t.coulomb_friction = a.number("nut_coulomb_friction", nonNegative(1000.0), "N", "Coulomb friction on the nut");
+  t.viscous_friction = a.number("nut_viscous_friction", nonNegative(1e5), "N·s/m", "viscous friction on the nut");
+  // The loop form needs ω²m > k: a closed loop slower than the bare
+  // spring–mass would need negative gain.
+  const double w = 2.0 * 3.141592653589793 * t.loop_frequency;
+  if (w * w * t.reflected_mass <= t.spring_stiffness) {
+    a.fail("force_loop_frequency", "must exceed the spring-mass resonance sqrt(k/m)/2pi (the loop gain Kp = "
+                                   "(w^2 m - k)/k would be negative)");
+  }
+  if (t.drive_rate < 10.0 * t.loop_frequency) {
+    a.fail("drive_rate", "must be at least ten times force_loop_frequency to integrate the loop");
+  }
+}
+
+PlantProfile build(Section root, const std::string& source) {
+  PlantProfile p;
+  p.source = source;
+  p.name = root.text("name", "profile name");
+  {
+    Section a = root.section("actuator", "series elastic actuator model");
+    const std::string model = a.text("model", "first_order or two_mass");
+    if (model == "first_order") {
+      p.actuator = ActuatorModel::FirstOrder;
+    } else if (model == "two_mass") {
+      p.actuator = ActuatorModel::TwoMass;
+      readTwoMass(a, p.two_mass);
+    } else {
+      a.fail("model", "unknown actuator model '" + model + "' (first_order, two_mass)");
+    }
+    a.finish();
+  }
+  {
+    Section l = root.section("latency", "delays of the 800 Hz loop");
+    p.sensing_delay = static_cast<int>(l.integer("sensing_ticks", 0, kMaxDelayTicks, "ticks", "sensing delay"));
+    p.actuation_delay = static_cast<int>(l.integer("actuation_ticks", 0, kMaxDelayTicks, "ticks", "actuation delay"));
+    l.finish();
+  }
+  {
+    Section e = root.section("encoder", "joint angle and velocity sensing");
+    p.encoder_bits = static_cast<int>(e.integer("bits", 0, 24, "bits per turn", "resolution (0: exact)"));
+    if (p.encoder_bits > 0 && p.encoder_bits < 8) e.fail("bits", "below 8 bits a joint cannot be controlled (0: exact)");
+    p.velocity_filter = e.number("velocity_filter", nonNegative(2000.0), "Hz",
+                                 "filter on encoder differences (0: the true velocity)");
+    e.finish();
+  }
+  {
+    Section f = root.section("joint_friction", "friction in each joint's linkage");
+    p.joint_coulomb = f.number("coulomb", nonNegative(20.0), "N·m", "Coulomb friction");
+    p.joint_viscous = f.number("viscous", nonNegative(20.0), "N·m·s/rad", "viscous friction");
+    f.finish();
+  }
+  if (root.has("model_error")) {
+    Section m = root.section("model_error", "how far each seed's plant may differ from the description");
+    auto& e = p.model_error;
+    e.body_mass = m.number("body_mass", nonNegative(0.5), "fraction", "± body mass");
+    e.com = m.number("com", nonNegative(0.2), "m", "± body centre of mass, per horizontal axis");
+    e.com_height = m.number("com_height", nonNegative(0.2), "m", "± body centre of mass, vertical");
+    e.link_mass = m.number("link_mass", nonNegative(0.5), "fraction", "± each link's mass");
+    e.inertia = m.number("inertia", nonNegative(0.5), "fraction", "± each body's inertia");
+    e.spring = m.number("spring", nonNegative(0.5), "fraction", "± each SEA spring's stiffness");
+    if (m.has("ground_friction")) {
+      Section g = m.section("ground_friction", "foot-ground friction coefficient drawn per seed");
+      e.ground_friction_min = g.number("min", positive(3.0), "", "lowest μ");
+      e.ground_friction_max = g.number("max", {e.ground_friction_min, 3.0}, "", "highest μ");
+      g.finish();
+    }
+    m.finish();
+  }
+  root.finish();
+  return p;
+}
+
+}  // namespace
+
+PlantProfile loadPlantProfile(const std::string& path) { return build(Section::parseFile(path), path); }
+
+PlantProfile loadPlantProfileFromString(const std::string& text, const std::string& name) {
+  return build(Section::parseString(text, name), name);
+}
+
+std::string defaultPlantProfilePath() {
+  return (std::filesystem::path(LEGGO_SOURCE_DIR) / "config" / "plants" / "realistic.yaml").string();
+}
+
+}  // namespace leggo::sim
