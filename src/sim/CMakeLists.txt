@@ -8,6 +8,7 @@ add_library(leggo_sim
   plant_loader.cpp
   model_error.cpp
   terrain.cpp
+  terrain_features.cpp
   model_builder.cpp
   simulator.cpp
   scenario.cpp

@@ -1,5 +1,6 @@
 #include "leggo/sim/model_builder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -41,6 +42,35 @@ void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const Model
   x << "</body></body></body>";
 }
 
+// Ramps, steps and stairs as static boxes from the floor (`lowest`) up to the
+// profile; a ramp's top face is a box tilted to lie exactly on its slope.
+void featuresMjcf(std::ostream& x, const TerrainSpec& terrain, const std::vector<ProfilePiece>& profile, double lowest) {
+  const double half_w = 0.5 * terrain.width;
+  constexpr double kRampThickness = 0.2;  // m, below the slope (perpendicular)
+  auto box = [&](double cx, double cy, double cz, double hx, double hy, double hz) {
+    x << "<geom type='box' material='feature' contype='1' conaffinity='1' pos='" << cx << ' ' << cy << ' ' << cz
+      << "' size='" << hx << ' ' << hy << ' ' << hz << "'/>";
+  };
+  for (const auto& p : profile) {
+    const double base = std::min(p.z0, p.z1);
+    if (base > lowest + 1e-9) box(0.5 * (p.x0 + p.x1), 0.0, 0.5 * (lowest + base), 0.5 * (p.x1 - p.x0), half_w,
+                                  0.5 * (base - lowest));
+    if (p.z1 != p.z0) {
+      const double a = std::atan2(p.z1 - p.z0, p.x1 - p.x0);
+      const double cx = 0.5 * (p.x0 + p.x1) + 0.5 * kRampThickness * std::sin(a);
+      const double cz = 0.5 * (p.z0 + p.z1) - 0.5 * kRampThickness * std::cos(a);
+      x << "<geom type='box' material='feature' contype='1' conaffinity='1' pos='" << cx << " 0 " << cz
+        << "' euler='0 " << -a << " 0' size='" << 0.5 * std::hypot(p.x1 - p.x0, p.z1 - p.z0) << ' ' << half_w << ' '
+        << 0.5 * kRampThickness << "'/>";
+    }
+  }
+  for (const auto& f : terrain.features) {
+    if (f.kind != FeatureKind::Box) continue;
+    const double z = featureHeight({}, profile, terrain.width, f.at, f.y);
+    box(f.at, f.y, z + 0.5 * f.size.z(), 0.5 * f.size.x(), 0.5 * f.size.y(), 0.5 * f.size.z());
+  }
+}
+
 }  // namespace
 
 std::string jointName(int leg, int joint) {
@@ -65,6 +95,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
       << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
   }
+  x << "<material name='feature' rgba='.62 .6 .55 1'/>";
   x << "</asset><worldbody>"
     << "<light name='sun' pos='0 0 6' dir='0 0.3 -1' directional='true' castshadow='false'/>";
   // Ground: a plane everywhere (under the heightfield too, as a floor).
@@ -72,7 +103,11 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   if (terrain.type == "grass") {
     x << " solref='" << terrain.grass_softness << " 1' solimp='0.7 0.95 " << terrain.grass_depth << "'";
   }
-  x << " pos='0 0 " << (field.rows > 0 ? field.base_z - 0.001 : 0.0) << "'/>";
+  const auto profile = groundProfile(terrain.features, terrain.profileBegin(), terrain.profileEnd());
+  double lowest = 0.0;
+  for (const auto& p : profile) lowest = std::min({lowest, p.z0, p.z1});
+  x << " pos='0 0 " << (field.rows > 0 ? field.base_z - 0.001 : lowest) << "'/>";
+  if (!terrain.features.empty()) featuresMjcf(x, terrain, profile, lowest);
   if (field.rows > 0) {
     x << "<geom name='terrain' type='hfield' hfield='terrain' pos='" << field.x0 << ' ' << field.y0 << ' '
       << field.base_z << "' material='ground' contype='1' conaffinity='1'/>";

@@ -72,6 +72,75 @@ TerrainSpec readTerrain(Section& s) {
   return t;
 }
 
+TerrainFeature readFeature(Section& f) {
+  TerrainFeature out;
+  const std::string kind = f.text("type", "ramp, step, stairs or box");
+  out.at = f.number("at", {0.0, 1e4}, "m", kind == "box" ? "x of the box's centre" : "x where it starts");
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  if (kind == "ramp") {
+    out.kind = FeatureKind::Ramp;
+    out.length = f.number("length", positive(500.0), "m", "ramp length along x");
+    out.angle = kDeg * f.number("angle", {-35.0, 35.0}, "deg", "slope, positive climbing");
+    if (out.angle == 0.0) f.fail("angle", "a ramp of 0 deg is flat ground: leave it out");
+  } else if (kind == "step") {
+    out.kind = FeatureKind::Step;
+    out.height = f.number("height", {-0.5, 0.5}, "m", "change of level, positive up");
+  } else if (kind == "stairs") {
+    out.kind = FeatureKind::Stairs;
+    out.rise = f.number("rise", {-0.3, 0.3}, "m", "rise per stair, positive up");
+    out.run = f.number("run", {0.1, 5.0}, "m", "run (tread) per stair");
+    out.count = static_cast<int>(f.integer("count", 1, 100, "stairs", "number of stairs"));
+  } else if (kind == "box") {
+    out.kind = FeatureKind::Box;
+    out.y = f.numberOr("y", 0.0, {-50.0, 50.0}, "m", "y of the box's centre");
+    out.size = f.vector3("size", {0.01, 10.0}, "m", "box extent x, y, z");
+  } else {
+    f.fail("type", "unknown feature type '" + kind + "' (ramp, step, stairs, box)");
+  }
+  f.finish();
+  return out;
+}
+
+// Features along x, in order, each starting where the last one's change of
+// level ended, all on the terrain's length after the start pad.
+std::vector<TerrainFeature> readFeatures(Section& t, const TerrainSpec& terrain) {
+  if (terrain.type != "flat") {
+    t.fail("features", "features (ramps, steps, stairs, boxes) are for terrain type flat only, not '" + terrain.type +
+                           "'");
+  }
+  std::vector<TerrainFeature> out;
+  double level_end = terrain.start_pad;
+  double level = 0.0;
+  auto items = t.list("features", "ramps, steps, stairs and boxes along x");
+  for (auto& item : items) {
+    Section f = item;
+    TerrainFeature feature = readFeature(f);
+    if (feature.kind != FeatureKind::Box) {
+      if (feature.at < level_end) {
+        std::ostringstream msg;
+        msg << "starts at x = " << feature.at << " m, before " << level_end
+            << " m (the start pad's end or the previous feature's)";
+        f.fail("at", msg.str());
+      }
+      level_end = feature.end();
+      level += feature.kind == FeatureKind::Step     ? feature.height
+               : feature.kind == FeatureKind::Ramp   ? feature.length * std::tan(feature.angle)
+                                                     : feature.rise * feature.count;
+      if (std::abs(level) > 3.0) f.fail("type", "takes the ground more than 3 m from the start's level");
+    } else if (feature.at - 0.5 * feature.size.x() < terrain.start_pad) {
+      f.fail("at", "a box must stand beyond the start pad");
+    }
+    if (feature.end() > terrain.start_pad + terrain.length) {
+      std::ostringstream msg;
+      msg << "ends at x = " << feature.end() << " m, beyond the terrain's " << terrain.start_pad + terrain.length
+          << " m (start_pad + length)";
+      f.fail("at", msg.str());
+    }
+    out.push_back(feature);
+  }
+  return out;
+}
+
 }  // namespace
 
 trajectory::Twist Scenario::commandAt(double t) const {
@@ -122,6 +191,7 @@ Scenario buildScenario(Section root, const std::string& path) {
       for (const auto& seg : s.terrain.segments) total += seg.length;
       s.terrain.length = total;
     }
+    if (t.has("features")) s.terrain.features = readFeatures(t, s.terrain);
     t.finish();
   }
   s.gait = root.text("gait", "gait name from the gait table");
@@ -256,6 +326,35 @@ std::string scenarioYaml(const Scenario& s) {
     for (const auto& seg : t.segments)
       y << YAML::Flow << YAML::BeginMap << YAML::Key << "surface" << YAML::Value << toString(seg.surface) << YAML::Key
         << "length" << YAML::Value << seg.length << YAML::EndMap;
+    y << YAML::EndSeq;
+  }
+  if (!t.features.empty()) {
+    constexpr double kDeg = 180.0 / 3.14159265358979323846;
+    y << YAML::Key << "features" << YAML::Value << YAML::BeginSeq;
+    for (const auto& f : t.features) {
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
+      switch (f.kind) {
+        case FeatureKind::Ramp:
+          y << YAML::Value << "ramp" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "length"
+            << YAML::Value << f.length << YAML::Key << "angle" << YAML::Value << f.angle * kDeg;
+          break;
+        case FeatureKind::Step:
+          y << YAML::Value << "step" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "height"
+            << YAML::Value << f.height;
+          break;
+        case FeatureKind::Stairs:
+          y << YAML::Value << "stairs" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "rise"
+            << YAML::Value << f.rise << YAML::Key << "run" << YAML::Value << f.run << YAML::Key << "count"
+            << YAML::Value << f.count;
+          break;
+        case FeatureKind::Box:
+          y << YAML::Value << "box" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "y" << YAML::Value
+            << f.y << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << f.size.x() << f.size.y()
+            << f.size.z() << YAML::EndSeq;
+          break;
+      }
+      y << YAML::EndMap;
+    }
     y << YAML::EndSeq;
   }
   y << YAML::EndMap;

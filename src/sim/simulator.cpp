@@ -44,6 +44,12 @@ std::array<SeaActuator, plant::kNumJoints> makeActuators(const model::RobotModel
           make(9), make(10), make(11), make(12), make(13), make(14), make(15), make(16), make(17)};
 }
 
+std::array<JointEncoder, plant::kNumJoints> makeEncoders(const PlantProfile& plant, double rate) {
+  const JointEncoder e(plant.encoder_bits, plant.velocity_filter, rate);
+  std::array<JointEncoder, plant::kNumJoints> out{e, e, e, e, e, e, e, e, e, e, e, e, e, e, e, e, e, e};
+  return out;
+}
+
 }  // namespace
 
 SeaParams seaParams(const model::RobotModel& robot, int joint) {
@@ -66,9 +72,13 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
       robot_(perturbedRobot(robot, draw_)),
       terrain_(terrain),
       sea_(makeActuators(robot_, options.plant, draw_)),
+      sensing_delay_(options.plant.sensing_delay),
+      actuation_delay_(options.plant.actuation_delay),
+      encoders_(makeEncoders(options.plant, options.control_rate)),
       gauss_(options.seed) {
   if (draw_.ground_friction > 0.0) terrain_.friction = draw_.ground_friction;
   field_ = buildHeightfield(terrain, options.seed);
+  profile_ = groundProfile(terrain_.features, terrain_.profileBegin(), terrain_.profileEnd());
   // The linkages' friction is the plant profile's.
   options_.model.joint_damping = options.plant.joint_viscous;
   options_.model.joint_frictionloss = options.plant.joint_coulomb;
@@ -94,10 +104,6 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
       plant.actuation_delay > kMaxDelayTicks) {
     throw SimError("plant profile: delays must be 0 to " + std::to_string(kMaxDelayTicks) + " ticks");
   }
-  if (plant.encoder_bits > 0) encoder_quantum_ = 2.0 * 3.14159265358979323846 / std::ldexp(1.0, plant.encoder_bits);
-  if (plant.velocity_filter > 0.0) {
-    velocity_alpha_ = 1.0 - std::exp(-2.0 * 3.14159265358979323846 * plant.velocity_filter / options.control_rate);
-  }
   body_id_ = mj_name2id(model_, mjOBJ_BODY, "body");
   for (int i = 0; i < model::kNumLegs; ++i) {
     const std::string leg(model::kLegNames[static_cast<std::size_t>(i)]);
@@ -119,6 +125,7 @@ Simulator::~Simulator() {
 }
 
 double Simulator::groundHeight(double x, double y) const {
+  if (!terrain_.features.empty()) return featureHeight(terrain_.features, profile_, terrain_.width, x, y);
   return field_.rows > 0 ? std::max(field_.at(x, y), field_.base_z) : 0.0;
 }
 
@@ -137,9 +144,10 @@ void Simulator::reset(const plant::JointVector& q) {
   mj_forward(model_, data_);
   for (int k = 0; k < plant::kNumJoints; ++k) sea_[static_cast<std::size_t>(k)].reset(data_->qpos[7 + k]);
   applied_.setZero();
-  for (auto& c : command_history_) c.setZero();
-  command_head_ = 0;
-  history_empty_ = true;
+  sensing_delay_.reset();
+  actuation_delay_.reset();
+  actuation_delay_.push(plant::JointVector::Zero());  // the drives held no command before the first
+  for (auto& e : encoders_) e.reset();
   ticks_since_imu_ = ticks_per_imu_;  // an IMU sample at once
   step_wall_ = 0.0;
 }
@@ -150,20 +158,11 @@ plant::PlantState Simulator::measure() {
   auto noise = [&](double sigma) { return sigma > 0.0 ? sigma * gauss_() : 0.0; };
   plant::PlantState m = sensed_;  // the IMU sample is held between updates
   m.time = data_->time;
-  const bool first = history_empty_;
   for (int k = 0; k < plant::kNumJoints; ++k) {
-    double q = data_->qpos[7 + k] + noise(n.joint_position);
-    if (encoder_quantum_ > 0.0) q = encoder_quantum_ * std::round(q / encoder_quantum_);
-    m.q[k] = q;
-    if (options_.plant.velocity_filter > 0.0) {
-      // As a drive reports it: differences of successive readings, filtered.
-      const double raw = first ? 0.0 : (q - encoder_prev_[k]) * options_.control_rate;
-      encoder_velocity_[k] += velocity_alpha_ * (raw - encoder_velocity_[k]);
-      m.qd[k] = encoder_velocity_[k];
-    } else {
-      m.qd[k] = data_->qvel[6 + k] + noise(n.joint_velocity);
-    }
-    encoder_prev_[k] = q;
+    auto& encoder = encoders_[static_cast<std::size_t>(k)];
+    m.q[k] = encoder.quantize(data_->qpos[7 + k] + noise(n.joint_position));
+    // As a drive reports it (differences of readings, filtered), or the truth plus noise.
+    m.qd[k] = options_.plant.velocity_filter > 0.0 ? encoder.update(m.q[k]) : data_->qvel[6 + k] + noise(n.joint_velocity);
     // The drive's spring-deflection torque (the applied torque for a first-order SEA).
     m.tau[k] = applied_[k] + noise(n.joint_torque);
   }
@@ -185,28 +184,12 @@ plant::PlantState Simulator::measure() {
 }
 
 const plant::PlantState& Simulator::sense() {
-  constexpr int kSlots = kMaxDelayTicks + 1;
-  const plant::PlantState now = measure();
-  sensed_ = now;  // what measure() holds the IMU sample from
-  if (history_empty_) {
-    // Before there is a past, the past is the present (the robot was at rest).
-    for (auto& h : sensed_history_) h = now;
-    sensed_head_ = 0;
-    history_empty_ = false;
-  } else {
-    sensed_head_ = (sensed_head_ + 1) % kSlots;
-    sensed_history_[static_cast<std::size_t>(sensed_head_)] = now;
-  }
-  const int delayed = (sensed_head_ - options_.plant.sensing_delay + kSlots) % kSlots;
-  return sensed_history_[static_cast<std::size_t>(delayed)];
+  sensed_ = measure();
+  return sensing_delay_.push(sensed_);
 }
 
 void Simulator::step(const plant::JointCommand& command) {
-  constexpr int kSlots = kMaxDelayTicks + 1;
-  command_head_ = (command_head_ + 1) % kSlots;
-  command_history_[static_cast<std::size_t>(command_head_)] = command.tau;
-  const plant::JointVector& tau =
-      command_history_[static_cast<std::size_t>((command_head_ - options_.plant.actuation_delay + kSlots) % kSlots)];
+  const plant::JointVector& tau = actuation_delay_.push(command.tau);
   const double dt = model_->opt.timestep;
   for (int s = 0; s < substeps_; ++s) {
     for (int k = 0; k < plant::kNumJoints; ++k) {

@@ -12,10 +12,13 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
+#include "leggo/sim/delay_line.hpp"
 #include "leggo/sim/gaussian_noise.hpp"
+#include "leggo/sim/joint_encoder.hpp"
 #include "leggo/sim/model_builder.hpp"
 #include "leggo/sim/model_error.hpp"
 #include "leggo/sim/plant_profile.hpp"
@@ -105,6 +108,7 @@ class Simulator {
   model::RobotModel robot_;  // the plant's: the description with the draw applied
   TerrainSpec terrain_;
   Heightfield field_;
+  std::vector<ProfilePiece> profile_;  // the features' ground level along x
   mjModel* model_ = nullptr;
   mjData* data_ = nullptr;
   int substeps_ = 2;
@@ -115,16 +119,10 @@ class Simulator {
   int body_id_ = -1, imu_quat_adr_ = -1, imu_gyro_adr_ = -1, imu_accel_adr_ = -1;
   plant::PlantState measure();
 
-  // Latency: the last kMaxDelayTicks + 1 measurements and commands, newest at head.
-  std::array<plant::PlantState, kMaxDelayTicks + 1> sensed_history_;
-  std::array<plant::JointVector, kMaxDelayTicks + 1> command_history_;
-  int sensed_head_ = 0, command_head_ = 0;
-  bool history_empty_ = true;
-  plant::PlantState sensed_;
-  plant::JointVector encoder_prev_ = plant::JointVector::Zero();  // last quantized angle
-  plant::JointVector encoder_velocity_ = plant::JointVector::Zero();
-  double encoder_quantum_ = 0.0;  // rad per count; 0: exact
-  double velocity_alpha_ = 1.0;   // the velocity filter's factor per tick
+  DelayLine<plant::PlantState, kMaxDelayTicks> sensing_delay_;
+  DelayLine<plant::JointVector, kMaxDelayTicks> actuation_delay_;
+  plant::PlantState sensed_;  // the newest measurement (holds the IMU sample between updates)
+  std::array<JointEncoder, plant::kNumJoints> encoders_;
   int ticks_since_imu_ = 0;
   int ticks_per_imu_ = 8;
   GaussianNoise gauss_;

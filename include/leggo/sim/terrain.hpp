@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "leggo/sim/terrain_features.hpp"
+
 namespace leggo::sim {
 
 enum class SurfaceType : unsigned char { Flat, Rock, Dirt, Grass };
@@ -32,6 +34,10 @@ struct TerrainSpec {
   double wall_height = 1.5;        ///< m, tunnel walls
   double start_pad = 1.5;          ///< m of flat ground at the start
   std::vector<TerrainSegment> segments;  ///< course: in order along x
+  std::vector<TerrainFeature> features;  ///< flat: ramps, steps, stairs, boxes, in order along x
+  /// The stretch of x the feature profile covers (beyond: its end levels).
+  double profileBegin() const { return -10.0; }
+  double profileEnd() const { return start_pad + length + 10.0; }
 };
 
 /// A heightfield sampled on a regular grid (MuJoCo's layout: row-major,
