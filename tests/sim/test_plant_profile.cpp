@@ -1,0 +1,271 @@
+// The plant profile's pieces against what they model: the loader's ranges,
+// the encoder's quantum and velocity filter against the continuous first-order
+// response, latency shifting a command's and a measurement's effect by exactly
+// the configured ticks, model-error draws within range and deterministic, and
+// a push moving the robot's centre of mass by F·Δt/m in free flight.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <numbers>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bruce.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/sim/delay_line.hpp"
+#include "leggo/sim/joint_encoder.hpp"
+#include "leggo/sim/model_error.hpp"
+#include "leggo/sim/plant_loader.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::sim {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(PlantProfile, ShippedProfilesLoad) {
+  const PlantProfile ideal = loadPlantProfile(test::sourcePath("config/plants/ideal.yaml"));
+  EXPECT_EQ(ideal.actuator, ActuatorModel::FirstOrder);
+  EXPECT_EQ(ideal.sensing_delay + ideal.actuation_delay, 0);
+  const PlantProfile real = loadPlantProfile(test::sourcePath("config/plants/realistic.yaml"));
+  EXPECT_EQ(real.actuator, ActuatorModel::TwoMass);
+  EXPECT_EQ(real.encoder_bits, 14);
+  EXPECT_GT(real.model_error.spring, 0.0);
+  EXPECT_EQ(defaultPlantProfilePath(), test::sourcePath("config/plants/realistic.yaml"));
+}
+
+struct BadProfile {
+  const char* replace;  // a line of realistic.yaml
+  const char* with;
+  const char* key;
+};
+
+TEST(PlantProfile, OutOfRangeValuesNameTheKey) {
+  const std::string path = test::sourcePath("config/plants/realistic.yaml");
+  std::string text;
+  {
+    std::ifstream in(path);
+    std::ostringstream s;
+    s << in.rdbuf();
+    text = s.str();
+  }
+  const std::vector<BadProfile> cases = {
+      {"force_loop_frequency: 25", "force_loop_frequency: 4", "actuator.force_loop_frequency"},  // below sqrt(k/m)
+      {"model: two_mass", "model: three_mass", "actuator.model"},
+      {"sensing_ticks: 1", "sensing_ticks: 9", "latency.sensing_ticks"},
+      {"actuation_ticks: 1", "actuation_ticks: 0.5", "latency.actuation_ticks"},
+      {"bits: 14", "bits: 4", "encoder.bits"},
+      {"drive_rate: 6400", "drive_rate: 100", "actuator.drive_rate"},
+      {"spring_stiffness: 350000", "spring_stiffness: -1", "actuator.spring_stiffness"},
+      {"    max: 1.0", "    max: 0.5", "model_error.ground_friction.max"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.with);
+    std::string bad = text;
+    const auto at = bad.find(c.replace);
+    ASSERT_NE(at, std::string::npos);
+    bad.replace(at, std::string(c.replace).size(), c.with);
+    try {
+      loadPlantProfileFromString(bad, "bad.yaml");
+      ADD_FAILURE() << "accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_GT(e.line(), 1) << e.what();
+    }
+  }
+}
+
+TEST(JointEncoder, ReadingsAreWholeCountsOfATurnOver2ToTheBits) {
+  const JointEncoder e(14, 0.0, 800.0);
+  EXPECT_NEAR(e.quantum(), 2 * kPi / 16384.0, 1e-15);
+  for (double q = -2.0; q < 2.0; q += 0.0123) {
+    const double r = e.quantize(q);
+    EXPECT_LE(std::abs(r - q), 0.5 * e.quantum() + 1e-15);
+    EXPECT_NEAR(r / e.quantum(), std::round(r / e.quantum()), 1e-9);
+  }
+  EXPECT_EQ(JointEncoder(0, 0.0, 800.0).quantize(0.123456789), 0.123456789);
+}
+
+TEST(JointEncoder, VelocityFromDifferencesFollowsTheFirstOrderStepResponse) {
+  const double rate = 800.0, fc = 100.0, w = 1.5;  // a joint starting to turn at 1.5 rad/s
+  JointEncoder e(0, fc, rate);
+  const double tau = 1.0 / (2 * kPi * fc);
+  double v = e.update(0.0);  // the first reading has no difference
+  EXPECT_EQ(v, 0.0);
+  for (int n = 1; n <= 40; ++n) {
+    v = e.update(w * n / rate);
+    // A step in velocity at the first difference (t = 0 here), through the
+    // continuous low-pass sampled at the ticks: exactly 1 − e^(−t/τ).
+    const double t = (n - 1) / rate;
+    EXPECT_NEAR(v, w * (1.0 - std::exp(-(t + 1.0 / rate) / tau)), 1e-9) << n;
+  }
+}
+
+TEST(DelayLine, GivesWhatWasPushedDelayTicksAgo) {
+  DelayLine<int, 8> line(3);
+  EXPECT_EQ(line.push(7), 7);  // before there is a past, the past is the first value
+  EXPECT_EQ(line.push(8), 7);
+  EXPECT_EQ(line.push(9), 7);
+  EXPECT_EQ(line.push(10), 7);
+  EXPECT_EQ(line.push(11), 8);
+  for (int k = 12; k < 40; ++k) EXPECT_EQ(line.push(k), k - 3);
+  DelayLine<int, 8> none(0);
+  for (int k = 0; k < 10; ++k) EXPECT_EQ(none.push(k), k);
+}
+
+SimOptions idealOptions() {
+  SimOptions o;
+  o.plant = loadPlantProfile(test::sourcePath("config/plants/ideal.yaml"));
+  return o;
+}
+
+TEST(Latency, ACommandTakesEffectExactlyTheActuationDelayLater) {
+  for (int delay : {0, 1, 3}) {
+    SCOPED_TRACE(delay);
+    SimOptions o = idealOptions();
+    o.plant.actuation_delay = delay;
+    Simulator sim(test::bruce(), TerrainSpec{}, o);
+    sim.reset(plant::JointVector::Zero());
+    plant::JointCommand none, pulse;
+    pulse.tau[4] = 5.0;  // ML femur
+    int first = -1;
+    for (int k = 0; k < 10; ++k) {
+      sim.sense();
+      sim.step(k == 2 ? pulse : none);
+      if (first < 0 && std::abs(sim.appliedTorque()[4]) > 0.0) first = k;
+    }
+    EXPECT_EQ(first, 2 + delay);
+  }
+}
+
+TEST(Latency, TheControllerReadsWhatTheSensorsSawTheSensingDelayAgo) {
+  SimOptions o = idealOptions();
+  o.plant.sensing_delay = 2;
+  Simulator sim(test::bruce(), TerrainSpec{}, o);
+  sim.reset(plant::JointVector::Zero());
+  std::vector<double> truth;
+  plant::JointCommand command;
+  for (int k = 0; k < 40; ++k) {
+    truth.push_back(sim.data()->qpos[7 + 1]);  // FL femur, sagging under the weight
+    const plant::PlantState& s = sim.sense();
+    EXPECT_EQ(s.q[1], truth[static_cast<std::size_t>(std::max(0, k - 2))]) << k;
+    sim.step(command);
+  }
+  EXPECT_NE(truth.front(), truth.back());  // it moved, so the check above could fail
+}
+
+TEST(Encoder, TheSimulatorReportsQuantizedAnglesAndDifferenceVelocities) {
+  SimOptions o = idealOptions();
+  o.plant.encoder_bits = 14;
+  o.plant.velocity_filter = 100.0;
+  Simulator sim(test::bruce(), TerrainSpec{}, o);
+  sim.reset(plant::JointVector::Zero());
+  const double quantum = 2 * kPi / 16384.0;
+  plant::JointCommand command;
+  for (int k = 0; k < 200; ++k) {
+    const plant::PlantState& s = sim.sense();
+    for (int j = 0; j < plant::kNumJoints; ++j) EXPECT_NEAR(s.q[j] / quantum, std::round(s.q[j] / quantum), 1e-9);
+    sim.step(command);
+  }
+}
+
+TEST(ModelError, DrawsStayInRangeAreDeterministicAndDifferBySeed) {
+  ModelErrorSpec spec;
+  spec.body_mass = 0.05;
+  spec.com = 0.02;
+  spec.com_height = 0.01;
+  spec.link_mass = 0.1;
+  spec.inertia = 0.2;
+  spec.spring = 0.15;
+  spec.ground_friction_min = 0.6;
+  spec.ground_friction_max = 1.0;
+  std::set<double> masses;
+  double lo = 1.0, hi = 1.0;
+  for (std::uint64_t seed = 0; seed < 500; ++seed) {
+    const PlantDraw d = drawPlant(spec, seed);
+    EXPECT_LE(std::abs(d.body_mass_scale - 1.0), 0.05);
+    EXPECT_LE(std::abs(d.com_offset.x()), 0.02);
+    EXPECT_LE(std::abs(d.com_offset.y()), 0.02);
+    EXPECT_LE(std::abs(d.com_offset.z()), 0.01);
+    EXPECT_LE(std::abs(d.body_inertia_scale - 1.0), 0.2);
+    for (double s : d.link_mass_scale) EXPECT_LE(std::abs(s - 1.0), 0.1);
+    for (double s : d.spring_scale) {
+      EXPECT_LE(std::abs(s - 1.0), 0.15);
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+    EXPECT_GE(d.ground_friction, 0.6);
+    EXPECT_LE(d.ground_friction, 1.0);
+    masses.insert(d.body_mass_scale);
+    const PlantDraw again = drawPlant(spec, seed);
+    EXPECT_EQ(again.body_mass_scale, d.body_mass_scale);
+    EXPECT_EQ(again.spring_scale, d.spring_scale);
+    EXPECT_EQ(again.ground_friction, d.ground_friction);
+  }
+  EXPECT_EQ(masses.size(), 500u);           // every seed its own plant
+  EXPECT_LT(lo, 0.86);                      // and the draws span the range
+  EXPECT_GT(hi, 1.14);
+  const PlantDraw none = drawPlant(ModelErrorSpec{}, 7);
+  EXPECT_EQ(none.body_mass_scale, 1.0);
+  EXPECT_EQ(none.spring_scale[5], 1.0);
+  EXPECT_EQ(none.ground_friction, 0.0);
+}
+
+TEST(ModelError, TheSimulatedRobotCarriesTheDrawAndTheControllersDoesNot) {
+  SimOptions o;
+  o.plant = loadPlantProfile(test::sourcePath("config/plants/realistic.yaml"));
+  o.seed = 3;
+  const auto& robot = test::bruce();
+  Simulator sim(robot, TerrainSpec{}, o);
+  const PlantDraw& d = sim.plantDraw();
+  const mjModel* m = sim.model();
+  const int body = mj_name2id(m, mjOBJ_BODY, "body");
+  EXPECT_NEAR(m->body_mass[body], robot.body.mass * d.body_mass_scale, 1e-9);
+  EXPECT_NEAR(m->body_ipos[3 * body + 0], robot.body.com.x() + d.com_offset.x(), 1e-12);
+  const int tibia = mj_name2id(m, mjOBJ_BODY, "MR_tibia");
+  EXPECT_NEAR(m->body_mass[tibia], robot.legs[4].inertia[2].mass * d.link_mass_scale[14], 1e-12);
+  EXPECT_NEAR(m->geom_friction[3 * 0], d.ground_friction, 1e-12);  // the floor
+  EXPECT_NE(d.body_mass_scale, 1.0);
+}
+
+TEST(Push, MovesTheCentreOfMassByImpulseOverMassInFreeFlight) {
+  SimOptions o = idealOptions();
+  Simulator sim(test::bruce(), TerrainSpec{}, o);
+  sim.reset(plant::JointVector::Zero());
+  sim.data()->qpos[2] += 5.0;  // far above the ground: no contact for the test's 0.3 s
+  mj_forward(sim.model(), sim.data());
+  double total = 0.0;
+  for (int b = 1; b < sim.model()->nbody; ++b) total += sim.model()->body_mass[b];
+  auto comVelocity = [&] {
+    mj_forward(sim.model(), sim.data());  // the velocities of the state now, not of the last step's start
+    mj_subtreeVel(sim.model(), sim.data());
+    const int body = mj_name2id(sim.model(), mjOBJ_BODY, "body");
+    return Eigen::Vector3d(sim.data()->subtree_linvel[3 * body], sim.data()->subtree_linvel[3 * body + 1],
+                           sim.data()->subtree_linvel[3 * body + 2]);
+  };
+  const Eigen::Vector3d before = comVelocity();
+  const Eigen::Vector3d force(120.0, -60.0, 0.0);
+  const int ticks = 160;  // 0.2 s at 800 Hz
+  plant::JointCommand none;
+  sim.setBodyForce(force);
+  for (int k = 0; k < ticks; ++k) {
+    sim.sense();
+    sim.step(none);
+  }
+  sim.setBodyForce(Eigen::Vector3d::Zero());
+  for (int k = 0; k < 80; ++k) {
+    sim.sense();
+    sim.step(none);
+  }
+  const Eigen::Vector3d dv = comVelocity() - before;
+  const Eigen::Vector3d expect = force * (ticks / 800.0) / total;
+  EXPECT_NEAR(dv.x(), expect.x(), 1e-3 * expect.norm());
+  EXPECT_NEAR(dv.y(), expect.y(), 1e-3 * expect.norm());
+  EXPECT_NEAR(dv.z(), -9.81 * (ticks + 80) / 800.0, 1e-3);  // gravity alone, vertically
+}
+
+}  // namespace
+}  // namespace leggo::sim

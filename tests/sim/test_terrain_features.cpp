@@ -1,0 +1,128 @@
+// Ramps, steps, stairs and boxes: the ground the simulator reports
+// (groundHeight, used for the start pose and falls) against the surfaces
+// MuJoCo collides with, found by casting rays straight down at them; and the
+// scenario keys' validation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "bruce.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/sim/scenario.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+TerrainSpec featureTerrain() {
+  TerrainSpec t;
+  t.type = "flat";
+  t.length = 20.0;
+  t.start_pad = 1.5;
+  TerrainFeature up;
+  up.kind = FeatureKind::Ramp;
+  up.at = 2.0;
+  up.length = 2.0;
+  up.angle = 20 * kDeg;
+  TerrainFeature down = up;
+  down.at = 5.0;
+  down.angle = -20 * kDeg;
+  TerrainFeature step;
+  step.kind = FeatureKind::Step;
+  step.at = 8.0;
+  step.height = -0.12;
+  TerrainFeature stairs;
+  stairs.kind = FeatureKind::Stairs;
+  stairs.at = 10.0;
+  stairs.rise = 0.05;
+  stairs.run = 0.4;
+  stairs.count = 4;
+  TerrainFeature box;
+  box.kind = FeatureKind::Box;
+  box.at = 14.0;
+  box.y = 0.5;
+  box.size = Eigen::Vector3d(0.3, 0.4, 0.15);
+  t.features = {up, down, step, stairs, box};
+  return t;
+}
+
+TEST(TerrainFeatures, TheProfileIsCumulativeAndContinuousOnRamps) {
+  const TerrainSpec t = featureTerrain();
+  const auto profile = groundProfile(t.features, t.profileBegin(), t.profileEnd());
+  auto level = [&](double x) { return featureHeight(t.features, profile, t.width, x, 0.0); };
+  EXPECT_EQ(level(1.0), 0.0);
+  EXPECT_NEAR(level(3.0), std::tan(20 * kDeg), 1e-12);
+  EXPECT_NEAR(level(4.5), 2 * std::tan(20 * kDeg), 1e-12);  // plateau
+  EXPECT_NEAR(level(7.0), 0.0, 1e-12);                      // back down
+  EXPECT_NEAR(level(9.0), -0.12, 1e-12);                    // stepped down
+  EXPECT_NEAR(level(10.1), -0.07, 1e-12);                   // first stair
+  EXPECT_NEAR(level(11.7), 0.08, 1e-12);                    // fourth
+  EXPECT_NEAR(featureHeight(t.features, profile, t.width, 14.0, 0.5), 0.08 + 0.15, 1e-12);  // on the box
+}
+
+TEST(TerrainFeatures, GroundHeightIsWhereMuJoCosRaysHitTheSurface) {
+  const TerrainSpec t = featureTerrain();
+  SimOptions o;
+  Simulator sim(test::bruce(), t, o);
+  mj_forward(sim.model(), sim.data());
+  const int robot_body = mj_name2id(sim.model(), mjOBJ_BODY, "body");
+  int checked = 0;
+  // Along two lines clear of the robot (it stands at the origin), every 7 cm,
+  // except within 2 mm of a riser, where a vertical ray may graze the edge.
+  for (double y : {1.2, 0.5}) {
+    for (double x = 1.0; x < 18.0; x += 0.07) {
+      bool near_edge = false;
+      for (double edge : {8.0, 10.0, 10.4, 10.8, 11.2, 13.85, 14.15}) near_edge |= std::abs(x - edge) < 2e-3;
+      if (near_edge) continue;
+      const mjtNum from[3] = {x, y, 5.0}, down[3] = {0.0, 0.0, -1.0};
+      int geom = -1;
+      const mjtNum dist = mj_ray(sim.model(), sim.data(), from, down, nullptr, 1, robot_body, &geom);
+      ASSERT_GE(dist, 0.0) << x;
+      EXPECT_NEAR(5.0 - dist, sim.groundHeight(x, y), 1e-6) << "x " << x << " y " << y;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 450);
+}
+
+TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
+  const std::string head =
+      "name: f\nrobot: ../config/robots/bruce.yaml\ncontroller: ../config/controller.yaml\n"
+      "gaits: ../config/gaits.yaml\ngait: tripod\nstep_frequency: 1.0\ncommand: [{t: 0}]\nduration: 1\n";
+  auto load = [&](const std::string& terrain) {
+    return loadScenarioFromString(head + "terrain:\n" + terrain, test::sourcePath("scenarios/f.yaml"));
+  };
+  const Scenario ok = load("  type: flat\n  features:\n    - {type: ramp, at: 2, length: 3, angle: 15}\n");
+  ASSERT_EQ(ok.terrain.features.size(), 1u);
+  EXPECT_NEAR(ok.terrain.features[0].angle, 15 * kDeg, 1e-12);
+  struct Bad {
+    const char* terrain;
+    const char* key;
+  };
+  const Bad cases[] = {
+      {"  type: rough\n  features:\n    - {type: step, at: 3, height: 0.1}\n", "terrain.features"},
+      {"  type: flat\n  features:\n    - {type: ramp, at: 2, length: 3, angle: 40}\n", "terrain.features[0].angle"},
+      {"  type: flat\n  features:\n    - {type: step, at: 1, height: 0.1}\n", "terrain.features[0].at"},  // on the pad
+      {"  type: flat\n  features:\n    - {type: step, at: 3, height: 0.1}\n    - {type: step, at: 2, height: 0.1}\n",
+       "terrain.features[1].at"},  // out of order
+      {"  type: flat\n  features:\n    - {type: hole, at: 3}\n", "terrain.features[0].type"},
+      {"  type: flat\n  length: 5\n  features:\n    - {type: stairs, at: 3, rise: 0.1, run: 1, count: 5}\n",
+       "terrain.features[0].at"},  // beyond the terrain's end
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.terrain);
+    try {
+      load(c.terrain);
+      ADD_FAILURE() << "accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace leggo::sim
