@@ -24,6 +24,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
 #include "leggo/runtime/realtime.hpp"
+#include "leggo/sim/plant_loader.hpp"
 #include "leggo/sim/scenario_runner.hpp"
 #include <filesystem>
 #include <unistd.h>
@@ -126,6 +127,7 @@ struct SimBenchOptions {
   std::vector<std::string> scenarios;
   int repeats = 3;
   bool json = false;
+  std::string plant;  // a plant profile for every scenario (empty: each scenario's own)
 };
 
 double median(std::vector<double> v) {
@@ -149,6 +151,8 @@ int runSim(const SimBenchOptions& o) {
     sim::Scenario scenario;
     try {
       scenario = sim::loadScenario(path);
+      if (!o.plant.empty()) scenario.plant = o.plant;
+      sim::loadPlantProfile(scenario.plant);  // a bad profile is bad input, before any run
     } catch (const config::ConfigError& e) {
       std::cerr << "leggo bench: " << e.what() << "\n";
       return kExitBadInput;
@@ -168,14 +172,16 @@ int runSim(const SimBenchOptions& o) {
         return kExitBadInput;
       }
     }
-    out[scenario.name] = {{"real_time_factor_median", median(rtf)},
+    const std::string plant = sim::loadPlantProfile(scenario.plant).name;
+    out[scenario.name] = {{"plant", plant},
+                          {"real_time_factor_median", median(rtf)},
                           {"outside_step_share_median", median(outside)},
                           {"real_time_factor", rtf},
                           {"outside_step_share", outside},
                           {"fell", fell}};
     if (!o.json) {
-      std::printf("%-22s real-time factor %5.1f (median of %d: %s), outside mj_step %4.1f %% (%s)\n",
-                  scenario.name.c_str(), median(rtf), o.repeats, nlohmann::json(rtf).dump().c_str(),
+      std::printf("%-22s %-10s real-time factor %5.1f (median of %d: %s), outside mj_step %4.1f %% (%s)\n",
+                  scenario.name.c_str(), plant.c_str(), median(rtf), o.repeats, nlohmann::json(rtf).dump().c_str(),
                   100.0 * median(outside), nlohmann::json(outside).dump().c_str());
     }
   }
@@ -203,6 +209,7 @@ Runner addBenchCommand(CLI::App& app) {
   simb->add_option("scenarios", so->scenarios, "scenario files (default: flat_tripod and rough_terrain)");
   simb->add_option("--repeats", so->repeats, "runs per scenario")->check(CLI::Range(1, 50))->capture_default_str();
   simb->add_flag("--json", so->json, "print machine-readable JSON");
+  simb->add_option("--plant", so->plant, "plant profile YAML for every scenario (default: each scenario's own)");
   return [o, so, tick, simb]() {
     if (tick->parsed()) return runTick(*o);
     if (simb->parsed()) return runSim(*so);

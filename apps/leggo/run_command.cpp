@@ -74,6 +74,10 @@ int run(const RunCliOptions& o) {
       std::fflush(stderr);
     };
   }
+  // News (a limited command) on its own line, clear of the progress bar.
+  options.notice = [terminal](const std::string& line) {
+    std::fprintf(stderr, "%sleggo run: %s\n", terminal ? "\r\033[K" : "", line.c_str());
+  };
   handleStopSignals(true);
   sim::RunResult result;
   try {

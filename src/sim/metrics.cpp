@@ -24,8 +24,40 @@ nlohmann::json toJson(const Metrics& m) {
           {"wall_time_s", m.wall_time_s},
           {"real_time_factor", m.real_time_factor},
           {"outside_step_share", m.outside_step_share},
-          {"complete", m.complete}};
+          {"complete", m.complete},
+          {"heading_change_deg", m.heading_change_deg},
+          {"yaw_rate_rms_error_radps", m.yaw_rate_rms_error_radps},
+          {"path_length_m", m.path_length_m},
+          {"cross_track_rms_m", m.cross_track_rms_m},
+          {"cross_track_max_m", m.cross_track_max_m},
+          {"walked_commanded_ratio", m.walked_commanded_ratio},
+          {"limited_share", m.limited_share},
+          {"limited_by", m.limited_by},
+          {"body_roll_rms_deg", m.body_roll_rms_deg},
+          {"body_pitch_rms_deg", m.body_pitch_rms_deg},
+          {"cost_of_transport", m.cost_of_transport},
+          {"sea_force_peak_n", perJoint(m.sea_force_peak_n)},
+          {"sea_deflection_peak_m", perJoint(m.sea_deflection_peak_m)}};
 }
+
+namespace {
+
+constexpr double kRad2Deg = 180.0 / 3.14159265358979323846;
+constexpr double kSamplePeriod = 0.1;  // s between path samples for the cross-track error
+
+double yawOf(const Eigen::Quaterniond& q) {
+  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
+}
+
+// Distance from p to the segment a–b.
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + u * ab - p).norm();
+}
+
+}  // namespace
 
 void MetricsAccumulator::add(const RunRow& r) {
   const Eigen::Vector2d xy = r.body_position.head<2>();
@@ -36,12 +68,49 @@ void MetricsAccumulator::add(const RunRow& r) {
   last_xy_ = xy;
   last_t_ = r.t;
   const double cmd_speed = std::hypot(r.command.vx, r.command.vy);
+  const double yaw_raw = yawOf(r.body_orientation);
   if (!walking_ && (cmd_speed > 0.0 || r.command.wz != 0.0)) {
     walking_ = true;
     walk_start_ = r.t;
     cycle_start_ = r.t;
+    yaw_start_ = yaw_ = ref_yaw_ = last_yaw_raw_ = yaw_raw;
+    ref_xy_ = xy;
+    next_sample_ = r.t;
+    prev_t_ = r.t;
   }
   if (!walking_) return;
+  const double dt = r.t - prev_t_;
+  prev_t_ = r.t;
+  // Heading, unwrapped, and how well the yaw rate follows the command.
+  double dyaw = yaw_raw - last_yaw_raw_;
+  dyaw -= 2.0 * 3.14159265358979323846 * std::round(dyaw / (2.0 * 3.14159265358979323846));
+  yaw_ += dyaw;
+  last_yaw_raw_ = yaw_raw;
+  const double world_yaw_rate = (r.body_orientation * r.body_rate).z();
+  sum_yaw_rate_err2_ += (world_yaw_rate - r.command.wz) * (world_yaw_rate - r.command.wz);
+  if (walk_ticks_ > 0) path_ += (xy - walk_xy_).norm();
+  walk_xy_ = xy;
+  // The path the commanded twist traces (body-frame velocities turned by its own heading).
+  if (walk_ticks_ > 0 && dt > 0.0) {
+    ref_xy_ += dt * Eigen::Vector2d(std::cos(ref_yaw_) * r.command.vx - std::sin(ref_yaw_) * r.command.vy,
+                                    std::sin(ref_yaw_) * r.command.vx + std::cos(ref_yaw_) * r.command.vy);
+    ref_yaw_ += dt * r.command.wz;
+    ref_path_ += dt * cmd_speed;
+  }
+  if (r.t >= next_sample_) {
+    ref_samples_.push_back(ref_xy_);
+    body_samples_.push_back(xy);
+    next_sample_ += kSamplePeriod;
+  }
+  if (r.limiter != 0) ++limited_ticks_;
+  limiter_ticks_[static_cast<std::size_t>(std::clamp(r.limiter, 0, 3))] += 1;
+  // Roll and pitch of the body (ZYX), and the joints' mechanical work.
+  const Eigen::Quaterniond& q = r.body_orientation;
+  const double roll = std::atan2(2.0 * (q.w() * q.x() + q.y() * q.z()), 1.0 - 2.0 * (q.x() * q.x() + q.y() * q.y()));
+  const double pitch = std::asin(std::clamp(2.0 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0));
+  sum_roll2_ += roll * roll;
+  sum_pitch2_ += pitch * pitch;
+  for (int j = 0; j < plant::kNumJoints; ++j) work_ += std::abs(r.tau[j] * r.qd[j]) * dt;
 
   ++walk_ticks_;
   sum_cmd_speed_ += cmd_speed;
@@ -68,6 +137,13 @@ void MetricsAccumulator::add(const RunRow& r) {
   cycle_max_ = std::max(cycle_max_, r.body_position.z());
 }
 
+void MetricsAccumulator::addActuators(const std::array<double, 18>& force, const std::array<double, 18>& deflection) {
+  for (std::size_t j = 0; j < force.size(); ++j) {
+    force_peak_[j % 3] = std::max(force_peak_[j % 3], std::abs(force[j]));
+    deflection_peak_[j % 3] = std::max(deflection_peak_[j % 3], std::abs(deflection[j]));
+  }
+}
+
 void MetricsAccumulator::addThermal(const std::array<double, 18>& thermal) {
   for (std::size_t j = 0; j < thermal.size(); ++j) thermal_[j % 3] = std::max(thermal_[j % 3], thermal[j]);
 }
@@ -88,6 +164,46 @@ Metrics MetricsAccumulator::finish() const {
     }
   }
   m.thermal_load_peak = thermal_;
+  m.sea_force_peak_n = force_peak_;
+  m.sea_deflection_peak_m = deflection_peak_;
+  if (walk_ticks_ > 0) {
+    const double n = static_cast<double>(walk_ticks_);
+    m.heading_change_deg = kRad2Deg * (yaw_ - yaw_start_);
+    m.yaw_rate_rms_error_radps = std::sqrt(sum_yaw_rate_err2_ / n);
+    m.path_length_m = path_;
+    m.walked_commanded_ratio = ref_path_ > 0.0 ? path_ / ref_path_ : 0.0;
+    m.limited_share = static_cast<double>(limited_ticks_) / n;
+    static constexpr const char* kNames[4] = {"none", "workspace", "joint_speed", "invalid"};
+    for (std::size_t k = 1; k < 4; ++k) {
+      if (limiter_ticks_[k] > 0) m.limited_by[kNames[k]] = static_cast<double>(limiter_ticks_[k]) / n;
+    }
+    m.body_roll_rms_deg = kRad2Deg * std::sqrt(sum_roll2_ / n);
+    m.body_pitch_rms_deg = kRad2Deg * std::sqrt(sum_pitch2_ / n);
+    m.cost_of_transport = path_ > 0.0 ? work_ / (mass_ * 9.81 * path_) : 0.0;
+    // Cross-track: each body sample against the reference polyline near the
+    // last match (the body lags or leads the reference; it never jumps).
+    double sum2 = 0.0;
+    std::size_t j = 0;
+    constexpr std::size_t kWindow = 600;  // samples: a minute of lag or lead
+    for (const auto& p : body_samples_) {
+      double best = 1e18;
+      std::size_t best_j = j;
+      const std::size_t lo = j > kWindow ? j - kWindow : 0;
+      const std::size_t hi = std::min(ref_samples_.size(), j + kWindow);
+      for (std::size_t k = lo; k + 1 < hi; ++k) {
+        const double d = segmentDistance(p, ref_samples_[k], ref_samples_[k + 1]);
+        if (d < best) {
+          best = d;
+          best_j = k;
+        }
+      }
+      if (ref_samples_.size() == 1) best = (p - ref_samples_[0]).norm();
+      j = best_j;
+      sum2 += best * best;
+      m.cross_track_max_m = std::max(m.cross_track_max_m, best);
+    }
+    if (!body_samples_.empty()) m.cross_track_rms_m = std::sqrt(sum2 / static_cast<double>(body_samples_.size()));
+  }
   // The first cycle holds the start (the twist ramp): leave it out when there are others.
   std::vector<double> cycles(cycle_p2p_.size() > 1 ? cycle_p2p_.begin() + 1 : cycle_p2p_.begin(), cycle_p2p_.end());
   m.gait_cycles = static_cast<int>(cycles.size());

@@ -27,7 +27,7 @@ std::string logHeader() {
   h += ",body_x,body_y,body_z,body_qw,body_qx,body_qy,body_qz,body_vx,body_vy,body_vz,body_wx,body_wy,body_wz";
   h += ",imu_qw,imu_qx,imu_qy,imu_qz,imu_gx,imu_gy,imu_gz,imu_ax,imu_ay,imu_az";
   for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact," + std::string(leg) + "_fn";
-  h += ",stance_status";
+  h += ",stance_status,limiter,limit_scale";
   return h;
 }
 
@@ -200,6 +200,10 @@ void formatRow(const RunRow& r, std::string& line_) {
   }
   line_ += ',';
   appendInteger(line_, r.stance_status);
+  line_ += ',';
+  appendInteger(line_, r.limiter);
+  line_ += ',';
+  appendNumber(line_, r.limit_scale);
   line_ += '\n';
 }
 

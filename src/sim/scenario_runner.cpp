@@ -63,7 +63,10 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     }
   }
 
-  MetricsAccumulator metrics(scenario.step_frequency);
+  MetricsAccumulator metrics(scenario.step_frequency, robot.totalMass() + scenario.payload.mass);
+  std::array<double, 18> sea_force{}, sea_deflection{};
+  locomotion::Limiter last_limiter = locomotion::Limiter::None;
+  double last_scale = 1.0;
   RunRow row;
   plant::JointCommand command;
   const double period = controller.period();
@@ -104,7 +107,10 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     for (int j = 0; j < plant::kNumJoints; ++j) {
       row.q[j] = sim.data()->qpos[7 + j];
       row.qd[j] = sim.data()->qvel[6 + j];
-      thermal[static_cast<std::size_t>(j)] = sim.actuators()[static_cast<std::size_t>(j)].thermalLoad();
+      const SeaActuator& sea = sim.actuators()[static_cast<std::size_t>(j)];
+      thermal[static_cast<std::size_t>(j)] = sea.thermalLoad();
+      sea_force[static_cast<std::size_t>(j)] = sea.springForce();
+      sea_deflection[static_cast<std::size_t>(j)] = sea.deflection();
     }
     row.body_position = truth.position;
     row.body_orientation = truth.orientation;
@@ -114,10 +120,33 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     row.imu_gyro = sensed.imu.angular_velocity;
     row.imu_accel = sensed.imu.linear_acceleration;
     row.stance_status = stanceCode(controller.tipController().stanceForces().status);
+    const locomotion::CommandLimit& limit = controller.locomotionOutput().limit;
+    row.limiter = static_cast<int>(limit.limiter);
+    row.limit_scale = limit.scale;
+    // Say when the command starts or stops being limited, and by what (as
+    // `leggo gait` does); a scale that drifts by under 1 % is no news.
+    if (limit.limiter != last_limiter || std::abs(limit.scale - last_scale) > 0.01) {
+      if (options.notice && (limit.clamped() || last_limiter != locomotion::Limiter::None)) {
+        std::ostringstream msg;
+        msg.precision(3);
+        msg << std::fixed << "t = " << row.t << " s: command (vx " << limit.requested.vx << " m/s, vy "
+            << limit.requested.vy << " m/s, wz " << limit.requested.wz << " rad/s) ";
+        if (limit.clamped()) {
+          msg << "limited by " << locomotion::toString(limit.limiter) << " to (vx " << limit.limited.vx << ", vy "
+              << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale;
+        } else {
+          msg << "no longer limited";
+        }
+        options.notice(msg.str());
+      }
+      last_limiter = limit.limiter;
+      last_scale = limit.scale;
+    }
     log.write(row);
     if (video) video->capture(sim.model(), sim.data());
     metrics.add(row);
     metrics.addThermal(thermal);
+    metrics.addActuators(sea_force, sea_deflection);
 
     // Fallen: body too low above the ground under it, or tipped too far.
     const double clearance = truth.position.z() - sim.groundHeight(truth.position.x(), truth.position.y());

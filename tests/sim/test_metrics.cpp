@@ -12,7 +12,7 @@ namespace {
 TEST(Metrics, SyntheticLogGivesTheKnownAnswers) {
   constexpr double dt = 1.0 / 800, f = 1.0, amplitude = 0.01, lateral = 0.03;
   const std::array<double, 3> torque_amplitude = {10.0, 40.0, 15.0};
-  MetricsAccumulator acc(f);
+  MetricsAccumulator acc(f, 50.5);
   RunRow row;
   row.body_orientation = Eigen::Quaterniond::Identity();
   for (int k = 0; k <= 8000; ++k) {
@@ -44,8 +44,57 @@ TEST(Metrics, SyntheticLogGivesTheKnownAnswers) {
   }
 }
 
+// A turn: the command traces a circle of radius v/ω = 2 m; the body starts on
+// it and spirals out to 5 cm outside it by the end (cross-track d = 5 cm × t/T), rolled 2°, with a yaw-rate sensor 0.05
+// rad/s fast, limited by the joint speeds for the second half, and every
+// joint doing 10 N·m × 0.5 rad/s of work.
+TEST(Metrics, ATurnGivesItsHeadingPathCrossTrackAndCostOfTransport) {
+  constexpr double dt = 1.0 / 800, v = 0.5, w = 0.25, offset = 0.05, walk = 8.0;
+  constexpr double R = v / w, roll = 2.0 * std::numbers::pi / 180.0;
+  MetricsAccumulator acc(1.0, 50.5);
+  RunRow row;
+  for (int k = 0; k <= static_cast<int>(walk * 800); ++k) {
+    const double t = k * dt, th = w * t;
+    row.t = t;
+    row.command = trajectory::Twist{v, 0.0, w};
+    // Centre of the circle at (0, R): the commanded path starts at the origin heading +x.
+    const double r = R + offset * t / walk;
+    row.body_position = Eigen::Vector3d(r * std::sin(th), R - r * std::cos(th), 0.39);
+    row.body_orientation = Eigen::AngleAxisd(th, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+    row.body_rate = row.body_orientation.inverse() * Eigen::Vector3d(0, 0, w + 0.05);
+    row.body_velocity = Eigen::Vector3d::Zero();
+    row.limiter = t >= 0.5 * walk ? 2 : 0;
+    for (int j = 0; j < 18; ++j) {
+      row.tau[j] = 10.0;
+      row.qd[j] = 0.5;
+    }
+    acc.add(row);
+  }
+  const Metrics m = acc.finish();
+  EXPECT_NEAR(m.heading_change_deg, w * walk * 180.0 / std::numbers::pi, 1e-6);
+  EXPECT_NEAR(m.yaw_rate_rms_error_radps, 0.05, 1e-9);
+  double spiral = 0.0;  // the spiral's length, ∫ √((r ω)² + ṙ²) dt, by the midpoint rule
+  for (int k = 0; k < 100000; ++k) {
+    const double t = (k + 0.5) * walk / 100000;
+    spiral += std::hypot((R + offset * t / walk) * w, offset / walk) * walk / 100000;
+  }
+  EXPECT_NEAR(m.path_length_m, spiral, 1e-5);
+  EXPECT_NEAR(m.walked_commanded_ratio, spiral / (v * walk), 1e-5);
+  EXPECT_NEAR(m.cross_track_rms_m, offset / std::sqrt(3.0), 1e-3);  // RMS of a ramp from 0 to d
+  EXPECT_NEAR(m.cross_track_max_m, offset, 1e-3);
+  EXPECT_NEAR(m.limited_share, 0.5, 1e-3);
+  EXPECT_NEAR(m.limited_by.at("joint_speed"), 0.5, 1e-3);
+  EXPECT_EQ(m.limited_by.count("workspace"), 0u);
+  EXPECT_NEAR(m.body_roll_rms_deg, 2.0, 1e-6);
+  EXPECT_NEAR(m.body_pitch_rms_deg, 0.0, 1e-6);
+  // ∫ Σ|τ q̇| dt / (m g s) = 18 × 5 W × 8 s / (50.5 kg × 9.81 × path)
+  EXPECT_NEAR(m.cost_of_transport, 18 * 5.0 * walk / (50.5 * 9.81 * m.path_length_m), 1e-3);
+  // Straight-line distance is the chord, not the path.
+  EXPECT_NEAR(m.distance_m, 2 * (R + offset) * std::sin(0.5 * w * walk), 0.05);
+}
+
 TEST(Metrics, StandingStillWalksNothing) {
-  MetricsAccumulator acc(1.0);
+  MetricsAccumulator acc(1.0, 50.5);
   RunRow row;
   row.body_orientation = Eigen::Quaterniond::Identity();
   row.body_position = Eigen::Vector3d(0, 0, 0.39);

@@ -43,6 +43,8 @@ struct RunRow {
   std::array<bool, model::kNumLegs> contact{};
   std::array<double, model::kNumLegs> normal_force{};
   int stance_status = 0;
+  int limiter = 0;           ///< locomotion::Limiter of the command in force (0: not limited)
+  double limit_scale = 1.0;  ///< the limited command over the requested one
 };
 
 std::string logHeader();

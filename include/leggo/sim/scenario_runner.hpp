@@ -26,6 +26,9 @@ struct RunOptions {
   bool video = false;                        ///< also render video.mp4 (slows the run)
   /// Called about four times a second of wall time: (sim time, body x, real-time factor).
   std::function<void(double, double, double)> progress;
+  /// Called with a line of news: when the command starts or stops being
+  /// limited by the workspace or the joint speeds, and to what.
+  std::function<void(const std::string&)> notice;
 };
 
 struct RunResult {
