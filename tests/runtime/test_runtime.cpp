@@ -50,13 +50,16 @@ TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_GE(elapsed, 0.199);  // never faster than the deadlines
   EXPECT_EQ(loop.statistics().periods, 100u);
+  // Counted from here: on a loaded machine the waits above may overrun too.
+  const auto before = loop.statistics();
   for (int k = 0; k < 20; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));  // work longer than the period
     loop.wait();
   }
-  EXPECT_GE(loop.statistics().overruns, 19u);
+  const auto after = loop.statistics();
+  EXPECT_GE(after.overruns - before.overruns, 19u);
   // Each 5 ms of work on a 2 ms period passes over at least two deadlines.
-  EXPECT_GE(loop.statistics().skipped_periods, 2 * loop.statistics().overruns);
+  EXPECT_GE(after.skipped_periods - before.skipped_periods, 2 * (after.overruns - before.overruns));
   EXPECT_GE(loop.statistics().jitter_max_us, 0.0);
 }
 
