@@ -260,8 +260,9 @@ def table_rows(groups):
                 diff = f"{m['mean_speed_mps'] - float(paper):+.3f}" if paper[0].isdigit() else ""
                 rows.append((what, paper, f"{m['mean_speed_mps']:.3f}" + (" (fell)" if m["fell"] else ""), diff))
     if groups.get("flat") and groups.get("flat_075"):
-        at_1 = groups["flat"][0].metrics["lateral_velocity_rms_mps"]
-        at_075 = groups["flat_075"][0].metrics["lateral_velocity_rms_mps"]
+        # Means over the seeds run (the figure below shows the first of each).
+        at_1 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in groups["flat"])
+        at_075 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in groups["flat_075"])
         rows.append(("Lateral velocity RMS, 0.75 Hz against 1.0 Hz [m/s]", "larger at 0.75 Hz (resonance, Fig. 13)",
                      f"{at_075:.4f} against {at_1:.4f}", f"ratio {at_075 / at_1:.2f}" if at_1 > 0 else ""))
     else:
@@ -273,6 +274,30 @@ def table_rows(groups):
     else:
         rows.append(("Highest commanded speed walked stably for 20 m, tripod [m/s]", "0.5", NOT_RUN, ""))
     return rows
+
+
+def plant_of(run):
+    plant = run.metrics.get("plant")
+    return plant["profile"] if plant else "ideal (run before plant profiles)"
+
+
+def observations(groups):
+    """(observation of the real robot, reproduced: True/False/None, what we measured)."""
+    out = []
+    flat, flat_075 = groups.get("flat", []), groups.get("flat_075", [])
+    if flat:
+        p2p = statistics.fmean(r.metrics["body_height_p2p_m"] for r in flat)
+        out.append(("body height 0.02–0.03 m peak-to-peak per cycle", 0.02 <= p2p <= 0.03, f"{p2p * 1000:.1f} mm"))
+        speed = statistics.fmean(r.metrics["mean_speed_mps"] for r in flat)
+        out.append(("mean speed below the 0.5 m/s command", speed < 0.5, f"{speed:.3f} m/s"))
+        femur = statistics.fmean(r.metrics["joint_torque_rms_nm"]["femur"] for r in flat)
+        out.append(("femur torque above its 30 N·m continuous rating", femur > CONTINUOUS["femur"], f"RMS {femur:.1f} N·m"))
+    if flat and flat_075:
+        at_1 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in flat)
+        at_075 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in flat_075)
+        out.append(("lateral velocity larger at 0.75 Hz than at 1.0 Hz", at_075 > at_1,
+                    f"{at_075 * 1000:.0f} against {at_1 * 1000:.0f} mm/s"))
+    return out
 
 
 def group(runs):
@@ -349,18 +374,23 @@ def report():
              "overflow-x:auto}</style></head><body>",
              "<h1>leggo: Bruce in simulation against the paper</h1>",
              f"<p>{len(runs)} run(s): {e(', '.join(r.name for r in runs))}.</p>",
+             f"<p>Plant: {e(', '.join(sorted(set(plant_of(r) for r in runs))))} (README, \"Plant profiles\"). "
+             "Which of the real robot's observations these runs reproduce:</p><ul>"]
+    for what, ok, measured in observations(groups):
+        parts.append(f"<li>{'reproduced' if ok else 'not reproduced'}: {e(what)} — ours {e(measured)}</li>")
+    parts += ["</ul>",
              "<h2>Metrics beside the paper</h2><table><tr><th>figure</th><th>paper</th><th>ours</th><th>difference</th></tr>"]
     for what, paper, ours, diff in rows:
         parts.append(f"<tr><td>{e(what)}</td><td>{e(paper)}</td><td>{e(ours)}</td><td>{e(diff)}</td></tr>")
     parts.append("</table><h2>Runs</h2><table><tr><th>run</th><th>distance [m]</th><th>mean speed [m/s]</th>"
                  "<th>commanded [m/s]</th><th>lateral RMS [m/s]</th><th>height p2p [m]</th><th>fell</th>"
-                 "<th>real-time factor</th></tr>")
+                 "<th>real-time factor</th><th>plant</th></tr>")
     for r in runs:
         m = r.metrics
         parts.append(f"<tr><td>{e(r.name)}</td><td>{m['distance_m']:.2f}</td><td>{m['mean_speed_mps']:.3f}</td>"
                      f"<td>{m['commanded_speed_mps']:.3f}</td><td>{m['lateral_velocity_rms_mps']:.4f}</td>"
                      f"<td>{m['body_height_p2p_m']:.4f}</td><td>{'yes' if m['fell'] else 'no'}</td>"
-                     f"<td>{m['real_time_factor']:.1f}</td></tr>")
+                     f"<td>{m['real_time_factor']:.1f}</td><td>{e(plant_of(r))}</td></tr>")
     parts.append("</table><h2>Figures</h2>")
     for title, name in figures:
         svg = name.replace(".png", ".svg")
