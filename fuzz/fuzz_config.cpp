@@ -9,6 +9,7 @@
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
+#include "leggo/sim/plant_loader.hpp"
 #include "leggo/sim/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -22,8 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)leggo::config::loadControllerFromString(text, "fuzz.yaml");
 #elif LEGGO_FUZZ_LOADER == 4
     (void)leggo::sim::loadScenarioFromString(text, "fuzz.yaml");
+#elif LEGGO_FUZZ_LOADER == 5
+    (void)leggo::sim::loadPlantProfileFromString(text, "fuzz.yaml");
 #else
-#error "LEGGO_FUZZ_LOADER must be 1 (robot), 2 (gaits), 3 (controller) or 4 (scenario)"
+#error "LEGGO_FUZZ_LOADER must be 1 (robot), 2 (gaits), 3 (controller), 4 (scenario) or 5 (plant)"
 #endif
   } catch (const leggo::config::ConfigError&) {
     // The documented way to reject input.

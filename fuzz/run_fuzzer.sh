@@ -12,6 +12,7 @@ case $name in
   gaits) seeds=("$src"/config/gaits.yaml) ;;
   controller) seeds=("$src"/config/controller.yaml) ;;
   scenario) seeds=("$src"/scenarios/*.yaml "$src"/tests/data/bad_scenarios/*.yaml) ;;
+  plant) seeds=("$src"/config/plants/*.yaml) ;;
   *) seeds=() ;;
 esac
 for f in "${seeds[@]}"; do cp -f "$f" "$work/corpus/"; done

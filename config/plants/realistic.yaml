@@ -51,6 +51,7 @@ model_error:                # each seed draws the plant within these (uniform)
   link_mass: 0.10           # fraction; assumed: printed parts and actuator rods
   inertia: 0.20             # fraction; assumed: the box and rod inertias are rough shapes
   spring: 0.15              # fraction; assumed: spring and preload tolerance, 300-350 kN/m and beyond
+  joint_friction: 0.5       # fraction; assumed: bearing preload and wear vary joint to joint
   ground_friction:          # assumed: rubber on concrete, rock and dirt
     min: 0.6
     max: 1.0

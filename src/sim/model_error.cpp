@@ -40,6 +40,7 @@ PlantDraw drawPlant(const ModelErrorSpec& spec, std::uint64_t seed) {
   if (spec.ground_friction_max > 0.0) {
     p.ground_friction = spec.ground_friction_min + u * (spec.ground_friction_max - spec.ground_friction_min);
   }
+  for (auto& s : p.joint_friction_scale) s = 1.0 + spec.joint_friction * d.symmetric();
   return p;
 }
 

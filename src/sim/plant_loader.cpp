@@ -79,6 +79,7 @@ PlantProfile build(Section root, const std::string& source) {
     e.link_mass = m.number("link_mass", nonNegative(0.5), "fraction", "± each link's mass");
     e.inertia = m.number("inertia", nonNegative(0.5), "fraction", "± each body's inertia");
     e.spring = m.number("spring", nonNegative(0.5), "fraction", "± each SEA spring's stiffness");
+    e.joint_friction = m.number("joint_friction", nonNegative(0.9), "fraction", "± each joint's linkage friction");
     if (m.has("ground_friction")) {
       Section g = m.section("ground_friction", "foot-ground friction coefficient drawn per seed");
       e.ground_friction_min = g.number("min", positive(3.0), "", "lowest μ");

@@ -36,6 +36,7 @@ nlohmann::json plantJson(const PlantProfile& profile, const Simulator& sim) {
   j["link_mass_scale"] = d.link_mass_scale;
   j["link_inertia_scale"] = d.link_inertia_scale;
   j["spring_scale"] = d.spring_scale;
+  j["joint_friction_scale"] = d.joint_friction_scale;
   j["ground_friction"] = sim.groundFriction();
   return j;
 }

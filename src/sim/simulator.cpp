@@ -92,6 +92,12 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
           static_cast<float>(static_cast<double>(field_.height[static_cast<std::size_t>(k)]) / scale);
     }
   }
+  // Each joint's linkage friction as drawn (the MJCF gives them all the profile's).
+  for (int k = 0; k < plant::kNumJoints; ++k) {
+    const double scale = draw_.joint_friction_scale[static_cast<std::size_t>(k)];
+    model_->dof_frictionloss[6 + k] *= scale;
+    model_->dof_damping[6 + k] *= scale;
+  }
   data_ = mj_makeData(model_);
   const double period = 1.0 / options.control_rate;
   substeps_ = static_cast<int>(std::lround(period / model_->opt.timestep));

@@ -35,6 +35,15 @@ expect 2 "not a regular file" "--robot FIFO" "$leggo" model --robot fifo
 printf 'name: x\n---\nname: y\n' > two.yaml
 expect 2 "second YAML document" "two documents" "$leggo" model --robot two.yaml
 
+# A plant profile out of its range names its file, line and key; so does a
+# terrain feature.
+sed 's/^  bits: 14 .*/  bits: 4/' "$src/config/plants/realistic.yaml" > plant.yaml
+{ cat s.yaml; echo "plant: plant.yaml"; } > with_plant.yaml
+expect 2 "plant.yaml:[0-9]+: key 'encoder.bits'" "a 4-bit encoder" "$leggo" run with_plant.yaml --out r
+sed 's/^terrain: {type: flat}/terrain: {type: flat, features: [{type: ramp, at: 3, length: 2, angle: 60}]}/' s.yaml > steep.yaml
+expect 2 "steep.yaml:[0-9]+: key 'terrain.features\[0\].angle'" "a 60 deg ramp" "$leggo" run steep.yaml --out r
+[ ! -e r ] || fail "a rejected run left a folder"
+
 # The report: a short run reports; unwritable folders fail with a message.
 expect 0 "run folder" "a 1.5 s run" "$leggo" run s.yaml --out short
 expect 0 "report.html" "report of a 1.5 s run" "$leggo" report short --out rep

@@ -180,6 +180,7 @@ TEST(ModelError, DrawsStayInRangeAreDeterministicAndDifferBySeed) {
   spec.link_mass = 0.1;
   spec.inertia = 0.2;
   spec.spring = 0.15;
+  spec.joint_friction = 0.5;
   spec.ground_friction_min = 0.6;
   spec.ground_friction_max = 1.0;
   std::set<double> masses;
@@ -197,6 +198,7 @@ TEST(ModelError, DrawsStayInRangeAreDeterministicAndDifferBySeed) {
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
+    for (double s : d.joint_friction_scale) EXPECT_LE(std::abs(s - 1.0), 0.5);
     EXPECT_GE(d.ground_friction, 0.6);
     EXPECT_LE(d.ground_friction, 1.0);
     masses.insert(d.body_mass_scale);
@@ -228,6 +230,8 @@ TEST(ModelError, TheSimulatedRobotCarriesTheDrawAndTheControllersDoesNot) {
   const int tibia = mj_name2id(m, mjOBJ_BODY, "MR_tibia");
   EXPECT_NEAR(m->body_mass[tibia], robot.legs[4].inertia[2].mass * d.link_mass_scale[14], 1e-12);
   EXPECT_NEAR(m->geom_friction[3 * 0], d.ground_friction, 1e-12);  // the floor
+  const double coulomb = loadPlantProfile(test::sourcePath("config/plants/realistic.yaml")).joint_coulomb;
+  EXPECT_NEAR(m->dof_frictionloss[6 + 7], coulomb * d.joint_friction_scale[7], 1e-12);
   EXPECT_NE(d.body_mass_scale, 1.0);
 }
 

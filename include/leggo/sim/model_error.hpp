@@ -20,6 +20,7 @@ struct PlantDraw {
   std::array<double, plant::kNumJoints> link_mass_scale{};     ///< per link, joint order
   std::array<double, plant::kNumJoints> link_inertia_scale{};
   std::array<double, plant::kNumJoints> spring_scale{};        ///< per SEA, joint order
+  std::array<double, plant::kNumJoints> joint_friction_scale{};  ///< per joint's linkage friction
   double ground_friction = 0.0;  ///< μ drawn; 0: the terrain's own
 };
 

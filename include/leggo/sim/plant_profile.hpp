@@ -23,6 +23,7 @@ struct ModelErrorSpec {
   double link_mass = 0.0;        ///< ± fraction of each link's mass
   double inertia = 0.0;          ///< ± fraction of each body's and link's inertia
   double spring = 0.0;           ///< ± fraction of each SEA's spring stiffness
+  double joint_friction = 0.0;   ///< ± fraction of each joint's linkage friction (Coulomb and viscous)
   double ground_friction_min = 0.0;  ///< foot–ground μ drawn in [min, max]; both 0: the terrain's
   double ground_friction_max = 0.0;
 };
