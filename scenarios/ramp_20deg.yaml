@@ -1,6 +1,7 @@
 # A 20 deg ramp up and down on firm ground (issue "Realistic Bruce"): the
 # paper's controller, open loop, at the course speed. It has no terrain
-# sensing: what it climbs, it climbs by the legs' compliance.
+# sensing, and falls backwards at the foot of this ramp (measured, seed 1,
+# 2.5 m from the start): what body feedback (the closed-loop issue) must fix.
 name: ramp_20deg
 description: A 20 deg ramp up, a plateau and a 20 deg ramp down, 0.3 m/s
 robot: ../config/robots/bruce.yaml

@@ -1,6 +1,7 @@
 # Slopes, steps and stairs on firm ground (issue "Realistic Bruce"): the
 # paper's controller, open loop, at the course speed. It has no terrain
-# sensing: what it climbs, it climbs by the legs' compliance.
+# sensing: what it climbs, it climbs by the legs' compliance (measured: seeds
+# 1 and 3 walk the 18 m at 0.24-0.26 m/s; seed 2 tips over at the first crest).
 name: slopes_and_steps
 description: 10 deg ramps up and down, a 5 cm step up and down, three 4 cm stairs, 0.3 m/s
 robot: ../config/robots/bruce.yaml

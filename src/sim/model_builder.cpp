@@ -44,14 +44,17 @@ void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const Model
 
 // Ramps, steps and stairs as static boxes from the floor (`lowest`) up to the
 // profile; a ramp's top face is a box tilted to lie exactly on its slope.
-void featuresMjcf(std::ostream& x, const TerrainSpec& terrain, const std::vector<ProfilePiece>& profile, double lowest) {
+// On a heightfield terrain the field carries the profile (terrain.cpp), and
+// only the boxes are geoms here.
+void featuresMjcf(std::ostream& x, const TerrainSpec& terrain, const std::vector<ProfilePiece>& profile, double lowest,
+                  bool with_profile) {
   const double half_w = 0.5 * terrain.width;
   constexpr double kRampThickness = 0.2;  // m, below the slope (perpendicular)
   auto box = [&](double cx, double cy, double cz, double hx, double hy, double hz) {
     x << "<geom type='box' material='feature' contype='1' conaffinity='1' pos='" << cx << ' ' << cy << ' ' << cz
       << "' size='" << hx << ' ' << hy << ' ' << hz << "'/>";
   };
-  for (const auto& p : profile) {
+  for (const auto& p : with_profile ? profile : std::vector<ProfilePiece>{}) {
     const double base = std::min(p.z0, p.z1);
     if (base > lowest + 1e-9) box(0.5 * (p.x0 + p.x1), 0.0, 0.5 * (lowest + base), 0.5 * (p.x1 - p.x0), half_w,
                                   0.5 * (base - lowest));
@@ -66,7 +69,7 @@ void featuresMjcf(std::ostream& x, const TerrainSpec& terrain, const std::vector
   }
   for (const auto& f : terrain.features) {
     if (f.kind != FeatureKind::Box) continue;
-    const double z = featureHeight({}, profile, terrain.width, f.at, f.y);
+    const double z = profileLevel(profile, f.at);
     box(f.at, f.y, z + 0.5 * f.size.z(), 0.5 * f.size.x(), 0.5 * f.size.y(), 0.5 * f.size.z());
   }
 }
@@ -107,7 +110,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   double lowest = 0.0;
   for (const auto& p : profile) lowest = std::min({lowest, p.z0, p.z1});
   x << " pos='0 0 " << (field.rows > 0 ? field.base_z - 0.001 : lowest) << "'/>";
-  if (!terrain.features.empty()) featuresMjcf(x, terrain, profile, lowest);
+  if (!terrain.features.empty()) featuresMjcf(x, terrain, profile, lowest, field.rows == 0);
   if (field.rows > 0) {
     x << "<geom name='terrain' type='hfield' hfield='terrain' pos='" << field.x0 << ' ' << field.y0 << ' '
       << field.base_z << "' material='ground' contype='1' conaffinity='1'/>";

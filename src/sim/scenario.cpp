@@ -104,9 +104,8 @@ TerrainFeature readFeature(Section& f) {
 // Features along x, in order, each starting where the last one's change of
 // level ended, all on the terrain's length after the start pad.
 std::vector<TerrainFeature> readFeatures(Section& t, const TerrainSpec& terrain) {
-  if (terrain.type != "flat") {
-    t.fail("features", "features (ramps, steps, stairs, boxes) are for terrain type flat only, not '" + terrain.type +
-                           "'");
+  if (terrain.type == "grass") {
+    t.fail("features", "features (ramps, steps, stairs, boxes) cannot stand on terrain type grass (a soft plane)");
   }
   std::vector<TerrainFeature> out;
   double level_end = terrain.start_pad;
@@ -137,6 +136,24 @@ std::vector<TerrainFeature> readFeatures(Section& t, const TerrainSpec& terrain)
       f.fail("at", msg.str());
     }
     out.push_back(feature);
+  }
+  // A course's grass is a soft slab at the start's level: keep it there.
+  if (terrain.type == "course") {
+    const auto profile = groundProfile(out, terrain.profileBegin(), terrain.profileEnd());
+    double start = terrain.start_pad;
+    for (const auto& seg : terrain.segments) {
+      if (seg.surface == SurfaceType::Grass) {
+        for (const auto& p : profile) {
+          if (p.x1 > start && p.x0 < start + seg.length && (p.z0 != 0.0 || p.z1 != 0.0)) {
+            std::ostringstream msg;
+            msg << "the grass segment from x = " << start << " m must stay at the start's level: move the ramps, "
+                << "steps and stairs off it";
+            t.fail("features", msg.str());
+          }
+        }
+      }
+      start += seg.length;
+    }
   }
   return out;
 }

@@ -131,8 +131,13 @@ Simulator::~Simulator() {
 }
 
 double Simulator::groundHeight(double x, double y) const {
-  if (!terrain_.features.empty()) return featureHeight(terrain_.features, profile_, terrain_.width, x, y);
-  return field_.rows > 0 ? std::max(field_.at(x, y), field_.base_z) : 0.0;
+  if (field_.rows == 0) {
+    return terrain_.features.empty() ? 0.0 : featureHeight(terrain_.features, profile_, terrain_.width, x, y);
+  }
+  const double ground = std::max(field_.at(x, y), field_.base_z);
+  if (terrain_.features.empty()) return ground;
+  // Boxes stand on the profile's level under their centre, above the field.
+  return std::max(ground, boxTop(terrain_.features, profile_, x, y));
 }
 
 void Simulator::reset(const plant::JointVector& q) {

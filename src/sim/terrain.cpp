@@ -107,6 +107,19 @@ Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
       }
     }
   }
+  // Ramps, steps and stairs raise or lower everything above (rocks ride on
+  // the slope); the field's base moves down to the lowest level so that every
+  // sample stays at or above it, as MuJoCo needs.
+  if (!t.features.empty()) {
+    const auto profile = groundProfile(t.features, t.profileBegin(), t.profileEnd());
+    double lowest = 0.0;
+    for (const auto& p : profile) lowest = std::min({lowest, p.z0, p.z1});
+    for (int c = 0; c < hf.cols; ++c) {
+      const float level = static_cast<float>(profileLevel(profile, xOf(c)) - lowest);
+      for (int r = 0; r < hf.rows; ++r) hf.height[static_cast<std::size_t>(r * hf.cols + c)] += level;
+    }
+    hf.base_z += lowest;
+  }
   for (float h : hf.height) hf.max_height = std::max(hf.max_height, static_cast<double>(h));
   return hf;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace leggo::sim {
 
@@ -51,22 +52,28 @@ std::vector<ProfilePiece> groundProfile(const std::vector<TerrainFeature>& featu
   return out;
 }
 
-double featureHeight(const std::vector<TerrainFeature>& features, const std::vector<ProfilePiece>& profile, double width,
-                     double x, double y) {
-  auto level = [&](double px) {
-    for (const auto& p : profile) {
-      if (px >= p.x0 && px < p.x1) return p.z0 + (p.z1 - p.z0) * (px - p.x0) / (p.x1 - p.x0);
-    }
-    return profile.empty() ? 0.0 : (px < profile.front().x0 ? profile.front().z0 : profile.back().z1);
-  };
-  double z = std::abs(y) <= 0.5 * width ? level(x) : 0.0;
+double profileLevel(const std::vector<ProfilePiece>& profile, double x) {
+  for (const auto& p : profile) {
+    if (x >= p.x0 && x < p.x1) return p.z0 + (p.z1 - p.z0) * (x - p.x0) / (p.x1 - p.x0);
+  }
+  return profile.empty() ? 0.0 : (x < profile.front().x0 ? profile.front().z0 : profile.back().z1);
+}
+
+double boxTop(const std::vector<TerrainFeature>& features, const std::vector<ProfilePiece>& profile, double x, double y) {
+  double z = -std::numeric_limits<double>::infinity();
   for (const auto& f : features) {
     if (f.kind != FeatureKind::Box) continue;
     if (std::abs(x - f.at) <= 0.5 * f.size.x() && std::abs(y - f.y) <= 0.5 * f.size.y()) {
-      z = std::max(z, level(f.at) + f.size.z());
+      z = std::max(z, profileLevel(profile, f.at) + f.size.z());
     }
   }
   return z;
+}
+
+double featureHeight(const std::vector<TerrainFeature>& features, const std::vector<ProfilePiece>& profile, double width,
+                     double x, double y) {
+  const double level = std::abs(y) <= 0.5 * width ? profileLevel(profile, x) : 0.0;
+  return std::max(level, boxTop(features, profile, x, y));
 }
 
 }  // namespace leggo::sim

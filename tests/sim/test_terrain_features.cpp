@@ -89,6 +89,40 @@ TEST(TerrainFeatures, GroundHeightIsWhereMuJoCosRaysHitTheSurface) {
   EXPECT_GT(checked, 450);
 }
 
+// On a heightfield terrain the profile is baked into the field (rocks ride
+// on the ramp); MuJoCo's triangles and the bilinear sampler agree to
+// millimetres, as for rocks alone (test_sim_model).
+TEST(TerrainFeatures, RampsAndStepsOnRockGroundAreWhereMuJoCosRaysHitIt) {
+  TerrainSpec t = featureTerrain();
+  t.type = "rough";
+  t.rock_height = 0.05;
+  SimOptions o;
+  Simulator sim(test::bruce(), t, o);
+  mj_forward(sim.model(), sim.data());
+  const auto profile = groundProfile(t.features, t.profileBegin(), t.profileEnd());
+  int hits = 0;
+  double sum_error = 0.0;
+  for (double x = 1.6; x < 18.0; x += 0.0537) {
+    bool near_edge = false;
+    for (double edge : {8.0, 10.0, 10.4, 10.8, 11.2, 13.85, 14.15}) near_edge |= std::abs(x - edge) < 0.05;
+    if (near_edge) continue;  // a riser is a 4 cm slope in a field of 4 cm cells
+    const double y = 1.3;
+    const mjtNum from[3] = {x, y, 5.0}, down[3] = {0.0, 0.0, -1.0};
+    int geom = -1;
+    const mjtNum dist = mj_ray(sim.model(), sim.data(), from, down, nullptr, 1, -1, &geom);
+    ASSERT_GE(dist, 0.0) << x;
+    const double ground = sim.groundHeight(x, y);
+    EXPECT_NEAR(5.0 - dist, ground, 6e-3) << "x " << x;
+    // Rocks only add, but a ramp's kink that falls inside a 4 cm cell is cut
+    // by the interpolation (by at most a quarter cell × tan 20° ≈ 4 mm).
+    EXPECT_GE(ground, profileLevel(profile, x) - 4e-3) << "x " << x;
+    sum_error += std::abs(5.0 - dist - ground);
+    ++hits;
+  }
+  EXPECT_GT(hits, 250);
+  EXPECT_LT(sum_error / hits, 1.5e-3);
+}
+
 TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
   const std::string head =
       "name: f\nrobot: ../config/robots/bruce.yaml\ncontroller: ../config/controller.yaml\n"
@@ -104,7 +138,10 @@ TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
     const char* key;
   };
   const Bad cases[] = {
-      {"  type: rough\n  features:\n    - {type: step, at: 3, height: 0.1}\n", "terrain.features"},
+      {"  type: grass\n  features:\n    - {type: step, at: 3, height: 0.1}\n", "terrain.features"},
+      {"  type: course\n  segments: [{surface: rock, length: 5}, {surface: grass, length: 5}]\n  features:\n"
+       "    - {type: ramp, at: 2, length: 2, angle: 10}\n",
+       "terrain.features"},  // the grass would be left below the raised ground
       {"  type: flat\n  features:\n    - {type: ramp, at: 2, length: 3, angle: 40}\n", "terrain.features[0].angle"},
       {"  type: flat\n  features:\n    - {type: step, at: 1, height: 0.1}\n", "terrain.features[0].at"},  // on the pad
       {"  type: flat\n  features:\n    - {type: step, at: 3, height: 0.1}\n    - {type: step, at: 2, height: 0.1}\n",

@@ -37,6 +37,12 @@ struct ProfilePiece {
 /// The level along x from `x_begin` to `x_end`, features in order of `at`.
 std::vector<ProfilePiece> groundProfile(const std::vector<TerrainFeature>& features, double x_begin, double x_end);
 
+/// The level of the profile at x (beyond it: its end levels).
+double profileLevel(const std::vector<ProfilePiece>& profile, double x);
+
+/// The top of the highest box over (x, y), or −∞ where there is none.
+double boxTop(const std::vector<TerrainFeature>& features, const std::vector<ProfilePiece>& profile, double x, double y);
+
 /// Ground height at (x, y) over the profile and boxes (`width`: the band the
 /// profile covers, centred on y = 0; outside it the level is 0).
 double featureHeight(const std::vector<TerrainFeature>& features, const std::vector<ProfilePiece>& profile, double width,
