@@ -98,7 +98,8 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
       << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
   }
-  x << "<material name='feature' rgba='.62 .6 .55 1'/>";
+  // Checkered like the ground, a shade warmer, so that slopes and risers read in a video.
+  x << "<material name='feature' texture='grid' texrepeat='2 2' texuniform='true' rgba='1 .92 .8 1'/>";
   x << "</asset><worldbody>"
     << "<light name='sun' pos='0 0 6' dir='0 0.3 -1' directional='true' castshadow='false'/>";
   // Ground: a plane everywhere (under the heightfield too, as a floor).
