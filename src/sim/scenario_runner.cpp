@@ -24,6 +24,18 @@ namespace fs = std::filesystem;
 
 int stanceCode(control::StanceStatus s) { return static_cast<int>(s); }
 
+// "t = 1.002 s: command (vx 1.000 m/s, …) limited by workspace to (vx 0.597, …), scale 0.597"
+std::string limitNotice(const locomotion::CommandLimit& limit, double t) {
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << "t = " << t << " s: command (vx " << limit.requested.vx << " m/s, vy " << limit.requested.vy
+      << " m/s, wz " << limit.requested.wz << " rad/s) ";
+  if (!limit.clamped()) return msg.str() + "no longer limited";
+  msg << "limited by " << locomotion::toString(limit.limiter) << " to (vx " << limit.limited.vx << ", vy "
+      << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale;
+  return msg.str();
+}
+
 // What this run's plant was: the profile, and what the seed drew.
 nlohmann::json plantJson(const PlantProfile& profile, const Simulator& sim) {
   const PlantDraw& d = sim.plantDraw();
@@ -128,17 +140,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     // `leggo gait` does); a scale that drifts by under 1 % is no news.
     if (limit.limiter != last_limiter || std::abs(limit.scale - last_scale) > 0.01) {
       if (options.notice && (limit.clamped() || last_limiter != locomotion::Limiter::None)) {
-        std::ostringstream msg;
-        msg.precision(3);
-        msg << std::fixed << "t = " << row.t << " s: command (vx " << limit.requested.vx << " m/s, vy "
-            << limit.requested.vy << " m/s, wz " << limit.requested.wz << " rad/s) ";
-        if (limit.clamped()) {
-          msg << "limited by " << locomotion::toString(limit.limiter) << " to (vx " << limit.limited.vx << ", vy "
-              << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale;
-        } else {
-          msg << "no longer limited";
-        }
-        options.notice(msg.str());
+        options.notice(limitNotice(limit, row.t));
       }
       last_limiter = limit.limiter;
       last_scale = limit.scale;
