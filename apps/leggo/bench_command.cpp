@@ -23,6 +23,7 @@
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/control/controller.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
+#include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/realtime.hpp"
 #include "leggo/sim/plant_loader.hpp"
 #include "leggo/sim/scenario_runner.hpp"
@@ -38,11 +39,6 @@ struct BenchOptions {
   int ticks = 40000;
   ConfigFiles files;
 };
-
-double percentile(std::vector<double> sorted, double p) {
-  const auto i = static_cast<std::size_t>(p * static_cast<double>(sorted.size() - 1) + 0.5);
-  return sorted[std::min(i, sorted.size() - 1)];
-}
 
 int runTick(const BenchOptions& o) {
   Configuration loaded;
@@ -95,9 +91,9 @@ int runTick(const BenchOptions& o) {
   }
   std::sort(micros.begin(), micros.end());
   const double per_tick = static_cast<double>(allocations) / o.ticks;
-  nlohmann::json out = {{"median_us", percentile(micros, 0.5)},
-                        {"p99_us", percentile(micros, 0.99)},
-                        {"p999_us", percentile(micros, 0.999)},
+  nlohmann::json out = {{"median_us", diagnostics::percentile(micros, 0.5)},
+                        {"p99_us", diagnostics::percentile(micros, 0.99)},
+                        {"p999_us", diagnostics::percentile(micros, 0.999)},
                         {"max_us", micros.back()},
                         {"allocations_per_tick", per_tick},
                         {"ticks", o.ticks},
@@ -129,12 +125,6 @@ struct SimBenchOptions {
   bool json = false;
   std::string plant;  // a plant profile for every scenario (empty: each scenario's own)
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // `leggo bench sim`: each scenario run `repeats` times headless into a
 // scratch folder; the medians of the real-time factor and of the share of the
@@ -174,15 +164,15 @@ int runSim(const SimBenchOptions& o) {
     }
     const std::string plant = sim::loadPlantProfile(scenario.plant).name;
     out[scenario.name] = {{"plant", plant},
-                          {"real_time_factor_median", median(rtf)},
-                          {"outside_step_share_median", median(outside)},
+                          {"real_time_factor_median", diagnostics::percentile(rtf, 0.5)},
+                          {"outside_step_share_median", diagnostics::percentile(outside, 0.5)},
                           {"real_time_factor", rtf},
                           {"outside_step_share", outside},
                           {"fell", fell}};
     if (!o.json) {
       std::printf("%-22s %-10s real-time factor %5.1f (median of %d: %s), outside mj_step %4.1f %% (%s)\n",
-                  scenario.name.c_str(), plant.c_str(), median(rtf), o.repeats, nlohmann::json(rtf).dump().c_str(),
-                  100.0 * median(outside), nlohmann::json(outside).dump().c_str());
+                  scenario.name.c_str(), plant.c_str(), diagnostics::percentile(rtf, 0.5), o.repeats, nlohmann::json(rtf).dump().c_str(),
+                  100.0 * diagnostics::percentile(outside, 0.5), nlohmann::json(outside).dump().c_str());
     }
   }
   std::error_code ec;

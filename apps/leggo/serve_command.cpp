@@ -19,6 +19,7 @@
 #include "exit_codes.hpp"
 #include "live_robot.hpp"
 #include "leggo/config/config_error.hpp"
+#include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/dds_bridge.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
@@ -40,12 +41,6 @@ struct ServeOptions {
   int domain = 0;
   bool localhost = true;
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
 
 int serve(const ServeOptions& o) {
   sim::Scenario scenario;
@@ -159,7 +154,7 @@ int serve(const ServeOptions& o) {
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
               u(c.timeouts));
   std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
-              percentile(command_age_us, 0.5), percentile(command_age_us, 1.0));
+              diagnostics::percentile(command_age_us, 0.5), diagnostics::percentile(command_age_us, 1.0));
   if (machine.state() == runtime::RobotState::EStop) {
     std::fprintf(stderr, "leggo serve: safe stop: %s\n", machine.stopReason());
     return kExitFell;

@@ -9,7 +9,7 @@ TipController::TipController(const model::RobotModel& robot, const TipController
     : robot_(robot), params_(params) {
   // The paper's controller has no body-attitude feedback: gravity is taken
   // along the body's −z, as for a level body.
-  const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
+  const Eigen::Vector3d gravity(0.0, 0.0, -model::kGravity);
   for (std::size_t i = 0; i < dynamics_.size(); ++i)
     dynamics_[i] = std::make_unique<LegDynamics>(robot.legs[i], gravity);
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cerrno>
 
+#include "leggo/diagnostics/percentile.hpp"
+
 namespace leggo::runtime {
 namespace {
 
@@ -54,12 +56,9 @@ LoopStatistics PeriodicLoop::statistics() const {
   s.overruns = overruns_;
   s.skipped_periods = skipped_;
   if (lateness_us_.empty()) return s;
-  std::vector<double> sorted = lateness_us_;
-  std::sort(sorted.begin(), sorted.end());
-  auto at = [&](double p) { return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(p * static_cast<double>(sorted.size())))]; };
-  s.jitter_p50_us = at(0.5);
-  s.jitter_p99_us = at(0.99);
-  s.jitter_max_us = sorted.back();
+  s.jitter_p50_us = diagnostics::percentile(lateness_us_, 0.5);
+  s.jitter_p99_us = diagnostics::percentile(lateness_us_, 0.99);
+  s.jitter_max_us = diagnostics::percentile(lateness_us_, 1.0);
   return s;
 }
 

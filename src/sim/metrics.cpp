@@ -1,5 +1,7 @@
 #include "leggo/sim/metrics.hpp"
 
+#include "leggo/model/robot_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -179,7 +181,7 @@ Metrics MetricsAccumulator::finish() const {
     }
     m.body_roll_rms_deg = kRad2Deg * std::sqrt(sum_roll2_ / n);
     m.body_pitch_rms_deg = kRad2Deg * std::sqrt(sum_pitch2_ / n);
-    m.cost_of_transport = path_ > 0.0 ? work_ / (mass_ * 9.81 * path_) : 0.0;
+    m.cost_of_transport = path_ > 0.0 ? work_ / (mass_ * model::kGravity * path_) : 0.0;
     // Cross-track: each body sample against the reference polyline near the
     // last match (the body lags or leads the reference; it never jumps).
     double sum2 = 0.0;

@@ -87,7 +87,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   x << std::setprecision(17);
   x << "<mujoco model='" << robot.name << "'>"
     << "<compiler angle='radian' autolimits='true'/>"
-    << "<option timestep='" << opt.timestep << "' gravity='0 0 -9.81' integrator='Euler'/>"
+    << "<option timestep='" << opt.timestep << "' gravity='0 0 " << -model::kGravity << "' integrator='Euler'/>"
     << "<size njmax='4000' nconmax='800'/>"
     << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
     << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction

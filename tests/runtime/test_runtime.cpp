@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "config_fixtures.hpp"
+#include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/command_arbiter.hpp"
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
@@ -41,6 +42,19 @@ TEST(CommandGuard, RejectsNonFiniteClampsExcessAndStopsWhenCommandsStop) {
   EXPECT_TRUE(g.timedOut());
   g.submit({0.2, 0.0, 0.0}, 1.0);
   EXPECT_DOUBLE_EQ(g.current(1.0).vx, 0.2);
+}
+
+// The one percentile rule (nearest rank, index round(p·(n − 1))) on values
+// whose ranks are known, in any order.
+TEST(Percentile, NearestRankOnTheSortedValues) {
+  std::vector<double> v;
+  for (int k = 101; k >= 1; --k) v.push_back(k);  // 1..101, reversed
+  EXPECT_EQ(diagnostics::percentile(v, 0.0), 1.0);
+  EXPECT_EQ(diagnostics::percentile(v, 0.5), 51.0);
+  EXPECT_EQ(diagnostics::percentile(v, 0.99), 100.0);
+  EXPECT_EQ(diagnostics::percentile(v, 1.0), 101.0);
+  EXPECT_EQ(diagnostics::percentile({4, 1, 3, 2}, 0.5), 3.0);  // the upper of two middles: round(1.5) = 2
+  EXPECT_EQ(diagnostics::percentile({}, 0.5), 0.0);
 }
 
 TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {

@@ -44,7 +44,7 @@ struct StanceForceInput {
   std::array<double, model::kNumLegs> weight{};       ///< [0, 1]: share of load a leg may take
   Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< body frame, m
   double mass = 0.0;                                  ///< kg
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81};           ///< m/s², body frame
+  Eigen::Vector3d gravity{0.0, 0.0, -model::kGravity};  ///< m/s², body frame
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< commanded CoM acceleration, m/s²
 };
 

@@ -12,6 +12,9 @@
 namespace leggo::model {
 
 inline constexpr int kNumLegs = 6;
+/// Standard gravity, m/s² — the one value the controller, its solver, the
+/// simulator's MuJoCo model and the metrics all use.
+inline constexpr double kGravity = 9.81;
 inline constexpr int kJointsPerLeg = 3;
 
 // Legs are named by place (DESIGN.md): front/middle/rear, left/right.

@@ -24,11 +24,10 @@
 //   cost_of_transport          mechanical: ∫ Σ|τ·q̇| dt / (m g path length)
 //   sea_force_peak_n / sea_deflection_peak_m  per joint type, along the actuator
 
-#include <map>
-#include <string>
-
 #include <array>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "leggo/sim/run_log.hpp"
