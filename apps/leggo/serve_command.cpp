@@ -83,6 +83,9 @@ int serve(const ServeOptions& o) {
   joints.effort.resize(18);
   std::signal(SIGINT, onServeSignal);
   std::signal(SIGTERM, onServeSignal);
+  // A reader that has gone (`leggo serve | head`, a closed terminal) must not
+  // kill the robot's loop: writes to it fail quietly instead.
+  std::signal(SIGPIPE, SIG_IGN);
 
   double last_imu = -1.0;
   // The command watchdog runs on the monotonic clock, not simulated time: a

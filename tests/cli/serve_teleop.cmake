@@ -1,10 +1,11 @@
 # Two processes on loopback only: `leggo serve` runs simulated Bruce behind
 # the DDS interface, `leggo teleop` publishes a forward twist on cmd_vel; the
-# odometry coming back shows the robot walked forward. (teleop outlives serve:
-# serve writes its summary into the pipe between them.)
+# odometry coming back shows the robot walked forward. (teleop should outlive
+# serve, which writes its summary into the pipe between them; with a slow
+# start under the sanitizers it may not, and serve then ignores the closed pipe.)
 execute_process(
   COMMAND ${LEGGO} serve --sim ${SRC}/scenarios/flat_tripod.yaml --duration 12 --domain 78
-  COMMAND ${LEGGO} teleop --vx 0.3 --duration 16 --domain 78
+  COMMAND ${LEGGO} teleop --vx 0.3 --duration 20 --domain 78
   RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
 if(NOT rcs STREQUAL "0;0")
   message(FATAL_ERROR "serve/teleop exited ${rcs}: ${out} ${err}")
