@@ -15,6 +15,8 @@ add_library(leggo_sim
   run_log.cpp
   metrics.cpp
   scenario_runner.cpp
+  run_recorder.cpp
+  fall_detector.cpp
   video_recorder.cpp)
 target_compile_definitions(leggo_sim PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(leggo_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -13,7 +13,9 @@
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
+#include "leggo/sim/fall_detector.hpp"
 #include "leggo/sim/run_log.hpp"
+#include "leggo/sim/run_recorder.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "leggo/sim/video_recorder.hpp"
 
@@ -21,20 +23,6 @@ namespace leggo::sim {
 namespace {
 
 namespace fs = std::filesystem;
-
-int stanceCode(control::StanceStatus s) { return static_cast<int>(s); }
-
-// "t = 1.002 s: command (vx 1.000 m/s, …) limited by workspace to (vx 0.597, …), scale 0.597"
-std::string limitNotice(const locomotion::CommandLimit& limit, double t) {
-  std::ostringstream msg;
-  msg.precision(3);
-  msg << std::fixed << "t = " << t << " s: command (vx " << limit.requested.vx << " m/s, vy " << limit.requested.vy
-      << " m/s, wz " << limit.requested.wz << " rad/s) ";
-  if (!limit.clamped()) return msg.str() + "no longer limited";
-  msg << "limited by " << locomotion::toString(limit.limiter) << " to (vx " << limit.limited.vx << ", vy "
-      << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale;
-  return msg.str();
-}
 
 // What this run's plant was: the profile, and what the seed drew.
 nlohmann::json plantJson(const PlantProfile& profile, const Simulator& sim) {
@@ -76,18 +64,16 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     }
   }
 
-  MetricsAccumulator metrics(scenario.step_frequency, robot.totalMass() + scenario.payload.mass);
-  std::array<double, 18> sea_force{}, sea_deflection{};
+  RunRecorder recorder(scenario.step_frequency, robot.totalMass() + scenario.payload.mass);
+  const FallDetector falls(scenario.fall_height, scenario.fall_tilt);
   locomotion::Limiter last_limiter = locomotion::Limiter::None;
   double last_scale = 1.0;
-  RunRow row;
   plant::JointCommand command;
   const double period = controller.period();
   const long max_ticks = std::lround(scenario.duration / period);
   const auto loop_start = std::chrono::steady_clock::now();
   auto last_progress = loop_start;
   const Eigen::Vector2d start_xy = sim.truth().position.head<2>();
-  std::array<double, 18> thermal{};
 
   for (long k = 0; k < max_ticks; ++k) {
     if (options.stop != nullptr && options.stop->load()) {
@@ -102,42 +88,13 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     sim.setBodyForce(scenario.pushAt(t));
     sim.step(command);
     const GroundTruth truth = sim.truth();
+    const RunRow& row = recorder.record(twist, sensed, command, controller, sim, truth);
+    log.write(row);
+    if (video) video->capture(sim.model(), sim.data());
 
-    row.t = sim.time();
-    row.command = twist;
-    row.twist = controller.locomotionOutput().applied;
-    for (int i = 0; i < model::kNumLegs; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      const auto& leg = controller.locomotionOutput().legs[u];
-      row.signal[u] = static_cast<int>(leg.signal);
-      row.tip_cmd[u] = leg.tip.position;
-      row.tip[u] = truth.tip[u];
-      row.contact[u] = truth.contact[u];
-      row.normal_force[u] = truth.normal_force[u];
-    }
-    row.tau_cmd = command.tau;
-    row.tau = sim.appliedTorque();
-    for (int j = 0; j < plant::kNumJoints; ++j) {
-      row.q[j] = sim.data()->qpos[7 + j];
-      row.qd[j] = sim.data()->qvel[6 + j];
-      const SeaActuator& sea = sim.actuators()[static_cast<std::size_t>(j)];
-      thermal[static_cast<std::size_t>(j)] = sea.thermalLoad();
-      sea_force[static_cast<std::size_t>(j)] = sea.springForce();
-      sea_deflection[static_cast<std::size_t>(j)] = sea.deflection();
-    }
-    row.body_position = truth.position;
-    row.body_orientation = truth.orientation;
-    row.body_velocity = truth.linear_velocity;
-    row.body_rate = truth.angular_velocity;
-    row.imu_orientation = sensed.imu.orientation;
-    row.imu_gyro = sensed.imu.angular_velocity;
-    row.imu_accel = sensed.imu.linear_acceleration;
-    row.stance_status = stanceCode(controller.tipController().stanceForces().status);
-    const locomotion::CommandLimit& limit = controller.locomotionOutput().limit;
-    row.limiter = static_cast<int>(limit.limiter);
-    row.limit_scale = limit.scale;
     // Say when the command starts or stops being limited, and by what (as
     // `leggo gait` does); a scale that drifts by under 1 % is no news.
+    const locomotion::CommandLimit& limit = controller.locomotionOutput().limit;
     if (limit.limiter != last_limiter || std::abs(limit.scale - last_scale) > 0.01) {
       if (options.notice && (limit.clamped() || last_limiter != locomotion::Limiter::None)) {
         options.notice(limitNotice(limit, row.t));
@@ -145,31 +102,14 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
       last_limiter = limit.limiter;
       last_scale = limit.scale;
     }
-    log.write(row);
-    if (video) video->capture(sim.model(), sim.data());
-    metrics.add(row);
-    metrics.addThermal(thermal);
-    metrics.addActuators(sea_force, sea_deflection);
 
-    // Fallen: body too low above the ground under it, or tipped too far.
-    const double clearance = truth.position.z() - sim.groundHeight(truth.position.x(), truth.position.y());
-    const Eigen::Vector3d up = truth.orientation * Eigen::Vector3d::UnitZ();
-    const double tilt = std::acos(std::clamp(up.z(), -1.0, 1.0));
-    if (clearance < scenario.fall_height || tilt > scenario.fall_tilt) {
-      std::ostringstream msg;
-      msg.precision(3);
-      msg << "the robot fell at t = " << row.t << " s, " << (truth.position.head<2>() - start_xy).norm()
-          << " m from the start: ";
-      if (clearance < scenario.fall_height) {
-        msg << "body " << clearance << " m above the ground (limit " << scenario.fall_height << " m)";
-      } else {
-        msg << "body tilted " << tilt << " rad (limit " << scenario.fall_tilt << " rad)";
-      }
+    const double travelled = (truth.position.head<2>() - start_xy).norm();
+    if (auto fall = falls.check(row.t, truth, sim.groundHeight(truth.position.x(), truth.position.y()), travelled)) {
       result.fell = true;
-      result.fall_message = msg.str();
+      result.fall_message = *fall;
       break;
     }
-    if (scenario.distance > 0.0 && (truth.position.head<2>() - start_xy).norm() >= scenario.distance) break;
+    if (scenario.distance > 0.0 && travelled >= scenario.distance) break;
 
     if (options.progress) {
       const auto now = std::chrono::steady_clock::now();
@@ -195,7 +135,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     }
     video.reset();
   }
-  Metrics m = metrics.finish();
+  Metrics m = recorder.finish();
   m.fell = result.fell;
   m.sim_time_s = sim.time();
   m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -9,6 +9,7 @@
 
 #include "bruce.hpp"
 #include "leggo/config/config_error.hpp"
+#include "leggo/sim/fall_detector.hpp"
 #include "leggo/sim/scenario_runner.hpp"
 
 namespace leggo::sim {
@@ -106,6 +107,23 @@ TEST(ScenarioRun, AnInterruptedRunLeavesAValidFolderMarkedIncomplete) {
   EXPECT_FALSE(metrics["complete"].get<bool>());
   EXPECT_EQ(readAll(dir / "run" / "log.csv").substr(0, 2), "t,");
   fs::remove_all(dir);
+}
+
+TEST(FallDetector, TiltAndClearanceAgainstTheirLimits) {
+  const FallDetector falls(0.2, 0.7);
+  GroundTruth g;
+  g.position = Eigen::Vector3d(3.0, 0.0, 0.45);
+  EXPECT_FALSE(falls.check(1.0, g, 0.1, 3.0));  // 0.35 m up, level
+  g.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.69, Eigen::Vector3d::UnitX()));
+  EXPECT_FALSE(falls.check(1.0, g, 0.1, 3.0));  // just inside the tilt limit
+  g.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.71, Eigen::Vector3d(1, 1, 0).normalized()));
+  const auto tilted = falls.check(2.5, g, 0.1, 3.0);
+  ASSERT_TRUE(tilted);
+  EXPECT_NE(tilted->find("t = 2.5 s, 3 m from the start: body tilted 0.71 rad"), std::string::npos) << *tilted;
+  g.orientation = Eigen::Quaterniond::Identity();
+  const auto low = falls.check(4.0, g, 0.26, 3.0);  // 0.19 m above the ground under it
+  ASSERT_TRUE(low);
+  EXPECT_NE(low->find("body 0.19 m above the ground (limit 0.2 m)"), std::string::npos) << *low;
 }
 
 struct BadScenario {

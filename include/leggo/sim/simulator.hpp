@@ -98,6 +98,7 @@ class Simulator {
   double stepWallSeconds() const { return step_wall_; }  ///< spent inside mj_step so far
   const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
+  const mjData* data() const { return data_; }
   const Heightfield& heightfield() const { return field_; }
   /// Ground height under a world (x, y), m.
   double groundHeight(double x, double y) const;

@@ -1,0 +1,37 @@
+#pragma once
+// What a run keeps of each control tick: the log row (controller outputs,
+// ground truth, sensors), the metrics it feeds, and the actuator states the
+// metrics need beside it. One call per tick; the caller owns the files.
+
+#include <array>
+#include <string>
+
+#include "leggo/control/controller.hpp"
+#include "leggo/sim/metrics.hpp"
+#include "leggo/sim/run_log.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::sim {
+
+class RunRecorder {
+ public:
+  RunRecorder(double step_frequency, double mass) : metrics_(step_frequency, mass) {}
+
+  /// Fill the row for the tick just simulated and add it to the metrics.
+  const RunRow& record(const trajectory::Twist& command, const plant::PlantState& sensed,
+                       const plant::JointCommand& joint_command, const control::Controller& controller,
+                       const Simulator& sim, const GroundTruth& truth);
+
+  const RunRow& row() const { return row_; }
+  Metrics finish() const { return metrics_.finish(); }
+
+ private:
+  RunRow row_;
+  MetricsAccumulator metrics_;
+  std::array<double, plant::kNumJoints> thermal_{}, sea_force_{}, sea_deflection_{};
+};
+
+/// "t = 1.002 s: command (vx 1.000 m/s, …) limited by workspace to (vx 0.597, …), scale 0.597"
+std::string limitNotice(const locomotion::CommandLimit& limit, double t);
+
+}  // namespace leggo::sim
