@@ -74,7 +74,10 @@ TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {
   EXPECT_GE(after.overruns - before.overruns, 19u);
   // Each 5 ms of work on a 2 ms period passes over at least two deadlines.
   EXPECT_GE(after.skipped_periods - before.skipped_periods, 2 * (after.overruns - before.overruns));
-  EXPECT_GE(loop.statistics().jitter_max_us, 0.0);
+  // The jitter figures are ordered percentiles of the same wake-ups.
+  EXPECT_GE(after.jitter_p99_us, after.jitter_p50_us);
+  EXPECT_GE(after.jitter_max_us, after.jitter_p99_us);
+  EXPECT_GT(after.jitter_max_us, 0.0);  // a real clock never wakes exactly on time
 }
 
 TEST(CommandArbiter, FirstWriterOwnsUntilSilentThenHandsOver) {

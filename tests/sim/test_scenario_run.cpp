@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "bruce.hpp"
@@ -106,6 +108,43 @@ TEST(ScenarioRun, AnInterruptedRunLeavesAValidFolderMarkedIncomplete) {
   const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
   EXPECT_FALSE(metrics["complete"].get<bool>());
   EXPECT_EQ(readAll(dir / "run" / "log.csv").substr(0, 2), "t,");
+  fs::remove_all(dir);
+}
+
+// Interrupted in the middle (the first progress report, a quarter second of
+// wall time in): the folder holds the ticks simulated so far, each row
+// whole, and says it is incomplete.
+TEST(ScenarioRun, AnInterruptMidRunKeepsTheTicksSoFar) {
+  const fs::path dir = scratch("interrupt_mid");
+  std::atomic<bool> stop{false};
+  RunOptions o;
+  o.out_dir = (dir / "run").string();
+  o.stop = &stop;
+  double stopped_at = 0.0;
+  o.progress = [&](double t, double, double) {
+    if (!stop.load()) stopped_at = t;
+    stop.store(true);
+  };
+  const RunResult r = runScenario(shortWalk(60.0), o);
+  ASSERT_TRUE(r.interrupted);
+  ASSERT_GT(stopped_at, 0.0);
+  const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
+  EXPECT_FALSE(metrics["complete"].get<bool>());
+  const double sim_time = metrics["sim_time_s"].get<double>();
+  EXPECT_GE(sim_time, stopped_at);
+  EXPECT_LT(sim_time, stopped_at + 0.01);  // stopped at the next tick, not at the end
+  std::istringstream log(readAll(dir / "run" / "log.csv"));
+  std::string header, line, last;
+  std::getline(log, header);
+  long rows = 0;
+  while (std::getline(log, line)) {
+    last = line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, std::lround(sim_time * 800.0));
+  // The last row whole: as many columns as the header, ending in a number.
+  EXPECT_EQ(std::count(last.begin(), last.end(), ','), std::count(header.begin(), header.end(), ','));
+  EXPECT_TRUE(!last.empty() && std::isdigit(static_cast<unsigned char>(last.back())));
   fs::remove_all(dir);
 }
 
