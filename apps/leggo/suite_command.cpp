@@ -28,6 +28,7 @@
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
 #include "leggo/io/output_file.hpp"
+#include "leggo/io/run_folder.hpp"
 #include "leggo/sim/scenario.hpp"
 #include "report.hpp"
 
@@ -48,6 +49,19 @@ struct SuiteRun {
 // into the suite's folder (seeds and sweep speeds applied).
 constexpr int kMaxSweepPoints = 100;
 
+// What a suite item may change of the scenario it names, so that a suite
+// references the shipped scenarios instead of copying them: a name (its own
+// run folder), a description, the step frequency and the distance.
+void applyOverrides(config::Section& item, sim::Scenario& s) {
+  if (item.has("name")) {
+    s.name = item.text("name", "run name (a plain folder name)");
+    if (!io::isPlainName(s.name)) item.fail("name", "'" + s.name + "' is not a plain folder name");
+  }
+  if (item.has("description")) s.description = item.text("description", "what the run is");
+  s.step_frequency = item.numberOr("step_frequency", s.step_frequency, config::positive(10.0), "Hz", "step frequency");
+  s.distance = item.numberOr("distance", s.distance, config::nonNegative(1e4), "m", "stop when walked this far");
+}
+
 std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out) {
   config::Section root = config::Section::parseFile(manifest);
   root.text("name", "suite name");
@@ -62,7 +76,8 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   };
   for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
     const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
-    const sim::Scenario base = sim::loadScenario(file);
+    sim::Scenario base = sim::loadScenario(file);
+    applyOverrides(item, base);
     const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
     if (item.has("seeds")) {
       const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds 1..N");

@@ -44,6 +44,13 @@ sed 's/^terrain: {type: flat}/terrain: {type: flat, features: [{type: ramp, at: 
 expect 2 "steep.yaml:[0-9]+: key 'terrain.features\[0\].angle'" "a 60 deg ramp" "$leggo" run steep.yaml --out r
 [ ! -e r ] || fail "a rejected run left a folder"
 
+# A suite item's overrides are checked like scenario keys.
+mkdir -p scenarios/escape
+printf 'name: escape\nruns:\n  - {scenario: ../../s.yaml, name: ../victim}\n' > scenarios/escape/suite.yaml
+expect 2 "suite.yaml:3: key 'runs\[0\].name'" "a suite run named ../victim" "$leggo" suite escape --out suite_escape
+printf 'name: fast\nruns:\n  - {scenario: ../../s.yaml, step_frequency: 50}\n' > scenarios/escape/suite.yaml
+expect 2 "key 'runs\[0\].step_frequency'" "a suite step frequency of 50 Hz" "$leggo" suite escape --out suite_escape
+
 # The report: a short run reports; unwritable folders fail with a message.
 expect 0 "run folder" "a 1.5 s run" "$leggo" run s.yaml --out short
 expect 0 "report.html" "report of a 1.5 s run" "$leggo" report short --out rep
