@@ -5,10 +5,14 @@
 #include <random>
 
 #include "bruce.hpp"
+#include "config_fixtures.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 
 namespace leggo::control {
 namespace {
+
+// The solver as shipped (config/controller.yaml's tip_controller.solver).
+const StanceForceParams& shipped() { return test::controllerConfig().tip.solver; }
 
 struct Totals {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
@@ -52,7 +56,7 @@ TEST(StanceForceSolver, ThreeToSixFeetCarryTheWeightWithZeroMomentAboutTheCom) {
       StanceForceInput in = bruceStance(rng);
       for (int i : legs) in.weight[static_cast<std::size_t>(i)] = 1.0;
       if (n % 2 == 1) in.acceleration = Eigen::Vector3d(0.8, -0.3, 0.0);  // a commanded acceleration
-      const StanceForces out = solveStanceForces(in, {});
+      const StanceForces out = solveStanceForces(in, shipped());
       const Totals t = sumUp(in, out);
       const Eigen::Vector3d needed = in.mass * (in.acceleration - in.gravity);
       EXPECT_LT((t.force - needed).norm(), 1e-3) << legs.size() << " feet";
@@ -80,7 +84,7 @@ TEST(StanceForceSolver, EqualSplitIsNotWhatItComputes) {
   std::mt19937_64 rng(1);
   StanceForceInput in = bruceStance(rng);
   for (int i : {0, 4, 2}) in.weight[static_cast<std::size_t>(i)] = 1.0;
-  const StanceForces out = solveStanceForces(in, {});
+  const StanceForces out = solveStanceForces(in, shipped());
   const double third = in.mass * 9.81 / 3.0;
   EXPECT_GT(std::abs(out.force[4].z() - third), 10.0);  // the lone middle foot carries more
 }
@@ -90,12 +94,12 @@ TEST(StanceForceSolver, TooFewFeetGiveBestEffortAndSaySo) {
   for (const std::vector<int>& legs : {std::vector<int>{1}, std::vector<int>{0, 5}}) {
     StanceForceInput in = bruceStance(rng);
     for (int i : legs) in.weight[static_cast<std::size_t>(i)] = 1.0;
-    const StanceForces out = solveStanceForces(in, {});
+    const StanceForces out = solveStanceForces(in, shipped());
     EXPECT_EQ(out.status, StanceStatus::BestEffort);
     for (const auto& f : out.force) EXPECT_TRUE(f.allFinite());
   }
   StanceForceInput none = bruceStance(rng);
-  EXPECT_EQ(solveStanceForces(none, {}).status, StanceStatus::NoStance);
+  EXPECT_EQ(solveStanceForces(none, shipped()).status, StanceStatus::NoStance);
 }
 
 TEST(StanceForceSolver, CentreOfMassOutsideTheFeetNeedsPulling) {
@@ -103,7 +107,7 @@ TEST(StanceForceSolver, CentreOfMassOutsideTheFeetNeedsPulling) {
   StanceForceInput in = bruceStance(rng);
   for (int i : {0, 1, 2}) in.weight[static_cast<std::size_t>(i)] = 1.0;  // all on the left
   in.com = Eigen::Vector3d(0.0, -0.3, 0.0);                               // CoM far right of them
-  EXPECT_EQ(solveStanceForces(in, {}).status, StanceStatus::Unbalanceable);
+  EXPECT_EQ(solveStanceForces(in, shipped()).status, StanceStatus::Unbalanceable);
 }
 
 }  // namespace

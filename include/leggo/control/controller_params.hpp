@@ -1,5 +1,7 @@
 #pragma once
-// Parameters of the whole controller (config/controller.yaml).
+// Parameters of the whole controller (config/controller.yaml). No field
+// restates the file's values: they come from the loader (config/
+// controller_loader.hpp) or from a test that states its own.
 
 #include <Eigen/Core>
 
@@ -9,21 +11,21 @@
 namespace leggo::control {
 
 struct ImpedanceParams {
-  Eigen::Vector3d kp{5000.0, 5000.0, 5000.0};  ///< N/m per body axis
-  Eigen::Vector3d kv{300.0, 300.0, 300.0};     ///< N·s/m per body axis
+  Eigen::Vector3d kp = Eigen::Vector3d::Zero();  ///< N/m per body axis
+  Eigen::Vector3d kv = Eigen::Vector3d::Zero();  ///< N·s/m per body axis
 };
 
 struct TipControllerParams {
   ImpedanceParams impedance;
-  bool inverse_dynamics = true;  ///< add τ_ID of the leg's links
-  bool stance_forces = true;     ///< add −Jᵀ f of the stance force solver
-  double load_transition = 0.0;  ///< share of stance over which a foot's load ramps in and out
-  double payload = 0.0;          ///< kg carried by the body, added to the solver's mass
+  bool inverse_dynamics = false;  ///< add τ_ID of the leg's links
+  bool stance_forces = false;     ///< add −Jᵀ f of the stance force solver
+  double load_transition = 0.0;   ///< share of stance over which a foot's load ramps in and out
+  double payload = 0.0;           ///< kg carried by the body, added to the solver's mass
   StanceForceParams solver;
 };
 
 struct ControllerParams {
-  double control_rate = 800.0;  ///< Hz
+  double control_rate = 0.0;  ///< Hz
   locomotion::LocomotionParams locomotion;
   TipControllerParams tip;
 };

@@ -34,9 +34,10 @@ enum class StanceStatus : unsigned char {
 const char* toString(StanceStatus s);
 
 struct StanceForceParams {
-  double damping = 1e-4;           ///< λ
-  double tolerance = 1e-3;         ///< N and N·m: largest residual still "balanced"
-  double friction = 0.8;           ///< Coulomb coefficient: tangential/normal force a foot may take
+  // From config/controller.yaml's tip_controller.solver (no defaults here).
+  double damping = 0.0;            ///< λ
+  double tolerance = 0.0;          ///< N and N·m: largest residual still "balanced"
+  double friction = 0.0;           ///< Coulomb coefficient: tangential/normal force a foot may take
 };
 
 struct StanceForceInput {
