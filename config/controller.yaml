@@ -36,3 +36,13 @@ tip_controller:
     damping: 1.0e-4          # assumed: small enough that 3+ feet meet the wrench to 1e-3
     tolerance: 1.0e-3        # N and N·m
     friction: 0.8            # assumed: rubber feet on concrete or rock
+
+runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
+  transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static
+  sit_height: 0.25           # m; assumed: the femur limit allows no lower at the footholds
+  estop_damping: 5.0         # N·m·s/rad; assumed: lowers a 50 kg body gently, no chatter at 800 Hz
+  max_tilt: 0.7              # rad; assumed: as the simulator's fall tilt, past recovery for a hexapod
+  joint_margin: 0.15         # rad beyond a joint's range; assumed: encoder error plus overshoot
+  max_linear_speed: 1.5      # m/s; assumed: just above the 1.45 m/s kinematic top speed
+  max_yaw_rate: 1.5          # rad/s; assumed: comparable tip speeds to the linear limit
+  command_timeout: 0.5       # s; assumed: four missed 10 Hz teleop messages

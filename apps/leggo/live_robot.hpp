@@ -5,6 +5,7 @@
 
 #include "leggo/control/controller.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
+#include "leggo/runtime/runtime_settings.hpp"
 #include "leggo/sim/scenario.hpp"
 
 namespace leggo::app {
@@ -16,7 +17,7 @@ class LiveRobot {
       : setup_(sim::loadScenarioSetup(scenario)),
         controller_(setup_.robot, setup_.params, setup_.gaits, scenario.gait),
         sim_(setup_.robot, scenario.terrain, setup_.sim),
-        machine_(controller_, setup_.robot, runtime::StateMachineParams{}) {
+        machine_(controller_, setup_.robot, runtime::stateMachineParams(setup_.runtime)) {
     sim_.reset(machine_.sittingPosture());
     machine_.requestStand();
   }
@@ -36,6 +37,7 @@ class LiveRobot {
   sim::Simulator& sim() { return sim_; }
   const runtime::RobotStateMachine& machine() const { return machine_; }
   double period() const { return controller_.period(); }
+  const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }
 
  private:
   sim::ScenarioSetup setup_;  // before the members that refer to it

@@ -29,7 +29,7 @@ int unreachableLeg(const model::RobotModel& robot, double z_offset, double heigh
 }  // namespace
 
 void checkConsistency(const model::RobotModel& robot, const gait::GaitTable& gaits, const std::string& gaits_file,
-                      const ControllerConfig& controller, const std::string& controller_file) {
+                      const control::ControllerParams& controller, const std::string& controller_file) {
   const auto& lp = controller.locomotion;
   const double height = lp.stance_height > 0.0 ? lp.stance_height : robot.stance_height;
   if (const int leg = unreachableLeg(robot, 0.0, height); leg >= 0) {

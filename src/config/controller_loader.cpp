@@ -55,6 +55,20 @@ control::TipControllerParams readTip(Section s) {
   return p;
 }
 
+RuntimeSettings readRuntime(Section s) {
+  RuntimeSettings r;
+  r.transition_time = s.number("transition_time", {0.5, 60.0}, "s", "time to stand up or sit down");
+  r.sit_height = s.number("sit_height", {0.05, 2.0}, "m", "body above ground when sitting");
+  r.estop_damping = s.number("estop_damping", {0.0, 100.0}, "N·m·s/rad", "joint damping in EStop");
+  r.max_tilt = s.number("max_tilt", {0.05, 1.5}, "rad", "roll or pitch that stops the robot");
+  r.joint_margin = s.number("joint_margin", {0.0, 1.0}, "rad", "beyond a joint's range that stops the robot");
+  r.max_linear_speed = s.number("max_linear_speed", positive(10.0), "m/s", "cmd_vel linear speed clamp");
+  r.max_yaw_rate = s.number("max_yaw_rate", positive(10.0), "rad/s", "cmd_vel yaw rate clamp");
+  r.command_timeout = s.number("command_timeout", {0.01, 10.0}, "s", "silence on cmd_vel that stops the robot");
+  s.finish();
+  return r;
+}
+
 ControllerConfig build(Section root) {
   ControllerConfig c;
   // Below 200 Hz the impedance loop cannot track a step (10 Hz gave 0.42 m
@@ -62,6 +76,7 @@ ControllerConfig build(Section root) {
   c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
+  c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;
 }

@@ -284,7 +284,9 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   ScenarioSetup setup;
   setup.robot = config::loadRobot(scenario.robot);
   setup.gaits = config::loadGaits(scenario.gaits);
-  setup.params = config::loadController(scenario.controller);
+  const config::ControllerConfig controller = config::loadController(scenario.controller);
+  setup.params = controller;
+  setup.runtime = controller.runtime;
   setup.sim.plant = loadPlantProfile(scenario.plant);
   if (setup.gaits.find(scenario.gait) == nullptr) {
     std::string names;

@@ -55,6 +55,8 @@ TEST(ControllerLoader, BadValuesNameTheirLineAndKey) {
       {"swing_height: 0.1 ", "swing_heigth: 0.1 ", "locomotion.swing_height", "locomotion:"},
       {"friction: 0.8 ", "friction: 0 ", "tip_controller.solver.friction"},
       {"stride_margin: 0.8 ", "stride_margin: 1.5 ", "locomotion.stride_margin"},
+      {"command_timeout: 0.5 ", "command_timeout: 0 ", "runtime.command_timeout"},
+      {"max_tilt: 0.7 ", "max_tilt: 3 ", "runtime.max_tilt"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.with);

@@ -14,6 +14,7 @@
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
+#include "leggo/runtime/runtime_settings.hpp"
 #include "leggo/sim/simulator.hpp"
 
 namespace leggo::runtime {
@@ -95,10 +96,13 @@ TEST(CommandArbiter, FirstWriterOwnsUntilSilentThenHandsOver) {
   EXPECT_EQ(a.counters().writers_seen, 2u);
 }
 
+// The state machine as shipped (config/controller.yaml's runtime section).
+StateMachineParams shippedMachine() { return stateMachineParams(test::controllerConfig().runtime); }
+
 struct Rig {
   control::Controller controller{test::bruce(), test::controllerConfig(), test::gaitTable(), "tripod"};
   sim::Simulator sim{test::bruce(), sim::TerrainSpec{}, sim::SimOptions{}};
-  RobotStateMachine machine{controller, test::bruce(), StateMachineParams{}};
+  RobotStateMachine machine{controller, test::bruce(), shippedMachine()};
   plant::JointCommand cmd;
   void run(double seconds, const trajectory::Twist& twist = {}) {
     const int n = static_cast<int>(std::lround(seconds / controller.period()));
@@ -117,13 +121,13 @@ TEST(RobotStateMachine, StandsUpWalksAndSitsDownWithoutSlidingItsFeet) {
   Rig rig;
   rig.sim.reset(rig.machine.sittingPosture());
   const double sit = rig.sim.truth().position.z();
-  EXPECT_NEAR(sit, StateMachineParams{}.sit_height, 0.01);
+  EXPECT_NEAR(sit, shippedMachine().sit_height, 0.01);
   std::array<Eigen::Vector2d, 6> feet;
   for (int i = 0; i < 6; ++i) feet[static_cast<std::size_t>(i)] = rig.footWorld(i);
 
   rig.machine.requestStand();
   EXPECT_EQ(rig.machine.state(), RobotState::StandingUp);
-  rig.run(StateMachineParams{}.transition_time + 1.0);
+  rig.run(shippedMachine().transition_time + 1.0);
   EXPECT_EQ(rig.machine.state(), RobotState::Standing);
   EXPECT_NEAR(rig.sim.truth().position.z(), test::bruce().stance_height, 0.015);
   for (int i = 0; i < 6; ++i) EXPECT_LT((rig.footWorld(i) - feet[static_cast<std::size_t>(i)]).norm(), 0.005) << i;
@@ -136,9 +140,9 @@ TEST(RobotStateMachine, StandsUpWalksAndSitsDownWithoutSlidingItsFeet) {
   for (int i = 0; i < 6; ++i) feet[static_cast<std::size_t>(i)] = rig.footWorld(i);
   rig.machine.requestSit();
   EXPECT_EQ(rig.machine.state(), RobotState::SittingDown);
-  rig.run(StateMachineParams{}.transition_time + 0.005);
+  rig.run(shippedMachine().transition_time + 0.005);
   EXPECT_EQ(rig.machine.state(), RobotState::Idle);
-  EXPECT_NEAR(rig.sim.truth().position.z(), StateMachineParams{}.sit_height, 0.015);
+  EXPECT_NEAR(rig.sim.truth().position.z(), shippedMachine().sit_height, 0.015);
   for (int i = 0; i < 6; ++i) EXPECT_LT((rig.footWorld(i) - feet[static_cast<std::size_t>(i)]).norm(), 0.005) << i;
 }
 
@@ -152,7 +156,7 @@ TEST(RobotStateMachine, EStopDampsTheJointsAndATiltStopsTheRobot) {
   plant::JointCommand cmd;
   rig.machine.tick(s, {}, cmd);
   EXPECT_EQ(rig.machine.state(), RobotState::EStop);
-  for (int j = 0; j < 18; ++j) EXPECT_DOUBLE_EQ(cmd.tau[j], -StateMachineParams{}.estop_damping * 0.4);
+  for (int j = 0; j < 18; ++j) EXPECT_DOUBLE_EQ(cmd.tau[j], -shippedMachine().estop_damping * 0.4);
   rig.machine.reset();
   EXPECT_EQ(rig.machine.state(), RobotState::Idle);
   // Tipped over while standing up: a safe stop, with the reason.

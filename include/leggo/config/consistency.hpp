@@ -15,6 +15,6 @@ namespace leggo::config {
 /// Throws ConfigError. `gaits_file` and `controller_file` are the files the
 /// table and parameters came from (the robot knows its own).
 void checkConsistency(const model::RobotModel& robot, const gait::GaitTable& gaits, const std::string& gaits_file,
-                      const ControllerConfig& controller, const std::string& controller_file);
+                      const control::ControllerParams& controller, const std::string& controller_file);
 
 }  // namespace leggo::config

@@ -11,10 +11,11 @@
 
 namespace leggo::runtime {
 
+/// From the controller file's `runtime:` section (config::RuntimeSettings).
 struct CommandLimits {
-  double max_linear = 1.5;   ///< m/s, |(vx, vy)|
-  double max_angular = 1.5;  ///< rad/s, |wz|
-  double timeout = 0.5;      ///< s without a valid twist before the robot stops
+  double max_linear = 0.0;   ///< m/s, |(vx, vy)|
+  double max_angular = 0.0;  ///< rad/s, |wz|
+  double timeout = 0.0;      ///< s without a valid twist before the robot stops
 };
 
 struct CommandCounters {

@@ -18,12 +18,13 @@ namespace leggo::runtime {
 enum class RobotState : unsigned char { Idle, StandingUp, Standing, Walking, SittingDown, EStop };
 const char* toString(RobotState s);
 
+/// From the controller file's `runtime:` section (config::RuntimeSettings).
 struct StateMachineParams {
-  double transition_time = 3.0;  ///< s to stand up or sit down
-  double sit_height = 0.25;      ///< m, body above ground when sitting (assumed: the femur limit allows no lower at the footholds)
-  double estop_damping = 5.0;    ///< N·m·s/rad, joint damping in EStop
-  double max_tilt = 0.7;         ///< rad, roll or pitch that stops the robot
-  double joint_margin = 0.15;    ///< rad beyond a joint's range that stops the robot
+  double transition_time = 0.0;  ///< s to stand up or sit down
+  double sit_height = 0.0;       ///< m, body above ground when sitting
+  double estop_damping = 0.0;    ///< N·m·s/rad, joint damping in EStop
+  double max_tilt = 0.0;         ///< rad, roll or pitch that stops the robot
+  double joint_margin = 0.0;     ///< rad beyond a joint's range that stops the robot
 };
 
 class RobotStateMachine {

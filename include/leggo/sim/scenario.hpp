@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "leggo/config/controller_loader.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/gait/gait_table.hpp"
 #include "leggo/sim/simulator.hpp"
@@ -80,6 +81,7 @@ struct ScenarioSetup {
   model::RobotModel robot;
   gait::GaitTable gaits;
   control::ControllerParams params;
+  config::RuntimeSettings runtime;  ///< leggo serve's limits, from the controller file
   SimOptions sim;  ///< control rate, noise, seed and payload for the simulator
 };
 ScenarioSetup loadScenarioSetup(const Scenario& scenario);
