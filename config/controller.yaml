@@ -45,4 +45,5 @@ runtime:                     # leggo serve: the robot state machine and the cmd_
   joint_margin: 0.15         # rad beyond a joint's range; assumed: encoder error plus overshoot
   max_linear_speed: 1.5      # m/s; assumed: just above the 1.45 m/s kinematic top speed
   max_yaw_rate: 1.5          # rad/s; assumed: comparable tip speeds to the linear limit
-  command_timeout: 0.5       # s; assumed: four missed 10 Hz teleop messages
+  command_timeout: 0.5       # s; assumed: ten missed messages of 20 Hz teleop
+  takeover_after: 0.5        # s; assumed: as the timeout: an operator silent that long has let go

@@ -58,7 +58,8 @@ int serve(const ServeOptions& o) {
   std::unique_ptr<runtime::DdsBridge> bridge;
   try {
     bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Robot,
-                                                  runtime::DdsOptions{o.domain, o.localhost});
+                                                  runtime::DdsOptions{o.domain, o.localhost,
+                                                                      live->runtimeSettings().takeover_after});
   } catch (const std::exception& e) {
     std::cerr << "leggo serve: " << e.what() << "\n";
     return 1;

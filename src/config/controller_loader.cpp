@@ -65,6 +65,7 @@ RuntimeSettings readRuntime(Section s) {
   r.max_linear_speed = s.number("max_linear_speed", positive(10.0), "m/s", "cmd_vel linear speed clamp");
   r.max_yaw_rate = s.number("max_yaw_rate", positive(10.0), "rad/s", "cmd_vel yaw rate clamp");
   r.command_timeout = s.number("command_timeout", {0.01, 10.0}, "s", "silence on cmd_vel that stops the robot");
+  r.takeover_after = s.number("takeover_after", {0.01, 10.0}, "s", "silence before another cmd_vel writer may take over");
   s.finish();
   return r;
 }

@@ -21,6 +21,7 @@ struct RuntimeSettings {
   double max_linear_speed = 0.0; ///< m/s, |(vx, vy)| of cmd_vel, clamped beyond
   double max_yaw_rate = 0.0;     ///< rad/s, |wz| of cmd_vel, clamped beyond
   double command_timeout = 0.0;  ///< s without a valid twist before the robot stops
+  double takeover_after = 0.0;   ///< s of silence before another cmd_vel writer may take over
 };
 
 /// The controller file: the controller's parameters and the runtime's limits.

@@ -19,7 +19,9 @@ namespace leggo::runtime {
 struct DdsOptions {
   int domain = 0;
   bool localhost_only = true;
-  double takeover_after = 0.5;  ///< s of silence before another cmd_vel writer may take over
+  /// s of silence before another cmd_vel writer may take over (robot role;
+  /// `leggo serve` takes it from the controller file's runtime.takeover_after).
+  double takeover_after = 0.0;
 };
 
 enum class BridgeRole : unsigned char {
