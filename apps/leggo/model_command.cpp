@@ -17,6 +17,7 @@
 #include "output_errors.hpp"
 #include "leggo/model/capability.hpp"
 #include "leggo/sim/model_builder.hpp"
+#include "leggo/sim/plant_loader.hpp"
 
 namespace leggo::app {
 namespace {
@@ -228,7 +229,15 @@ Runner addModelCommand(CLI::App& app) {
       return kExitBadInput;
     }
     if (!opts->mjcf.empty()) {
-      const std::string mjcf = sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, sim::ModelOptions{});
+      // With the default (realistic) plant's physics and friction, as `leggo run` simulates it.
+      sim::ModelOptions options;
+      try {
+        sim::applyPlant(sim::loadPlantProfile(sim::defaultPlantProfilePath()), options);
+      } catch (const config::ConfigError& e) {
+        std::cerr << "leggo model: " << e.what() << "\n";
+        return kExitBadInput;
+      }
+      const std::string mjcf = sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, options);
       if (const int rc = exportText(opts->mjcf, mjcf, "--mjcf"); rc != kExitOk) return rc;
     }
     if (!opts->urdf.empty()) {

@@ -20,3 +20,12 @@ encoder:
 joint_friction:
   coulomb: 0.0              # N·m; assumed: none
   viscous: 0.1              # N·m·s/rad; assumed: a trace of linkage damping, as before profiles existed
+
+
+physics:
+  # assumed: two MuJoCo steps per 800 Hz tick, with Euler integration; a
+  # Bruce-like model with leg-leg collisions ran stably at this rate.
+  rate: 1600                   # Hz
+  # assumed: firm ground in MuJoCo's soft contact; at least two physics steps
+  # (MuJoCo's rule for a stable contact), a few milliseconds for hard ground.
+  ground_time_constant: 0.004  # s

@@ -30,7 +30,7 @@ actuator:
 
 latency:
   # assumed: one 800 Hz EtherCAT cycle each way (read, then write on the next
-  # frame), 2.5 ms round trip, as in DESIGN's measured variant.
+  # frame), 2.5 ms round trip.
   sensing_ticks: 1          # ticks
   actuation_ticks: 1        # ticks
 
@@ -43,6 +43,14 @@ encoder:
 joint_friction:
   coulomb: 1.0              # N·m; assumed: printed-link bearings and rod ends, ~1 % of peak torque
   viscous: 0.1              # N·m·s/rad; assumed: as the ideal plant
+
+physics:
+  # assumed: two MuJoCo steps per 800 Hz tick, with Euler integration; a
+  # Bruce-like model with leg-leg collisions ran stably at this rate.
+  rate: 1600                   # Hz
+  # assumed: firm ground in MuJoCo's soft contact; at least two physics steps
+  # (MuJoCo's rule for a stable contact), a few milliseconds for hard ground.
+  ground_time_constant: 0.004  # s
 
 model_error:                # each seed draws the plant within these (uniform)
   body_mass: 0.05           # fraction; assumed: a 2.5 kg unknown in cabling, battery and fasteners

@@ -76,6 +76,13 @@ void featuresMjcf(std::ostream& x, const TerrainSpec& terrain, const std::vector
 
 }  // namespace
 
+void applyPlant(const PlantProfile& plant, ModelOptions& options) {
+  options.timestep = 1.0 / plant.physics_rate;
+  options.joint_damping = plant.joint_viscous;
+  options.joint_frictionloss = plant.joint_coulomb;
+  options.ground_timeconst = plant.ground_time_constant;
+}
+
 std::string jointName(int leg, int joint) {
   return std::string(model::kLegNames[static_cast<std::size_t>(leg)]) + "_" +
          std::string(model::kJointNames[static_cast<std::size_t>(joint)]);

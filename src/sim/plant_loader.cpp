@@ -70,6 +70,16 @@ PlantProfile build(Section root, const std::string& source) {
     p.joint_viscous = f.number("viscous", nonNegative(20.0), "N·m·s/rad", "viscous friction");
     f.finish();
   }
+  {
+    Section ph = root.section("physics", "the simulation's integration");
+    p.physics_rate = ph.number("rate", {400.0, 20000.0}, "Hz", "MuJoCo steps per second");
+    p.ground_time_constant = ph.number("ground_time_constant", {1e-4, 0.1}, "s", "firm ground's contact time constant");
+    // MuJoCo's soft contact needs a time constant of at least two steps.
+    if (p.ground_time_constant < 2.0 / p.physics_rate) {
+      ph.fail("ground_time_constant", "must be at least two physics steps (2 / rate) for MuJoCo's contact to be stable");
+    }
+    ph.finish();
+  }
   if (root.has("model_error")) {
     Section m = root.section("model_error", "how far each seed's plant may differ from the description");
     auto& e = p.model_error;

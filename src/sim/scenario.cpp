@@ -288,6 +288,7 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   setup.params = controller;
   setup.runtime = controller.runtime;
   setup.sim.plant = loadPlantProfile(scenario.plant);
+  applyPlant(setup.sim.plant, setup.sim.model);
   if (setup.gaits.find(scenario.gait) == nullptr) {
     std::string names;
     for (const auto& g : setup.gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
@@ -306,8 +307,8 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   const double steps = 1.0 / (setup.params.control_rate * setup.sim.model.timestep);
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
     std::ostringstream msg;
-    msg << setup.params.control_rate << " Hz does not divide the simulator's " << 1.0 / setup.sim.model.timestep
-        << " Hz physics rate into whole steps (e.g. 200, 400, 800 or 1600 Hz)";
+    msg << setup.params.control_rate << " Hz does not divide the plant's " << setup.sim.plant.physics_rate
+        << " Hz physics rate (" << scenario.plant << ") into whole steps";
     throw config::ConfigError(scenario.controller, config::lineOfKey(scenario.controller, "control_rate"),
                               "control_rate", msg.str());
   }

@@ -79,9 +79,7 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
   if (draw_.ground_friction > 0.0) terrain_.friction = draw_.ground_friction;
   field_ = buildHeightfield(terrain, options.seed);
   profile_ = groundProfile(terrain_.features, terrain_.profileBegin(), terrain_.profileEnd());
-  // The linkages' friction is the plant profile's.
-  options_.model.joint_damping = options.plant.joint_viscous;
-  options_.model.joint_frictionloss = options.plant.joint_coulomb;
+  applyPlant(options.plant, options_.model);
   model_ = loadFromText(buildMjcf(robot_, terrain_, field_, options_.model), robot.source);
   if (field_.rows > 0) {
     const int id = mj_name2id(model_, mjOBJ_HFIELD, "terrain");

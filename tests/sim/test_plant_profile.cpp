@@ -61,6 +61,8 @@ TEST(PlantProfile, OutOfRangeValuesNameTheKey) {
       {"drive_rate: 6400", "drive_rate: 100", "actuator.drive_rate"},
       {"spring_stiffness: 350000", "spring_stiffness: -1", "actuator.spring_stiffness"},
       {"    max: 1.0", "    max: 0.5", "model_error.ground_friction.max"},
+      {"ground_time_constant: 0.004", "ground_time_constant: 0.001", "physics.ground_time_constant"},  // < 2 steps
+      {"rate: 1600", "rate: 100", "physics.rate"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.with);

@@ -9,11 +9,14 @@
 #include <string>
 
 #include "leggo/model/robot_model.hpp"
+#include "leggo/sim/plant_profile.hpp"
 #include "leggo/sim/terrain.hpp"
 
 namespace leggo::sim {
 
 struct ModelOptions {
+  // The physics step, the linkage friction and the ground's time constant
+  // come from the plant profile (applyPlant); the values here are ideal.yaml's.
   double timestep = 1.0 / 1600.0;  ///< s, physics step
   bool leg_collisions = true;      ///< legs can hit each other
   double payload = 0.0;            ///< kg carried on the body
@@ -22,6 +25,10 @@ struct ModelOptions {
   double joint_frictionloss = 0.0; ///< N·m, linkage Coulomb friction (the plant profile sets it)
   double ground_timeconst = 0.004; ///< s, MuJoCo solref time constant of firm ground (assumed)
 };
+
+/// Set what the plant profile decides: physics step, the linkages' friction,
+/// the ground's contact time constant.
+void applyPlant(const PlantProfile& plant, ModelOptions& options);
 
 /// MJCF of the robot on the terrain. The heightfield's heights are not in the
 /// text (MuJoCo 2.2 fills them through mjModel::hfield_data after loading).

@@ -28,6 +28,8 @@ struct ModelErrorSpec {
   double ground_friction_max = 0.0;
 };
 
+/// The defaults are ideal.yaml's, for unit tests that build a Simulator
+/// without files; every run loads a profile.
 struct PlantProfile {
   std::string name = "ideal";
   std::string source;  ///< the file it came from, for messages
@@ -39,6 +41,8 @@ struct PlantProfile {
   double velocity_filter = 0.0;  ///< Hz, first-order filter on encoder differences; 0: true velocity
   double joint_coulomb = 0.0;    ///< N·m, friction in each joint's linkage
   double joint_viscous = 0.1;    ///< N·m·s/rad
+  double physics_rate = 1600.0;  ///< Hz, MuJoCo steps per second (a whole number per control tick)
+  double ground_time_constant = 0.004;  ///< s, MuJoCo solref time constant of firm ground
   ModelErrorSpec model_error;
 };
 
