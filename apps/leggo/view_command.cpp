@@ -19,6 +19,7 @@
 #include "exit_codes.hpp"
 #include "live_robot.hpp"
 #include "leggo/config/config_error.hpp"
+#include "leggo/sim/follow_camera.hpp"
 #include "leggo/sim/scenario.hpp"
 
 namespace leggo::app {
@@ -88,11 +89,7 @@ int view(const ViewOptions& o) {
   mjr_defaultContext(&context);
   mjv_makeScene(sim.model(), &scene, 4000);
   mjr_makeContext(sim.model(), &context, mjFONTSCALE_150);
-  camera.type = mjCAMERA_TRACKING;
-  camera.trackbodyid = mj_name2id(sim.model(), mjOBJ_BODY, "body");
-  camera.distance = 3.2;
-  camera.azimuth = 135.0;
-  camera.elevation = -22.0;
+  sim::setFollowCamera(sim.model(), camera);
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<unsigned char> rgb;

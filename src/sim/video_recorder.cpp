@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "leggo/sim/follow_camera.hpp"
+
 namespace leggo::sim {
 
 struct VideoRecorder::Egl {
@@ -61,12 +63,7 @@ VideoRecorder::VideoRecorder(const mjModel* model, const std::string& path, int 
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width_ || context_.offHeight < height_) {
     throw VideoError("MuJoCo has no offscreen buffer of the video's size: no video");
   }
-  // A camera that follows the body from behind and to the side.
-  camera_.type = mjCAMERA_TRACKING;
-  camera_.trackbodyid = mj_name2id(model, mjOBJ_BODY, "body");
-  camera_.distance = 3.2;
-  camera_.azimuth = 135.0;
-  camera_.elevation = -22.0;
+  setFollowCamera(model, camera_);
 
   rgb_.resize(static_cast<std::size_t>(3 * width_ * height_));
   flipped_.resize(rgb_.size());
