@@ -139,10 +139,11 @@ int runSim(const SimBenchOptions& o) {
       std::filesystem::temp_directory_path() / ("leggo_bench_sim_" + std::to_string(::getpid()));
   for (const auto& path : scenarios) {
     sim::Scenario scenario;
+    std::string plant;
     try {
       scenario = sim::loadScenario(path);
       if (!o.plant.empty()) scenario.plant = o.plant;
-      sim::loadPlantProfile(scenario.plant);  // a bad profile is bad input, before any run
+      plant = sim::loadPlantProfile(scenario.plant).name;  // a bad profile is bad input, before any run
     } catch (const config::ConfigError& e) {
       std::cerr << "leggo bench: " << e.what() << "\n";
       return kExitBadInput;
@@ -162,7 +163,6 @@ int runSim(const SimBenchOptions& o) {
         return kExitBadInput;
       }
     }
-    const std::string plant = sim::loadPlantProfile(scenario.plant).name;
     out[scenario.name] = {{"plant", plant},
                           {"real_time_factor_median", diagnostics::percentile(rtf, 0.5)},
                           {"outside_step_share_median", diagnostics::percentile(outside, 0.5)},

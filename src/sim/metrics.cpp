@@ -104,7 +104,6 @@ void MetricsAccumulator::add(const RunRow& r) {
     body_samples_.push_back(xy);
     next_sample_ += kSamplePeriod;
   }
-  if (r.limiter != 0) ++limited_ticks_;
   limiter_ticks_[static_cast<std::size_t>(std::clamp(r.limiter, 0, 3))] += 1;
   // Roll and pitch of the body (ZYX), and the joints' mechanical work.
   const Eigen::Quaterniond& q = r.body_orientation;
@@ -174,7 +173,7 @@ Metrics MetricsAccumulator::finish() const {
     m.yaw_rate_rms_error_radps = std::sqrt(sum_yaw_rate_err2_ / n);
     m.path_length_m = path_;
     m.walked_commanded_ratio = ref_path_ > 0.0 ? path_ / ref_path_ : 0.0;
-    m.limited_share = static_cast<double>(limited_ticks_) / n;
+    m.limited_share = 1.0 - static_cast<double>(limiter_ticks_[0]) / n;
     static constexpr const char* kNames[4] = {"none", "workspace", "joint_speed", "invalid"};
     for (std::size_t k = 1; k < 4; ++k) {
       if (limiter_ticks_[k] > 0) m.limited_by[kNames[k]] = static_cast<double>(limiter_ticks_[k]) / n;

@@ -288,7 +288,6 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   setup.params = controller;
   setup.runtime = controller.runtime;
   setup.sim.plant = loadPlantProfile(scenario.plant);
-  applyPlant(setup.sim.plant, setup.sim.model);
   if (setup.gaits.find(scenario.gait) == nullptr) {
     std::string names;
     for (const auto& g : setup.gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
@@ -304,7 +303,7 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   }
   config::checkConsistency(setup.robot, setup.gaits, scenario.gaits, setup.params, scenario.controller);
   // The simulator runs a whole number of physics steps per control tick.
-  const double steps = 1.0 / (setup.params.control_rate * setup.sim.model.timestep);
+  const double steps = setup.sim.plant.physics_rate / setup.params.control_rate;
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
     std::ostringstream msg;
     msg << setup.params.control_rate << " Hz does not divide the plant's " << setup.sim.plant.physics_rate

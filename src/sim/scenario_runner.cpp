@@ -3,14 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
-#include <stdexcept>
 
-#include "leggo/config/controller_loader.hpp"
-#include "leggo/config/gait_loader.hpp"
-#include "leggo/config/robot_loader.hpp"
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/sim/fall_detector.hpp"

@@ -68,7 +68,7 @@ double SeaActuator::step(double command, double q, double qd, double dt) {
   }
   const double arm = arm_;
   double motor_force = 0.0;
-  if (p_.model == SeaModel::FirstOrder) {
+  if (p_.model == ActuatorModel::FirstOrder) {
     applied_ = stepFirstOrder(command, arm, qd);
     spring_force_ = motor_force = applied_ / arm;
   } else {

@@ -35,7 +35,7 @@ std::array<SeaActuator, plant::kNumJoints> makeActuators(const model::RobotModel
                                                         const PlantDraw& draw) {
   auto make = [&](std::size_t j) {
     SeaParams p = seaParams(robot, static_cast<int>(j % 3));
-    p.model = plant.actuator == ActuatorModel::TwoMass ? SeaModel::TwoMass : SeaModel::FirstOrder;
+    p.model = plant.actuator;
     p.two_mass = plant.two_mass;
     p.two_mass.spring_stiffness *= draw.spring_scale[j];
     return SeaActuator(p);

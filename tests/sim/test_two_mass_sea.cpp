@@ -103,7 +103,7 @@ TEST(TwoMassSea, TheMotorsPeakForceAndSpeedEnvelopeBind) {
 TEST(TwoMassSea, TheJointFeelsSpringForceTimesArmAndTheSensorReadsIt) {
   const auto& robot = test::bruce();
   SeaParams p = seaParams(robot, 1);
-  p.model = SeaModel::TwoMass;
+  p.model = ActuatorModel::TwoMass;
   p.two_mass = loadPlantProfile(test::sourcePath("config/plants/realistic.yaml")).two_mass;
   SeaActuator sea(p);
   const double q = -0.25;

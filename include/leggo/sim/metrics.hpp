@@ -73,8 +73,7 @@ class MetricsAccumulator {
   double path_ = 0.0, ref_path_ = 0.0, ref_yaw_ = 0.0, next_sample_ = 0.0;
   Eigen::Vector2d ref_xy_ = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> ref_samples_, body_samples_;
-  long limited_ticks_ = 0;
-  std::array<long, 4> limiter_ticks_{};
+  std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)
   double sum_roll2_ = 0.0, sum_pitch2_ = 0.0, work_ = 0.0;
   std::array<double, 3> force_peak_{}, deflection_peak_{};
   Eigen::Vector2d start_xy_ = Eigen::Vector2d::Zero(), last_xy_ = Eigen::Vector2d::Zero();

@@ -22,7 +22,6 @@ class RunRecorder {
                        const plant::JointCommand& joint_command, const control::Controller& controller,
                        const Simulator& sim, const GroundTruth& truth);
 
-  const RunRow& row() const { return row_; }
   Metrics finish() const { return metrics_.finish(); }
 
  private:

@@ -23,11 +23,10 @@
 // A first-order thermal state, whose steady state at the continuous force is
 // 1, tracks continuous overload (of the motor's force).
 
+#include "leggo/sim/plant_profile.hpp"
 #include "leggo/sim/two_mass_sea.hpp"
 
 namespace leggo::sim {
-
-enum class SeaModel { FirstOrder, TwoMass };
 
 struct SeaParams {
   double peak_force = 3200.0;        ///< N
@@ -38,7 +37,7 @@ struct SeaParams {
   double lever = 0.025;              ///< m, b
   double mid_angle = 0.0;            ///< rad, joint angle where the arm is largest
   double thermal_time_constant = 60.0;  ///< s
-  SeaModel model = SeaModel::FirstOrder;
+  ActuatorModel model = ActuatorModel::FirstOrder;
   TwoMassSeaParams two_mass;  ///< when model is TwoMass (its force and speed limits are set from the above)
 };
 
