@@ -5,7 +5,6 @@
 
 #include "leggo/control/controller.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
-#include "leggo/runtime/runtime_settings.hpp"
 #include "leggo/sim/scenario.hpp"
 
 namespace leggo::app {
@@ -17,7 +16,7 @@ class LiveRobot {
       : setup_(sim::loadScenarioSetup(scenario)),
         controller_(setup_.robot, setup_.params, setup_.gaits, scenario.gait),
         sim_(setup_.robot, scenario.terrain, setup_.sim),
-        machine_(controller_, setup_.robot, runtime::stateMachineParams(setup_.runtime)) {
+        machine_(controller_, setup_.robot, setup_.runtime.machine) {
     sim_.reset(machine_.sittingPosture());
     machine_.requestStand();
   }

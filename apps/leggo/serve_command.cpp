@@ -64,7 +64,7 @@ int serve(const ServeOptions& o) {
     std::cerr << "leggo serve: " << e.what() << "\n";
     return 1;
   }
-  runtime::CommandGuard guard(runtime::commandLimits(live->runtimeSettings()));
+  runtime::CommandGuard guard(live->runtimeSettings().command);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";
   std::printf("leggo serve: %s on %s, DDS domain %d%s; cmd_vel in, odom/joint_states/imu out\n",

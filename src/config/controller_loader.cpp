@@ -57,14 +57,14 @@ control::TipControllerParams readTip(Section s) {
 
 RuntimeSettings readRuntime(Section s) {
   RuntimeSettings r;
-  r.transition_time = s.number("transition_time", {0.5, 60.0}, "s", "time to stand up or sit down");
-  r.sit_height = s.number("sit_height", {0.05, 2.0}, "m", "body above ground when sitting");
-  r.estop_damping = s.number("estop_damping", {0.0, 100.0}, "N·m·s/rad", "joint damping in EStop");
-  r.max_tilt = s.number("max_tilt", {0.05, 1.5}, "rad", "roll or pitch that stops the robot");
-  r.joint_margin = s.number("joint_margin", {0.0, 1.0}, "rad", "beyond a joint's range that stops the robot");
-  r.max_linear_speed = s.number("max_linear_speed", positive(10.0), "m/s", "cmd_vel linear speed clamp");
-  r.max_yaw_rate = s.number("max_yaw_rate", positive(10.0), "rad/s", "cmd_vel yaw rate clamp");
-  r.command_timeout = s.number("command_timeout", {0.01, 10.0}, "s", "silence on cmd_vel that stops the robot");
+  r.machine.transition_time = s.number("transition_time", {0.5, 60.0}, "s", "time to stand up or sit down");
+  r.machine.sit_height = s.number("sit_height", {0.05, 2.0}, "m", "body above ground when sitting");
+  r.machine.estop_damping = s.number("estop_damping", {0.0, 100.0}, "N·m·s/rad", "joint damping in EStop");
+  r.machine.max_tilt = s.number("max_tilt", {0.05, 1.5}, "rad", "roll or pitch that stops the robot");
+  r.machine.joint_margin = s.number("joint_margin", {0.0, 1.0}, "rad", "beyond a joint's range that stops the robot");
+  r.command.max_linear = s.number("max_linear_speed", positive(10.0), "m/s", "cmd_vel linear speed clamp");
+  r.command.max_angular = s.number("max_yaw_rate", positive(10.0), "rad/s", "cmd_vel yaw rate clamp");
+  r.command.timeout = s.number("command_timeout", {0.01, 10.0}, "s", "silence on cmd_vel that stops the robot");
   r.takeover_after = s.number("takeover_after", {0.01, 10.0}, "s", "silence before another cmd_vel writer may take over");
   s.finish();
   return r;

@@ -14,7 +14,6 @@
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
-#include "leggo/runtime/runtime_settings.hpp"
 #include "leggo/sim/simulator.hpp"
 
 namespace leggo::runtime {
@@ -97,7 +96,7 @@ TEST(CommandArbiter, FirstWriterOwnsUntilSilentThenHandsOver) {
 }
 
 // The state machine as shipped (config/controller.yaml's runtime section).
-StateMachineParams shippedMachine() { return stateMachineParams(test::controllerConfig().runtime); }
+StateMachineParams shippedMachine() { return test::controllerConfig().runtime.machine; }
 
 struct Rig {
   control::Controller controller{test::bruce(), test::controllerConfig(), test::gaitTable(), "tripod"};

@@ -7,16 +7,11 @@
 
 #include <cstdint>
 
+#include "leggo/runtime/runtime_params.hpp"
 #include "leggo/trajectory/tip_state.hpp"
 
 namespace leggo::runtime {
 
-/// From the controller file's `runtime:` section (config::RuntimeSettings).
-struct CommandLimits {
-  double max_linear = 0.0;   ///< m/s, |(vx, vy)|
-  double max_angular = 0.0;  ///< rad/s, |wz|
-  double timeout = 0.0;      ///< s without a valid twist before the robot stops
-};
 
 struct CommandCounters {
   std::uint64_t accepted = 0;

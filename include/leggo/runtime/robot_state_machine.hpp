@@ -12,20 +12,13 @@
 
 #include "leggo/control/controller.hpp"
 #include "leggo/plant/plant_state.hpp"
+#include "leggo/runtime/runtime_params.hpp"
 
 namespace leggo::runtime {
 
 enum class RobotState : unsigned char { Idle, StandingUp, Standing, Walking, SittingDown, EStop };
 const char* toString(RobotState s);
 
-/// From the controller file's `runtime:` section (config::RuntimeSettings).
-struct StateMachineParams {
-  double transition_time = 0.0;  ///< s to stand up or sit down
-  double sit_height = 0.0;       ///< m, body above ground when sitting
-  double estop_damping = 0.0;    ///< N·m·s/rad, joint damping in EStop
-  double max_tilt = 0.0;         ///< rad, roll or pitch that stops the robot
-  double joint_margin = 0.0;     ///< rad beyond a joint's range that stops the robot
-};
 
 class RobotStateMachine {
  public:
