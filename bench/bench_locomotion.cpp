@@ -1,5 +1,6 @@
-// Cost of one Locomotion Engine tick (all six legs), steady walking, and of a
-// command change (which recomputes the IK-checked limit).
+// Cost of one Locomotion Engine tick (all six legs): steady walking, a new
+// command size every tick, a new direction every tick; and of building the
+// Locomotion Model (which tabulates the command limits of every gait).
 // Run: build/bench/bench_locomotion
 #include <benchmark/benchmark.h>
 
@@ -9,6 +10,8 @@
 #include "leggo/locomotion/locomotion_engine.hpp"
 
 namespace {
+
+namespace loco = leggo::locomotion;
 
 struct Setup {
   leggo::model::RobotModel robot;
@@ -27,13 +30,24 @@ const Setup& setup() {
   return s;
 }
 
+const loco::LocomotionModel& model() {
+  static const loco::LocomotionModel m(setup().robot, setup().controller.locomotion, setup().gaits);
+  return m;
+}
+
+// Walking at `start`, past the start-up.
+loco::LocomotionData walking(const char* gait, const loco::Twist& start, loco::LocomotionOutput& out) {
+  loco::LocomotionData data(model(), gait);
+  loco::setTwist(data, start);
+  for (int k = 0; k < 1600; ++k) loco::tick(model(), data, 1.0 / 800, out);
+  return data;
+}
+
 void SteadyTick(benchmark::State& state, const char* gait) {
-  leggo::locomotion::LocomotionEngine engine(setup().robot, setup().controller.locomotion, setup().gaits, gait);
-  engine.setTwist({0.5, 0.0, 0.1});
-  leggo::locomotion::LocomotionOutput out;
-  for (int k = 0; k < 1600; ++k) engine.tick(1.0 / 800, out);  // past the start
+  loco::LocomotionOutput out;
+  loco::LocomotionData data = walking(gait, {0.5, 0.0, 0.1}, out);
   for (auto _ : state) {
-    engine.tick(1.0 / 800, out);
+    loco::tick(model(), data, 1.0 / 800, out);
     benchmark::DoNotOptimize(out);
   }
 }
@@ -41,40 +55,55 @@ BENCHMARK_CAPTURE(SteadyTick, tripod, "tripod");
 BENCHMARK_CAPTURE(SteadyTick, wave, "wave");
 
 void TickWithNewCommand(benchmark::State& state) {
-  leggo::locomotion::LocomotionEngine engine(setup().robot, setup().controller.locomotion, setup().gaits, "tripod");
-  leggo::locomotion::LocomotionOutput out;
-  engine.setTwist({0.5, 0.0, 0.0});
-  for (int k = 0; k < 1600; ++k) engine.tick(1.0 / 800, out);
+  loco::LocomotionOutput out;
+  loco::LocomotionData data = walking("tripod", {0.5, 0.0, 0.0}, out);
   double vx = 0.5;
   for (auto _ : state) {
     vx = vx > 0.6 ? 0.4 : vx + 1e-4;  // a different command every tick (teleop at 800 Hz)
-    engine.setTwist({vx, 0.0, 0.0});
-    engine.tick(1.0 / 800, out);
+    loco::setTwist(data, {vx, 0.0, 0.0});
+    loco::tick(model(), data, 1.0 / 800, out);
     benchmark::DoNotOptimize(out);
   }
 }
 BENCHMARK(TickWithNewCommand);
 
-// A turning joystick: every tick a command in a new direction. Walkable
-// commands cost one IK check of every leg's step; clamped ones a bisection.
+// A turning joystick: every tick a command in a new direction, walkable at
+// 0.2 m/s and clamped at 0.6 m/s — a table lookup either way.
 void TickWithNewDirection(benchmark::State& state) {
   const double vx = static_cast<double>(state.range(0)) / 100.0;
-  leggo::locomotion::LocomotionEngine engine(setup().robot, setup().controller.locomotion, setup().gaits, "tripod");
-  leggo::locomotion::LocomotionOutput out;
-  engine.setTwist({vx, 0.0, 0.0});
-  for (int k = 0; k < 1600; ++k) engine.tick(1.0 / 800, out);
+  loco::LocomotionOutput out;
+  loco::LocomotionData data = walking("tripod", {vx, 0.0, 0.0}, out);
   double wz = 0.0;
   bool clamped = false;
   for (auto _ : state) {
     wz = wz > 0.3 ? -0.3 : wz + 1e-4;
-    engine.setTwist({vx, 0.0, wz});
-    engine.tick(1.0 / 800, out);
+    loco::setTwist(data, {vx, 0.0, wz});
+    loco::tick(model(), data, 1.0 / 800, out);
     clamped = clamped || out.limit.clamped();
     benchmark::DoNotOptimize(out);
   }
   state.SetLabel(clamped ? "clamped" : "walkable");
 }
 BENCHMARK(TickWithNewDirection)->Arg(20)->Arg(60);
+
+// The exact limit the table replaces: a bisection over six legs' IK.
+void SearchedLimit(benchmark::State& state) {
+  double wz = 0.0;
+  for (auto _ : state) {
+    wz = wz > 0.3 ? -0.3 : wz + 1e-3;
+    benchmark::DoNotOptimize(model().searchLimit({0.6, 0.0, wz}, 0, 1.0));
+  }
+}
+BENCHMARK(SearchedLimit);
+
+void BuildModel(benchmark::State& state) {
+  for (auto _ : state) {
+    const loco::LocomotionModel m(setup().robot, setup().controller.locomotion, setup().gaits);
+    benchmark::DoNotOptimize(m.turnRadius());
+  }
+  state.SetLabel(std::to_string(setup().gaits.gaits.size()) + " gaits");
+}
+BENCHMARK(BuildModel)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

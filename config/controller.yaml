@@ -10,6 +10,8 @@ locomotion:
   frequency_rate: 1.0        # Hz/s; assumed: a full-range change takes a couple of seconds
   linear_acceleration: 1.0   # m/s²; assumed: 0 to 0.5 m/s in half a second, a tenth of g
   angular_acceleration: 2.0  # rad/s²; assumed: comparable tip accelerations at the feet
+  linear_jerk: 10.0          # m/s³; assumed: the acceleration limit reached in 0.1 s (a tenth of a 1 Hz step)
+  angular_jerk: 20.0         # rad/s³; assumed: likewise 0.1 s to the angular acceleration limit
   transition_cycles: 1.0     # step cycles a gait change blends over
   stride_margin: 0.8         # assumed: leaves a fifth of the workspace for swing overshoot
   speed_margin: 0.8          # assumed: leaves a fifth of the joint speed for the swing's shape

@@ -67,9 +67,10 @@ int run(const GaitOptions& o) {
     if (!std::isfinite(value)) return badInput(std::string(name) + " must be a finite number");
   }
 
-  locomotion::LocomotionEngine engine(robot, lp, gaits, o.gait);
-  engine.setFrequency(f);
-  engine.setTwist({o.vx, o.vy, o.wz});
+  const locomotion::LocomotionModel model(robot, lp, gaits);
+  locomotion::LocomotionData data(model, o.gait);
+  locomotion::setFrequency(model, data, f);
+  locomotion::setTwist(data, {o.vx, o.vy, o.wz});
 
   std::optional<io::AtomicOutputFile> csv;
   try {
@@ -98,10 +99,10 @@ int run(const GaitOptions& o) {
   const double dt = 1.0 / kControlRate;
   const long ticks = std::lround(o.cycles / f * kControlRate);
   locomotion::LocomotionOutput lo;
-  engine.tick(0.0, lo);  // the standing start, t = 0
+  locomotion::tick(model, data, 0.0, lo);  // the standing start, t = 0
   writeRows(0.0, lo);
   for (long k = 1; k <= ticks; ++k) {
-    engine.tick(dt, lo);
+    locomotion::tick(model, data, dt, lo);
     writeRows(static_cast<double>(k) * dt, lo);
   }
   try {

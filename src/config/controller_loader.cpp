@@ -18,6 +18,10 @@ locomotion::LocomotionParams readLocomotion(Section s) {
                                    "limit on the commanded linear velocity's rate of change");
   p.angular_acceleration = s.number("angular_acceleration", positive(100.0), "rad/s²",
                                     "limit on the commanded yaw rate's rate of change");
+  p.linear_jerk = s.number("linear_jerk", positive(10000.0), "m/s³",
+                           "limit on the rate of change of the commanded linear acceleration");
+  p.angular_jerk = s.number("angular_jerk", positive(10000.0), "rad/s³",
+                            "limit on the rate of change of the commanded yaw acceleration");
   p.transition_cycles = s.number("transition_cycles", {1.0, 100.0}, "cycles",
                                  "step cycles a gait change blends over");
   p.stride_margin = s.number("stride_margin", {0.0, 1.0, true, false}, "",

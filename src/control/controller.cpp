@@ -4,26 +4,24 @@ namespace leggo::control {
 
 Controller::Controller(const model::RobotModel& robot, const ControllerParams& params,
                        const gait::GaitTable& gaits, std::string_view gait)
-    : robot_(robot), params_(params), engine_(robot, params.locomotion, gaits, gait), tip_(robot, params.tip) {}
+    : robot_(robot), params_(params), loco_model_(robot, params.locomotion, gaits),
+      loco_data_(loco_model_, gait),
+      tip_(robot, params.tip) {}
 
 plant::JointVector Controller::standingPosture() const {
   plant::JointVector q;
   for (int i = 0; i < model::kNumLegs; ++i) {
-    const auto ik = model::inverseKinematics(robot_.legs[static_cast<std::size_t>(i)], engine_.nominalFoothold(i));
+    const auto ik = model::inverseKinematics(robot_.legs[static_cast<std::size_t>(i)], loco_model_.nominalFoothold(i));
     q.segment<3>(3 * i) = ik.q;
   }
   return q;
 }
 
 void Controller::tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out) {
-  const double dt = period();
-  engine_.setTwist(command);
-  engine_.tick(dt, loco_);
-
-  // The commanded body acceleration (from the twist ramp) for the stance forces.
-  const Eigen::Vector3d acceleration((loco_.applied.vx - last_applied_.vx) / dt,
-                                     (loco_.applied.vy - last_applied_.vy) / dt, 0.0);
-  last_applied_ = loco_.applied;
+  locomotion::setTwist(loco_data_, command);
+  locomotion::tick(loco_model_, loco_data_, period(), loco_);
+  // The commanded body acceleration (the twist ramp's rate) for the stance forces.
+  const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {
     const auto& leg = loco_.legs[i];

@@ -51,7 +51,7 @@ void RobotStateMachine::reset() {
 plant::JointVector RobotStateMachine::sittingPosture() const {
   plant::JointVector q;
   for (int i = 0; i < model::kNumLegs; ++i) {
-    Eigen::Vector3d tip = controller_.locomotion().nominalFoothold(i);
+    Eigen::Vector3d tip = controller_.locomotionModel().nominalFoothold(i);
     tip.z() = -params_.sit_height + robot_.foot_radius;
     q.segment<3>(3 * i) = model::inverseKinematics(robot_.legs[static_cast<std::size_t>(i)], tip).q;
   }
@@ -85,7 +85,7 @@ void RobotStateMachine::crouch(const plant::PlantState& s, double height, double
   const double sign = state_ == RobotState::StandingUp ? 1.0 : -1.0;
   for (int i = 0; i < model::kNumLegs; ++i) {
     auto& c = commands_[static_cast<std::size_t>(i)];
-    c.desired.position = controller_.locomotion().nominalFoothold(i);
+    c.desired.position = controller_.locomotionModel().nominalFoothold(i);
     c.desired.position.z() = -height + robot_.foot_radius;
     c.desired.velocity = Eigen::Vector3d(0.0, 0.0, -sign * span * rate);  // feet move down as the body rises
     c.desired.acceleration.setZero();

@@ -64,6 +64,7 @@ void SwingPlan::plan(const TipState& start, double s0, double rate, const SwingS
   const double length = full[static_cast<std::size_t>(k) + 1] - full[static_cast<std::size_t>(k)];
   if (k < 2 && (full[static_cast<std::size_t>(k) + 1] - s0) < 0.25 * length) ++k;  // merge the remnant
 
+  descending_ = k == 2;
   count_ = 3 - k;
   bounds_[0] = s0;
   for (int i = 1; i <= count_; ++i) bounds_[static_cast<std::size_t>(i)] = full[static_cast<std::size_t>(k + i)];
@@ -80,15 +81,24 @@ void SwingPlan::plan(const TipState& start, double s0, double rate, const SwingS
   const Vec lift_point(lift.x(), lift.y(), ground + kLiftUp * target.swing_height);
   const Vec approach_point(approach.x(), approach.y(), ground + kLiftUp * target.swing_height);
 
-  auto& first = curves_[0];
-  startFromState(first, start, duration(0));
-
-  if (count_ == 1) {
-    // Only the touchdown curve remains: meet position and velocity at touchdown.
-    first.p[4] = p1;
-    first.p[3] = p1 - target.touchdown.velocity * (duration(0) / 4.0);
+  if (descending_) {
+    // The touchdown remnant: one quintic from the tip's state to the
+    // touchdown state (B'(0) = 5 (P1 − P0)/T, B''(0) = 20 (P2 − 2 P1 + P0)/T²).
+    // Six end conditions fix it, so replanning it towards an unchanged target
+    // gives back the same curve, and the quartic it replaces is one of them.
+    const double t = duration(0);
+    auto& q = descent_;
+    q.p[0] = start.position;
+    q.p[1] = q.p[0] + start.velocity * (t / 5.0);
+    q.p[2] = 2.0 * q.p[1] - q.p[0] + start.acceleration * (t * t / 20.0);
+    q.p[5] = p1;
+    q.p[4] = q.p[5] - target.touchdown.velocity * (t / 5.0);
+    q.p[3] = 2.0 * q.p[4] - q.p[5] + target.touchdown.acceleration * (t * t / 20.0);
     return;
   }
+
+  auto& first = curves_[0];
+  startFromState(first, start, duration(0));
 
   auto& last = curves_[static_cast<std::size_t>(count_ - 1)];
   endAtState(last, target.touchdown, duration(count_ - 1));
@@ -124,8 +134,14 @@ TipState SwingPlan::evaluate(double s) const {
   const double span = bounds_[static_cast<std::size_t>(i) + 1] - bounds_[static_cast<std::size_t>(i)];
   const double w = (s - bounds_[static_cast<std::size_t>(i)]) / span;
   const double t = span / rate_;  // the curve's duration, s
-  const auto& c = curves_[static_cast<std::size_t>(i)];
   TipState out;
+  if (descending_) {
+    out.position = descent_.position(w);
+    out.velocity = descent_.derivative(w) / t;
+    out.acceleration = descent_.secondDerivative(w) / (t * t);
+    return out;
+  }
+  const auto& c = curves_[static_cast<std::size_t>(i)];
   out.position = c.position(w);
   out.velocity = c.derivative(w) / t;
   out.acceleration = c.secondDerivative(w) / (t * t);

@@ -25,9 +25,26 @@ namespace {
 using gait::Signal;
 constexpr double kDt = 1.0 / 800.0;
 
-LocomotionEngine makeEngine(const std::string& gait) {
-  return LocomotionEngine(test::bruce(), test::controllerConfig().locomotion, test::gaitTable(), gait);
+// One model for the whole binary (it tabulates the command limits), and a
+// thin holder of its data for readable tests.
+const LocomotionModel& bruceModel() {
+  static const LocomotionModel m(test::bruce(), test::controllerConfig().locomotion, test::gaitTable());
+  return m;
 }
+
+struct Engine {
+  const LocomotionModel& model = bruceModel();
+  LocomotionData data;
+  explicit Engine(const std::string& gait) : data(bruceModel(), gait) {}
+  void setTwist(const Twist& t) { locomotion::setTwist(data, t); }
+  void setGait(const std::string& g) { locomotion::setGait(model, data, std::string_view(g)); }
+  void setFrequency(double f) { locomotion::setFrequency(model, data, f); }
+  void tick(double dt, LocomotionOutput& o) { locomotion::tick(model, data, dt, o); }
+  const trajectory::SwingPlan& swingPlan(int i) const { return data.legs[static_cast<std::size_t>(i)].plan; }
+  const gait::GaitGenerator& gaitGenerator() const { return data.generator; }
+  const Eigen::Vector3d& nominalFoothold(int i) const { return model.nominalFoothold(i); }
+  const model::Capability& capability() const { return model.capability(); }
+};
 
 struct Pose2 {
   double x = 0, y = 0, th = 0;
@@ -60,7 +77,7 @@ const std::vector<std::pair<const char*, Twist>> kTwists = {
     {"turning", {0.0, 0.0, 0.3}},  {"combined", {0.25, -0.08, 0.2}}};
 
 using TickFn = std::function<void(int tick, const LocomotionOutput&)>;
-void runFor(LocomotionEngine& e, double seconds, double dt, const TickFn& fn, int tick0 = 0) {
+void runFor(Engine& e, double seconds, double dt, const TickFn& fn, int tick0 = 0) {
   LocomotionOutput out;
   const int n = static_cast<int>(std::lround(seconds / dt));
   for (int k = 0; k < n; ++k) {
@@ -73,7 +90,7 @@ TEST(LocomotionEngine, StanceFeetStayFixedInTheWorldAndMoveAtTheTwistVelocity) {
   for (const auto& gait : test::gaitTable().gaits) {
     for (const auto& [name, twist] : kTwists) {
       SCOPED_TRACE(gait.name + " " + name);
-      LocomotionEngine e = makeEngine(gait.name);
+      Engine e(gait.name);
       e.setTwist(twist);
       Pose2 pose;
       std::array<Eigen::Vector2d, 6> anchor;
@@ -126,7 +143,7 @@ TEST(LocomotionEngine, TrajectoryIsC2AtLiftoffJoinsAndTouchdownForEveryGaitAndTw
   for (const auto& gait : test::gaitTable().gaits) {
     for (const auto& [name, twist] : kTwists) {
       SCOPED_TRACE(gait.name + " " + name);
-      LocomotionEngine e = makeEngine(gait.name);
+      Engine e(gait.name);
       e.setTwist(twist);
       std::array<Eigen::Vector3d, 6> previous;
       int swings = 0;
@@ -146,14 +163,14 @@ TEST(LocomotionEngine, TrajectoryIsC2AtLiftoffJoinsAndTouchdownForEveryGaitAndTw
             test::expectC2AtJoins(plan);
             // Right limit at touchdown: the foothold the twist commands, and
             // the stance that starts there.
-            const double stance_time = gait.duty_factor / e.targetFrequency();
+            const double stance_time = gait.duty_factor / e.data.frequency;
             const Eigen::Vector3d foothold = trajectory::flowStance(o.applied, e.nominalFoothold(i), -0.5 * stance_time);
             expectClose(plan.evaluate(1.0), stanceAt(o.applied, foothold), 1e-12, 1e-9, 1e-7);
             ++swings;
           }
           if (steady && t.touched_down) {
             // The foot landed on the commanded foothold.
-            const double stance_time = gait.duty_factor / e.targetFrequency();
+            const double stance_time = gait.duty_factor / e.data.frequency;
             const Eigen::Vector3d foothold = trajectory::flowStance(o.applied, e.nominalFoothold(i), -0.5 * stance_time);
             const Eigen::Vector3d landed = trajectory::flowStance(o.applied, o.legs[u].tip.position,
                                                                   -(1.0 - t.event_fraction) * kDt);
@@ -172,9 +189,9 @@ struct Steps {
   double p = 0, v = 0, a = 0;
 };
 
-Steps maxSteps(const std::function<void(LocomotionEngine&, double t)>& script, const std::string& gait,
+Steps maxSteps(const std::function<void(Engine&, double t)>& script, const std::string& gait,
                double dt, double from, double to) {
-  LocomotionEngine e = makeEngine(gait);
+  Engine e(gait);
   Steps s;
   std::array<trajectory::TipState, 6> last;
   bool have = false;
@@ -197,7 +214,7 @@ Steps maxSteps(const std::function<void(LocomotionEngine&, double t)>& script, c
   return s;
 }
 
-void expectNoJumps(const std::function<void(LocomotionEngine&, double)>& script, const std::string& gait,
+void expectNoJumps(const std::function<void(Engine&, double)>& script, const std::string& gait,
                    double from, double to, bool acceleration_too) {
   const Steps coarse = maxSteps(script, gait, 1.0 / 800, from, to);
   const Steps fine = maxSteps(script, gait, 1.0 / 8000, from, to);
@@ -214,17 +231,17 @@ TEST(LocomotionEngine, SteadyWalkingIsC2ByTickRefinement) {
     for (const auto& [name, twist] : kTwists) {
       SCOPED_TRACE(gait.name + " " + name);
       const Twist tw = twist;
-      expectNoJumps([tw](LocomotionEngine& e, double) { e.setTwist(tw); }, gait.name, 1.0, 4.0, true);
+      expectNoJumps([tw](Engine& e, double) { e.setTwist(tw); }, gait.name, 1.0, 4.0, true);
     }
   }
 }
 
 TEST(LocomotionEngine, CommandFrequencyAndGaitChangesMakeNoJump) {
   // A twist change in mid-step (t = 1.63 s is inside a tripod swing).
-  expectNoJumps([](LocomotionEngine& e, double t) { e.setTwist(t < 1.63 ? Twist{0.3, 0, 0} : Twist{0.1, 0.1, 0.3}); },
-                "tripod", 0.5, 4.0, false);
+  expectNoJumps([](Engine& e, double t) { e.setTwist(t < 1.63 ? Twist{0.3, 0, 0} : Twist{0.1, 0.1, 0.3}); },
+                "tripod", 0.5, 4.0, true);
   // A step frequency change while walking.
-  expectNoJumps([](LocomotionEngine& e, double t) {
+  expectNoJumps([](Engine& e, double t) {
                   e.setTwist({0.25, 0, 0});
                   if (t > 1.37) e.setFrequency(1.6);
                 }, "tripod", 0.5, 4.0, false);
@@ -232,11 +249,56 @@ TEST(LocomotionEngine, CommandFrequencyAndGaitChangesMakeNoJump) {
   for (const char* to : {"amble", "ripple", "wave"}) {
     SCOPED_TRACE(to);
     const std::string target = to;
-    expectNoJumps([target](LocomotionEngine& e, double t) {
+    expectNoJumps([target](Engine& e, double t) {
                     e.setTwist({0.2, 0, 0.1});
                     if (t > 1.21) e.setGait(target);
                     if (t > 3.55) e.setGait("tripod");
                   }, "tripod", 0.5, 6.0, false);
+  }
+}
+
+// A command that changes every 100 ms — sizes, directions, a clamped one, a
+// reversal, a stop — from standing: the jerk-bounded ramp keeps every tip's
+// acceleration continuous (tenfold refinement), and the reported velocity and
+// acceleration are the derivatives of the reported position and velocity
+// (central differences at the fine tick).
+TEST(LocomotionEngine, CommandChangesEvery100msAreC2ByTickRefinement) {
+  static const std::array<Twist, 8> kSequence = {
+      Twist{0.3, 0, 0}, {0.2, 0.1, 0}, {0.4, -0.1, 0.3}, {2.0, 0, 0}, {-0.2, 0, -0.2}, {0, 0.15, 0}, {0.25, 0, 0.1}, {0, 0, 0}};
+  auto script = [](Engine& e, double t) {
+    const auto k = static_cast<std::size_t>(std::min(7.0, std::floor((t - 0.2) / 0.1)));
+    e.setTwist(t < 0.2 ? Twist{} : kSequence[k]);
+  };
+  for (const char* gait : {"tripod", "wave"}) {
+    SCOPED_TRACE(gait);
+    expectNoJumps(script, gait, 0.0, 4.0, true);
+    Engine e(gait);
+    LocomotionOutput o;
+    std::array<TipState, 6> before{}, last{};
+    std::array<Signal, 6> signal_before{}, signal_last{};
+    const double dt = 1.0 / 8000;
+    double worst_v = 0.0, worst_a = 0.0;
+    for (int k = 1; k <= 32000; ++k) {
+      script(e, k * dt);
+      e.tick(dt, o);
+      for (std::size_t i = 0; i < 6 && k > 2; ++i) {
+        // Central differences at the previous tick.
+        const Eigen::Vector3d v = (o.legs[i].tip.position - before[i].position) / (2 * dt);
+        const Eigen::Vector3d a = (o.legs[i].tip.velocity - before[i].velocity) / (2 * dt);
+        worst_v = std::max(worst_v, (v - last[i].velocity).norm());
+        const bool stance = o.legs[i].signal == Signal::Stance && signal_last[i] == Signal::Stance &&
+                            signal_before[i] == Signal::Stance;
+        if (stance) worst_a = std::max(worst_a, (a - last[i].acceleration).norm());
+      }
+      for (std::size_t i = 0; i < 6; ++i) {
+        before[i] = last[i];
+        last[i] = o.legs[i].tip;
+        signal_before[i] = signal_last[i];
+        signal_last[i] = o.legs[i].signal;
+      }
+    }
+    EXPECT_LT(worst_v, 1e-3);   // m/s
+    EXPECT_LT(worst_a, 0.05);   // m/s²
   }
 }
 
@@ -249,7 +311,7 @@ TEST(LocomotionEngine, EveryTipIsReachableAtTheEdgesOfTheAllowedSpeedRange) {
       for (const Twist& tw : huge) {
         SCOPED_TRACE(gait.name + " f=" + std::to_string(f) + " twist " + std::to_string(tw.vx) + "," +
                      std::to_string(tw.vy) + "," + std::to_string(tw.wz));
-        LocomotionEngine e = makeEngine(gait.name);
+        Engine e(gait.name);
         e.setFrequency(f);
         e.setTwist(tw);
         int unreachable = 0;
@@ -270,7 +332,7 @@ TEST(LocomotionEngine, EveryTipIsReachableAtTheEdgesOfTheAllowedSpeedRange) {
 }
 
 TEST(LocomotionEngine, ClampKeepsEachStanceInsideItsShareOfTheWorkspace) {
-  LocomotionEngine e = makeEngine("tripod");
+  Engine e("tripod");
   e.setTwist({4.0, 0.0, 0.0});
   std::array<double, 6> x_start{}, longest{};
   std::array<Signal, 6> last{};
@@ -291,14 +353,16 @@ TEST(LocomotionEngine, ClampKeepsEachStanceInsideItsShareOfTheWorkspace) {
   for (std::size_t i = 0; i < 6; ++i) {
     const double allowed = margin * e.capability().workspace[i].length();
     EXPECT_LE(longest[i], allowed + 1e-6);
-    EXPECT_GT(longest[i], 0.9 * allowed);  // and the clamp is not needlessly tight
+    // and the clamp is not needlessly tight (the tabulated limit keeps within
+    // 2 % of the exact one here; see the LocomotionModel tests)
+    EXPECT_GT(longest[i], 0.88 * allowed);
   }
 }
 
 TEST(LocomotionEngine, StartsFromRestAndStopsOnItsFootholds) {
   for (const auto& gait : test::gaitTable().gaits) {
     SCOPED_TRACE(gait.name);
-    LocomotionEngine e = makeEngine(gait.name);
+    Engine e(gait.name);
     LocomotionOutput o;
     e.tick(kDt, o);
     EXPECT_TRUE(o.standing);
@@ -339,7 +403,7 @@ TEST(LocomotionEngine, StartsFromRestAndStopsOnItsFootholds) {
 }
 
 TEST(LocomotionEngine, NonFiniteCommandStopsInsteadOfPoisoningTheTrajectory) {
-  LocomotionEngine e = makeEngine("tripod");
+  Engine e("tripod");
   e.setTwist({0.3, 0, 0});
   runFor(e, 1.0, kDt, [](int, const LocomotionOutput&) {});
   e.setTwist({std::nan(""), 0, 0});
@@ -353,7 +417,7 @@ TEST(LocomotionEngine, NonFiniteCommandStopsInsteadOfPoisoningTheTrajectory) {
 }
 
 TEST(LocomotionEngine, TicksAllocateNothingThroughTenSecondsOfChanges) {
-  LocomotionEngine e = makeEngine("tripod");
+  Engine e("tripod");
   LocomotionOutput o;
   e.setTwist({0.3, 0, 0});
   e.tick(kDt, o);
@@ -361,8 +425,8 @@ TEST(LocomotionEngine, TicksAllocateNothingThroughTenSecondsOfChanges) {
   for (int k = 0; k < 8000; ++k) {
     if (k == 1500) e.setTwist({0.2, 0.1, 0.3});
     if (k == 2500) e.setFrequency(1.5);
-    if (k == 3500) e.setGait("amble");
-    if (k == 5500) e.setGait("tripod");
+    if (k == 3500) locomotion::setGait(e.model, e.data, e.model.gaitIndex("amble"));
+    if (k == 5500) locomotion::setGait(e.model, e.data, e.model.gaitIndex("tripod"));
     if (k == 7000) e.setTwist({0, 0, 0});
     e.tick(kDt, o);
   }

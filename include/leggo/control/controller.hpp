@@ -27,7 +27,9 @@ class Controller {
   void tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out);
 
   double period() const { return 1.0 / params_.control_rate; }
-  locomotion::LocomotionEngine& locomotion() { return engine_; }
+  const locomotion::LocomotionModel& locomotionModel() const { return loco_model_; }
+  locomotion::LocomotionData& locomotionData() { return loco_data_; }
+  const locomotion::LocomotionData& locomotionData() const { return loco_data_; }
   const locomotion::LocomotionOutput& locomotionOutput() const { return loco_; }
   const TipController& tipController() const { return tip_; }
   TipController& tipController() { return tip_; }
@@ -39,10 +41,10 @@ class Controller {
  private:
   const model::RobotModel& robot_;
   ControllerParams params_;
-  locomotion::LocomotionEngine engine_;
+  locomotion::LocomotionModel loco_model_;
+  locomotion::LocomotionData loco_data_;
   TipController tip_;
   locomotion::LocomotionOutput loco_;
-  trajectory::Twist last_applied_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   std::array<model::JointVector, model::kNumLegs> q_, qd_;
 };

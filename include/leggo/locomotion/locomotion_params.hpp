@@ -12,6 +12,8 @@ struct LocomotionParams {
   double frequency_rate = 0.0;        ///< Hz/s, how fast the frequency may change
   double linear_acceleration = 0.0;   ///< m/s², limit on the commanded linear velocity
   double angular_acceleration = 0.0;  ///< rad/s², limit on the commanded yaw rate
+  double linear_jerk = 0.0;           ///< m/s³, limit on the linear acceleration's rate
+  double angular_jerk = 0.0;          ///< rad/s³, limit on the yaw acceleration's rate
   double transition_cycles = 0.0;     ///< step cycles a gait change blends over (≥ 1)
   double stride_margin = 0.0;         ///< share of the tip workspace one stance may use
   double speed_margin = 0.0;          ///< share of the joint-speed-limited top speed allowed

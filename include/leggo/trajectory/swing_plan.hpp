@@ -21,11 +21,13 @@
 //
 // Replanning (the command, the step frequency or the gait changed in
 // mid-swing) starts from the tip's current position, velocity and
-// acceleration and keeps the remaining joins, so the trajectory stays C² —
-// except inside the touchdown curve, where one quartic cannot meet six end
-// conditions: there the touchdown acceleration is given up and position and
-// velocity stay continuous. A curve remnant shorter than a quarter of its
-// curve is merged into the next, so that no control polygon collapses.
+// acceleration and keeps the remaining joins, so the trajectory stays C².
+// Inside the touchdown curve one quartic cannot meet six end conditions, so
+// its remnant becomes a quintic that meets them all (the foothold, its
+// velocity and its acceleration); replanned towards the same target it is
+// the same curve, so repeated replans follow one path. A curve
+// remnant shorter than a quarter of its curve is merged into the next, so
+// that no control polygon collapses.
 
 #include <array>
 
@@ -53,7 +55,11 @@ class SwingPlan {
   /// Tip state at swing progress s ∈ [s0, 1] (clamped).
   TipState evaluate(double s) const;
 
+  /// Quartic curves of the plan (one quintic instead when descending()).
   int curveCount() const { return count_; }
+  /// Only the touchdown curve's remnant is left (the foothold is being
+  /// approached): then the plan is one quintic.
+  bool descending() const { return descending_; }
   const QuarticBezier& curve(int i) const { return curves_[static_cast<std::size_t>(i)]; }
   /// Progress at which curve i begins and ends.
   double curveStart(int i) const { return bounds_[static_cast<std::size_t>(i)]; }
@@ -63,8 +69,10 @@ class SwingPlan {
 
  private:
   std::array<QuarticBezier, 3> curves_{};
+  QuinticBezier descent_{};
   std::array<double, 4> bounds_{};
   int count_ = 0;
+  bool descending_ = false;
   double rate_ = 1.0;
   SwingTarget target_{};
 };

@@ -1,0 +1,54 @@
+#pragma once
+// The Locomotion Data: everything of the Locomotion Engine that changes per
+// tick — the command and its limit, the twist ramp, the gait clock and each
+// leg's tip and swing plan. Made once for a LocomotionModel (it holds no
+// reference to it: the engine's functions take both); copying it copies the
+// engine's whole state.
+
+#include <array>
+#include <string_view>
+
+#include "leggo/gait/gait_generator.hpp"
+#include "leggo/locomotion/command_limit.hpp"
+#include "leggo/locomotion/locomotion_model.hpp"
+#include "leggo/locomotion/smooth_ramp.hpp"
+#include "leggo/trajectory/swing_plan.hpp"
+#include "leggo/trajectory/tip_state.hpp"
+
+namespace leggo::locomotion {
+
+struct LegData {
+  trajectory::TipState tip;
+  bool swinging = false;
+  trajectory::SwingPlan plan;
+  trajectory::SwingTarget target;
+};
+
+struct LocomotionData {
+  /// Standing on the model's nominal footholds, in `initial_gait`. Throws
+  /// std::invalid_argument for a gait the model's table does not have.
+  LocomotionData(const LocomotionModel& model, std::string_view initial_gait);
+
+  int gait = 0;              ///< index into the model's gait table
+  double frequency = 0.0;    ///< Hz, target step frequency
+  Twist requested;           ///< the latest command
+  CommandLimit limit;        ///< how it was limited
+  bool limit_valid = false;  ///< limit is for requested, limit_gait, limit_frequency
+  int limit_gait = -1;
+  double limit_frequency = 0.0;
+
+  SmoothRamp<2> linear;      ///< (vx, vy) towards the limited command
+  SmoothRamp<1> angular;     ///< ωz
+  Twist applied;             ///< the ramp's twist this tick
+  Twist applied_rate;        ///< its rate (continuous: the ramp bounds jerk)
+
+  std::array<LegData, model::kNumLegs> legs;
+  gait::GaitGenerator generator;
+  double startup_remaining = 0.0;   ///< s until the last first-stance leg lifts off
+  double startup_stance_time = 0.0; ///< s, a stance at the starting timing
+  double startup_scale = 1.0;       ///< on the command until then
+  bool standing = true;
+  bool steady = false;  ///< this tick's swings need no target update
+};
+
+}  // namespace leggo::locomotion

@@ -1,0 +1,97 @@
+#pragma once
+// The Locomotion Model: what is fixed for a robot, its gait table and the
+// engine's parameters, computed once — the nominal footholds, the workspace
+// and joint-speed capability, and per gait the limits on a commanded twist.
+// The Locomotion Data (locomotion_data.hpp) holds what changes per tick; the
+// engine's functions (locomotion_engine.hpp) take both, like Pinocchio's
+// rnea(model, data, …) or MuJoCo's mj_step(m, d).
+//
+// Command limits. A twist is scaled down (direction kept) until
+//  - joint speed: every stance tip speed stays within `speed_margin` of the
+//    top speed the joint speed limits allow for the gait's duty factor
+//    (closed form, six legs), and
+//  - workspace: every leg reaches — by exact IK inside its joint limits — its
+//    stance arc stretched by 1/stride_margin and the chord its swing returns
+//    along (walkable()).
+// The workspace limit needs a search, so it is tabulated at construction: per
+// gait, the largest walkable speed in each direction of (vx, vy, ωz·R), R the
+// largest foothold radius, at a reference step frequency, in a
+// DirectionTable looked up conservatively. The frequency needs no table axis:
+// a twist k·v at frequency k·f walks exactly the same stance arcs and swing
+// paths as v at f (stance length and swing shape depend on v/f only), so the
+// walkable speed is proportional to the frequency.
+//
+// Construction allocates and takes a fraction of a second per gait;
+// limitTwist() is constant time and allocation-free (it runs in the tick);
+// searchLimit() is the exact bisection, for tests and tools.
+
+#include <array>
+#include <string_view>
+#include <vector>
+
+#include "leggo/gait/gait_table.hpp"
+#include "leggo/locomotion/command_limit.hpp"
+#include "leggo/locomotion/direction_table.hpp"
+#include "leggo/locomotion/locomotion_params.hpp"
+#include "leggo/model/capability.hpp"
+#include "leggo/model/robot_model.hpp"
+
+namespace leggo::locomotion {
+
+class LocomotionModel {
+ public:
+  /// `robot` and `gaits` must outlive the model.
+  LocomotionModel(const model::RobotModel& robot, const LocomotionParams& params, const gait::GaitTable& gaits);
+
+  const model::RobotModel& robot() const { return robot_; }
+  const LocomotionParams& params() const { return params_; }
+  const gait::GaitTable& gaits() const { return gaits_; }
+  int gaitCount() const { return static_cast<int>(gaits_.gaits.size()); }
+  /// −1 for a name not in the table (a search: not for the tick).
+  int gaitIndex(std::string_view name) const { return gaits_.indexOf(gaits_.find(name)); }
+  const gait::GaitSpec& gait(int index) const { return gaits_.gaits[static_cast<std::size_t>(index)]; }
+
+  const Eigen::Vector3d& nominalFoothold(int leg) const { return nominal_[static_cast<std::size_t>(leg)]; }
+  const model::Capability& capability() const { return capability_; }
+  /// Top stance tip speed the joint speed limits allow for gait i (before the margin).
+  double jointSpeedLimit(int gait_index) const { return limits_[static_cast<std::size_t>(gait_index)].joint_speed; }
+  /// m: the radius that puts ωz on the scale of tip speed in the limit table.
+  double turnRadius() const { return turn_radius_; }
+
+  /// The twist the limits allow for a gait and step frequency (tabulated
+  /// workspace limit; constant time, allocation-free).
+  CommandLimit limitTwist(const Twist& requested, int gait_index, double frequency) const;
+  /// The same limits with the workspace boundary found by bisection (to
+  /// 0.2 %) of walkable(): the reference the table is checked against.
+  CommandLimit searchLimit(const Twist& requested, int gait_index, double frequency) const;
+  /// Whether every leg can walk this twist in this gait at this frequency (IK checks).
+  bool walkable(const Twist& twist, int gait_index, double frequency) const;
+
+  /// Step frequency (Hz) at which the workspace table is computed.
+  static constexpr double kTableFrequency = 1.0;
+  /// Cells around the table's longitude; half as many in latitude.
+  static constexpr int kTableCells = 36;
+
+ private:
+  struct GaitLimits {
+    double joint_speed = 0.0;   // m/s, top stance tip speed (before the margin)
+    DirectionTable workspace;   // m/s in (vx, vy, ωz·R) at kTableFrequency
+  };
+  /// Joint-speed boundary of `requested` (scale) and the result skeleton.
+  CommandLimit jointSpeedBound(const Twist& requested, int gait_index) const;
+  bool legWalkable(const Twist& twist, int gait_index, double frequency, int leg) const;
+  /// The largest walkable speed along unit direction u of (vx, vy, ωz·R);
+  /// `binding_leg` is tried first and set to the leg that binds.
+  double walkableSpeed(const Eigen::Vector3d& u, int gait_index, double hint, int& binding_leg) const;
+  Twist twistAlong(const Eigen::Vector3d& u, double speed) const;
+
+  const model::RobotModel& robot_;
+  LocomotionParams params_;
+  const gait::GaitTable& gaits_;
+  std::array<Eigen::Vector3d, model::kNumLegs> nominal_;
+  model::Capability capability_;
+  double turn_radius_ = 0.0;
+  std::vector<GaitLimits> limits_;
+};
+
+}  // namespace leggo::locomotion
