@@ -1,12 +1,17 @@
 // `leggo bench sim [SCENARIO...]`: real-time factor and the share of time
 // spent outside mj_step, medians over repeated runs.
-// `leggo bench tick [--json] [--ticks N]`: the cost of one full six-leg
-// controller tick (Locomotion Engine + Tip Controller), timed tick by tick on
-// a kinematic plant walking the tripod gait at 0.5 m/s, with the heap
-// allocations made inside the ticks counted. Build type Release for numbers
-// worth quoting.
+// `leggo bench tick [--json] [--ticks N] [--turning]`: the cost of one full
+// six-leg controller tick (Locomotion Engine + Tip Controller), timed tick by
+// tick on a kinematic plant walking the tripod gait at 0.5 m/s, with the heap
+// allocations made inside the ticks counted. With --turning the command
+// changes direction every 100 ms (some of the new commands clamped), and the
+// ticks that receive a new command are reported apart from the steady ones:
+// medians of wall time, and the worst command-change tick's thread CPU time.
+// Build type Release for numbers worth quoting.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -36,6 +41,7 @@ namespace {
 struct BenchOptions {
   bool json = false;
   bool realtime = true;
+  bool turning = false;
   int ticks = 40000;
   ConfigFiles files;
 };
@@ -72,18 +78,44 @@ int runTick(const BenchOptions& o) {
   if (o.realtime) rt = runtime::enableRealTime();
   if (o.realtime && !rt.message.empty()) std::cerr << "leggo bench: " << rt.message << "\n";
 
-  std::vector<double> micros;
+  std::vector<double> micros, steady, changed;
   micros.reserve(static_cast<std::size_t>(o.ticks));
+  steady.reserve(static_cast<std::size_t>(o.ticks));
+  changed.reserve(static_cast<std::size_t>(o.ticks));
   std::size_t allocations = 0;
+  double worst_change_cpu_us = 0.0;
+  std::vector<double> change_cpu;
+  int clamped_changes = 0;
+  const int change_every = static_cast<int>(std::lround(0.1 * params.control_rate));  // 100 ms
   using Clock = std::chrono::steady_clock;
+  trajectory::Twist current = twist;
   for (int k = 0; k < o.ticks; ++k) {
+    const bool change = o.turning && k % change_every == 0;
+    if (change) {
+      // A new direction each time: heading steps by 67°, turn rate and
+      // speed cycle, so that some commands are clamped.
+      const double heading = 1.17 * (k / change_every);
+      const double speed = 0.1 + 0.5 * std::fmod(0.37 * (k / change_every), 1.0);
+      current = {speed * std::cos(heading), speed * std::sin(heading), 0.4 * std::sin(2.3 * heading)};
+    }
+    timespec c0{}, c1{};
     const std::size_t before = diagnostics::allocationCount();
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     const auto t0 = Clock::now();
     state.time += controller.period();
-    controller.tick(state, twist, command);
+    controller.tick(state, current, command);
     const auto t1 = Clock::now();
+    ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     allocations += diagnostics::allocationCount() - before;
-    micros.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+    micros.push_back(us);
+    (change ? changed : steady).push_back(us);
+    if (change) {
+      const double cpu = 1e6 * static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-3 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
+      worst_change_cpu_us = std::max(worst_change_cpu_us, cpu);
+      change_cpu.push_back(cpu);
+      if (controller.locomotionOutput().limit.clamped()) ++clamped_changes;
+    }
     for (int i = 0; i < model::kNumLegs; ++i) {
       state.q.segment<3>(3 * i) = controller.tipController().leg(i).q_des;
       state.qd.segment<3>(3 * i) = controller.tipController().leg(i).qd_des;
@@ -100,21 +132,38 @@ int runTick(const BenchOptions& o) {
                         {"budget_us", 1e6 / params.control_rate},
                         {"sched_fifo", rt.fifo},
                         {"memory_locked", rt.memory_locked},
+                        {"turning", o.turning},
 #ifdef NDEBUG
                         {"build", "release"}
 #else
                         {"build", "debug"}
 #endif
   };
+  if (o.turning) {
+    out["steady_median_us"] = diagnostics::percentile(steady, 0.5);
+    out["change_median_us"] = diagnostics::percentile(changed, 0.5);
+    out["change_ticks"] = changed.size();
+    out["clamped_changes"] = clamped_changes;
+    out["worst_change_cpu_us"] = worst_change_cpu_us;
+    out["change_cpu_p99_us"] = diagnostics::percentile(change_cpu, 0.99);
+  }
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::printf("controller tick, six legs, tripod 0.5 m/s on a kinematic plant, %d ticks\n", o.ticks);
+    std::printf("controller tick, six legs, tripod %s on a kinematic plant, %d ticks\n",
+                o.turning ? "with a new direction every 100 ms" : "0.5 m/s", o.ticks);
     std::printf("  median %.2f us, p99 %.2f us, p99.9 %.2f us, max %.2f us (budget %.0f us at %.0f Hz)\n",
                 out["median_us"].get<double>(), out["p99_us"].get<double>(), out["p999_us"].get<double>(),
                 out["max_us"].get<double>(), out["budget_us"].get<double>(), params.control_rate);
     std::printf("  allocations per tick: %g; SCHED_FIFO %s, memory %s\n", per_tick, rt.fifo ? "yes" : "no",
                 rt.memory_locked ? "locked" : "not locked");
+    if (o.turning) {
+      std::printf("  command-change ticks: median %.2f us vs steady %.2f us (%+.2f us); CPU time p99 %.2f us, "
+                  "worst %.2f us; %zu changes, %d clamped\n",
+                  out["change_median_us"].get<double>(), out["steady_median_us"].get<double>(),
+                  out["change_median_us"].get<double>() - out["steady_median_us"].get<double>(),
+                  out["change_cpu_p99_us"].get<double>(), worst_change_cpu_us, changed.size(), clamped_changes);
+    }
   }
   return kExitOk;
 }
@@ -190,6 +239,7 @@ Runner addBenchCommand(CLI::App& app) {
   CLI::App* tick = bench->add_subcommand("tick", "time one full six-leg controller tick");
   tick->add_flag("--json", o->json, "print machine-readable JSON");
   tick->add_flag("!--no-realtime", o->realtime, "skip SCHED_FIFO and mlockall");
+  tick->add_flag("--turning", o->turning, "change the command's direction every 100 ms; report those ticks apart");
   tick->add_option("--ticks", o->ticks, "ticks to time")->check(CLI::Range(100, 10000000))->capture_default_str();
   tick->add_option("--robot", o->files.robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
   tick->add_option("--gaits", o->files.gaits, "gait table YAML")->default_str("config/gaits.yaml");
