@@ -68,10 +68,12 @@ leggo_test(test_dds_bridge runtime/test_dds_bridge.cpp)
 target_link_libraries(test_dds_bridge PRIVATE leggo_runtime)
 
 # The command line: exit codes and output of `leggo model`.
-add_test(NAME cli.model_json COMMAND leggo model --json
-  --robot ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml)
-set_tests_properties(cli.model_json PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"kinematic_top_speed_mps\"")
+# `leggo model --json`: its derived numbers recomputed from its inputs and
+# the robot file (tests/cli/check_model_json.py).
+add_test(NAME cli.model_json COMMAND sh -c
+  "\"$1\" model --json --robot \"$2\" | /usr/bin/python3 \"$3\" \"$2\"" sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_model_json.py)
 add_test(NAME cli.model_bad_robot COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DROBOT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robots/negative_femur.yaml
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)

@@ -1,5 +1,6 @@
 # A short run with video, then `leggo report` on it: every figure as PNG and
-# SVG, a well-formed report.html that links them, and the video.
+# SVG, a well-formed report.html that links them, and the video; the log's
+# header against the README's documented columns.
 file(REMOVE_RECURSE ${WORK}/report_run ${WORK}/report_out)
 file(READ ${SRC}/scenarios/flat_tripod.yaml text)
 string(REPLACE "duration: 60.0" "duration: 5.0" text "${text}")
@@ -9,6 +10,12 @@ execute_process(COMMAND ${LEGGO} run ${WORK}/report_short.yaml --out ${WORK}/rep
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "leggo run --video failed (${rc}): ${out} ${err}")
+endif()
+# The log's header is the schema the README documents (not the code's own header function).
+execute_process(COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/check_log_schema.py ${SRC}/README.md
+                ${WORK}/report_run/log.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "log.csv schema: ${out} ${err}")
 endif()
 file(SIZE ${WORK}/report_run/video.mp4 size)
 if(size LESS 10000)

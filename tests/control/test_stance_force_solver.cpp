@@ -110,5 +110,62 @@ TEST(StanceForceSolver, CentreOfMassOutsideTheFeetNeedsPulling) {
   EXPECT_EQ(solveStanceForces(in, shipped()).status, StanceStatus::Unbalanceable);
 }
 
+
+// Grip ratio (tangential over normal force) of the worst loaded foot,
+// computed here from the forces.
+double worstGrip(const StanceForceInput& in, const StanceForces& out) {
+  double worst = 0.0;
+  for (std::size_t i = 0; i < 6; ++i) {
+    if (in.weight[i] <= 0.0) continue;
+    const Eigen::Vector3d& f = out.force[i];
+    worst = std::max(worst, f.head<2>().norm() / std::max(f.z(), 1e-9));
+  }
+  return worst;
+}
+
+TEST(StanceForceSolver, HorizontalForcesAreSharedByLoadWhenAFootGripsHard) {
+  // A tripod with the CoM shifted towards one foot and a hard forward
+  // acceleration: the plain minimum-norm split gives each foot the same
+  // horizontal force, so the lightly loaded feet grip hardest. Sharing by
+  // load (the branch taken above half the friction cone) lowers the worst
+  // grip and still meets the wrench.
+  std::mt19937_64 rng(5);
+  StanceForceInput in = bruceStance(rng);
+  for (int i : {0, 2, 4}) in.weight[static_cast<std::size_t>(i)] = 1.0;
+  in.com = Eigen::Vector3d(0.25, 0.05, 0.0);
+  in.acceleration = Eigen::Vector3d(2.0, 0.0, 0.0);
+  StanceForceParams no_sharing = shipped();
+  no_sharing.friction = 100.0;  // the branch is skipped below half the cone
+  const StanceForces plain = solveStanceForces(in, no_sharing);
+  const StanceForces shared = solveStanceForces(in, shipped());
+  ASSERT_GT(worstGrip(in, plain), 0.5 * shipped().friction);  // the branch is taken
+  EXPECT_LT(worstGrip(in, shared), 0.9 * worstGrip(in, plain));
+  const Totals t = sumUp(in, shared);
+  EXPECT_LT((t.force - in.mass * (in.acceleration - in.gravity)).norm(), 1e-3);
+  EXPECT_LT(t.moment.norm(), 1e-3);
+  for (int i : {0, 2, 4}) EXPECT_GT(shared.force[static_cast<std::size_t>(i)].z(), 0.0);
+}
+
+TEST(StanceForceSolver, MetButBeyondFrictionIsUnbalanceable) {
+  // Six feet, an acceleration of 0.9 g sideways: every foot pushes and the
+  // wrench is met, but no split keeps the feet inside the shipped friction
+  // cone (0.8): the
+  // solver must not call that balanced.
+  std::mt19937_64 rng(6);
+  StanceForceInput in = bruceStance(rng);
+  for (auto& w : in.weight) w = 1.0;
+  in.acceleration = Eigen::Vector3d(0.0, 0.9 * model::kGravity, 0.0);
+  const StanceForces out = solveStanceForces(in, shipped());
+  const Totals t = sumUp(in, out);
+  ASSERT_LT((t.force - in.mass * (in.acceleration - in.gravity)).norm(), shipped().tolerance);
+  ASSERT_LT(t.moment.norm(), shipped().tolerance);
+  for (const auto& f : out.force) ASSERT_GT(f.z(), 0.0);
+  ASSERT_GT(worstGrip(in, out), shipped().friction);
+  EXPECT_EQ(out.status, StanceStatus::Unbalanceable);
+  // The same stance at rest is balanced.
+  in.acceleration.setZero();
+  EXPECT_EQ(solveStanceForces(in, shipped()).status, StanceStatus::Balanced);
+}
+
 }  // namespace
 }  // namespace leggo::control
