@@ -13,6 +13,9 @@ latency:
   sensing_ticks: 0          # ticks; assumed: none (the ideal case)
   actuation_ticks: 0        # ticks; assumed: none
 
+imu:
+  rate: 100                 # Hz; source: paper Table I (Microstrain GX5, 100 Hz)
+
 encoder:
   bits: 0                   # bits; assumed: exact angles (scenario noise still applies)
   velocity_filter: 0        # Hz; assumed: the true joint velocity (plus scenario noise)

@@ -34,6 +34,9 @@ latency:
   sensing_ticks: 1          # ticks
   actuation_ticks: 1        # ticks
 
+imu:
+  rate: 100                 # Hz; source: paper Table I (Microstrain GX5, 100 Hz)
+
 encoder:
   bits: 14                  # bits per turn; assumed: a 14-bit absolute joint encoder
   # assumed: drives report velocity as filtered encoder differences; 100 Hz

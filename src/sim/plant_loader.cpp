@@ -57,6 +57,11 @@ PlantProfile build(Section root, const std::string& source) {
     l.finish();
   }
   {
+    Section i = root.section("imu", "the body's inertial measurement unit");
+    p.imu_rate = i.number("rate", {1.0, 4000.0}, "Hz", "IMU sample rate");
+    i.finish();
+  }
+  {
     Section e = root.section("encoder", "joint angle and velocity sensing");
     p.encoder_bits = static_cast<int>(e.integer("bits", 0, 24, "bits per turn", "resolution (0: exact)"));
     if (p.encoder_bits > 0 && p.encoder_bits < 8) e.fail("bits", "below 8 bits a joint cannot be controlled (0: exact)");

@@ -102,7 +102,7 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
   if (substeps_ < 1 || std::abs(substeps_ * model_->opt.timestep - period) > 1e-9) {
     throw SimError("the physics step must divide the control period");
   }
-  ticks_per_imu_ = std::max(1, static_cast<int>(std::lround(options.control_rate / options.imu_rate)));
+  ticks_per_imu_ = std::max(1, static_cast<int>(std::lround(options.control_rate / options.plant.imu_rate)));
   const auto& plant = options.plant;
   if (plant.sensing_delay < 0 || plant.sensing_delay > kMaxDelayTicks || plant.actuation_delay < 0 ||
       plant.actuation_delay > kMaxDelayTicks) {

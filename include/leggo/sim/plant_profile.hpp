@@ -37,6 +37,7 @@ struct PlantProfile {
   TwoMassSeaParams two_mass;  ///< when actuator is TwoMass (force and speed limits: the robot's)
   int sensing_delay = 0;      ///< control ticks between a measurement and the controller reading it
   int actuation_delay = 0;    ///< control ticks between a command and the drives taking it
+  double imu_rate = 100.0;    ///< Hz, IMU samples per second
   int encoder_bits = 0;       ///< absolute encoder resolution per turn; 0: exact angle
   double velocity_filter = 0.0;  ///< Hz, first-order filter on encoder differences; 0: true velocity
   double joint_coulomb = 0.0;    ///< N·m, friction in each joint's linkage

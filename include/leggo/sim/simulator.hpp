@@ -47,7 +47,6 @@ struct SimOptions {
   ModelOptions model;
   PlantProfile plant;  ///< actuators, latency, encoders, joint friction (default: the ideal plant)
   double control_rate = 800.0;  ///< Hz; the physics step must divide its period
-  double imu_rate = 100.0;      ///< Hz
   NoiseSpec noise;
   std::uint64_t seed = 1;
 };
