@@ -149,8 +149,7 @@ TEST(StanceForceSolver, HorizontalForcesAreSharedByLoadWhenAFootGripsHard) {
 TEST(StanceForceSolver, MetButBeyondFrictionIsUnbalanceable) {
   // Six feet, an acceleration of 0.9 g sideways: every foot pushes and the
   // wrench is met, but no split keeps the feet inside the shipped friction
-  // cone (0.8): the
-  // solver must not call that balanced.
+  // cone (0.8): the solver must not call that balanced.
   std::mt19937_64 rng(6);
   StanceForceInput in = bruceStance(rng);
   for (auto& w : in.weight) w = 1.0;

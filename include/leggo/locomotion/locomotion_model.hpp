@@ -21,7 +21,7 @@
 // paths as v at f (stance length and swing shape depend on v/f only), so the
 // walkable speed is proportional to the frequency.
 //
-// Construction allocates and takes a fraction of a second per gait;
+// Construction allocates and takes about 75 ms per gait (Release, here);
 // limitTwist() is constant time and allocation-free (it runs in the tick);
 // searchLimit() is the exact bisection, for tests and tools.
 
