@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 namespace leggo::sim {
 namespace {
@@ -90,6 +91,10 @@ std::string jointName(int leg, int joint) {
 
 std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
                       const ModelOptions& opt) {
+  if (!(opt.timestep > 0.0) || !(opt.ground_timeconst > 0.0)) {
+    throw std::invalid_argument("buildMjcf: ModelOptions without a physics step or ground time constant "
+                                "(set them from a plant profile with applyPlant)");
+  }
   std::ostringstream x;
   x << std::setprecision(17);
   x << "<mujoco model='" << robot.name << "'>"

@@ -66,8 +66,28 @@ SeaParams seaParams(const model::RobotModel& robot, int joint) {
   return p;
 }
 
+namespace {
+
+// A default-constructed PlantProfile holds no values (plant_profile.hpp),
+// nor does SimOptions a control rate: refuse them before anything divides
+// by their rates.
+const SimOptions& requireLoadedPlant(const SimOptions& options) {
+  if (!(options.control_rate > 0.0)) {
+    throw SimError("SimOptions.control_rate is " + std::to_string(options.control_rate) +
+                   " Hz: set the controller file's control_rate");
+  }
+  const PlantProfile& p = options.plant;
+  if (!(p.physics_rate > 0.0) || !(p.imu_rate > 0.0) || !(p.ground_time_constant > 0.0)) {
+    throw SimError("SimOptions.plant holds no plant profile (physics rate " + std::to_string(p.physics_rate) +
+                   " Hz, IMU rate " + std::to_string(p.imu_rate) + " Hz): load one of config/plants/*.yaml");
+  }
+  return options;
+}
+
+}  // namespace
+
 Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain, const SimOptions& options)
-    : options_(options),
+    : options_(requireLoadedPlant(options)),
       draw_(drawPlant(options.plant.model_error, options.seed)),
       robot_(perturbedRobot(robot, draw_)),
       terrain_(terrain),

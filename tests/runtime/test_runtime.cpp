@@ -15,6 +15,7 @@
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
 #include "leggo/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 namespace leggo::runtime {
 namespace {
@@ -100,7 +101,7 @@ StateMachineParams shippedMachine() { return test::controllerConfig().runtime.ma
 
 struct Rig {
   control::Controller controller{test::bruce(), test::controllerConfig(), test::gaitTable(), "tripod"};
-  sim::Simulator sim{test::bruce(), sim::TerrainSpec{}, sim::SimOptions{}};
+  sim::Simulator sim{test::bruce(), sim::TerrainSpec{}, test::simOptions()};
   RobotStateMachine machine{controller, test::bruce(), shippedMachine()};
   plant::JointCommand cmd;
   void run(double seconds, const trajectory::Twist& twist = {}) {

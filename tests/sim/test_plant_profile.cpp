@@ -20,6 +20,7 @@
 #include "leggo/sim/model_error.hpp"
 #include "leggo/sim/plant_loader.hpp"
 #include "leggo/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -118,11 +119,7 @@ TEST(DelayLine, GivesWhatWasPushedDelayTicksAgo) {
   for (int k = 0; k < 10; ++k) EXPECT_EQ(none.push(k), k);
 }
 
-SimOptions idealOptions() {
-  SimOptions o;
-  o.plant = loadPlantProfile(test::sourcePath("config/plants/ideal.yaml"));
-  return o;
-}
+SimOptions idealOptions() { return test::simOptions("ideal"); }
 
 TEST(Latency, ACommandTakesEffectExactlyTheActuationDelayLater) {
   for (int delay : {0, 1, 3}) {
@@ -219,8 +216,7 @@ TEST(ModelError, DrawsStayInRangeAreDeterministicAndDifferBySeed) {
 }
 
 TEST(ModelError, TheSimulatedRobotCarriesTheDrawAndTheControllersDoesNot) {
-  SimOptions o;
-  o.plant = loadPlantProfile(test::sourcePath("config/plants/realistic.yaml"));
+  SimOptions o = test::simOptions("realistic");
   o.seed = 3;
   const auto& robot = test::bruce();
   Simulator sim(robot, TerrainSpec{}, o);
@@ -271,6 +267,31 @@ TEST(Push, MovesTheCentreOfMassByImpulseOverMassInFreeFlight) {
   EXPECT_NEAR(dv.x(), expect.x(), 1e-3 * expect.norm());
   EXPECT_NEAR(dv.y(), expect.y(), 1e-3 * expect.norm());
   EXPECT_NEAR(dv.z(), -9.81 * (ticks + 80) / 800.0, 1e-3);  // gravity alone, vertically
+}
+
+}  // namespace
+}  // namespace leggo::sim
+
+namespace leggo::sim {
+namespace {
+
+TEST(PlantProfile, ASimulatorWithoutALoadedProfileIsRefusedByName) {
+  // PlantProfile restates no file's values: its zero rates must not reach
+  // MuJoCo or a division.
+  auto refusal = [](const SimOptions& o) {
+    try {
+      const Simulator sim(test::bruce(), TerrainSpec{}, o);
+    } catch (const SimError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(refusal(SimOptions{}).find("control_rate"), std::string::npos) << refusal(SimOptions{});
+  SimOptions no_plant;
+  no_plant.control_rate = test::controllerConfig().control_rate;
+  EXPECT_NE(refusal(no_plant).find("config/plants"), std::string::npos) << refusal(no_plant);
+  ModelOptions none;
+  EXPECT_THROW(buildMjcf(test::bruce(), TerrainSpec{}, Heightfield{}, none), std::invalid_argument);
 }
 
 }  // namespace

@@ -15,8 +15,7 @@
 #include "leggo/control/leg_dynamics.hpp"
 #include "leggo/model/robot_model.hpp"
 #include "leggo/sim/model_builder.hpp"
-#include "leggo/sim/plant_loader.hpp"
-#include "leggo/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -27,9 +26,7 @@ struct MjDataDeleter {
 
 TEST(SimInverseDynamics, KdlPlusArmatureAndDampingIsMjInverseOnTheRunModel) {
   const model::RobotModel& robot = test::bruce();
-  SimOptions o;
-  o.plant = loadPlantProfile(test::sourcePath("config/plants/ideal.yaml"));  // no friction loss, no model error
-  applyPlant(o.plant, o.model);
+  SimOptions o = test::simOptions("ideal");  // no friction loss, no model error
   o.model.leg_collisions = false;
   const Simulator sim(robot, TerrainSpec{}, o);
   const mjModel* m = sim.model();

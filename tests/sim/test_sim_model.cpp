@@ -9,6 +9,7 @@
 #include "leggo/config/config_error.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 #include "leggo/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -20,7 +21,7 @@ TEST(SimModel, AModelMuJoCoRejectsNamesTheRobotFile) {
   model::RobotModel robot = test::bruce();
   for (auto& leg : robot.legs) leg.inertia[2].inertia = Eigen::Vector3d(-1.0, 1.0, 1.0);
   try {
-    Simulator sim(robot, TerrainSpec{}, SimOptions{});
+    Simulator sim(robot, TerrainSpec{}, test::simOptions());
     ADD_FAILURE() << "MuJoCo accepted a negative inertia";
   } catch (const config::ConfigError& e) {
     EXPECT_EQ(e.file(), robot.source) << e.what();
@@ -30,7 +31,7 @@ TEST(SimModel, AModelMuJoCoRejectsNamesTheRobotFile) {
 
 TEST(SimModel, MassesAndJointRangesComeFromTheDescription) {
   const auto& robot = test::bruce();
-  Simulator sim(robot, TerrainSpec{}, SimOptions{});
+  Simulator sim(robot, TerrainSpec{}, test::simOptions());
   const mjModel* m = sim.model();
   double total = 0.0;
   for (int b = 1; b < m->nbody; ++b) total += m->body_mass[b];
@@ -47,7 +48,7 @@ TEST(SimModel, MassesAndJointRangesComeFromTheDescription) {
       EXPECT_DOUBLE_EQ(m->jnt_range[2 * id + 1], robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].max);
     }
   }
-  SimOptions with_payload;
+  SimOptions with_payload = test::simOptions();
   with_payload.model.payload = 3.2;
   Simulator loaded(robot, TerrainSpec{}, with_payload);
   double total_loaded = 0.0;
@@ -57,7 +58,7 @@ TEST(SimModel, MassesAndJointRangesComeFromTheDescription) {
 
 TEST(SimModel, TipsFromMuJoCoKinematicsMatchLeggoFk) {
   const auto& robot = test::bruce();
-  Simulator sim(robot, TerrainSpec{}, SimOptions{});
+  Simulator sim(robot, TerrainSpec{}, test::simOptions());
   const mjModel* m = sim.model();
   mjData* d = sim.data();
   std::mt19937_64 rng(12);
@@ -90,7 +91,7 @@ TEST(SimModel, HeightfieldSeenByMuJoCoIsTheGeneratedTerrain) {
   t.length = 6.0;
   t.rock_height = 0.08;
   t.rock_density = 4.0;
-  Simulator sim(test::bruce(), t, SimOptions{});
+  Simulator sim(test::bruce(), t, test::simOptions());
   const Heightfield& hf = sim.heightfield();
   mj_forward(sim.model(), sim.data());
   ASSERT_GT(hf.max_height, 0.03);

@@ -12,6 +12,7 @@
 #include "leggo/config/config_error.hpp"
 #include "leggo/sim/scenario.hpp"
 #include "leggo/sim/simulator.hpp"
+#include "sim_fixtures.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -66,7 +67,7 @@ TEST(TerrainFeatures, TheProfileIsCumulativeAndContinuousOnRamps) {
 
 TEST(TerrainFeatures, GroundHeightIsWhereMuJoCosRaysHitTheSurface) {
   const TerrainSpec t = featureTerrain();
-  SimOptions o;
+  const SimOptions o = test::simOptions();
   Simulator sim(test::bruce(), t, o);
   mj_forward(sim.model(), sim.data());
   const int robot_body = mj_name2id(sim.model(), mjOBJ_BODY, "body");
@@ -96,7 +97,7 @@ TEST(TerrainFeatures, RampsAndStepsOnRockGroundAreWhereMuJoCosRaysHitIt) {
   TerrainSpec t = featureTerrain();
   t.type = "rough";
   t.rock_height = 0.05;
-  SimOptions o;
+  const SimOptions o = test::simOptions();
   Simulator sim(test::bruce(), t, o);
   mj_forward(sim.model(), sim.data());
   const auto profile = groundProfile(t.features, t.profileBegin(), t.profileEnd());

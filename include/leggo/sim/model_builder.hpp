@@ -16,14 +16,14 @@ namespace leggo::sim {
 
 struct ModelOptions {
   // The physics step, the linkage friction and the ground's time constant
-  // come from the plant profile (applyPlant); the values here are ideal.yaml's.
-  double timestep = 1.0 / 1600.0;  ///< s, physics step
+  // come from the plant profile (applyPlant); buildMjcf refuses a zero step.
+  double timestep = 0.0;           ///< s, physics step
   bool leg_collisions = true;      ///< legs can hit each other
   double payload = 0.0;            ///< kg carried on the body
   Eigen::Vector3d payload_position = Eigen::Vector3d::Zero();  ///< m, body frame; zero: at the body's centre of mass
-  double joint_damping = 0.1;      ///< N·m·s/rad, linkage viscous friction (assumed; the plant profile sets it)
-  double joint_frictionloss = 0.0; ///< N·m, linkage Coulomb friction (the plant profile sets it)
-  double ground_timeconst = 0.004; ///< s, MuJoCo solref time constant of firm ground (assumed)
+  double joint_damping = 0.0;      ///< N·m·s/rad, linkage viscous friction
+  double joint_frictionloss = 0.0; ///< N·m, linkage Coulomb friction
+  double ground_timeconst = 0.0;   ///< s, MuJoCo solref time constant of firm ground
 };
 
 /// Set what the plant profile decides: physics step, the linkages' friction,

@@ -28,22 +28,23 @@ struct ModelErrorSpec {
   double ground_friction_max = 0.0;
 };
 
-/// The defaults are ideal.yaml's, for unit tests that build a Simulator
-/// without files; every run loads a profile.
+/// Filled by the loader from a profile file (plant_loader.hpp); nothing here
+/// restates a file's values: a default-constructed profile has zero rates,
+/// which the Simulator refuses (tests load config/plants/ideal.yaml).
 struct PlantProfile {
-  std::string name = "ideal";
+  std::string name;
   std::string source;  ///< the file it came from, for messages
   ActuatorModel actuator = ActuatorModel::FirstOrder;
   TwoMassSeaParams two_mass;  ///< when actuator is TwoMass (force and speed limits: the robot's)
   int sensing_delay = 0;      ///< control ticks between a measurement and the controller reading it
   int actuation_delay = 0;    ///< control ticks between a command and the drives taking it
-  double imu_rate = 100.0;    ///< Hz, IMU samples per second
+  double imu_rate = 0.0;      ///< Hz, IMU samples per second
   int encoder_bits = 0;       ///< absolute encoder resolution per turn; 0: exact angle
   double velocity_filter = 0.0;  ///< Hz, first-order filter on encoder differences; 0: true velocity
   double joint_coulomb = 0.0;    ///< N·m, friction in each joint's linkage
-  double joint_viscous = 0.1;    ///< N·m·s/rad
-  double physics_rate = 1600.0;  ///< Hz, MuJoCo steps per second (a whole number per control tick)
-  double ground_time_constant = 0.004;  ///< s, MuJoCo solref time constant of firm ground
+  double joint_viscous = 0.0;    ///< N·m·s/rad
+  double physics_rate = 0.0;     ///< Hz, MuJoCo steps per second (a whole number per control tick)
+  double ground_time_constant = 0.0;  ///< s, MuJoCo solref time constant of firm ground
   ModelErrorSpec model_error;
 };
 

@@ -46,7 +46,7 @@ struct NoiseSpec {
 struct SimOptions {
   ModelOptions model;
   PlantProfile plant;  ///< actuators, latency, encoders, joint friction (default: the ideal plant)
-  double control_rate = 800.0;  ///< Hz; the physics step must divide its period
+  double control_rate = 0.0;    ///< Hz, the controller file's control_rate; the physics step must divide its period
   NoiseSpec noise;
   std::uint64_t seed = 1;
 };
