@@ -33,7 +33,8 @@ class LiveRobot {
     return sensed;
   }
 
-  sim::Simulator& sim() { return sim_; }
+  const sim::Simulator& simulator() const { return sim_; }
+  sim::Simulator& simulator() { return sim_; }  ///< the viewer renders from its (mutable) MuJoCo data
   const runtime::RobotStateMachine& machine() const { return machine_; }
   double period() const { return controller_.period(); }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }

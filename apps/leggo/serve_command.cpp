@@ -42,6 +42,84 @@ struct ServeOptions {
   bool localhost = true;
 };
 
+// The robot's outputs, as ROS messages: odometry (ground truth here; the
+// state estimator of the closed loop will replace it) and joint states at
+// 50 Hz, each new IMU sample as it arrives.
+class ServePublisher {
+ public:
+  explicit ServePublisher(runtime::DdsBridge& bridge) : bridge_(bridge) {
+    for (int i = 0; i < model::kNumLegs; ++i)
+      for (int k = 0; k < 3; ++k) joints_.name.push_back(sim::jointName(i, k));
+    joints_.position.resize(18);
+    joints_.velocity.resize(18);
+    joints_.effort.resize(18);
+  }
+
+  void publishState(const sim::Simulator& sim, const plant::PlantState& sensed) {
+    const sim::GroundTruth g = sim.truth();
+    ros::Odometry odom;
+    odom.header.stamp = ros::Time::fromSeconds(sim.time());
+    odom.header.frame_id = "odom";
+    odom.child_frame_id = "base_link";
+    odom.position = {g.position.x(), g.position.y(), g.position.z()};
+    odom.orientation = {g.orientation.x(), g.orientation.y(), g.orientation.z(), g.orientation.w()};
+    const Eigen::Vector3d v = g.orientation.inverse() * g.linear_velocity;  // ROS: twist in the child frame
+    odom.twist.linear = {v.x(), v.y(), v.z()};
+    odom.twist.angular = {g.angular_velocity.x(), g.angular_velocity.y(), g.angular_velocity.z()};
+    bridge_.publish(odom);
+    joints_.header.stamp = odom.header.stamp;
+    for (int j = 0; j < 18; ++j) {
+      joints_.position[static_cast<std::size_t>(j)] = sensed.q[j];
+      joints_.velocity[static_cast<std::size_t>(j)] = sensed.qd[j];
+      joints_.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
+    }
+    bridge_.publish(joints_);
+  }
+
+  void publishImuIfNew(const plant::PlantState& sensed) {
+    if (sensed.imu.stamp == last_imu_) return;
+    last_imu_ = sensed.imu.stamp;
+    ros::Imu imu;
+    imu.header.stamp = ros::Time::fromSeconds(sensed.imu.stamp);
+    imu.header.frame_id = "imu";
+    const auto& q = sensed.imu.orientation;
+    imu.orientation = {q.x(), q.y(), q.z(), q.w()};
+    const auto& w = sensed.imu.angular_velocity;
+    const auto& a = sensed.imu.linear_acceleration;
+    imu.angular_velocity = {w.x(), w.y(), w.z()};
+    imu.linear_acceleration = {a.x(), a.y(), a.z()};
+    bridge_.publish(imu);
+  }
+
+ private:
+  runtime::DdsBridge& bridge_;
+  ros::JointState joints_;
+  double last_imu_ = -1.0;
+};
+
+void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop, const runtime::DdsBridge& bridge,
+                       const runtime::CommandGuard& guard, const std::vector<double>& command_age_us) {
+  const auto stats = loop.statistics();
+  const auto g = live.simulator().truth();
+  const auto& c = guard.counters();
+  std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m\n", live.simulator().time(),
+              runtime::toString(live.machine().state()), g.position.x(), g.position.y());
+  const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  std::printf("  loop: %llu periods of %.0f us, jitter p50 %.1f us, p99 %.1f us, max %.1f us, "
+              "%llu overruns skipping %llu periods\n",
+              u(stats.periods), 1e6 * live.period(), stats.jitter_p50_us, stats.jitter_p99_us, stats.jitter_max_us,
+              u(stats.overruns), u(stats.skipped_periods));
+  const runtime::BridgeCounters b = bridge.counters();
+  std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu from another writer "
+              "(%llu writers, %llu handovers)\n",
+              u(b.received), u(b.accepted), u(b.malformed), u(b.invalid), u(b.other_writer), u(b.writers),
+              u(b.handovers));
+  std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
+              u(c.timeouts));
+  std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
+              diagnostics::percentile(command_age_us, 0.5), diagnostics::percentile(command_age_us, 1.0));
+}
+
 int serve(const ServeOptions& o) {
   sim::Scenario scenario;
   std::unique_ptr<LiveRobot> live;
@@ -52,9 +130,6 @@ int serve(const ServeOptions& o) {
     std::cerr << "leggo serve: " << e.what() << "\n";
     return kExitBadInput;
   }
-  sim::Simulator& sim = live->sim();
-  const runtime::RobotStateMachine& machine = live->machine();
-
   std::unique_ptr<runtime::DdsBridge> bridge;
   try {
     bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Robot,
@@ -76,23 +151,18 @@ int serve(const ServeOptions& o) {
   runtime::PeriodicLoop loop(period, ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600);
   std::vector<double> command_age_us;
   command_age_us.reserve(100000);
-  ros::JointState joints;
-  for (int i = 0; i < model::kNumLegs; ++i)
-    for (int k = 0; k < 3; ++k) joints.name.push_back(sim::jointName(i, k));
-  joints.position.resize(18);
-  joints.velocity.resize(18);
-  joints.effort.resize(18);
+  ServePublisher publisher(*bridge);
   std::signal(SIGINT, onServeSignal);
   std::signal(SIGTERM, onServeSignal);
   // A reader that has gone (`leggo serve | head`, a closed terminal) must not
   // kill the robot's loop: writes to it fail quietly instead.
   std::signal(SIGPIPE, SIG_IGN);
 
-  double last_imu = -1.0;
   // The command watchdog runs on the monotonic clock, not simulated time: a
   // lost link is a wall-clock fact, and a loop that falls behind must not
   // stretch the timeout.
   const auto wall_start = std::chrono::steady_clock::now();
+  const long state_every = std::max(1L, std::lround(1.0 / (50.0 * period)));  // 50 Hz
   for (long k = 0; (ticks < 0 || k < ticks) && !g_stop.load(); ++k) {
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     ros::Twist incoming;
@@ -102,65 +172,15 @@ int serve(const ServeOptions& o) {
       if (command_age_us.size() < command_age_us.capacity()) command_age_us.push_back(1e6 * age);
     }
     const plant::PlantState& sensed = live->tick(guard.current(now));
-
-    if (k % 16 == 0) {  // 50 Hz
-      const sim::GroundTruth g = sim.truth();
-      ros::Odometry odom;
-      odom.header.stamp = ros::Time::fromSeconds(sim.time());
-      odom.header.frame_id = "odom";
-      odom.child_frame_id = "base_link";
-      odom.position = {g.position.x(), g.position.y(), g.position.z()};
-      odom.orientation = {g.orientation.x(), g.orientation.y(), g.orientation.z(), g.orientation.w()};
-      const Eigen::Vector3d v = g.orientation.inverse() * g.linear_velocity;  // ROS: twist in the child frame
-      odom.twist.linear = {v.x(), v.y(), v.z()};
-      odom.twist.angular = {g.angular_velocity.x(), g.angular_velocity.y(), g.angular_velocity.z()};
-      bridge->publish(odom);
-      joints.header.stamp = odom.header.stamp;
-      for (int j = 0; j < 18; ++j) {
-        joints.position[static_cast<std::size_t>(j)] = sensed.q[j];
-        joints.velocity[static_cast<std::size_t>(j)] = sensed.qd[j];
-        joints.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
-      }
-      bridge->publish(joints);
-    }
-    if (sensed.imu.stamp != last_imu) {  // each new 100 Hz sample
-      last_imu = sensed.imu.stamp;
-      ros::Imu imu;
-      imu.header.stamp = ros::Time::fromSeconds(sensed.imu.stamp);
-      imu.header.frame_id = "imu";
-      const auto& q = sensed.imu.orientation;
-      imu.orientation = {q.x(), q.y(), q.z(), q.w()};
-      const auto& w = sensed.imu.angular_velocity;
-      const auto& a = sensed.imu.linear_acceleration;
-      imu.angular_velocity = {w.x(), w.y(), w.z()};
-      imu.linear_acceleration = {a.x(), a.y(), a.z()};
-      bridge->publish(imu);
-    }
+    if (k % state_every == 0) publisher.publishState(live->simulator(), sensed);
+    publisher.publishImuIfNew(sensed);
     loop.wait();
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  const auto stats = loop.statistics();
-  const auto g = sim.truth();
-  const auto& c = guard.counters();
-  std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m\n", sim.time(), runtime::toString(machine.state()),
-              g.position.x(), g.position.y());
-  const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
-  std::printf("  loop: %llu periods of %.0f us, jitter p50 %.1f us, p99 %.1f us, max %.1f us, "
-              "%llu overruns skipping %llu periods\n",
-              u(stats.periods), 1e6 * period, stats.jitter_p50_us, stats.jitter_p99_us, stats.jitter_max_us,
-              u(stats.overruns), u(stats.skipped_periods));
-  const runtime::BridgeCounters b = bridge->counters();
-  std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu from another writer "
-              "(%llu writers, %llu handovers)\n",
-              u(b.received), u(b.accepted), u(b.malformed), u(b.invalid), u(b.other_writer), u(b.writers),
-              u(b.handovers));
-  std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
-              u(c.timeouts));
-  std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
-              diagnostics::percentile(command_age_us, 0.5), diagnostics::percentile(command_age_us, 1.0));
-  if (machine.state() == runtime::RobotState::EStop) {
-    std::fprintf(stderr, "leggo serve: safe stop: %s\n", machine.stopReason());
+  printServeSummary(*live, loop, *bridge, guard, command_age_us);
+  if (live->machine().state() == runtime::RobotState::EStop) {
+    std::fprintf(stderr, "leggo serve: safe stop: %s\n", live->machine().stopReason());
     return kExitFell;
   }
   return kExitOk;
