@@ -46,58 +46,43 @@ struct BenchOptions {
   ConfigFiles files;
 };
 
-int runTick(const BenchOptions& o) {
-  Configuration loaded;
-  try {
-    loaded = loadConfiguration(o.files);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo bench: " << e.what() << "\n";
-    return kExitBadInput;
+// The plant follows the commanded joints, so the controller sees a walk.
+void followCommand(const control::Controller& controller, plant::PlantState& state) {
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    state.q.segment<3>(3 * i) = controller.tipController().leg(i).q_des;
+    state.qd.segment<3>(3 * i) = controller.tipController().leg(i).qd_des;
   }
-  const model::RobotModel& robot = loaded.robot;
-  const config::ControllerConfig& params = loaded.controller;
-  control::Controller controller(robot, params, loaded.gaits, "tripod");
-  plant::PlantState state;
-  state.q = controller.standingPosture();
-  plant::JointCommand command;
-  const trajectory::Twist twist{0.5, 0.0, 0.0};
+}
 
-  // The plant follows the commanded joints, so the controller sees a walk.
-  auto step = [&]() {
-    state.time += controller.period();
-    controller.tick(state, twist, command);
-    for (int i = 0; i < model::kNumLegs; ++i) {
-      state.q.segment<3>(3 * i) = controller.tipController().leg(i).q_des;
-      state.qd.segment<3>(3 * i) = controller.tipController().leg(i).qd_des;
-    }
-  };
-  for (int k = 0; k < 2000; ++k) step();  // start-up and warm caches
+// The n-th command of --turning: heading steps by 67°, turn rate and speed
+// cycle, so that some commands are clamped.
+trajectory::Twist turningCommand(int n) {
+  const double heading = 1.17 * n;
+  const double speed = 0.1 + 0.5 * std::fmod(0.37 * n, 1.0);
+  return {speed * std::cos(heading), speed * std::sin(heading), 0.4 * std::sin(2.3 * heading)};
+}
 
-  // As the control loop would run: locked memory, SCHED_FIFO (when allowed).
-  runtime::RealTimeStatus rt;
-  if (o.realtime) rt = runtime::enableRealTime();
-  if (o.realtime && !rt.message.empty()) std::cerr << "leggo bench: " << rt.message << "\n";
+double cpuMicros(const timespec& from, const timespec& to) {
+  return 1e6 * static_cast<double>(to.tv_sec - from.tv_sec) + 1e-3 * static_cast<double>(to.tv_nsec - from.tv_nsec);
+}
 
-  std::vector<double> micros, steady, changed;
-  micros.reserve(static_cast<std::size_t>(o.ticks));
-  steady.reserve(static_cast<std::size_t>(o.ticks));
-  changed.reserve(static_cast<std::size_t>(o.ticks));
+struct TickSamples {
+  std::vector<double> all, steady, changed;  // wall time per tick, us
+  std::vector<double> change_cpu;             // thread CPU time of command-change ticks, us
   std::size_t allocations = 0;
-  double worst_change_cpu_us = 0.0;
-  std::vector<double> change_cpu;
   int clamped_changes = 0;
-  const int change_every = static_cast<int>(std::lround(0.1 * params.control_rate));  // 100 ms
+};
+
+TickSamples timeTicks(control::Controller& controller, plant::PlantState& state, const BenchOptions& o) {
+  TickSamples t;
+  for (auto* v : {&t.all, &t.steady, &t.changed, &t.change_cpu}) v->reserve(static_cast<std::size_t>(o.ticks));
+  plant::JointCommand command;
+  const int change_every = static_cast<int>(std::lround(0.1 / controller.period()));  // 100 ms
+  trajectory::Twist current{0.5, 0.0, 0.0};
   using Clock = std::chrono::steady_clock;
-  trajectory::Twist current = twist;
   for (int k = 0; k < o.ticks; ++k) {
     const bool change = o.turning && k % change_every == 0;
-    if (change) {
-      // A new direction each time: heading steps by 67°, turn rate and
-      // speed cycle, so that some commands are clamped.
-      const double heading = 1.17 * (k / change_every);
-      const double speed = 0.1 + 0.5 * std::fmod(0.37 * (k / change_every), 1.0);
-      current = {speed * std::cos(heading), speed * std::sin(heading), 0.4 * std::sin(2.3 * heading)};
-    }
+    if (change) current = turningCommand(k / change_every);
     timespec c0{}, c1{};
     const std::size_t before = diagnostics::allocationCount();
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
@@ -106,30 +91,28 @@ int runTick(const BenchOptions& o) {
     controller.tick(state, current, command);
     const auto t1 = Clock::now();
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
-    allocations += diagnostics::allocationCount() - before;
+    t.allocations += diagnostics::allocationCount() - before;
     const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    micros.push_back(us);
-    (change ? changed : steady).push_back(us);
+    t.all.push_back(us);
+    (change ? t.changed : t.steady).push_back(us);
     if (change) {
-      const double cpu = 1e6 * static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-3 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
-      worst_change_cpu_us = std::max(worst_change_cpu_us, cpu);
-      change_cpu.push_back(cpu);
-      if (controller.locomotionOutput().limit.clamped()) ++clamped_changes;
+      t.change_cpu.push_back(cpuMicros(c0, c1));
+      if (controller.locomotionOutput().limit.clamped()) ++t.clamped_changes;
     }
-    for (int i = 0; i < model::kNumLegs; ++i) {
-      state.q.segment<3>(3 * i) = controller.tipController().leg(i).q_des;
-      state.qd.segment<3>(3 * i) = controller.tipController().leg(i).qd_des;
-    }
+    followCommand(controller, state);
   }
-  std::sort(micros.begin(), micros.end());
-  const double per_tick = static_cast<double>(allocations) / o.ticks;
-  nlohmann::json out = {{"median_us", diagnostics::percentile(micros, 0.5)},
-                        {"p99_us", diagnostics::percentile(micros, 0.99)},
-                        {"p999_us", diagnostics::percentile(micros, 0.999)},
-                        {"max_us", micros.back()},
-                        {"allocations_per_tick", per_tick},
+  return t;
+}
+
+nlohmann::json tickReport(const TickSamples& t, const BenchOptions& o, double control_rate,
+                          const runtime::RealTimeStatus& rt) {
+  nlohmann::json out = {{"median_us", diagnostics::percentile(t.all, 0.5)},
+                        {"p99_us", diagnostics::percentile(t.all, 0.99)},
+                        {"p999_us", diagnostics::percentile(t.all, 0.999)},
+                        {"max_us", diagnostics::percentile(t.all, 1.0)},
+                        {"allocations_per_tick", static_cast<double>(t.allocations) / o.ticks},
                         {"ticks", o.ticks},
-                        {"budget_us", 1e6 / params.control_rate},
+                        {"budget_us", 1e6 / control_rate},
                         {"sched_fifo", rt.fifo},
                         {"memory_locked", rt.memory_locked},
                         {"turning", o.turning},
@@ -140,30 +123,63 @@ int runTick(const BenchOptions& o) {
 #endif
   };
   if (o.turning) {
-    out["steady_median_us"] = diagnostics::percentile(steady, 0.5);
-    out["change_median_us"] = diagnostics::percentile(changed, 0.5);
-    out["change_ticks"] = changed.size();
-    out["clamped_changes"] = clamped_changes;
-    out["worst_change_cpu_us"] = worst_change_cpu_us;
-    out["change_cpu_p99_us"] = diagnostics::percentile(change_cpu, 0.99);
+    out["steady_median_us"] = diagnostics::percentile(t.steady, 0.5);
+    out["change_median_us"] = diagnostics::percentile(t.changed, 0.5);
+    out["change_ticks"] = t.changed.size();
+    out["clamped_changes"] = t.clamped_changes;
+    out["worst_change_cpu_us"] = diagnostics::percentile(t.change_cpu, 1.0);
+    out["change_cpu_median_us"] = diagnostics::percentile(t.change_cpu, 0.5);
+    out["change_cpu_p99_us"] = diagnostics::percentile(t.change_cpu, 0.99);
   }
+  return out;
+}
+
+void printTickReport(const nlohmann::json& out, const BenchOptions& o, double control_rate) {
+  std::printf("controller tick, six legs, tripod %s on a kinematic plant, %d ticks\n",
+              o.turning ? "with a new direction every 100 ms" : "0.5 m/s", o.ticks);
+  std::printf("  median %.2f us, p99 %.2f us, p99.9 %.2f us, max %.2f us (budget %.0f us at %.0f Hz)\n",
+              out["median_us"].get<double>(), out["p99_us"].get<double>(), out["p999_us"].get<double>(),
+              out["max_us"].get<double>(), out["budget_us"].get<double>(), control_rate);
+  std::printf("  allocations per tick: %g; SCHED_FIFO %s, memory %s\n", out["allocations_per_tick"].get<double>(),
+              out["sched_fifo"].get<bool>() ? "yes" : "no", out["memory_locked"].get<bool>() ? "locked" : "not locked");
+  if (o.turning) {
+    std::printf("  command-change ticks: median %.2f us vs steady %.2f us (%+.2f us); their CPU time median %.2f us, "
+                "p99 %.2f us, worst %.2f us; %zu changes, %d clamped\n",
+                out["change_median_us"].get<double>(), out["steady_median_us"].get<double>(),
+                out["change_median_us"].get<double>() - out["steady_median_us"].get<double>(),
+                out["change_cpu_median_us"].get<double>(), out["change_cpu_p99_us"].get<double>(), out["worst_change_cpu_us"].get<double>(),
+                out["change_ticks"].get<std::size_t>(), out["clamped_changes"].get<int>());
+  }
+}
+
+int runTick(const BenchOptions& o) {
+  Configuration loaded;
+  try {
+    loaded = loadConfiguration(o.files);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "leggo bench: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  control::Controller controller(loaded.robot, loaded.controller, loaded.gaits, "tripod");
+  plant::PlantState state;
+  state.q = controller.standingPosture();
+  plant::JointCommand command;
+  for (int k = 0; k < 2000; ++k) {  // start-up and warm caches
+    state.time += controller.period();
+    controller.tick(state, {0.5, 0.0, 0.0}, command);
+    followCommand(controller, state);
+  }
+  // As the control loop would run: locked memory, SCHED_FIFO (when allowed).
+  runtime::RealTimeStatus rt;
+  if (o.realtime) rt = runtime::enableRealTime();
+  if (o.realtime && !rt.message.empty()) std::cerr << "leggo bench: " << rt.message << "\n";
+
+  const TickSamples samples = timeTicks(controller, state, o);
+  const nlohmann::json out = tickReport(samples, o, loaded.controller.control_rate, rt);
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::printf("controller tick, six legs, tripod %s on a kinematic plant, %d ticks\n",
-                o.turning ? "with a new direction every 100 ms" : "0.5 m/s", o.ticks);
-    std::printf("  median %.2f us, p99 %.2f us, p99.9 %.2f us, max %.2f us (budget %.0f us at %.0f Hz)\n",
-                out["median_us"].get<double>(), out["p99_us"].get<double>(), out["p999_us"].get<double>(),
-                out["max_us"].get<double>(), out["budget_us"].get<double>(), params.control_rate);
-    std::printf("  allocations per tick: %g; SCHED_FIFO %s, memory %s\n", per_tick, rt.fifo ? "yes" : "no",
-                rt.memory_locked ? "locked" : "not locked");
-    if (o.turning) {
-      std::printf("  command-change ticks: median %.2f us vs steady %.2f us (%+.2f us); CPU time p99 %.2f us, "
-                  "worst %.2f us; %zu changes, %d clamped\n",
-                  out["change_median_us"].get<double>(), out["steady_median_us"].get<double>(),
-                  out["change_median_us"].get<double>() - out["steady_median_us"].get<double>(),
-                  out["change_cpu_p99_us"].get<double>(), worst_change_cpu_us, changed.size(), clamped_changes);
-    }
+    printTickReport(out, o, loaded.controller.control_rate);
   }
   return kExitOk;
 }
