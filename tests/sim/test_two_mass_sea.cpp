@@ -18,13 +18,19 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// The test's own actuator (values of the realistic profile's order, stated
+// here so that the test does not depend on the file), limits from Bruce.
 TwoMassSeaParams frictionless() {
   TwoMassSeaParams p;
   p.spring_stiffness = 350e3;
   p.reflected_mass = 300.0;
   p.spring_damping = 0.0;
   p.coulomb_friction = p.viscous_friction = 0.0;
+  p.loop_frequency = 25.0;
+  p.loop_damping = 0.7;
   p.drive_rate = 64000.0;  // fine steps: the test measures the model, not the integrator
+  p.peak_force = test::bruce().actuator.peak_force;
+  p.max_linear_speed = test::bruce().actuator.max_linear_speed;
   return p;
 }
 

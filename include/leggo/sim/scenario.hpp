@@ -48,9 +48,9 @@ struct Scenario {
   std::string plant;          ///< plant profile (absent in the file: config/plants/realistic.yaml)
   TerrainSpec terrain;
   std::string gait = "tripod";
-  double step_frequency = 1.0;         ///< Hz
+  double step_frequency = 0.0;         ///< Hz (required in the file)
   std::vector<CommandPoint> command;   ///< sorted by t, first at t = 0
-  double duration = 60.0;              ///< s, the longest the run may take
+  double duration = 0.0;               ///< s, the longest the run may take (required in the file)
   double distance = 0.0;               ///< m, stop when walked this far (0: run for the duration)
   std::uint64_t seed = 1;
   NoiseSpec noise;

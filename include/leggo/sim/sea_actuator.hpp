@@ -28,15 +28,17 @@
 
 namespace leggo::sim {
 
+/// From the robot description (seaParams()) and the plant profile; nothing
+/// here restates a file's value.
 struct SeaParams {
-  double peak_force = 3200.0;        ///< N
-  double continuous_force = 847.0;   ///< N
-  double max_linear_speed = 0.277;   ///< m/s
-  double bandwidth = 30.0;           ///< Hz
-  double mount_distance = 0.25;      ///< m, a
-  double lever = 0.025;              ///< m, b
+  double peak_force = 0.0;           ///< N
+  double continuous_force = 0.0;     ///< N
+  double max_linear_speed = 0.0;     ///< m/s
+  double bandwidth = 0.0;            ///< Hz
+  double mount_distance = 0.0;       ///< m, a
+  double lever = 0.0;                ///< m, b
   double mid_angle = 0.0;            ///< rad, joint angle where the arm is largest
-  double thermal_time_constant = 60.0;  ///< s
+  double thermal_time_constant = 0.0;  ///< s
   ActuatorModel model = ActuatorModel::FirstOrder;
   TwoMassSeaParams two_mass;  ///< when model is TwoMass (its force and speed limits are set from the above)
 };

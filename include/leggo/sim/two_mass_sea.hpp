@@ -17,17 +17,19 @@
 
 namespace leggo::sim {
 
+/// From the plant profile's actuator section (the limits from the robot
+/// description); nothing here restates a file's value.
 struct TwoMassSeaParams {
-  double spring_stiffness = 350e3;  ///< N/m, k
+  double spring_stiffness = 0.0;    ///< N/m, k
   double spring_damping = 0.0;      ///< N·s/m, bₛ
-  double reflected_mass = 300.0;    ///< kg, m
-  double loop_frequency = 25.0;     ///< Hz, closed force loop's natural frequency
-  double loop_damping = 0.7;        ///< ζ of the closed force loop
-  double drive_rate = 6400.0;       ///< Hz, the drive's force-loop rate (integration sub-steps)
+  double reflected_mass = 0.0;      ///< kg, m
+  double loop_frequency = 0.0;      ///< Hz, closed force loop's natural frequency
+  double loop_damping = 0.0;        ///< ζ of the closed force loop
+  double drive_rate = 0.0;          ///< Hz, the drive's force-loop rate (integration sub-steps)
   double coulomb_friction = 0.0;    ///< N, on the nut
   double viscous_friction = 0.0;    ///< N·s/m, on the nut
-  double peak_force = 3200.0;       ///< N, motor force limit
-  double max_linear_speed = 0.277;  ///< m/s, nut speed at which the motor's force reaches zero
+  double peak_force = 0.0;          ///< N, motor force limit
+  double max_linear_speed = 0.0;    ///< m/s, nut speed at which the motor's force reaches zero
 };
 
 class TwoMassSea {
