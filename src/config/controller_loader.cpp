@@ -34,6 +34,18 @@ locomotion::LocomotionParams readLocomotion(Section s) {
   return p;
 }
 
+control::ContactDetectorParams readContact(Section s) {
+  control::ContactDetectorParams p;
+  p.torque_filter = s.number("torque_filter", {1.0, 1000.0}, "Hz", "low-pass on the external joint torque estimate");
+  p.touchdown_force = s.number("touchdown_force", positive(5000.0), "N", "estimated normal force that means contact");
+  p.liftoff_force = s.number("liftoff_force", nonNegative(5000.0), "N", "estimated normal force below which a foot is off");
+  if (p.liftoff_force >= p.touchdown_force) s.fail("liftoff_force", "must be below touchdown_force (hysteresis)");
+  p.phase_prior = s.number("phase_prior", {0.5, 1.0, true, true}, "",
+                           "contact probability a stance phase alone gives (swing: 1 minus it)");
+  s.finish();
+  return p;
+}
+
 control::TipControllerParams readTip(Section s) {
   control::TipControllerParams p;
   {
@@ -81,6 +93,7 @@ ControllerConfig build(Section root) {
   c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
+  c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;

@@ -6,7 +6,9 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
                        const gait::GaitTable& gaits, std::string_view gait)
     : robot_(robot), params_(params), loco_model_(robot, params.locomotion, gaits),
       loco_data_(loco_model_, gait),
-      tip_(robot, params.tip) {}
+      tip_(robot, params.tip),
+      contact_model_(robot, params.contact, 1.0 / params.control_rate),
+      contact_data_(contact_model_) {}
 
 plant::JointVector Controller::standingPosture() const {
   plant::JointVector q;
@@ -22,6 +24,9 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);
+
+  for (std::size_t i = 0; i < phase_.size(); ++i) phase_[i] = loco_.legs[i].signal;
+  detectContacts(contact_model_, contact_data_, state, phase_);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {
     const auto& leg = loco_.legs[i];

@@ -39,7 +39,18 @@ nlohmann::json toJson(const Metrics& m) {
           {"body_pitch_rms_deg", m.body_pitch_rms_deg},
           {"cost_of_transport", m.cost_of_transport},
           {"sea_force_peak_n", perJoint(m.sea_force_peak_n)},
-          {"sea_deflection_peak_m", perJoint(m.sea_deflection_peak_m)}};
+          {"sea_deflection_peak_m", perJoint(m.sea_deflection_peak_m)},
+          {"contact_detection",
+           {{"precision", m.contact.precision},
+            {"recall", m.contact.recall},
+            {"f1", m.contact.f1},
+            {"touchdowns", m.contact.touchdowns},
+            {"missed_touchdowns", m.contact.missed_touchdowns},
+            {"liftoffs", m.contact.liftoffs},
+            {"missed_liftoffs", m.contact.missed_liftoffs},
+            {"impacts", m.contact.impacts},
+            {"touchdown_delay_ms", {{"median", m.contact.touchdown_delay_median_ms}, {"p95", m.contact.touchdown_delay_p95_ms}}},
+            {"liftoff_delay_ms", {{"median", m.contact.liftoff_delay_median_ms}, {"p95", m.contact.liftoff_delay_p95_ms}}}}}};
 }
 
 namespace {
@@ -62,6 +73,7 @@ double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
 }  // namespace
 
 void MetricsAccumulator::add(const RunRow& r) {
+  contact_.add(r);
   const Eigen::Vector2d xy = r.body_position.head<2>();
   if (!started_) {
     start_xy_ = xy;
@@ -213,6 +225,7 @@ Metrics MetricsAccumulator::finish() const {
     const std::size_t mid = cycles.size() / 2;
     m.body_height_p2p_m = cycles.size() % 2 ? cycles[mid] : 0.5 * (cycles[mid - 1] + cycles[mid]);
   }
+  m.contact = contact_.finish();
   return m;
 }
 

@@ -28,6 +28,7 @@ std::string logHeader() {
   h += ",imu_qw,imu_qx,imu_qy,imu_qz,imu_gx,imu_gy,imu_gz,imu_ax,imu_ay,imu_az";
   for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact," + std::string(leg) + "_fn";
   h += ",stance_status,limiter,limit_scale";
+  for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact_est," + std::string(leg) + "_fn_est";
   return h;
 }
 
@@ -204,6 +205,10 @@ void formatRow(const RunRow& r, std::string& line_) {
   appendInteger(line_, r.limiter);
   line_ += ',';
   appendNumber(line_, r.limit_scale);
+  for (std::size_t i = 0; i < r.contact_est.size(); ++i) {
+    line_ += r.contact_est[i] ? ",1" : ",0";
+    num(r.normal_est[i]);
+  }
   line_ += '\n';
 }
 

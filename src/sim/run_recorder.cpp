@@ -19,6 +19,8 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
     row.tip[u] = truth.tip[u];
     row.contact[u] = truth.contact[u];
     row.normal_force[u] = truth.normal_force[u];
+    row.contact_est[u] = controller.contacts()[u].contact;
+    row.normal_est[u] = controller.contacts()[u].normal;
   }
   row.tau_cmd = joint_command.tau;
   row.tau = sim.appliedTorque();

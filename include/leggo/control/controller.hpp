@@ -10,6 +10,7 @@
 
 #include <string_view>
 
+#include "leggo/control/contact_detector.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/control/tip_controller.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
@@ -32,6 +33,9 @@ class Controller {
   const locomotion::LocomotionData& locomotionData() const { return loco_data_; }
   const locomotion::LocomotionOutput& locomotionOutput() const { return loco_; }
   const TipController& tipController() const { return tip_; }
+  /// Each foot's contact as the SEA torques tell it (computed every tick;
+  /// the paper's controller does not use it).
+  const LegContacts& contacts() const { return contact_data_.legs; }
   TipController& tipController() { return tip_; }
   const ControllerParams& params() const { return params_; }
 
@@ -44,6 +48,9 @@ class Controller {
   locomotion::LocomotionModel loco_model_;
   locomotion::LocomotionData loco_data_;
   TipController tip_;
+  ContactDetectorModel contact_model_;
+  ContactDetectorData contact_data_;
+  std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   std::array<model::JointVector, model::kNumLegs> q_, qd_;

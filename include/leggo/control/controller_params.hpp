@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "leggo/control/contact_detector.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/locomotion/locomotion_params.hpp"
 
@@ -28,6 +29,7 @@ struct ControllerParams {
   double control_rate = 0.0;  ///< Hz
   locomotion::LocomotionParams locomotion;
   TipControllerParams tip;
+  ContactDetectorParams contact;
 };
 
 }  // namespace leggo::control

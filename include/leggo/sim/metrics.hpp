@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "leggo/sim/contact_score.hpp"
 #include "leggo/sim/run_log.hpp"
 
 namespace leggo::sim {
@@ -47,6 +48,7 @@ struct Metrics {
   std::map<std::string, double> limited_by;  ///< limiter name → share of walking time
   double body_roll_rms_deg = 0, body_pitch_rms_deg = 0, cost_of_transport = 0;
   std::array<double, 3> sea_force_peak_n{}, sea_deflection_peak_m{};
+  ContactScore contact;  ///< the contact detector against MuJoCo's contacts
 };
 
 nlohmann::json toJson(const Metrics& m);
@@ -85,6 +87,7 @@ class MetricsAccumulator {
   // Body height per gait cycle while walking.
   double cycle_start_ = 0.0, cycle_min_ = 1e9, cycle_max_ = -1e9;
   std::vector<double> cycle_p2p_;
+  ContactScorer contact_;
 };
 
 }  // namespace leggo::sim

@@ -1,19 +1,7 @@
 #pragma once
 // One row of a run's log (log.csv, one row per control tick), the CSV writer
-// and the documented header. Columns, in order (SI units, frames noted):
-//   t                                  s
-//   cmd_vx cmd_vy cmd_wz               the scenario's command (m/s, rad/s)
-//   twist_vx twist_vy twist_wz         the limited, ramped twist the controller walked
-//   <L>_signal                         per leg L: 0 stance, 1 liftoff, 2 midswing, 3 touchdown
-//   <L>_cmd_x/y/z  <L>_tip_x/y/z       commanded and actual (ground truth) tip, body frame, m
-//   <J>_tau_cmd <J>_tau <J>_q <J>_qd   per joint J (FL_coxa ...): commanded and applied torque
-//                                      N·m, position rad, velocity rad/s (ground truth)
-//   body_x/y/z body_qw/qx/qy/qz        body pose, world (ground truth)
-//   body_vx/vy/vz                      linear velocity, world, m/s
-//   body_wx/wy/wz                      angular velocity, body frame, rad/s
-//   imu_qw/qx/qy/qz imu_gx/gy/gz imu_ax/ay/az   the IMU sample the controller had
-//   <L>_contact <L>_fn                 foot on the ground (0/1), normal force N (ground truth)
-//   stance_status                      0 balanced, 1 best effort, 2 unbalanceable, 3 no stance
+// and the header. The columns, their units and frames are documented once,
+// in the README's log.csv section (a test checks a run's header against it).
 
 #include <array>
 #include <atomic>
@@ -45,6 +33,8 @@ struct RunRow {
   int stance_status = 0;
   int limiter = 0;           ///< locomotion::Limiter of the command in force (0: not limited)
   double limit_scale = 1.0;  ///< the limited command over the requested one
+  std::array<bool, model::kNumLegs> contact_est{};     ///< the contact detector's verdict (controller side)
+  std::array<double, model::kNumLegs> normal_est{};    ///< N, its estimated normal force
 };
 
 std::string logHeader();
