@@ -121,6 +121,10 @@ void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop,
 }
 
 int serve(const ServeOptions& o) {
+  // A reader that has gone (`leggo serve | head`, a closed terminal) must not
+  // kill the robot's loop: writes to it fail quietly instead. First thing, so
+  // that even the banner cannot.
+  std::signal(SIGPIPE, SIG_IGN);
   sim::Scenario scenario;
   std::unique_ptr<LiveRobot> live;
   try {
@@ -154,9 +158,6 @@ int serve(const ServeOptions& o) {
   ServePublisher publisher(*bridge);
   std::signal(SIGINT, onServeSignal);
   std::signal(SIGTERM, onServeSignal);
-  // A reader that has gone (`leggo serve | head`, a closed terminal) must not
-  // kill the robot's loop: writes to it fail quietly instead.
-  std::signal(SIGPIPE, SIG_IGN);
 
   // The command watchdog runs on the monotonic clock, not simulated time: a
   // lost link is a wall-clock fact, and a loop that falls behind must not
