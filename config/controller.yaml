@@ -40,14 +40,15 @@ tip_controller:
     friction: 0.8            # assumed: rubber feet on concrete or rock
 
 contact_detector:              # touchdown and liftoff from the measured SEA torques (no foot sensors)
-  # assumed: 50 Hz passes a touchdown's load rise (a few ms) and keeps the
-  # 14-bit encoders' velocity-difference noise out of the force estimate.
-  torque_filter: 50.0          # Hz
-  # assumed: a fifth of a tripod foot's share of Bruce's weight (50.5 kg × g / 3
-  # = 165 N) means contact, a tenth that it has gone; the leg's own dynamics
-  # errors (friction, model error) stay below the lower one.
-  touchdown_force: 33.0        # N
-  liftoff_force: 16.0          # N
+  # assumed: 80 Hz passes a touchdown's load rise (a few ms) and keeps the
+  # 14-bit encoders' velocity-difference noise out of the force estimate
+  # (tuned on flat seeds 2 and 5, the course's seed 3 and rough seed 2; README).
+  torque_filter: 80.0          # Hz
+  # assumed: about a sixth of a tripod foot's share of Bruce's weight
+  # (50.5 kg × g / 3 = 165 N) means contact, a twelfth that it has gone; the
+  # leg's own dynamics errors (linkage friction, model error) stay below that.
+  touchdown_force: 28.0        # N
+  liftoff_force: 14.0          # N
   phase_prior: 0.8             # assumed: the gait schedule is right four times in five
 
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard

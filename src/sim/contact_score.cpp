@@ -47,7 +47,7 @@ int debounce(const std::vector<double>& t, std::vector<bool>& s, double min_dura
 void ContactScorer::add(const RunRow& row) {
   t_.push_back(row.t);
   for (std::size_t i = 0; i < truth_.size(); ++i) {
-    truth_[i].push_back(row.contact[i]);
+    truth_[i].push_back(row.contact[i] && row.normal_force[i] > truth_force_);
     est_[i].push_back(row.contact_est[i]);
   }
 }

@@ -58,7 +58,7 @@ TEST(ControllerLoader, BadValuesNameTheirLineAndKey) {
       {"command_timeout: 0.5 ", "command_timeout: 0 ", "runtime.command_timeout"},
       {"max_tilt: 0.7 ", "max_tilt: 3 ", "runtime.max_tilt"},
       {"linear_jerk: 10.0 ", "linear_jerk: 0 ", "locomotion.linear_jerk"},
-      {"liftoff_force: 16.0 ", "liftoff_force: 40.0 ", "contact_detector.liftoff_force"},  // not below touchdown
+      {"liftoff_force: 14.0 ", "liftoff_force: 40.0 ", "contact_detector.liftoff_force"},  // not below touchdown
       {"phase_prior: 0.8 ", "phase_prior: 1.0 ", "contact_detector.phase_prior"},
   };
   for (const auto& c : cases) {

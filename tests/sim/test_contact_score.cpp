@@ -12,11 +12,13 @@ constexpr double kDt = 0.001;
 
 // Feed leg 0's truth and estimate (other legs: always in the air, never detected).
 ContactScore score(const std::string& truth, const std::string& est) {
-  ContactScorer scorer(0.0045, 0.0035);  // debounce below 4.5 ms, detections up to 3.5 ms early
+  // Truth above 5 N, debounce below 4.5 ms, detections up to 3.5 ms early.
+  ContactScorer scorer(5.0, 0.0045, 0.0035);
   for (std::size_t k = 0; k < truth.size(); ++k) {
     RunRow row;
     row.t = static_cast<double>(k) * kDt;
-    row.contact[0] = truth[k] == '1';
+    row.contact[0] = truth[k] != '0';
+    row.normal_force[0] = truth[k] == '1' ? 100.0 : truth[k] == 't' ? 2.0 : 0.0;  // 't': touching, unloaded
     row.contact_est[0] = est[k] == '1';
     scorer.add(row);
   }
@@ -49,6 +51,13 @@ TEST(ContactScorer, CountsDelaysImpactsAndMisses) {
   EXPECT_EQ(c.missed_touchdowns, 1);
   EXPECT_EQ(c.missed_liftoffs, 1);
   EXPECT_EQ(c.recall, 0.0);
+
+  // Touching but carrying 2 N ('t') is not standing on it: the true
+  // touchdown is where the load comes, and the detector is on time.
+  const ContactScore e = score("0000ttt111111110000000", "0000000111111110000000");
+  EXPECT_EQ(e.touchdowns, 1);
+  EXPECT_NEAR(e.touchdown_delay_median_ms, 0.0, 1e-9);
+  EXPECT_EQ(e.false_negative, 0);
 
   // Detected 2 ticks early (within 3.5 ms): a negative delay, not a miss.
   const ContactScore d = score("0000011111111110000000", "0001111111111110000000");

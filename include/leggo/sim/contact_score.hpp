@@ -5,7 +5,10 @@
 // tick, and the delay from each true touchdown and liftoff to the
 // detector's, median and p95.
 //
-// The truth is first debounced: an episode of contact or of flight shorter
+// A foot is truly in contact while MuJoCo's normal force on it exceeds
+// `truth_force` (a foot that merely touches, carrying next to nothing — on
+// grass, unloading at the end of stance — is not yet or no longer standing on
+// it). The truth is then debounced: an episode of contact or of flight shorter
 // than `min_episode` (a foot tapping the ground and bouncing off, a stance
 // foot chattering) is merged into its surroundings and counted as an
 // impact, not scored. A detector transition up to `early` before a true
@@ -32,13 +35,13 @@ struct ContactScore {
 
 class ContactScorer {
  public:
-  explicit ContactScorer(double min_episode = 0.010, double early = 0.020)
-      : min_episode_(min_episode), early_(early) {}
+  explicit ContactScorer(double truth_force = 5.0, double min_episode = 0.010, double early = 0.020)
+      : truth_force_(truth_force), min_episode_(min_episode), early_(early) {}
   void add(const RunRow& row);
   ContactScore finish() const;
 
  private:
-  double min_episode_, early_;
+  double truth_force_, min_episode_, early_;
   std::vector<double> t_;
   std::array<std::vector<bool>, model::kNumLegs> truth_, est_;
 };
