@@ -5,8 +5,10 @@
 // It follows the paper: a feed-forward central pattern generator with
 // per-leg task-frame impedance, inverse dynamics and stance forces; it uses
 // the joints' measured positions and velocities and nothing else from the
-// plant (no contact detection, no body-attitude feedback). Construction
-// allocates; tick() does not allocate, throw or log.
+// plant (no body-attitude feedback). It also runs the contact detector on the
+// measured SEA torques every tick, for the closed loop and the logs; the
+// paper's control law does not use it. Construction allocates; tick() does
+// not allocate, throw or log.
 
 #include <string_view>
 
