@@ -5,4 +5,5 @@ namespace leggo::app {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitFell = 3;
+inline constexpr int kExitNoRobot = 4;  ///< leggo teleop: no robot answered (no odometry)
 }  // namespace leggo::app

@@ -102,11 +102,12 @@ int teleop(const TeleopOptions& o) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  if (bridge->latestOdometry(odom)) {
-    std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
-  } else {
-    std::printf("leggo teleop: no odometry received\n");
+  if (!bridge->latestOdometry(odom)) {
+    // Commands into the void are a failure a script must see.
+    std::fprintf(stderr, "leggo teleop: no odometry received: no robot answered on DDS domain %d\n", o.domain);
+    return kExitNoRobot;
   }
+  std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
   return kExitOk;
 }
 
