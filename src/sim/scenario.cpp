@@ -23,25 +23,44 @@ using config::positive;
 using config::Section;
 
 // An absolute path, so that the resolved scenario (scenario.yaml in a run
-// folder, or one a suite writes) names the same files from anywhere.
-std::string resolve(const std::string& value, const std::string& scenario_file) {
+// folder, or one a suite writes) names the same files from anywhere. Looked
+// for beside the scenario, then from the working directory, then in leggo's
+// source tree (from its root and from its scenarios/); a file in none of them
+// is bad input at the scenario's key, saying where it looked.
+std::string resolve(Section& root, std::string_view key, std::string_view description,
+                    const std::string& scenario_file) {
   namespace fs = std::filesystem;
+  const std::string value = root.text(key, description);
   const fs::path p(value);
-  if (p.is_absolute()) return value;
   // The non-throwing forms: a name the OS refuses (too long, bad bytes) is
-  // simply not found here, and the loader reports it missing by name.
+  // simply not found.
   std::error_code ec;
   const auto found = [&ec](const fs::path& candidate) { return fs::exists(candidate, ec) && !ec; };
   const auto absolute = [&ec](const fs::path& candidate) {
     const fs::path a = fs::absolute(candidate, ec);
     return (ec ? candidate : a).lexically_normal().string();
   };
+  if (p.is_absolute()) {
+    if (found(p)) return value;
+    root.fail(key, "no such file '" + value + "'");
+  }
   const fs::path beside = fs::path(scenario_file).parent_path() / p;
   if (found(beside)) return absolute(beside);
   if (found(p)) return absolute(p);
+  // In the source tree: as written from its root, or as a shipped scenario
+  // would mean it (from scenarios/, so that a copied scenario's ../config/…
+  // still finds the shipped files).
   const fs::path in_source = fs::path(LEGGO_SOURCE_DIR) / p;
   if (found(in_source)) return in_source.lexically_normal().string();
-  return value;  // the loaders report it missing, naming it
+  const fs::path in_scenarios = fs::path(LEGGO_SOURCE_DIR) / "scenarios" / p;
+  if (found(in_scenarios)) return in_scenarios.lexically_normal().string();
+  const auto shown = [](const fs::path& candidate) {
+    const std::string s = candidate.lexically_normal().string();
+    return s.size() > 200 ? s.substr(0, 200) + "…" : s;
+  };
+  root.fail(key, "no such file '" + shown(p) + "': looked beside the scenario (" + shown(beside) +
+                     "), from the working directory (" + shown(absolute(p)) + ") and in leggo's source tree (" +
+                     shown(in_source) + ", " + shown(in_scenarios) + ")");
 }
 
 SurfaceType surfaceNamed(Section& s, const std::string& key, const std::string& name) {
@@ -187,10 +206,10 @@ Scenario buildScenario(Section root, const std::string& path) {
                       "a dot, at most 128 characters): it names the default run folder runs/<name>");
   }
   s.description = root.has("description") ? root.text("description", "what the experiment is") : "";
-  s.robot = resolve(root.text("robot", "robot description file"), path);
-  s.controller = resolve(root.text("controller", "controller parameter file"), path);
-  s.gaits = resolve(root.text("gaits", "gait table file"), path);
-  s.plant = root.has("plant") ? resolve(root.text("plant", "plant profile file"), path) : defaultPlantProfilePath();
+  s.robot = resolve(root, "robot", "robot description file", path);
+  s.controller = resolve(root, "controller", "controller parameter file", path);
+  s.gaits = resolve(root, "gaits", "gait table file", path);
+  s.plant = root.has("plant") ? resolve(root, "plant", "plant profile file", path) : defaultPlantProfilePath();
   {
     Section t = root.section("terrain", "the ground");
     s.terrain = readTerrain(t);

@@ -203,13 +203,31 @@ TEST(ScenarioFiles, AFileNameTheOsRefusesIsReportedNotThrown) {
                            "controller: ../config/controller.yaml\ngaits: ../config/gaits.yaml\n"
                            "terrain: {type: flat}\ngait: tripod\nstep_frequency: 1.0\n"
                            "command: [{t: 0, vx: 0.1}]\nduration: 1\n";
-  const Scenario s = loadScenarioFromString(text, test::sourcePath("scenarios/long.yaml"));
-  EXPECT_EQ(s.robot, long_name);  // not found, left as written
   try {
-    loadScenarioSetup(s);
+    loadScenarioFromString(text, test::sourcePath("scenarios/long.yaml"));
     ADD_FAILURE() << "accepted";
   } catch (const config::ConfigError& e) {
+    EXPECT_EQ(e.key(), "robot") << e.what();
+    EXPECT_EQ(e.line(), 2) << e.what();
     EXPECT_NE(std::string(e.what()).find("JJJJ"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioFiles, AFileThatIsNowhereIsNamedWithWhereItWasLookedFor) {
+  // A copied scenario whose ../config paths no longer resolve.
+  const std::string text = "name: copied\nrobot: ../config/robots/bruce.yaml\n"
+                           "controller: ../nowhere/controller.yaml\ngaits: ../config/gaits.yaml\n"
+                           "terrain: {type: flat}\ngait: tripod\nstep_frequency: 1.0\n"
+                           "command: [{t: 0, vx: 0.1}]\nduration: 1\n";
+  try {
+    loadScenarioFromString(text, "/tmp/elsewhere/copied.yaml");
+    ADD_FAILURE() << "accepted";
+  } catch (const config::ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.key(), "controller") << what;
+    EXPECT_EQ(e.line(), 3) << what;
+    EXPECT_NE(what.find("/tmp/nowhere/controller.yaml"), std::string::npos) << what;  // beside the scenario
+    EXPECT_NE(what.find("source tree"), std::string::npos) << what;
   }
 }
 
