@@ -67,7 +67,7 @@ double cpuMicros(const timespec& from, const timespec& to) {
 }
 
 struct TickSamples {
-  std::vector<double> all, steady, changed;  // wall time per tick, us
+  std::vector<double> steady, changed;       // wall time per tick, us: without and with a new command
   std::vector<double> change_cpu;             // thread CPU time of command-change ticks, us
   std::size_t allocations = 0;
   int clamped_changes = 0;
@@ -75,7 +75,7 @@ struct TickSamples {
 
 TickSamples timeTicks(control::Controller& controller, plant::PlantState& state, const BenchOptions& o) {
   TickSamples t;
-  for (auto* v : {&t.all, &t.steady, &t.changed, &t.change_cpu}) v->reserve(static_cast<std::size_t>(o.ticks));
+  for (auto* v : {&t.steady, &t.changed, &t.change_cpu}) v->reserve(static_cast<std::size_t>(o.ticks));
   plant::JointCommand command;
   const int change_every = static_cast<int>(std::lround(0.1 / controller.period()));  // 100 ms
   trajectory::Twist current{0.5, 0.0, 0.0};
@@ -93,7 +93,6 @@ TickSamples timeTicks(control::Controller& controller, plant::PlantState& state,
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     t.allocations += diagnostics::allocationCount() - before;
     const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    t.all.push_back(us);
     (change ? t.changed : t.steady).push_back(us);
     if (change) {
       t.change_cpu.push_back(cpuMicros(c0, c1));
@@ -106,10 +105,12 @@ TickSamples timeTicks(control::Controller& controller, plant::PlantState& state,
 
 nlohmann::json tickReport(const TickSamples& t, const BenchOptions& o, double control_rate,
                           const runtime::RealTimeStatus& rt) {
-  nlohmann::json out = {{"median_us", diagnostics::percentile(t.all, 0.5)},
-                        {"p99_us", diagnostics::percentile(t.all, 0.99)},
-                        {"p999_us", diagnostics::percentile(t.all, 0.999)},
-                        {"max_us", diagnostics::percentile(t.all, 1.0)},
+  std::vector<double> all = t.steady;
+  all.insert(all.end(), t.changed.begin(), t.changed.end());
+  nlohmann::json out = {{"median_us", diagnostics::percentile(all, 0.5)},
+                        {"p99_us", diagnostics::percentile(all, 0.99)},
+                        {"p999_us", diagnostics::percentile(all, 0.999)},
+                        {"max_us", diagnostics::percentile(all, 1.0)},
                         {"allocations_per_tick", static_cast<double>(t.allocations) / o.ticks},
                         {"ticks", o.ticks},
                         {"budget_us", 1e6 / control_rate},

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <numbers>
 
 #include "leggo/model/leg_kinematics.hpp"
 
@@ -13,7 +14,7 @@ ContactDetectorModel::ContactDetectorModel(const model::RobotModel& robot, const
       params_(params),
       dt_(dt),
       // The exact discrete first-order low-pass at the filter's cut-off.
-      gain_(1.0 - std::exp(-2.0 * 3.14159265358979323846 * params.torque_filter * dt)) {}
+      gain_(1.0 - std::exp(-2.0 * std::numbers::pi * params.torque_filter * dt)) {}
 
 ContactDetectorData::ContactDetectorData(const ContactDetectorModel& model) {
   for (std::size_t i = 0; i < dynamics.size(); ++i) {

@@ -11,10 +11,9 @@ namespace leggo::locomotion {
 namespace {
 
 using trajectory::flowStance;
+using trajectory::scaled;
 using trajectory::stanceAcceleration;
 using trajectory::stanceVelocity;
-
-Twist scaled(const Twist& t, double k) { return {t.vx * k, t.vy * k, t.wz * k}; }
 
 bool equal(const Twist& a, const Twist& b) { return a.vx == b.vx && a.vy == b.vy && a.wz == b.wz; }
 
@@ -281,8 +280,7 @@ void tick(const LocomotionModel& model, LocomotionData& d, double dt, Locomotion
     d.linear.advance(dt);
     d.angular.advance(dt);
   }
-  d.applied = combine(d.linear.value(), d.angular.value());
-  d.applied_rate = combine(d.linear.rate(), d.angular.rate());
+  predictTwist(d, 0.0, d.applied, d.applied_rate);
 
   if (!d.standing) walk(model, d, dt);
   writeOutput(d, out);

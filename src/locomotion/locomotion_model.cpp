@@ -12,12 +12,11 @@ namespace leggo::locomotion {
 namespace {
 
 using trajectory::flowStance;
+using trajectory::scaled;
 using trajectory::stanceVelocity;
 using trajectory::TipState;
 
 bool finite(const Twist& t) { return std::isfinite(t.vx) && std::isfinite(t.vy) && std::isfinite(t.wz); }
-
-Twist scaled(const Twist& t, double k) { return {t.vx * k, t.vy * k, t.wz * k}; }
 
 // Relative tolerance of the workspace boundary searches.
 constexpr double kSearchTolerance = 2e-3;

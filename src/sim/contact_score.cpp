@@ -60,7 +60,9 @@ ContactScore ContactScorer::finish() const {
     const std::vector<bool>& est = est_[i];
     s.impacts += debounce(t_, truth, min_episode_);
     for (std::size_t k = 0; k < truth.size(); ++k) {
-      (truth[k] ? (est[k] ? s.true_positive : s.false_negative) : (est[k] ? s.false_positive : s.true_negative))++;
+      if (truth[k] && est[k]) ++s.true_positive;
+      if (truth[k] && !est[k]) ++s.false_negative;
+      if (!truth[k] && est[k]) ++s.false_positive;
     }
     // Each true event: the detector's matching transition in
     // [event − early, next true event).

@@ -49,6 +49,16 @@ void joinBackward(QuarticBezier& first, QuarticBezier& second, double m) {
   first.p[3] = j + m * (j - second.p[1]);
 }
 
+// Tip state at parameter w of a Bézier curve that lasts t seconds.
+template <class Curve>
+TipState stateOn(const Curve& c, double w, double t) {
+  TipState out;
+  out.position = c.position(w);
+  out.velocity = c.derivative(w) / t;
+  out.acceleration = c.secondDerivative(w) / (t * t);
+  return out;
+}
+
 }  // namespace
 
 void SwingPlan::plan(const TipState& start, double s0, double rate, const SwingSplit& split,
@@ -64,7 +74,6 @@ void SwingPlan::plan(const TipState& start, double s0, double rate, const SwingS
   const double length = full[static_cast<std::size_t>(k) + 1] - full[static_cast<std::size_t>(k)];
   if (k < 2 && (full[static_cast<std::size_t>(k) + 1] - s0) < 0.25 * length) ++k;  // merge the remnant
 
-  descending_ = k == 2;
   count_ = 3 - k;
   bounds_[0] = s0;
   for (int i = 1; i <= count_; ++i) bounds_[static_cast<std::size_t>(i)] = full[static_cast<std::size_t>(k + i)];
@@ -81,7 +90,7 @@ void SwingPlan::plan(const TipState& start, double s0, double rate, const SwingS
   const Vec lift_point(lift.x(), lift.y(), ground + kLiftUp * target.swing_height);
   const Vec approach_point(approach.x(), approach.y(), ground + kLiftUp * target.swing_height);
 
-  if (descending_) {
+  if (descending()) {
     // The touchdown remnant: one quintic from the tip's state to the
     // touchdown state (B'(0) = 5 (P1 − P0)/T, B''(0) = 20 (P2 − 2 P1 + P0)/T²).
     // Six end conditions fix it, so replanning it towards an unchanged target
@@ -134,18 +143,7 @@ TipState SwingPlan::evaluate(double s) const {
   const double span = bounds_[static_cast<std::size_t>(i) + 1] - bounds_[static_cast<std::size_t>(i)];
   const double w = (s - bounds_[static_cast<std::size_t>(i)]) / span;
   const double t = span / rate_;  // the curve's duration, s
-  TipState out;
-  if (descending_) {
-    out.position = descent_.position(w);
-    out.velocity = descent_.derivative(w) / t;
-    out.acceleration = descent_.secondDerivative(w) / (t * t);
-    return out;
-  }
-  const auto& c = curves_[static_cast<std::size_t>(i)];
-  out.position = c.position(w);
-  out.velocity = c.derivative(w) / t;
-  out.acceleration = c.secondDerivative(w) / (t * t);
-  return out;
+  return descending() ? stateOn(descent_, w, t) : stateOn(curves_[static_cast<std::size_t>(i)], w, t);
 }
 
 }  // namespace leggo::trajectory

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "bruce.hpp"
 #include "config_fixtures.hpp"
@@ -24,7 +25,7 @@ struct Synthetic {
   model::JointVector q0;
   model::JointVector at(double t, model::JointVector& qd, model::JointVector& qdd) const {
     const model::JointVector amp(0.15, 0.1, 0.12);
-    const double w = 2.0 * 3.14159265358979 * 1.3;
+    const double w = 2.0 * std::numbers::pi * 1.3;
     qd = amp * w * std::cos(w * t);
     qdd = -amp * w * w * std::sin(w * t);
     return q0 + amp * std::sin(w * t);
@@ -67,7 +68,7 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
     if (c.contact && on_at < 0.0) on_at = t;
     if (!c.contact && on_at > 0.0 && off_at < 0.0) off_at = t;
     // Settled (five filter time constants after each switch).
-    const double settle = 5.0 / (2.0 * 3.14159265358979 * params.torque_filter);
+    const double settle = 5.0 / (2.0 * std::numbers::pi * params.torque_filter);
     if (loaded && t > 0.5 + settle) worst_in_contact = std::max(worst_in_contact, (c.force - load).norm());
     if (t > 0.1 && !(t >= 0.5 && t < 1.3 + settle))
       for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 5u}) worst_in_air = std::max(worst_in_air, data.legs[i].force.norm());
@@ -80,7 +81,7 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
   // Touchdown when the filtered normal force crosses touchdown_force, liftoff
   // below liftoff_force: for a first-order filter after a step to 150 N the
   // crossings are at τ ln(150/(150−33)) and τ ln(150/16).
-  const double tau_f = 1.0 / (2.0 * 3.14159265358979 * params.torque_filter);
+  const double tau_f = 1.0 / (2.0 * std::numbers::pi * params.torque_filter);
   const double n = load.z();
   ASSERT_GT(on_at, 0.0);
   ASSERT_GT(off_at, 0.0);

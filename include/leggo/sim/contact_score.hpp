@@ -25,7 +25,7 @@
 namespace leggo::sim {
 
 struct ContactScore {
-  long true_positive = 0, false_positive = 0, false_negative = 0, true_negative = 0;  ///< ticks
+  long true_positive = 0, false_positive = 0, false_negative = 0;  ///< ticks
   double precision = 0.0, recall = 0.0, f1 = 0.0;
   int touchdowns = 0, missed_touchdowns = 0, liftoffs = 0, missed_liftoffs = 0;
   int impacts = 0;  ///< true episodes shorter than min_episode (not scored)

@@ -59,7 +59,7 @@ class SwingPlan {
   int curveCount() const { return count_; }
   /// Only the touchdown curve's remnant is left (the foothold is being
   /// approached): then the plan is one quintic.
-  bool descending() const { return descending_; }
+  bool descending() const { return count_ == 1; }
   const QuarticBezier& curve(int i) const { return curves_[static_cast<std::size_t>(i)]; }
   /// Progress at which curve i begins and ends.
   double curveStart(int i) const { return bounds_[static_cast<std::size_t>(i)]; }
@@ -72,7 +72,6 @@ class SwingPlan {
   QuinticBezier descent_{};
   std::array<double, 4> bounds_{};
   int count_ = 0;
-  bool descending_ = false;
   double rate_ = 1.0;
   SwingTarget target_{};
 };

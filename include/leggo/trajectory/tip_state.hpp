@@ -18,4 +18,7 @@ struct Twist {
   bool isZero() const { return vx == 0.0 && vy == 0.0 && wz == 0.0; }
 };
 
+/// k times the twist, every component.
+inline Twist scaled(const Twist& t, double k) { return {t.vx * k, t.vy * k, t.wz * k}; }
+
 }  // namespace leggo::trajectory
