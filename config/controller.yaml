@@ -51,6 +51,33 @@ contact_detector:              # touchdown and liftoff from the measured SEA tor
   liftoff_force: 14.0          # N
   phase_prior: 0.8             # assumed: the gait schedule is right four times in five
 
+state_estimator:               # body position and velocity from the IMU and the feet in contact (linear KF)
+  # assumed: the accelerometer's own noise (0.02 m/s² at 100 Hz) is small
+  # beside what the filter leaves out: the 100 Hz sample held over eight
+  # ticks, the IMU's offset from the body origin, vibration at touchdown.
+  acceleration_noise: 0.5      # m/s²/√Hz
+  # assumed: a standing foot slips a few millimetres per step at most.
+  foot_drift: 0.01             # m/√s
+  # assumed: the 14-bit encoders put a foot within 0.3 mm; the links' and
+  # feet's compliance and the rolling foot add a few millimetres.
+  foot_position_noise: 0.005   # m
+  # assumed: 100 Hz-filtered encoder differences (0.3 rad/s steps raw) give
+  # a few hundredths of a metre per second at the foot's lever.
+  foot_velocity_noise: 0.05    # m/s
+  # assumed: a foot's load rises and it sinks into the ground over the first
+  # couple of hundredths of a second after the detector's touchdown.
+  settle_time: 0.02            # s
+  # source: the chi-square 99.9 % point for 3 degrees of freedom; beyond it
+  # an innovation is a slip or a bounce, not noise.
+  innovation_gate: 16.3
+  # assumed: a 14-bit encoder's velocity jumps by 0.3 rad/s a count, so the
+  # joint speeds are averaged over a tenth of a second first; a body settling
+  # after standing up moves its joints at about 0.01 rad/s (measured, flat
+  # seed 1), and turning at a gyro bias (1e-3 rad/s) far slower, so the mean
+  # gyro reading while every averaged speed is below this is the bias.
+  still_joint_speed: 0.02      # rad/s
+  still_averaging: 0.1         # s
+
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
   transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static
   sit_height: 0.25           # m; assumed: the femur limit allows no lower at the footholds

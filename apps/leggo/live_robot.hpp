@@ -36,6 +36,7 @@ class LiveRobot {
   const sim::Simulator& simulator() const { return sim_; }
   sim::Simulator& simulator() { return sim_; }  ///< the viewer renders from its (mutable) MuJoCo data
   const runtime::RobotStateMachine& machine() const { return machine_; }
+  const control::BodyEstimate& estimate() const { return controller_.estimate(); }
   double period() const { return controller_.period(); }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }
 

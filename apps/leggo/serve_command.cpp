@@ -42,9 +42,9 @@ struct ServeOptions {
   bool localhost = true;
 };
 
-// The robot's outputs, as ROS messages: odometry (ground truth here; the
-// state estimator of the closed loop will replace it) and joint states at
-// 50 Hz, each new IMU sample as it arrives.
+// The robot's outputs, as ROS messages: odometry (the controller's state
+// estimate on rt/odom, the simulator's truth on rt/ground_truth/odom) and
+// joint states at 50 Hz, each new IMU sample as it arrives.
 class ServePublisher {
  public:
   explicit ServePublisher(runtime::DdsBridge& bridge) : bridge_(bridge) {
@@ -55,19 +55,14 @@ class ServePublisher {
     joints_.effort.resize(18);
   }
 
-  void publishState(const sim::Simulator& sim, const plant::PlantState& sensed) {
+  void publishState(const LiveRobot& live, const plant::PlantState& sensed) {
+    const sim::Simulator& sim = live.simulator();
+    const control::BodyEstimate& e = live.estimate();
+    const ros::Time stamp = ros::Time::fromSeconds(sim.time());
+    bridge_.publish(odometry(stamp, e.position, e.orientation, e.velocity, e.angular_velocity));
     const sim::GroundTruth g = sim.truth();
-    ros::Odometry odom;
-    odom.header.stamp = ros::Time::fromSeconds(sim.time());
-    odom.header.frame_id = "odom";
-    odom.child_frame_id = "base_link";
-    odom.position = {g.position.x(), g.position.y(), g.position.z()};
-    odom.orientation = {g.orientation.x(), g.orientation.y(), g.orientation.z(), g.orientation.w()};
-    const Eigen::Vector3d v = g.orientation.inverse() * g.linear_velocity;  // ROS: twist in the child frame
-    odom.twist.linear = {v.x(), v.y(), v.z()};
-    odom.twist.angular = {g.angular_velocity.x(), g.angular_velocity.y(), g.angular_velocity.z()};
-    bridge_.publish(odom);
-    joints_.header.stamp = odom.header.stamp;
+    bridge_.publishGroundTruth(odometry(stamp, g.position, g.orientation, g.linear_velocity, g.angular_velocity));
+    joints_.header.stamp = stamp;
     for (int j = 0; j < 18; ++j) {
       joints_.position[static_cast<std::size_t>(j)] = sensed.q[j];
       joints_.velocity[static_cast<std::size_t>(j)] = sensed.qd[j];
@@ -92,6 +87,21 @@ class ServePublisher {
   }
 
  private:
+  // ROS: pose in the odom frame, twist in the child (body) frame.
+  static ros::Odometry odometry(const ros::Time& stamp, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
+                                const Eigen::Vector3d& world_velocity, const Eigen::Vector3d& body_rate) {
+    ros::Odometry odom;
+    odom.header.stamp = stamp;
+    odom.header.frame_id = "odom";
+    odom.child_frame_id = "base_link";
+    odom.position = {p.x(), p.y(), p.z()};
+    odom.orientation = {q.x(), q.y(), q.z(), q.w()};
+    const Eigen::Vector3d v = q.inverse() * world_velocity;
+    odom.twist.linear = {v.x(), v.y(), v.z()};
+    odom.twist.angular = {body_rate.x(), body_rate.y(), body_rate.z()};
+    return odom;
+  }
+
   runtime::DdsBridge& bridge_;
   ros::JointState joints_;
   double last_imu_ = -1.0;
@@ -173,7 +183,7 @@ int serve(const ServeOptions& o) {
       if (command_age_us.size() < command_age_us.capacity()) command_age_us.push_back(1e6 * age);
     }
     const plant::PlantState& sensed = live->tick(guard.current(now));
-    if (k % state_every == 0) publisher.publishState(live->simulator(), sensed);
+    if (k % state_every == 0) publisher.publishState(*live, sensed);
     publisher.publishImuIfNew(sensed);
     loop.wait();
   }

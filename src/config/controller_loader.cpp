@@ -46,6 +46,25 @@ control::ContactDetectorParams readContact(Section s) {
   return p;
 }
 
+control::StateEstimatorParams readEstimator(Section s) {
+  control::StateEstimatorParams p;
+  p.acceleration_noise = s.number("acceleration_noise", positive(100.0), "m/s²/√Hz",
+                                  "noise density of the IMU-propagated body acceleration");
+  p.foot_drift = s.number("foot_drift", positive(10.0), "m/√s", "random walk of a foot in contact (slip)");
+  p.foot_position_noise = s.number("foot_position_noise", positive(1.0), "m", "of a foot's kinematic position");
+  p.foot_velocity_noise = s.number("foot_velocity_noise", positive(10.0), "m/s",
+                                   "of the body velocity one still foot gives");
+  p.settle_time = s.number("settle_time", nonNegative(1.0), "s", "after touchdown before a foot anchors the estimate");
+  p.innovation_gate = s.number("innovation_gate", positive(1e6), "",
+                               "squared Mahalanobis length beyond which a correction is refused");
+  p.still_joint_speed = s.number("still_joint_speed", positive(10.0), "rad/s",
+                                 "every joint slower and every foot down: the body is still (gyro bias measured)");
+  p.still_averaging = s.number("still_averaging", positive(10.0), "s", "time constant of the joint speeds' average");
+  if (p.still_averaging < p.settle_time) s.fail("still_averaging", "must be at least settle_time");
+  s.finish();
+  return p;
+}
+
 control::TipControllerParams readTip(Section s) {
   control::TipControllerParams p;
   {
@@ -94,6 +113,7 @@ ControllerConfig build(Section root) {
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
   c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
+  c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;

@@ -5,6 +5,7 @@ add_library(leggo_control
   stance_force_solver.cpp
   leg_dynamics.cpp
   contact_detector.cpp
+  state_estimator.cpp
   tip_controller.cpp
   controller.cpp)
 target_include_directories(leggo_control PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -8,7 +8,8 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       loco_data_(loco_model_, gait),
       tip_(robot, params.tip),
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
-      contact_data_(contact_model_) {}
+      contact_data_(contact_model_),
+      estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {}
 
 plant::JointVector Controller::standingPosture() const {
   plant::JointVector q;
@@ -19,6 +20,12 @@ plant::JointVector Controller::standingPosture() const {
   return q;
 }
 
+void Controller::observe(const plant::PlantState& state) {
+  phase_.fill(gait::Signal::Stance);
+  detectContacts(contact_model_, contact_data_, state, phase_);
+  estimateState(estimator_model_, estimator_data_, state, contact_data_.legs);
+}
+
 void Controller::tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out) {
   locomotion::setTwist(loco_data_, command);
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
@@ -27,6 +34,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
 
   for (std::size_t i = 0; i < phase_.size(); ++i) phase_[i] = loco_.legs[i].signal;
   detectContacts(contact_model_, contact_data_, state, phase_);
+  estimateState(estimator_model_, estimator_data_, state, contact_data_.legs);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {
     const auto& leg = loco_.legs[i];

@@ -205,6 +205,14 @@ Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q
   return tipJacobianRateTimesQd(leg, LegTrig(q), qd);
 }
 
+Eigen::Vector3d tibiaAngularVelocity(const LegModel& leg, const JointVector& q, const JointVector& qd) {
+  // Pitch axis a = (sin q1, −cos q1, 0): a × d is the tibia direction d's
+  // derivative in its pitch q2 − q3 (leg frame).
+  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
+  const Eigen::Vector3d leg_frame(s1 * (qd[1] - qd[2]), -c1 * (qd[1] - qd[2]), qd[0]);
+  return legToBody(leg) * leg_frame;
+}
+
 JointVector clampToLimits(const LegModel& leg, const JointVector& q) {
   JointVector out;
   for (int k = 0; k < kJointsPerLeg; ++k) {

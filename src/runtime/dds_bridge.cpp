@@ -20,6 +20,8 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <set>
+#include <string>
 #include <stdexcept>
 
 namespace leggo::runtime {
@@ -66,6 +68,7 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   dds::Subscriber* subscriber = nullptr;
   dds::DataWriter* cmd_writer = nullptr;
   dds::DataWriter* odom_writer = nullptr;
+  dds::DataWriter* truth_writer = nullptr;
   dds::DataWriter* joints_writer = nullptr;
   dds::DataWriter* imu_writer = nullptr;
   dds::DataReader* reader = nullptr;
@@ -80,9 +83,13 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   CommandArbiter arbiter{0.5};
   ros::Bytes scratch;
 
+  std::set<std::string> registered;  // a type is registered once, whatever its topics
+
   dds::Topic* topic(const char* name, const char* type) {
-    dds::TypeSupport support(new CdrBytesType(type));
-    support.register_type(participant);
+    if (registered.insert(type).second) {
+      dds::TypeSupport support(new CdrBytesType(type));
+      support.register_type(participant);
+    }
     return participant->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
   }
 
@@ -179,6 +186,7 @@ DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::ma
   impl_->subscriber = impl_->participant->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
   if (role == BridgeRole::Robot) {
     impl_->odom_writer = impl_->writer(ros::kOdomTopic, ros::kOdometryType);
+    impl_->truth_writer = impl_->writer(ros::kGroundTruthOdomTopic, ros::kOdometryType);
     impl_->joints_writer = impl_->writer(ros::kJointStatesTopic, ros::kJointStateType);
     impl_->imu_writer = impl_->writer(ros::kImuTopic, ros::kImuType);
     impl_->reader = impl_->readerFor(ros::kCmdVelTopic, ros::kTwistType);
@@ -203,6 +211,10 @@ void DdsBridge::publish(const ros::Twist& m) {
 void DdsBridge::publish(const ros::Odometry& m) {
   ros::encode(m, impl_->scratch);
   impl_->send(impl_->odom_writer, impl_->scratch);
+}
+void DdsBridge::publishGroundTruth(const ros::Odometry& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->truth_writer, impl_->scratch);
 }
 void DdsBridge::publish(const ros::JointState& m) {
   ros::encode(m, impl_->scratch);

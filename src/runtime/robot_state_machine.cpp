@@ -104,6 +104,8 @@ void RobotStateMachine::crouch(const plant::PlantState& s, double height, double
 void RobotStateMachine::tick(const plant::PlantState& s, const trajectory::Twist& twist, plant::JointCommand& out) {
   if (state_ != RobotState::EStop && state_ != RobotState::Idle) unsafe(s);
   const double dt = controller_.period();
+  // The odometry runs whoever commands the joints.
+  if (state_ != RobotState::Standing && state_ != RobotState::Walking) controller_.observe(s);
   switch (state_) {
     case RobotState::Idle:
       out.tau.setZero();

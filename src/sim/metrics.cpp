@@ -50,7 +50,14 @@ nlohmann::json toJson(const Metrics& m) {
             {"missed_liftoffs", m.contact.missed_liftoffs},
             {"impacts", m.contact.impacts},
             {"touchdown_delay_ms", {{"median", m.contact.touchdown_delay_median_ms}, {"p95", m.contact.touchdown_delay_p95_ms}}},
-            {"liftoff_delay_ms", {{"median", m.contact.liftoff_delay_median_ms}, {"p95", m.contact.liftoff_delay_p95_ms}}}}}};
+            {"liftoff_delay_ms", {{"median", m.contact.liftoff_delay_median_ms}, {"p95", m.contact.liftoff_delay_p95_ms}}}}},
+          {"state_estimation",
+           {{"distance_m", m.estimation.distance},
+            {"translation_drift_percent", m.estimation.translation_drift_percent},
+            {"vertical_drift_m", m.estimation.vertical_drift},
+            {"yaw_drift_deg_per_m", m.estimation.yaw_drift_deg_per_m},
+            {"velocity_rmse_mps", m.estimation.velocity_rmse},
+            {"lateral_velocity_rmse_mps", m.estimation.lateral_velocity_rmse}}}};
 }
 
 namespace {
@@ -74,6 +81,7 @@ double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
 
 void MetricsAccumulator::add(const RunRow& r) {
   contact_.add(r);
+  estimation_.add(r);
   const Eigen::Vector2d xy = r.body_position.head<2>();
   if (!started_) {
     start_xy_ = xy;
@@ -226,6 +234,7 @@ Metrics MetricsAccumulator::finish() const {
     m.body_height_p2p_m = cycles.size() % 2 ? cycles[mid] : 0.5 * (cycles[mid - 1] + cycles[mid]);
   }
   m.contact = contact_.finish();
+  m.estimation = estimation_.finish();
   return m;
 }
 

@@ -29,6 +29,7 @@ std::string logHeader() {
   for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact," + std::string(leg) + "_fn";
   h += ",stance_status,limiter,limit_scale";
   for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact_est," + std::string(leg) + "_fn_est";
+  h += ",est_x,est_y,est_z,est_vx,est_vy,est_vz,est_yaw";
   return h;
 }
 
@@ -209,6 +210,10 @@ void formatRow(const RunRow& r, std::string& line_) {
     line_ += r.contact_est[i] ? ",1" : ",0";
     num(r.normal_est[i]);
   }
+  for (int a = 0; a < 3; ++a) num(r.est_position[a]);
+  for (int a = 0; a < 3; ++a) num(r.est_velocity[a]);
+  const Eigen::Vector3d heading = r.est_orientation * Eigen::Vector3d::UnitX();
+  num(std::atan2(heading.y(), heading.x()));
   line_ += '\n';
 }
 

@@ -41,6 +41,10 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
   row.imu_orientation = sensed.imu.orientation;
   row.imu_gyro = sensed.imu.angular_velocity;
   row.imu_accel = sensed.imu.linear_acceleration;
+  const control::BodyEstimate& estimate = controller.estimate();
+  row.est_position = estimate.position;
+  row.est_velocity = estimate.velocity;
+  row.est_orientation = estimate.orientation;
   row.stance_status = static_cast<int>(controller.tipController().stanceForces().status);
   row.limiter = static_cast<int>(out.limit.limiter);
   row.limit_scale = out.limit.scale;

@@ -178,6 +178,7 @@ void Simulator::reset(const plant::JointVector& q) {
   actuation_delay_.push(plant::JointVector::Zero());  // the drives held no command before the first
   for (auto& e : encoders_) e.reset();
   ticks_since_imu_ = ticks_per_imu_;  // an IMU sample at once
+  heading_drift_ = 0.0;
   step_wall_ = 0.0;
 }
 
@@ -200,7 +201,12 @@ plant::PlantState Simulator::measure() {
     const mjtNum* q = data_->sensordata + imu_quat_adr_;
     const Eigen::Vector3d tilt(noise(n.imu_orientation), noise(n.imu_orientation), noise(n.imu_orientation));
     const Eigen::Quaterniond truth(q[0], q[1], q[2], q[3]);
-    m.imu.orientation = (truth * Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? tilt.normalized() : Eigen::Vector3d::UnitZ()))).normalized();
+    // An AHRS holds roll and pitch to gravity, but with no magnetometer
+    // (none is assumed: steel, motors, mines) its heading is the gyro's
+    // integral, so it drifts at the gyro bias's vertical component.
+    heading_drift_ += (truth * gyro_bias_).z() * ticks_per_imu_ / options_.control_rate;
+    m.imu.orientation = (Eigen::Quaterniond(Eigen::AngleAxisd(heading_drift_, Eigen::Vector3d::UnitZ())) * truth *
+                         Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.norm() > 0 ? tilt.normalized() : Eigen::Vector3d::UnitZ()))).normalized();
     const mjtNum* g = data_->sensordata + imu_gyro_adr_;
     const mjtNum* a = data_->sensordata + imu_accel_adr_;
     m.imu.angular_velocity = Eigen::Vector3d(g[0], g[1], g[2]) + gyro_bias_ +

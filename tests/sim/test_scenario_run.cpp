@@ -97,6 +97,25 @@ TEST(ScenarioRun, RunFolderHasLogMetricsAndScenarioAndReplacesAnOldOneWhole) {
   fs::remove_all(dir);
 }
 
+// The controller's estimates against MuJoCo's ground truth (which the
+// controller never sees) on the shipped flat walk, realistic plant: the
+// issue's targets for odometry and contact detection.
+TEST(ScenarioRun, TheStateEstimateAndContactsHoldAgainstTheSimulatorsTruth) {
+  const fs::path dir = scratch("estimation");
+  RunOptions o;
+  o.out_dir = (dir / "run").string();
+  runScenario(shortWalk(12.0), o);
+  const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
+  const auto& e = metrics["state_estimation"];
+  EXPECT_GT(e["distance_m"].get<double>(), 4.5);
+  EXPECT_LT(e["translation_drift_percent"].get<double>(), 2.0);
+  EXPECT_LT(e["yaw_drift_deg_per_m"].get<double>(), 0.5);
+  EXPECT_LT(e["velocity_rmse_mps"].get<double>(), 0.05);
+  EXPECT_GT(metrics["contact_detection"]["f1"].get<double>(), 0.97);
+  EXPECT_EQ(metrics["contact_detection"]["missed_touchdowns"].get<int>(), 0);
+  fs::remove_all(dir);
+}
+
 TEST(ScenarioRun, AnInterruptedRunLeavesAValidFolderMarkedIncomplete) {
   const fs::path dir = scratch("interrupt");
   std::atomic<bool> stop{true};

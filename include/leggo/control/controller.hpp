@@ -6,14 +6,16 @@
 // per-leg task-frame impedance, inverse dynamics and stance forces; it uses
 // the joints' measured positions and velocities and nothing else from the
 // plant (no body-attitude feedback). It also runs the contact detector on the
-// measured SEA torques every tick, for the closed loop and the logs; the
-// paper's control law does not use it. Construction allocates; tick() does
+// measured SEA torques and the state estimator (IMU and leg kinematics)
+// every tick, for the closed loop, the odometry and the logs; the paper's
+// control law uses neither. Construction allocates; tick() does
 // not allocate, throw or log.
 
 #include <string_view>
 
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/controller_params.hpp"
+#include "leggo/control/state_estimator.hpp"
 #include "leggo/control/tip_controller.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
 #include "leggo/plant/plant_state.hpp"
@@ -28,6 +30,10 @@ class Controller {
              std::string_view gait);
 
   void tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out);
+  /// The contact detector and the state estimator alone, for a tick in
+  /// which something else commands the joints (standing up, sitting, a safe
+  /// stop): the odometry keeps running. Every foot's gait phase is stance.
+  void observe(const plant::PlantState& state);
 
   double period() const { return 1.0 / params_.control_rate; }
   const locomotion::LocomotionModel& locomotionModel() const { return loco_model_; }
@@ -38,6 +44,8 @@ class Controller {
   /// Each foot's contact as the SEA torques tell it (computed every tick;
   /// the paper's controller does not use it).
   const LegContacts& contacts() const { return contact_data_.legs; }
+  /// The body's estimated state (the robot's odometry), updated every tick.
+  const BodyEstimate& estimate() const { return estimator_data_.body; }
   TipController& tipController() { return tip_; }
   const ControllerParams& params() const { return params_; }
 
@@ -52,6 +60,8 @@ class Controller {
   TipController tip_;
   ContactDetectorModel contact_model_;
   ContactDetectorData contact_data_;
+  StateEstimatorModel estimator_model_;
+  StateEstimatorData estimator_data_;
   std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;

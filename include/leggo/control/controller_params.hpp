@@ -7,6 +7,7 @@
 
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/stance_force_solver.hpp"
+#include "leggo/control/state_estimator.hpp"
 #include "leggo/locomotion/locomotion_params.hpp"
 
 namespace leggo::control {
@@ -30,6 +31,7 @@ struct ControllerParams {
   locomotion::LocomotionParams locomotion;
   TipControllerParams tip;
   ContactDetectorParams contact;
+  StateEstimatorParams estimator;
 };
 
 }  // namespace leggo::control

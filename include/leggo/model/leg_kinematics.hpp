@@ -62,6 +62,12 @@ Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const LegTrig& trig,
 /// acceleration (so that ẍ = J q̈ + J̇ q̇). Closed form.
 Eigen::Vector3d tipJacobianRateTimesQd(const LegModel& leg, const JointVector& q, const JointVector& qd);
 
+/// The tibia's (and so the foot's) angular velocity relative to the body,
+/// body frame: the coxa turns it about the leg's vertical, femur and tibia
+/// pitch it about the coxa's horizontal axis, at q̇2 − q̇3. A round foot
+/// rolling on the ground moves its centre by this rate × (radius × normal).
+Eigen::Vector3d tibiaAngularVelocity(const LegModel& leg, const JointVector& q, const JointVector& qd);
+
 /// Analytic inverse kinematics on the knee-up branch (q3 > 0), the one Bruce
 /// stands in. Never returns NaN; never leaves the joint limits.
 IkResult inverseKinematics(const LegModel& leg, const Eigen::Vector3d& target_body);

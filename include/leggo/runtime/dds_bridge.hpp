@@ -1,7 +1,9 @@
 #pragma once
 // The autonomy computer's interface over Fast-DDS 2.9, speaking ROS 2's
 // wire types with no ROS 2 installed: topics rt/cmd_vel (Twist), rt/odom
-// (Odometry), rt/joint_states (JointState), rt/imu (Imu) with ROS 2's type
+// (Odometry: the robot's state estimate), rt/ground_truth/odom (Odometry:
+// the simulator's truth, for scoring it), rt/joint_states (JointState),
+// rt/imu (Imu) with ROS 2's type
 // names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
 // volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
 // the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
@@ -25,7 +27,7 @@ struct DdsOptions {
 };
 
 enum class BridgeRole : unsigned char {
-  Robot,     ///< subscribes cmd_vel; publishes odom, joint_states, imu
+  Robot,     ///< subscribes cmd_vel; publishes odom, ground_truth/odom, joint_states, imu
   Operator,  ///< publishes cmd_vel; subscribes odom (teleop, tests)
 };
 
@@ -50,7 +52,8 @@ class DdsBridge {
   DdsBridge& operator=(const DdsBridge&) = delete;
 
   void publish(const ros::Twist& m);
-  void publish(const ros::Odometry& m);
+  void publish(const ros::Odometry& m);  ///< the robot's estimate, on rt/odom
+  void publishGroundTruth(const ros::Odometry& m);  ///< the simulator's truth, on rt/ground_truth/odom
   void publish(const ros::JointState& m);
   void publish(const ros::Imu& m);
 

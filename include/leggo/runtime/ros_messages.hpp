@@ -65,7 +65,9 @@ inline constexpr const char* kOdometryType = "nav_msgs::msg::dds_::Odometry_";
 inline constexpr const char* kCmdVelTopic = "rt/cmd_vel";
 inline constexpr const char* kImuTopic = "rt/imu";
 inline constexpr const char* kJointStatesTopic = "rt/joint_states";
-inline constexpr const char* kOdomTopic = "rt/odom";
+inline constexpr const char* kOdomTopic = "rt/odom";  ///< the robot's own estimate
+/// The simulator's body state, for scoring the estimate (no robot has it).
+inline constexpr const char* kGroundTruthOdomTopic = "rt/ground_truth/odom";
 
 void encode(const Twist& m, Bytes& out);
 void encode(const Imu& m, Bytes& out);

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "leggo/sim/contact_score.hpp"
+#include "leggo/sim/estimation_score.hpp"
 #include "leggo/sim/run_log.hpp"
 
 namespace leggo::sim {
@@ -49,6 +50,7 @@ struct Metrics {
   double body_roll_rms_deg = 0, body_pitch_rms_deg = 0, cost_of_transport = 0;
   std::array<double, 3> sea_force_peak_n{}, sea_deflection_peak_m{};
   ContactScore contact;  ///< the contact detector against MuJoCo's contacts
+  EstimationScore estimation;  ///< the state estimator against MuJoCo's body state
 };
 
 nlohmann::json toJson(const Metrics& m);
@@ -88,6 +90,7 @@ class MetricsAccumulator {
   double cycle_start_ = 0.0, cycle_min_ = 1e9, cycle_max_ = -1e9;
   std::vector<double> cycle_p2p_;
   ContactScorer contact_;
+  EstimationScorer estimation_;
 };
 
 }  // namespace leggo::sim

@@ -35,6 +35,9 @@ struct RunRow {
   double limit_scale = 1.0;  ///< the limited command over the requested one
   std::array<bool, model::kNumLegs> contact_est{};     ///< the contact detector's verdict (controller side)
   std::array<double, model::kNumLegs> normal_est{};    ///< N, its estimated normal force
+  // The state estimator's body state (controller side, odometry frame).
+  Eigen::Vector3d est_position = Eigen::Vector3d::Zero(), est_velocity = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond est_orientation = Eigen::Quaterniond::Identity();
 };
 
 std::string logHeader();

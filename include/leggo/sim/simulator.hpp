@@ -125,6 +125,7 @@ class Simulator {
   std::array<JointEncoder, plant::kNumJoints> encoders_;
   int ticks_since_imu_ = 0;
   int ticks_per_imu_ = 8;
+  double heading_drift_ = 0.0;  ///< rad, the IMU's heading error so far
   GaussianNoise gauss_;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();
   double step_wall_ = 0.0;

@@ -1,0 +1,109 @@
+#pragma once
+// Body state estimation from the IMU and the kinematics of the feet in
+// contact: a linear Kalman filter on the IMU's attitude (the form of MIT
+// Cheetah's and legged_control's estimators, for six legs), run every
+// control tick.
+//
+//   state      x = (p, v, f₁ … f₆): body origin position and velocity and
+//              the six feet, world frame (24 numbers);
+//   predict    p += v dt + ½ a dt², v += a dt, a = R f_imu + g, with R the
+//              IMU's attitude and f_imu its specific force (the newest
+//              100 Hz sample, held between samples); a standing foot
+//              random-walks (slip), a foot in the air is where the leg
+//              holds it (f = p + R r, its covariance that sum's);
+//   correct    for every foot in contact (the contact detector's
+//              probability above one half) for longer than the settling
+//              time of a touchdown: its kinematic position
+//              f_i − p = R r_i(q), and its being still but for rolling,
+//              v = ω_foot × (ρ up) − R(ω × r_i + J_i(q) q̇_i), ρ the foot's
+//              radius (its centre moves as a round foot rolls); each
+//              correction gated on its innovation (a slip or bounce is
+//              refused, not averaged in; a foot whose position is refused
+//              has slipped and anchors again where it now is).
+// The measurement noise is block-diagonal per leg, so the legs' 3-row
+// corrections are applied one after another (exactly the joint update) and
+// only 3 × 3 matrices are ever inverted. Attitude is the IMU's. Its heading
+// (no magnetometer is assumed) is the integral of a biased gyro, so the gyro
+// bias is measured whenever the robot stands still (every foot down, every
+// joint still for twice the speeds' averaging time: the body cannot turn)
+// as the mean gyro reading, and its
+// integral is taken off the IMU's heading; the bias is also taken off the
+// angular velocity. Heading still drifts at what is left of the bias.
+//
+// Core layer: no MuJoCo, no I/O. Model and Data: the parameters and the
+// robot are the model, the filter's state the data. estimateState() allocates,
+// throws and logs nothing.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "leggo/control/contact_detector.hpp"
+#include "leggo/model/robot_model.hpp"
+#include "leggo/plant/plant_state.hpp"
+
+namespace leggo::control {
+
+struct StateEstimatorParams {
+  // From config/controller.yaml's state_estimator section (no defaults here).
+  double acceleration_noise = 0.0;   ///< m/s²/√Hz, of the IMU-propagated body acceleration
+  double foot_drift = 0.0;           ///< m/√s, random walk of a foot in contact (slip)
+  double foot_position_noise = 0.0;  ///< m, of a foot's kinematic position
+  double foot_velocity_noise = 0.0;  ///< m/s, of the body velocity one still foot gives
+  double settle_time = 0.0;          ///< s after touchdown before a foot anchors the estimate
+  double innovation_gate = 0.0;      ///< squared Mahalanobis length beyond which a correction is refused
+  double still_joint_speed = 0.0;    ///< rad/s: every joint slower (averaged), every foot down: the body is still
+  double still_averaging = 0.0;      ///< s, time constant of the joint speeds' average for that test
+};
+
+/// What the robot knows of its own body.
+struct BodyEstimate {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, body origin, world (odometry) frame
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, world frame
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body to world
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       ///< rad/s, body frame, bias removed
+  int stance_legs = 0;  ///< feet that corrected the estimate this tick
+  bool valid = false;   ///< false until the first tick
+};
+
+class StateEstimatorModel {
+ public:
+  static constexpr int kStates = 6 + 3 * model::kNumLegs;
+  /// `robot` must outlive the model; `dt` is the control period, s.
+  StateEstimatorModel(const model::RobotModel& robot, const StateEstimatorParams& params, double dt);
+  const model::RobotModel& robot() const { return robot_; }
+  const StateEstimatorParams& params() const { return params_; }
+  double dt() const { return dt_; }
+
+ private:
+  const model::RobotModel& robot_;
+  StateEstimatorParams params_;
+  double dt_;
+};
+
+struct StateEstimatorData {
+  using State = Eigen::Matrix<double, StateEstimatorModel::kStates, 1>;
+  using Covariance = Eigen::Matrix<double, StateEstimatorModel::kStates, StateEstimatorModel::kStates>;
+  State x = State::Zero();
+  Covariance P = Covariance::Zero();
+  std::array<double, model::kNumLegs> stance_time{};  ///< s each foot has been in contact
+  plant::JointVector mean_qd = plant::JointVector::Zero();  ///< rad/s, joint speeds averaged (first order)
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();  ///< rad/s, mean gyro reading while still
+  double still_time = 0.0;      ///< s the robot has stood still
+  long still_samples = 0;       ///< IMU samples in that mean
+  double last_imu_stamp = -1.0;  ///< s, of the newest IMU sample used
+  double heading_correction = 0.0;  ///< rad, the IMU heading's integrated bias, taken off
+  BodyEstimate body;
+};
+
+/// Starts the filter where the robot stands: the body origin above the
+/// origin of the odometry frame at the height its feet give (their centres'
+/// mean below it along the IMU's vertical, plus a foot's radius: the frame's
+/// origin is on the ground), the feet where the kinematics put them. estimateState() calls it on its first tick.
+void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state);
+
+/// One tick: the measured state and the contact detector's verdicts.
+void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
+                   const LegContacts& contacts);
+
+}  // namespace leggo::control

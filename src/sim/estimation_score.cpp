@@ -1,0 +1,64 @@
+#include "leggo/sim/estimation_score.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace leggo::sim {
+
+namespace {
+
+double yawOf(const Eigen::Quaterniond& q) {
+  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+}  // namespace
+
+void EstimationScorer::add(const RunRow& row) {
+  if (!started_) {
+    started_ = true;
+    true0_ = row.body_position;
+    est0_ = row.est_position;
+    last_sample_ = row.body_position;
+    last_sample_t_ = row.t;
+    yaw_true0_ = yawOf(row.body_orientation);
+    yaw_est0_ = yawOf(row.est_orientation);
+  }
+  if (row.t - last_sample_t_ >= 0.1 - 1e-9) {
+    distance_ += (row.body_position - last_sample_).head<2>().norm();
+    last_sample_ = row.body_position;
+    last_sample_t_ = row.t;
+  }
+  const Eigen::Vector3d error = row.est_velocity - row.body_velocity;
+  sq_velocity_ += error.squaredNorm();
+  const Eigen::Vector3d side = row.body_orientation * Eigen::Vector3d::UnitY();
+  sq_lateral_ += std::pow(error.dot(side), 2);
+  ++n_;
+  true_end_ = row.body_position;
+  est_end_ = row.est_position;
+  yaw_true_end_ = yawOf(row.body_orientation);
+  yaw_est_end_ = yawOf(row.est_orientation);
+}
+
+EstimationScore EstimationScorer::finish() const {
+  EstimationScore s;
+  if (n_ == 0) return s;
+  const double distance = distance_ + (true_end_ - last_sample_).head<2>().norm();  // and the last part-sample
+  s.distance = distance;
+  // The odometry frame's heading is the IMU's at the start; its origin is where the robot stood.
+  const Eigen::Vector3d error = (est_end_ - est0_) - (true_end_ - true0_);
+  const double yaw_error = wrap((yaw_est_end_ - yaw_est0_) - (yaw_true_end_ - yaw_true0_)) +
+                           wrap(yaw_est0_ - yaw_true0_);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.translation_drift_percent = distance >= 1.0 ? 100.0 * error.norm() / distance : nan;
+  s.vertical_drift = error.z();
+  s.yaw_drift_deg_per_m = distance >= 1.0 ? std::abs(yaw_error) * 180.0 / std::numbers::pi / distance : nan;
+  s.velocity_rmse = std::sqrt(sq_velocity_ / static_cast<double>(n_));
+  s.lateral_velocity_rmse = std::sqrt(sq_lateral_ / static_cast<double>(n_));
+  return s;
+}
+
+}  // namespace leggo::sim

@@ -1,0 +1,213 @@
+// The state estimator on synthetic measurements with a known body motion:
+// feet fixed in the world, the body moving and turning above them, the
+// joints from inverse kinematics of where each foot then is in the body
+// frame, their velocities from the Jacobian, the IMU reading the motion's
+// exact acceleration and rate. The estimate must follow the known motion;
+// a gyro bias must be measured while standing still and its heading drift
+// taken off; a slipping foot must not drag the body. (Against the
+// simulator's ground truth: test_scenario_run's StateEstimation test.)
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "bruce.hpp"
+#include "config_fixtures.hpp"
+#include "leggo/control/state_estimator.hpp"
+#include "leggo/diagnostics/alloc_counter.hpp"
+#include "leggo/model/leg_kinematics.hpp"
+
+namespace leggo::control {
+namespace {
+
+constexpr double kDt = 1.0 / 800.0;
+
+// Point feet: a round foot's rolling moves its centre, which fixed feet do not.
+model::RobotModel pointFooted() {
+  model::RobotModel robot = test::bruce();
+  robot.foot_radius = 0.0;
+  return robot;
+}
+
+LegContacts allDown() {
+  LegContacts c;
+  for (auto& leg : c) {
+    leg.contact = true;
+    leg.probability = 1.0;
+  }
+  return c;
+}
+
+// A body moving and yawing over six still feet, from rest:
+// p = p0 + A (1 − cos w t), ψ = Ψ (1 − cos w t), level. Fills the joints and the IMU of the plant state.
+struct Motion {
+  const model::RobotModel& robot;
+  Eigen::Vector3d amplitude{0.03, 0.02, 0.01};
+  double yaw_amplitude = 0.06;
+  double w = 2.0 * std::numbers::pi * 0.7;
+  Eigen::Vector3d p0{0.0, 0.0, 0.0};
+  std::array<Eigen::Vector3d, 6> feet;  // world
+
+  explicit Motion(const model::RobotModel& r) : robot(r) {
+    p0.z() = r.stance_height;
+    for (std::size_t i = 0; i < feet.size(); ++i) feet[i] = p0 + r.legs[i].nominal_foothold;
+  }
+  Eigen::Vector3d position(double t) const { return p0 + amplitude * (1.0 - std::cos(w * t)); }
+  Eigen::Vector3d velocity(double t) const { return amplitude * w * std::sin(w * t); }
+  Eigen::Vector3d acceleration(double t) const { return amplitude * w * w * std::cos(w * t); }
+  double yaw(double t) const { return yaw_amplitude * (1.0 - std::cos(w * t)); }
+  double yawRate(double t) const { return yaw_amplitude * w * std::sin(w * t); }
+
+  void measure(double t, plant::PlantState& s) const {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw(t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d omega(0.0, 0.0, yawRate(t));  // body frame (level, so also world)
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(3 * i);
+      const Eigen::Vector3d tip = r.transpose() * (feet[i] - position(t));
+      const auto ik = model::inverseKinematics(robot.legs[i], tip);
+      ASSERT_EQ(ik.status, model::IkStatus::Ok);
+      // ṙ (body frame) of a still foot: −ω × r − Rᵀ ṗ.
+      const Eigen::Vector3d tip_rate = -omega.cross(tip) - r.transpose() * velocity(t);
+      model::JointVector qd;
+      ASSERT_EQ(model::jointVelocities(robot.legs[i], ik.q, tip_rate, qd), model::VelocityStatus::Ok);
+      s.q.segment<3>(k) = ik.q;
+      s.qd.segment<3>(k) = qd;
+    }
+    s.time = t;
+    s.imu.orientation = Eigen::Quaterniond(r);
+    s.imu.angular_velocity = omega;
+    s.imu.linear_acceleration = r.transpose() * (acceleration(t) + Eigen::Vector3d(0.0, 0.0, model::kGravity));
+    s.imu.stamp = t;
+  }
+};
+
+TEST(StateEstimator, FollowsABodyMovingAndTurningOverStillFeet) {
+  const model::RobotModel robot = pointFooted();
+  const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
+  StateEstimatorData data;
+  const Motion motion(robot);
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  double worst_position = 0.0, worst_velocity = 0.0, worst_yaw = 0.0;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  const diagnostics::AllocationCounter counter;
+  for (int k = 0; k < 2400; ++k) {
+    const double t = k * kDt;
+    motion.measure(t, state);
+    estimateState(model, data, state, contacts);
+    if (k == 0) start = data.body.position;
+    const Eigen::Vector3d moved = data.body.position - start;
+    worst_position = std::max(worst_position, (moved - (motion.position(t) - motion.p0)).norm());
+    worst_velocity = std::max(worst_velocity, (data.body.velocity - motion.velocity(t)).norm());
+    const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
+    worst_yaw = std::max(worst_yaw, std::abs(std::atan2(x.y(), x.x()) - motion.yaw(t)));
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  // Exact measurements from rest: what is left is the filter's lag behind a
+  // 0.7 Hz motion (the acceleration held over a tick), well under a millimetre.
+  EXPECT_LT(worst_position, 5e-4);
+  EXPECT_LT(worst_velocity, 5e-3);
+  EXPECT_LT(worst_yaw, 1e-9);  // the heading is the IMU's: no bias, nothing taken off
+  EXPECT_EQ(data.body.stance_legs, 6);
+}
+
+TEST(StateEstimator, StartsOnTheGroundUnderTheBody) {
+  // Round feet on their nominal footholds: the body's height above the
+  // ground is the description's stance height.
+  const model::RobotModel& robot = test::bruce();
+  const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
+  StateEstimatorData data;
+  plant::PlantState state;
+  for (std::size_t i = 0; i < 6; ++i)
+    state.q.segment<3>(static_cast<Eigen::Index>(3 * i)) =
+        model::inverseKinematics(robot.legs[i], robot.legs[i].nominal_foothold).q;
+  state.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, model::kGravity);
+  estimateState(model, data, state, allDown());
+  EXPECT_NEAR(data.body.position.x(), 0.0, 1e-9);
+  EXPECT_NEAR(data.body.position.y(), 0.0, 1e-9);
+  EXPECT_NEAR(data.body.position.z(), robot.stance_height, 1e-6);
+}
+
+TEST(StateEstimator, MeasuresTheGyroBiasStandingStillAndTakesItsHeadingDriftOff) {
+  const model::RobotModel robot = pointFooted();
+  const StateEstimatorParams& params = test::controllerConfig().estimator;
+  const StateEstimatorModel model(robot, params, kDt);
+  StateEstimatorData data;
+  Motion still(robot);
+  still.amplitude.setZero();
+  still.yaw_amplitude = 0.0;
+  const Eigen::Vector3d bias(1e-3, -2e-3, 5e-4);  // rad/s
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  for (int k = 0; k < 1600; ++k) {
+    const double t = k * kDt;
+    still.measure(t, state);
+    // As an AHRS without a magnetometer reports it: heading = ∫ biased yaw rate.
+    state.imu.angular_velocity += bias;
+    state.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(bias.z() * t, Eigen::Vector3d::UnitZ()));
+    estimateState(model, data, state, contacts);
+  }
+  EXPECT_LT((data.gyro_bias - bias).norm(), 1e-12);
+  EXPECT_LT(data.body.angular_velocity.norm(), 1e-12);
+  // Heading: the bias was unknown until the feet settled and the averaged
+  // joint speeds had been still for twice their averaging time — the drift
+  // of that time remains, and no more.
+  const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
+  const double unknown_for = params.settle_time + 2.0 * params.still_averaging + 2.0 * kDt;
+  EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), bias.z() * unknown_for + 1e-9);
+  EXPECT_GT(std::abs(std::atan2(x.y(), x.x())), bias.z() * (unknown_for - 4.0 * kDt));
+}
+
+TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {
+  const model::RobotModel robot = pointFooted();
+  const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
+  StateEstimatorData data;
+  Motion still(robot);
+  still.amplitude.setZero();
+  still.yaw_amplitude = 0.0;
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();
+  int used_after = 0;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * kDt;
+    if (k == 600) {
+      before = data.body.position;
+      still.feet[0] += Eigen::Vector3d(0.04, -0.03, 0.0);  // the front-left foot slides 5 cm in one tick
+    }
+    still.measure(t, state);
+    estimateState(model, data, state, contacts);
+    if (k > 700) used_after = data.body.stance_legs;
+  }
+  EXPECT_LT((data.body.position - before).norm(), 1e-3);
+  EXPECT_EQ(used_after, 6);  // anchored again where it now stands
+}
+
+// The tibia's angular velocity against finite differences of its frame,
+// built from the tip Jacobian alone: e = ∂tip/∂q3 (the direction the knee
+// bend moves the foot), a = ∂tip/∂q3 × ∂tip/∂q2 (the pitch axis), e × a.
+Eigen::Matrix3d tibiaFrame(const model::LegModel& leg, const model::JointVector& q) {
+  const Eigen::Matrix3d j = model::tipJacobian(leg, q);
+  const Eigen::Vector3d e = j.col(2).normalized();
+  const Eigen::Vector3d a = j.col(2).cross(j.col(1)).normalized();
+  Eigen::Matrix3d f;
+  f << e, a, e.cross(a);
+  return f;
+}
+
+TEST(LegKinematics, TibiaAngularVelocityMatchesFiniteDifferencesOfItsFrame) {
+  const auto& robot = test::bruce();
+  for (std::size_t i = 0; i < 6; ++i) {
+    const auto& leg = robot.legs[i];
+    const model::JointVector q = model::inverseKinematics(leg, leg.nominal_foothold).q + model::JointVector(0.2, -0.1, 0.15);
+    const model::JointVector qd(0.7, -1.1, 0.4);
+    const double h = 1e-6;
+    const Eigen::Matrix3d rate = (tibiaFrame(leg, q + h * qd) - tibiaFrame(leg, q - h * qd)) / (2.0 * h);
+    const Eigen::Matrix3d skew = rate * tibiaFrame(leg, q).transpose();
+    const Eigen::Vector3d fd(skew(2, 1), skew(0, 2), skew(1, 0));
+    EXPECT_LT((model::tibiaAngularVelocity(leg, q, qd) - fd).norm(), 1e-6) << "leg " << i;
+  }
+}
+
+}  // namespace
+}  // namespace leggo::control
