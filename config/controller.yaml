@@ -1,5 +1,9 @@
 # Controller parameters. Every key is required unless marked optional.
 
+# paper: the paper's open-loop controller, exactly; closed_loop: it plus the
+# body feedback below on the state estimate (README, "Body feedback").
+mode: paper
+
 control_rate: 800            # Hz, paper: the control stack runs at 800 Hz
 
 locomotion:
@@ -77,6 +81,21 @@ state_estimator:               # body position and velocity from the IMU and the
   # gyro reading while every averaged speed is below this is the bias.
   still_joint_speed: 0.02      # rad/s
   still_averaging: 0.1         # s
+
+body_feedback:                 # closed_loop only: a body wrench from the state estimate (virtual model control)
+  # assumed: 50.5 kg on 2 kN/m and 300 N·s/m rides at about 1 Hz with a
+  # damping ratio near 0.5 — slower than the legs' own impedance loop.
+  height_stiffness: 2000.0     # N/m
+  height_damping: 300.0        # N·s/m
+  # assumed: a 1 m/s speed error asks for 6 m/s² (a sixth of g) of the body.
+  velocity_gain: 300.0         # N·s/m
+  # assumed: about 1.4 Hz in roll against the robot's ~4 kg·m² (the body box
+  # ~1.2, the legs the rest), damping ratio near 0.4; a 0.05 rad tilt asks
+  # for 15 N·m of the stance feet.
+  attitude_stiffness: 300.0    # N·m/rad
+  attitude_damping: 30.0       # N·m·s/rad
+  # assumed: as the attitude damping, about the vertical.
+  yaw_rate_gain: 30.0          # N·m·s/rad
 
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
   transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static

@@ -65,6 +65,18 @@ control::StateEstimatorParams readEstimator(Section s) {
   return p;
 }
 
+control::BodyFeedbackParams readBodyFeedback(Section s) {
+  control::BodyFeedbackParams p;
+  p.height_stiffness = s.number("height_stiffness", nonNegative(1e6), "N/m", "body height error to vertical force");
+  p.height_damping = s.number("height_damping", nonNegative(1e5), "N·s/m", "vertical velocity to force");
+  p.velocity_gain = s.number("velocity_gain", nonNegative(1e5), "N·s/m", "horizontal velocity error to force");
+  p.attitude_stiffness = s.number("attitude_stiffness", nonNegative(1e5), "N·m/rad", "roll and pitch to moment");
+  p.attitude_damping = s.number("attitude_damping", nonNegative(1e4), "N·m·s/rad", "roll and pitch rate to moment");
+  p.yaw_rate_gain = s.number("yaw_rate_gain", nonNegative(1e4), "N·m·s/rad", "yaw rate error to moment");
+  s.finish();
+  return p;
+}
+
 control::TipControllerParams readTip(Section s) {
   control::TipControllerParams p;
   {
@@ -109,11 +121,20 @@ ControllerConfig build(Section root) {
   ControllerConfig c;
   // Below 200 Hz the impedance loop cannot track a step (10 Hz gave 0.42 m
   // tip error); above 4 kHz no drive or IMU of this class keeps up.
+  const std::string mode = root.text("mode", "paper (the paper's open-loop controller) or closed_loop");
+  if (mode == "paper") {
+    c.mode = control::ControllerMode::Paper;
+  } else if (mode == "closed_loop") {
+    c.mode = control::ControllerMode::ClosedLoop;
+  } else {
+    root.fail("mode", "must be paper or closed_loop, not '" + mode + "'");
+  }
   c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
   c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));
+  c.body_feedback = readBodyFeedback(root.section("body_feedback", "closed loop: body wrench from the state estimate"));
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;

@@ -6,6 +6,7 @@ add_library(leggo_control
   leg_dynamics.cpp
   contact_detector.cpp
   state_estimator.cpp
+  body_feedback.cpp
   tip_controller.cpp
   controller.cpp)
 target_include_directories(leggo_control PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -2,6 +2,8 @@
 
 namespace leggo::control {
 
+const char* toString(ControllerMode mode) { return mode == ControllerMode::Paper ? "paper" : "closed_loop"; }
+
 Controller::Controller(const model::RobotModel& robot, const ControllerParams& params,
                        const gait::GaitTable& gaits, std::string_view gait)
     : robot_(robot), params_(params), loco_model_(robot, params.locomotion, gaits),
@@ -9,7 +11,28 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       tip_(robot, params.tip),
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
       contact_data_(contact_model_),
-      estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {}
+      estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {
+  double mean = 0.0;
+  for (int i = 0; i < model::kNumLegs; ++i) mean += loco_model_.nominalFoothold(i).z() / model::kNumLegs;
+  target_height_ = robot.foot_radius - mean;
+}
+
+void Controller::updateBodyFeedback() {
+  feedback_ = BodyWrench{};
+  if (params_.mode != ControllerMode::ClosedLoop) return;
+  // The body's height above the feet that stand (their centres a foot's radius up).
+  const BodyEstimate& e = estimator_data_.body;
+  const Eigen::Matrix3d r = e.orientation.toRotationMatrix();
+  double depth = 0.0;
+  int standing = 0;
+  for (std::size_t i = 0; i < q_.size(); ++i) {
+    if (!(contact_data_.legs[i].probability > 0.5)) continue;
+    depth += (r * model::tipPosition(robot_.legs[i], q_[i])).z();
+    ++standing;
+  }
+  const double height = standing >= 3 ? robot_.foot_radius - depth / standing : target_height_;
+  feedback_ = bodyFeedback(params_.body_feedback, e, height, target_height_, loco_.applied);
+}
 
 plant::JointVector Controller::standingPosture() const {
   plant::JointVector q;
@@ -42,7 +65,8 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     q_[i] = state.q.segment<3>(static_cast<Eigen::Index>(3 * i));
     qd_[i] = state.qd.segment<3>(static_cast<Eigen::Index>(3 * i));
   }
-  tip_.tick(commands_, q_, qd_, acceleration);
+  updateBodyFeedback();
+  tip_.tick(commands_, q_, qd_, acceleration, 1.0, feedback_);
   for (int i = 0; i < model::kNumLegs; ++i) out.tau.segment<3>(3 * i) = tip_.leg(i).tau;
 }
 

@@ -57,8 +57,8 @@ StanceForces solveStanceForces(const StanceForceInput& in, const StanceForcePara
   std::array<double, model::kNumLegs> weight = in.weight;
   for (auto& w : weight) w = std::max(0.0, w);
   Eigen::Matrix<double, 6, 1> wrench;
-  wrench.head<3>() = in.mass * (in.acceleration - in.gravity);
-  wrench.tail<3>().setZero();
+  wrench.head<3>() = in.mass * (in.acceleration - in.gravity) + in.force;
+  wrench.tail<3>() = in.moment;
   const Eigen::Vector3d up = -in.gravity.normalized();
 
   // The minimum-norm solution may ask a foot to pull on the ground; a foot
@@ -117,7 +117,7 @@ StanceForces solveStanceForces(const StanceForceInput& in, const StanceForcePara
     slipping = slipping || (f - normal * up).norm() > params.friction * normal;
   }
   out.residual_force = (total_force - wrench.head<3>()).norm();
-  out.residual_moment = total_moment.norm();
+  out.residual_moment = (total_moment - wrench.tail<3>()).norm();
   const bool met = out.residual_force <= params.tolerance && out.residual_moment <= params.tolerance;
   if (out.legs == 0) {
     out.status = StanceStatus::NoStance;

@@ -45,7 +45,8 @@ double TipController::stanceWeight(const LegCommandInput& c) const {
 void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& commands,
                          const std::array<model::JointVector, model::kNumLegs>& q,
                          const std::array<model::JointVector, model::kNumLegs>& qd,
-                         const Eigen::Vector3d& body_acceleration, double load_share) {
+                         const Eigen::Vector3d& body_acceleration, double load_share,
+                         const BodyWrench& feedback) {
   // Measured tips first: the stance solve needs all of them.
   StanceForceInput solver_input;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
@@ -58,6 +59,9 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
   solver_input.com = robot_.body.com;
   solver_input.mass = (robot_.totalMass() + params_.payload) * load_share;
   solver_input.acceleration = body_acceleration;
+  solver_input.gravity = feedback.gravity;
+  solver_input.force = load_share * feedback.force;
+  solver_input.moment = load_share * feedback.moment;
   stance_ = solveStanceForces(solver_input, params_.solver);
 
   for (std::size_t i = 0; i < legs_.size(); ++i) {

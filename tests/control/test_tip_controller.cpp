@@ -70,8 +70,10 @@ TEST(LegKinematics, JacobianRateMatchesFiniteDifferences) {
   }
 }
 
-Controller makeController(const std::string& gait = "tripod") {
-  return Controller(test::bruce(), test::controllerConfig(), test::gaitTable(), gait);
+Controller makeController(const std::string& gait = "tripod", ControllerMode mode = ControllerMode::Paper) {
+  ControllerParams params = test::controllerConfig();
+  params.mode = mode;
+  return Controller(test::bruce(), params, test::gaitTable(), gait);
 }
 
 TEST(Controller, StandingFeedForwardCarriesTheWeight) {
@@ -104,10 +106,15 @@ TEST(Controller, SaturatesAtPeakTorque) {
   EXPECT_GT(c.tipController().leg(0).saturated, 0);
 }
 
-TEST(Controller, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing) {
-  Controller c = makeController();
+class ControllerModes : public ::testing::TestWithParam<ControllerMode> {};
+
+// Both modes: the closed loop's contact detector, state estimator and body
+// feedback are in the tick as well.
+TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing) {
+  Controller c = makeController("tripod", GetParam());
   plant::PlantState s;
   s.q = c.standingPosture();
+  s.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, model::kGravity);  // standing still, level
   plant::JointCommand cmd;
   c.tick(s, {0.5, 0, 0}, cmd);  // first tick outside the count: nothing lazy left
   const diagnostics::AllocationCounter counter;
@@ -138,6 +145,10 @@ TEST(Controller, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing) {
   EXPECT_LE(worst_ratio, 1.0);
   EXPECT_GT(worst_ratio, 0.05);
 }
+
+INSTANTIATE_TEST_SUITE_P(Controller, ControllerModes,
+                         ::testing::Values(ControllerMode::Paper, ControllerMode::ClosedLoop),
+                         [](const auto& p) { return std::string(p.param == ControllerMode::Paper ? "Paper" : "ClosedLoop"); });
 
 }  // namespace
 }  // namespace leggo::control

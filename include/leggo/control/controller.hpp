@@ -48,6 +48,8 @@ class Controller {
   const BodyEstimate& estimate() const { return estimator_data_.body; }
   TipController& tipController() { return tip_; }
   const ControllerParams& params() const { return params_; }
+  /// The closed loop's body wrench this tick (zero in paper mode).
+  const BodyWrench& bodyWrench() const { return feedback_; }
 
   /// The joint positions of the nominal stance (IK of the nominal footholds).
   plant::JointVector standingPosture() const;
@@ -66,6 +68,10 @@ class Controller {
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   std::array<model::JointVector, model::kNumLegs> q_, qd_;
+  double target_height_ = 0.0;  // m, the body above its feet at the nominal footholds
+  BodyWrench feedback_;         // this tick's (none in paper mode)
+
+  void updateBodyFeedback();
 };
 
 }  // namespace leggo::control

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "leggo/control/body_feedback.hpp"
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/control/state_estimator.hpp"
@@ -26,12 +27,19 @@ struct TipControllerParams {
   StanceForceParams solver;
 };
 
+/// The paper's open-loop controller exactly, or it with the closed loop's
+/// body feedback on the state estimate.
+enum class ControllerMode : unsigned char { Paper, ClosedLoop };
+const char* toString(ControllerMode mode);
+
 struct ControllerParams {
+  ControllerMode mode = ControllerMode::Paper;
   double control_rate = 0.0;  ///< Hz
   locomotion::LocomotionParams locomotion;
   TipControllerParams tip;
   ContactDetectorParams contact;
   StateEstimatorParams estimator;
+  BodyFeedbackParams body_feedback;  ///< used in ControllerMode::ClosedLoop
 };
 
 }  // namespace leggo::control

@@ -1,7 +1,8 @@
 #pragma once
 // Stance Force Solver: the ground reaction forces at the feet in stance that
 // hold the body — total force m (a − g), zero moment about the centre of
-// mass (the paper: CoM simplified to the body centre) — as a damped
+// mass (the paper: CoM simplified to the body centre), plus the closed
+// loop's body feedback wrench where there is one — as a damped
 // least-squares solve of the stance feet's 3-D forces against the 6-D wrench.
 //
 // With A the 6 × 3n map from foot forces to the wrench about the CoM (rows:
@@ -47,13 +48,15 @@ struct StanceForceInput {
   double mass = 0.0;                                  ///< kg
   Eigen::Vector3d gravity{0.0, 0.0, -model::kGravity};  ///< m/s², body frame
   Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< commanded CoM acceleration, m/s²
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N, body frame: asked beyond m (a − g) (body feedback)
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< N·m about the CoM, body frame (body feedback)
 };
 
 struct StanceForces {
   std::array<Eigen::Vector3d, model::kNumLegs> force;  ///< ground on foot, body frame, N
   StanceStatus status = StanceStatus::NoStance;
   double residual_force = 0.0;   ///< N, |Σ f − m (a − g)|
-  double residual_moment = 0.0;  ///< N·m, |Σ (r − c) × f|
+  double residual_moment = 0.0;  ///< N·m, |Σ (r − c) × f − moment|
   int legs = 0;                  ///< feet with non-zero weight
 };
 

@@ -13,6 +13,7 @@
 #include <array>
 #include <memory>
 
+#include "leggo/control/body_feedback.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/control/leg_dynamics.hpp"
 #include "leggo/control/stance_force_solver.hpp"
@@ -50,10 +51,13 @@ class TipController {
 
   /// One tick for all legs. q, qd: measured, per leg. `load_share` scales
   /// the weight the stance forces carry (1 walking; ramped while standing up).
+  /// `feedback`: the closed loop's body wrench and gravity (the paper's
+  /// controller: none, gravity along the body's −z).
   void tick(const std::array<LegCommandInput, model::kNumLegs>& commands,
             const std::array<model::JointVector, model::kNumLegs>& q,
             const std::array<model::JointVector, model::kNumLegs>& qd,
-            const Eigen::Vector3d& body_acceleration, double load_share = 1.0);
+            const Eigen::Vector3d& body_acceleration, double load_share = 1.0,
+            const BodyWrench& feedback = BodyWrench{});
 
   const LegControl& leg(int i) const { return legs_[static_cast<std::size_t>(i)]; }
   const StanceForces& stanceForces() const { return stance_; }
