@@ -2,10 +2,12 @@
 // The whole controller: Locomotion Engine plus Tip Controller, one object,
 // one call per control tick:
 //     tick(const PlantState&, const Twist&, JointCommand&)
-// It follows the paper: a feed-forward central pattern generator with
-// per-leg task-frame impedance, inverse dynamics and stance forces; it uses
-// the joints' measured positions and velocities and nothing else from the
-// plant (no body-attitude feedback). It also runs the contact detector on the
+// In ControllerMode::Paper it is the paper's: a feed-forward central
+// pattern generator with per-leg task-frame impedance, inverse dynamics and
+// stance forces, using the joints' measured positions and velocities and
+// nothing else from the plant (no body-attitude feedback). In
+// ControllerMode::ClosedLoop the stance forces also carry a body wrench
+// from the state estimate (body_feedback.hpp). It also runs the contact detector on the
 // measured SEA torques and the state estimator (IMU and leg kinematics)
 // every tick, for the closed loop, the odometry and the logs; the paper's
 // control law uses neither. Construction allocates; tick() does
