@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "leggo/model/heading.hpp"
 #include "leggo/model/robot_model.hpp"
 
 namespace leggo::control {
@@ -13,8 +14,7 @@ BodyWrench bodyFeedback(const BodyFeedbackParams& p, const BodyEstimate& e, doub
   const Eigen::Vector3d up = r.transpose() * Eigen::Vector3d::UnitZ();  // body frame
   w.gravity = -model::kGravity * up;
   // The commanded velocity in the world: the twist along the estimated heading.
-  const Eigen::Vector3d forward = r.col(0);
-  const double heading = std::atan2(forward.y(), forward.x());
+  const double heading = model::headingOf(e.orientation);
   const double c = std::cos(heading), s = std::sin(heading);
   const Eigen::Vector3d v_cmd(c * command.vx - s * command.vy, s * command.vx + c * command.vy, 0.0);
   Eigen::Vector3d force_world;

@@ -11,27 +11,15 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       tip_(robot, params.tip),
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
       contact_data_(contact_model_),
-      estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {
-  double mean = 0.0;
-  for (int i = 0; i < model::kNumLegs; ++i) mean += loco_model_.nominalFoothold(i).z() / model::kNumLegs;
-  target_height_ = robot.foot_radius - mean;
-}
+      estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {}
 
 void Controller::updateBodyFeedback() {
   feedback_ = BodyWrench{};
   if (params_.mode != ControllerMode::ClosedLoop) return;
-  // The body's height above the feet that stand (their centres a foot's radius up).
+  // Height feedback only on a support of three feet or more.
   const BodyEstimate& e = estimator_data_.body;
-  const Eigen::Matrix3d r = e.orientation.toRotationMatrix();
-  double depth = 0.0;
-  int standing = 0;
-  for (std::size_t i = 0; i < q_.size(); ++i) {
-    if (!(contact_data_.legs[i].probability > 0.5)) continue;
-    depth += (r * model::tipPosition(robot_.legs[i], q_[i])).z();
-    ++standing;
-  }
-  const double height = standing >= 3 ? robot_.foot_radius - depth / standing : target_height_;
-  feedback_ = bodyFeedback(params_.body_feedback, e, height, target_height_, loco_.applied);
+  const double target = loco_model_.stanceHeight();
+  feedback_ = bodyFeedback(params_.body_feedback, e, e.contact_legs >= 3 ? e.height : target, target, loco_.applied);
 }
 
 plant::JointVector Controller::standingPosture() const {
@@ -43,10 +31,14 @@ plant::JointVector Controller::standingPosture() const {
   return q;
 }
 
-void Controller::observe(const plant::PlantState& state) {
-  phase_.fill(gait::Signal::Stance);
+void Controller::sense(const plant::PlantState& state) {
   detectContacts(contact_model_, contact_data_, state, phase_);
   estimateState(estimator_model_, estimator_data_, state, contact_data_.legs);
+}
+
+void Controller::observe(const plant::PlantState& state) {
+  phase_.fill(gait::Signal::Stance);
+  sense(state);
 }
 
 void Controller::tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out) {
@@ -56,8 +48,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);
 
   for (std::size_t i = 0; i < phase_.size(); ++i) phase_[i] = loco_.legs[i].signal;
-  detectContacts(contact_model_, contact_data_, state, phase_);
-  estimateState(estimator_model_, estimator_data_, state, contact_data_.legs);
+  sense(state);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {
     const auto& leg = loco_.legs[i];

@@ -41,7 +41,7 @@ void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, c
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, model::kNumLegs> tips;
   for (std::size_t i = 0; i < tips.size(); ++i) {
-    tips[i] = r * model::tipPosition(model.robot().legs[i], state.q.segment<3>(foot(i) - 6));
+    tips[i] = r * model::tipPosition(model.robot().legs[i], state.q.segment<3>(static_cast<Eigen::Index>(3 * i)));
     mean += tips[i] / static_cast<double>(tips.size());
   }
   data.x.setZero();
@@ -80,10 +80,10 @@ void predict(const StateEstimatorModel& model, StateEstimatorData& data, const E
 // it lands where the body thinks it is, and its first correction starts
 // from there).
 void holdFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::size_t leg, const Eigen::Matrix3d& r,
-              const model::JointVector& q) {
+              const Eigen::Vector3d& tip) {
   const double sigma = model.params().foot_position_noise;
   const auto k = foot(leg);
-  data.x.segment<3>(k) = data.x.segment<3>(kP) + r * model::tipPosition(model.robot().legs[leg], q);
+  data.x.segment<3>(k) = data.x.segment<3>(kP) + r * tip;
   data.P.middleRows<3>(k) = data.P.middleRows<3>(kP);
   data.P.middleCols<3>(k) = data.P.middleCols<3>(kP);
   data.P.block<3, 3>(k, k).diagonal().array() += sigma * sigma;
@@ -92,13 +92,10 @@ void holdFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::s
 // The corrections a standing foot gives; false if either was refused.
 bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::size_t leg,
                      const Eigen::Matrix3d& r, const Eigen::Vector3d& omega, const model::JointVector& q,
-                     const model::JointVector& qd) {
+                     const model::JointVector& qd, const Eigen::Vector3d& tip, const Eigen::Matrix3d& jacobian) {
   const StateEstimatorParams& p = model.params();
   const model::LegModel& leg_model = model.robot().legs[leg];
   const auto k = foot(leg);
-  Eigen::Vector3d tip;
-  Eigen::Matrix3d jacobian;
-  model::tipPositionAndJacobian(leg_model, q, tip, jacobian);
   // A round foot rolls: its centre moves at ω_foot × (radius · up) with
   // the contact point still (up stands in for the unknown ground normal).
   const Eigen::Vector3d rolling = (r * (omega + model::tibiaAngularVelocity(leg_model, q, qd)))
@@ -161,14 +158,23 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   const Eigen::Matrix3d r = orientation.toRotationMatrix();
   const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
   predict(model, data, r, state.imu);
-  int used = 0;
+  int used = 0, down = 0;
+  double depth = 0.0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(3 * i);
     const model::JointVector q = state.q.segment<3>(j);
-    data.stance_time[i] = contacts[i].probability > 0.5 ? data.stance_time[i] + model.dt() : 0.0;
+    Eigen::Vector3d tip;
+    Eigen::Matrix3d jacobian;
+    model::tipPositionAndJacobian(model.robot().legs[i], q, tip, jacobian);
+    const bool in_contact = contacts[i].probability > 0.5;
+    if (in_contact) {
+      depth += (r * tip).z();
+      ++down;
+    }
+    data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
     if (data.stance_time[i] <= model.params().settle_time) {
-      holdFoot(model, data, i, r, q);
-    } else if (correctWithFoot(model, data, i, r, omega, q, state.qd.segment<3>(j))) {
+      holdFoot(model, data, i, r, tip);
+    } else if (correctWithFoot(model, data, i, r, omega, q, state.qd.segment<3>(j), tip, jacobian)) {
       ++used;
     }
   }
@@ -177,6 +183,8 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   data.body.orientation = orientation;
   data.body.angular_velocity = omega;
   data.body.stance_legs = used;
+  data.body.contact_legs = down;
+  data.body.height = down > 0 ? model.robot().foot_radius - depth / down : 0.0;
 }
 
 }  // namespace leggo::control

@@ -38,11 +38,11 @@ const char* toString(Limiter l) {
 LocomotionModel::LocomotionModel(const model::RobotModel& robot, const LocomotionParams& params,
                                  const gait::GaitTable& gaits)
     : robot_(robot), params_(params), gaits_(gaits) {
-  const double stance_height = params.stance_height > 0.0 ? params.stance_height : robot.stance_height;
+  stance_height_ = params.stance_height > 0.0 ? params.stance_height : robot.stance_height;
   for (int i = 0; i < model::kNumLegs; ++i) {
     auto& n = nominal_[static_cast<std::size_t>(i)];
     n = robot.legs[static_cast<std::size_t>(i)].nominal_foothold;
-    n.z() = -stance_height + robot.foot_radius;
+    n.z() = -stance_height_ + robot.foot_radius;
     turn_radius_ = std::max(turn_radius_, std::hypot(n.x(), n.y()));
   }
   // The workspace once; the speed limit and the workspace table per gait

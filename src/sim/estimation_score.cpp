@@ -4,14 +4,11 @@
 #include <limits>
 #include <numbers>
 
+#include "leggo/model/heading.hpp"
+
 namespace leggo::sim {
 
 namespace {
-
-double yawOf(const Eigen::Quaterniond& q) {
-  const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
-  return std::atan2(x.y(), x.x());
-}
 
 double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
@@ -24,8 +21,6 @@ void EstimationScorer::add(const RunRow& row) {
     est0_ = row.est_position;
     last_sample_ = row.body_position;
     last_sample_t_ = row.t;
-    yaw_true0_ = yawOf(row.body_orientation);
-    yaw_est0_ = yawOf(row.est_orientation);
   }
   if (row.t - last_sample_t_ >= 0.1 - 1e-9) {
     distance_ += (row.body_position - last_sample_).head<2>().norm();
@@ -39,8 +34,8 @@ void EstimationScorer::add(const RunRow& row) {
   ++n_;
   true_end_ = row.body_position;
   est_end_ = row.est_position;
-  yaw_true_end_ = yawOf(row.body_orientation);
-  yaw_est_end_ = yawOf(row.est_orientation);
+  true_end_orientation_ = row.body_orientation;
+  est_end_orientation_ = row.est_orientation;
 }
 
 EstimationScore EstimationScorer::finish() const {
@@ -48,10 +43,10 @@ EstimationScore EstimationScorer::finish() const {
   if (n_ == 0) return s;
   const double distance = distance_ + (true_end_ - last_sample_).head<2>().norm();  // and the last part-sample
   s.distance = distance;
-  // The odometry frame's heading is the IMU's at the start; its origin is where the robot stood.
+  // The odometry frame's heading is the IMU's at the start (the world's,
+  // but for noise); its origin is where the robot stood.
   const Eigen::Vector3d error = (est_end_ - est0_) - (true_end_ - true0_);
-  const double yaw_error = wrap((yaw_est_end_ - yaw_est0_) - (yaw_true_end_ - yaw_true0_)) +
-                           wrap(yaw_est0_ - yaw_true0_);
+  const double yaw_error = wrap(model::headingOf(est_end_orientation_) - model::headingOf(true_end_orientation_));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s.translation_drift_percent = distance >= 1.0 ? 100.0 * error.norm() / distance : nan;
   s.vertical_drift = error.z();

@@ -1,5 +1,6 @@
 #include "leggo/sim/metrics.hpp"
 
+#include "leggo/model/heading.hpp"
 #include "leggo/model/robot_model.hpp"
 
 #include <algorithm>
@@ -65,10 +66,6 @@ namespace {
 constexpr double kRad2Deg = 180.0 / 3.14159265358979323846;
 constexpr double kSamplePeriod = 0.1;  // s between path samples for the cross-track error
 
-double yawOf(const Eigen::Quaterniond& q) {
-  return std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
-}
-
 // Distance from p to the segment a–b.
 double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
@@ -90,7 +87,7 @@ void MetricsAccumulator::add(const RunRow& r) {
   last_xy_ = xy;
   last_t_ = r.t;
   const double cmd_speed = std::hypot(r.command.vx, r.command.vy);
-  const double yaw_raw = yawOf(r.body_orientation);
+  const double yaw_raw = model::headingOf(r.body_orientation);
   if (!walking_ && (cmd_speed > 0.0 || r.command.wz != 0.0)) {
     walking_ = true;
     walk_start_ = r.t;

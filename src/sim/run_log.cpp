@@ -7,6 +7,7 @@
 #include <cstring>
 #include <cmath>
 
+#include "leggo/model/heading.hpp"
 #include "leggo/sim/model_builder.hpp"
 
 namespace leggo::sim {
@@ -212,8 +213,7 @@ void formatRow(const RunRow& r, std::string& line_) {
   }
   for (int a = 0; a < 3; ++a) num(r.est_position[a]);
   for (int a = 0; a < 3; ++a) num(r.est_velocity[a]);
-  const Eigen::Vector3d heading = r.est_orientation * Eigen::Vector3d::UnitX();
-  num(std::atan2(heading.y(), heading.x()));
+  num(model::headingOf(r.est_orientation));
   line_ += '\n';
 }
 

@@ -70,9 +70,9 @@ class Controller {
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   std::array<model::JointVector, model::kNumLegs> q_, qd_;
-  double target_height_ = 0.0;  // m, the body above its feet at the nominal footholds
-  BodyWrench feedback_;         // this tick's (none in paper mode)
+  BodyWrench feedback_;  // this tick's (none in paper mode)
 
+  void sense(const plant::PlantState& state);  // contacts, then the state estimate
   void updateBodyFeedback();
 };
 

@@ -63,6 +63,11 @@ struct BodyEstimate {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body to world
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       ///< rad/s, body frame, bias removed
   int stance_legs = 0;  ///< feet that corrected the estimate this tick
+  /// m: the body above the feet in contact, from the kinematics (their
+  /// centres' mean depth along the vertical, less a foot's radius); valid
+  /// for contact_legs ≥ 1.
+  double height = 0.0;
+  int contact_legs = 0;  ///< feet the contact detector has down
   bool valid = false;   ///< false until the first tick
 };
 

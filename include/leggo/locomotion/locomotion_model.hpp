@@ -52,6 +52,8 @@ class LocomotionModel {
   const gait::GaitSpec& gait(int index) const { return gaits_.gaits[static_cast<std::size_t>(index)]; }
 
   const Eigen::Vector3d& nominalFoothold(int leg) const { return nominal_[static_cast<std::size_t>(leg)]; }
+  /// m: the body's height above the ground on the nominal footholds.
+  double stanceHeight() const { return stance_height_; }
   const model::Capability& capability() const { return capability_; }
   /// Top stance tip speed the joint speed limits allow for gait i (before the margin).
   double jointSpeedLimit(int gait_index) const { return limits_[static_cast<std::size_t>(gait_index)].joint_speed; }
@@ -91,6 +93,7 @@ class LocomotionModel {
   std::array<Eigen::Vector3d, model::kNumLegs> nominal_;
   model::Capability capability_;
   double turn_radius_ = 0.0;
+  double stance_height_ = 0.0;
   std::vector<GaitLimits> limits_;
 };
 

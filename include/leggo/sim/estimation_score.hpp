@@ -14,6 +14,7 @@
 // Not real-time code.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "leggo/sim/run_log.hpp"
 
@@ -36,12 +37,11 @@ class EstimationScorer {
  private:
   bool started_ = false;
   Eigen::Vector3d true0_, est0_, last_sample_;
-  double yaw_true0_ = 0.0, yaw_est0_ = 0.0;
   double last_sample_t_ = 0.0, distance_ = 0.0;
   double sq_velocity_ = 0.0, sq_lateral_ = 0.0;
   long n_ = 0;
   Eigen::Vector3d true_end_, est_end_;
-  double yaw_true_end_ = 0.0, yaw_est_end_ = 0.0;
+  Eigen::Quaterniond true_end_orientation_, est_end_orientation_;
 };
 
 }  // namespace leggo::sim
