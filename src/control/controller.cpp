@@ -2,8 +2,6 @@
 
 namespace leggo::control {
 
-const char* toString(ControllerMode mode) { return mode == ControllerMode::Paper ? "paper" : "closed_loop"; }
-
 Controller::Controller(const model::RobotModel& robot, const ControllerParams& params,
                        const gait::GaitTable& gaits, std::string_view gait)
     : robot_(robot), params_(params), loco_model_(robot, params.locomotion, gaits),
@@ -13,13 +11,12 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       contact_data_(contact_model_),
       estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {}
 
-void Controller::updateBodyFeedback() {
-  feedback_ = BodyWrench{};
-  if (params_.mode != ControllerMode::ClosedLoop) return;
+BodyWrench Controller::bodyFeedback() const {
+  if (params_.mode != ControllerMode::ClosedLoop) return BodyWrench{};
   // Height feedback only on a support of three feet or more.
   const BodyEstimate& e = estimator_data_.body;
   const double target = loco_model_.stanceHeight();
-  feedback_ = bodyFeedback(params_.body_feedback, e, e.contact_legs >= 3 ? e.height : target, target, loco_.applied);
+  return control::bodyFeedback(params_.body_feedback, e, e.contact_legs >= 3 ? e.height : target, target, loco_.applied);
 }
 
 plant::JointVector Controller::standingPosture() const {
@@ -56,8 +53,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     q_[i] = state.q.segment<3>(static_cast<Eigen::Index>(3 * i));
     qd_[i] = state.qd.segment<3>(static_cast<Eigen::Index>(3 * i));
   }
-  updateBodyFeedback();
-  tip_.tick(commands_, q_, qd_, acceleration, 1.0, feedback_);
+  tip_.tick(commands_, q_, qd_, acceleration, 1.0, bodyFeedback());
   for (int i = 0; i < model::kNumLegs; ++i) out.tau.segment<3>(3 * i) = tip_.leg(i).tau;
 }
 

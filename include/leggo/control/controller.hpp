@@ -50,8 +50,6 @@ class Controller {
   const BodyEstimate& estimate() const { return estimator_data_.body; }
   TipController& tipController() { return tip_; }
   const ControllerParams& params() const { return params_; }
-  /// The closed loop's body wrench this tick (zero in paper mode).
-  const BodyWrench& bodyWrench() const { return feedback_; }
 
   /// The joint positions of the nominal stance (IK of the nominal footholds).
   plant::JointVector standingPosture() const;
@@ -70,10 +68,8 @@ class Controller {
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   std::array<model::JointVector, model::kNumLegs> q_, qd_;
-  BodyWrench feedback_;  // this tick's (none in paper mode)
-
   void sense(const plant::PlantState& state);  // contacts, then the state estimate
-  void updateBodyFeedback();
+  BodyWrench bodyFeedback() const;             // none in paper mode
 };
 
 }  // namespace leggo::control

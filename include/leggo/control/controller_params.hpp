@@ -30,7 +30,6 @@ struct TipControllerParams {
 /// The paper's open-loop controller exactly, or it with the closed loop's
 /// body feedback on the state estimate.
 enum class ControllerMode : unsigned char { Paper, ClosedLoop };
-const char* toString(ControllerMode mode);
 
 struct ControllerParams {
   ControllerMode mode = ControllerMode::Paper;
