@@ -25,7 +25,7 @@ ContactDetectorData::ContactDetectorData(const ContactDetectorModel& model) {
 }
 
 void detectContacts(const ContactDetectorModel& model, ContactDetectorData& data, const plant::PlantState& state,
-                    const std::array<gait::Signal, model::kNumLegs>& phase) {
+                    const MeasuredLegs& legs, const std::array<gait::Signal, model::kNumLegs>& phase) {
   const ContactDetectorParams& p = model.params();
   const double armature = model.robot().actuator.armature;
   const Eigen::Vector3d up = state.imu.orientation.inverse() * Eigen::Vector3d::UnitZ();
@@ -45,7 +45,7 @@ void detectContacts(const ContactDetectorModel& model, ContactDetectorData& data
     const model::JointVector raw = id + armature * qdd - tau;
     data.external[i] += model.filterGain() * (raw - data.external[i]);
     // F = J⁻ᵀ (Jᵀ F); a singular leg (straight) gives no estimate this tick.
-    const Eigen::Matrix3d jt = model::tipJacobian(model.robot().legs[i], q).transpose();
+    const Eigen::Matrix3d jt = legs[i].jacobian.transpose();
     const Eigen::PartialPivLU<Eigen::Matrix3d> lu(jt);
     if (!(std::abs(lu.determinant()) > 1e-9)) continue;
     LegContact& c = data.legs[i];

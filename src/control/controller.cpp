@@ -29,8 +29,9 @@ plant::JointVector Controller::standingPosture() const {
 }
 
 void Controller::sense(const plant::PlantState& state) {
-  detectContacts(contact_model_, contact_data_, state, phase_);
-  estimateState(estimator_model_, estimator_data_, state, contact_data_.legs);
+  measureLegs(robot_, state.q, measured_);
+  detectContacts(contact_model_, contact_data_, state, measured_, phase_);
+  estimateState(estimator_model_, estimator_data_, state, measured_, contact_data_.legs);
 }
 
 void Controller::observe(const plant::PlantState& state) {
@@ -50,10 +51,9 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   for (std::size_t i = 0; i < commands_.size(); ++i) {
     const auto& leg = loco_.legs[i];
     commands_[i] = {leg.tip, leg.signal, leg.progress};
-    q_[i] = state.q.segment<3>(static_cast<Eigen::Index>(3 * i));
     qd_[i] = state.qd.segment<3>(static_cast<Eigen::Index>(3 * i));
   }
-  tip_.tick(commands_, q_, qd_, acceleration, 1.0, bodyFeedback());
+  tip_.tick(commands_, measured_, qd_, acceleration, 1.0, bodyFeedback());
   for (int i = 0; i < model::kNumLegs; ++i) out.tau.segment<3>(3 * i) = tip_.leg(i).tau;
 }
 

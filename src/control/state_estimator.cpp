@@ -36,12 +36,13 @@ bool correct(StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s, co
 StateEstimatorModel::StateEstimatorModel(const model::RobotModel& robot, const StateEstimatorParams& params, double dt)
     : robot_(robot), params_(params), dt_(dt) {}
 
-void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state) {
+void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
+                   const MeasuredLegs& legs) {
   const Eigen::Matrix3d r = state.imu.orientation.toRotationMatrix();
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   std::array<Eigen::Vector3d, model::kNumLegs> tips;
   for (std::size_t i = 0; i < tips.size(); ++i) {
-    tips[i] = r * model::tipPosition(model.robot().legs[i], state.q.segment<3>(static_cast<Eigen::Index>(3 * i)));
+    tips[i] = r * legs[i].tip;
     mean += tips[i] / static_cast<double>(tips.size());
   }
   data.x.setZero();
@@ -152,8 +153,8 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
 }  // namespace
 
 void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
-                   const LegContacts& contacts) {
-  if (!data.body.valid) resetEstimate(model, data, state);
+                   const MeasuredLegs& legs, const LegContacts& contacts) {
+  if (!data.body.valid) resetEstimate(model, data, state, legs);
   const Eigen::Quaterniond orientation = correctedAttitude(model, data, state, contacts);
   const Eigen::Matrix3d r = orientation.toRotationMatrix();
   const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
@@ -163,9 +164,7 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(3 * i);
     const model::JointVector q = state.q.segment<3>(j);
-    Eigen::Vector3d tip;
-    Eigen::Matrix3d jacobian;
-    model::tipPositionAndJacobian(model.robot().legs[i], q, tip, jacobian);
+    const Eigen::Vector3d& tip = legs[i].tip;
     const bool in_contact = contacts[i].probability > 0.5;
     if (in_contact) {
       depth += (r * tip).z();
@@ -174,7 +173,7 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
     data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
     if (data.stance_time[i] <= model.params().settle_time) {
       holdFoot(model, data, i, r, tip);
-    } else if (correctWithFoot(model, data, i, r, omega, q, state.qd.segment<3>(j), tip, jacobian)) {
+    } else if (correctWithFoot(model, data, i, r, omega, q, state.qd.segment<3>(j), tip, legs[i].jacobian)) {
       ++used;
     }
   }

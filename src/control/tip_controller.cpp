@@ -43,16 +43,14 @@ double TipController::stanceWeight(const LegCommandInput& c) const {
 }
 
 void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& commands,
-                         const std::array<model::JointVector, model::kNumLegs>& q,
-                         const std::array<model::JointVector, model::kNumLegs>& qd,
+                         const MeasuredLegs& legs, const std::array<model::JointVector, model::kNumLegs>& qd,
                          const Eigen::Vector3d& body_acceleration, double load_share,
                          const BodyWrench& feedback) {
   // Measured tips first: the stance solve needs all of them.
   StanceForceInput solver_input;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
-    const auto& leg = robot_.legs[i];
-    model::tipPositionAndJacobian(leg, q[i], legs_[i].tip, jacobian_[i]);
-    legs_[i].tip_velocity = jacobian_[i] * qd[i];
+    legs_[i].tip = legs[i].tip;
+    legs_[i].tip_velocity = legs[i].jacobian * qd[i];
     solver_input.foot[i] = legs_[i].tip;
     solver_input.weight[i] = params_.stance_forces ? stanceWeight(commands[i]) : 0.0;
   }
@@ -84,8 +82,8 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
     } else {
       out.tau_id.setZero();
     }
-    out.tau_impedance = impedanceTorque(jacobian_[i], out.tip, qd[i], desired, params_.impedance, &out.impedance_force);
-    out.tau_stance = -(jacobian_[i].transpose() * stance_.force[i]);
+    out.tau_impedance = impedanceTorque(legs[i].jacobian, out.tip, qd[i], desired, params_.impedance, &out.impedance_force);
+    out.tau_stance = -(legs[i].jacobian.transpose() * stance_.force[i]);
 
     out.saturated = 0;
     const model::JointVector total = out.tau_impedance + out.tau_id + out.tau_stance;

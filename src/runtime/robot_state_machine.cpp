@@ -91,13 +91,12 @@ void RobotStateMachine::crouch(const plant::PlantState& s, double height, double
     c.desired.acceleration.setZero();
     c.signal = gait::Signal::Stance;
     c.progress = 0.5;
-    q_[static_cast<std::size_t>(i)] = s.q.segment<3>(3 * i);
     qd_[static_cast<std::size_t>(i)] = s.qd.segment<3>(3 * i);
   }
   // The controller's own tip controller, ticked directly: the locomotion
-  // clock stays out of the transition.
+  // clock stays out of the transition. observe() has measured the legs this tick.
   control::TipController& tip = controller_.tipController();
-  tip.tick(commands_, q_, qd_, Eigen::Vector3d::Zero(), load_share);
+  tip.tick(commands_, controller_.measuredLegs(), qd_, Eigen::Vector3d::Zero(), load_share);
   for (int i = 0; i < model::kNumLegs; ++i) out.tau.segment<3>(3 * i) = tip.leg(i).tau;
 }
 

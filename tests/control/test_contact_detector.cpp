@@ -48,6 +48,7 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
   plant::PlantState state;
   double on_at = -1.0, off_at = -1.0;
   double worst_in_contact = 0.0, worst_in_air = 0.0;
+  MeasuredLegs kinematics;
   const diagnostics::AllocationCounter counter;
   for (int k = 0; k < 1600; ++k) {
     const double t = k * kDt;
@@ -63,7 +64,8 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
       state.tau.segment<3>(static_cast<Eigen::Index>(3 * i)) = tau;
     }
     state.time = t;
-    detectContacts(model, data, state, phase);
+    measureLegs(robot, state.q, kinematics);
+    detectContacts(model, data, state, kinematics, phase);
     const LegContact& c = data.legs[2];
     if (c.contact && on_at < 0.0) on_at = t;
     if (!c.contact && on_at > 0.0 && off_at < 0.0) off_at = t;
@@ -113,9 +115,11 @@ TEST(ContactDetector, TheGaitPhaseActsAsAPrior) {
     state.tau.segment<3>(static_cast<Eigen::Index>(3 * i)) =
         g - model::tipJacobian(robot.legs[i], q).transpose() * Eigen::Vector3d(0, 0, mid);
   }
+  MeasuredLegs legs;
+  measureLegs(robot, state.q, legs);
   for (int k = 0; k < 400; ++k) {
-    detectContacts(model, stance_data, state, stance);
-    detectContacts(model, swing_data, state, swing);
+    detectContacts(model, stance_data, state, legs, stance);
+    detectContacts(model, swing_data, state, legs, swing);
   }
   // At the middle of the band the force says 50/50: the posterior is the prior.
   EXPECT_NEAR(stance_data.legs[0].probability, params.phase_prior, 1e-3);

@@ -29,6 +29,12 @@ model::RobotModel pointFooted() {
   return robot;
 }
 
+MeasuredLegs measured(const model::RobotModel& robot, const plant::PlantState& state) {
+  MeasuredLegs legs;
+  measureLegs(robot, state.q, legs);
+  return legs;
+}
+
 LegContacts allDown() {
   LegContacts c;
   for (auto& leg : c) {
@@ -94,7 +100,7 @@ TEST(StateEstimator, FollowsABodyMovingAndTurningOverStillFeet) {
   for (int k = 0; k < 2400; ++k) {
     const double t = k * kDt;
     motion.measure(t, state);
-    estimateState(model, data, state, contacts);
+    estimateState(model, data, state, measured(robot, state), contacts);
     if (k == 0) start = data.body.position;
     const Eigen::Vector3d moved = data.body.position - start;
     worst_position = std::max(worst_position, (moved - (motion.position(t) - motion.p0)).norm());
@@ -122,7 +128,7 @@ TEST(StateEstimator, StartsOnTheGroundUnderTheBody) {
     state.q.segment<3>(static_cast<Eigen::Index>(3 * i)) =
         model::inverseKinematics(robot.legs[i], robot.legs[i].nominal_foothold).q;
   state.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, model::kGravity);
-  estimateState(model, data, state, allDown());
+  estimateState(model, data, state, measured(robot, state), allDown());
   EXPECT_NEAR(data.body.position.x(), 0.0, 1e-9);
   EXPECT_NEAR(data.body.position.y(), 0.0, 1e-9);
   EXPECT_NEAR(data.body.position.z(), robot.stance_height, 1e-6);
@@ -145,7 +151,7 @@ TEST(StateEstimator, MeasuresTheGyroBiasStandingStillAndTakesItsHeadingDriftOff)
     // As an AHRS without a magnetometer reports it: heading = ∫ biased yaw rate.
     state.imu.angular_velocity += bias;
     state.imu.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(bias.z() * t, Eigen::Vector3d::UnitZ()));
-    estimateState(model, data, state, contacts);
+    estimateState(model, data, state, measured(robot, state), contacts);
   }
   EXPECT_LT((data.gyro_bias - bias).norm(), 1e-12);
   EXPECT_LT(data.body.angular_velocity.norm(), 1e-12);
@@ -176,7 +182,7 @@ TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {
       still.feet[0] += Eigen::Vector3d(0.04, -0.03, 0.0);  // the front-left foot slides 5 cm in one tick
     }
     still.measure(t, state);
-    estimateState(model, data, state, contacts);
+    estimateState(model, data, state, measured(robot, state), contacts);
     if (k > 700) used_after = data.body.stance_legs;
   }
   EXPECT_LT((data.body.position - before).norm(), 1e-3);

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "leggo/control/leg_dynamics.hpp"
+#include "leggo/control/measured_legs.hpp"
 #include "leggo/gait/gait_spec.hpp"
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
@@ -66,8 +67,9 @@ struct ContactDetectorData {
   LegContacts legs;
 };
 
-/// One tick: the measured state and each leg's gait signal (the prior).
+/// One tick: the measured state, the legs' kinematics at it and each leg's
+/// gait signal (the prior).
 void detectContacts(const ContactDetectorModel& model, ContactDetectorData& data, const plant::PlantState& state,
-                    const std::array<gait::Signal, model::kNumLegs>& phase);
+                    const MeasuredLegs& legs, const std::array<gait::Signal, model::kNumLegs>& phase);
 
 }  // namespace leggo::control

@@ -49,6 +49,8 @@ class Controller {
   /// The body's estimated state (the robot's odometry), updated every tick.
   const BodyEstimate& estimate() const { return estimator_data_.body; }
   TipController& tipController() { return tip_; }
+  /// The legs' kinematics at the joints last measured (by tick() or observe()).
+  const MeasuredLegs& measuredLegs() const { return measured_; }
   const ControllerParams& params() const { return params_; }
 
   /// The joint positions of the nominal stance (IK of the nominal footholds).
@@ -67,7 +69,8 @@ class Controller {
   std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
-  std::array<model::JointVector, model::kNumLegs> q_, qd_;
+  MeasuredLegs measured_;  // this tick's, shared by the detector, the estimator and the tip controller
+  std::array<model::JointVector, model::kNumLegs> qd_;
   void sense(const plant::PlantState& state);  // contacts, then the state estimate
   BodyWrench bodyFeedback() const;             // none in paper mode
 };

@@ -39,6 +39,7 @@
 #include <array>
 
 #include "leggo/control/contact_detector.hpp"
+#include "leggo/control/measured_legs.hpp"
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
 
@@ -105,10 +106,12 @@ struct StateEstimatorData {
 /// origin of the odometry frame at the height its feet give (their centres'
 /// mean below it along the IMU's vertical, plus a foot's radius: the frame's
 /// origin is on the ground), the feet where the kinematics put them. estimateState() calls it on its first tick.
-void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state);
+void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
+                   const MeasuredLegs& legs);
 
-/// One tick: the measured state and the contact detector's verdicts.
+/// One tick: the measured state, the legs' kinematics at it and the contact
+/// detector's verdicts.
 void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
-                   const LegContacts& contacts);
+                   const MeasuredLegs& legs, const LegContacts& contacts);
 
 }  // namespace leggo::control

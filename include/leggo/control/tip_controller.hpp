@@ -15,6 +15,7 @@
 
 #include "leggo/control/body_feedback.hpp"
 #include "leggo/control/controller_params.hpp"
+#include "leggo/control/measured_legs.hpp"
 #include "leggo/control/leg_dynamics.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/gait/gait_spec.hpp"
@@ -49,13 +50,13 @@ class TipController {
  public:
   TipController(const model::RobotModel& robot, const TipControllerParams& params);
 
-  /// One tick for all legs. q, qd: measured, per leg. `load_share` scales
+  /// One tick for all legs. legs: the kinematics at the measured joints;
+  /// qd: measured joint velocities, per leg. `load_share` scales
   /// the weight the stance forces carry (1 walking; ramped while standing up).
   /// `feedback`: the closed loop's body wrench and gravity (the paper's
   /// controller: none, gravity along the body's −z).
   void tick(const std::array<LegCommandInput, model::kNumLegs>& commands,
-            const std::array<model::JointVector, model::kNumLegs>& q,
-            const std::array<model::JointVector, model::kNumLegs>& qd,
+            const MeasuredLegs& legs, const std::array<model::JointVector, model::kNumLegs>& qd,
             const Eigen::Vector3d& body_acceleration, double load_share = 1.0,
             const BodyWrench& feedback = BodyWrench{});
 
@@ -79,7 +80,6 @@ class TipController {
   TipControllerParams params_;
   std::array<std::unique_ptr<LegDynamics>, model::kNumLegs> dynamics_;
   std::array<LegControl, model::kNumLegs> legs_;
-  std::array<Eigen::Matrix3d, model::kNumLegs> jacobian_;  // at the measured joints, this tick
   StanceForces stance_;
 };
 

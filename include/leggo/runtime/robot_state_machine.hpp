@@ -48,7 +48,7 @@ class RobotStateMachine {
   double phase_ = 0.0;  // 0 → 1 through a transition
   const char* reason_ = "";
   std::array<control::LegCommandInput, model::kNumLegs> commands_{};
-  std::array<model::JointVector, model::kNumLegs> q_, qd_;
+  std::array<model::JointVector, model::kNumLegs> qd_;
 };
 
 }  // namespace leggo::runtime
