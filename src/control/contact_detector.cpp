@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::control {
 
