@@ -15,22 +15,6 @@ constexpr Eigen::Index foot(std::size_t leg) { return 6 + 3 * static_cast<Eigen:
 
 using Rows = Eigen::Matrix<double, 3, kN>;
 
-// The Kalman correction for a 3-row measurement z = H x + noise whose
-// H P (3 × N) and innovation covariance S are at hand: exact, as P is
-// symmetric (P Hᵀ = (H P)ᵀ).
-// Returns false, changing nothing, for an innovation beyond the gate (its
-// squared Mahalanobis length): a foot slipping or bouncing, not noise.
-bool correct(StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s, const Eigen::Vector3d& innovation,
-             double gate) {
-  const Eigen::Matrix3d s_inv = s.inverse();
-  if (innovation.dot(s_inv * innovation) > gate) return false;
-  const Eigen::Matrix<double, kN, 3> gain = hp.transpose() * s_inv;
-  d.x.noalias() += gain * innovation;
-  d.P.noalias() -= gain * hp;
-  d.P = 0.5 * (d.P + d.P.transpose()).eval();  // round-off must not break symmetry
-  return true;
-}
-
 }  // namespace
 
 StateEstimatorModel::StateEstimatorModel(const model::RobotModel& robot, const StateEstimatorParams& params, double dt)
@@ -58,6 +42,22 @@ void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, c
 }
 
 namespace {
+
+// The Kalman correction for a 3-row measurement z = H x + noise whose
+// H P (3 × N) and innovation covariance S are at hand: exact, as P is
+// symmetric (P Hᵀ = (H P)ᵀ).
+// Returns false, changing nothing, for an innovation beyond the gate (its
+// squared Mahalanobis length): a foot slipping or bouncing, not noise.
+bool correct(StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s, const Eigen::Vector3d& innovation,
+             double gate) {
+  const Eigen::Matrix3d s_inv = s.inverse();
+  if (innovation.dot(s_inv * innovation) > gate) return false;
+  const Eigen::Matrix<double, kN, 3> gain = hp.transpose() * s_inv;
+  d.x.noalias() += gain * innovation;
+  d.P.noalias() -= gain * hp;
+  d.P = 0.5 * (d.P + d.P.transpose()).eval();  // round-off must not break symmetry
+  return true;
+}
 
 // p += v dt + ½ a dt², v += a dt; F = I with F(p, v) = dt I, so F P Fᵀ is
 // done by rows, then by columns.
