@@ -81,6 +81,18 @@ state_estimator:               # body position and velocity from the IMU and the
   # gyro reading while every averaged speed is below this is the bias.
   still_joint_speed: 0.02      # rad/s
   still_averaging: 0.1         # s
+  # The heading and what is left of the vertical gyro bias are filter states
+  # too: a foot standing still turns in the body frame as the body turns, so
+  # the stance feet measure the yaw rate the gyro reads with its bias.
+  # assumed: the AHRS integrates 1e-3 rad/s of gyro noise at 100 Hz, 1e-4 rad/√s.
+  heading_noise: 1.0e-4        # rad/√s
+  # assumed: a second of standing still (20-30 still samples of the gyro's
+  # 1e-3 rad/s noise, counted on rough seeds 3 and 5) leaves the bias known
+  # to about 2e-4 rad/s; b starts from that spread, and again at every still
+  # sample. (5e-4 let rocks' slips pull b off by as much: rough seed 5.)
+  yaw_bias_prior: 2.0e-4       # rad/s
+  # assumed: a bias instability of ~1e-4 rad/s over minutes.
+  yaw_bias_drift: 1.0e-5       # rad/s/√s
 
 body_feedback:                 # closed_loop only: a body wrench from the state estimate (virtual model control)
   # assumed: 50.5 kg on 2 kN/m and 300 N·s/m rides at about 1 Hz with a
@@ -96,6 +108,20 @@ body_feedback:                 # closed_loop only: a body wrench from the state 
   attitude_damping: 30.0       # N·m·s/rad
   # assumed: as the attitude damping, about the vertical.
   yaw_rate_gain: 30.0          # N·m·s/rad
+
+track_hold:                    # closed_loop only: the heading and the line the command walks, against the estimate
+  # assumed: a heading error halves in 0.7 s, under a step at 1 Hz, so a
+  # rock's kick is undone within a step or two; 0.2 rad/s is a fifth of the
+  # yaw rate a tripod turns at and bounds what a bad estimate can do.
+  heading_gain: 1.0            # 1/s
+  max_yaw_rate: 0.2            # rad/s
+  # assumed: half as fast as the heading (a sideways offset is mostly what a
+  # heading error left behind); 0.1 m/s is a fifth of the walking speed.
+  cross_track_gain: 0.5        # 1/s
+  max_lateral_speed: 0.1       # m/s
+  # assumed: ten updates a second, each a small step the twist ramp walks in
+  # well under its 0.1 s jerk time (README, "Track hold").
+  update_interval: 0.1         # s
 
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
   transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static

@@ -61,6 +61,10 @@ control::StateEstimatorParams readEstimator(Section s) {
                                  "every joint slower and every foot down: the body is still (gyro bias measured)");
   p.still_averaging = s.number("still_averaging", positive(10.0), "s", "time constant of the joint speeds' average");
   if (p.still_averaging < p.settle_time) s.fail("still_averaging", "must be at least settle_time");
+  p.heading_noise = s.number("heading_noise", positive(1.0), "rad/√s", "random walk of the IMU's heading");
+  p.yaw_bias_prior = s.number("yaw_bias_prior", positive(1.0), "rad/s",
+                              "spread of the vertical gyro bias left after standing still");
+  p.yaw_bias_drift = s.number("yaw_bias_drift", nonNegative(1.0), "rad/s/√s", "random walk of the gyro bias");
   s.finish();
   return p;
 }
@@ -73,6 +77,17 @@ control::BodyFeedbackParams readBodyFeedback(Section s) {
   p.attitude_stiffness = s.number("attitude_stiffness", nonNegative(1e5), "N·m/rad", "roll and pitch to moment");
   p.attitude_damping = s.number("attitude_damping", nonNegative(1e4), "N·m·s/rad", "roll and pitch rate to moment");
   p.yaw_rate_gain = s.number("yaw_rate_gain", nonNegative(1e4), "N·m·s/rad", "yaw rate error to moment");
+  s.finish();
+  return p;
+}
+
+control::TrackHoldParams readTrackHold(Section s) {
+  control::TrackHoldParams p;
+  p.heading_gain = s.number("heading_gain", nonNegative(100.0), "1/s", "heading error to yaw rate");
+  p.cross_track_gain = s.number("cross_track_gain", nonNegative(100.0), "1/s", "sideways offset to sideways speed");
+  p.max_yaw_rate = s.number("max_yaw_rate", nonNegative(5.0), "rad/s", "largest yaw-rate correction");
+  p.max_lateral_speed = s.number("max_lateral_speed", nonNegative(2.0), "m/s", "largest sideways correction");
+  p.update_interval = s.number("update_interval", {0.0, 10.0}, "s", "time between corrections");
   s.finish();
   return p;
 }
@@ -135,6 +150,7 @@ ControllerConfig build(Section root) {
   c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));
   c.body_feedback = readBodyFeedback(root.section("body_feedback", "closed loop: body wrench from the state estimate"));
+  c.track_hold = readTrackHold(root.section("track_hold", "closed loop: heading and track against the state estimate"));
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;

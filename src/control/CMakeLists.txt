@@ -7,6 +7,7 @@ add_library(leggo_control
   contact_detector.cpp
   state_estimator.cpp
   body_feedback.cpp
+  track_hold.cpp
   tip_controller.cpp
   controller.cpp)
 target_include_directories(leggo_control PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -1,10 +1,21 @@
 #include "leggo/control/controller.hpp"
 
 namespace leggo::control {
+namespace {
+
+/// The closed-loop controller raises the step frequency for a command the
+/// asked-for one cannot walk; the paper's walks at the frequency it is given.
+locomotion::LocomotionParams locomotionParams(const ControllerParams& params) {
+  locomotion::LocomotionParams p = params.locomotion;
+  p.adapt_frequency = params.mode == ControllerMode::ClosedLoop;
+  return p;
+}
+
+}  // namespace
 
 Controller::Controller(const model::RobotModel& robot, const ControllerParams& params,
                        const gait::GaitTable& gaits, std::string_view gait)
-    : robot_(robot), params_(params), loco_model_(robot, params.locomotion, gaits),
+    : robot_(robot), params_(params), loco_model_(robot, locomotionParams(params), gaits),
       loco_data_(loco_model_, gait),
       tip_(robot, params.tip),
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
@@ -40,7 +51,12 @@ void Controller::observe(const plant::PlantState& state) {
 }
 
 void Controller::tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out) {
-  locomotion::setTwist(loco_data_, command);
+  // The closed loop walks the command corrected back to its heading and track.
+  const trajectory::Twist walked =
+      params_.mode == ControllerMode::ClosedLoop
+          ? holdTrack(params_.track_hold, track_, estimator_data_.body, command, loco_.limit.scale, period())
+          : command;
+  locomotion::setTwist(loco_data_, walked);
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);

@@ -12,6 +12,11 @@ constexpr int kN = StateEstimatorModel::kStates;
 constexpr Eigen::Index kP = 0;  // position block
 constexpr Eigen::Index kV = 3;  // velocity block
 constexpr Eigen::Index foot(std::size_t leg) { return 6 + 3 * static_cast<Eigen::Index>(leg); }
+constexpr Eigen::Index kPsi = StateEstimatorModel::kHeading;
+constexpr Eigen::Index kB = StateEstimatorModel::kYawBias;
+
+/// ẑ × v: how a world vector turns with the heading.
+Eigen::Vector3d turned(const Eigen::Vector3d& v) { return {-v.y(), v.x(), 0.0}; }
 
 using Rows = Eigen::Matrix<double, 3, kN>;
 
@@ -37,7 +42,9 @@ void resetEstimate(const StateEstimatorModel& model, StateEstimatorData& data, c
   const StateEstimatorParams& p = model.params();
   data.P.setZero();
   data.P.diagonal().segment<3>(kV).setConstant(p.foot_velocity_noise * p.foot_velocity_noise);
-  data.P.diagonal().tail<3 * model::kNumLegs>().setConstant(p.foot_position_noise * p.foot_position_noise);
+  data.P.diagonal().segment<3 * model::kNumLegs>(foot(0)).setConstant(p.foot_position_noise * p.foot_position_noise);
+  // The heading is the frame's own (the IMU's now); the bias is what standing still has not yet measured.
+  data.P(kB, kB) = p.yaw_bias_prior * p.yaw_bias_prior;
   data.body.valid = true;
 }
 
@@ -59,41 +66,64 @@ bool correct(StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s, co
   return true;
 }
 
-// p += v dt + ½ a dt², v += a dt; F = I with F(p, v) = dt I, so F P Fᵀ is
-// done by rows, then by columns.
+// p += v dt + ½ a dt², v += a dt, ψ −= b dt; F = I but for F(p, v) = dt I,
+// F(v, ψ) = dt ẑ × (R f_imu) (a heading error turns the specific force) and
+// F(ψ, b) = −dt. Each row of F P takes rows of P not yet changed, and so
+// does each column of (F P) Fᵀ, so both are done in place.
 void predict(const StateEstimatorModel& model, StateEstimatorData& data, const Eigen::Matrix3d& r,
              const plant::ImuSample& imu) {
   const StateEstimatorParams& p = model.params();
   const double dt = model.dt();
-  const Eigen::Vector3d a = r * imu.linear_acceleration - Eigen::Vector3d(0.0, 0.0, model::kGravity);
+  const Eigen::Vector3d specific = r * imu.linear_acceleration;
+  const Eigen::Vector3d a = specific - Eigen::Vector3d(0.0, 0.0, model::kGravity);
+  const Eigen::Vector3d turn = dt * turned(specific);
   data.x.segment<3>(kP) += dt * data.x.segment<3>(kV) + 0.5 * dt * dt * a;
   data.x.segment<3>(kV) += dt * a;
+  data.x(kPsi) -= dt * data.x(kB);
   data.P.middleRows<3>(kP) += dt * data.P.middleRows<3>(kV);
+  data.P.middleRows<3>(kV) += turn * data.P.row(kPsi);
+  data.P.row(kPsi) -= dt * data.P.row(kB);
   data.P.middleCols<3>(kP) += dt * data.P.middleCols<3>(kV);
+  data.P.middleCols<3>(kV) += data.P.col(kPsi) * turn.transpose();
+  data.P.col(kPsi) -= dt * data.P.col(kB);
   const double q_v = p.acceleration_noise * p.acceleration_noise * dt;
   data.P.diagonal().segment<3>(kP).array() += q_v * dt * dt / 3.0;  // the integrated velocity noise
   data.P.diagonal().segment<3>(kV).array() += q_v;
-  data.P.diagonal().tail<3 * model::kNumLegs>().array() += p.foot_drift * p.foot_drift * dt;
+  data.P.diagonal().segment<3 * model::kNumLegs>(foot(0)).array() += p.foot_drift * p.foot_drift * dt;
+  data.P(kPsi, kPsi) += p.heading_noise * p.heading_noise * dt;
+  data.P(kB, kB) += p.yaw_bias_drift * p.yaw_bias_drift * dt;
 }
 
 // A foot in the air, or still settling into the ground, is where the leg
-// holds it, f = p + R r: its state and covariance are those of that sum (so
-// it lands where the body thinks it is, and its first correction starts
-// from there).
+// holds it, f = p + R r: its state and covariance are those of that sum,
+// R's heading error included (so it lands where the body thinks it is, and
+// its first correction starts from there).
 void holdFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::size_t leg, const Eigen::Matrix3d& r,
               const Eigen::Vector3d& tip) {
   const double sigma = model.params().foot_position_noise;
   const auto k = foot(leg);
-  data.x.segment<3>(k) = data.x.segment<3>(kP) + r * tip;
-  data.P.middleRows<3>(k) = data.P.middleRows<3>(kP);
-  data.P.middleCols<3>(k) = data.P.middleCols<3>(kP);
+  const Eigen::Vector3d reach = r * tip;
+  const Eigen::Vector3d with_heading = turned(reach);  // ∂f/∂ψ
+  data.x.segment<3>(k) = data.x.segment<3>(kP) + reach;
+  data.P.middleRows<3>(k) = data.P.middleRows<3>(kP) + with_heading * data.P.row(kPsi);
+  data.P.middleCols<3>(k) = data.P.middleCols<3>(kP) + data.P.col(kPsi) * with_heading.transpose();
   data.P.block<3, 3>(k, k).diagonal().array() += sigma * sigma;
 }
 
-// The corrections a standing foot gives; false if either was refused.
+// Where this tick's attitude and angular velocity were taken: the heading
+// and bias states they used (the corrections move both).
+struct Linearization {
+  double heading = 0.0;
+  double bias = 0.0;
+};
+
+// The corrections a standing foot gives; false if either was refused. With
+// R built on ψ₀ and ω on b₀, the kinematics give R r = Rz(ψ₀ − ψ)(f − p)
+// and R(ω × r + J q̇) turned likewise and off by (b − b₀) ẑ × R r.
 bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::size_t leg,
-                     const Eigen::Matrix3d& r, const Eigen::Vector3d& omega, const model::JointVector& q,
-                     const model::JointVector& qd, const Eigen::Vector3d& tip, const Eigen::Matrix3d& jacobian) {
+                     const Eigen::Matrix3d& r, const Eigen::Vector3d& omega, const Linearization& at,
+                     const model::JointVector& q, const model::JointVector& qd, const Eigen::Vector3d& tip,
+                     const Eigen::Matrix3d& jacobian) {
   const StateEstimatorParams& p = model.params();
   const model::LegModel& leg_model = model.robot().legs[leg];
   const auto k = foot(leg);
@@ -102,21 +132,28 @@ bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data,
   const Eigen::Vector3d rolling = (r * (omega + model::tibiaAngularVelocity(leg_model, q, qd)))
                                       .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
   data.x.segment<3>(k) += model.dt() * rolling;
-  // Position: f_i − p = R r_i.
-  Rows hp = data.P.middleRows<3>(k) - data.P.middleRows<3>(kP);
-  Eigen::Matrix3d s = hp.middleCols<3>(k) - hp.middleCols<3>(kP);
+  // Position: R r_i = (f_i − p) − (ψ − ψ₀) ẑ × (f_i − p).
+  const Eigen::Vector3d reach = data.x.segment<3>(k) - data.x.segment<3>(kP);
+  const Eigen::Vector3d h_psi = -turned(reach);
+  Rows hp = data.P.middleRows<3>(k) - data.P.middleRows<3>(kP) + h_psi * data.P.row(kPsi);
+  Eigen::Matrix3d s = hp.middleCols<3>(k) - hp.middleCols<3>(kP) + hp.col(kPsi) * h_psi.transpose();
   s.diagonal().array() += p.foot_position_noise * p.foot_position_noise;
-  if (!correct(data, hp, s, r * tip - (data.x.segment<3>(k) - data.x.segment<3>(kP)), p.innovation_gate)) {
+  const Eigen::Vector3d predicted = reach + (data.x(kPsi) - at.heading) * h_psi;
+  if (!correct(data, hp, s, r * tip - predicted, p.innovation_gate)) {
     // The foot is no longer where it stood (it slipped): it anchors again from where it is.
     data.stance_time[leg] = 0.0;
     return false;
   }
   // Velocity: a foot still but for its rolling, v = v_roll − R (ω × r_i + J q̇).
+  // Measured: v − (ψ − ψ₀) ẑ × v − (b − b₀) ẑ × R r_i.
   const Eigen::Vector3d v_meas = rolling - r * (omega.cross(tip) + jacobian * qd);
-  hp = data.P.middleRows<3>(kV);
-  s = hp.middleCols<3>(kV);
+  const Eigen::Vector3d v = data.x.segment<3>(kV);
+  const Eigen::Vector3d h_vpsi = -turned(v), h_vb = -turned(r * tip);
+  hp = data.P.middleRows<3>(kV) + h_vpsi * data.P.row(kPsi) + h_vb * data.P.row(kB);
+  s = hp.middleCols<3>(kV) + hp.col(kPsi) * h_vpsi.transpose() + hp.col(kB) * h_vb.transpose();
   s.diagonal().array() += p.foot_velocity_noise * p.foot_velocity_noise;
-  return correct(data, hp, s, v_meas - data.x.segment<3>(kV), p.innovation_gate);
+  const Eigen::Vector3d v_predicted = v + (data.x(kPsi) - at.heading) * h_vpsi + (data.x(kB) - at.bias) * h_vb;
+  return correct(data, hp, s, v_meas - v_predicted, p.innovation_gate);
 }
 
 // Whether the body cannot be turning: every foot settled on the ground and
@@ -126,6 +163,18 @@ bool standingStill(const StateEstimatorModel& model, const StateEstimatorData& d
   for (std::size_t i = 0; i < contacts.size(); ++i)
     if (!(contacts[i].probability > 0.5) || data.stance_time[i] <= model.params().settle_time) return false;
   return data.mean_qd.cwiseAbs().maxCoeff() < model.params().still_joint_speed;
+}
+
+// The IMU's attitude turned by the heading taken off it: the still-mean
+// bias's integral and the filter's ψ.
+Eigen::Quaterniond attitude(const StateEstimatorData& data, const plant::ImuSample& imu) {
+  const double heading = data.heading_correction + data.x(kPsi);
+  return (Eigen::Quaterniond(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ())) * imu.orientation).normalized();
+}
+
+/// The gyro's bias, body frame: the still mean and the filter's vertical b.
+Eigen::Vector3d gyroBias(const StateEstimatorData& data, const Eigen::Matrix3d& r) {
+  return data.gyro_bias + r.row(2).transpose() * data.x(kB);
 }
 
 // The IMU's attitude with its heading's bias integral taken off; measures
@@ -143,11 +192,15 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
     if (data.still_time >= 2.0 * model.params().still_averaging) {
       ++data.still_samples;
       data.gyro_bias += (imu.angular_velocity - data.gyro_bias) / static_cast<double>(data.still_samples);
+      // The mean is the whole bias: the filter's b starts again from it.
+      data.x(kB) = 0.0;
+      data.P.row(kB).setZero();
+      data.P.col(kB).setZero();
+      data.P(kB, kB) = model.params().yaw_bias_prior * model.params().yaw_bias_prior;
     }
   }
   data.heading_correction -= (imu.orientation * data.gyro_bias).z() * model.dt();
-  return (Eigen::Quaterniond(Eigen::AngleAxisd(data.heading_correction, Eigen::Vector3d::UnitZ())) * imu.orientation)
-      .normalized();
+  return attitude(data, imu);
 }
 
 }  // namespace
@@ -157,7 +210,8 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   if (!data.body.valid) resetEstimate(model, data, state, legs);
   const Eigen::Quaterniond orientation = correctedAttitude(model, data, state, contacts);
   const Eigen::Matrix3d r = orientation.toRotationMatrix();
-  const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
+  const Linearization at{data.x(kPsi), data.x(kB)};
+  const Eigen::Vector3d omega = state.imu.angular_velocity - gyroBias(data, r);
   predict(model, data, r, state.imu);
   int used = 0, down = 0;
   double depth = 0.0;
@@ -173,14 +227,17 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
     data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
     if (data.stance_time[i] <= model.params().settle_time) {
       holdFoot(model, data, i, r, tip);
-    } else if (correctWithFoot(model, data, i, r, omega, q, state.qd.segment<3>(j), tip, legs[i].jacobian)) {
+    } else if (correctWithFoot(model, data, i, r, omega, at, q, state.qd.segment<3>(j), tip, legs[i].jacobian)) {
       ++used;
     }
   }
   data.body.position = data.x.segment<3>(kP);
   data.body.velocity = data.x.segment<3>(kV);
-  data.body.orientation = orientation;
-  data.body.angular_velocity = omega;
+  // The attitude and rate with this tick's heading and bias corrections.
+  data.body.orientation = attitude(data, state.imu);
+  const Eigen::Matrix3d corrected = data.body.orientation.toRotationMatrix();
+  data.body.gyro_bias = gyroBias(data, corrected);
+  data.body.angular_velocity = state.imu.angular_velocity - data.body.gyro_bias;
   data.body.stance_legs = used;
   data.body.contact_legs = down;
   data.body.height = down > 0 ? model.robot().foot_radius - depth / down : 0.0;

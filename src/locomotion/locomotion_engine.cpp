@@ -161,20 +161,41 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   }
 }
 
-/// Recompute the limit when what it depends on changed.
+/// The step frequency to walk the latest command at: the one asked for, or
+/// with adapt_frequency the lowest at which the workspace allows the whole
+/// command (the workspace bound on speed grows in proportion to the
+/// frequency), within the frequency range. The joint-speed bound does not
+/// depend on the frequency, so a command it limits raises nothing.
+double stepTarget(const LocomotionModel& m, const LocomotionData& d) {
+  if (!m.params().adapt_frequency) return d.frequency;
+  const CommandLimit at_asked = m.limitTwist(d.requested, d.gait, d.frequency);
+  if (at_asked.limiter != Limiter::Workspace) return d.frequency;
+  // The joint-speed bound may cap the command below the workspace's: raise
+  // the frequency only as far as that bound can use.
+  const CommandLimit joint = m.limitTwist(d.requested, d.gait, m.params().max_frequency);
+  const double wanted = std::min(1.0, joint.binding == Limiter::JointSpeed ? joint.boundary : 1.0);
+  return std::clamp(d.frequency * wanted / at_asked.boundary, d.frequency, m.params().max_frequency);
+}
+
+/// Recompute the step frequency's target and the limit when what they depend on changed.
 void updateLimit(const LocomotionModel& m, LocomotionData& d) {
-  const double f = d.standing ? d.frequency : std::min(d.frequency, d.generator.frequency());
-  if (d.limit_valid && equal(d.requested, d.limit.requested) && d.gait == d.limit_gait && f == d.limit_frequency)
-    return;
+  const bool same_request = d.limit_valid && equal(d.requested, d.limit.requested) && d.gait == d.limit_gait &&
+                            d.frequency == d.limit_base_frequency;
+  if (!same_request) d.step_target = stepTarget(m, d);
+  if (!d.standing) d.generator.setFrequency(d.step_target, m.params().frequency_rate);
+  const double f = d.standing ? d.step_target : std::min(d.step_target, d.generator.frequency());
+  if (same_request && f == d.limit_frequency) return;
   d.limit = m.limitTwist(d.requested, d.gait, f);
+  d.limit.frequency = f;
   d.limit_valid = true;
   d.limit_gait = d.gait;
   d.limit_frequency = f;
+  d.limit_base_frequency = d.frequency;
 }
 
 void startWalking(const LocomotionModel& m, LocomotionData& d) {
-  d.generator.start(m.gait(d.gait), d.frequency);
-  d.generator.setFrequency(d.frequency, m.params().frequency_rate);
+  d.generator.start(m.gait(d.gait), d.step_target);
+  d.generator.setFrequency(d.step_target, m.params().frequency_rate);
   d.standing = false;
   // The longest first stance, walked from the nominal foothold.
   d.startup_remaining = 0.0;
@@ -238,6 +259,7 @@ void writeOutput(const LocomotionData& d, LocomotionOutput& out) {
 LocomotionData::LocomotionData(const LocomotionModel& model, std::string_view initial_gait)
     : gait(model.gaitIndex(initial_gait)),
       frequency(std::clamp(model.params().step_frequency, model.params().min_frequency, model.params().max_frequency)),
+      step_target(frequency),
       linear(model.params().linear_acceleration, model.params().linear_jerk),
       angular(model.params().angular_acceleration, model.params().angular_jerk) {
   if (gait < 0) throw std::invalid_argument("unknown gait '" + std::string(initial_gait) + "'");
@@ -261,7 +283,7 @@ void setFrequency(const LocomotionModel& model, LocomotionData& data, double hz)
   if (!std::isfinite(hz)) return;
   const auto& p = model.params();
   data.frequency = std::clamp(hz, p.min_frequency, p.max_frequency);
-  if (!data.standing) data.generator.setFrequency(data.frequency, p.frequency_rate);
+  // The next tick's updateLimit() works out the target and hands it to the gait clock.
 }
 
 void tick(const LocomotionModel& model, LocomotionData& d, double dt, LocomotionOutput& out) {

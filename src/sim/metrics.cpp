@@ -4,6 +4,7 @@
 #include "leggo/model/robot_model.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 
 namespace leggo::sim {
@@ -67,10 +68,17 @@ constexpr double kRad2Deg = 180.0 / 3.14159265358979323846;
 constexpr double kSamplePeriod = 0.1;  // s between path samples for the cross-track error
 
 // Distance from p to the segment a–b.
-double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+/// Distance from p to the segment a–b, which runs on past a when `open_start`
+/// and past b when `open_end` (the reference's first and last segments: a
+/// body ahead of the commanded path's end, or behind its start, is off it
+/// along the track, not across).
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b, bool open_start,
+                       bool open_end) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
-  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const double lo = open_start ? -std::numeric_limits<double>::infinity() : 0.0;
+  const double hi = open_end ? std::numeric_limits<double>::infinity() : 1.0;
+  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, lo, hi) : 0.0;
   return (a + u * ab - p).norm();
 }
 
@@ -209,7 +217,7 @@ Metrics MetricsAccumulator::finish() const {
       const std::size_t lo = j > kWindow ? j - kWindow : 0;
       const std::size_t hi = std::min(ref_samples_.size(), j + kWindow);
       for (std::size_t k = lo; k + 1 < hi; ++k) {
-        const double d = segmentDistance(p, ref_samples_[k], ref_samples_[k + 1]);
+        const double d = segmentDistance(p, ref_samples_[k], ref_samples_[k + 1], k == 0, k + 2 == ref_samples_.size());
         if (d < best) {
           best = d;
           best_j = k;

@@ -31,6 +31,7 @@ std::string logHeader() {
   h += ",stance_status,limiter,limit_scale";
   for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact_est," + std::string(leg) + "_fn_est";
   h += ",est_x,est_y,est_z,est_vx,est_vy,est_vz,est_yaw";
+  h += ",step_frequency";
   return h;
 }
 
@@ -214,6 +215,7 @@ void formatRow(const RunRow& r, std::string& line_) {
   for (int a = 0; a < 3; ++a) num(r.est_position[a]);
   for (int a = 0; a < 3; ++a) num(r.est_velocity[a]);
   num(model::headingOf(r.est_orientation));
+  num(r.step_frequency);
   line_ += '\n';
 }
 

@@ -48,6 +48,7 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
   row.stance_status = static_cast<int>(controller.tipController().stanceForces().status);
   row.limiter = static_cast<int>(out.limit.limiter);
   row.limit_scale = out.limit.scale;
+  row.step_frequency = out.frequency;
   metrics_.add(row);
   metrics_.addThermal(thermal_);
   metrics_.addActuators(sea_force_, sea_deflection_);
@@ -61,7 +62,20 @@ std::string limitNotice(const locomotion::CommandLimit& limit, double t) {
       << " m/s, wz " << limit.requested.wz << " rad/s) ";
   if (!limit.clamped()) return msg.str() + "no longer limited";
   msg << "limited by " << locomotion::toString(limit.limiter) << " to (vx " << limit.limited.vx << ", vy "
-      << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale;
+      << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale << " at "
+      << limit.frequency << " Hz";
+  return msg.str();
+}
+
+std::string frequencyNotice(double asked, double target, double t) {
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << "t = " << t << " s: step frequency ";
+  if (target > asked) {
+    msg << "raised from " << asked << " Hz to " << target << " Hz for the command";
+  } else {
+    msg << "back to " << asked << " Hz";
+  }
   return msg.str();
 }
 

@@ -62,6 +62,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   const FallDetector falls(scenario.fall_height, scenario.fall_tilt);
   locomotion::Limiter last_limiter = locomotion::Limiter::None;
   double last_scale = 1.0;
+  double last_target = scenario.step_frequency;
   plant::JointCommand command;
   const double period = controller.period();
   const long max_ticks = std::lround(scenario.duration / period);
@@ -95,6 +96,12 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
       }
       last_limiter = limit.limiter;
       last_scale = limit.scale;
+    }
+    // Likewise when the closed loop raises the step frequency for the command.
+    const locomotion::LocomotionData& loco = controller.locomotionData();
+    if (std::abs(loco.step_target - last_target) > 0.02) {
+      if (options.notice) options.notice(frequencyNotice(loco.frequency, loco.step_target, row.t));
+      last_target = loco.step_target;
     }
 
     const double travelled = (truth.position.head<2>() - start_xy).norm();

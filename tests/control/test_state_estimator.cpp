@@ -156,12 +156,46 @@ TEST(StateEstimator, MeasuresTheGyroBiasStandingStillAndTakesItsHeadingDriftOff)
   EXPECT_LT((data.gyro_bias - bias).norm(), 1e-12);
   EXPECT_LT(data.body.angular_velocity.norm(), 1e-12);
   // Heading: the bias was unknown until the feet settled and the averaged
-  // joint speeds had been still for twice their averaging time — the drift
-  // of that time remains, and no more.
+  // joint speeds had been still for twice their averaging time — at most
+  // the drift of that time remains (the feet, fixed, took some of it off).
   const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
   const double unknown_for = params.settle_time + 2.0 * params.still_averaging + 2.0 * kDt;
   EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), bias.z() * unknown_for + 1e-9);
-  EXPECT_GT(std::abs(std::atan2(x.y(), x.x())), bias.z() * (unknown_for - 4.0 * kDt));
+}
+
+TEST(StateEstimator, LearnsTheVerticalGyroBiasFromTheFeetWhileMoving) {
+  // Never still (the body sways and turns over its feet), so the still mean
+  // never measures the bias: the filter's heading and bias states must
+  // take it from the stance feet, which turn in the body frame as the body
+  // turns, whatever the gyro says.
+  // The feet here are fixed exactly: told so (no slip random walk), the
+  // filter must find all of the bias; with the shipped slip allowance it
+  // takes most of a minute for a fraction (a turning tripod is also a slip).
+  const model::RobotModel robot = pointFooted();
+  StateEstimatorParams params = test::controllerConfig().estimator;
+  params.foot_drift = 1e-5;  // m/√s
+  const StateEstimatorModel model(robot, params, kDt);
+  StateEstimatorData data;
+  const Motion motion(robot);
+  const double bias = 2.0 * params.yaw_bias_prior;  // rad/s
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  const int ticks = 8000;  // 10 s
+  for (int k = 0; k < ticks; ++k) {
+    const double t = k * kDt;
+    motion.measure(t, state);
+    state.imu.angular_velocity.z() += bias;
+    state.imu.orientation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(motion.yaw(t) + bias * t, Eigen::Vector3d::UnitZ()));
+    estimateState(model, data, state, measured(robot, state), contacts);
+  }
+  EXPECT_EQ(data.still_samples, 0);
+  EXPECT_NEAR(data.body.gyro_bias.z(), bias, 0.05 * bias);
+  const double t_end = (ticks - 1) * kDt;
+  const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
+  // The IMU's heading is 4 mrad off by now; the estimate's must be a
+  // twentieth of that at most.
+  EXPECT_LT(std::abs(std::atan2(x.y(), x.x()) - motion.yaw(t_end)), 0.05 * bias * t_end);
 }
 
 TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {

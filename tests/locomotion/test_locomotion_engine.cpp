@@ -359,6 +359,49 @@ TEST(LocomotionEngine, ClampKeepsEachStanceInsideItsShareOfTheWorkspace) {
   }
 }
 
+// The closed loop's engine: a command beyond what the asked-for frequency
+// allows raises the frequency instead of being scaled down.
+const LocomotionModel& adaptingModel() {
+  static const LocomotionModel m = [] {
+    LocomotionParams p = test::controllerConfig().locomotion;
+    p.adapt_frequency = true;
+    return LocomotionModel(test::bruce(), p, test::gaitTable());
+  }();
+  return m;
+}
+
+TEST(LocomotionEngine, AdaptingRaisesTheFrequencyJustEnoughForTheCommand) {
+  LocomotionData d(adaptingModel(), "tripod");
+  const LocomotionModel& m = adaptingModel();
+  locomotion::setFrequency(m, d, 1.0);
+  const Twist command{1.0, 0.0, 0.0};
+  ASSERT_EQ(m.limitTwist(command, d.gait, 1.0).limiter, Limiter::Workspace);  // too fast for 1 Hz
+  locomotion::setTwist(d, command);
+  LocomotionOutput o;
+  for (int k = 0; k < static_cast<int>(6.0 / kDt); ++k) locomotion::tick(m, d, kDt, o);
+  EXPECT_EQ(o.limit.limiter, Limiter::None);
+  EXPECT_NEAR(o.applied.vx, 1.0, 1e-9);
+  EXPECT_GT(o.frequency, 1.0);
+  EXPECT_LE(o.frequency, m.params().max_frequency);
+  EXPECT_EQ(o.limit.frequency, o.frequency);
+  // Against the exact bisection on the legs' IK (not the table the engine
+  // uses): walkable at the raised frequency, and not at 5 % below it (the
+  // table keeps within 2 % of the exact limit).
+  EXPECT_GE(m.searchLimit(command, d.gait, o.frequency).boundary, 0.99);
+  EXPECT_LT(m.searchLimit(command, d.gait, 0.95 * o.frequency).boundary, 1.0);
+  // A command the joints cannot walk at any frequency: raised only as far
+  // as the joint-speed bound can use, then that is what limits it.
+  locomotion::setTwist(d, {3.0, 0.0, 0.0});
+  for (int k = 0; k < static_cast<int>(4.0 / kDt); ++k) locomotion::tick(m, d, kDt, o);
+  EXPECT_EQ(o.limit.limiter, Limiter::JointSpeed);
+  EXPECT_LT(o.limit.scale, 1.0);
+  EXPECT_GE(m.searchLimit(o.limit.limited, d.gait, o.frequency).boundary, 0.99);
+  // Back to a slow command: back to the asked-for frequency.
+  locomotion::setTwist(d, {0.3, 0.0, 0.0});
+  for (int k = 0; k < static_cast<int>(4.0 / kDt); ++k) locomotion::tick(m, d, kDt, o);
+  EXPECT_EQ(o.frequency, 1.0);
+}
+
 TEST(LocomotionEngine, StartsFromRestAndStopsOnItsFootholds) {
   for (const auto& gait : test::gaitTable().gaits) {
     SCOPED_TRACE(gait.name);

@@ -93,6 +93,27 @@ TEST(Metrics, ATurnGivesItsHeadingPathCrossTrackAndCostOfTransport) {
   EXPECT_NEAR(m.distance_m, 2 * (R + offset) * std::sin(0.5 * w * walk), 0.05);
 }
 
+// Walking straight at 0.55 m/s against 0.5 commanded, drifting 3 cm to the
+// left by the end: the body ends 0.5 m ahead of the commanded path, which is
+// along the track; across it the body is 3 cm off at most.
+TEST(Metrics, ABodyAheadOfTheCommandedPathIsOffItAlongTheTrackNotAcross) {
+  constexpr double dt = 1.0 / 800, walk = 10.0;
+  MetricsAccumulator acc(1.0, 50.5);
+  RunRow row;
+  row.body_orientation = Eigen::Quaterniond::Identity();
+  row.body_velocity.setZero();
+  for (int k = 0; k <= static_cast<int>(walk * 800); ++k) {
+    const double t = k * dt;
+    row.t = t;
+    row.command = trajectory::Twist{0.5, 0.0, 0.0};
+    row.body_position = Eigen::Vector3d(0.55 * t, 0.03 * t / walk, 0.39);
+    acc.add(row);
+  }
+  const Metrics m = acc.finish();
+  EXPECT_NEAR(m.cross_track_max_m, 0.03, 1e-4);
+  EXPECT_NEAR(m.cross_track_rms_m, 0.03 / std::sqrt(3.0), 1e-3);  // RMS of a ramp from 0 to d
+}
+
 TEST(Metrics, StandingStillWalksNothing) {
   MetricsAccumulator acc(1.0, 50.5);
   RunRow row;

@@ -7,7 +7,9 @@
 // stance forces, using the joints' measured positions and velocities and
 // nothing else from the plant (no body-attitude feedback). In
 // ControllerMode::ClosedLoop the stance forces also carry a body wrench
-// from the state estimate (body_feedback.hpp). It also runs the contact detector on the
+// from the state estimate (body_feedback.hpp), the command is corrected back
+// to the heading and track it walks (track_hold.hpp) and a command the step
+// frequency cannot walk raises the frequency. It also runs the contact detector on the
 // measured SEA torques and the state estimator (IMU and leg kinematics)
 // every tick, for the closed loop, the odometry and the logs; the paper's
 // control law uses neither. Construction allocates; tick() does
@@ -48,6 +50,8 @@ class Controller {
   const LegContacts& contacts() const { return contact_data_.legs; }
   /// The body's estimated state (the robot's odometry), updated every tick.
   const BodyEstimate& estimate() const { return estimator_data_.body; }
+  /// The closed loop's track reference and its errors (inactive in paper mode).
+  const TrackHoldData& trackHold() const { return track_; }
   TipController& tipController() { return tip_; }
   /// The legs' kinematics at the joints last measured (by tick() or observe()).
   const MeasuredLegs& measuredLegs() const { return measured_; }
@@ -66,6 +70,7 @@ class Controller {
   ContactDetectorData contact_data_;
   StateEstimatorModel estimator_model_;
   StateEstimatorData estimator_data_;
+  TrackHoldData track_;
   std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;

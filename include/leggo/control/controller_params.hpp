@@ -9,6 +9,7 @@
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/control/state_estimator.hpp"
+#include "leggo/control/track_hold.hpp"
 #include "leggo/locomotion/locomotion_params.hpp"
 
 namespace leggo::control {
@@ -39,6 +40,7 @@ struct ControllerParams {
   ContactDetectorParams contact;
   StateEstimatorParams estimator;
   BodyFeedbackParams body_feedback;  ///< used in ControllerMode::ClosedLoop
+  TrackHoldParams track_hold;        ///< likewise
 };
 
 }  // namespace leggo::control

@@ -4,13 +4,16 @@
 // Cheetah's and legged_control's estimators, for six legs), run every
 // control tick.
 //
-//   state      x = (p, v, f₁ … f₆): body origin position and velocity and
-//              the six feet, world frame (24 numbers);
+//   state      x = (p, v, f₁ … f₆, ψ, b): body origin position and
+//              velocity and the six feet, world frame, the heading taken
+//              off the IMU's and what is left of the vertical gyro bias
+//              (26 numbers);
 //   predict    p += v dt + ½ a dt², v += a dt, a = R f_imu + g, with R the
 //              IMU's attitude and f_imu its specific force (the newest
 //              100 Hz sample, held between samples); a standing foot
 //              random-walks (slip), a foot in the air is where the leg
 //              holds it (f = p + R r, its covariance that sum's);
+//              ψ̇ = −b, both random-walk;
 //   correct    for every foot in contact (the contact detector's
 //              probability above one half) for longer than the settling
 //              time of a touchdown: its kinematic position
@@ -22,13 +25,18 @@
 //              has slipped and anchors again where it now is).
 // The measurement noise is block-diagonal per leg, so the legs' 3-row
 // corrections are applied one after another (exactly the joint update) and
-// only 3 × 3 matrices are ever inverted. Attitude is the IMU's. Its heading
-// (no magnetometer is assumed) is the integral of a biased gyro, so the gyro
-// bias is measured whenever the robot stands still (every foot down, every
-// joint still for twice the speeds' averaging time: the body cannot turn)
-// as the mean gyro reading, and its
-// integral is taken off the IMU's heading; the bias is also taken off the
-// angular velocity. Heading still drifts at what is left of the bias.
+// only 3 × 3 matrices are ever inverted. Roll and pitch are the IMU's. Its
+// heading (no magnetometer is assumed) is the integral of a biased gyro, so
+// the gyro bias is measured whenever the robot stands still (every foot
+// down, every joint still for twice the speeds' averaging time: the body
+// cannot turn) as the mean gyro reading, and its integral is taken off the
+// IMU's heading; the bias is also taken off the angular velocity. What is
+// left of its vertical part, b, the filter keeps estimating while walking:
+// with a heading error δψ a standing foot's kinematic position and velocity
+// come out turned by −δψ about the vertical, and a bias error adds b ẑ × r
+// to the foot's velocity, so the stance feet measure both (heading relative
+// to the feet; the bias, as feet come and go, absolutely). Heading, as for
+// every legged odometry without an absolute reference, still random-walks.
 //
 // Core layer: no MuJoCo, no I/O. Model and Data: the parameters and the
 // robot are the model, the filter's state the data. estimateState() allocates,
@@ -55,6 +63,9 @@ struct StateEstimatorParams {
   double innovation_gate = 0.0;      ///< squared Mahalanobis length beyond which a correction is refused
   double still_joint_speed = 0.0;    ///< rad/s: every joint slower (averaged), every foot down: the body is still
   double still_averaging = 0.0;      ///< s, time constant of the joint speeds' average for that test
+  double heading_noise = 0.0;        ///< rad/√s, random walk of the IMU's heading
+  double yaw_bias_prior = 0.0;       ///< rad/s, spread of the vertical gyro bias at the start
+  double yaw_bias_drift = 0.0;       ///< rad/s/√s, random walk of the gyro bias
 };
 
 /// What the robot knows of its own body.
@@ -63,6 +74,7 @@ struct BodyEstimate {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, world frame
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< body to world
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();       ///< rad/s, body frame, bias removed
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();  ///< rad/s, body frame: the still mean and the filter's b
   int stance_legs = 0;  ///< feet that corrected the estimate this tick
   /// m: the body above the feet in contact, from the kinematics (their
   /// centres' mean depth along the vertical, less a foot's radius); valid
@@ -74,7 +86,9 @@ struct BodyEstimate {
 
 class StateEstimatorModel {
  public:
-  static constexpr int kStates = 6 + 3 * model::kNumLegs;
+  static constexpr int kStates = 6 + 3 * model::kNumLegs + 2;
+  static constexpr int kHeading = 6 + 3 * model::kNumLegs;  ///< index of ψ
+  static constexpr int kYawBias = kHeading + 1;             ///< index of b
   /// `robot` must outlive the model; `dt` is the control period, s.
   StateEstimatorModel(const model::RobotModel& robot, const StateEstimatorParams& params, double dt);
   const model::RobotModel& robot() const { return robot_; }
@@ -98,7 +112,7 @@ struct StateEstimatorData {
   double still_time = 0.0;      ///< s the robot has stood still
   long still_samples = 0;       ///< IMU samples in that mean
   double last_imu_stamp = -1.0;  ///< s, of the newest IMU sample used
-  double heading_correction = 0.0;  ///< rad, the IMU heading's integrated bias, taken off
+  double heading_correction = 0.0;  ///< rad, the IMU heading's integrated still-mean bias, taken off (and ψ)
   BodyEstimate body;
 };
 

@@ -20,6 +20,9 @@ struct CommandLimit {
   /// it (infinite for a zero request, which every limit allows).
   double boundary = 1.0;
   Limiter binding = Limiter::None;
+  /// Hz, the step frequency the limits are for (while a raised frequency is
+  /// still ramping up, the one reached so far).
+  double frequency = 0.0;
   bool clamped() const { return limiter != Limiter::None; }
 };
 

@@ -30,12 +30,16 @@ struct LocomotionData {
   LocomotionData(const LocomotionModel& model, std::string_view initial_gait);
 
   int gait = 0;              ///< index into the model's gait table
-  double frequency = 0.0;    ///< Hz, target step frequency
+  double frequency = 0.0;    ///< Hz, the step frequency asked for (setFrequency)
+  /// Hz, the one walked towards: `frequency`, or with adapt_frequency the
+  /// lowest in its range at which the latest command needs no scaling down.
+  double step_target = 0.0;
   Twist requested;           ///< the latest command
   CommandLimit limit;        ///< how it was limited
   bool limit_valid = false;  ///< limit is for requested, limit_gait, limit_frequency
   int limit_gait = -1;
-  double limit_frequency = 0.0;
+  double limit_frequency = 0.0;       ///< Hz the limit was computed at
+  double limit_base_frequency = 0.0;  ///< `frequency` when step_target was set
 
   SmoothRamp<2> linear;      ///< (vx, vy) towards the limited command
   SmoothRamp<1> angular;     ///< ωz

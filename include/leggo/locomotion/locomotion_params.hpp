@@ -18,6 +18,10 @@ struct LocomotionParams {
   double stride_margin = 0.0;         ///< share of the tip workspace one stance may use
   double speed_margin = 0.0;          ///< share of the joint-speed-limited top speed allowed
   double stance_height = 0.0;         ///< m, body above ground; 0 takes the robot's
+  /// A command the step frequency cannot walk raises the frequency (up to
+  /// max_frequency) instead of being scaled down at it. Not a file key: the
+  /// closed-loop controller sets it, the paper's walks at the given frequency.
+  bool adapt_frequency = false;
 };
 
 }  // namespace leggo::locomotion

@@ -38,6 +38,7 @@ struct RunRow {
   // The state estimator's body state (controller side, odometry frame).
   Eigen::Vector3d est_position = Eigen::Vector3d::Zero(), est_velocity = Eigen::Vector3d::Zero();
   Eigen::Quaterniond est_orientation = Eigen::Quaterniond::Identity();
+  double step_frequency = 0.0;  ///< Hz, the gait clock's (0 standing)
 };
 
 std::string logHeader();

@@ -30,7 +30,9 @@ class RunRecorder {
   std::array<double, plant::kNumJoints> thermal_{}, sea_force_{}, sea_deflection_{};
 };
 
-/// "t = 1.002 s: command (vx 1.000 m/s, …) limited by workspace to (vx 0.597, …), scale 0.597"
+/// "t = 1.002 s: command (vx 1.000 m/s, …) limited by workspace to (vx 0.597, …), scale 0.597 at 1.000 Hz"
 std::string limitNotice(const locomotion::CommandLimit& limit, double t);
+/// "t = 1.002 s: step frequency raised from 1.000 Hz to 1.675 Hz for the command" (or "back to").
+std::string frequencyNotice(double asked, double target, double t);
 
 }  // namespace leggo::sim
