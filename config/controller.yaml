@@ -21,6 +21,24 @@ locomotion:
   speed_margin: 0.8          # assumed: leaves a fifth of the joint speed for the swing's shape
   # stance_height: 0.39      # optional, m; absent: the robot description's stance.height
 
+terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
+  # assumed: the 10 cm rocks of rough ground; a foot 10 cm lower than planned
+  # is still inside the leg's vertical reach at Bruce's stance height.
+  reach_depth: 0.10            # m
+  # assumed: about the swing's own descent speed (10 cm in a fifth of a 1 Hz step).
+  reach_speed: 0.5             # m/s
+  # assumed: the start of the touchdown curve shakes the force estimate past
+  # the touchdown force for a tick or two (measured: flat seed 4, true force
+  # zero); a foot on the ground stays there. At the swing's descent speed
+  # 10 ms is 3 mm further down.
+  contact_dwell: 0.01          # s
+  # assumed: the detector confirms a touchdown within 25 ms (its p95, README
+  # "Contact detection") plus the dwell; later than that there is no ground.
+  late_after: 0.035            # s
+  # assumed: a 2 cm height difference taken up over a 0.5 s stance, slow
+  # beside the legs' impedance loop.
+  posture_speed: 0.05          # m/s
+
 tip_controller:
   impedance:                 # task frame = body frame axes x, y, z
     # The series spring bounds the impedance (README, "Choosing the gains"):

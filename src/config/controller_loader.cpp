@@ -34,6 +34,17 @@ locomotion::LocomotionParams readLocomotion(Section s) {
   return p;
 }
 
+locomotion::TerrainParams readTerrain(Section s) {
+  locomotion::TerrainParams p;
+  p.reach_depth = s.number("reach_depth", {0.0, 0.5}, "m", "how far below its planned foothold a late foot reaches");
+  p.reach_speed = s.number("reach_speed", positive(5.0), "m/s", "how fast a late foot reaches down");
+  p.contact_dwell = s.number("contact_dwell", {0.0, 0.5}, "s", "how long a contact must last to count as the ground");
+  p.late_after = s.number("late_after", {0.0, 0.5}, "s", "after the planned touchdown, with no contact, before a foot reaches on down");
+  p.posture_speed = s.number("posture_speed", positive(5.0), "m/s", "how fast a standing foot moves to the height its ground asks");
+  s.finish();
+  return p;
+}
+
 control::ContactDetectorParams readContact(Section s) {
   control::ContactDetectorParams p;
   p.torque_filter = s.number("torque_filter", {1.0, 1000.0}, "Hz", "low-pass on the external joint torque estimate");
@@ -146,6 +157,7 @@ ControllerConfig build(Section root) {
   }
   c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
+  c.locomotion.terrain = readTerrain(root.section("terrain_adaptation", "closed loop: swings that meet the ground early or late"));
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
   c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));

@@ -4,10 +4,12 @@ namespace leggo::control {
 namespace {
 
 /// The closed-loop controller raises the step frequency for a command the
-/// asked-for one cannot walk; the paper's walks at the frequency it is given.
+/// asked-for one cannot walk and ends its swings on the contacts it
+/// detects; the paper's walks at the frequency it is given, on the clock.
 locomotion::LocomotionParams locomotionParams(const ControllerParams& params) {
   locomotion::LocomotionParams p = params.locomotion;
   p.adapt_frequency = params.mode == ControllerMode::ClosedLoop;
+  p.adapt_terrain = params.mode == ControllerMode::ClosedLoop;
   return p;
 }
 
@@ -57,6 +59,9 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
           ? holdTrack(params_.track_hold, track_, estimator_data_.body, command, loco_.limit.scale, period())
           : command;
   locomotion::setTwist(loco_data_, walked);
+  // Last tick's contacts (the detector runs on this tick's measurement below).
+  for (std::size_t i = 0; i < touchdown_.size(); ++i) touchdown_[i] = contact_data_.legs[i].contact;
+  locomotion::setContacts(loco_data_, touchdown_);
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);

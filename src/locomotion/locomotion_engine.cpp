@@ -78,6 +78,25 @@ double computeStartupScale(const LocomotionModel& m, const LocomotionData& d) {
   return lo;
 }
 
+/// The legs' last ground heights' mean, m (body frame): the body's own
+/// height error, which every posture height leaves out.
+double groundMean(const LocomotionData& d) {
+  double sum = 0.0;
+  for (const LegData& leg : d.legs) sum += leg.ground;
+  return sum / static_cast<double>(d.legs.size());
+}
+
+/// Where a leg's foot stands for the ground it last found: its nominal
+/// foothold's height plus that ground's height relative to the others'. On a
+/// slope or a rock the feet keep the relative heights the ground has and the
+/// body its height above their mean; relative heights only, as a ground
+/// height found in the body frame also holds the body's own height error,
+/// which would otherwise feed back (the body sinks, the next foot is found
+/// higher, the body sinks further).
+double postureHeight(const LocomotionModel& m, const LocomotionData& d, int leg) {
+  return m.nominalFoothold(leg).z() + d.legs[static_cast<std::size_t>(leg)].ground - groundMean(d);
+}
+
 /// Where and how a swing should land: the foothold run back through half a
 /// stance of the twist expected at touchdown. `frozen_position`, if given,
 /// keeps the foothold and only updates the landing velocity.
@@ -103,6 +122,9 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
   target.touchdown.velocity = stanceVelocity(twist, target.touchdown.position);
   target.touchdown.acceleration =
       stanceAcceleration(twist, rate, target.touchdown.position, target.touchdown.velocity);
+  // Where this leg last found the ground, if it adapts to terrain (a frozen
+  // foothold has it already).
+  if (m.params().adapt_terrain && frozen_position == nullptr) target.touchdown.position.z() = postureHeight(m, d, leg);
   target.swing_height = m.params().swing_height;
   return target;
 }
@@ -117,8 +139,32 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     s.acceleration = stanceAcceleration(d.applied, d.applied_rate, p, s.velocity);
     return s;
   };
+  const bool adapt = m.params().adapt_terrain;
+  const TerrainParams& terrain = m.params().terrain;
+  // A contact counts once it has lasted: the swing's own accelerations
+  // (its touchdown curve's start) shake the force estimate past the
+  // threshold for a few milliseconds.
+  leg.contact_time = d.contact[static_cast<std::size_t>(i)] ? leg.contact_time + dt : 0.0;
+  const bool down = adapt && leg.contact_time >= terrain.contact_dwell;
+  // The ground found at p: the next foothold's height.
+  auto found = [&](const Eigen::Vector3d& p) {
+    leg.ground = std::clamp(p.z() - m.nominalFoothold(i).z(), -terrain.reach_depth, terrain.reach_depth);
+  };
+  // A standing foot moves to its posture height at posture_speed (the body
+  // rises or sinks over it).
+  auto posed = [&](TipState s) {
+    if (!adapt) return s;
+    const double step = terrain.posture_speed * dt;
+    const double dz = std::clamp(postureHeight(m, d, i) - s.position.z(), -step, step);
+    s.position.z() += dz;
+    s.velocity.z() = dt > 0.0 ? dz / dt : 0.0;
+    return s;
+  };
 
   if (t.lifted_off) {
+    leg.early = false;
+    leg.landing = false;
+    leg.reaching = false;
     // Stance up to the instant of liftoff, then a swing planned from there.
     const TipState start = stanceTip(flowStance(d.applied, leg.tip.position, t.event_fraction * dt));
     const double s_event = std::max(0.0, t.swing_progress - t.swing_rate * dt * (1.0 - t.event_fraction));
@@ -127,11 +173,47 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     leg.plan.plan(start, s_event, t.swing_rate, t.split, leg.target);
     leg.swinging = true;
     leg.tip = leg.plan.evaluate(t.swing_progress);
+  } else if (t.touched_down && leg.early) {
+    // The clock catches up with a foot already down.
+    leg.early = false;
+    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
   } else if (t.touched_down) {
-    // Swing to its end, then stance for the rest of the tick.
+    // Swing to its end, then stance for the rest of the tick (adapting to
+    // terrain, landing until its contact is confirmed).
     const Eigen::Vector3d landed = leg.plan.evaluate(1.0).position;
     leg.swinging = false;
     leg.tip = stanceTip(flowStance(d.applied, landed, (1.0 - t.event_fraction) * dt));
+    if (down) found(landed);
+    leg.landing = adapt && !down;
+    leg.landing_time = 0.0;
+  } else if ((leg.landing || leg.reaching) && down) {
+    // The ground, where the foot now is.
+    leg.landing = false;
+    leg.reaching = false;
+    found(leg.tip.position);
+    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
+  } else if (leg.landing) {
+    // In stance meanwhile (the contact detector takes a few milliseconds to
+    // confirm what is there); reaching on down once it is late.
+    leg.landing_time += dt;
+    leg.reaching = leg.landing_time >= terrain.late_after;
+    leg.landing = !leg.reaching;
+    leg.tip = stanceTip(flowStance(d.applied, leg.tip.position, dt));
+  } else if (leg.reaching) {
+    // Down at reach_speed, moving with the stance feet, to reach_depth below the planned foothold.
+    TipState s = stanceTip(flowStance(d.applied, leg.tip.position, dt));
+    const double floor = leg.target.touchdown.position.z() - terrain.reach_depth;
+    if (s.position.z() > floor) {
+      s.position.z() = std::max(floor, s.position.z() - terrain.reach_speed * dt);
+      s.velocity.z() = -terrain.reach_speed;
+    }
+    leg.tip = s;
+  } else if (leg.swinging && down && t.signal == gait::Signal::Touchdown) {
+    // Down early, on the way down: stance from where it met the ground.
+    leg.swinging = false;
+    leg.early = true;
+    found(leg.tip.position);
+    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
   } else if (leg.swinging && d.steady && t.swing_rate == leg.plan.rate()) {
     // Walking steadily (command reached, no start-up scale, same timing): the
     // target cannot have moved since the plan was made.
@@ -157,7 +239,7 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     }
     leg.tip = leg.plan.evaluate(t.swing_progress);
   } else {
-    leg.tip = stanceTip(flowStance(d.applied, leg.tip.position, dt));
+    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
   }
 }
 
@@ -214,7 +296,10 @@ void walk(const LocomotionModel& m, LocomotionData& d, double dt) {
   bool all_home = true;
   for (int i = 0; i < model::kNumLegs; ++i) {
     const LegData& leg = d.legs[static_cast<std::size_t>(i)];
-    const bool home = !leg.swinging && (leg.tip.position - m.nominalFoothold(i)).norm() < 1e-6;
+    // Adapting to terrain, a foot is home over its nominal foothold at whatever height the ground is.
+    const Eigen::Vector3d off = leg.tip.position - m.nominalFoothold(i);
+    const double away = m.params().adapt_terrain ? off.head<2>().norm() : off.norm();
+    const bool home = !leg.swinging && !leg.reaching && !leg.landing && away < 1e-6;
     d.generator.setHold(i, stopping && home);
     all_home = all_home && home;
   }
@@ -245,6 +330,15 @@ void writeOutput(const LocomotionData& d, LocomotionOutput& out) {
       o.signal = t.signal;
       o.progress = t.progress;
       o.swing_progress = t.swing_progress;
+      if (leg.early) {  // in stance by contact
+        o.signal = gait::Signal::Stance;
+        o.progress = 0.0;
+        o.swing_progress = 0.0;
+      } else if (leg.reaching) {  // in stance by the clock, not yet on the ground: unloaded
+        o.signal = gait::Signal::Touchdown;
+        o.progress = 1.0;
+        o.swing_progress = 1.0;
+      }
     }
   }
   out.applied = d.applied;
@@ -267,6 +361,8 @@ LocomotionData::LocomotionData(const LocomotionModel& model, std::string_view in
 }
 
 void setTwist(LocomotionData& data, const Twist& twist) { data.requested = twist; }
+
+void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact) { data.contact = contact; }
 
 bool setGait(const LocomotionModel& model, LocomotionData& data, int gait_index) {
   if (gait_index < 0 || gait_index >= model.gaitCount()) return false;

@@ -360,11 +360,13 @@ TEST(LocomotionEngine, ClampKeepsEachStanceInsideItsShareOfTheWorkspace) {
 }
 
 // The closed loop's engine: a command beyond what the asked-for frequency
-// allows raises the frequency instead of being scaled down.
+// allows raises the frequency instead of being scaled down; swings end on
+// the contacts it is told of.
 const LocomotionModel& adaptingModel() {
   static const LocomotionModel m = [] {
     LocomotionParams p = test::controllerConfig().locomotion;
     p.adapt_frequency = true;
+    p.adapt_terrain = true;
     return LocomotionModel(test::bruce(), p, test::gaitTable());
   }();
   return m;
@@ -400,6 +402,80 @@ TEST(LocomotionEngine, AdaptingRaisesTheFrequencyJustEnoughForTheCommand) {
   locomotion::setTwist(d, {0.3, 0.0, 0.0});
   for (int k = 0; k < static_cast<int>(4.0 / kDt); ++k) locomotion::tick(m, d, kDt, o);
   EXPECT_EQ(o.frequency, 1.0);
+}
+
+// Terrain adaptation against a known ground, in the body frame of a level
+// body at constant height: leg 0's ground is 5 cm above its planned
+// foothold (a rock), leg 3's 5 cm below (a hole), the others' where planned;
+// a foot is told it is down when its commanded tip is at or below its
+// ground. The engine must stand each foot on its own ground, early or late.
+TEST(LocomotionEngine, AdaptingFeetStandOnTheGroundTheyMeetEarlyOrLate) {
+  const LocomotionModel& m = adaptingModel();
+  const TerrainParams& terrain = m.params().terrain;
+  LocomotionData d(m, "tripod");
+  std::array<double, 6> ground{};
+  for (int i = 0; i < 6; ++i) ground[static_cast<std::size_t>(i)] = m.nominalFoothold(i).z();
+  ground[0] += 0.05;
+  ground[3] -= 0.05;
+  locomotion::setTwist(d, {0.3, 0.0, 0.0});
+  LocomotionOutput o;
+  std::array<bool, 6> contact{};
+  std::array<double, 6> lowest{};
+  lowest.fill(1e9);
+  int early_stance_ticks = 0, unloaded_reaching_ticks = 0, stances_of_3 = 0;
+  gait::Signal last3 = gait::Signal::Stance;
+  for (int k = 0; k < static_cast<int>(8.0 / kDt); ++k) {
+    locomotion::setContacts(d, contact);
+    const gait::Signal clock0 = d.standing ? gait::Signal::Stance : d.generator.leg(0).signal;
+    locomotion::tick(m, d, kDt, o);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const double z = o.legs[i].tip.position.z();
+      contact[i] = z <= ground[i] + 1e-9;
+      if (k * kDt > 2.0) lowest[i] = std::min(lowest[i], z - ground[i]);
+    }
+    // Leg 0 meets its rock during its touchdown curve: in stance before the clock says so.
+    if (clock0 == gait::Signal::Touchdown && o.legs[0].signal == gait::Signal::Stance) ++early_stance_ticks;
+    // Leg 3 in its hole: the clock's stance while its foot is still above the ground is not loaded.
+    if (!d.standing && d.generator.leg(3).signal == gait::Signal::Stance && d.legs[3].reaching) {
+      ++unloaded_reaching_ticks;
+      EXPECT_NE(o.legs[3].signal, gait::Signal::Stance);
+    }
+    if (o.legs[3].signal == gait::Signal::Stance && last3 != gait::Signal::Stance) ++stances_of_3;
+    last3 = o.legs[3].signal;
+  }
+  EXPECT_GT(early_stance_ticks, 0);
+  EXPECT_GT(unloaded_reaching_ticks, 0);
+  EXPECT_GE(stances_of_3, 4);
+  // The rock: no foot pressed further than the dwell's worth of its descent
+  // (≤ 0.5 m/s) into its ground; the hole: the foot got to the bottom.
+  for (std::size_t i = 0; i < 6; ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_GT(lowest[i], -0.5 * terrain.contact_dwell - 1e-3);
+  }
+  // Later stances stand each foot at its ground's height relative to the
+  // others' (the mean taken off: the body's own height): leg 0 on its rock,
+  // leg 3 in its hole, 10 cm apart.
+  EXPECT_NEAR(d.legs[0].ground - d.legs[3].ground, 0.10, 0.01);
+}
+
+TEST(LocomotionEngine, ThePaperEngineIgnoresContacts) {
+  // Without adapt_terrain the contacts change nothing, tick for tick.
+  Engine told("tripod"), untold("tripod");
+  told.setTwist({0.3, 0.0, 0.1});
+  untold.setTwist({0.3, 0.0, 0.1});
+  LocomotionOutput a, b;
+  std::array<bool, 6> all{};
+  all.fill(true);
+  for (int k = 0; k < 4000; ++k) {
+    all[static_cast<std::size_t>(k % 6)] = (k / 6) % 2 == 0;
+    locomotion::setContacts(told.data, all);
+    told.tick(kDt, a);
+    untold.tick(kDt, b);
+    for (std::size_t i = 0; i < 6; ++i) {
+      ASSERT_EQ(a.legs[i].tip.position, b.legs[i].tip.position);
+      ASSERT_EQ(a.legs[i].signal, b.legs[i].signal);
+    }
+  }
 }
 
 TEST(LocomotionEngine, StartsFromRestAndStopsOnItsFootholds) {

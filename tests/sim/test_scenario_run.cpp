@@ -116,6 +116,41 @@ TEST(ScenarioRun, TheStateEstimateAndContactsHoldAgainstTheSimulatorsTruth) {
   fs::remove_all(dir);
 }
 
+// The closed loop against the paper's controller on 10 cm rocks, same seed,
+// scored on MuJoCo's ground truth: the paper's drifts and turns (the issue:
+// up to 3.2 m sideways in 20 m), the closed loop holds its track.
+TEST(ScenarioRun, TheClosedLoopHoldsItsTrackOnRocksWhereThePaperControllerDrifts) {
+  const fs::path dir = scratch("closed_loop");
+  // The shipped controller file with the closed loop switched on, as a user would.
+  std::string controller = readAll(test::sourcePath("config/controller.yaml"));
+  const auto at = controller.find("\nmode: paper");
+  ASSERT_NE(at, std::string::npos);
+  controller.replace(at, 12, "\nmode: closed_loop");
+  { std::ofstream(dir / "controller.yaml") << controller; }
+  Scenario rocks = loadScenario(test::sourcePath("scenarios/rough_terrain.yaml"));
+  rocks.terrain.rock_height = 0.10;
+  rocks.distance = 0.0;
+  rocks.duration = 30.0;  // about 8.5 m at 0.3 m/s
+  nlohmann::json metrics[2];
+  for (int closed = 0; closed < 2; ++closed) {
+    Scenario s = rocks;
+    if (closed) s.controller = (dir / "controller.yaml").string();
+    RunOptions o;
+    o.out_dir = (dir / (closed ? "closed" : "paper")).string();
+    ASSERT_FALSE(runScenario(s, o).fell);
+    metrics[closed] = nlohmann::json::parse(readAll(fs::path(o.out_dir) / "metrics.json"));
+  }
+  const auto& paper = metrics[0];
+  const auto& closed = metrics[1];
+  EXPECT_GT(closed["distance_m"].get<double>(), 7.5);
+  EXPECT_LT(closed["cross_track_max_m"].get<double>(), 0.15);
+  EXPECT_LT(std::abs(closed["heading_change_deg"].get<double>()), 3.0);
+  EXPECT_LT(closed["lateral_velocity_rms_mps"].get<double>(), 0.5 * paper["lateral_velocity_rms_mps"].get<double>());
+  // What there was to correct (measured, seed 1: 0.37 m against 0.05 m).
+  EXPECT_GT(paper["cross_track_max_m"].get<double>(), 0.2);
+  fs::remove_all(dir);
+}
+
 TEST(ScenarioRun, AnInterruptedRunLeavesAValidFolderMarkedIncomplete) {
   const fs::path dir = scratch("interrupt");
   std::atomic<bool> stop{true};

@@ -9,7 +9,8 @@
 // ControllerMode::ClosedLoop the stance forces also carry a body wrench
 // from the state estimate (body_feedback.hpp), the command is corrected back
 // to the heading and track it walks (track_hold.hpp) and a command the step
-// frequency cannot walk raises the frequency. It also runs the contact detector on the
+// frequency cannot walk raises the frequency, and swings end on the detected
+// contacts (terrain adaptation). It also runs the contact detector on the
 // measured SEA torques and the state estimator (IMU and leg kinematics)
 // every tick, for the closed loop, the odometry and the logs; the paper's
 // control law uses neither. Construction allocates; tick() does
@@ -72,6 +73,7 @@ class Controller {
   StateEstimatorData estimator_data_;
   TrackHoldData track_;
   std::array<gait::Signal, model::kNumLegs> phase_{};
+  std::array<bool, model::kNumLegs> touchdown_{};  // the detector's contacts, for the engine's terrain adaptation
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   MeasuredLegs measured_;  // this tick's, shared by the detector, the estimator and the tip controller

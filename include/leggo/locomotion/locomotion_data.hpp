@@ -22,6 +22,13 @@ struct LegData {
   bool swinging = false;
   trajectory::SwingPlan plan;
   trajectory::SwingTarget target;
+  // Terrain adaptation (adapt_terrain only).
+  bool early = false;     ///< down before the clock's touchdown: in stance from where it met the ground
+  bool landing = false;   ///< past the clock's touchdown, its contact not yet confirmed (stance meanwhile)
+  bool reaching = false;  ///< no contact late_after the clock's touchdown: reaching down, unloaded
+  double landing_time = 0.0;  ///< s since the clock's touchdown, while landing
+  double ground = 0.0;    ///< m, its last touchdown's height above its nominal foothold (body frame)
+  double contact_time = 0.0;  ///< s the foot has been told it is down, without a break
 };
 
 struct LocomotionData {
@@ -47,6 +54,7 @@ struct LocomotionData {
   Twist applied_rate;        ///< its rate (continuous: the ramp bounds jerk)
 
   std::array<LegData, model::kNumLegs> legs;
+  std::array<bool, model::kNumLegs> contact{};  ///< each foot's contact as last told (setContacts)
   gait::GaitGenerator generator;
   double startup_remaining = 0.0;   ///< s until the last first-stance leg lifts off
   double startup_stance_time = 0.0; ///< s, a stance at the starting timing

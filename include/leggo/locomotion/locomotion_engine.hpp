@@ -14,6 +14,13 @@
 // velocity and every tip trajectory stays C². The clamp is reported in every
 // output.
 //
+// Terrain (adapt_terrain, the closed loop): a foot told it is down during
+// its touchdown curve is in stance from there (the rest of its swing is
+// dropped, its load comes on); a foot not down when the clock's touchdown
+// comes keeps reaching down at reach_speed, unloaded, to reach_depth below
+// its planned foothold, until it is; and each leg's next foothold is planned
+// at the height (body frame) its last touchdown found the ground.
+//
 // Starting and stopping: a standing robot starts its gait clock when a
 // non-zero twist arrives; its first swings leave from rest. Until every leg
 // that started in stance has lifted off, the command is scaled so that none
@@ -52,6 +59,9 @@ struct LocomotionOutput {
 };
 
 void setTwist(LocomotionData& data, const Twist& twist);
+/// Which feet are on the ground (the contact detector's verdict), for
+/// adapt_terrain; ignored without it.
+void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact);
 /// false (and nothing changes) for an index outside the gait table.
 bool setGait(const LocomotionModel& model, LocomotionData& data, int gait_index);
 /// By name (looks it up: for configuration, not the tick).

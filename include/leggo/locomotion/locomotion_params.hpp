@@ -4,6 +4,16 @@
 
 namespace leggo::locomotion {
 
+/// How a swing meets ground that is not where the foothold was planned
+/// (config/controller.yaml, `terrain_adaptation`; the closed loop only).
+struct TerrainParams {
+  double reach_depth = 0.0;  ///< m below its planned foothold a late foot keeps reaching for the ground
+  double reach_speed = 0.0;  ///< m/s it reaches down at
+  double contact_dwell = 0.0;  ///< s a contact must last before a swing takes it for the ground
+  double late_after = 0.0;     ///< s after the planned touchdown with no contact before a foot reaches on down
+  double posture_speed = 0.0;  ///< m/s a standing foot moves at to the height its ground asks
+};
+
 struct LocomotionParams {
   double swing_height = 0.0;          ///< m, foot clearance at mid-swing
   double step_frequency = 0.0;        ///< Hz, used until a command sets another
@@ -22,6 +32,12 @@ struct LocomotionParams {
   /// max_frequency) instead of being scaled down at it. Not a file key: the
   /// closed-loop controller sets it, the paper's walks at the given frequency.
   bool adapt_frequency = false;
+  /// Swings end on the contacts they are told of (setContacts): a foot down
+  /// early is in stance, one not down at the planned touchdown reaches on
+  /// down, and the next foothold is at the height the last one was found.
+  /// Not a file key either: the closed loop sets it.
+  bool adapt_terrain = false;
+  TerrainParams terrain;
 };
 
 }  // namespace leggo::locomotion
