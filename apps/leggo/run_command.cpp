@@ -19,6 +19,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "mode_option.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
 #include "leggo/sim/scenario_runner.hpp"
@@ -47,12 +48,14 @@ struct RunCliOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   bool video = false;
+  std::string mode;  // empty: the scenario's or controller file's
 };
 
 int run(const RunCliOptions& o) {
   sim::Scenario scenario;
   try {
     scenario = sim::loadScenario(o.scenario);
+    applyMode(o.mode, scenario);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo run: " << e.what() << "\n";
     return kExitBadInput;
@@ -134,6 +137,7 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "run folder (default runs/<scenario name>)");
   cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(sim::kMaxSeed));
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
+  addModeOption(cmd, o->mode);
   return [o]() { return run(*o); };
 }
 

@@ -17,6 +17,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "mode_option.hpp"
 #include "live_robot.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/diagnostics/percentile.hpp"
@@ -40,6 +41,7 @@ struct ServeOptions {
   double duration = 0.0;  // 0: until Ctrl-C
   int domain = 0;
   bool localhost = true;
+  std::string mode;  // empty: the scenario's or controller file's
 };
 
 // The robot's outputs, as ROS messages: odometry (the controller's state
@@ -139,6 +141,7 @@ int serve(const ServeOptions& o) {
   std::unique_ptr<LiveRobot> live;
   try {
     scenario = sim::loadScenario(o.scenario);
+    applyMode(o.mode, scenario);
     live = std::make_unique<LiveRobot>(scenario);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo serve: " << e.what() << "\n";
@@ -206,6 +209,7 @@ Runner addServeCommand(CLI::App& app) {
   cmd->add_option("--duration", o->duration, "seconds to serve (default: until Ctrl-C)")->check(finiteIn(0.0, 1e6));
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1 (default: localhost only)");
+  addModeOption(cmd, o->mode);
   return [o]() { return serve(*o); };
 }
 

@@ -17,6 +17,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "mode_option.hpp"
 #include "live_robot.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/sim/follow_camera.hpp"
@@ -29,6 +30,7 @@ struct ViewOptions {
   std::string scenario;
   double seconds = 0.0;
   std::string screenshot;
+  std::string mode;  // empty: the scenario's or controller file's
 };
 
 struct Keys {
@@ -55,7 +57,9 @@ void onKey(GLFWwindow* window, int key, int, int action, int) {
 int view(const ViewOptions& o) {
   std::unique_ptr<LiveRobot> live;
   try {
-    live = std::make_unique<LiveRobot>(sim::loadScenario(o.scenario));
+    sim::Scenario scenario = sim::loadScenario(o.scenario);
+    applyMode(o.mode, scenario);
+    live = std::make_unique<LiveRobot>(scenario);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo view: " << e.what() << "\n";
     return kExitBadInput;
@@ -142,6 +146,7 @@ Runner addViewCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario YAML (robot, terrain, gait)")->required();
   cmd->add_option("--seconds", o->seconds, "close after this many seconds (default: on Esc)")->check(finiteIn(0.0, 1e6));
   cmd->add_option("--screenshot", o->screenshot, "save the last frame as PNG");
+  addModeOption(cmd, o->mode);
   return [o]() { return view(*o); };
 }
 

@@ -60,8 +60,12 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
           : command;
   locomotion::setTwist(loco_data_, walked);
   // Last tick's contacts (the detector runs on this tick's measurement below).
-  for (std::size_t i = 0; i < touchdown_.size(); ++i) touchdown_[i] = contact_data_.legs[i].contact;
-  locomotion::setContacts(loco_data_, touchdown_);
+  for (std::size_t i = 0; i < touchdown_.size(); ++i) {
+    touchdown_[i] = contact_data_.legs[i].contact;
+    measured_tips_[i] = measured_[i].tip;
+  }
+  locomotion::setContacts(loco_data_, touchdown_, measured_tips_);
+  locomotion::setVertical(loco_data_, estimator_data_.body.orientation.inverse() * Eigen::Vector3d::UnitZ());
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);

@@ -78,8 +78,8 @@ double computeStartupScale(const LocomotionModel& m, const LocomotionData& d) {
   return lo;
 }
 
-/// The legs' last ground heights' mean, m (body frame): the body's own
-/// height error, which every posture height leaves out.
+/// The legs' last ground heights' mean, m (along the vertical, relative to
+/// the body): the body's own height error, which every posture height leaves out.
 double groundMean(const LocomotionData& d) {
   double sum = 0.0;
   for (const LegData& leg : d.legs) sum += leg.ground;
@@ -90,7 +90,7 @@ double groundMean(const LocomotionData& d) {
 /// foothold's height plus that ground's height relative to the others'. On a
 /// slope or a rock the feet keep the relative heights the ground has and the
 /// body its height above their mean; relative heights only, as a ground
-/// height found in the body frame also holds the body's own height error,
+/// height found relative to the body also holds the body's own height error,
 /// which would otherwise feed back (the body sinks, the next foot is found
 /// higher, the body sinks further).
 double postureHeight(const LocomotionModel& m, const LocomotionData& d, int leg) {
@@ -146,9 +146,12 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   // threshold for a few milliseconds.
   leg.contact_time = d.contact[static_cast<std::size_t>(i)] ? leg.contact_time + dt : 0.0;
   const bool down = adapt && leg.contact_time >= terrain.contact_dwell;
-  // The ground found at p: the next foothold's height.
-  auto found = [&](const Eigen::Vector3d& p) {
-    leg.ground = std::clamp(p.z() - m.nominalFoothold(i).z(), -terrain.reach_depth, terrain.reach_depth);
+  // The ground where the foot now is (measured): the next foothold's
+  // height, along the vertical (the nominal foothold's z is its height below
+  // a level body).
+  auto found = [&]() {
+    const double h = d.measured_tip[static_cast<std::size_t>(i)].dot(d.up);
+    leg.ground = std::clamp(h - m.nominalFoothold(i).z(), -terrain.reach_depth, terrain.reach_depth);
   };
   // A standing foot moves to its posture height at posture_speed (the body
   // rises or sinks over it).
@@ -183,14 +186,14 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     const Eigen::Vector3d landed = leg.plan.evaluate(1.0).position;
     leg.swinging = false;
     leg.tip = stanceTip(flowStance(d.applied, landed, (1.0 - t.event_fraction) * dt));
-    if (down) found(landed);
+    if (down) found();
     leg.landing = adapt && !down;
     leg.landing_time = 0.0;
   } else if ((leg.landing || leg.reaching) && down) {
     // The ground, where the foot now is.
     leg.landing = false;
     leg.reaching = false;
-    found(leg.tip.position);
+    found();
     leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
   } else if (leg.landing) {
     // In stance meanwhile (the contact detector takes a few milliseconds to
@@ -212,7 +215,7 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     // Down early, on the way down: stance from where it met the ground.
     leg.swinging = false;
     leg.early = true;
-    found(leg.tip.position);
+    found();
     leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
   } else if (leg.swinging && d.steady && t.swing_rate == leg.plan.rate()) {
     // Walking steadily (command reached, no start-up scale, same timing): the
@@ -362,7 +365,15 @@ LocomotionData::LocomotionData(const LocomotionModel& model, std::string_view in
 
 void setTwist(LocomotionData& data, const Twist& twist) { data.requested = twist; }
 
-void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact) { data.contact = contact; }
+void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact,
+                 const std::array<Eigen::Vector3d, model::kNumLegs>& measured_tip) {
+  data.contact = contact;
+  data.measured_tip = measured_tip;
+}
+
+void setVertical(LocomotionData& data, const Eigen::Vector3d& up) {
+  if (up.allFinite() && up.norm() > 0.5) data.up = up.normalized();
+}
 
 bool setGait(const LocomotionModel& model, LocomotionData& data, int gait_index) {
   if (gait_index < 0 || gait_index >= model.gaitCount()) return false;

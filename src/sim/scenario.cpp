@@ -208,6 +208,16 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.description = root.has("description") ? root.text("description", "what the experiment is") : "";
   s.robot = resolve(root, "robot", "robot description file", path);
   s.controller = resolve(root, "controller", "controller parameter file", path);
+  if (root.has("mode")) {
+    const std::string mode = root.text("mode", "paper or closed_loop, overriding the controller file's");
+    if (mode == "paper") {
+      s.mode = control::ControllerMode::Paper;
+    } else if (mode == "closed_loop") {
+      s.mode = control::ControllerMode::ClosedLoop;
+    } else {
+      root.fail("mode", "must be paper or closed_loop, not '" + mode + "'");
+    }
+  }
   s.gaits = resolve(root, "gaits", "gait table file", path);
   s.plant = root.has("plant") ? resolve(root, "plant", "plant profile file", path) : defaultPlantProfilePath();
   {
@@ -305,6 +315,7 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   setup.gaits = config::loadGaits(scenario.gaits);
   const config::ControllerConfig controller = config::loadController(scenario.controller);
   setup.params = controller;
+  if (scenario.mode) setup.params.mode = *scenario.mode;
   setup.runtime = controller.runtime;
   setup.sim.plant = loadPlantProfile(scenario.plant);
   if (setup.gaits.find(scenario.gait) == nullptr) {
@@ -349,6 +360,7 @@ std::string scenarioYaml(const Scenario& s) {
   if (!s.description.empty()) y << YAML::Key << "description" << YAML::Value << s.description;
   y << YAML::Key << "robot" << YAML::Value << s.robot;
   y << YAML::Key << "controller" << YAML::Value << s.controller;
+  if (s.mode) y << YAML::Key << "mode" << YAML::Value << control::toString(*s.mode);
   y << YAML::Key << "gaits" << YAML::Value << s.gaits;
   y << YAML::Key << "plant" << YAML::Value << s.plant;
   y << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap;

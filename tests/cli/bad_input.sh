@@ -21,6 +21,7 @@ scenario s 1.5 > s.yaml
 expect 2 "seed" "--seed -1" "$leggo" run s.yaml --seed -1 --out r
 expect 2 "seed" "--seed 1.5" "$leggo" run s.yaml --seed 1.5 --out r
 expect 2 "seed" "--seed 2^32" "$leggo" run s.yaml --seed 4294967296 --out r
+expect 2 "mode" "--mode open_loop" "$leggo" run s.yaml --mode open_loop --out r
 sed 's/^duration: 1.5/duration: 1.5\nseed: 1.5/' s.yaml > seed.yaml
 expect 2 "seed.yaml:11: key 'seed'" "seed: 1.5 in a scenario" "$leggo" run seed.yaml --out r
 [ ! -e r ] || fail "a rejected run left a folder"

@@ -420,17 +420,20 @@ TEST(LocomotionEngine, AdaptingFeetStandOnTheGroundTheyMeetEarlyOrLate) {
   locomotion::setTwist(d, {0.3, 0.0, 0.0});
   LocomotionOutput o;
   std::array<bool, 6> contact{};
+  std::array<Eigen::Vector3d, 6> where{};  // the feet as measured: here exactly where commanded
+  for (int i = 0; i < 6; ++i) where[static_cast<std::size_t>(i)] = m.nominalFoothold(i);
   std::array<double, 6> lowest{};
   lowest.fill(1e9);
   int early_stance_ticks = 0, unloaded_reaching_ticks = 0, stances_of_3 = 0;
   gait::Signal last3 = gait::Signal::Stance;
   for (int k = 0; k < static_cast<int>(8.0 / kDt); ++k) {
-    locomotion::setContacts(d, contact);
+    locomotion::setContacts(d, contact, where);
     const gait::Signal clock0 = d.standing ? gait::Signal::Stance : d.generator.leg(0).signal;
     locomotion::tick(m, d, kDt, o);
     for (std::size_t i = 0; i < 6; ++i) {
       const double z = o.legs[i].tip.position.z();
       contact[i] = z <= ground[i] + 1e-9;
+      where[i] = o.legs[i].tip.position;
       if (k * kDt > 2.0) lowest[i] = std::min(lowest[i], z - ground[i]);
     }
     // Leg 0 meets its rock during its touchdown curve: in stance before the clock says so.
@@ -468,7 +471,7 @@ TEST(LocomotionEngine, ThePaperEngineIgnoresContacts) {
   all.fill(true);
   for (int k = 0; k < 4000; ++k) {
     all[static_cast<std::size_t>(k % 6)] = (k / 6) % 2 == 0;
-    locomotion::setContacts(told.data, all);
+    locomotion::setContacts(told.data, all, {});
     told.tick(kDt, a);
     untold.tick(kDt, b);
     for (std::size_t i = 0; i < 6; ++i) {

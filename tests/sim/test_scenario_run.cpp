@@ -121,12 +121,6 @@ TEST(ScenarioRun, TheStateEstimateAndContactsHoldAgainstTheSimulatorsTruth) {
 // up to 3.2 m sideways in 20 m), the closed loop holds its track.
 TEST(ScenarioRun, TheClosedLoopHoldsItsTrackOnRocksWhereThePaperControllerDrifts) {
   const fs::path dir = scratch("closed_loop");
-  // The shipped controller file with the closed loop switched on, as a user would.
-  std::string controller = readAll(test::sourcePath("config/controller.yaml"));
-  const auto at = controller.find("\nmode: paper");
-  ASSERT_NE(at, std::string::npos);
-  controller.replace(at, 12, "\nmode: closed_loop");
-  { std::ofstream(dir / "controller.yaml") << controller; }
   Scenario rocks = loadScenario(test::sourcePath("scenarios/rough_terrain.yaml"));
   rocks.terrain.rock_height = 0.10;
   rocks.distance = 0.0;
@@ -134,11 +128,12 @@ TEST(ScenarioRun, TheClosedLoopHoldsItsTrackOnRocksWhereThePaperControllerDrifts
   nlohmann::json metrics[2];
   for (int closed = 0; closed < 2; ++closed) {
     Scenario s = rocks;
-    if (closed) s.controller = (dir / "controller.yaml").string();
+    s.mode = closed ? control::ControllerMode::ClosedLoop : control::ControllerMode::Paper;
     RunOptions o;
     o.out_dir = (dir / (closed ? "closed" : "paper")).string();
     ASSERT_FALSE(runScenario(s, o).fell);
     metrics[closed] = nlohmann::json::parse(readAll(fs::path(o.out_dir) / "metrics.json"));
+    EXPECT_EQ(metrics[closed]["controller_mode"], closed ? "closed_loop" : "paper");
   }
   const auto& paper = metrics[0];
   const auto& closed = metrics[1];
@@ -234,6 +229,7 @@ TEST(ScenarioFiles, InvalidScenariosAreRejectedWithLineAndKey) {
       {"no_command.yaml", 1, "command"},
       {"bad_segment.yaml", 8, "terrain.segments[0].surface"},
       {"escaping_name.yaml", 1, "name"},  // would make the default folder runs/../victim
+      {"bad_mode.yaml", 4, "mode"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

@@ -74,6 +74,7 @@ class Controller {
   TrackHoldData track_;
   std::array<gait::Signal, model::kNumLegs> phase_{};
   std::array<bool, model::kNumLegs> touchdown_{};  // the detector's contacts, for the engine's terrain adaptation
+  std::array<Eigen::Vector3d, model::kNumLegs> measured_tips_{};  // and where the feet were measured
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   MeasuredLegs measured_;  // this tick's, shared by the detector, the estimator and the tip controller

@@ -31,6 +31,8 @@ struct TipControllerParams {
 /// The paper's open-loop controller exactly, or it with the closed loop's
 /// body feedback on the state estimate.
 enum class ControllerMode : unsigned char { Paper, ClosedLoop };
+/// "paper" or "closed_loop", as the controller file spells it.
+inline const char* toString(ControllerMode m) { return m == ControllerMode::Paper ? "paper" : "closed_loop"; }
 
 struct ControllerParams {
   ControllerMode mode = ControllerMode::Paper;

@@ -27,7 +27,7 @@ struct LegData {
   bool landing = false;   ///< past the clock's touchdown, its contact not yet confirmed (stance meanwhile)
   bool reaching = false;  ///< no contact late_after the clock's touchdown: reaching down, unloaded
   double landing_time = 0.0;  ///< s since the clock's touchdown, while landing
-  double ground = 0.0;    ///< m, its last touchdown's height above its nominal foothold (body frame)
+  double ground = 0.0;    ///< m, its last touchdown's height above its nominal foothold (along the vertical)
   double contact_time = 0.0;  ///< s the foot has been told it is down, without a break
 };
 
@@ -55,6 +55,8 @@ struct LocomotionData {
 
   std::array<LegData, model::kNumLegs> legs;
   std::array<bool, model::kNumLegs> contact{};  ///< each foot's contact as last told (setContacts)
+  std::array<Eigen::Vector3d, model::kNumLegs> measured_tip{};  ///< m, body frame, where each foot was measured then
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< the vertical in the body frame, as last told
   gait::GaitGenerator generator;
   double startup_remaining = 0.0;   ///< s until the last first-stance leg lifts off
   double startup_stance_time = 0.0; ///< s, a stance at the starting timing

@@ -59,9 +59,17 @@ struct LocomotionOutput {
 };
 
 void setTwist(LocomotionData& data, const Twist& twist);
-/// Which feet are on the ground (the contact detector's verdict), for
-/// adapt_terrain; ignored without it.
-void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact);
+/// Which feet are on the ground (the contact detector's verdict) and where
+/// the feet were measured (body frame: the ground's height is where a foot
+/// met it, not where it was commanded, which leads it by the swing's
+/// tracking error), for adapt_terrain; ignored without it.
+void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact,
+                 const std::array<Eigen::Vector3d, model::kNumLegs>& measured_tip);
+/// The vertical, body frame (a unit vector; the state estimate's), so that a
+/// ground height found at touchdown is along gravity, not the body's z: a
+/// body rolled at one foot's touchdown would otherwise plan that foot's
+/// next foothold lower than the level ground is. Ignored without adapt_terrain.
+void setVertical(LocomotionData& data, const Eigen::Vector3d& up);
 /// false (and nothing changes) for an index outside the gait table.
 bool setGait(const LocomotionModel& model, LocomotionData& data, int gait_index);
 /// By name (looks it up: for configuration, not the tick).

@@ -3,6 +3,7 @@
 // (scenarios/*.yaml; README "Scenario files" lists every key).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ struct Scenario {
   std::string source;         ///< the file it came from
   std::string robot;          ///< resolved paths
   std::string controller;
+  /// The controller's mode, overriding the controller file's (the scenario's
+  /// optional `mode` key, or `--mode` on the command line); unset: the file's.
+  std::optional<control::ControllerMode> mode;
   std::string gaits;
   std::string plant;          ///< plant profile (absent in the file: config/plants/realistic.yaml)
   TerrainSpec terrain;

@@ -1,0 +1,34 @@
+# Rocks up to 10 cm at 0.3 m/s, tripod at 1.0 Hz, the closed loop (README,
+# "The closed loop"): the closed-loop issue's terrain, on which the paper's
+# open-loop controller drifts metres sideways in 20 m (`--mode paper`).
+name: rocks_10cm
+description: 20 m of rocks up to 10 cm at 0.3 m/s, tripod 1.0 Hz, the closed loop
+robot: ../config/robots/bruce.yaml
+controller: ../config/controller.yaml
+mode: closed_loop
+gaits: ../config/gaits.yaml
+plant: ../config/plants/realistic.yaml   # README, "Plant profiles" (ideal.yaml: the paper's equations taken literally)
+terrain:
+  type: rough
+  friction: 0.9
+  rock_height: 0.10
+  rock_density: 2.0
+  length: 22.0
+  width: 4.0
+gait: tripod
+step_frequency: 1.0
+command:
+  - {t: 0.0}
+  - {t: 1.0, vx: 0.3}
+distance: 20.0
+duration: 100.0
+seed: 1
+noise:
+  joint_position: 1.0e-4
+  joint_velocity: 5.0e-3
+  joint_torque: 0.2
+  imu_orientation: 2.0e-3
+  imu_gyro: 1.0e-3
+  imu_accel: 2.0e-2
+  imu_gyro_bias: 5.0e-4
+  imu_accel_bias: 1.0e-2
