@@ -1,7 +1,9 @@
 # Controller parameters. Every key is required unless marked optional.
 
 # paper: the paper's open-loop controller, exactly; closed_loop: it plus the
-# body feedback below on the state estimate (README, "Body feedback").
+# body feedback, track hold, step-frequency raising and terrain adaptation
+# below, on the state estimate (README, "The closed loop"). A scenario's
+# `mode` key, or --mode on run, serve and view, overrides it.
 mode: paper
 
 control_rate: 800            # Hz, paper: the control stack runs at 800 Hz

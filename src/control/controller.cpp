@@ -70,7 +70,14 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);
 
-  for (std::size_t i = 0; i < phase_.size(); ++i) phase_[i] = loco_.legs[i].signal;
+  // The contact detector's prior: stance where the gait has the foot down,
+  // by the clock or (terrain adaptation) by contact; a foot reaching for
+  // ground the clock says is there is expected down, though not loaded.
+  for (std::size_t i = 0; i < phase_.size(); ++i) {
+    const bool clock_stance =
+        !loco_data_.standing && loco_data_.generator.leg(static_cast<int>(i)).signal == gait::Signal::Stance;
+    phase_[i] = clock_stance ? gait::Signal::Stance : loco_.legs[i].signal;
+  }
   sense(state);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {
