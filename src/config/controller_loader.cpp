@@ -147,14 +147,7 @@ ControllerConfig build(Section root) {
   ControllerConfig c;
   // Below 200 Hz the impedance loop cannot track a step (10 Hz gave 0.42 m
   // tip error); above 4 kHz no drive or IMU of this class keeps up.
-  const std::string mode = root.text("mode", "paper (the paper's open-loop controller) or closed_loop");
-  if (mode == "paper") {
-    c.mode = control::ControllerMode::Paper;
-  } else if (mode == "closed_loop") {
-    c.mode = control::ControllerMode::ClosedLoop;
-  } else {
-    root.fail("mode", "must be paper or closed_loop, not '" + mode + "'");
-  }
+  c.mode = readControllerMode(root, "paper (the paper's open-loop controller) or closed_loop");
   c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
   c.locomotion.terrain = readTerrain(root.section("terrain_adaptation", "closed loop: swings that meet the ground early or late"));
@@ -169,6 +162,13 @@ ControllerConfig build(Section root) {
 }
 
 }  // namespace
+
+control::ControllerMode readControllerMode(Section& section, const std::string& description) {
+  const std::string mode = section.text("mode", description);
+  if (mode == "paper") return control::ControllerMode::Paper;
+  if (mode != "closed_loop") section.fail("mode", "must be paper or closed_loop, not '" + mode + "'");
+  return control::ControllerMode::ClosedLoop;
+}
 
 ControllerConfig loadController(const std::string& path) { return build(Section::parseFile(path)); }
 

@@ -208,16 +208,7 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.description = root.has("description") ? root.text("description", "what the experiment is") : "";
   s.robot = resolve(root, "robot", "robot description file", path);
   s.controller = resolve(root, "controller", "controller parameter file", path);
-  if (root.has("mode")) {
-    const std::string mode = root.text("mode", "paper or closed_loop, overriding the controller file's");
-    if (mode == "paper") {
-      s.mode = control::ControllerMode::Paper;
-    } else if (mode == "closed_loop") {
-      s.mode = control::ControllerMode::ClosedLoop;
-    } else {
-      root.fail("mode", "must be paper or closed_loop, not '" + mode + "'");
-    }
-  }
+  if (root.has("mode")) s.mode = config::readControllerMode(root, "paper or closed_loop, overriding the controller file's");
   s.gaits = resolve(root, "gaits", "gait table file", path);
   s.plant = root.has("plant") ? resolve(root, "plant", "plant profile file", path) : defaultPlantProfilePath();
   {

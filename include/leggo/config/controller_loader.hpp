@@ -22,6 +22,12 @@ struct ControllerConfig : control::ControllerParams {
   RuntimeSettings runtime;
 };
 
+class Section;  // yaml_section.hpp
+
+/// A `mode` key (the controller file's, or a scenario's overriding it):
+/// `paper` or `closed_loop`; anything else fails at the key and its line.
+control::ControllerMode readControllerMode(Section& section, const std::string& description);
+
 ControllerConfig loadController(const std::string& path);
 ControllerConfig loadControllerFromString(const std::string& text, const std::string& name);
 
