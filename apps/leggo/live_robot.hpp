@@ -38,6 +38,7 @@ class LiveRobot {
   const runtime::RobotStateMachine& machine() const { return machine_; }
   const control::BodyEstimate& estimate() const { return controller_.estimate(); }
   double period() const { return controller_.period(); }
+  control::ControllerMode mode() const { return controller_.params().mode; }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }
 
  private:

@@ -159,8 +159,9 @@ int serve(const ServeOptions& o) {
   runtime::CommandGuard guard(live->runtimeSettings().command);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";
-  std::printf("leggo serve: %s on %s, DDS domain %d%s; cmd_vel in, odom/joint_states/imu out\n",
-              scenario.name.c_str(), scenario.terrain.type.c_str(), o.domain, o.localhost ? " (localhost only)" : "");
+  std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in, odom/joint_states/imu out\n",
+              scenario.name.c_str(), scenario.terrain.type.c_str(), control::toString(live->mode()), o.domain,
+              o.localhost ? " (localhost only)" : "");
   std::fflush(stdout);
 
   const double period = live->period();
