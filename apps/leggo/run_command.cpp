@@ -99,8 +99,9 @@ int run(const RunCliOptions& o) {
   if (terminal) std::fprintf(stderr, "\n");
   for (const auto& note : result.notes) std::fprintf(stderr, "leggo run: %s\n", note.c_str());
   const auto& m = result.metrics;
-  std::printf("%s: %.2f m in %.1f s (mean %.3f m/s, commanded %.3f m/s), %.1fx real time, %.0f %% outside mj_step\n",
-              scenario.name.c_str(), m.distance_m, m.sim_time_s, m.mean_speed_mps, m.commanded_speed_mps,
+  std::printf("%s (%s controller): %.2f m in %.1f s (mean %.3f m/s, commanded %.3f m/s), %.1fx real time, "
+              "%.0f %% outside mj_step\n",
+              scenario.name.c_str(), control::toString(result.mode), m.distance_m, m.sim_time_s, m.mean_speed_mps, m.commanded_speed_mps,
               m.real_time_factor, 100.0 * m.outside_step_share);
   std::printf("run folder: %s\n", result.out_dir.c_str());
   if (o.video) {

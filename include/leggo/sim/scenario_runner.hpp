@@ -33,6 +33,7 @@ struct RunOptions {
 
 struct RunResult {
   Metrics metrics;
+  control::ControllerMode mode = control::ControllerMode::Paper;  ///< the controller's, as run
   bool fell = false;
   std::string fall_message;  ///< when and how
   bool interrupted = false;
