@@ -152,10 +152,12 @@ void MetricsAccumulator::add(const RunRow& r) {
     sum_tau2_[k] += r.tau[j] * r.tau[j];
   }
   tau_samples_ += 6;
-  // Gait cycles of 1/f from the start of walking.
-  if (r.t - cycle_start_ >= 1.0 / frequency_) {
+  // Gait cycles of 1/f from the start of walking, f the gait clock's (the
+  // closed loop raises it for a fast command), else the scenario's.
+  const double cycle = 1.0 / (r.step_frequency > 0.0 ? r.step_frequency : frequency_);
+  if (r.t - cycle_start_ >= cycle) {
     cycle_p2p_.push_back(cycle_max_ - cycle_min_);
-    cycle_start_ += 1.0 / frequency_;
+    cycle_start_ += cycle;
     cycle_min_ = 1e9;
     cycle_max_ = -1e9;
   }

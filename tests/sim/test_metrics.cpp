@@ -114,6 +114,28 @@ TEST(Metrics, ABodyAheadOfTheCommandedPathIsOffItAlongTheTrackNotAcross) {
   EXPECT_NEAR(m.cross_track_rms_m, 0.03 / std::sqrt(3.0), 1e-3);  // RMS of a ramp from 0 to d
 }
 
+// The body rising 1 cm/s while the gait clock steps at 2 Hz (the closed
+// loop raised it from the scenario's 1 Hz): each gait cycle is 0.5 s, so
+// each cycle's height peak-to-peak is 5 mm, not the 10 mm a 1 s window holds.
+TEST(Metrics, GaitCyclesFollowTheClocksStepFrequency) {
+  constexpr double dt = 1.0 / 800;
+  MetricsAccumulator acc(1.0, 50.5);
+  RunRow row;
+  row.body_orientation = Eigen::Quaterniond::Identity();
+  row.body_velocity.setZero();
+  for (int k = 0; k <= 8 * 800; ++k) {
+    const double t = k * dt;
+    row.t = t;
+    row.command = trajectory::Twist{0.5, 0.0, 0.0};
+    row.step_frequency = 2.0;
+    row.body_position = Eigen::Vector3d(0.5 * t, 0.0, 0.39 + 0.01 * t);
+    acc.add(row);
+  }
+  const Metrics m = acc.finish();
+  EXPECT_NEAR(m.body_height_p2p_m, 0.005, 1e-4);
+  EXPECT_GE(m.gait_cycles, 14);
+}
+
 TEST(Metrics, StandingStillWalksNothing) {
   MetricsAccumulator acc(1.0, 50.5);
   RunRow row;
