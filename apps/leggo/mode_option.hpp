@@ -17,10 +17,10 @@ inline void addModeOption(CLI::App* cmd, std::string& mode) {
       ->check(CLI::IsMember({"paper", "closed_loop"}));
 }
 
-/// Applies a --mode given on the command line (empty: none was).
+/// Applies a --mode given on the command line (empty: none was; the option
+/// has checked the name).
 inline void applyMode(const std::string& mode, sim::Scenario& scenario) {
-  if (mode.empty()) return;
-  scenario.mode = mode == "paper" ? control::ControllerMode::Paper : control::ControllerMode::ClosedLoop;
+  if (!mode.empty()) scenario.mode = control::controllerModeNamed(mode);
 }
 
 }  // namespace leggo::app

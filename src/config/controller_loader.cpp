@@ -164,10 +164,10 @@ ControllerConfig build(Section root) {
 }  // namespace
 
 control::ControllerMode readControllerMode(Section& section, const std::string& description) {
-  const std::string mode = section.text("mode", description);
-  if (mode == "paper") return control::ControllerMode::Paper;
-  if (mode != "closed_loop") section.fail("mode", "must be paper or closed_loop, not '" + mode + "'");
-  return control::ControllerMode::ClosedLoop;
+  const std::string name = section.text("mode", description);
+  const auto mode = control::controllerModeNamed(name);
+  if (!mode) section.fail("mode", "must be paper or closed_loop, not '" + name + "'");
+  return *mode;
 }
 
 ControllerConfig loadController(const std::string& path) { return build(Section::parseFile(path)); }

@@ -60,11 +60,10 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
           : command;
   locomotion::setTwist(loco_data_, walked);
   // Last tick's contacts (the detector runs on this tick's measurement below).
-  for (std::size_t i = 0; i < touchdown_.size(); ++i) {
-    touchdown_[i] = contact_data_.legs[i].contact;
-    measured_tips_[i] = measured_[i].tip;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip);
   }
-  locomotion::setContacts(loco_data_, touchdown_, measured_tips_);
   locomotion::setVertical(loco_data_, estimator_data_.body.orientation.inverse() * Eigen::Vector3d::UnitZ());
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.

@@ -269,12 +269,11 @@ void updateLimit(const LocomotionModel& m, LocomotionData& d) {
   if (!same_request) d.step_target = stepTarget(m, d);
   if (!d.standing) d.generator.setFrequency(d.step_target, m.params().frequency_rate);
   const double f = d.standing ? d.step_target : std::min(d.step_target, d.generator.frequency());
-  if (same_request && f == d.limit_frequency) return;
+  if (same_request && f == d.limit.frequency) return;
   d.limit = m.limitTwist(d.requested, d.gait, f);
   d.limit.frequency = f;
   d.limit_valid = true;
   d.limit_gait = d.gait;
-  d.limit_frequency = f;
   d.limit_base_frequency = d.frequency;
 }
 
@@ -365,10 +364,10 @@ LocomotionData::LocomotionData(const LocomotionModel& model, std::string_view in
 
 void setTwist(LocomotionData& data, const Twist& twist) { data.requested = twist; }
 
-void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact,
-                 const std::array<Eigen::Vector3d, model::kNumLegs>& measured_tip) {
-  data.contact = contact;
-  data.measured_tip = measured_tip;
+void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d& measured_tip) {
+  if (leg < 0 || leg >= model::kNumLegs) return;
+  data.contact[static_cast<std::size_t>(leg)] = contact;
+  data.measured_tip[static_cast<std::size_t>(leg)] = measured_tip;
 }
 
 void setVertical(LocomotionData& data, const Eigen::Vector3d& up) {

@@ -427,7 +427,7 @@ TEST(LocomotionEngine, AdaptingFeetStandOnTheGroundTheyMeetEarlyOrLate) {
   int early_stance_ticks = 0, unloaded_reaching_ticks = 0, stances_of_3 = 0;
   gait::Signal last3 = gait::Signal::Stance;
   for (int k = 0; k < static_cast<int>(8.0 / kDt); ++k) {
-    locomotion::setContacts(d, contact, where);
+    for (int i = 0; i < 6; ++i) locomotion::setFoot(d, i, contact[static_cast<std::size_t>(i)], where[static_cast<std::size_t>(i)]);
     const gait::Signal clock0 = d.standing ? gait::Signal::Stance : d.generator.leg(0).signal;
     locomotion::tick(m, d, kDt, o);
     for (std::size_t i = 0; i < 6; ++i) {
@@ -471,7 +471,7 @@ TEST(LocomotionEngine, ThePaperEngineIgnoresContacts) {
   all.fill(true);
   for (int k = 0; k < 4000; ++k) {
     all[static_cast<std::size_t>(k % 6)] = (k / 6) % 2 == 0;
-    locomotion::setContacts(told.data, all, {});
+    for (int i = 0; i < 6; ++i) locomotion::setFoot(told.data, i, all[static_cast<std::size_t>(i)], Eigen::Vector3d::Zero());
     told.tick(kDt, a);
     untold.tick(kDt, b);
     for (std::size_t i = 0; i < 6; ++i) {

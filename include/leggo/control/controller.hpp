@@ -51,8 +51,6 @@ class Controller {
   const LegContacts& contacts() const { return contact_data_.legs; }
   /// The body's estimated state (the robot's odometry), updated every tick.
   const BodyEstimate& estimate() const { return estimator_data_.body; }
-  /// The closed loop's track reference and its errors (inactive in paper mode).
-  const TrackHoldData& trackHold() const { return track_; }
   TipController& tipController() { return tip_; }
   /// The legs' kinematics at the joints last measured (by tick() or observe()).
   const MeasuredLegs& measuredLegs() const { return measured_; }
@@ -73,8 +71,6 @@ class Controller {
   StateEstimatorData estimator_data_;
   TrackHoldData track_;
   std::array<gait::Signal, model::kNumLegs> phase_{};
-  std::array<bool, model::kNumLegs> touchdown_{};  // the detector's contacts, for the engine's terrain adaptation
-  std::array<Eigen::Vector3d, model::kNumLegs> measured_tips_{};  // and where the feet were measured
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   MeasuredLegs measured_;  // this tick's, shared by the detector, the estimator and the tip controller

@@ -4,6 +4,8 @@
 // controller_loader.hpp) or from a test that states its own.
 
 #include <Eigen/Core>
+#include <optional>
+#include <string_view>
 
 #include "leggo/control/body_feedback.hpp"
 #include "leggo/control/contact_detector.hpp"
@@ -33,6 +35,12 @@ struct TipControllerParams {
 enum class ControllerMode : unsigned char { Paper, ClosedLoop };
 /// "paper" or "closed_loop", as the controller file spells it.
 inline const char* toString(ControllerMode m) { return m == ControllerMode::Paper ? "paper" : "closed_loop"; }
+/// The mode a name spells, if it spells one.
+inline std::optional<ControllerMode> controllerModeNamed(std::string_view name) {
+  if (name == toString(ControllerMode::Paper)) return ControllerMode::Paper;
+  if (name == toString(ControllerMode::ClosedLoop)) return ControllerMode::ClosedLoop;
+  return std::nullopt;
+}
 
 struct ControllerParams {
   ControllerMode mode = ControllerMode::Paper;

@@ -43,9 +43,8 @@ struct LocomotionData {
   double step_target = 0.0;
   Twist requested;           ///< the latest command
   CommandLimit limit;        ///< how it was limited
-  bool limit_valid = false;  ///< limit is for requested, limit_gait, limit_frequency
+  bool limit_valid = false;  ///< limit is for requested, limit_gait and limit.frequency
   int limit_gait = -1;
-  double limit_frequency = 0.0;       ///< Hz the limit was computed at
   double limit_base_frequency = 0.0;  ///< `frequency` when step_target was set
 
   SmoothRamp<2> linear;      ///< (vx, vy) towards the limited command
@@ -54,7 +53,7 @@ struct LocomotionData {
   Twist applied_rate;        ///< its rate (continuous: the ramp bounds jerk)
 
   std::array<LegData, model::kNumLegs> legs;
-  std::array<bool, model::kNumLegs> contact{};  ///< each foot's contact as last told (setContacts)
+  std::array<bool, model::kNumLegs> contact{};  ///< each foot's contact as last told (setFoot)
   std::array<Eigen::Vector3d, model::kNumLegs> measured_tip{};  ///< m, body frame, where each foot was measured then
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< the vertical in the body frame, as last told
   gait::GaitGenerator generator;

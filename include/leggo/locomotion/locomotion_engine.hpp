@@ -59,12 +59,11 @@ struct LocomotionOutput {
 };
 
 void setTwist(LocomotionData& data, const Twist& twist);
-/// Which feet are on the ground (the contact detector's verdict) and where
-/// the feet were measured (body frame: the ground's height is where a foot
-/// met it, not where it was commanded, which leads it by the swing's
-/// tracking error), for adapt_terrain; ignored without it.
-void setContacts(LocomotionData& data, const std::array<bool, model::kNumLegs>& contact,
-                 const std::array<Eigen::Vector3d, model::kNumLegs>& measured_tip);
+/// Whether leg `leg`'s foot is on the ground (the contact detector's
+/// verdict) and where it was measured (body frame: the ground's height is
+/// where a foot met it, not where it was commanded, which leads it by the
+/// swing's tracking error), for adapt_terrain; ignored without it.
+void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d& measured_tip);
 /// The vertical, body frame (a unit vector; the state estimate's), so that a
 /// ground height found at touchdown is along gravity, not the body's z: a
 /// body rolled at one foot's touchdown would otherwise plan that foot's

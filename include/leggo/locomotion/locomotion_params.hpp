@@ -32,7 +32,7 @@ struct LocomotionParams {
   /// max_frequency) instead of being scaled down at it. Not a file key: the
   /// closed-loop controller sets it, the paper's walks at the given frequency.
   bool adapt_frequency = false;
-  /// Swings end on the contacts they are told of (setContacts): a foot down
+  /// Swings end on the contacts they are told of (setFoot): a foot down
   /// early is in stance, one not down at the planned touchdown reaches on
   /// down, and the next foothold is at the height the last one was found.
   /// Not a file key either: the closed loop sets it.
