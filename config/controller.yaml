@@ -4,7 +4,7 @@
 # body feedback, track hold, step-frequency raising and terrain adaptation
 # below, on the state estimate (README, "The closed loop"). A scenario's
 # `mode` key, or --mode on run, serve and view, overrides it.
-mode: paper
+mode: closed_loop            # the default since the closed loop landed; the paper suite runs both
 
 control_rate: 800            # Hz, paper: the control stack runs at 800 Hz
 

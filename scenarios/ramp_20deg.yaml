@@ -1,7 +1,8 @@
-# A 20 deg ramp up and down on firm ground (issue "Realistic Bruce"): the
-# paper's controller, open loop, at the course speed. It has no terrain
-# sensing, and falls backwards at the foot of this ramp (measured, seed 1,
-# 2.5 m from the start): what body feedback (the closed-loop issue) must fix.
+# A 20 deg ramp up and down on firm ground (issue "Realistic Bruce") at the
+# course speed. The paper's controller (`--mode paper`) has no terrain
+# sensing and falls backwards at the foot of this ramp (measured, seed 1,
+# 2.5 m from the start); the closed loop, the default, walks the 12 m
+# (measured, seeds 1-3, 0.29 m/s).
 name: ramp_20deg
 description: A 20 deg ramp up, a plateau and a 20 deg ramp down, 0.3 m/s
 robot: ../config/robots/bruce.yaml

@@ -1,8 +1,9 @@
 # Slopes on rough ground (issue "Realistic Bruce"): the qualification
 # course's rock and dirt with a 10 deg climb over the rock and a 10 deg
-# descent over the dirt, then level grass. The paper's controller, open loop,
-# falls here (measured: seeds 1-4 tip over 5.8-8.3 m from the start, at the
-# crest of the climb): what body feedback (the closed-loop issue) must fix.
+# descent over the dirt, then level grass. The paper's controller
+# (`--mode paper`) falls here (measured: seeds 1-4 tip over 5.8-8.3 m from
+# the start, at the crest of the climb); the closed loop, the default, walks
+# the 25 m (measured, seeds 1-3, 0.30 m/s).
 name: rocky_slopes
 description: Rock with a 10 deg ramp up, dirt with a 10 deg ramp down, then grass; 0.3 m/s, tripod 1.0 Hz
 robot: ../config/robots/bruce.yaml

@@ -1,7 +1,9 @@
-# Slopes, steps and stairs on firm ground (issue "Realistic Bruce"): the
-# paper's controller, open loop, at the course speed. It has no terrain
+# Slopes, steps and stairs on firm ground (issue "Realistic Bruce") at the
+# course speed. The paper's controller (`--mode paper`) has no terrain
 # sensing: what it climbs, it climbs by the legs' compliance (measured: seeds
-# 1 and 3 walk the 18 m at 0.24-0.26 m/s; seed 2 tips over at the first crest).
+# 1 and 3 walk the 18 m at 0.24-0.26 m/s; seed 2 tips over at the first
+# crest). The closed loop, the default, walks it (measured: seeds 1-5, the
+# 18 m at 0.295-0.300 m/s).
 name: slopes_and_steps
 description: 10 deg ramps up and down, a 5 cm step up and down, three 4 cm stairs, 0.3 m/s
 robot: ../config/robots/bruce.yaml

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -26,9 +27,11 @@
 #include "exit_codes.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/config/controller_loader.hpp"
+#include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
 #include "leggo/io/output_file.hpp"
 #include "leggo/io/run_folder.hpp"
+#include "leggo/model/capability.hpp"
 #include "leggo/sim/scenario.hpp"
 #include "report.hpp"
 
@@ -41,9 +44,48 @@ namespace fs = std::filesystem;
 
 struct SuiteRun {
   std::string name;
+  std::string variant;     // the suite's variant (controller and plant) it runs in; empty: none
   fs::path scenario_file;  // the resolved scenario, written by the suite
   bool video = false;
+
+  fs::path folder(const fs::path& out) const { return out / "runs" / variant / name; }  // runs/NAME without a variant
+  std::string label() const { return variant.empty() ? name : variant + "/" + name; }
 };
+
+// One configuration every run of a suite is repeated in: a controller mode
+// and, optionally, another plant profile (the ideal plant's baseline).
+struct Variant {
+  std::string name;
+  std::optional<control::ControllerMode> mode;
+  std::string plant;  // empty: the scenario's
+  bool video = true;  // whether this variant renders the runs that ask for video
+  int seeds = 0;      // at most this many seeds of a repeated run (0: all it asks for)
+};
+
+std::vector<Variant> readVariants(config::Section& root, const fs::path& dir) {
+  if (!root.has("variants")) return {Variant{"", std::nullopt, "", true, 0}};  // a suite without variants: each run once, as its scenario says
+  std::vector<Variant> variants;
+  for (config::Section item : root.list("variants", "each run once per variant: [{name, mode, plant}]")) {
+    Variant v;
+    v.name = item.text("name", "variant name (a plain folder name)");
+    if (!io::isPlainName(v.name)) item.fail("name", "'" + v.name + "' is not a plain folder name");
+    for (const Variant& other : variants)
+      if (other.name == v.name) item.fail("name", "'" + v.name + "' names two variants");
+    if (item.has("mode")) v.mode = config::readControllerMode(item, "paper or closed_loop");
+    if (item.has("plant")) {
+      v.plant = (dir / item.text("plant", "plant profile file, relative to the manifest")).lexically_normal().string();
+      std::error_code ec;
+      if (!fs::is_regular_file(v.plant, ec)) item.fail("plant", "no such plant profile: " + v.plant);
+    }
+    if (item.has("video")) v.video = item.boolean("video", "render the runs that ask for video");
+    if (item.has("seeds"))
+      v.seeds = static_cast<int>(item.integer("seeds", 1, 100, "", "at most this many seeds of a repeated run"));
+    item.finish();
+    variants.push_back(v);
+  }
+  if (variants.empty()) root.fail("variants", "lists no variant");
+  return variants;
+}
 
 // The runs a suite manifest asks for, each scenario resolved and written
 // into the suite's folder (seeds and sweep speeds applied).
@@ -66,13 +108,21 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   config::Section root = config::Section::parseFile(manifest);
   root.text("name", "suite name");
   const fs::path dir = fs::path(manifest).parent_path();
-  fs::create_directories(out / "scenarios");
+  const std::vector<Variant> variants = readVariants(root, dir);
   std::vector<SuiteRun> runs;
-  auto emit = [&](sim::Scenario s, const std::string& name, bool video) {
-    s.name = name;
-    const fs::path file = out / "scenarios" / (name + ".yaml");
-    io::writeFileAtomically(file, sim::scenarioYaml(s), "suite scenario");
-    runs.push_back({name, file, video});
+  // `seed_index`: which of a repeated run's seeds this is (1..N), 0 for a single run.
+  auto emit = [&](const sim::Scenario& base, const std::string& name, bool video, int seed_index = 0) {
+    for (const Variant& v : variants) {
+      if (v.seeds > 0 && seed_index > v.seeds) continue;
+      sim::Scenario s = base;
+      s.name = name;
+      if (v.mode) s.mode = v.mode;
+      if (!v.plant.empty()) s.plant = v.plant;
+      fs::create_directories(out / "scenarios" / v.name);
+      const fs::path file = out / "scenarios" / v.name / (name + ".yaml");
+      io::writeFileAtomically(file, sim::scenarioYaml(s), "suite scenario");
+      runs.push_back({name, v.name, file, video && v.video});
+    }
   };
   for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
     const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
@@ -84,7 +134,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
       for (int k = 1; k <= static_cast<int>(count); ++k) {
         sim::Scenario s = base;
         s.seed = static_cast<std::uint64_t>(k);
-        emit(s, base.name + "_seed" + std::to_string(k), video && k == 1);
+        emit(s, base.name + "_seed" + std::to_string(k), video && k == 1, k);
       }
     } else {
       emit(base, base.name, video);
@@ -96,7 +146,12 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     const sim::Scenario base = sim::loadScenario((dir / sweep.text("scenario", "scenario to sweep")).string());
     const double stride = sweep.number("stride", config::positive(2.0), "m", "stride kept across speeds");
     const double from = sweep.number("from", config::positive(10.0), "m/s", "first speed");
-    const double to = sweep.number("to", config::positive(10.0), "m/s", "last speed");
+    // Up to the robot's kinematic top speed (`leggo model`), unless told: the
+    // top speed is walked at the step frequency it needs, with the whole
+    // workspace as its stride.
+    const model::Capability cap = model::analyseCapability(config::loadRobot(base.robot));
+    const double to = sweep.numberOr("to", cap.speed.top_speed, config::positive(10.0), "m/s",
+                                     "last speed (default: the kinematic top speed)");
     const double step = sweep.number("step", config::positive(10.0), "m/s", "speed step");
     if (to < from) sweep.fail("to", "the last speed must not be below the first");
     // A bound on the loop, whatever the numbers: at most kMaxSweepPoints runs.
@@ -107,13 +162,17 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     sweep.finish();
     const config::ControllerConfig controller = config::loadController(base.controller);
     const double duty = 0.5;  // the tripod's: f = v · duty / stride
-    const int points = static_cast<int>(std::floor((to - from) / step + 1e-9)) + 1;
-    for (int k = 0; k < points; ++k) {
-      const double v = from + k * step;
+    // Above the frequency the top speed needs, a longer stride instead.
+    const double f_max = cap.valid ? std::min(controller.locomotion.max_frequency, cap.speed.step_frequency)
+                                   : controller.locomotion.max_frequency;
+    std::vector<double> speeds;
+    for (int k = 0; from + k * step < to - 1e-6; ++k) speeds.push_back(from + k * step);
+    speeds.push_back(to);
+    for (const double v : speeds) {
       sim::Scenario s = base;
       for (auto& p : s.command)
         if (p.twist.vx != 0.0) p.twist.vx = v;
-      s.step_frequency = std::clamp(v * duty / stride, controller.locomotion.min_frequency, controller.locomotion.max_frequency);
+      s.step_frequency = std::clamp(v * duty / stride, controller.locomotion.min_frequency, f_max);
       s.seed = 1;
       char name[32];
       std::snprintf(name, sizeof name, "sweep_v%.2f", v);
@@ -126,8 +185,8 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
 
 int spawnRun(const std::string& leggo, const SuiteRun& run, const fs::path& out, pid_t& pid) {
   const std::string scenario = run.scenario_file.string();
-  const std::string folder = (out / "runs" / run.name).string();
-  const std::string log = (out / "runs" / (run.name + ".txt")).string();
+  const std::string folder = run.folder(out).string();
+  const std::string log = run.folder(out).string() + ".txt";
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -156,7 +215,7 @@ int runSuite(const SuiteOptions& o) {
   try {
     io::claimOutputFolder(out, "--out");
     runs = planSuite(manifest, out);
-    fs::create_directories(out / "runs");
+    for (const SuiteRun& r : runs) fs::create_directories(out / "runs" / r.variant);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo suite: " << e.what() << "\n";
     return kExitBadInput;
@@ -180,7 +239,7 @@ int runSuite(const SuiteOptions& o) {
     while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
       pid_t pid = 0;
       if (spawnRun(leggo, runs[next], out, pid) != 0) {
-        std::cerr << "leggo suite: cannot start " << runs[next].name << "\n";
+        std::cerr << "leggo suite: cannot start " << runs[next].label() << "\n";
         status[next] = 1;
         ++done;
       } else {
@@ -196,13 +255,13 @@ int runSuite(const SuiteOptions& o) {
     status[i] = WIFEXITED(ws) ? WEXITSTATUS(ws) : 1;
     ++done;
     const char* what = status[i] == 0 ? "ok" : status[i] == kExitFell ? "fell" : "FAILED";
-    std::printf("  [%zu/%zu] %-26s %s\n", done, runs.size(), runs[i].name.c_str(), what);
+    std::printf("  [%zu/%zu] %-40s %s\n", done, runs.size(), runs[i].label().c_str(), what);
     std::fflush(stdout);
   }
   std::vector<std::string> folders;
   bool failed = false;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const fs::path folder = out / "runs" / runs[i].name;
+    const fs::path folder = runs[i].folder(out);
     std::error_code ec;
     if (fs::exists(folder / "metrics.json", ec)) folders.push_back(folder.string());
     failed = failed || (status[i] != 0 && status[i] != kExitFell);

@@ -3,6 +3,15 @@
 # names the shipped scenarios and changes only what an experiment needs
 # (name, description, step_frequency, distance).
 name: paper
+# Every run below, once per variant (runs/VARIANT/NAME): the paper's
+# controller and the closed loop on the realistic plant, and the paper's
+# controller on the ideal plant, the baseline measured before the plant was
+# made honest (README, "Plant profiles"); it has no randomization, so one
+# seed of each repeated run.
+variants:
+  - {name: paper, mode: paper}
+  - {name: closed_loop, mode: closed_loop}
+  - {name: ideal, mode: paper, plant: ../../config/plants/ideal.yaml, video: false, seeds: 1}
 runs:
   - {scenario: ../flat_tripod.yaml, seeds: 5, video: true}   # 20 m at 0.5 m/s, five repeats (seeds 1-5); video of the first
   - {scenario: amble_sim.yaml}                               # the simulation test, amble 0.25 m/s
@@ -10,15 +19,15 @@ runs:
   - {scenario: ../tunnel_amble.yaml, distance: 15.0}         # m: 15 m into the mine, as far as Bruce went (paper, "Field Experiments")
   # Lateral velocity at 0.75 Hz against 1.0 Hz: the step frequency the paper
   # found to excite a lateral resonance (paper, "Analysis", Fig. 13).
-  - {scenario: ../flat_tripod.yaml, name: flat_tripod_0.75hz, step_frequency: 0.75,
+  - {scenario: ../flat_tripod.yaml, name: flat_tripod_0.75hz, step_frequency: 0.75, seeds: 5,
      description: "Tripod gait, 0.75 Hz, 0.5 m/s commanded, 20 m on flat ground"}   # Hz
 # The highest commanded speed walked stably for 20 m: the flat tripod run at
-# each speed, with the step frequency from the rule f = v * duty / stride
-# (the 0.25 m stride of 0.5 m/s at 1.0 Hz kept; clamped to the controller's
-# frequency range, above which the stride grows instead).
+# each speed from 0.5 m/s to the robot's kinematic top speed (`leggo model`),
+# with the step frequency from the rule f = v * duty / stride (the 0.25 m
+# stride of 0.5 m/s at 1.0 Hz kept) up to the frequency the top speed needs,
+# above which the stride grows instead, to the whole workspace at the top.
 sweep:
   scenario: ../flat_tripod.yaml
   from: 0.5                # m/s
-  to: 1.4
-  step: 0.1
-  stride: 0.25
+  step: 0.1                # m/s
+  stride: 0.25             # m

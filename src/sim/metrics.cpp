@@ -35,6 +35,7 @@ nlohmann::json toJson(const Metrics& m) {
           {"cross_track_rms_m", m.cross_track_rms_m},
           {"cross_track_max_m", m.cross_track_max_m},
           {"walked_commanded_ratio", m.walked_commanded_ratio},
+          {"limited_speed_mps", m.limited_speed_mps},
           {"limited_share", m.limited_share},
           {"limited_by", m.limited_by},
           {"body_roll_rms_deg", m.body_roll_rms_deg},
@@ -140,6 +141,7 @@ void MetricsAccumulator::add(const RunRow& r) {
 
   ++walk_ticks_;
   sum_cmd_speed_ += cmd_speed;
+  sum_limited_speed_ += cmd_speed * r.limit_scale;
   const Eigen::Vector3d v_body = r.body_orientation.inverse() * r.body_velocity;
   sum_lat2_ += v_body.y() * v_body.y();
   for (std::size_t i = 0; i < r.tip.size(); ++i) {
@@ -155,7 +157,10 @@ void MetricsAccumulator::add(const RunRow& r) {
   // Gait cycles of 1/f from the start of walking, f the gait clock's (the
   // closed loop raises it for a fast command), else the scenario's.
   const double cycle = 1.0 / (r.step_frequency > 0.0 ? r.step_frequency : frequency_);
-  if (r.t - cycle_start_ >= cycle) {
+  // A microsecond's slack: the simulated clock is a sum of ticks, so a
+  // boundary that falls on a tick must not depend on its rounding.
+  constexpr double kTimeSlack = 1e-6;  // s, far below a 1.25 ms tick
+  if (r.t - cycle_start_ >= cycle - kTimeSlack) {
     cycle_p2p_.push_back(cycle_max_ - cycle_min_);
     cycle_start_ += cycle;
     cycle_min_ = 1e9;
@@ -182,6 +187,7 @@ Metrics MetricsAccumulator::finish() const {
   if (walk_ticks_ > 0) {
     const double n = static_cast<double>(walk_ticks_);
     m.commanded_speed_mps = sum_cmd_speed_ / n;
+    m.limited_speed_mps = sum_limited_speed_ / n;
     const double walk_time = last_t_ - walk_start_;
     m.mean_speed_mps = walk_time > 0 ? m.distance_m / walk_time : 0.0;
     m.lateral_velocity_rms_mps = std::sqrt(sum_lat2_ / n);

@@ -46,7 +46,7 @@ TEST(Metrics, SyntheticLogGivesTheKnownAnswers) {
 
 // A turn: the command traces a circle of radius v/ω = 2 m; the body starts on
 // it and spirals out to 5 cm outside it by the end (cross-track d = 5 cm × t/T), rolled 2°, with a yaw-rate sensor 0.05
-// rad/s fast, limited by the joint speeds for the second half, and every
+// rad/s fast, limited by the joint speeds to 60 % for the second half, and every
 // joint doing 10 N·m × 0.5 rad/s of work.
 TEST(Metrics, ATurnGivesItsHeadingPathCrossTrackAndCostOfTransport) {
   constexpr double dt = 1.0 / 800, v = 0.5, w = 0.25, offset = 0.05, walk = 8.0;
@@ -64,6 +64,7 @@ TEST(Metrics, ATurnGivesItsHeadingPathCrossTrackAndCostOfTransport) {
     row.body_rate = row.body_orientation.inverse() * Eigen::Vector3d(0, 0, w + 0.05);
     row.body_velocity = Eigen::Vector3d::Zero();
     row.limiter = t >= 0.5 * walk ? 2 : 0;
+    row.limit_scale = t >= 0.5 * walk ? 0.6 : 1.0;
     for (int j = 0; j < 18; ++j) {
       row.tau[j] = 10.0;
       row.qd[j] = 0.5;
@@ -83,6 +84,7 @@ TEST(Metrics, ATurnGivesItsHeadingPathCrossTrackAndCostOfTransport) {
   EXPECT_NEAR(m.cross_track_rms_m, offset / std::sqrt(3.0), 1e-3);  // RMS of a ramp from 0 to d
   EXPECT_NEAR(m.cross_track_max_m, offset, 1e-3);
   EXPECT_NEAR(m.limited_share, 0.5, 1e-3);
+  EXPECT_NEAR(m.limited_speed_mps, v * (0.5 * 1.0 + 0.5 * 0.6), 1e-3);  // half the walk at 60 % of the command
   EXPECT_NEAR(m.limited_by.at("joint_speed"), 0.5, 1e-3);
   EXPECT_EQ(m.limited_by.count("workspace"), 0u);
   EXPECT_NEAR(m.body_roll_rms_deg, 2.0, 1e-6);

@@ -19,15 +19,13 @@ import statistics
 import sys
 
 import matplotlib
+import yaml
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 LEGS = ["FL", "ML", "RL", "FR", "MR", "RR"]
 JOINTS = ["coxa", "femur", "tibia"]
-# Paper, Table III.
-PEAK = {"coxa": 80.0, "femur": 112.0, "tibia": 80.0}
-CONTINUOUS = {"coxa": 21.0, "femur": 30.0, "tibia": 21.0}
 
 
 class ReportError(Exception):
@@ -46,6 +44,12 @@ class Run:
             raise ReportError(f"{folder}/metrics.json: not a JSON object")
         self.name = self.metrics.get("scenario", os.path.basename(folder.rstrip("/")))
         self.scenario_text = open(os.path.join(folder, "scenario.yaml")).read()
+        try:
+            self.scenario = yaml.safe_load(self.scenario_text) or {}
+        except yaml.YAMLError as e:
+            raise ReportError(f"{folder}/scenario.yaml: not valid YAML ({e})") from None
+        if not isinstance(self.scenario, dict):
+            raise ReportError(f"{folder}/scenario.yaml: not a mapping")
         self._columns = None
 
     def columns(self, wanted):
@@ -78,11 +82,11 @@ class Run:
                 return t[i]
         return 0.0
 
-    def scenario_value(self, key):
-        for line in self.scenario_text.splitlines():
-            if line.startswith(key + ":"):
-                return line.split(":", 1)[1].strip()
-        return ""
+
+def number(x, digits):
+    """A metric for a title: metrics.json writes null where one is undefined
+    (a drift per metre of a run too short to walk one)."""
+    return "—" if x is None else f"{x:.{digits}f}"
 
 
 def save(fig, out, name):
@@ -120,22 +124,31 @@ def fig_tip_tracking(run, out, tag):
     return save(fig, out, f"tip_tracking_{tag}")
 
 
-def fig_torques(run, out, tag):
+def fig_torques(run, out, tag, ratings):
+    """Every joint of one leg of each type (front, middle, rear; right side)."""
     a, b = window(run, seconds=3.0)
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, constrained_layout=True)
-    for axis, joint in zip(axes, JOINTS):
-        t, tau = run.columns(["t", f"MR_{joint}_tau"])
-        idx = [i for i in range(len(t)) if a <= t[i] <= b]
-        axis.plot([t[i] for i in idx], [tau[i] for i in idx], label=f"MR {joint} torque")
-        for sign in (1, -1):
-            axis.axhline(sign * CONTINUOUS[joint], color="tab:orange", linestyle="--",
-                         label="continuous" if sign > 0 else None)
-            axis.axhline(sign * PEAK[joint], color="tab:red", linestyle=":", label="peak" if sign > 0 else None)
-        axis.set_ylabel(f"{joint} [N·m]")
-        axis.grid(True, alpha=0.3)
-        axis.legend(loc="upper right", fontsize=8)
-    axes[2].set_xlabel("time [s]")
-    fig.suptitle(f"Joint torques against their continuous and peak limits ({run.name})")
+    fig, axes = plt.subplots(3, 3, figsize=(11, 7.5), sharex=True, constrained_layout=True)
+    for col, leg in enumerate(("FR", "MR", "RR")):
+        for row, joint in enumerate(JOINTS):
+            axis = axes[row][col]
+            t, tau = run.columns(["t", f"{leg}_{joint}_tau"])
+            idx = [i for i in range(len(t)) if a <= t[i] <= b]
+            axis.plot([t[i] for i in idx], [tau[i] for i in idx], label="applied torque")
+            cont, peak = ratings[joint]["continuous"], ratings[joint]["peak"]
+            for sign in (1, -1):
+                axis.axhline(sign * cont, color="tab:orange", linestyle="--", label="continuous rating" if sign > 0 else None)
+                axis.axhline(sign * peak, color="tab:red", linestyle=":", label="peak rating" if sign > 0 else None)
+            axis.set_ylim(-1.1 * peak, 1.1 * peak)
+            axis.grid(True, alpha=0.3)
+            if col == 0:
+                axis.set_ylabel(f"{joint} [N·m]")
+            if row == 0:
+                axis.set_title(f"{leg} leg")
+            if row == 2:
+                axis.set_xlabel("time [s]")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    axes[2][1].legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.35), ncol=3)
+    fig.suptitle(f"Joint torques against the robot file's ratings ({run.name})")
     return save(fig, out, f"torques_{tag}")
 
 
@@ -166,138 +179,364 @@ def body_velocity(run):
 
 
 def fig_velocity(run, out, tag):
+    """The whole run, and a zoomed window of a few steady cycles."""
     t, forward, _ = body_velocity(run)
     (cmd,) = run.columns(["cmd_vx"])
-    fig, axis = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
-    axis.plot(t, forward, label="body (ground truth)", linewidth=0.8)
-    axis.plot(t, cmd, label="commanded", linewidth=1.6)
-    axis.set_xlabel("time [s]")
-    axis.set_ylabel("velocity along x [m/s]")
-    axis.set_title(f"Velocity tracking along x ({run.name})")
-    axis.legend(loc="lower right")
-    axis.grid(True, alpha=0.3)
+    a, b = window(run, seconds=4.0)
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), constrained_layout=True)
+    for axis, (lo, hi), title in ((axes[0], (t[0], t[-1]), "whole run"), (axes[1], (a, b), "zoomed: four seconds of steady walking")):
+        idx = [i for i in range(len(t)) if lo <= t[i] <= hi]
+        axis.plot([t[i] for i in idx], [forward[i] for i in idx], label="body (ground truth)", linewidth=0.8)
+        axis.plot([t[i] for i in idx], [cmd[i] for i in idx], label="commanded", linewidth=1.6)
+        axis.set_xlabel("time [s]")
+        axis.set_ylabel("velocity along x [m/s]")
+        axis.set_title(title, fontsize=10)
+        axis.grid(True, alpha=0.3)
+    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    fig.suptitle(f"Velocity tracking along x ({run.name})")
     return save(fig, out, f"velocity_{tag}")
 
 
-def fig_lateral(runs, out):
-    fig, axis = plt.subplots(figsize=(8, 3.5), constrained_layout=True)
+def fig_lateral(runs, out, title):
+    fig, axis = plt.subplots(figsize=(9, 3.8), constrained_layout=True)
     for run, label in runs:
         t, _, lateral = body_velocity(run)
         a, b = window(run, seconds=6.0)
         idx = [i for i in range(len(t)) if a <= t[i] <= b]
         axis.plot([t[i] - a for i in idx], [lateral[i] for i in idx],
                   label=f"{label}: RMS {run.metrics['lateral_velocity_rms_mps']:.3f} m/s")
-    axis.set_xlabel("time [s]")
+    axis.set_xlabel("time [s] (six seconds of steady walking)")
     axis.set_ylabel("lateral velocity [m/s]")
-    axis.set_title("Lateral velocity, tripod at 0.5 m/s: 0.75 Hz against 1.0 Hz")
-    axis.legend(loc="upper right")
+    axis.set_title(title)
+    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     axis.grid(True, alpha=0.3)
     return save(fig, out, "lateral_velocity")
 
 
-def fig_sweep(runs, out):
-    speeds = [r.metrics["commanded_speed_mps"] for r in runs]
-    means = [r.metrics["mean_speed_mps"] for r in runs]
-    fell = [r.metrics["fell"] for r in runs]
-    fig, axis = plt.subplots(figsize=(6, 4), constrained_layout=True)
-    axis.plot([0, max(speeds) * 1.05], [0, max(speeds) * 1.05], color="0.7", linestyle="--", label="ideal")
-    axis.scatter([s for s, f in zip(speeds, fell) if not f], [m for m, f in zip(means, fell) if not f],
-                 label="walked 20 m", color="tab:green")
-    axis.scatter([s for s, f in zip(speeds, fell) if f], [m for m, f in zip(means, fell) if f],
-                 label="fell", color="tab:red", marker="x")
+def fig_sweep(sweeps, out):
+    """Per variant: commanded, limited (after the command limiter) and walked speed."""
+    from matplotlib.lines import Line2D
+    fig, axis = plt.subplots(figsize=(9, 4.5), constrained_layout=True)
+    top = max(r.metrics["commanded_speed_mps"] for runs in sweeps.values() for r in runs)
+    axis.plot([0, top * 1.05], [0, top * 1.05], color="0.7", linestyle="--")
+    colours = ("tab:blue", "tab:green", "tab:purple", "tab:brown", "tab:olive")
+    for (variant, runs), colour in zip(sweeps.items(), colours):
+        runs = sorted(runs, key=lambda r: r.metrics["commanded_speed_mps"])
+        axis.plot([r.metrics["commanded_speed_mps"] for r in runs],
+                  [r.metrics.get("limited_speed_mps", float("nan")) for r in runs], color=colour, linestyle=":")
+        for walked, marker in ((True, "o"), (False, "x")):
+            chosen = [r for r in runs if stable(r) == walked]
+            axis.scatter([r.metrics["commanded_speed_mps"] for r in chosen], [r.metrics["mean_speed_mps"] for r in chosen],
+                         color=colour, marker=marker)
+    variants = [Line2D([], [], color=c, linewidth=6) for c in colours[:len(sweeps)]]
+    first = axis.legend(variants, [variant_label(v) for v in sweeps], loc="upper left", bbox_to_anchor=(1.01, 1.0),
+                        fontsize=8, title="configuration", title_fontsize=8)
+    axis.add_artist(first)
+    meaning = [Line2D([], [], color="k", marker="o", linestyle=""), Line2D([], [], color="k", marker="x", linestyle=""),
+               Line2D([], [], color="k", linestyle=":"), Line2D([], [], color="0.7", linestyle="--")]
+    axis.legend(meaning, [f"walked the distance at ≥ {WALKED_SHARE:.0%} of the command",
+                          "fell, stopped short or walked slower", "the command after the limiter", "walked = commanded"],
+                loc="lower left", bbox_to_anchor=(1.01, 0.0), fontsize=8)
     axis.set_xlabel("commanded speed [m/s]")
-    axis.set_ylabel("mean speed [m/s]")
-    axis.set_title("Speed sweep, tripod")
-    axis.legend()
+    axis.set_ylabel("speed [m/s]")
+    axis.set_title("Speed sweep, tripod, flat ground")
     axis.grid(True, alpha=0.3)
     return save(fig, out, "speed_sweep")
 
 
-def stable(run):
-    m = run.metrics
-    # Walked the whole 20 m without a fall, at the commanded speed within 10 %.
-    return (not m["fell"]) and m["complete"] and m["distance_m"] >= 19.9 and \
-        m["mean_speed_mps"] >= 0.9 * m["commanded_speed_mps"]
+def fig_estimation(run, out, tag):
+    """The state estimate (what the controller sees) against the simulator's truth."""
+    t, x, y, ex, ey, vx, evx = run.columns(["t", "body_x", "body_y", "est_x", "est_y", "body_vx", "est_vx"])
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    axes[0].plot(x, y, label="ground truth", linewidth=1.5)
+    axes[0].plot(ex, ey, label="estimate", linewidth=1.0, linestyle="--")
+    axes[0].set_xlabel("x [m]")
+    axes[0].set_ylabel("y [m] (its own scale)")
+    axes[0].set_title("body path", fontsize=10)
+    axes[0].legend(loc="best")
+    axes[0].grid(True, alpha=0.3)
+    a, b = window(run, seconds=4.0)
+    idx = [i for i in range(len(t)) if a <= t[i] <= b]
+    axes[1].plot([t[i] for i in idx], [evx[i] for i in idx], label="estimate", linewidth=0.7, color="tab:orange", alpha=0.7)
+    axes[1].plot([t[i] for i in idx], [vx[i] for i in idx], label="ground truth", linewidth=1.4, color="tab:blue")
+    axes[1].set_xlabel("time [s]")
+    axes[1].set_ylabel("world velocity along x [m/s]")
+    axes[1].set_title("velocity, four seconds of steady walking", fontsize=10)
+    axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    axes[1].grid(True, alpha=0.3)
+    se = run.metrics.get("state_estimation", {})
+    fig.suptitle(f"State estimate against ground truth ({run.name}): drift "
+                 f"{number(se.get('translation_drift_percent'), 2)} % of distance, velocity RMSE "
+                 f"{number(se.get('velocity_rmse_mps'), 3)} m/s")
+    return save(fig, out, f"estimation_{tag}")
 
 
-NOT_RUN = "not in these runs (leggo suite paper runs it)"
+def fig_contact(run, out, tag):
+    """The contact detector's foot force and contact (from the SEA torques) against MuJoCo's."""
+    t, fn, fn_est, c, c_est = run.columns(["t", "MR_fn", "MR_fn_est", "MR_contact", "MR_contact_est"])
+    a, b = window(run, seconds=3.0)
+    idx = [i for i in range(len(t)) if a <= t[i] <= b]
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5), sharex=True, constrained_layout=True)
+    axes[0].plot([t[i] for i in idx], [fn[i] for i in idx], label="MuJoCo contact force")
+    axes[0].plot([t[i] for i in idx], [fn_est[i] for i in idx], label="estimated from SEA torques", linestyle="--")
+    axes[0].set_ylabel("normal force [N]")
+    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    axes[0].grid(True, alpha=0.3)
+    axes[1].step([t[i] for i in idx], [c[i] for i in idx], where="post", label="MuJoCo contact")
+    axes[1].step([t[i] for i in idx], [0.9 * c_est[i] for i in idx], where="post", label="detected (drawn at 0.9)")
+    axes[1].set_ylabel("in contact")
+    axes[1].set_xlabel("time [s]")
+    axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+    axes[1].grid(True, alpha=0.3)
+    cd = run.metrics.get("contact_detection", {})
+    fig.suptitle(f"Touchdown detection, middle-right leg ({run.name}): F1 {number(cd.get('f1'), 3)}, "
+                 f"touchdown delay median {number((cd.get('touchdown_delay_ms') or {}).get('median'), 1)} ms")
+    return save(fig, out, f"contact_{tag}")
 
 
-def table_rows(groups):
-    """(what, paper, ours, difference) for every figure of the paper's evaluation."""
-    rows = []
-    flat = groups.get("flat", [])
-    ok = sum(1 for r in flat if not r.metrics["fell"] and r.metrics["distance_m"] >= 19.9)
-    rows.append(("Tripod 1.0 Hz, 0.5 m/s commanded, 20 m flat: runs completed", "5 of 5",
-                 f"{ok} of {len(flat)}" if flat else NOT_RUN, ""))
-    if flat:
-        speeds = [r.metrics["mean_speed_mps"] for r in flat]
-        mean = statistics.fmean(speeds)
-        rows.append(("  mean speed [m/s]", "below 0.5, oscillating (Fig. 12)", f"{mean:.3f}", f"{mean - 0.5:+.3f} vs commanded"))
-        p2p = statistics.fmean(r.metrics["body_height_p2p_m"] for r in flat)
-        rows.append(("  body height peak-to-peak per cycle [m]", "0.02–0.03", f"{p2p:.4f}", f"{p2p - 0.025:+.4f} vs 0.025"))
-        for joint in JOINTS:
-            peak = max(r.metrics["joint_torque_peak_nm"][joint] for r in flat)
-            rms = statistics.fmean(r.metrics["joint_torque_rms_nm"][joint] for r in flat)
-            claim = ("above continuous (30), below peak (112) in stance" if joint == "femur"
-                     else f"below continuous ({CONTINUOUS[joint]:.0f})")
-            rows.append((f"  {joint} torque: peak / RMS [N·m]", claim, f"{peak:.1f} / {rms:.1f}",
-                         f"peak {peak / PEAK[joint]:.0%} of rated peak, RMS {rms / CONTINUOUS[joint]:.0%} of continuous"))
-        rows.append(("  tip tracking RMS, all legs [m]", "(Fig. 10c, no number given)",
-                     f"{statistics.fmean(r.metrics['tip_tracking_rms_m'] for r in flat):.4f}", ""))
-    for key, what, paper in (("qualification_course", "Qualification course, 25 m of rock, dirt, grass at 0.3 m/s", "completed"),
-                             ("tunnel_amble", "Tunnel, amble 0.75 Hz at 0.3 m/s: mean speed over 15 m [m/s]", "0.283"),
-                             ("amble_sim", "Simulation test, amble 0.25 m/s: mean speed [m/s] (Fig. 10a)", "—")):
-        found = groups.get(key, [])
-        if not found:
-            rows.append((what, paper, NOT_RUN, ""))
-        for r in found:
-            m = r.metrics
-            if paper == "completed":
-                ours = f"{'fell after' if m['fell'] else 'completed,'} {m['distance_m']:.1f} m at {m['mean_speed_mps']:.3f} m/s"
-                rows.append((what, paper, ours, ""))
-            else:
-                diff = f"{m['mean_speed_mps'] - float(paper):+.3f}" if paper[0].isdigit() else ""
-                rows.append((what, paper, f"{m['mean_speed_mps']:.3f}" + (" (fell)" if m["fell"] else ""), diff))
-    if groups.get("flat") and groups.get("flat_075"):
-        # Means over the seeds run (the figure below shows the first of each).
-        at_1 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in groups["flat"])
-        at_075 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in groups["flat_075"])
-        rows.append(("Lateral velocity RMS, 0.75 Hz against 1.0 Hz [m/s]", "larger at 0.75 Hz (resonance, Fig. 13)",
-                     f"{at_075:.4f} against {at_1:.4f}", f"ratio {at_075 / at_1:.2f}" if at_1 > 0 else ""))
-    else:
-        rows.append(("Lateral velocity RMS, 0.75 Hz against 1.0 Hz [m/s]", "larger at 0.75 Hz (resonance, Fig. 13)", NOT_RUN, ""))
-    sweep = groups.get("sweep", [])
-    if sweep:
-        best = max((r.metrics["commanded_speed_mps"] for r in sweep if stable(r)), default=0.0)
-        rows.append(("Highest commanded speed walked stably for 20 m, tripod [m/s]", "0.5", f"{best:.2f}", f"{best - 0.5:+.2f}"))
-    else:
-        rows.append(("Highest commanded speed walked stably for 20 m, tripod [m/s]", "0.5", NOT_RUN, ""))
-    return rows
+# --- Which controller and plant a run used -----------------------------------
+
+# The report's columns, in this order when present (others after them).
+KNOWN_VARIANTS = [("paper", "realistic"), ("closed_loop", "realistic"), ("paper", "ideal")]
+VARIANT_LABELS = {("paper", "realistic"): "paper's controller, realistic plant",
+                  ("closed_loop", "realistic"): "closed loop, realistic plant",
+                  ("paper", "ideal"): "paper's controller, ideal plant (baseline)"}
 
 
-def plant_of(run):
+def variant_of(run):
     plant = run.metrics.get("plant")
-    return plant["profile"] if plant else "ideal (run before plant profiles)"
+    return (run.metrics.get("controller_mode", "paper"), plant["profile"] if plant else "ideal")
 
 
-def observations(groups):
-    """(observation of the real robot, reproduced: True/False/None, what we measured)."""
+def variant_label(variant):
+    return VARIANT_LABELS.get(variant, f"{variant[0]}, {variant[1]} plant")
+
+
+def is_paper_controller(variant):
+    return variant[0] == "paper"
+
+
+# --- Targets from the scenario, ratings from the robot file ------------------
+
+def target_distance(run):
+    d = run.scenario.get("distance")
+    return float(d) if d is not None else None
+
+
+def reached_target(run):
+    """The run's own target: its scenario's distance walked (within 1 %), no fall,
+    not interrupted. A run with no distance target counts when it did not fall."""
+    m = run.metrics
+    if m["fell"] or not m["complete"]:
+        return False
+    d = target_distance(run)
+    return d is None or d <= 0 or m["distance_m"] >= 0.99 * d
+
+
+# A sweep point walked its command when it walked its whole distance and at
+# least this share of the commanded speed (the limiter's cut counts against it).
+WALKED_SHARE = 0.95
+
+
+def stable(run):
+    return reached_target(run) and run.metrics["mean_speed_mps"] >= WALKED_SHARE * run.metrics["commanded_speed_mps"]
+
+
+def robot_ratings(run):
+    path = run.scenario.get("robot")
+    if not path:
+        raise ReportError(f"{run.folder}/scenario.yaml names no robot file (the torque ratings come from it)")
+    if not os.path.isabs(path):
+        path = os.path.join(run.folder, path)
+    try:
+        with open(path) as f:
+            robot = yaml.safe_load(f)
+    except OSError:
+        raise ReportError(f"{run.folder}/scenario.yaml names the robot file {path}, which cannot be read "
+                          "(the torque ratings come from it)") from None
+    joints = find_joints(robot)
+    if joints is None:
+        raise ReportError(f"{path}: no joints with peak_torque and continuous_torque")
+    return {j: {"peak": float(joints[j]["peak_torque"]), "continuous": float(joints[j]["continuous_torque"])}
+            for j in JOINTS}
+
+
+def find_joints(node):
+    if isinstance(node, dict):
+        if all(isinstance(node.get(j), dict) and "peak_torque" in node[j] and "continuous_torque" in node[j]
+               for j in JOINTS):
+            return node
+        for v in node.values():
+            found = find_joints(v)
+            if found is not None:
+                return found
+    return None
+
+
+# --- The table: one rule for every row ---------------------------------------
+
+class Row:
+    """One figure of the paper. `value` gives one number per run (or, with
+    `pooled`, one number from all runs); `paper` is the paper's range
+    [lo, hi] (None: open); `better` the range a controller that beats the
+    paper lands in (None: the paper's claim has no better side)."""
+
+    def __init__(self, what, group, paper_text, paper, value, unit="", better=None, digits=3,
+                 pooled=False, count=False):
+        self.what, self.group, self.paper_text, self.paper = what, group, paper_text, paper
+        self.value, self.unit, self.better, self.digits = value, unit, better, digits
+        self.pooled, self.count = pooled, count
+
+
+def inside(x, rng):
+    lo, hi = rng
+    return (lo is None or x >= lo) and (hi is None or x <= hi)
+
+
+def difference(x, rng):
+    """Ours minus the nearest end of the paper's range; 0 inside it."""
+    lo, hi = rng
+    if lo is not None and x < lo:
+        return x - lo
+    if hi is not None and x > hi:
+        return x - hi
+    return 0.0
+
+
+def verdict(x, row, variant):
+    if row.paper is None:
+        return "no figure to compare"
+    side = "above" if difference(x, row.paper) > 0 else "below"
+    if not is_paper_controller(variant) and row.better is not None and inside(x, row.better):
+        return "better than the paper"
+    if inside(x, row.paper):
+        return "reproduced"
+    return f"not reproduced ({side})"
+
+
+class Cell:
+    def __init__(self, text, mean=None, n=0):
+        self.text, self.mean, self.n = text, mean, n
+
+
+def cell_for(row, runs, variant):
+    if not runs:
+        return None
+    if row.pooled:
+        x = row.value(runs)
+        if x is None:
+            return None
+        n = len(runs)
+        text = f"{x:.{row.digits}f}"
+    elif row.count:
+        values = [row.value(r) for r in runs]
+        x = statistics.fmean(values)
+        n = len(values)
+        text = f"{sum(values):.0f} of {n}"
+    else:
+        values = [row.value(r) for r in runs]
+        x = statistics.fmean(values)
+        n = len(values)
+        std = statistics.stdev(values) if n > 1 else 0.0
+        text = f"{x:.{row.digits}f} ± {std:.{row.digits}f} (N {n})" if n > 1 else f"{x:.{row.digits}f} (N 1)"
+    v = verdict(x, row, variant)
+    diff = "" if row.paper is None else f"{difference(x, row.paper):+.{row.digits}f}"
+    return {"text": text, "mean": x, "n": n, "difference": diff, "verdict": v}
+
+
+def lateral_ratio(groups, variant):
+    def fn(_runs):
+        at_1 = groups.get((variant, "flat"), [])
+        at_075 = groups.get((variant, "flat_075"), [])
+        if not at_1 or not at_075:
+            return None
+        a = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in at_1)
+        b = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in at_075)
+        return b / a if a > 0 else None
+    return fn
+
+
+def best_stable_speed(runs):
+    return max((r.metrics["commanded_speed_mps"] for r in runs if stable(r)), default=0.0)
+
+
+def first_value(groups, key, fn, default):
+    for (variant, k), runs in groups.items():
+        if k == key and runs:
+            return fn(runs[0])
+    return default
+
+
+def hz(f):
+    """1.0 as "1.0", 0.75 as "0.75": as the paper writes step frequencies."""
+    return f"{float(f):.1f}" if float(f) == round(float(f), 1) else f"{float(f):g}"
+
+
+def table(groups, variants, ratings):
+    """[(row, {variant: cell or None})] for every figure of the paper's evaluation."""
+    cmd = first_value(groups, "flat", lambda r: round(r.metrics["commanded_speed_mps"], 3), 0.5)
+    dist = first_value(groups, "flat", lambda r: target_distance(r) or 0.0, 20.0)
+    freq = first_value(groups, "flat", lambda r: r.scenario.get("step_frequency", 1.0), 1.0)
+    t_cmd = first_value(groups, "tunnel_amble", lambda r: round(r.metrics["commanded_speed_mps"], 3), 0.3)
+    t_dist = first_value(groups, "tunnel_amble", lambda r: target_distance(r) or 0.0, 15.0)
+    c_dist = first_value(groups, "qualification_course", lambda r: target_distance(r) or 0.0, 25.0)
+    rows = [
+        Row(f"Tripod {hz(freq)} Hz, {cmd:g} m/s commanded, {dist:g} m flat: runs that walked the distance",
+            "flat", "5 of 5", (1.0, 1.0), lambda r: float(reached_target(r)), count=True),
+        Row("  mean speed [m/s]", "flat", f"below the {cmd:g} m/s command (Fig. 12); better: within 3 % of it",
+            (None, cmd), lambda r: r.metrics["mean_speed_mps"], better=(0.97 * cmd, 1.03 * cmd)),
+        Row("  body height peak-to-peak per gait cycle [m]", "flat", "0.02–0.03; better: below",
+            (0.02, 0.03), lambda r: r.metrics["body_height_p2p_m"], better=(0.0, 0.02), digits=4),
+        Row("  lateral velocity RMS [m/s]", "flat", "(Fig. 13, no number given)", None,
+            lambda r: r.metrics["lateral_velocity_rms_mps"], digits=4),
+    ]
+    for joint in JOINTS:
+        cont, peak = ratings[joint]["continuous"], ratings[joint]["peak"]
+        if joint == "femur":
+            text, rng = f"above its continuous rating ({cont:g}), below its peak ({peak:g}) in stance", (cont, peak)
+        else:
+            text, rng = f"below its continuous rating ({cont:g})", (0.0, cont)
+        rows.append(Row(f"  {joint} torque, peak over the run [N·m]", "flat", text, rng,
+                        (lambda j: lambda r: r.metrics["joint_torque_peak_nm"][j])(joint), digits=1))
+    rows += [
+        Row("  tip tracking RMS, all legs [m]", "flat", "(Fig. 10c, no number given)", None,
+            lambda r: r.metrics["tip_tracking_rms_m"], digits=4),
+        Row(f"Qualification course: runs that walked its {c_dist:g} m", "qualification_course", "completed",
+            (1.0, 1.0), lambda r: float(reached_target(r)), count=True),
+        Row(f"Tunnel, amble: runs that walked {t_dist:g} m", "tunnel_amble", f"{t_dist:g} m, then a tibia linkage failed",
+            (1.0, 1.0), lambda r: float(reached_target(r)), count=True),
+        Row("  mean speed in the tunnel [m/s]", "tunnel_amble", f"0.283 (±5 %); better: above, to the {t_cmd:g} m/s command",
+            (0.283 * 0.95, 0.283 * 1.05), lambda r: r.metrics["mean_speed_mps"], better=(0.283 * 1.05, 1.03 * t_cmd)),
+        Row("Simulation test, amble: mean speed [m/s]", "amble_sim", "(Fig. 10a, no number given)", None,
+            lambda r: r.metrics["mean_speed_mps"]),
+    ]
+    ratio_rows = Row("Lateral velocity RMS, 0.75 Hz over 1.0 Hz (means over seeds)", "flat_075",
+                     "above 1: larger at 0.75 Hz (resonance, Fig. 13); better: no resonance, at most 1",
+                     (1.0, None), None, better=(None, 1.0), digits=2, pooled=True)
+    s_dist = first_value(groups, "sweep", lambda r: target_distance(r) or 0.0, 20.0)
+    sweep_row = Row(f"Highest commanded speed walked for {s_dist:g} m (≥ {WALKED_SHARE:.0%} of it), tripod [m/s]",
+                    "sweep", "0.5; better: above",
+                    (0.5, 0.5), best_stable_speed, better=(0.5 + 1e-9, None), digits=2, pooled=True)
     out = []
-    flat, flat_075 = groups.get("flat", []), groups.get("flat_075", [])
-    if flat:
-        p2p = statistics.fmean(r.metrics["body_height_p2p_m"] for r in flat)
-        out.append(("body height 0.02–0.03 m peak-to-peak per cycle", 0.02 <= p2p <= 0.03, f"{p2p * 1000:.1f} mm"))
-        speed = statistics.fmean(r.metrics["mean_speed_mps"] for r in flat)
-        out.append(("mean speed below the 0.5 m/s command", speed < 0.5, f"{speed:.3f} m/s"))
-        femur = statistics.fmean(r.metrics["joint_torque_rms_nm"]["femur"] for r in flat)
-        out.append(("femur torque above its 30 N·m continuous rating", femur > CONTINUOUS["femur"], f"RMS {femur:.1f} N·m"))
-    if flat and flat_075:
-        at_1 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in flat)
-        at_075 = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in flat_075)
-        out.append(("lateral velocity larger at 0.75 Hz than at 1.0 Hz", at_075 > at_1,
-                    f"{at_075 * 1000:.0f} against {at_1 * 1000:.0f} mm/s"))
+    for row in rows + [ratio_rows, sweep_row]:
+        cells = {}
+        for variant in variants:
+            if row is ratio_rows:
+                row.value = lateral_ratio(groups, variant)
+            cells[variant] = cell_for(row, groups.get((variant, row.group), []), variant)
+        out.append((row, cells))
     return out
+
+
+VERDICT_RULE = (
+    "Each cell: our mean ± standard deviation over the N runs (seeds) of that row's experiment; the "
+    "difference, our mean minus the nearest end of the paper's range (0 inside it), in the row's unit; and a "
+    "verdict. For the paper's controller the question is whether the simulation reproduces the real robot: "
+    "<i>reproduced</i> when our mean lies in the paper's range, else <i>not reproduced</i> (above or below). "
+    "For another controller the question is whether it beats the robot: <i>better than the paper</i> when "
+    "our mean lies in the row's better range (named in the paper column), else <i>reproduced</i> in the "
+    "paper's range, else <i>not reproduced</i>. A run walked its distance when it reached its scenario's distance "
+    "target within 1 %, did not fall and was not interrupted.")
 
 
 def group(runs):
@@ -312,8 +551,13 @@ def group(runs):
             key = "flat"
         else:
             key = name
-        groups.setdefault(key, []).append(r)
+        groups.setdefault((variant_of(r), key), []).append(r)
     return groups
+
+
+def ordered_variants(runs):
+    present = {variant_of(r) for r in runs}
+    return [v for v in KNOWN_VARIANTS if v in present] + sorted(present - set(KNOWN_VARIANTS))
 
 
 def main():
@@ -330,6 +574,18 @@ def main():
         sys.exit(1)
 
 
+def rtf_text(run):
+    rtf = run.metrics["real_time_factor"]
+    return f"{rtf:.1f} (with video rendering)" if os.path.exists(os.path.join(run.folder, "video.mp4")) else f"{rtf:.1f}"
+
+
+def limited_by_text(run):
+    by = run.metrics.get("limited_by", {})
+    if not by:
+        return "not limited"
+    return ", ".join(f"{name.replace('_', ' ')} {share:.0%} of the time" for name, share in sorted(by.items()))
+
+
 def report():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", required=True)
@@ -342,56 +598,119 @@ def report():
     os.makedirs(args.out, exist_ok=True)
     runs = [Run(f) for f in args.runs]
     groups = group(runs)
+    variants = ordered_variants(runs)
+    ratings = robot_ratings(runs[0])
+
+    def first(key, variant_pref=variants):
+        for v in variant_pref:
+            if groups.get((v, key)):
+                return groups[(v, key)][0]
+        return None
 
     figures = []  # (title, file)
-    main_run = (groups.get("flat") or runs)[0]
-    figures.append(("Commanded vs actual tip position, middle-right leg", fig_tip_tracking(main_run, args.out, "main")))
-    for r in groups.get("amble_sim", []) + groups.get("tunnel_amble", []):
-        figures.append((f"Tip tracking, {r.name}", fig_tip_tracking(r, args.out, r.name)))
-    figures.append(("Joint torques against their limits", fig_torques(main_run, args.out, "main")))
-    figures.append(("Body height deviation", fig_body_height(main_run, args.out, "main")))
-    figures.append(("Velocity tracking along x", fig_velocity(main_run, args.out, "main")))
-    if groups.get("flat") and groups.get("flat_075"):
-        figures.append(("Lateral velocity, 0.75 Hz against 1.0 Hz",
-                        fig_lateral([(groups["flat_075"][0], "0.75 Hz"), (groups["flat"][0], "1.0 Hz")], args.out)))
-    if groups.get("sweep"):
-        figures.append(("Speed sweep", fig_sweep(sorted(groups["sweep"], key=lambda r: r.metrics["commanded_speed_mps"]), args.out)))
+    main_run = first("flat") or runs[0]
+    tag = lambda r: f"{r.name}_{variant_of(r)[0]}_{variant_of(r)[1]}"
+    figures.append((f"Commanded vs actual tip position, middle-right leg ({variant_label(variant_of(main_run))})",
+                    fig_tip_tracking(main_run, args.out, "main")))
+    for key in ("amble_sim", "tunnel_amble"):
+        r = first(key)
+        if r:
+            figures.append((f"Tip tracking, {r.name} ({variant_label(variant_of(r))})", fig_tip_tracking(r, args.out, tag(r))))
+    figures.append((f"Joint torques against their ratings ({variant_label(variant_of(main_run))})",
+                    fig_torques(main_run, args.out, "main", ratings)))
+    body_runs = [first("flat", [v]) for v in variants if first("flat", [v])] or [main_run]
+    for r in body_runs:
+        figures.append((f"Body height deviation ({variant_label(variant_of(r))})", fig_body_height(r, args.out, tag(r))))
+        figures.append((f"Velocity tracking along x ({variant_label(variant_of(r))})", fig_velocity(r, args.out, tag(r))))
+    lateral = []
+    for v in variants:
+        for key, label in (("flat_075", "0.75 Hz"), ("flat", "1.0 Hz")):
+            r = first(key, [v])
+            if r and first("flat_075", [v]) and first("flat", [v]):
+                lateral.append((r, f"{label}, {variant_label(v)}"))
+    if lateral:
+        figures.append(("Lateral velocity, 0.75 Hz against 1.0 Hz (first seed of each)",
+                        fig_lateral(lateral, args.out, "Lateral velocity, tripod at 0.5 m/s: 0.75 Hz against 1.0 Hz")))
+    sweeps = {v: groups[(v, "sweep")] for v in variants if groups.get((v, "sweep"))}
+    if sweeps:
+        figures.append(("Speed sweep: commanded, limited and walked speed", fig_sweep(sweeps, args.out)))
+    closed = [r for r in (first("flat", [v]) for v in variants if not is_paper_controller(v)) if r]
+    estimated = closed or [r for r in runs if "state_estimation" in r.metrics]
+    if estimated and "est_x" in open(os.path.join(estimated[0].folder, "log.csv")).readline():
+        r = estimated[0]
+        figures.append((f"State estimate against ground truth ({variant_label(variant_of(r))})", fig_estimation(r, args.out, tag(r))))
+        figures.append((f"Touchdown detection against MuJoCo's contacts ({variant_label(variant_of(r))})",
+                        fig_contact(r, args.out, tag(r))))
 
     videos = []
     for r in runs:
         video = os.path.join(r.folder, "video.mp4")
         if os.path.exists(video):
-            target = f"video_{r.name}.mp4"
+            target = f"video_{tag(r)}.mp4"
             shutil.copyfile(video, os.path.join(args.out, target))
-            videos.append((r.name, target))
+            videos.append((f"{r.name}, {variant_label(variant_of(r))}", target))
 
-    rows = table_rows(groups)
+    rows = table(groups, variants, ratings)
     e = html.escape
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>leggo report</title>",
-             "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+             "<style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
              "table{border-collapse:collapse;width:100%}td,th{border:1px solid #ccc;padding:4px 8px;text-align:left;"
              "vertical-align:top}th{background:#eee}img{max-width:100%}pre{background:#f6f6f6;padding:8px;"
-             "overflow-x:auto}</style></head><body>",
+             "overflow-x:auto}.v-reproduced{color:#0a6b2a}.v-better{color:#1b4fbf;font-weight:bold}"
+             ".v-not{color:#b3261e}.small{font-size:85%;color:#555}td.sub{padding-left:2em}</style></head><body>",
              "<h1>leggo: Bruce in simulation against the paper</h1>",
-             f"<p>{len(runs)} run(s): {e(', '.join(r.name for r in runs))}.</p>",
-             f"<p>Plant: {e(', '.join(sorted(set(plant_of(r) for r in runs))))} (README, \"Plant profiles\"). "
-             "Which of the real robot's observations these runs reproduce:</p><ul>"]
-    for what, ok, measured in observations(groups):
-        parts.append(f"<li>{'reproduced' if ok else 'not reproduced'}: {e(what)} — ours {e(measured)}</li>")
-    parts += ["</ul>",
-             "<h2>Metrics beside the paper</h2><table><tr><th>figure</th><th>paper</th><th>ours</th><th>difference</th></tr>"]
-    for what, paper, ours, diff in rows:
-        parts.append(f"<tr><td>{e(what)}</td><td>{e(paper)}</td><td>{e(ours)}</td><td>{e(diff)}</td></tr>")
-    parts.append("</table><h2>Runs</h2><table><tr><th>run</th><th>distance [m]</th><th>mean speed [m/s]</th>"
-                 "<th>commanded [m/s]</th><th>lateral RMS [m/s]</th><th>height p2p [m]</th><th>fell</th>"
-                 "<th>real-time factor</th><th>plant</th></tr>")
+             f"<p>{len(runs)} run(s) in {len(variants)} configuration(s): "
+             f"{e('; '.join(variant_label(v) for v in variants))} (README, \"Plant profiles\" and \"The closed loop\").</p>",
+             "<h2>Verdicts</h2><ul>"]
+    for v in variants:
+        verdicts = [cells[v]["verdict"] for _, cells in rows if cells.get(v) and cells[v]["verdict"] != "no figure to compare"]
+        counts = {k: sum(1 for x in verdicts if x.startswith(k)) for k in ("reproduced", "better", "not reproduced")}
+        parts.append(f"<li>{e(variant_label(v))}: of {len(verdicts)} figures with a paper value, {counts['reproduced']} "
+                     f"reproduced, {counts['better']} better than the paper, {counts['not reproduced']} not reproduced</li>")
+    parts.append("</ul><h2>Metrics beside the paper</h2><table id='metrics'><tr><th>figure</th><th>paper</th>")
+    for v in variants:
+        parts.append(f"<th>{e(variant_label(v))}</th>")
+    parts.append("</tr>")
+    for row, cells in rows:
+        indent = " class='sub'" if row.what.startswith(" ") else ""  # a row under the experiment above it
+        parts.append(f"<tr><td{indent}>{e(row.what.strip())}</td><td>{e(row.paper_text)}</td>")
+        for v in variants:
+            c = cells.get(v)
+            if c is None:
+                parts.append("<td class='small'>not in these runs (leggo suite paper runs it)</td>")
+                continue
+            cls = ("v-better" if c["verdict"].startswith("better") else "v-not" if c["verdict"].startswith("not")
+                   else "v-reproduced" if c["verdict"] == "reproduced" else "small")
+            diff = f"<br><span class='small'>difference {e(c['difference'])}</span>" if c["difference"] else ""
+            parts.append(f"<td data-mean='{c['mean']!r}' data-n='{c['n']}'>{e(c['text'])}{diff}<br>"
+                         f"<span class='{cls}'>{e(c['verdict'])}</span></td>")
+        parts.append("</tr>")
+    parts.append(f"</table><p class='small'>{VERDICT_RULE}</p>")
+    for v, sweep in sweeps.items():
+        parts.append(f"<h3>Speed sweep, {e(variant_label(v))}</h3><table><tr><th>commanded [m/s]</th>"
+                     "<th>after the limiter [m/s]</th><th>walked [m/s]</th><th>step frequency [Hz]</th>"
+                     "<th>distance [m]</th><th>limited by</th><th>walked the command</th></tr>")
+        for r in sorted(sweep, key=lambda r: r.metrics["commanded_speed_mps"]):
+            m = r.metrics
+            parts.append(f"<tr><td>{m['commanded_speed_mps']:.3f}</td><td>{m.get('limited_speed_mps', float('nan')):.3f}</td>"
+                         f"<td>{m['mean_speed_mps']:.3f}</td><td>{float(r.scenario.get('step_frequency', 0.0)):.2f}</td>"
+                         f"<td>{m['distance_m']:.2f}{' (fell)' if m['fell'] else ''}</td><td>{e(limited_by_text(r))}</td>"
+                         f"<td>{'yes' if stable(r) else 'no'}</td></tr>")
+        parts.append("</table>")
+    parts.append("<h2>Runs</h2><table><tr><th>run</th><th>configuration</th><th>distance / target [m]</th>"
+                 "<th>mean speed [m/s]</th><th>commanded [m/s]</th><th>lateral RMS [m/s]</th><th>height p2p [m]</th>"
+                 "<th>fell</th><th>real-time factor</th></tr>")
     for r in runs:
         m = r.metrics
-        parts.append(f"<tr><td>{e(r.name)}</td><td>{m['distance_m']:.2f}</td><td>{m['mean_speed_mps']:.3f}</td>"
+        d = target_distance(r)
+        parts.append(f"<tr><td>{e(r.name)}</td><td>{e(variant_label(variant_of(r)))}</td>"
+                     f"<td>{m['distance_m']:.2f} / {d if d is not None else '—'}</td><td>{m['mean_speed_mps']:.3f}</td>"
                      f"<td>{m['commanded_speed_mps']:.3f}</td><td>{m['lateral_velocity_rms_mps']:.4f}</td>"
                      f"<td>{m['body_height_p2p_m']:.4f}</td><td>{'yes' if m['fell'] else 'no'}</td>"
-                     f"<td>{m['real_time_factor']:.1f}</td><td>{e(plant_of(r))}</td></tr>")
-    parts.append("</table><h2>Figures</h2>")
+                     f"<td>{e(rtf_text(r))}</td></tr>")
+    parts.append("</table><p class='small'>Real-time factor: simulated over wall-clock time, on the machine "
+                 "that ran the suite, with the other runs beside it; a run that renders video spends most of its "
+                 "time rendering.</p><h2>Figures</h2>")
     for title, name in figures:
         svg = name.replace(".png", ".svg")
         parts.append(f"<h3>{e(title)}</h3><p><img src='{e(name)}' alt='{e(title)}'><br>"
@@ -402,7 +721,8 @@ def report():
             parts.append(f"<h3>{e(name)}</h3><video controls width='800' src='{e(file)}'></video>")
     parts.append("<h2>Scenarios</h2>")
     for r in runs:
-        parts.append(f"<h3>{e(r.name)}</h3><pre>{e(r.scenario_text)}</pre>")
+        parts.append(f"<details><summary>{e(r.name)}, {e(variant_label(variant_of(r)))}</summary>"
+                     f"<pre>{e(r.scenario_text)}</pre></details>")
     parts.append("</body></html>\n")
     partial = os.path.join(args.out, "report.html.partial")
     with open(partial, "w") as f:

@@ -19,6 +19,7 @@
 //   cross_track_rms_m / _max_m distance of the body from the path the commanded twist
 //                              traces from the pose walking started in (sampled at 10 Hz)
 //   walked_commanded_ratio     path length over the commanded twist's path length
+//   limited_speed_mps          mean speed of the command after the limiter, while walking
 //   limited_share              share of walking time the command was limited, and by what
 //   body_roll_rms_deg / body_pitch_rms_deg   while walking
 //   cost_of_transport          mechanical: ∫ Σ|τ·q̇| dt / (m g path length)
@@ -37,7 +38,7 @@
 namespace leggo::sim {
 
 struct Metrics {
-  double distance_m = 0, commanded_speed_mps = 0, mean_speed_mps = 0, lateral_velocity_rms_mps = 0;
+  double distance_m = 0, commanded_speed_mps = 0, limited_speed_mps = 0, mean_speed_mps = 0, lateral_velocity_rms_mps = 0;
   double body_height_p2p_m = 0, tip_tracking_rms_m = 0;
   std::array<double, 3> joint_torque_peak_nm{}, joint_torque_rms_nm{}, thermal_load_peak{};
   bool fell = false;
@@ -82,7 +83,7 @@ class MetricsAccumulator {
   std::array<double, 3> force_peak_{}, deflection_peak_{};
   Eigen::Vector2d start_xy_ = Eigen::Vector2d::Zero(), last_xy_ = Eigen::Vector2d::Zero();
   double walk_start_ = 0.0, last_t_ = 0.0;
-  double sum_cmd_speed_ = 0, sum_lat2_ = 0, sum_tip2_ = 0;
+  double sum_cmd_speed_ = 0, sum_limited_speed_ = 0, sum_lat2_ = 0, sum_tip2_ = 0;
   long walk_ticks_ = 0, tip_samples_ = 0;
   std::array<double, 3> peak_{}, sum_tau2_{}, thermal_{};
   long tau_samples_ = 0;

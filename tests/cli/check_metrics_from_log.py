@@ -1,0 +1,110 @@
+#!/usr/bin/python3
+"""Recompute a run's headline metrics from its log.csv and compare them with
+its metrics.json: an implementation independent of the C++ one (the README's
+definitions, "metrics.json", read afresh), so that a wrong formula in either
+shows up as a disagreement.
+
+Usage: check_metrics_from_log.py RUN_FOLDER [RUN_FOLDER ...]
+
+Checked: distance, mean speed, lateral velocity RMS (body frame), body height
+peak-to-peak (median over whole gait cycles, the first left out), joint
+torque peak and RMS per joint type. Exit 1 with every disagreement named.
+"""
+import csv
+import json
+import math
+import os
+import statistics
+import sys
+
+LEGS = ["FL", "ML", "RL", "FR", "MR", "RR"]
+JOINTS = ["coxa", "femur", "tibia"]
+
+
+def rotate_inverse(q, v):
+    """v turned by the inverse of the unit quaternion q = (w, x, y, z)."""
+    w, x, y, z = q
+    # R^T v, with R from the quaternion written out.
+    r = [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
+    return [sum(r[k][i] * v[k] for k in range(3)) for i in range(3)]
+
+
+def scenario_frequency(folder):
+    for line in open(os.path.join(folder, "scenario.yaml")):
+        if line.startswith("step_frequency:"):
+            return float(line.split(":", 1)[1])
+    raise SystemExit(f"{folder}/scenario.yaml has no step_frequency")
+
+
+def recompute(folder):
+    with open(os.path.join(folder, "log.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise SystemExit(f"{folder}/log.csv has no rows")
+    num = lambda row, key: float(row[key])
+    first, last = rows[0], rows[-1]
+    distance = math.hypot(num(last, "body_x") - num(first, "body_x"), num(last, "body_y") - num(first, "body_y"))
+    walking = [i for i, r in enumerate(rows)
+               if num(r, "cmd_vx") != 0 or num(r, "cmd_vy") != 0 or num(r, "cmd_wz") != 0]
+    if not walking:
+        raise SystemExit(f"{folder}: the command never asks to walk")
+    walk = rows[walking[0]:]
+    t0 = num(walk[0], "t")
+    mean_speed = distance / (num(last, "t") - t0)
+    lateral = []
+    for r in walk:
+        q = (num(r, "body_qw"), num(r, "body_qx"), num(r, "body_qy"), num(r, "body_qz"))
+        lateral.append(rotate_inverse(q, (num(r, "body_vx"), num(r, "body_vy"), num(r, "body_vz")))[1])
+    lateral_rms = math.sqrt(statistics.fmean(v * v for v in lateral))
+    # Gait cycles of 1/f from the start of walking, f the gait clock's when logged.
+    default_f = scenario_frequency(folder)
+    cycles, start, lo, hi = [], t0, math.inf, -math.inf
+    for r in walk:
+        f = num(r, "step_frequency") if "step_frequency" in r and num(r, "step_frequency") > 0 else default_f
+        if num(r, "t") - start >= 1.0 / f - 1e-6:  # s: a boundary on a tick counts, however t was rounded
+            cycles.append(hi - lo)
+            start += 1.0 / f
+            lo, hi = math.inf, -math.inf
+        z = num(r, "body_z")
+        lo, hi = min(lo, z), max(hi, z)
+    whole = cycles[1:] if len(cycles) > 1 else cycles
+    p2p = statistics.median(whole) if whole else 0.0
+    peak, rms = {}, {}
+    for joint in JOINTS:
+        taus = [num(r, f"{leg}_{joint}_tau") for r in walk for leg in LEGS]
+        peak[joint] = max(abs(t) for t in taus)
+        rms[joint] = math.sqrt(statistics.fmean(t * t for t in taus))
+    return {"distance_m": distance, "mean_speed_mps": mean_speed, "lateral_velocity_rms_mps": lateral_rms,
+            "body_height_p2p_m": p2p, "joint_torque_peak_nm": peak, "joint_torque_rms_nm": rms}
+
+
+def close(a, b, rel, absolute):
+    return abs(a - b) <= max(absolute, rel * max(abs(a), abs(b)))
+
+
+def main():
+    problems, checked = [], 0
+    for folder in sys.argv[1:]:
+        metrics = json.load(open(os.path.join(folder, "metrics.json")))
+        ours = recompute(folder)
+        # The log keeps six decimals: the tolerances are what that rounding allows.
+        for key, absolute in (("distance_m", 1e-5), ("mean_speed_mps", 1e-5), ("lateral_velocity_rms_mps", 1e-5),
+                              ("body_height_p2p_m", 2e-6)):
+            checked += 1
+            if not close(ours[key], metrics[key], 1e-4, absolute):
+                problems.append(f"{folder}: {key} from log.csv {ours[key]:.6g}, metrics.json {metrics[key]:.6g}")
+        for key in ("joint_torque_peak_nm", "joint_torque_rms_nm"):
+            for joint in JOINTS:
+                checked += 1
+                if not close(ours[key][joint], metrics[key][joint], 1e-4, 1e-5):
+                    problems.append(f"{folder}: {key}.{joint} from log.csv {ours[key][joint]:.6g}, "
+                                    f"metrics.json {metrics[key][joint]:.6g}")
+    if problems:
+        sys.exit("\n".join(problems))
+    print(f"{checked} metrics of {len(sys.argv) - 1} run(s) recomputed from log.csv: all agree")
+
+
+if __name__ == "__main__":
+    main()
