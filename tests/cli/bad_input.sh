@@ -53,6 +53,14 @@ printf 'name: escape\nruns:\n  - {scenario: ../../s.yaml, name: ../victim}\n' > 
 expect 2 "suite.yaml:3: key 'runs\[0\].name'" "a suite run named ../victim" "$leggo" suite escape --out suite_escape
 printf 'name: fast\nruns:\n  - {scenario: ../../s.yaml, step_frequency: 50}\n' > scenarios/escape/suite.yaml
 expect 2 "key 'runs\[0\].step_frequency'" "a suite step frequency of 50 Hz" "$leggo" suite escape --out suite_escape
+# A suite's variants: a mode, a plant file and a name are checked too.
+printf 'name: v\nvariants:\n  - {name: a, mode: open_loop}\nruns:\n  - {scenario: ../../s.yaml}\n' > scenarios/escape/suite.yaml
+expect 2 "suite.yaml:3: key 'variants\[0\].mode'" "a variant mode open_loop" "$leggo" suite escape --out suite_escape
+printf 'name: v\nvariants:\n  - {name: a, plant: none.yaml}\nruns:\n  - {scenario: ../../s.yaml}\n' > scenarios/escape/suite.yaml
+expect 2 "key 'variants\[0\].plant'.*no such plant profile" "a variant's missing plant file" "$leggo" suite escape --out suite_escape
+printf 'name: v\nvariants:\n  - {name: a}\n  - {name: a}\nruns:\n  - {scenario: ../../s.yaml}\n' > scenarios/escape/suite.yaml
+expect 2 "key 'variants\[1\].name'.*names two variants" "two variants of one name" "$leggo" suite escape --out suite_escape
+[ ! -e suite_escape/runs ] || fail "a rejected suite started runs"
 
 # The report: a short run reports; unwritable folders fail with a message.
 expect 0 "run folder" "a 1.5 s run" "$leggo" run s.yaml --out short
