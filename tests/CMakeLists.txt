@@ -117,6 +117,11 @@ set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESS
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "bad input: all checks passed")
+# leggo campaign: locally and on a single-node Slurm cluster the test starts
+# and stops (identical metrics run by run), and its bad input.
+add_test(NAME cli.campaign_local_and_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign.sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.campaign_local_and_slurm PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "campaign: all checks passed")
 
 if(LEGGO_SANITIZE)
   set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")

@@ -6,6 +6,9 @@ add_executable(leggo
   run_command.cpp
   report_command.cpp
   suite_command.cpp
+  run_pool.cpp
+  campaign_plan.cpp
+  campaign_command.cpp
   serve_command.cpp
   teleop_command.cpp
   view_command.cpp)

@@ -15,6 +15,7 @@ Runner addBenchCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
 Runner addSuiteCommand(CLI::App& app);
+Runner addCampaignCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);
 Runner addTeleopCommand(CLI::App& app);
 Runner addViewCommand(CLI::App& app);

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   const leggo::app::Runner run = leggo::app::addRunCommand(app);
   const leggo::app::Runner report = leggo::app::addReportCommand(app);
   const leggo::app::Runner suite = leggo::app::addSuiteCommand(app);
+  const leggo::app::Runner campaign = leggo::app::addCampaignCommand(app);
   const leggo::app::Runner serve = leggo::app::addServeCommand(app);
   const leggo::app::Runner teleop = leggo::app::addTeleopCommand(app);
   const leggo::app::Runner view = leggo::app::addViewCommand(app);
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     if (name == "run") return run();
     if (name == "report") return report();
     if (name == "suite") return suite();
+    if (name == "campaign") return campaign();
     if (name == "serve") return serve();
     if (name == "teleop") return teleop();
     if (name == "view") return view();

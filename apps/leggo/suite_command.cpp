@@ -1,10 +1,6 @@
 // `leggo suite paper [--out DIR] [--jobs N]`: every experiment of the paper
 // (scenarios/paper/suite.yaml), run in parallel as `leggo run` processes, and
 // one report over all of them.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,13 +9,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <optional>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <system_error>
-#include <thread>
 #include <vector>
 
 #include "commands.hpp"
@@ -34,8 +28,7 @@
 #include "leggo/model/capability.hpp"
 #include "leggo/sim/scenario.hpp"
 #include "report.hpp"
-
-extern char** environ;
+#include "run_pool.hpp"
 
 namespace leggo::app {
 namespace {
@@ -183,24 +176,6 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   return runs;
 }
 
-int spawnRun(const std::string& leggo, const SuiteRun& run, const fs::path& out, pid_t& pid) {
-  const std::string scenario = run.scenario_file.string();
-  const std::string folder = run.folder(out).string();
-  const std::string log = run.folder(out).string() + ".txt";
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  std::vector<std::string> args = {leggo, "run", scenario, "--out", folder};
-  if (run.video) args.push_back("--video");
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const int rc = posix_spawn(&pid, leggo.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc;
-}
-
 struct SuiteOptions {
   std::string name = "paper";
   std::string out;
@@ -228,36 +203,16 @@ int runSuite(const SuiteOptions& o) {
   }
   // The longest runs (with video) first, so that they do not trail at the end.
   std::stable_partition(runs.begin(), runs.end(), [](const SuiteRun& r) { return r.video; });
-  const std::string leggo = fs::read_symlink("/proc/self/exe").string();
-  const int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = o.jobs > 0 ? o.jobs : defaultJobs();
   std::printf("suite %s: %zu runs, %d at a time -> %s\n", o.name.c_str(), runs.size(), jobs, out.string().c_str());
-
-  std::map<pid_t, std::size_t> running;
-  std::vector<int> status(runs.size(), -1);
-  std::size_t next = 0, done = 0;
-  while (done < runs.size()) {
-    while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
-      pid_t pid = 0;
-      if (spawnRun(leggo, runs[next], out, pid) != 0) {
-        std::cerr << "leggo suite: cannot start " << runs[next].label() << "\n";
-        status[next] = 1;
-        ++done;
-      } else {
-        running[pid] = next;
-      }
-      ++next;
-    }
-    int ws = 0;
-    const pid_t pid = wait(&ws);
-    if (pid < 0) break;
-    const std::size_t i = running[pid];
-    running.erase(pid);
-    status[i] = WIFEXITED(ws) ? WEXITSTATUS(ws) : 1;
-    ++done;
-    const char* what = status[i] == 0 ? "ok" : status[i] == kExitFell ? "fell" : "FAILED";
-    std::printf("  [%zu/%zu] %-40s %s\n", done, runs.size(), runs[i].label().c_str(), what);
-    std::fflush(stdout);
+  std::fflush(stdout);
+  std::vector<PooledRun> pooled;
+  for (const SuiteRun& r : runs) {
+    PooledRun p{r.label(), {"run", r.scenario_file.string(), "--out", r.folder(out).string()}, r.folder(out).string() + ".txt"};
+    if (r.video) p.args.push_back("--video");
+    pooled.push_back(p);
   }
+  const std::vector<int> status = runPool(pooled, jobs);
   std::vector<std::string> folders;
   bool failed = false;
   for (std::size_t i = 0; i < runs.size(); ++i) {

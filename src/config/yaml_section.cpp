@@ -251,6 +251,49 @@ std::vector<Section> Section::list(std::string_view key, std::string_view descri
   return out;
 }
 
+std::vector<double> Section::numbers(std::string_view key, Range range, std::string_view unit,
+                                     std::string_view description) {
+  const YAML::Node value = require(key, description);
+  const std::string expected = "expected " + std::string(description) + " in " + range.describe() +
+                               (unit.empty() ? "" : " " + std::string(unit));
+  if (!value.IsSequence() || value.size() == 0) fail(key, "expected a non-empty list: " + expected + ", got " + scalarText(value));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node item = value[i];
+    const std::string name = path(key) + "[" + std::to_string(i) + "]";
+    double v = 0.0;
+    bool ok = item.IsScalar();
+    if (ok) {
+      try {
+        v = item.as<double>();
+      } catch (const YAML::BadConversion&) {
+        ok = false;
+      }
+    }
+    if (!ok) throw ConfigError(*file_, lineOf(item), name, expected + ", got " + scalarText(item));
+    if (!range.contains(v)) throw ConfigError(*file_, lineOf(item), name, expected + ", got " + formatNumber(v));
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<std::string> Section::texts(std::string_view key, std::string_view description) {
+  const YAML::Node value = require(key, description);
+  if (!value.IsSequence() || value.size() == 0) {
+    fail(key, "expected a non-empty list (" + std::string(description) + "), got " + scalarText(value));
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node item = value[i];
+    if (!item.IsScalar() || item.Scalar().empty()) {
+      throw ConfigError(*file_, lineOf(item), path(key) + "[" + std::to_string(i) + "]",
+                        "expected " + std::string(description) + " as text, got " + scalarText(item));
+    }
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
 void Section::finish() const {
   for (const auto& key : keys_) {
     if (consumed_.count(key) == 0) {

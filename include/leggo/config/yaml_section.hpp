@@ -56,6 +56,11 @@ class Section {
   Section section(std::string_view key, std::string_view description);
   /// A list of mappings (e.g. a command profile); each item is a Section named key[i].
   std::vector<Section> list(std::string_view key, std::string_view description);
+  /// A non-empty list of numbers, each in `range` (errors name key[i] and its line).
+  std::vector<double> numbers(std::string_view key, Range range, std::string_view unit,
+                              std::string_view description);
+  /// A non-empty list of words (names, file paths).
+  std::vector<std::string> texts(std::string_view key, std::string_view description);
   bool has(std::string_view key) const;
   /// Present and a mapping (for keys with a short and a long form).
   bool isMapping(std::string_view key) const;

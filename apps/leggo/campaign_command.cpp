@@ -1,0 +1,216 @@
+// `leggo campaign FILE [--out DIR] [--jobs N] [--slurm [--wait] [--partition P]] [--summarize]`:
+// a robustness campaign (campaign_plan.hpp) run as `leggo run` processes,
+// locally (default) or as a Slurm job array, then summarised by
+// tools/report/campaign.py (success rates with confidence intervals, heat
+// maps, box plots, the failures with the command that re-runs each).
+#include <sys/wait.h>
+
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "campaign_plan.hpp"
+#include "commands.hpp"
+#include "default_paths.hpp"
+#include "exit_codes.hpp"
+#include "leggo/config/config_error.hpp"
+#include "leggo/io/output_file.hpp"
+#include "run_pool.hpp"
+#include "shell_quote.hpp"
+
+namespace leggo::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CampaignOptions {
+  std::string file;
+  std::string out;
+  int jobs = 0;
+  bool slurm = false;
+  bool wait = false;
+  std::string partition;
+  bool summarize = false;
+};
+
+int summarize(const fs::path& out) {
+  const std::string cmd = "/usr/bin/python3 " + shellQuoted(defaultConfigPath("tools/report/campaign.py")) + " " +
+                          shellQuoted(out.string());
+  const int status = std::system(cmd.c_str());
+  if (status != 0) {
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 2) return kExitBadInput;
+    std::cerr << "leggo campaign: the summary tool failed (" << cmd << ")\n";
+    return 1;
+  }
+  return kExitOk;
+}
+
+// A command's standard output (sbatch --parsable prints the job id).
+bool capture(const std::string& cmd, std::string& output) {
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return false;
+  char buf[256];
+  output.clear();
+  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  const int status = pclose(pipe);
+  while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
+  return status == 0;
+}
+
+// The job array: task k runs line k+1 of tasks.txt; then a summary job that
+// waits for the whole array (afterany: a failed or fallen run is still a
+// result). No scheduler of our own: Slurm runs them where and when it can.
+int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const fs::path& out) {
+  const fs::path slurm = fs::absolute(out / "slurm");
+  fs::create_directories(slurm);
+  std::string tasks;
+  for (const CampaignRun& r : plan.runs) tasks += r.scenario.string() + "\t" + r.folder.string() + "\n";
+  io::writeFileAtomically(slurm / "tasks.txt", tasks, "Slurm task list");
+  const std::string leggo = fs::read_symlink("/proc/self/exe").string();
+  const std::string partition = o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n";
+  const std::string array =
+      "#!/bin/bash\n"
+      "# One `leggo run` of campaign " + plan.name + " per array task (written by leggo campaign --slurm).\n"
+      "#SBATCH --job-name=leggo-" + plan.name + "\n" + partition +
+      "#SBATCH --array=0-" + std::to_string(plan.runs.size() - 1) + "\n"
+      "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n"
+      "#SBATCH --output=" + (slurm / "task_%a.txt").string() + "\n"
+      "set -euo pipefail\n"
+      "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + shellQuoted((slurm / "tasks.txt").string()) + ")\n"
+      "scenario=${line%%$'\\t'*}\nfolder=${line#*$'\\t'}\n"
+      "mkdir -p \"$(dirname \"$folder\")\"\n"
+      "exec " + shellQuoted(leggo) + " run \"$scenario\" --out \"$folder\"\n";
+  io::writeFileAtomically(slurm / "array.sh", array, "Slurm array script");
+  const std::string summary =
+      "#!/bin/bash\n"
+      "# The campaign's summary, once every task of the array has ended (written by leggo campaign --slurm).\n"
+      "#SBATCH --job-name=leggo-" + plan.name + "-summary\n" + partition +
+      "#SBATCH --ntasks=1\n"
+      "#SBATCH --output=" + (slurm / "summary.txt").string() + "\n"
+      "exec " + shellQuoted(leggo) + " campaign " + shellQuoted(fs::absolute(o.file).string()) + " --out " +
+      shellQuoted(fs::absolute(out).string()) + " --summarize\n";
+  io::writeFileAtomically(slurm / "summary.sh", summary, "Slurm summary script");
+
+  std::string array_id, summary_id;
+  if (!capture("sbatch --parsable " + shellQuoted((slurm / "array.sh").string()), array_id) || array_id.empty()) {
+    std::cerr << "leggo campaign: sbatch refused the job array (" << (slurm / "array.sh").string()
+              << "); is a Slurm controller reachable (sinfo)?\n";
+    return 1;
+  }
+  array_id = array_id.substr(0, array_id.find(';'));  // "ID;CLUSTER" on a federation
+  if (!capture("sbatch --parsable --dependency=afterany:" + array_id + " " + shellQuoted((slurm / "summary.sh").string()),
+               summary_id) || summary_id.empty()) {
+    std::cerr << "leggo campaign: sbatch refused the summary job; the array " << array_id
+              << " runs; summarise it later with: leggo campaign " << o.file << " --out " << out.string()
+              << " --summarize\n";
+    return 1;
+  }
+  summary_id = summary_id.substr(0, summary_id.find(';'));
+  std::printf("campaign %s: %zu runs submitted to Slurm as array job %s; summary job %s after it -> %s\n",
+              plan.name.c_str(), plan.runs.size(), array_id.c_str(), summary_id.c_str(),
+              (out / "summary.json").string().c_str());
+  std::fflush(stdout);
+  if (!o.wait) return kExitOk;
+  // Poll the queue rather than `sbatch --wait`, which backs off for up to 32 s.
+  const auto start = std::chrono::steady_clock::now();
+  for (;;) {
+    std::string queued;
+    if (!capture("squeue -h -o %i -j " + array_id + "," + summary_id + " 2>/dev/null", queued)) queued.clear();
+    if (queued.empty()) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::error_code ec;
+  if (!fs::exists(out / "summary.json", ec)) {
+    std::cerr << "leggo campaign: the Slurm jobs ended without a summary; see " << (slurm / "summary.txt").string() << "\n";
+    return 1;
+  }
+  std::printf("campaign %s: Slurm jobs done in %.1f s; summary %s\n", plan.name.c_str(), wall,
+              (out / "campaign.html").string().c_str());
+  return kExitOk;
+}
+
+int runCampaign(const CampaignOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out = o.out.empty() ? fs::path("runs") / ("campaign_" + fs::path(o.file).stem().string()) : fs::path(o.out);
+  if (o.summarize) {
+    std::error_code ec;
+    if (!fs::exists(out / "plan.json", ec)) {
+      std::cerr << "leggo campaign: " << out.string() << " holds no planned campaign (no plan.json)\n";
+      return kExitBadInput;
+    }
+    return summarize(out);
+  }
+  const std::string folder_text = fs::absolute(out).string();
+  if (folder_text.find_first_of("\t\n") != std::string::npos) {
+    std::cerr << "leggo campaign: --out " << out.string() << " has a tab or a newline in its path\n";
+    return kExitBadInput;
+  }
+  CampaignPlan plan;
+  try {
+    io::claimOutputFolder(out, "--out");
+    plan = planCampaign(o.file, out);
+  } catch (const config::ConfigError& e) {
+    std::cerr << "leggo campaign: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const io::OutputRefused& e) {
+    std::cerr << "leggo campaign: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {  // io::OutputError, fs::filesystem_error
+    std::cerr << "leggo campaign: cannot write the campaign folder " << out.string() << ": " << e.what() << "\n";
+    return 1;
+  }
+  if (o.slurm) return submitToSlurm(o, plan, out);
+
+  const int jobs = o.jobs > 0 ? o.jobs : defaultJobs();
+  std::printf("campaign %s: %zu cells x %d seeds = %zu runs, %d at a time -> %s\n", plan.name.c_str(),
+              plan.cells.size(), plan.seeds, plan.runs.size(), jobs, out.string().c_str());
+  std::fflush(stdout);
+  std::vector<PooledRun> pooled;
+  for (const CampaignRun& r : plan.runs) {
+    fs::create_directories(r.folder.parent_path());
+    pooled.push_back({r.cell + " seed " + std::to_string(r.seed), {"run", r.scenario.string(), "--out", r.folder.string()},
+                      r.folder.string() + ".txt"});
+  }
+  (void)runPool(pooled, jobs);  // a fall or a failure is a result: the summary counts it
+  const int status = summarize(out);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("campaign %s: %.1f s wall time; summary: %s\n", plan.name.c_str(), wall, (out / "campaign.html").string().c_str());
+  return status;
+}
+
+}  // namespace
+
+Runner addCampaignCommand(CLI::App& app) {
+  auto o = std::make_shared<CampaignOptions>();
+  CLI::App* cmd = app.add_subcommand("campaign", "a robustness campaign: scenarios x parameters x seeds, summarised");
+  cmd->add_option("file", o->file, "campaign file (scenarios/campaigns/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "campaign folder (default runs/campaign_<file name>)");
+  cmd->add_option("--jobs", o->jobs, "local runs at a time (default: all cores)")->check(CLI::Range(1, 64));
+  cmd->add_flag("--slurm", o->slurm, "submit the runs as a Slurm job array (sbatch) and the summary as a job after it");
+  cmd->add_flag("--wait", o->wait, "with --slurm: wait for the jobs and the summary");
+  cmd->add_option("--partition", o->partition, "with --slurm: the Slurm partition");
+  cmd->add_flag("--summarize", o->summarize, "only summarise the runs already in --out");
+  return [o]() {
+    for (const char c : o->partition) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != ',') {
+        std::cerr << "leggo campaign: --partition '" << o->partition << "' is not a partition name\n";
+        return kExitBadInput;
+      }
+    }
+    if (o->wait && !o->slurm) {
+      std::cerr << "leggo campaign: --wait goes with --slurm (a local campaign always waits)\n";
+      return kExitBadInput;
+    }
+    return runCampaign(*o);
+  };
+}
+
+}  // namespace leggo::app

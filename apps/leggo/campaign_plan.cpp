@@ -1,0 +1,188 @@
+#include "campaign_plan.hpp"
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "leggo/config/config_error.hpp"
+#include "leggo/config/controller_loader.hpp"
+#include "leggo/config/yaml_section.hpp"
+#include "leggo/io/output_file.hpp"
+#include "leggo/io/run_folder.hpp"
+
+namespace leggo::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The parameters a campaign may vary: how each is read and applied.
+constexpr int kMaxRuns = 10000;  // a bound on the plan, whatever the numbers
+const char* const kParameters[] = {"speed", "rock_height", "payload", "step_frequency", "gait", "controller", "plant"};
+
+bool isNumeric(const std::string& name) {
+  return name == "speed" || name == "rock_height" || name == "payload" || name == "step_frequency";
+}
+
+// Values as text, the way the folder names and the summary show them.
+std::string numberText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::vector<std::string> readValues(config::Section& grid, const std::string& name, const fs::path& dir) {
+  if (name == "speed") return {};  // numeric ones are read by the caller with their ranges
+  if (name == "controller") {
+    std::vector<std::string> v = grid.texts(name, "controller modes: paper or closed_loop");
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!control::controllerModeNamed(v[i]))
+        grid.fail(name, "item " + std::to_string(i) + " must be paper or closed_loop, not '" + v[i] + "'");
+    return v;
+  }
+  if (name == "plant") {
+    std::vector<std::string> v = grid.texts(name, "plant profile files, relative to the campaign file");
+    for (std::string& p : v) {
+      const fs::path full = (dir / p).lexically_normal();
+      std::error_code ec;
+      if (!fs::is_regular_file(full, ec)) grid.fail(name, "no such plant profile: " + full.string());
+      p = full.string();
+    }
+    return v;
+  }
+  return grid.texts(name, "gait names from the gait table");  // gait
+}
+
+void apply(const std::string& name, const std::string& value, sim::Scenario& s) {
+  if (name == "speed") {
+    for (auto& p : s.command)
+      if (p.twist.vx != 0.0) p.twist.vx = std::stod(value);
+  } else if (name == "rock_height") {
+    s.terrain.rock_height = std::stod(value);
+  } else if (name == "payload") {
+    s.payload.mass = std::stod(value);
+  } else if (name == "step_frequency") {
+    s.step_frequency = std::stod(value);
+  } else if (name == "gait") {
+    s.gait = value;
+  } else if (name == "controller") {
+    s.mode = control::controllerModeNamed(value);
+  } else if (name == "plant") {
+    s.plant = value;
+  }
+}
+
+std::string cellName(const std::vector<CampaignParameter>& params, const std::vector<std::string>& values) {
+  std::string name;
+  for (std::size_t i = 0; i < params.size(); ++i) {
+    std::string v = params[i].name == "plant" ? fs::path(values[i]).stem().string() : values[i];
+    name += (i ? "," : "") + params[i].name + "=" + v;
+  }
+  return name.empty() ? "base" : name;
+}
+
+}  // namespace
+
+CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
+  config::Section root = config::Section::parseFile(file);
+  const fs::path dir = fs::path(file).parent_path();
+  CampaignPlan plan;
+  plan.source = fs::absolute(file).lexically_normal().string();
+  plan.name = root.text("name", "campaign name (a plain folder name)");
+  if (!io::isPlainName(plan.name)) root.fail("name", "'" + plan.name + "' is not a plain folder name");
+  const std::string base_file = (dir / root.text("scenario", "base scenario, relative to the campaign file")).string();
+  const sim::Scenario base = sim::loadScenario(base_file);
+  plan.seeds = static_cast<int>(root.integer("seeds", 1, 1000, "", "seeds 1..N of every cell"));
+  const double distance = root.numberOr("distance", base.distance, config::nonNegative(1e4), "m",
+                                        "stop when walked this far (default: the scenario's)");
+  const double duration = root.numberOr("duration", base.duration, config::positive(1e5), "s",
+                                        "longest a run may take (default: the scenario's)");
+  config::Section grid = root.section("grid", "parameter values; every combination is a cell");
+  for (const std::string& key : grid.keys()) {
+    bool known = false;
+    for (const char* p : kParameters) known = known || key == p;
+    if (!known) {
+      std::string allowed;
+      for (const char* p : kParameters) allowed += std::string(allowed.empty() ? "" : ", ") + p;
+      grid.fail(key, "is not a campaign parameter (allowed: " + allowed + ")");
+    }
+    CampaignParameter param{key, {}};
+    if (key == "speed") {
+      for (double v : grid.numbers(key, config::positive(5.0), "m/s", "forward speeds of the walking command"))
+        param.values.push_back(numberText(v));
+      bool walks = false;
+      for (const auto& p : base.command) walks = walks || p.twist.vx != 0.0;
+      if (!walks) grid.fail(key, "the base scenario's command never walks forward, so there is no speed to vary");
+    } else if (key == "rock_height") {
+      for (double v : grid.numbers(key, config::nonNegative(0.5), "m", "tallest rocks")) param.values.push_back(numberText(v));
+      if (base.terrain.type != "rough" && base.terrain.type != "course")
+        grid.fail(key, "the base scenario's terrain is '" + base.terrain.type + "', which has no rocks (rough or course has)");
+    } else if (key == "payload") {
+      for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
+    } else if (key == "step_frequency") {
+      for (double v : grid.numbers(key, config::positive(10.0), "Hz", "step frequencies")) param.values.push_back(numberText(v));
+    } else {
+      param.values = readValues(grid, key, dir);
+    }
+    plan.parameters.push_back(param);
+  }
+  grid.finish();
+  root.finish();
+
+  // Every combination, the first parameter slowest.
+  std::size_t count = 1;
+  for (const auto& p : plan.parameters) count *= p.values.size();
+  if (count * static_cast<std::size_t>(plan.seeds) > kMaxRuns) {
+    throw config::ConfigError(file, 0, "grid", std::to_string(count) + " cells × " + std::to_string(plan.seeds) +
+                                                   " seeds is more than the " + std::to_string(kMaxRuns) +
+                                                   " runs a campaign may have");
+  }
+  fs::create_directories(out / "scenarios");
+  for (std::size_t c = 0; c < count; ++c) {
+    std::vector<std::string> values;
+    std::size_t rest = c;
+    for (std::size_t i = plan.parameters.size(); i-- > 0;) {
+      const auto& vals = plan.parameters[i].values;
+      values.insert(values.begin(), vals[rest % vals.size()]);
+      rest /= vals.size();
+    }
+    sim::Scenario cell = base;
+    cell.distance = distance;
+    cell.duration = duration;
+    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell);
+    const std::string name = cellName(plan.parameters, values);
+    // A cell the scenario loader refuses (a gait not in the table, a step
+    // frequency outside the controller's range) is the campaign file's error.
+    try {
+      (void)sim::loadScenarioSetup(cell);
+    } catch (const config::ConfigError& e) {
+      throw config::ConfigError(file, config::lineOfKey(file, "grid"), "grid",
+                                "cell " + name + " is not a valid scenario: " + e.what());
+    }
+    plan.cells.push_back(values);
+    for (int seed = 1; seed <= plan.seeds; ++seed) {
+      sim::Scenario s = cell;
+      s.seed = static_cast<std::uint64_t>(seed);
+      s.name = plan.name;
+      const std::string run = name + "_seed" + std::to_string(seed);
+      const fs::path scenario = out / "scenarios" / (run + ".yaml");
+      io::writeFileAtomically(scenario, sim::scenarioYaml(s), "campaign scenario");
+      plan.runs.push_back({name, values, seed, fs::absolute(scenario),
+                           fs::absolute(out / "runs" / name / ("seed" + std::to_string(seed)))});
+    }
+  }
+
+  nlohmann::json j;
+  j["name"] = plan.name;
+  j["source"] = plan.source;
+  j["seeds"] = plan.seeds;
+  j["parameters"] = nlohmann::json::array();
+  for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p.name)}, {"values", p.values}});
+  j["runs"] = nlohmann::json::array();
+  for (const auto& r : plan.runs) {
+    j["runs"].push_back({{"cell", r.cell}, {"values", r.values}, {"seed", r.seed}, {"scenario", r.scenario.string()},
+                         {"folder", r.folder.string()}});
+  }
+  io::writeFileAtomically(out / "plan.json", j.dump(2) + "\n", "campaign plan");
+  return plan;
+}
+
+}  // namespace leggo::app

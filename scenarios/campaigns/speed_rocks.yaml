@@ -1,0 +1,14 @@
+# Where each controller fails (issue "Evaluation v2"): the walking command's
+# speed against the height of the rocks, the paper's controller against the
+# closed loop, 20 seeds per cell (each seed also draws the realistic plant's
+# masses, springs, friction and the rocks). `leggo campaign` runs it; the
+# summary is a heat map of the share of runs that walked the 10 m.
+name: speed_rocks
+scenario: ../rocks_10cm.yaml   # rough ground, tripod at 1.0 Hz
+seeds: 20
+distance: 10.0                 # m, each run's target
+duration: 60.0                 # s at most: 10 m at 0.3 m/s takes 35 s
+grid:
+  speed: [0.3, 0.5, 0.7]                # m/s
+  rock_height: [0.0, 0.05, 0.10, 0.15]  # m, the tallest rock
+  controller: [paper, closed_loop]
