@@ -102,7 +102,7 @@ def fig_heatmaps(plan, cells, out):
     fig.colorbar(image, ax=axes[0].tolist(), label="success rate")
     fig.suptitle(f"Campaign {plan['name']}: runs that walked their distance without falling")
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"heatmap.{ext}"), dpi=110)
+        fig.savefig(os.path.join(out, f"heatmap.{ext}"), dpi=110, bbox_inches="tight")
     plt.close(fig)
     return [("Success rate per cell", "heatmap.png")]
 
@@ -122,7 +122,7 @@ def fig_boxes(plan, runs, out):
         axis.grid(True, alpha=0.3)
     fig.suptitle(f"Campaign {plan['name']}: walked share of the command, per parameter value (all runs)")
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"boxes.{ext}"), dpi=110)
+        fig.savefig(os.path.join(out, f"boxes.{ext}"), dpi=110, bbox_inches="tight")
     plt.close(fig)
     return [("Walked share of the command per parameter value", "boxes.png")]
 

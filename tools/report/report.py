@@ -89,9 +89,14 @@ def number(x, digits):
     return "—" if x is None else f"{x:.{digits}f}"
 
 
+def who(run):
+    """A run in a figure's title: its name and configuration."""
+    return f"{run.name}, {variant_label(variant_of(run))}"
+
+
 def save(fig, out, name):
     for ext in ("png", "svg"):
-        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110)
+        fig.savefig(os.path.join(out, f"{name}.{ext}"), dpi=110, bbox_inches="tight")  # nothing cut at the edges
     plt.close(fig)
     return f"{name}.png"
 
@@ -118,9 +123,9 @@ def fig_tip_tracking(run, out, tag):
         axis.plot([t[i] for i in idx], [m[i] for i in idx], label="actual", linewidth=1.2, linestyle="--")
         axis.set_ylabel(f"tip {label} [m]")
         axis.grid(True, alpha=0.3)
-    axes[0].legend(loc="upper right")
+    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
     axes[1].set_xlabel("time [s]")
-    fig.suptitle(f"Commanded vs actual tip position, middle-right leg ({run.name})")
+    fig.suptitle(f"Commanded vs actual tip position, middle-right leg\n({who(run)})")
     return save(fig, out, f"tip_tracking_{tag}")
 
 
@@ -148,7 +153,7 @@ def fig_torques(run, out, tag, ratings):
                 axis.set_xlabel("time [s]")
     handles, labels = axes[0][0].get_legend_handles_labels()
     axes[2][1].legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.35), ncol=3)
-    fig.suptitle(f"Joint torques against the robot file's ratings ({run.name})")
+    fig.suptitle(f"Joint torques against the robot file's ratings ({who(run)})")
     return save(fig, out, f"torques_{tag}")
 
 
@@ -161,8 +166,8 @@ def fig_body_height(run, out, tag):
     axis.plot([t[i] for i in idx], [1000 * (z[i] - mean) for i in idx])
     axis.set_xlabel("time [s]")
     axis.set_ylabel("body height deviation [mm]")
-    axis.set_title(f"Body height deviation during walking ({run.name}); "
-                   f"median peak-to-peak per cycle {1000 * run.metrics['body_height_p2p_m']:.1f} mm")
+    axis.set_title(f"Body height deviation during walking ({who(run)})\n"
+                   f"median peak-to-peak per gait cycle {1000 * run.metrics['body_height_p2p_m']:.1f} mm", fontsize=11)
     axis.grid(True, alpha=0.3)
     return save(fig, out, f"body_height_{tag}")
 
@@ -193,23 +198,27 @@ def fig_velocity(run, out, tag):
         axis.set_title(title, fontsize=10)
         axis.grid(True, alpha=0.3)
     axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    fig.suptitle(f"Velocity tracking along x ({run.name})")
+    fig.suptitle(f"Velocity tracking along x ({who(run)})")
     return save(fig, out, f"velocity_{tag}")
 
 
-def fig_lateral(runs, out, title):
-    fig, axis = plt.subplots(figsize=(9, 3.8), constrained_layout=True)
-    for run, label in runs:
-        t, _, lateral = body_velocity(run)
-        a, b = window(run, seconds=6.0)
-        idx = [i for i in range(len(t)) if a <= t[i] <= b]
-        axis.plot([t[i] - a for i in idx], [lateral[i] for i in idx],
-                  label=f"{label}: RMS {run.metrics['lateral_velocity_rms_mps']:.3f} m/s")
-    axis.set_xlabel("time [s] (six seconds of steady walking)")
-    axis.set_ylabel("lateral velocity [m/s]")
-    axis.set_title(title)
-    axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
-    axis.grid(True, alpha=0.3)
+def fig_lateral(panels, out, title):
+    """One panel per configuration: [(configuration label, [(run, label)])]."""
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.6 * len(panels) + 0.6), sharex=True, sharey=True,
+                             constrained_layout=True, squeeze=False)
+    for axis, (name, runs) in zip(axes[:, 0], panels):
+        for run, label in runs:
+            t, _, lateral = body_velocity(run)
+            a, b = window(run, seconds=6.0)
+            idx = [i for i in range(len(t)) if a <= t[i] <= b]
+            axis.plot([t[i] - a for i in idx], [lateral[i] for i in idx],
+                      label=f"{label}: RMS {run.metrics['lateral_velocity_rms_mps']:.3f} m/s")
+        axis.set_title(name, fontsize=10)
+        axis.set_ylabel("lateral velocity [m/s]")
+        axis.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
+        axis.grid(True, alpha=0.3)
+    axes[-1, 0].set_xlabel("time [s] (six seconds of steady walking)")
+    fig.suptitle(title)
     return save(fig, out, "lateral_velocity")
 
 
@@ -265,7 +274,7 @@ def fig_estimation(run, out, tag):
     axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     axes[1].grid(True, alpha=0.3)
     se = run.metrics.get("state_estimation", {})
-    fig.suptitle(f"State estimate against ground truth ({run.name}): drift "
+    fig.suptitle(f"State estimate against ground truth ({who(run)})\ndrift "
                  f"{number(se.get('translation_drift_percent'), 2)} % of distance, velocity RMSE "
                  f"{number(se.get('velocity_rmse_mps'), 3)} m/s")
     return save(fig, out, f"estimation_{tag}")
@@ -289,7 +298,7 @@ def fig_contact(run, out, tag):
     axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     axes[1].grid(True, alpha=0.3)
     cd = run.metrics.get("contact_detection", {})
-    fig.suptitle(f"Touchdown detection, middle-right leg ({run.name}): F1 {number(cd.get('f1'), 3)}, "
+    fig.suptitle(f"Touchdown detection, middle-right leg ({who(run)})\nF1 {number(cd.get('f1'), 3)}, "
                  f"touchdown delay median {number((cd.get('touchdown_delay_ms') or {}).get('median'), 1)} ms")
     return save(fig, out, f"contact_{tag}")
 
@@ -624,10 +633,9 @@ def report():
         figures.append((f"Velocity tracking along x ({variant_label(variant_of(r))})", fig_velocity(r, args.out, tag(r))))
     lateral = []
     for v in variants:
-        for key, label in (("flat_075", "0.75 Hz"), ("flat", "1.0 Hz")):
-            r = first(key, [v])
-            if r and first("flat_075", [v]) and first("flat", [v]):
-                lateral.append((r, f"{label}, {variant_label(v)}"))
+        pair = [(first(key, [v]), label) for key, label in (("flat_075", "0.75 Hz"), ("flat", "1.0 Hz"))]
+        if all(r for r, _ in pair):
+            lateral.append((variant_label(v), pair))
     if lateral:
         figures.append(("Lateral velocity, 0.75 Hz against 1.0 Hz (first seed of each)",
                         fig_lateral(lateral, args.out, "Lateral velocity, tripod at 0.5 m/s: 0.75 Hz against 1.0 Hz")))
