@@ -8,13 +8,6 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 leggo=$(realpath "$1") src=$(realpath "$2") work=$(realpath "$3")/bad_input
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 source "$here/cli_lib.sh"
-expect() {  # expect WANT_RC PATTERN WHAT CMD...: exit status and a message matching PATTERN
-  local want=$1 pattern=$2 what=$3; shift 3
-  timeout 60 "$@" >out.txt 2>err.txt; local rc=$?
-  [ "$rc" -eq "$want" ] || fail "$what: exit $rc, wanted $want ($(tail -3 err.txt))"
-  grep -qE -- "$pattern" err.txt out.txt || fail "$what: no message matching '$pattern' ($(tail -3 err.txt))"
-  grep -q "Traceback\|terminate called\|Aborted" err.txt && fail "$what: crashed ($(tail -3 err.txt))"
-}
 
 scenario s 1.5 > s.yaml
 

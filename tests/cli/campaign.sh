@@ -62,13 +62,6 @@ else
 fi
 
 # Bad input.
-expect() {  # expect WANT_RC PATTERN WHAT CMD...
-  local want=$1 pattern=$2 what=$3; shift 3
-  timeout 60 "$@" >out.txt 2>err.txt; local rc=$?
-  [ "$rc" -eq "$want" ] || fail "$what: exit $rc, wanted $want ($(tail -3 err.txt))"
-  grep -qE -- "$pattern" err.txt out.txt || fail "$what: no message matching '$pattern' ($(tail -3 err.txt))"
-  grep -q "Traceback\|terminate called\|Aborted" err.txt && fail "$what: crashed ($(tail -3 err.txt))"
-}
 sed 's/^  speed: .*/  sped: [0.3]/' tiny.yaml > bad1.yaml
 expect 2 "bad1.yaml:[0-9]+: key 'grid.sped'.*not a campaign parameter" "an unknown parameter" "$leggo" campaign bad1.yaml --out b
 sed 's/^  speed: .*/  speed: [0.3, -1]/' tiny.yaml > bad2.yaml
