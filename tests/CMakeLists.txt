@@ -81,6 +81,9 @@ add_test(NAME cli.model_json COMMAND sh -c
   "\"$1\" model --json --robot \"$2\" | /usr/bin/python3 \"$3\" \"$2\"" sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_model_json.py)
+add_test(NAME cli.model_exports COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/model_exports.cmake)
 add_test(NAME cli.model_bad_robot COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DROBOT=${CMAKE_CURRENT_SOURCE_DIR}/data/bad_robots/negative_femur.yaml
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_exit.cmake)

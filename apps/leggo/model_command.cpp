@@ -237,12 +237,19 @@ Runner addModelCommand(CLI::App& app) {
         std::cerr << "leggo model: " << e.what() << "\n";
         return kExitBadInput;
       }
+      options.standalone = true;  // motors, joint sensors, a standing keyframe: usable in MuJoCo's own tools
       const std::string mjcf = sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, options);
       if (const int rc = exportText(opts->mjcf, mjcf, "--mjcf"); rc != kExitOk) return rc;
+      std::printf("wrote %s: MJCF of %s on flat ground, %d torque motors, joint and IMU sensors, keyframe 'stand'\n",
+                  opts->mjcf.c_str(), robot.name.c_str(), 3 * model::kNumLegs);
     }
     if (!opts->urdf.empty()) {
       if (const int rc = exportText(opts->urdf, sim::buildUrdf(robot), "--urdf"); rc != kExitOk) return rc;
+      std::printf("wrote %s: URDF of %s (base_link, %d revolute *_joint joints, the leg tips and the imu frame)\n",
+                  opts->urdf.c_str(), robot.name.c_str(), 3 * model::kNumLegs);
     }
+    // An export prints what it wrote; the capability table is `leggo model` alone (or with --json).
+    if ((!opts->mjcf.empty() || !opts->urdf.empty()) && !opts->json) return kExitOk;
     const model::Capability cap = model::analyseCapability(robot);
     if (opts->json) {
       std::cout << toJson(robot, cap).dump(2) << "\n";

@@ -51,7 +51,7 @@ class ServePublisher {
  public:
   explicit ServePublisher(runtime::DdsBridge& bridge) : bridge_(bridge) {
     for (int i = 0; i < model::kNumLegs; ++i)
-      for (int k = 0; k < 3; ++k) joints_.name.push_back(sim::jointName(i, k));
+      for (int k = 0; k < 3; ++k) joints_.name.push_back(sim::urdfJointName(i, k));  // as the URDF names them
     joints_.position.resize(18);
     joints_.velocity.resize(18);
     joints_.effort.resize(18);

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "leggo/model/leg_kinematics.hpp"
+
 namespace leggo::sim {
 namespace {
 
@@ -84,6 +86,8 @@ void applyPlant(const PlantProfile& plant, ModelOptions& options) {
   options.ground_timeconst = plant.ground_time_constant;
 }
 
+std::string urdfJointName(int leg, int joint) { return jointName(leg, joint) + "_joint"; }
+
 std::string jointName(int leg, int joint) {
   return std::string(model::kLegNames[static_cast<std::size_t>(leg)]) + "_" +
          std::string(model::kJointNames[static_cast<std::size_t>(joint)]);
@@ -96,7 +100,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
                                 "(set them from a plant profile with applyPlant)");
   }
   std::ostringstream x;
-  x << std::setprecision(17);
+  x << std::setprecision(opt.standalone ? 12 : 17);  // an export for people to read; the simulator's exact
   x << "<mujoco model='" << robot.name << "'>"
     << "<compiler angle='radian' autolimits='true'/>"
     << "<option timestep='" << opt.timestep << "' gravity='0 0 " << -model::kGravity << "' integrator='Euler'/>"
@@ -179,8 +183,61 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     x << "<exclude body1='" << jointName(i, 0) << "' body2='" << jointName(i, 2) << "'/>";
   x << "</contact>";
   x << "<sensor><framequat name='imu_quat' objtype='site' objname='imu'/><gyro name='imu_gyro' site='imu'/>"
-    << "<accelerometer name='imu_accel' site='imu'/></sensor></mujoco>";
-  return x.str();
+    << "<accelerometer name='imu_accel' site='imu'/>";
+  if (opt.standalone) {
+    for (int i = 0; i < model::kNumLegs; ++i)
+      for (int k = 0; k < 3; ++k)
+        x << "<jointpos name='" << jointName(i, k) << "_pos' joint='" << jointName(i, k) << "'/><jointvel name='"
+          << jointName(i, k) << "_vel' joint='" << jointName(i, k) << "'/>";
+  }
+  x << "</sensor>";
+  if (opt.standalone) {
+    x << "<actuator>";
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      for (int k = 0; k < 3; ++k) {
+        const double peak = robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].peak_torque;
+        x << "<motor name='" << jointName(i, k) << "_motor' joint='" << jointName(i, k) << "' gear='1' ctrlrange='"
+          << -peak << ' ' << peak << "'/>";
+      }
+    }
+    x << "</actuator>";
+    // Standing: every foot at its nominal foothold, the lowest on the ground.
+    double lowest_tip = 1e9;  // m, body frame
+    std::ostringstream joints;
+    joints << std::setprecision(17);
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+      const model::IkResult ik = model::inverseKinematics(leg, leg.nominal_foothold);
+      joints << ' ' << ik.q[0] << ' ' << ik.q[1] << ' ' << ik.q[2];
+      lowest_tip = std::min(lowest_tip, model::tipPosition(leg, ik.q).z());
+    }
+    // 0.1 mm into the ground, as the simulator starts: every foot in contact from the first step.
+    x << "<keyframe><key name='stand' qpos='0 0 " << lowest + robot.foot_radius - lowest_tip - 1e-4 << " 1 0 0 0" << joints.str()
+      << "'/></keyframe>";
+  }
+  x << "</mujoco>";
+  return opt.standalone ? indentXml(x.str()) : x.str();
+}
+
+std::string indentXml(const std::string& xml) {
+  std::string out;
+  int depth = 0;
+  std::size_t pos = 0;
+  while ((pos = xml.find('<', pos)) != std::string::npos) {
+    const std::size_t end = xml.find('>', pos);
+    if (end == std::string::npos) break;
+    const std::string tag = xml.substr(pos, end - pos + 1);
+    const bool closing = tag.rfind("</", 0) == 0;
+    const bool declaration = tag.rfind("<?", 0) == 0 || tag.rfind("<!", 0) == 0;
+    const bool self_closing = tag.size() >= 2 && tag[tag.size() - 2] == '/';
+    if (closing) --depth;
+    out.append(static_cast<std::size_t>(2 * std::max(depth, 0)), ' ');
+    out += tag;
+    out += '\n';
+    if (!closing && !self_closing && !declaration) ++depth;
+    pos = end + 1;
+  }
+  return out;
 }
 
 std::string buildUrdf(const model::RobotModel& robot) {
@@ -220,7 +277,7 @@ std::string buildUrdf(const model::RobotModel& robot) {
         x << "    <collision><origin xyz='" << len[2] << " 0 0'/><geometry><sphere radius='" << robot.foot_radius
           << "'/></geometry></collision>\n";
       }
-      x << "  </link>\n  <joint name='" << name << "' type='revolute'>\n    <parent link='" << parent
+      x << "  </link>\n  <joint name='" << urdfJointName(i, k) << "' type='revolute'>\n    <parent link='" << parent
         << "'/><child link='" << name << "'/>\n    <origin xyz='";
       if (k == 0) {
         vec(x, leg.pivot) << "' rpy='0 0 " << leg.mountYaw() << "'/>\n";
@@ -236,6 +293,10 @@ std::string buildUrdf(const model::RobotModel& robot) {
     x << "  <link name='" << tip << "'/>\n  <joint name='" << tip << "_fixed' type='fixed'>\n    <parent link='"
       << parent << "'/><child link='" << tip << "'/>\n    <origin xyz='" << len[2] << " 0 0'/>\n  </joint>\n";
   }
+  // The IMU (the frame of `imu` messages), at the body's centre of mass as in the MJCF.
+  x << "  <link name='imu'/>\n  <joint name='imu_fixed' type='fixed'>\n    <parent link='base_link'/><child link='imu'/>\n"
+    << "    <origin xyz='";
+  vec(x, robot.body.com) << "' rpy='0 0 0'/>\n  </joint>\n";
   x << "</robot>\n";
   return x.str();
 }

@@ -3,11 +3,15 @@
 // FK; the heightfield as MuJoCo sees it (rays) against the terrain sampler.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <random>
+#include <vector>
 
 #include "bruce.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/model/leg_kinematics.hpp"
+#include "leggo/sim/model_builder.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "sim_fixtures.hpp"
 
@@ -116,12 +120,70 @@ TEST(SimModel, HeightfieldSeenByMuJoCoIsTheGeneratedTerrain) {
   EXPECT_LT(sum_error / hits, 1.5e-3);
 }
 
+// `leggo model --mjcf`'s export, loaded by MuJoCo from the file as any user
+// would: one element per line, 18 torque motors ranged to the joints' peak
+// torques, joint sensors, and a keyframe `stand` with every foot on the
+// ground; a PD law on the motors alone (no leggo in the loop) holds the
+// robot standing from it for two seconds.
+TEST(SimModel, StandaloneMjcfStandsOnItsOwnMotorsFromItsKeyframe) {
+  const model::RobotModel robot = test::bruce();
+  ModelOptions opt;
+  opt.timestep = 0.0005;
+  opt.ground_timeconst = 0.005;
+  opt.joint_damping = 0.1;
+  opt.standalone = true;
+  const std::string xml = buildMjcf(robot, TerrainSpec{}, Heightfield{}, opt);
+  std::size_t longest = 0;
+  for (std::size_t a = 0, b; a < xml.size(); a = b + 1) {
+    b = xml.find('\n', a);
+    if (b == std::string::npos) b = xml.size();
+    longest = std::max(longest, b - a);
+  }
+  EXPECT_LT(longest, 400u) << "not one element per line";
+  const std::string path = testing::TempDir() + "/standalone_bruce.xml";
+  { std::ofstream(path) << xml; }
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_EQ(m->nu, 18);
+  EXPECT_EQ(m->nkey, 1);
+  EXPECT_EQ(m->nsensor, 3 + 36);
+  for (int a = 0; a < m->nu; ++a) {
+    const double peak = robot.legs[static_cast<std::size_t>(a / 3)].joints[static_cast<std::size_t>(a % 3)].peak_torque;
+    EXPECT_EQ(m->actuator_trnid[2 * a], mj_name2id(m, mjOBJ_JOINT, jointName(a / 3, a % 3).c_str()));
+    EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[2 * a + 1], peak);
+  }
+  mjData* d = mj_makeData(m);
+  mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "stand"));
+  mj_forward(m, d);
+  // Every foot on the ground in the keyframe: MuJoCo's contacts, one per foot.
+  int feet = 0;
+  for (int c = 0; c < d->ncon; ++c) {
+    const std::string g1 = mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom1) ? mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom1) : "";
+    const std::string g2 = mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom2) ? mj_id2name(m, mjOBJ_GEOM, d->contact[c].geom2) : "";
+    feet += (g1 == "floor" && g2.find("_foot") != std::string::npos) || (g2 == "floor" && g1.find("_foot") != std::string::npos);
+  }
+  EXPECT_EQ(feet, 6);
+  const double z0 = d->qpos[2];
+  std::vector<double> q_stand(d->qpos + 7, d->qpos + 7 + 18);
+  for (int k = 0; k < 4000; ++k) {  // 2 s
+    for (int a = 0; a < 18; ++a) d->ctrl[a] = 2000.0 * (q_stand[static_cast<std::size_t>(a)] - d->qpos[7 + a]) - 40.0 * d->qvel[6 + a];
+    mj_step(m, d);
+  }
+  EXPECT_NEAR(d->qpos[2], z0, 0.05) << "the body sagged or rose";
+  EXPECT_GT(d->qpos[3], 0.999) << "the body tipped";  // quaternion w: within a few degrees of level
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
 TEST(SimModel, UrdfHasEveryJointWithItsLimits) {
   const std::string urdf = buildUrdf(test::bruce());
   int revolute = 0;
   for (std::size_t p = urdf.find("type='revolute'"); p != std::string::npos; p = urdf.find("type='revolute'", p + 1)) ++revolute;
   EXPECT_EQ(revolute, 18);
-  EXPECT_NE(urdf.find("<joint name='FL_femur' type='revolute'>"), std::string::npos);
+  EXPECT_NE(urdf.find("<joint name='FL_femur_joint' type='revolute'>"), std::string::npos);
+  EXPECT_NE(urdf.find("<link name='FL_femur'>"), std::string::npos);
+  EXPECT_NE(urdf.find("<child link='imu'/>"), std::string::npos);  // the frame of the imu messages
   EXPECT_NE(urdf.find("lower='-1.1' upper='0.6' effort='112' velocity='11'"), std::string::npos);
 }
 

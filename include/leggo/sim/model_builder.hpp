@@ -24,6 +24,12 @@ struct ModelOptions {
   double joint_damping = 0.0;      ///< N·m·s/rad, linkage viscous friction
   double joint_frictionloss = 0.0; ///< N·m, linkage Coulomb friction
   double ground_timeconst = 0.0;   ///< s, MuJoCo solref time constant of firm ground
+  /// For use outside leggo (`leggo model --mjcf`): a torque motor per joint
+  /// (the joint's peak torque as its range), joint position and velocity
+  /// sensors, a `stand` keyframe with the feet on the ground, and the text
+  /// indented one element per line. The simulator applies its SEA torques
+  /// itself and needs none of it.
+  bool standalone = false;
 };
 
 /// Set what the plant profile decides: physics step, the linkages' friction,
@@ -35,10 +41,17 @@ void applyPlant(const PlantProfile& plant, ModelOptions& options);
 std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
                       const ModelOptions& options);
 
+/// MJCF or URDF text indented one element per line (XML from these builders:
+/// no comments, no text content).
+std::string indentXml(const std::string& xml);
+
 /// The robot alone, for ROS users' tools (links, joints, limits, inertias).
 std::string buildUrdf(const model::RobotModel& robot);
 
-/// Names used in both: "FL_coxa" etc.
+/// Names used in both: "FL_coxa" etc. (MJCF joints and bodies, URDF links).
 std::string jointName(int leg, int joint);
+/// The URDF's joint names, apart from its links' ("FL_coxa_joint"): what
+/// `joint_states` names, as ROS tools match the two.
+std::string urdfJointName(int leg, int joint);
 
 }  // namespace leggo::sim
