@@ -12,6 +12,7 @@ add_library(leggo_sim
   terrain.cpp
   terrain_features.cpp
   model_builder.cpp
+  mujoco_warnings.cpp
   simulator.cpp
   scenario.cpp
   run_log.cpp

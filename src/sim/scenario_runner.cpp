@@ -8,6 +8,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/sim/fall_detector.hpp"
+#include "leggo/sim/mujoco_warnings.hpp"
 #include "leggo/sim/run_log.hpp"
 #include "leggo/sim/run_recorder.hpp"
 #include "leggo/sim/simulator.hpp"
@@ -38,6 +39,7 @@ nlohmann::json plantJson(const PlantProfile& profile, const Simulator& sim) {
 void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOptions& options,
              std::chrono::steady_clock::time_point wall_start, RunResult& result) {
   const ScenarioSetup setup = loadScenarioSetup(scenario);
+  resetMujocoWarnings();
   const model::RobotModel& robot = setup.robot;
   control::Controller controller(robot, setup.params, setup.gaits, scenario.gait);
   SimOptions sim_options = setup.sim;
@@ -154,6 +156,8 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   result.mode = setup.params.mode;
   json["plant"] = plantJson(sim_options.plant, sim);
   if (result.fell) json["fall"] = result.fall_message;
+  const MujocoWarnings warnings = mujocoWarnings();
+  json["mujoco_warnings"] = {{"count", warnings.count}, {"first", warnings.first}};
   if (options.video) {
     json["video"] = result.video_error.empty();
     if (!result.video_error.empty()) json["video_error"] = result.video_error;

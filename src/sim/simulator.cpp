@@ -7,11 +7,13 @@
 #include <vector>
 
 #include "leggo/config/config_error.hpp"
+#include "leggo/sim/mujoco_warnings.hpp"
 
 namespace leggo::sim {
 namespace {
 
 mjModel* loadFromText(const std::string& xml, const std::string& robot_file) {
+  captureMujocoWarnings();  // never a stray MUJOCO_LOG.TXT in the user's folder
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), "robot.xml", static_cast<int>(xml.size())) != 0) {

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "leggo/config/config_error.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 #include "leggo/sim/model_builder.hpp"
+#include "leggo/sim/mujoco_warnings.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "sim_fixtures.hpp"
 
@@ -174,6 +177,27 @@ TEST(SimModel, StandaloneMjcfStandsOnItsOwnMotorsFromItsKeyframe) {
   EXPECT_GT(d->qpos[3], 0.999) << "the body tipped";  // quaternion w: within a few degrees of level
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+
+// MuJoCo's warnings are leggo's: an unstable simulation (a NaN put into the
+// state) is counted with its message, and nothing is written to
+// MUJOCO_LOG.TXT in the working directory.
+TEST(SimModel, MujocoWarningsAreCountedNotWrittenToAStrayFile) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "mujoco_warnings";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path before = std::filesystem::current_path();
+  std::filesystem::current_path(dir);
+  std::filesystem::remove(dir / "MUJOCO_LOG.TXT");
+  Simulator sim(test::bruce(), TerrainSpec{}, test::simOptions());
+  resetMujocoWarnings();
+  mjData* d = sim.data();
+  d->qvel[0] = std::numeric_limits<double>::quiet_NaN();
+  mj_step(sim.model(), d);
+  const MujocoWarnings w = mujocoWarnings();
+  EXPECT_GE(w.count, 1);
+  EXPECT_NE(w.first.find("unstable"), std::string::npos) << w.first;
+  EXPECT_FALSE(std::filesystem::exists(dir / "MUJOCO_LOG.TXT"));
+  std::filesystem::current_path(before);
 }
 
 TEST(SimModel, UrdfHasEveryJointWithItsLimits) {
