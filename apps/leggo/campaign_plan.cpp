@@ -95,6 +95,14 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
                                         "stop when walked this far (default: the scenario's)");
   const double duration = root.numberOr("duration", base.duration, config::positive(1e5), "s",
                                         "longest a run may take (default: the scenario's)");
+  if (root.has("success")) {
+    config::Section success = root.section("success", "what a successful run also needs");
+    plan.min_walked_share = success.numberOr("min_walked_share", 0.0, config::nonNegative(1.0), "",
+                                             "share of the commanded speed walked");
+    plan.max_cross_track = success.numberOr("max_cross_track", 0.0, config::nonNegative(100.0), "m",
+                                            "farthest off the commanded path (0: no limit)");
+    success.finish();
+  }
   config::Section grid = root.section("grid", "parameter values; every combination is a cell");
   for (const std::string& key : grid.keys()) {
     bool known = false;
@@ -174,6 +182,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
   j["name"] = plan.name;
   j["source"] = plan.source;
   j["seeds"] = plan.seeds;
+  j["success"] = {{"min_walked_share", plan.min_walked_share}, {"max_cross_track_m", plan.max_cross_track}};
   j["parameters"] = nlohmann::json::array();
   for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p.name)}, {"values", p.values}});
   j["runs"] = nlohmann::json::array();

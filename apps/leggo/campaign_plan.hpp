@@ -31,6 +31,9 @@ struct CampaignPlan {
   std::string name;
   std::string source;  ///< the campaign file
   int seeds = 0;
+  // What counts as a success beyond walking the distance without a fall (0: no limit).
+  double min_walked_share = 0.0;  ///< of the commanded speed
+  double max_cross_track = 0.0;   ///< m, farthest off the commanded path
   std::vector<CampaignParameter> parameters;
   std::vector<std::vector<std::string>> cells;  ///< per cell, one value per parameter
   std::vector<CampaignRun> runs;

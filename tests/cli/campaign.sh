@@ -25,7 +25,7 @@ grid:
 YAML
 
 timeout 300 "$leggo" campaign tiny.yaml --out local --jobs 2 > local.txt 2>&1 || fail "local campaign: exit $? ($(tail -3 local.txt))"
-grep -q "8 of 8 runs walked their distance" local.txt || fail "local campaign: not every run walked ($(tail -12 local.txt))"
+grep -q "8 of 8 runs succeeded" local.txt || fail "local campaign: not every run walked ($(tail -12 local.txt))"
 for f in summary.json campaign.html boxes.png; do [ -s "local/$f" ] || fail "local campaign: no $f"; done
 
 if slurm_start "$work/cluster"; then

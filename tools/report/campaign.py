@@ -42,8 +42,9 @@ def wilson(successes, n):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def outcome(run):
-    """(success, reason, metrics or None) of one planned run."""
+def outcome(run, success):
+    """(success, reason, metrics or None) of one planned run; `success`: the
+    plan's further conditions (0: none)."""
     folder = run["folder"]
     path = os.path.join(folder, "metrics.json")
     if not os.path.exists(path):
@@ -61,6 +62,12 @@ def outcome(run):
         return False, "interrupted", m
     if target and m["distance_m"] < 0.99 * target:
         return False, f"stopped short: {m['distance_m']:.1f} of {target:g} m in the time allowed", m
+    share = walked_share(m)
+    if success.get("min_walked_share") and share is not None and share < success["min_walked_share"]:
+        return False, f"walked {share:.0%} of the commanded speed (at least {success['min_walked_share']:.0%} asked)", m
+    if success.get("max_cross_track_m") and m.get("cross_track_max_m", 0.0) > success["max_cross_track_m"]:
+        return False, (f"{m['cross_track_max_m']:.2f} m off the commanded path "
+                       f"(at most {success['max_cross_track_m']:g} m asked)"), m
     return True, "", m
 
 
@@ -100,7 +107,7 @@ def fig_heatmaps(plan, cells, out):
         axis.set_ylabel(f"{params[yi]['name']} [{UNITS.get(params[yi]['name'], '')}]")
         axis.set_title(", ".join(f"{params[i]['name']} {v}" for i, v in zip(others, key)) or "all runs", fontsize=10)
     fig.colorbar(image, ax=axes[0].tolist(), label="success rate")
-    fig.suptitle(f"Campaign {plan['name']}: runs that walked their distance without falling")
+    fig.suptitle(f"Campaign {plan['name']}: share of runs that succeeded")
     for ext in ("png", "svg"):
         fig.savefig(os.path.join(out, f"heatmap.{ext}"), dpi=110, bbox_inches="tight")
     plt.close(fig)
@@ -140,7 +147,7 @@ def summarise(folder):
         plan = json.load(f)
     runs = []
     for run in plan["runs"]:
-        ok, reason, m = outcome(run)
+        ok, reason, m = outcome(run, plan.get("success", {}))
         runs.append(dict(run, success=ok, reason=reason, metrics=m))
     cells = {}
     for r in runs:
@@ -161,6 +168,7 @@ def summarise(folder):
                           shlex.quote(os.path.join(folder, "rerun", r["cell"] + f"_seed{r['seed']}"))}
                 for r in runs if not r["success"]]
     summary = {"name": plan["name"], "source": plan["source"], "seeds": plan["seeds"],
+               "success": plan.get("success", {}),
                "parameters": plan["parameters"], "runs": len(runs),
                "successes": sum(1 for r in runs if r["success"]),
                "cells": [{k: v for k, v in c.items() if k != "members"} for c in cells.values()],
@@ -183,8 +191,18 @@ def fmt(x, digits=3):
     return "—" if x is None else f"{x:.{digits}f}"
 
 
+def success_text(success):
+    parts = []
+    if success.get("min_walked_share"):
+        parts.append(f"walked at least {success['min_walked_share']:.0%} of the commanded speed")
+    if success.get("max_cross_track_m"):
+        parts.append(f"stayed within {success['max_cross_track_m']:g} m of the commanded path")
+    return "".join(", and " + p for p in parts)
+
+
 def print_table(summary):
-    print(f"campaign {summary['name']}: {summary['successes']} of {summary['runs']} runs walked their distance")
+    print(f"campaign {summary['name']}: {summary['successes']} of {summary['runs']} runs succeeded "
+          f"(walked their distance without falling{success_text(summary['success'])})")
     for c in summary["cells"]:
         lo, hi = c["ci95"]
         print(f"  {c['cell']:50s} {c['successes']:3d}/{c['runs']:<3d} {c['success_rate']:6.1%}  "
@@ -200,9 +218,9 @@ def page(summary, figures):
              "th{background:#eee}img{max-width:100%}code{font-size:85%}</style></head><body>",
              f"<h1>Campaign {e(summary['name'])}</h1>",
              f"<p>{e(summary['source'])}: {summary['runs']} runs ({summary['seeds']} seeds per cell), "
-             f"{summary['successes']} walked their distance without falling. Success: the run reached its "
-             "scenario's distance within 1 %, did not fall and was not interrupted; the interval is the 95 % "
-             "Wilson score interval of the cell's success rate.</p>",
+             f"{summary['successes']} succeeded. Success: the run reached its scenario's distance within 1 %, "
+             "did not fall and was not interrupted" + success_text(summary["success"]) + "; the interval is the "
+             "95 % Wilson score interval of the cell's success rate.</p>",
              "<h2>Cells</h2><table id='cells'><tr>" + "".join(f"<th>{e(p)}</th>" for p in params) +
              "<th>successes</th><th>success rate [95 % interval]</th><th>median walked share</th>"
              "<th>median speed [m/s]</th><th>median cross-track max [m]</th></tr>"]
