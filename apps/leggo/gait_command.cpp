@@ -33,6 +33,7 @@ struct GaitOptions {
   double frequency = std::nan("");
   int cycles = 3;
   std::string csv, plot;
+  bool wide = false;  // one row per tick, columns per leg (for PlotJuggler and the like)
 };
 
 int badInput(const std::string& message) {
@@ -80,9 +81,30 @@ int run(const GaitOptions& o) {
     return badInput(e.what());
   }
   auto& out = csv->stream();
-  out << "t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az\n";
+  if (o.wide) {
+    out << "t";
+    for (const auto leg : model::kLegNames)
+      for (const char* c : {"signal", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"}) out << ',' << leg << '_' << c;
+    out << "\n";
+  } else {
+    out << "t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az\n";
+  }
   char line[320];
   auto writeRows = [&](double t, const locomotion::LocomotionOutput& lo) {
+    if (o.wide) {  // the signal as its number: 0 stance, 1 liftoff, 2 midswing, 3 touchdown
+      std::snprintf(line, sizeof line, "%.6f", t);
+      out << line;
+      for (const auto& leg : lo.legs) {
+        const auto& p = leg.tip.position;
+        const auto& v = leg.tip.velocity;
+        const auto& a = leg.tip.acceleration;
+        std::snprintf(line, sizeof line, ",%d,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f", static_cast<int>(leg.signal),
+                      p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), a.x(), a.y(), a.z());
+        out << line;
+      }
+      out << "\n";
+      return;
+    }
     for (int i = 0; i < model::kNumLegs; ++i) {
       const auto& leg = lo.legs[static_cast<std::size_t>(i)];
       const auto& p = leg.tip.position;
@@ -147,10 +169,14 @@ Runner addGaitCommand(CLI::App& app) {
   cmd->add_option("--cycles", o->cycles, "step cycles to generate")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--csv", o->csv, "output CSV: t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az")->required();
   cmd->add_option("--plot", o->plot, "output PNG: tip paths and gait diagram");
+  cmd->add_flag("--wide", o->wide, "CSV with one row per tick and columns per leg (FL_signal, FL_x, ...)");
   cmd->add_option("--robot", o->files.robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
   cmd->add_option("--gaits", o->files.gaits, "gait table YAML")->default_str("config/gaits.yaml");
   cmd->add_option("--controller", o->files.controller, "controller YAML")->default_str("config/controller.yaml");
-  return [o]() { return run(*o); };
+  return [o]() {
+    if (o->wide && !o->plot.empty()) return badInput("--plot reads the long CSV; leave out --wide to plot");
+    return run(*o);
+  };
 }
 
 }  // namespace leggo::app

@@ -34,3 +34,27 @@ if(EXISTS ${WORK}/bad.csv)
   message(FATAL_ERROR "a rejected run left an output file")
 endif()
 message(STATUS "ok: ${n} lines")
+# --wide: one row per tick, the legs side by side, the same numbers.
+execute_process(COMMAND ${LEGGO} gait --gait tripod --vx 0.4 --wz 0.1 --frequency 1.0 --cycles 2 --wide
+                        --csv ${WORK}/gait_wide.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "leggo gait --wide failed (${rc}): ${out} ${err}")
+endif()
+execute_process(COMMAND /usr/bin/python3 -c "
+import csv, sys
+long_rows = list(csv.DictReader(open(sys.argv[1])))
+wide = list(csv.DictReader(open(sys.argv[2])))
+assert len(wide) == 1601, len(wide)
+codes = {'stance': 0, 'liftoff': 1, 'midswing': 2, 'touchdown': 3}
+for k, row in enumerate(long_rows):
+    w = wide[k // 6]
+    assert w['t'] == row['t'], (k, w['t'], row['t'])
+    leg = row['leg']
+    assert int(w[leg + '_signal']) == codes[row['signal'].lower()], (k, row['signal'], w[leg + '_signal'])
+    for c in ('x', 'y', 'z', 'vx', 'vy', 'vz', 'ax', 'ay', 'az'):
+        assert w[leg + '_' + c] == row[c], (k, leg, c)
+print('wide CSV agrees with the long one,', len(wide), 'rows')
+" ${csv} ${WORK}/gait_wide.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "leggo gait --wide: ${out} ${err}")
+endif()
