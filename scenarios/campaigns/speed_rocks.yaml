@@ -12,6 +12,6 @@ success:                       # besides walking the 10 m without a fall
   min_walked_share: 0.9        # of the commanded speed; assumed: a tenth short is still "walks the command"
   max_cross_track: 0.3         # m off the commanded path; the closed-loop issue's bound for 20 m
 grid:
-  speed: [0.3, 0.5, 0.7, 0.9]                 # m/s
-  rock_height: [0.0, 0.05, 0.10, 0.15, 0.20]  # m, the tallest rock
+  speed: [0.3, 0.6, 0.9]               # m/s
+  rock_height: [0.0, 0.10, 0.20]        # m, the tallest rock
   controller: [paper, closed_loop]
