@@ -40,6 +40,7 @@ class LiveRobot {
   double period() const { return controller_.period(); }
   control::ControllerMode mode() const { return controller_.params().mode; }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }
+  const model::RobotModel& robot() const { return setup_.robot; }
 
  private:
   sim::ScenarioSetup setup_;  // before the members that refer to it

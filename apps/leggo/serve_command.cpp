@@ -45,23 +45,50 @@ struct ServeOptions {
 };
 
 // The robot's outputs, as ROS messages: odometry (the controller's state
-// estimate on rt/odom, the simulator's truth on rt/ground_truth/odom) and
-// joint states at 50 Hz, each new IMU sample as it arrives.
+// estimate on rt/odom, the simulator's truth on rt/ground_truth/odom), the
+// odom → base_link transform, joint states and the simulated clock at 50 Hz,
+// each new IMU sample as it arrives; once, latched: the URDF and the fixed
+// frames (imu, the leg tips), so that rviz draws the robot with
+// robot_state_publisher's help or a URDF display alone.
 class ServePublisher {
  public:
-  explicit ServePublisher(runtime::DdsBridge& bridge) : bridge_(bridge) {
+  ServePublisher(runtime::DdsBridge& bridge, const model::RobotModel& robot) : bridge_(bridge) {
     for (int i = 0; i < model::kNumLegs; ++i)
       for (int k = 0; k < 3; ++k) joints_.name.push_back(sim::urdfJointName(i, k));  // as the URDF names them
     joints_.position.resize(18);
     joints_.velocity.resize(18);
     joints_.effort.resize(18);
+    bridge_.publishRobotDescription(sim::buildUrdf(robot));
+    ros::TFMessage fixed;
+    auto add = [&](const std::string& parent, const std::string& child, const Eigen::Vector3d& at) {
+      ros::TransformStamped t;
+      t.header.frame_id = parent;
+      t.child_frame_id = child;
+      t.translation = {at.x(), at.y(), at.z()};
+      fixed.transforms.push_back(t);
+    };
+    add("base_link", "imu", robot.body.com);  // as the URDF's imu_fixed joint
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const std::string leg(model::kLegNames[static_cast<std::size_t>(i)]);
+      add(sim::jointName(i, 2), leg + "_tip", Eigen::Vector3d(robot.legs[static_cast<std::size_t>(i)].links.tibia, 0, 0));
+    }
+    bridge_.publishStatic(fixed);
+    odom_tf_.transforms.resize(1);
+    odom_tf_.transforms[0].header.frame_id = "odom";
+    odom_tf_.transforms[0].child_frame_id = "base_link";
   }
 
   void publishState(const LiveRobot& live, const plant::PlantState& sensed) {
     const sim::Simulator& sim = live.simulator();
     const control::BodyEstimate& e = live.estimate();
     const ros::Time stamp = ros::Time::fromSeconds(sim.time());
+    bridge_.publish(ros::Clock{stamp});  // the stamps below are simulated time
     bridge_.publish(odometry(stamp, e.position, e.orientation, e.velocity, e.angular_velocity));
+    ros::TransformStamped& t = odom_tf_.transforms[0];
+    t.header.stamp = stamp;
+    t.translation = {e.position.x(), e.position.y(), e.position.z()};
+    t.rotation = {e.orientation.x(), e.orientation.y(), e.orientation.z(), e.orientation.w()};
+    bridge_.publish(odom_tf_);
     const sim::GroundTruth g = sim.truth();
     bridge_.publishGroundTruth(odometry(stamp, g.position, g.orientation, g.linear_velocity, g.angular_velocity));
     joints_.header.stamp = stamp;
@@ -106,6 +133,7 @@ class ServePublisher {
 
   runtime::DdsBridge& bridge_;
   ros::JointState joints_;
+  ros::TFMessage odom_tf_;
   double last_imu_ = -1.0;
 };
 
@@ -159,7 +187,7 @@ int serve(const ServeOptions& o) {
   runtime::CommandGuard guard(live->runtimeSettings().command);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";
-  std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in, odom/joint_states/imu out\n",
+  std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in; odom, joint_states, imu, tf, clock and (latched) tf_static, robot_description out\n",
               scenario.name.c_str(), scenario.terrain.type.c_str(), control::toString(live->mode()), o.domain,
               o.localhost ? " (localhost only)" : "");
   std::fflush(stdout);
@@ -169,7 +197,7 @@ int serve(const ServeOptions& o) {
   runtime::PeriodicLoop loop(period, ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600);
   std::vector<double> command_age_us;
   command_age_us.reserve(100000);
-  ServePublisher publisher(*bridge);
+  ServePublisher publisher(*bridge, live->robot());
   std::signal(SIGINT, onServeSignal);
   std::signal(SIGTERM, onServeSignal);
 

@@ -108,6 +108,21 @@ int teleop(const TeleopOptions& o) {
     return kExitNoRobot;
   }
   std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
+  // What rviz would get: the URDF and the frames.
+  std::string urdf;
+  ros::TFMessage dynamic, fixed;
+  if (bridge->robotDescription(urdf)) {
+    std::printf("leggo teleop: robot_description %zu bytes of URDF\n", urdf.size());
+  } else {
+    std::printf("leggo teleop: no robot_description received\n");
+  }
+  if (bridge->latestTransforms(dynamic, fixed) && !dynamic.transforms.empty()) {
+    const ros::TransformStamped& t = dynamic.transforms.front();
+    std::printf("leggo teleop: tf %s -> %s at x %.3f m y %.3f m; tf_static %zu frames\n", t.header.frame_id.c_str(),
+                t.child_frame_id.c_str(), t.translation.x, t.translation.y, fixed.transforms.size());
+  } else {
+    std::printf("leggo teleop: no tf and tf_static received\n");
+  }
   return kExitOk;
 }
 

@@ -34,9 +34,9 @@ using eprosima::fastrtps::rtps::SerializedPayload_t;
 // payload is the sample itself, encapsulation header included.
 class CdrBytesType : public dds::TopicDataType {
  public:
-  explicit CdrBytesType(const char* name) {
+  CdrBytesType(const char* name, std::uint32_t max_size) {
     setName(name);
-    m_typeSize = 8192;  // the largest message here (JointState of 18 joints) is under 1 kB
+    m_typeSize = max_size;
     m_isGetKeyDefined = false;
   }
   bool serialize(void* data, SerializedPayload_t* payload) override {
@@ -71,7 +71,14 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   dds::DataWriter* truth_writer = nullptr;
   dds::DataWriter* joints_writer = nullptr;
   dds::DataWriter* imu_writer = nullptr;
+  dds::DataWriter* tf_writer = nullptr;
+  dds::DataWriter* tf_static_writer = nullptr;
+  dds::DataWriter* description_writer = nullptr;
+  dds::DataWriter* clock_writer = nullptr;
   dds::DataReader* reader = nullptr;
+  dds::DataReader* tf_reader = nullptr;           // operator: what a ROS tool would see
+  dds::DataReader* tf_static_reader = nullptr;
+  dds::DataReader* description_reader = nullptr;
   BridgeRole role = BridgeRole::Robot;
 
   mutable std::mutex mutex;
@@ -79,6 +86,9 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   std::chrono::steady_clock::time_point command_time;
   ros::Twist command;
   ros::Odometry odom;
+  ros::TFMessage tf, tf_static;
+  ros::String description;
+  bool have_tf = false, have_tf_static = false, have_description = false;
   BridgeCounters counts;  // guarded by mutex
   CommandArbiter arbiter{0.5};
   ros::Bytes scratch;
@@ -87,27 +97,36 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
 
   dds::Topic* topic(const char* name, const char* type) {
     if (registered.insert(type).second) {
-      dds::TypeSupport support(new CdrBytesType(type));
+      // The largest message of a type: a JointState of 18 joints is under
+      // 1 kB; a String carries the URDF (13 kB for Bruce).
+      const std::uint32_t max_size = std::strcmp(type, ros::kStringType) == 0 ? 262144u : 8192u;
+      dds::TypeSupport support(new CdrBytesType(type, max_size));
       support.register_type(participant);
     }
     return participant->create_topic(name, type, dds::TOPIC_QOS_DEFAULT);
   }
 
-  dds::DataWriter* writer(const char* name, const char* type) {
+  // ROS 2's QoS profiles: the default (reliable, volatile, keep last 10);
+  // latched (reliable, transient local, keep last 1: tf_static and
+  // robot_description, which a late subscriber still gets); clock (best
+  // effort, keep last 1).
+  enum class Profile { Default, Latched, Clock };
+
+  dds::DataWriter* writer(const char* name, const char* type, Profile profile = Profile::Default) {
     dds::DataWriterQos qos = dds::DATAWRITER_QOS_DEFAULT;
-    qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;  // ROS 2 default
-    qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+    qos.reliability().kind = profile == Profile::Clock ? dds::BEST_EFFORT_RELIABILITY_QOS : dds::RELIABLE_RELIABILITY_QOS;
+    qos.durability().kind = profile == Profile::Latched ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 10;
+    qos.history().depth = profile == Profile::Default ? 10 : 1;
     return publisher->create_datawriter(topic(name, type), qos);
   }
 
-  dds::DataReader* readerFor(const char* name, const char* type) {
+  dds::DataReader* readerFor(const char* name, const char* type, Profile profile = Profile::Default) {
     dds::DataReaderQos qos = dds::DATAREADER_QOS_DEFAULT;
     qos.reliability().kind = dds::RELIABLE_RELIABILITY_QOS;  // explicit: 2.9 defaults to best effort
-    qos.durability().kind = dds::VOLATILE_DURABILITY_QOS;
+    qos.durability().kind = profile == Profile::Latched ? dds::TRANSIENT_LOCAL_DURABILITY_QOS : dds::VOLATILE_DURABILITY_QOS;
     qos.history().kind = dds::KEEP_LAST_HISTORY_QOS;
-    qos.history().depth = 10;
+    qos.history().depth = profile == Profile::Default ? 10 : 1;
     return subscriber->create_datareader(topic(name, type), qos, this);
   }
 
@@ -117,6 +136,23 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
     while (r->take_next_sample(&bytes, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       std::lock_guard<std::mutex> lock(mutex);
+      // The operator also watches what a ROS tool would draw (not counted).
+      if (r == tf_reader || r == tf_static_reader) {
+        ros::TFMessage m;
+        if (!ros::decode(bytes, m)) continue;
+        if (r == tf_reader) {
+          tf = m;
+          have_tf = true;
+        } else {
+          tf_static = m;
+          have_tf_static = true;
+        }
+        continue;
+      }
+      if (r == description_reader) {
+        if (ros::decode(bytes, description)) have_description = true;
+        continue;
+      }
       ++counts.received;
       // The robot listens for commands, the operator for odometry.
       if (role == BridgeRole::Robot) {
@@ -189,10 +225,17 @@ DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::ma
     impl_->truth_writer = impl_->writer(ros::kGroundTruthOdomTopic, ros::kOdometryType);
     impl_->joints_writer = impl_->writer(ros::kJointStatesTopic, ros::kJointStateType);
     impl_->imu_writer = impl_->writer(ros::kImuTopic, ros::kImuType);
+    impl_->tf_writer = impl_->writer(ros::kTfTopic, ros::kTFMessageType);
+    impl_->tf_static_writer = impl_->writer(ros::kTfStaticTopic, ros::kTFMessageType, Impl::Profile::Latched);
+    impl_->description_writer = impl_->writer(ros::kRobotDescriptionTopic, ros::kStringType, Impl::Profile::Latched);
+    impl_->clock_writer = impl_->writer(ros::kClockTopic, ros::kClockType, Impl::Profile::Clock);
     impl_->reader = impl_->readerFor(ros::kCmdVelTopic, ros::kTwistType);
   } else {
     impl_->cmd_writer = impl_->writer(ros::kCmdVelTopic, ros::kTwistType);
     impl_->reader = impl_->readerFor(ros::kOdomTopic, ros::kOdometryType);
+    impl_->tf_reader = impl_->readerFor(ros::kTfTopic, ros::kTFMessageType);
+    impl_->tf_static_reader = impl_->readerFor(ros::kTfStaticTopic, ros::kTFMessageType, Impl::Profile::Latched);
+    impl_->description_reader = impl_->readerFor(ros::kRobotDescriptionTopic, ros::kStringType, Impl::Profile::Latched);
   }
   if (impl_->reader == nullptr) throw std::runtime_error("Fast-DDS: cannot create the data reader");
 }
@@ -224,6 +267,22 @@ void DdsBridge::publish(const ros::Imu& m) {
   ros::encode(m, impl_->scratch);
   impl_->send(impl_->imu_writer, impl_->scratch);
 }
+void DdsBridge::publish(const ros::TFMessage& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->tf_writer, impl_->scratch);
+}
+void DdsBridge::publishStatic(const ros::TFMessage& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->tf_static_writer, impl_->scratch);
+}
+void DdsBridge::publishRobotDescription(const std::string& urdf) {
+  ros::encode(ros::String{urdf}, impl_->scratch);
+  impl_->send(impl_->description_writer, impl_->scratch);
+}
+void DdsBridge::publish(const ros::Clock& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->clock_writer, impl_->scratch);
+}
 void DdsBridge::publishRawCommand(const ros::Bytes& bytes) {
   ros::Bytes copy = bytes;
   impl_->send(impl_->cmd_writer, copy);
@@ -244,6 +303,21 @@ bool DdsBridge::latestOdometry(ros::Odometry& out) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   if (!impl_->have_odom) return false;
   out = impl_->odom;
+  return true;
+}
+
+bool DdsBridge::latestTransforms(ros::TFMessage& dynamic, ros::TFMessage& fixed) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have_tf || !impl_->have_tf_static) return false;
+  dynamic = impl_->tf;
+  fixed = impl_->tf_static;
+  return true;
+}
+
+bool DdsBridge::robotDescription(std::string& urdf) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have_description) return false;
+  urdf = impl_->description.data;
   return true;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 namespace leggo::runtime::ros {
 namespace {
@@ -82,6 +83,9 @@ class Reader {
     return true;
   }
   bool atEnd() const { return pos_ == in_.size(); }
+  /// At the end, or only the up-to-3 bytes of padding a writer may add to
+  /// round the payload to 4 bytes (after a string's final NUL).
+  bool atEndOrPadding() const { return pos_ <= in_.size() && in_.size() - pos_ < 4; }
 
  private:
   const Bytes& in_;
@@ -135,6 +139,53 @@ void encode(const Odometry& m, Bytes& out) {
   w.vec3(m.twist.linear);
   w.vec3(m.twist.angular);
   w.doubles(m.twist_covariance);
+}
+
+void encode(const TFMessage& m, Bytes& out) {
+  Writer w(out);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(m.transforms.size()));
+  for (const TransformStamped& t : m.transforms) {
+    w.header(t.header);
+    w.str(t.child_frame_id);
+    w.vec3(t.translation);
+    w.quat(t.rotation);
+  }
+}
+
+void encode(const String& m, Bytes& out) {
+  Writer w(out);
+  w.str(m.data);
+}
+
+void encode(const Clock& m, Bytes& out) {
+  Writer w(out);
+  w.put<std::int32_t>(m.clock.sec);
+  w.put<std::uint32_t>(m.clock.nanosec);
+}
+
+bool decode(const Bytes& in, TFMessage& m) {
+  Reader r(in);
+  std::uint32_t n = 0;
+  if (!r.encapsulationOk() || !r.get(n)) return false;
+  // Each transform takes at least 4 + 4 + 5 + 5 + 56 bytes: a length beyond
+  // what the sample holds is refused before anything is allocated.
+  if (n > in.size() / 74) return false;
+  TFMessage out;
+  out.transforms.resize(n);
+  for (TransformStamped& t : out.transforms) {
+    if (!r.header(t.header) || !r.str(t.child_frame_id) || !r.vec3(t.translation) || !r.quat(t.rotation)) return false;
+  }
+  if (!r.atEndOrPadding()) return false;
+  m = std::move(out);
+  return true;
+}
+
+bool decode(const Bytes& in, String& m) {
+  Reader r(in);
+  String out;
+  if (!r.encapsulationOk() || !r.str(out.data) || !r.atEndOrPadding()) return false;
+  m = std::move(out);
+  return true;
 }
 
 bool decode(const Bytes& in, Twist& m) {

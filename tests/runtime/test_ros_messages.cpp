@@ -139,6 +139,61 @@ TEST(RosMessages, OdometryRoundTripsAndMatchesTheReferenceLayout) {
   EXPECT_EQ(back.pose_covariance[35], 0.1);
 }
 
+TEST(RosMessages, TfMessageMatchesTheReferenceAndRoundTrips) {
+  TFMessage m;
+  TransformStamped t;
+  t.header.stamp = {7, 500};
+  t.header.frame_id = "odom";
+  t.child_frame_id = "base_link";
+  t.translation = {1.0, -2.0, 0.39};
+  t.rotation = {0.0, 0.0, 0.6, 0.8};
+  m.transforms = {t};
+  Ref r;
+  r.u32(1);             // one transform @0
+  r.u32(7);             // stamp.sec @4
+  r.u32(500);           // stamp.nanosec @8
+  r.u32(5);             // "odom" + NUL @12
+  r.text("odom");       // @16..20
+  r.pad(3);             // to @24
+  r.u32(10);            // "base_link" + NUL @24
+  r.text("base_link");  // @28..37
+  r.pad(2);             // to @40: doubles align to 8
+  for (double v : {1.0, -2.0, 0.39, 0.0, 0.0, 0.6, 0.8}) r.f64(v);  // translation, rotation x y z w
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+  TFMessage back;
+  ASSERT_TRUE(decode(out, back));
+  ASSERT_EQ(back.transforms.size(), 1u);
+  EXPECT_EQ(back.transforms[0].child_frame_id, "base_link");
+  EXPECT_EQ(back.transforms[0].rotation.w, 0.8);
+  // A count far beyond what the bytes hold is refused, not allocated.
+  Bytes hostile = out;
+  hostile[4] = 0xff, hostile[5] = 0xff, hostile[6] = 0xff, hostile[7] = 0x7f;
+  EXPECT_FALSE(decode(hostile, back));
+}
+
+TEST(RosMessages, StringAndClockMatchTheReference) {
+  Ref r;
+  r.u32(6);
+  r.text("<urdf");  // length counts the NUL
+  Bytes out;
+  encode(String{"<urdf"}, out);
+  EXPECT_EQ(out, r.b);
+  String back;
+  ASSERT_TRUE(decode(out, back));
+  EXPECT_EQ(back.data, "<urdf");
+  out.push_back(0), out.push_back(0);  // a writer's padding to 4 bytes is accepted
+  EXPECT_TRUE(decode(out, back));
+  out.push_back(0), out.push_back(0);  // more is not
+  EXPECT_FALSE(decode(out, back));
+  Ref c;
+  c.u32(12);
+  c.u32(250000000);
+  encode(Clock{Time::fromSeconds(12.25)}, out);
+  EXPECT_EQ(out, c.b);
+}
+
 TEST(RosMessages, MalformedSamplesAreRejected) {
   Bytes good;
   encode(Twist{{0.1, 0, 0}, {0, 0, 0}}, good);

@@ -3,7 +3,9 @@
 // wire types with no ROS 2 installed: topics rt/cmd_vel (Twist), rt/odom
 // (Odometry: the robot's state estimate), rt/ground_truth/odom (Odometry:
 // the simulator's truth, for scoring it), rt/joint_states (JointState),
-// rt/imu (Imu) with ROS 2's type
+// rt/imu (Imu), rt/tf (odom → base_link from the estimate), rt/tf_static and
+// rt/robot_description (latched: the fixed frames and the URDF), rt/clock
+// (simulated time) with ROS 2's type
 // names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
 // volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
 // the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
@@ -13,6 +15,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "leggo/runtime/ros_messages.hpp"
 
@@ -27,8 +30,9 @@ struct DdsOptions {
 };
 
 enum class BridgeRole : unsigned char {
-  Robot,     ///< subscribes cmd_vel; publishes odom, ground_truth/odom, joint_states, imu
-  Operator,  ///< publishes cmd_vel; subscribes odom (teleop, tests)
+  Robot,     ///< subscribes cmd_vel; publishes odom, ground_truth/odom, joint_states, imu, tf, tf_static,
+             ///< robot_description, clock
+  Operator,  ///< publishes cmd_vel; subscribes odom, tf, tf_static, robot_description (teleop, tests)
 };
 
 /// What arrived on the topic the bridge listens to (cmd_vel for the robot,
@@ -56,6 +60,10 @@ class DdsBridge {
   void publishGroundTruth(const ros::Odometry& m);  ///< the simulator's truth, on rt/ground_truth/odom
   void publish(const ros::JointState& m);
   void publish(const ros::Imu& m);
+  void publish(const ros::TFMessage& m);            ///< on rt/tf
+  void publishStatic(const ros::TFMessage& m);      ///< on rt/tf_static (latched)
+  void publishRobotDescription(const std::string& urdf);  ///< on rt/robot_description (latched)
+  void publish(const ros::Clock& m);                ///< on rt/clock
 
   /// The newest valid command of the owning writer since the last call
   /// (robot role); false if none. Samples are validated (finite) and
@@ -65,6 +73,10 @@ class DdsBridge {
   bool takeCommand(ros::Twist& out, double* age_s = nullptr);
   /// The newest odometry received (operator role); false if none yet.
   bool latestOdometry(ros::Odometry& out);
+  /// The newest rt/tf and rt/tf_static samples (operator role); false until both came.
+  bool latestTransforms(ros::TFMessage& dynamic, ros::TFMessage& fixed);
+  /// The URDF from rt/robot_description (operator role); false if none yet.
+  bool robotDescription(std::string& urdf);
   /// Publish raw bytes on cmd_vel (operator role): for hostile-sample tests.
   void publishRawCommand(const ros::Bytes& bytes);
 

@@ -1,7 +1,8 @@
 #pragma once
 // ROS 2 message types on the wire, with no ROS 2 installed: the fields of
-// geometry_msgs/Twist, sensor_msgs/Imu, sensor_msgs/JointState and
-// nav_msgs/Odometry, and their CDR encoding exactly as ROS 2 (rmw_fastrtps)
+// geometry_msgs/Twist, sensor_msgs/Imu, sensor_msgs/JointState,
+// nav_msgs/Odometry, tf2_msgs/TFMessage, std_msgs/String and
+// rosgraph_msgs/Clock, and their CDR encoding exactly as ROS 2 (rmw_fastrtps)
 // puts it on DDS: little-endian XCDR1 with the 4-byte encapsulation header
 // 00 01 00 00, each primitive aligned to its size from the end of that header.
 // DDS topic and type names follow ROS 2's mangling (rt/..., pkg::msg::dds_::T_).
@@ -57,6 +58,23 @@ struct Odometry {
   std::array<double, 36> twist_covariance{};
 };
 
+/// geometry_msgs/TransformStamped: `child_frame_id`'s pose in `header.frame_id`.
+struct TransformStamped {
+  Header header;
+  std::string child_frame_id;
+  Vector3 translation;
+  Quaternion rotation;
+};
+struct TFMessage {
+  std::vector<TransformStamped> transforms;
+};
+struct String {
+  std::string data;
+};
+struct Clock {
+  Time clock;
+};
+
 // DDS names, as ROS 2 spells them.
 inline constexpr const char* kTwistType = "geometry_msgs::msg::dds_::Twist_";
 inline constexpr const char* kImuType = "sensor_msgs::msg::dds_::Imu_";
@@ -68,14 +86,26 @@ inline constexpr const char* kJointStatesTopic = "rt/joint_states";
 inline constexpr const char* kOdomTopic = "rt/odom";  ///< the robot's own estimate
 /// The simulator's body state, for scoring the estimate (no robot has it).
 inline constexpr const char* kGroundTruthOdomTopic = "rt/ground_truth/odom";
+inline constexpr const char* kTFMessageType = "tf2_msgs::msg::dds_::TFMessage_";
+inline constexpr const char* kStringType = "std_msgs::msg::dds_::String_";
+inline constexpr const char* kClockType = "rosgraph_msgs::msg::dds_::Clock_";
+inline constexpr const char* kTfTopic = "rt/tf";                ///< odom → base_link, from the estimate
+inline constexpr const char* kTfStaticTopic = "rt/tf_static";   ///< fixed frames (transient local)
+inline constexpr const char* kRobotDescriptionTopic = "rt/robot_description";  ///< the URDF (transient local)
+inline constexpr const char* kClockTopic = "rt/clock";          ///< simulated time
 
 void encode(const Twist& m, Bytes& out);
 void encode(const Imu& m, Bytes& out);
 void encode(const JointState& m, Bytes& out);
 void encode(const Odometry& m, Bytes& out);
+void encode(const TFMessage& m, Bytes& out);
+void encode(const String& m, Bytes& out);
+void encode(const Clock& m, Bytes& out);
 
 /// False (and `m` untouched) for a sample of the wrong size or encapsulation.
 bool decode(const Bytes& in, Twist& m);
 bool decode(const Bytes& in, Odometry& m);
+bool decode(const Bytes& in, TFMessage& m);
+bool decode(const Bytes& in, String& m);
 
 }  // namespace leggo::runtime::ros
