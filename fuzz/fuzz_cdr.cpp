@@ -1,6 +1,7 @@
 // libFuzzer target for the CDR decoders of the DDS interface (cmd_vel's
-// Twist, odom's Odometry): any bytes either decode or are refused, and what
-// decodes re-encodes to bytes that decode to the same message.
+// Twist, odom's Odometry, tf's TFMessage, robot_description's String): any
+// bytes either decode or are refused, and what decodes re-encodes to bytes
+// that decode to the same message.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -39,11 +40,39 @@ void checkOdometry(const ros::Bytes& in) {
   }
 }
 
+void checkTransforms(const ros::Bytes& in) {
+  ros::TFMessage m;
+  if (!ros::decode(in, m)) return;
+  ros::Bytes again;
+  ros::encode(m, again);
+  ros::TFMessage back;
+  if (!ros::decode(again, back) || back.transforms.size() != m.transforms.size()) std::abort();
+  for (std::size_t i = 0; i < m.transforms.size(); ++i) {
+    const auto& a = m.transforms[i];
+    const auto& b = back.transforms[i];
+    if (a.child_frame_id != b.child_frame_id || a.header.frame_id != b.header.frame_id ||
+        !same(a.translation, b.translation) || !same(a.rotation, b.rotation)) {
+      std::abort();
+    }
+  }
+}
+
+void checkString(const ros::Bytes& in) {
+  ros::String m;
+  if (!ros::decode(in, m)) return;
+  ros::Bytes again;
+  ros::encode(m, again);
+  ros::String back;
+  if (!ros::decode(again, back) || back.data != m.data) std::abort();
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const ros::Bytes bytes(data, data + size);
   checkTwist(bytes);
   checkOdometry(bytes);
+  checkTransforms(bytes);
+  checkString(bytes);
   return 0;
 }
