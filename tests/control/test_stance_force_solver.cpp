@@ -80,7 +80,7 @@ TEST(StanceForceSolver, ThreeToSixFeetCarryTheWeightWithZeroMomentAboutTheCom) {
 
 TEST(StanceForceSolver, EqualSplitIsNotWhatItComputes) {
   // A tripod with the CoM nearer the two-foot side: equal thirds would tip
-  // the body; the solver's split has zero moment (DESIGN.md: the heart of it).
+  // the body; the solver's split has zero moment (the heart of it).
   std::mt19937_64 rng(1);
   StanceForceInput in = bruceStance(rng);
   for (int i : {0, 4, 2}) in.weight[static_cast<std::size_t>(i)] = 1.0;

@@ -32,7 +32,7 @@ actuator:                   # Apptronik P170 Orion linear SEA, paper Table II
   continuous_force: 847     # N
   max_linear_speed: 0.277   # m/s
   # assumed: 20-40 Hz is what published linear SEAs of this class reach
-  # (UT-SEA, Paine et al.); DESIGN.md takes 30 Hz as the default.
+  # (UT-SEA, Paine et al.); 30 Hz, the middle of that range.
   force_bandwidth: 30       # Hz
   # assumed: the actuator's fixed end 0.25 m from the joint; the lever is the
   # arm that turns peak force into peak torque (25 mm coxa and tibia, 35 mm
