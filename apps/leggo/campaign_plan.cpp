@@ -1,5 +1,6 @@
 #include "campaign_plan.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -16,7 +17,7 @@ namespace fs = std::filesystem;
 
 // The parameters a campaign may vary: how each is read and applied.
 constexpr int kMaxRuns = 10000;  // a bound on the plan, whatever the numbers
-const char* const kParameters[] = {"speed", "rock_height", "payload", "step_frequency", "gait", "controller", "plant"};
+const char* const kParameters[] = {"scenario", "speed", "rock_height", "payload", "step_frequency", "gait", "controller", "plant"};
 
 bool isNumeric(const std::string& name) {
   return name == "speed" || name == "rock_height" || name == "payload" || name == "step_frequency";
@@ -73,7 +74,8 @@ void apply(const std::string& name, const std::string& value, sim::Scenario& s) 
 std::string cellName(const std::vector<CampaignParameter>& params, const std::vector<std::string>& values) {
   std::string name;
   for (std::size_t i = 0; i < params.size(); ++i) {
-    std::string v = params[i].name == "plant" ? fs::path(values[i]).stem().string() : values[i];
+    const bool file = params[i].name == "plant" || params[i].name == "scenario";
+    std::string v = file ? fs::path(values[i]).stem().string() : values[i];
     name += (i ? "," : "") + params[i].name + "=" + v;
   }
   return name.empty() ? "base" : name;
@@ -88,12 +90,16 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
   plan.source = fs::absolute(file).lexically_normal().string();
   plan.name = root.text("name", "campaign name (a plain folder name)");
   if (!io::isPlainName(plan.name)) root.fail("name", "'" + plan.name + "' is not a plain folder name");
-  const std::string base_file = (dir / root.text("scenario", "base scenario, relative to the campaign file")).string();
-  const sim::Scenario base = sim::loadScenario(base_file);
+  // The base scenario: one at the top, or several as the grid's `scenario`
+  // (then each cell is one of them with the other parameters applied).
+  std::vector<std::string> base_files;
+  if (root.has("scenario"))
+    base_files.push_back((dir / root.text("scenario", "base scenario, relative to the campaign file")).lexically_normal().string());
   plan.seeds = static_cast<int>(root.integer("seeds", 1, 1000, "", "seeds 1..N of every cell"));
-  const double distance = root.numberOr("distance", base.distance, config::nonNegative(1e4), "m",
+  // Absent: each scenario's own.
+  const double distance = root.numberOr("distance", -1.0, config::nonNegative(1e4), "m",
                                         "stop when walked this far (default: the scenario's)");
-  const double duration = root.numberOr("duration", base.duration, config::positive(1e5), "s",
+  const double duration = root.numberOr("duration", -1.0, config::positive(1e5), "s",
                                         "longest a run may take (default: the scenario's)");
   if (root.has("success")) {
     config::Section success = root.section("success", "what a successful run also needs");
@@ -104,6 +110,14 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
     success.finish();
   }
   config::Section grid = root.section("grid", "parameter values; every combination is a cell");
+  if (grid.has("scenario")) {
+    if (!base_files.empty()) grid.fail("scenario", "name the scenarios here or at the top of the file, not both");
+    for (const std::string& f : grid.texts("scenario", "scenario files, relative to the campaign file"))
+      base_files.push_back((dir / f).lexically_normal().string());
+  }
+  if (base_files.empty()) root.fail("scenario", "a campaign needs a scenario: `scenario: FILE`, or `scenario: [FILE, ...]` in its grid");
+  std::vector<sim::Scenario> bases;
+  for (const std::string& f : base_files) bases.push_back(sim::loadScenario(f));
   for (const std::string& key : grid.keys()) {
     bool known = false;
     for (const char* p : kParameters) known = known || key == p;
@@ -113,16 +127,22 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
       grid.fail(key, "is not a campaign parameter (allowed: " + allowed + ")");
     }
     CampaignParameter param{key, {}};
-    if (key == "speed") {
+    if (key == "scenario") {
+      param.values = base_files;
+    } else if (key == "speed") {
       for (double v : grid.numbers(key, config::positive(5.0), "m/s", "forward speeds of the walking command"))
         param.values.push_back(numberText(v));
-      bool walks = false;
-      for (const auto& p : base.command) walks = walks || p.twist.vx != 0.0;
-      if (!walks) grid.fail(key, "the base scenario's command never walks forward, so there is no speed to vary");
+      for (const sim::Scenario& base : bases) {
+        bool walks = false;
+        for (const auto& p : base.command) walks = walks || p.twist.vx != 0.0;
+        if (!walks) grid.fail(key, base.source + ": the command never walks forward, so there is no speed to vary");
+      }
     } else if (key == "rock_height") {
       for (double v : grid.numbers(key, config::nonNegative(0.5), "m", "tallest rocks")) param.values.push_back(numberText(v));
-      if (base.terrain.type != "rough" && base.terrain.type != "course")
-        grid.fail(key, "the base scenario's terrain is '" + base.terrain.type + "', which has no rocks (rough or course has)");
+      for (const sim::Scenario& base : bases) {
+        if (base.terrain.type != "rough" && base.terrain.type != "course")
+          grid.fail(key, base.source + ": its terrain is '" + base.terrain.type + "', which has no rocks (rough or course has)");
+      }
     } else if (key == "payload") {
       for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
     } else if (key == "step_frequency") {
@@ -152,9 +172,13 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
       values.insert(values.begin(), vals[rest % vals.size()]);
       rest /= vals.size();
     }
-    sim::Scenario cell = base;
-    cell.distance = distance;
-    cell.duration = duration;
+    std::size_t which = 0;  // the cell's base scenario
+    for (std::size_t i = 0; i < plan.parameters.size(); ++i)
+      if (plan.parameters[i].name == "scenario")
+        which = static_cast<std::size_t>(std::find(base_files.begin(), base_files.end(), values[i]) - base_files.begin());
+    sim::Scenario cell = bases[which];
+    if (distance >= 0.0) cell.distance = distance;
+    if (duration > 0.0) cell.duration = duration;
     for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell);
     const std::string name = cellName(plan.parameters, values);
     // A cell the scenario loader refuses (a gait not in the table, a step

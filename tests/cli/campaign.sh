@@ -61,6 +61,21 @@ else
   fail "could not start the single-node Slurm cluster"
 fi
 
+# Several scenarios as a grid parameter: each cell is one of them.
+cat > two.yaml <<YAML
+name: two
+seeds: 1
+distance: 0.5   # m
+duration: 6.0   # s
+grid:
+  scenario: [$src/scenarios/flat_tripod.yaml, $src/scenarios/rough_terrain.yaml]
+  controller: [closed_loop]
+YAML
+timeout 300 "$leggo" campaign two.yaml --out two --jobs 2 > two.txt 2>&1 || fail "two-scenario campaign: exit $? ($(tail -3 two.txt))"
+grep -q "scenario=flat_tripod,controller=closed_loop" two.txt && grep -q "scenario=rough_terrain,controller=closed_loop" two.txt \
+  || fail "two-scenario campaign: not one cell per scenario ($(tail -6 two.txt))"
+grep -q "2 of 2 runs succeeded" two.txt || fail "two-scenario campaign: ($(tail -6 two.txt))"
+
 # Bad input.
 sed 's/^  speed: .*/  sped: [0.3]/' tiny.yaml > bad1.yaml
 expect 2 "bad1.yaml:[0-9]+: key 'grid.sped'.*not a campaign parameter" "an unknown parameter" "$leggo" campaign bad1.yaml --out b
@@ -72,6 +87,8 @@ sed 's/^  controller: .*/  controller: [paper, open]/' tiny.yaml > bad4.yaml
 expect 2 "key 'grid.controller'.*paper or closed_loop" "an unknown controller mode" "$leggo" campaign bad4.yaml --out b
 sed 's/^  speed: .*/  step_frequency: [9.0]/' tiny.yaml > bad5.yaml
 expect 2 "bad5.yaml.*key 'grid'.*step_frequency=9" "a frequency the controller refuses" "$leggo" campaign bad5.yaml --out b
+sed 's/^grid:/grid:\n  scenario: [a.yaml]/' tiny.yaml > bad6.yaml
+expect 2 "bad6.yaml:[0-9]+: key 'grid.scenario'.*not both" "scenarios at the top and in the grid" "$leggo" campaign bad6.yaml --out b
 expect 2 "--wait goes with --slurm" "--wait alone" "$leggo" campaign tiny.yaml --wait --out b
 expect 2 "not a partition name" "a partition with a quote" "$leggo" campaign tiny.yaml --slurm --partition "a'b" --out b
 [ ! -e b/runs ] || fail "a refused campaign started runs"

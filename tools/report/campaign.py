@@ -32,6 +32,11 @@ class CampaignError(Exception):
     pass
 
 
+def shown(name, value):
+    """A parameter's value as shown: a file (scenario, plant) by its name alone."""
+    return os.path.splitext(os.path.basename(value))[0] if name in ("scenario", "plant") else value
+
+
 def wilson(successes, n):
     """95 % Wilson score interval of a binomial proportion (good at 0 and 1 and small n)."""
     if n == 0:
@@ -105,7 +110,8 @@ def fig_heatmaps(plan, cells, out):
         axis.set_yticks(range(len(ys)), ys)
         axis.set_xlabel(f"{params[xi]['name']} [{UNITS.get(params[xi]['name'], '')}]")
         axis.set_ylabel(f"{params[yi]['name']} [{UNITS.get(params[yi]['name'], '')}]")
-        axis.set_title(", ".join(f"{params[i]['name']} {v}" for i, v in zip(others, key)) or "all runs", fontsize=10)
+        axis.set_title(", ".join(f"{params[i]['name']} {shown(params[i]['name'], v)}" for i, v in zip(others, key))
+                       or "all runs", fontsize=10)
     fig.colorbar(image, ax=axes[0].tolist(), label="success rate")
     fig.suptitle(f"Campaign {plan['name']}: share of runs that succeeded")
     for ext in ("png", "svg"):
@@ -123,7 +129,8 @@ def fig_boxes(plan, runs, out):
         data = [[s for r in runs if r["values"][i] == v and (s := walked_share(r["metrics"])) is not None]
                 for v in p["values"]]
         axis.boxplot([d if d else [float("nan")] for d in data])
-        axis.set_xticks(range(1, len(p["values"]) + 1), p["values"], rotation=30 if len(p["values"]) > 4 else 0)
+        axis.set_xticks(range(1, len(p["values"]) + 1), [shown(p["name"], v) for v in p["values"]],
+                        rotation=30 if len(p["values"]) > 4 else 0)
         axis.set_xlabel(f"{p['name']}" + (f" [{UNITS[p['name']]}]" if p["name"] in UNITS else ""))
         axis.set_ylabel("walked / commanded speed")
         axis.grid(True, alpha=0.3)
@@ -226,7 +233,7 @@ def page(summary, figures):
              "<th>median speed [m/s]</th><th>median cross-track max [m]</th></tr>"]
     for c in summary["cells"]:
         lo, hi = c["ci95"]
-        parts.append("<tr>" + "".join(f"<td>{e(v)}</td>" for v in c["values"]) +
+        parts.append("<tr>" + "".join(f"<td>{e(shown(p, v))}</td>" for p, v in zip(params, c["values"])) +
                      f"<td>{c['successes']} of {c['runs']}</td><td>{c['success_rate']:.0%} [{lo:.2f}, {hi:.2f}]</td>"
                      f"<td>{fmt(c['median']['walked_share'], 2)}</td><td>{fmt(c['median']['mean_speed_mps'])}</td>"
                      f"<td>{fmt(c['median']['cross_track_max_m'])}</td></tr>")
