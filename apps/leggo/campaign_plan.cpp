@@ -31,7 +31,7 @@ std::string numberText(double v) {
 }
 
 std::vector<std::string> readValues(config::Section& grid, const std::string& name, const fs::path& dir) {
-  if (name == "speed") return {};  // numeric ones are read by the caller with their ranges
+  // The numeric parameters are read by the caller, with their units and ranges.
   if (name == "controller") {
     std::vector<std::string> v = grid.texts(name, "controller modes: paper or closed_loop");
     for (std::size_t i = 0; i < v.size(); ++i)

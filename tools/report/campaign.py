@@ -264,6 +264,9 @@ def main():
     except (KeyError, json.JSONDecodeError) as e:
         print(f"campaign: {sys.argv[1]}/plan.json is not a campaign plan ({e})", file=sys.stderr)
         sys.exit(2)
+    except OSError as e:  # a full disk, a folder that cannot be written: said, not a traceback
+        print(f"campaign: {e.filename}: {e.strerror}", file=sys.stderr)
+        sys.exit(1)
 
 
 if __name__ == "__main__":
