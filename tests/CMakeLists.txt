@@ -114,7 +114,7 @@ add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
 # ever replaced; signals, a full disk and an interrupted publish lose nothing.
 add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_safety.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "data safety: all checks passed")
+set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 400 PASS_REGULAR_EXPRESSION "data safety: all checks passed")
 # Issue 16's bad-input reproducers: exit 2 (or 1) with a message, no crash,
 # traceback, hang or silently wrong value.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh

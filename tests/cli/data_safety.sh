@@ -10,15 +10,20 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 leggo=$(realpath "$1") src=$(realpath "$2") work=$(realpath "$3")/data_safety
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 source "$here/cli_lib.sh"
+# Every command runs under a time limit, so a hang fails as the step that
+# hung (exit 124) rather than as the whole test's timeout.
 expect_rc() {  # expect_rc WANT WHAT CMD...
   local want=$1 what=$2; shift 2
-  "$@" >out.txt 2>err.txt; local rc=$?
+  timeout 90 "$@" >out.txt 2>err.txt; local rc=$?
   [ "$rc" -eq "$want" ] || fail "$what: exit $rc, wanted $want ($(cat err.txt))"
 }
+# Where the time goes, for a slow or loaded machine's log.
+section() { echo "[${SECONDS} s] $*"; }
 
 scenario short 0.5 > short.yaml
 scenario long 60 > long.yaml
 
+section "foreign --out targets"
 # A regular file and a foreign folder as --out: refused, untouched.
 echo precious > afile
 expect_rc 2 "--out over a regular file" "$leggo" run short.yaml --out afile
@@ -45,12 +50,17 @@ grep -q '"complete": true' D/metrics.json || fail "--out D/ did not publish D"
 
 # Signals over a complete run: the complete run stays, the partial one is
 # beside it and the message says where.
+section "signals"
 for sig in TERM HUP INT; do
   cp -r D keep
-  "$leggo" run long.yaml --out D >out.txt 2>err.txt &
+  # The previous signal's partial run (checked already) goes, so that the
+  # wait below sees this run's log and not the last one's.
+  rm -rf D.partial
+  timeout 120 "$leggo" run long.yaml --out D >out.txt 2>err.txt &
   pid=$!
-  # Wait until the run is under way (its staging folder has a log).
-  for _ in $(seq 100); do [ -s D.partial/log.csv ] && break; sleep 0.1; done
+  # Wait until the run is under way (its staging folder has a log); a slow
+  # or loaded machine may take several seconds to set the run up.
+  for _ in $(seq 600); do [ -s D.partial/log.csv ] && break; sleep 0.1; done
   sleep 0.5
   kill -s "$sig" "$pid"
   wait "$pid"; rc=$?
@@ -64,6 +74,7 @@ for sig in TERM HUP INT; do
   rm -rf keep
 done
 
+section "interrupted publish"
 # An interrupted publish (a kill between its two renames): the next run
 # restores the previous folder first.
 mv D D.old
@@ -71,6 +82,7 @@ expect_rc 0 "run after an interrupted publish" "$leggo" run short.yaml --out D
 grep -q "restored" err.txt || fail "no note about restoring D from D.old: $(cat err.txt)"
 [ ! -e D.old ] || fail "D.old left behind"
 
+section "full disk"
 # A full disk: non-zero exit, a message naming the file, the old run intact.
 mkdir full
 trap 'umount "$work/full" 2>/dev/null' EXIT
@@ -90,7 +102,7 @@ else
   # Without mount rights: a file size limit gives the same failed writes.
   how="ulimit -f"
   cp -r D keep
-  (trap '' XFSZ; ulimit -f 128; "$leggo" run short.yaml --out D >out.txt 2>err.txt); rc=$?
+  (trap '' XFSZ; ulimit -f 128; timeout 90 "$leggo" run short.yaml --out D >out.txt 2>err.txt); rc=$?
   [ "$rc" -eq 1 ] || fail "file size limit: exit $rc ($(cat err.txt))"
   grep -q "cannot write" err.txt || fail "file size limit: unclear message: $(cat err.txt)"
   diff -r keep D >/dev/null || fail "file size limit: the previous run folder changed"
@@ -98,13 +110,14 @@ else
 fi
 echo "full disk checked with $how"
 
+section "output files"
 # Output files: never over a device, a symbolic link, a FIFO or a folder.
 expect_rc 2 "--csv /dev/full" "$leggo" gait --vx 0.3 --cycles 1 --csv /dev/full
 [ -c /dev/full ] || fail "/dev/full is no longer a device"
 echo target > target && ln -s target link && mkfifo fifo
 expect_rc 2 "--mjcf over a symbolic link" "$leggo" model --mjcf link
 [ -L link ] && [ "$(cat target)" = target ] || fail "--mjcf replaced a symbolic link"
-expect_rc 2 "--urdf over a FIFO" timeout 20 "$leggo" model --urdf fifo
+expect_rc 2 "--urdf over a FIFO" "$leggo" model --urdf fifo
 [ -p fifo ] || fail "--urdf replaced a FIFO"
 expect_rc 2 "--csv over a folder" "$leggo" gait --vx 0.3 --cycles 1 --csv victim
 [ -f victim/data.txt ] || fail "--csv replaced a folder"
@@ -112,5 +125,6 @@ expect_rc 0 "--mjcf to a new file" "$leggo" model --mjcf model.xml
 grep -q "<mujoco" model.xml || fail "--mjcf wrote no model"
 ls -A | grep -q '^\.model' && fail "a temporary file was left beside model.xml"
 
+section "done"
 if [ "$failures" -eq 0 ]; then echo "data safety: all checks passed"; exit 0; fi
 echo "data safety: $failures checks failed"; exit 1
