@@ -143,6 +143,25 @@ track_hold:                    # closed_loop only: the heading and the line the 
   # well under its 0.1 s jerk time (README, "Track hold").
   update_interval: 0.1         # s
 
+leg_health:                    # leg failure detection from the joint encoders and SEA torques (both modes)
+  # Torque tracking: the measured SEA torque against the command, delayed by
+  # latency_ticks and lagged at the robot file's force bandwidth. On the
+  # realistic plant a healthy drive's residual stays out of 5 N·m + 30 % for
+  # at most 0.043 s (a stance's load stepping in; flat, rough, course).
+  torque_residual: 5.0         # N·m; assumed: above the coxa's and tibia's swing torques (~2 N·m)
+  torque_residual_share: 0.3   # of the expected torque; assumed: the two-mass drive's overshoot and rise
+  torque_persist: 0.1          # s; assumed: twice the longest healthy excursion measured (0.043 s)
+  latency_ticks: 2             # ticks; assumed: one tick of actuation and one of sensing latency
+  # Encoder plausibility: faster than the joint can move, outside its range,
+  # or unchanged while the foot's commanded motion asks it to travel (a
+  # frozen encoder, or a limp joint resting on its stop).
+  rate_factor: 3.0             # of the joint's rated top speed; assumed: no drive reaches three times it
+  rate_events: 3               # steps; assumed: one glitch is noise, three in rate_window are a fault
+  rate_window: 0.1             # s
+  range_margin: 0.1            # rad beyond the joint limits; assumed: the limits' hard stops give ~0.05 rad
+  frozen_travel: 0.15          # rad; measured: 0.05 (130 counts) fired on healthy tibias lagging a liftoff (rough terrain)
+  imu_timeout: 0.05            # s; assumed: five missed samples of the 100 Hz IMU
+
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
   transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static
   sit_height: 0.25           # m; assumed: the femur limit allows no lower at the footholds

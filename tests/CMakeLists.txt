@@ -46,6 +46,7 @@ leggo_test(test_locomotion_model locomotion/test_locomotion_model.cpp)
 leggo_test(test_smooth_ramp locomotion/test_smooth_ramp.cpp)
 leggo_test(test_stance_force_solver control/test_stance_force_solver.cpp)
 leggo_test(test_contact_detector control/test_contact_detector.cpp)
+leggo_test(test_leg_health control/test_leg_health.cpp)
 leggo_test(test_state_estimator control/test_state_estimator.cpp)
 leggo_test(test_body_feedback control/test_body_feedback.cpp)
 leggo_test(test_track_hold control/test_track_hold.cpp)
@@ -77,6 +78,18 @@ target_link_libraries(test_dds_bridge PRIVATE leggo_runtime)
 # The command line: exit codes and output of `leggo model`.
 # `leggo model --json`: its derived numbers recomputed from its inputs and
 # the robot file (tests/cli/check_model_json.py).
+# Test time limits are set for a slow, loaded 2-core CI machine (it ran the
+# CLI tests about five times slower than a quiet one) and stretched again for
+# the sanitizer build, where our code runs two to three times slower.
+if(LEGGO_SANITIZE)
+  set(leggo_time_scale 3)
+else()
+  set(leggo_time_scale 1)
+endif()
+function(leggo_test_timeout test seconds)
+  math(EXPR scaled "${seconds} * ${leggo_time_scale}")
+  set_tests_properties(${test} PROPERTIES TIMEOUT ${scaled})
+endfunction()
 add_test(NAME cli.model_json COMMAND sh -c
   "\"$1\" model --json --robot \"$2\" | /usr/bin/python3 \"$3\" \"$2\"" sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml
@@ -106,7 +119,7 @@ add_test(NAME cli.report_and_video COMMAND ${CMAKE_COMMAND}
 add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
-set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES TIMEOUT 90)
+leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
 add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.cmake)
@@ -114,17 +127,22 @@ add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
 # ever replaced; signals, a full disk and an interrupted publish lose nothing.
 add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_safety.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli.data_safety PROPERTIES TIMEOUT 400 PASS_REGULAR_EXPRESSION "data safety: all checks passed")
+leggo_test_timeout(cli.data_safety 400)
+set_tests_properties(cli.data_safety PROPERTIES PASS_REGULAR_EXPRESSION "data safety: all checks passed")
 # Issue 16's bad-input reproducers: exit 2 (or 1) with a message, no crash,
 # traceback, hang or silently wrong value.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli.bad_input PROPERTIES TIMEOUT 180 PASS_REGULAR_EXPRESSION "bad input: all checks passed")
+leggo_test_timeout(cli.bad_input 400)
+set_tests_properties(cli.bad_input PROPERTIES PASS_REGULAR_EXPRESSION "bad input: all checks passed")
 # leggo campaign: locally and on a single-node Slurm cluster the test starts
 # and stops (identical metrics run by run), and its bad input.
 add_test(NAME cli.campaign_local_and_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(cli.campaign_local_and_slurm PROPERTIES TIMEOUT 600 PASS_REGULAR_EXPRESSION "campaign: all checks passed")
+leggo_test_timeout(cli.campaign_local_and_slurm 600)
+# It runs two simulations at a time (locally and on Slurm): CTest gives it
+# both cores rather than timing other tests beside it.
+set_tests_properties(cli.campaign_local_and_slurm PROPERTIES PASS_REGULAR_EXPRESSION "campaign: all checks passed" PROCESSORS 2)
 
 if(LEGGO_SANITIZE)
   set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")

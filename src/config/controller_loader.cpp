@@ -103,6 +103,24 @@ control::TrackHoldParams readTrackHold(Section s) {
   return p;
 }
 
+control::LegHealthParams readLegHealth(Section s) {
+  control::LegHealthParams p;
+  p.torque_residual = s.number("torque_residual", positive(500.0), "N·m", "torque residual allowed at zero torque");
+  p.torque_residual_share = s.number("torque_residual_share", {0.0, 1.0}, "",
+                                     "share of the expected torque added to the allowance");
+  p.torque_persist = s.number("torque_persist", {0.005, 5.0}, "s", "how long the residual must stay out");
+  p.latency_ticks = static_cast<int>(s.integer("latency_ticks", 0, control::JointWatch::kMaxLatency, "ticks",
+                                               "control ticks from a command to its measured torque"));
+  p.rate_factor = s.number("rate_factor", {1.0, 100.0}, "", "of the rated top speed: a faster reading is implausible");
+  p.rate_events = static_cast<int>(s.integer("rate_events", 1, 1000, "", "implausible steps in rate_window that fail a joint"));
+  p.rate_window = s.number("rate_window", {0.001, 5.0}, "s", "window for rate_events");
+  p.range_margin = s.number("range_margin", {0.0, 3.2}, "rad", "beyond the joint limits a reading may lie");
+  p.frozen_travel = s.number("frozen_travel", positive(10.0), "rad", "asked travel with an unchanged reading");
+  p.imu_timeout = s.number("imu_timeout", positive(10.0), "s", "without a new IMU sample");
+  s.finish();
+  return p;
+}
+
 control::TipControllerParams readTip(Section s) {
   control::TipControllerParams p;
   {
@@ -156,6 +174,7 @@ ControllerConfig build(Section root) {
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));
   c.body_feedback = readBodyFeedback(root.section("body_feedback", "closed loop: body wrench from the state estimate"));
   c.track_hold = readTrackHold(root.section("track_hold", "closed loop: heading and track against the state estimate"));
+  c.health = readLegHealth(root.section("leg_health", "leg failure detection from joint encoders and SEA torques"));
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;

@@ -8,6 +8,7 @@ add_library(leggo_control
   state_estimator.cpp
   body_feedback.cpp
   track_hold.cpp
+  leg_health.cpp
   tip_controller.cpp
   controller.cpp)
 target_include_directories(leggo_control PUBLIC ${PROJECT_SOURCE_DIR}/include)

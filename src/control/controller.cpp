@@ -1,5 +1,9 @@
 #include "leggo/control/controller.hpp"
 
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
 namespace leggo::control {
 namespace {
 
@@ -22,7 +26,8 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       tip_(robot, params.tip),
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
       contact_data_(contact_model_),
-      estimator_model_(robot, params.estimator, 1.0 / params.control_rate) {}
+      estimator_model_(robot, params.estimator, 1.0 / params.control_rate),
+      health_model_(robot, params.health, 1.0 / params.control_rate) {}
 
 BodyWrench Controller::bodyFeedback() const {
   if (params_.mode != ControllerMode::ClosedLoop) return BodyWrench{};
@@ -78,6 +83,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     phase_[i] = clock_stance ? gait::Signal::Stance : loco_.legs[i].signal;
   }
   sense(state);
+  updateLegHealth(health_model_, health_data_, state, sent_, asked_rate_);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {
     const auto& leg = loco_.legs[i];
@@ -85,7 +91,19 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     qd_[i] = state.qd.segment<3>(static_cast<Eigen::Index>(3 * i));
   }
   tip_.tick(commands_, measured_, qd_, acceleration, 1.0, bodyFeedback());
-  for (int i = 0; i < model::kNumLegs; ++i) out.tau.segment<3>(3 * i) = tip_.leg(i).tau;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    out.tau.segment<3>(3 * i) = tip_.leg(i).tau;
+    // The joint rates this tick's foot motion asks for, for the frozen-encoder
+    // check next tick; no faster than the joints can go (near a singularity
+    // J⁻¹ asks for anything).
+    const Eigen::Vector3d rate = measured_[k].jacobian.partialPivLu().solve(loco_.legs[k].tip.velocity);
+    for (int j = 0; j < 3; ++j) {
+      const double top = robot_.legs[k].joints[static_cast<std::size_t>(j)].max_speed;
+      asked_rate_[3 * i + j] = std::isfinite(rate[j]) ? std::clamp(rate[j], -top, top) : 0.0;
+    }
+  }
+  sent_ = out.tau;
 }
 
 }  // namespace leggo::control

@@ -14,6 +14,8 @@ add_library(leggo_sim
   model_builder.cpp
   mujoco_warnings.cpp
   simulator.cpp
+  fault.cpp
+  fault_report.cpp
   scenario.cpp
   run_log.cpp
   metrics.cpp

@@ -187,6 +187,50 @@ trajectory::Twist Scenario::commandAt(double t) const {
   return out;
 }
 
+namespace {
+
+// One entry of `faults:`: the type decides which keys it takes; any other
+// key is refused (finish()), so a misspelt or misplaced one never passes.
+Fault readFault(Section fs, double run_duration) {
+  Fault f;
+  std::string types;
+  for (FaultType t : kFaultTypes) types += (types.empty() ? "" : ", ") + std::string(toString(t));
+  const std::string type = fs.text("type", "the fault: " + types);
+  const auto named = faultTypeNamed(type);
+  if (!named) fs.fail("type", "must be one of " + types + ", not '" + type + "'");
+  f.type = *named;
+  f.t = fs.number("t", nonNegative(1e5), "s", "when the fault starts");
+  if (f.t >= run_duration) fs.fail("t", "is at or after the run's duration (" + std::to_string(run_duration) + " s)");
+  if (fs.has("duration")) f.duration = fs.number("duration", positive(1e5), "s", "how long it lasts (absent: to the end)");
+  if (onJoint(f.type)) {
+    const std::string leg = fs.text("leg", "FL, ML, RL, FR, MR or RR");
+    for (int i = 0; i < model::kNumLegs; ++i)
+      if (model::kLegNames[static_cast<std::size_t>(i)] == leg) f.leg = i;
+    if (f.leg < 0) fs.fail("leg", "must be FL, ML, RL, FR, MR or RR, not '" + leg + "'");
+    const std::string joint = fs.text("joint", "coxa, femur or tibia");
+    for (int k = 0; k < model::kJointsPerLeg; ++k)
+      if (model::kJointNames[static_cast<std::size_t>(k)] == joint) f.joint = k;
+    if (f.joint < 0) fs.fail("joint", "must be coxa, femur or tibia, not '" + joint + "'");
+  }
+  switch (f.type) {
+    case FaultType::Weak:
+      f.fraction = fs.number("fraction", {0.0, 1.0, false, true}, "", "share of the peak force left, [0, 1)");
+      break;
+    case FaultType::EncoderNoise:
+      f.noise = fs.number("noise", positive(3.2), "rad", "standard deviation of the noise on the reading");
+      break;
+    case FaultType::TorqueBias:
+      f.bias = fs.number("bias", {-1000.0, 1000.0}, "N·m", "offset of the SEA torque reading");
+      if (f.bias == 0.0) fs.fail("bias", "is zero: no fault");
+      break;
+    default: break;
+  }
+  fs.finish();
+  return f;
+}
+
+}  // namespace
+
 Eigen::Vector3d Scenario::pushAt(double t) const {
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
   for (const auto& p : pushes) {
@@ -268,6 +312,11 @@ Scenario buildScenario(Section root, const std::string& path) {
       p.force = ps.vector3("force", {-5000.0, 5000.0}, "N", "force on the body's centre of mass, world frame");
       ps.finish();
       s.pushes.push_back(p);
+    }
+  }
+  if (root.has("faults")) {
+    for (const auto& item : root.list("faults", "injected faults: [{t, type, leg, joint, ...}] (README)")) {
+      s.faults.push_back(readFault(item, s.duration));
     }
   }
   if (root.has("noise")) {
@@ -418,6 +467,23 @@ std::string scenarioYaml(const Scenario& s) {
       y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << p.t << YAML::Key << "duration"
         << YAML::Value << p.duration << YAML::Key << "force" << YAML::Value << YAML::Flow << YAML::BeginSeq
         << p.force.x() << p.force.y() << p.force.z() << YAML::EndSeq << YAML::EndMap;
+    y << YAML::EndSeq;
+  }
+  if (!s.faults.empty()) {
+    y << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
+    for (const auto& f : s.faults) {
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << f.t << YAML::Key << "type"
+        << YAML::Value << std::string(toString(f.type));
+      if (std::isfinite(f.duration)) y << YAML::Key << "duration" << YAML::Value << f.duration;
+      if (onJoint(f.type)) {
+        y << YAML::Key << "leg" << YAML::Value << std::string(model::kLegNames[static_cast<std::size_t>(f.leg)])
+          << YAML::Key << "joint" << YAML::Value << std::string(model::kJointNames[static_cast<std::size_t>(f.joint)]);
+      }
+      if (f.type == FaultType::Weak) y << YAML::Key << "fraction" << YAML::Value << f.fraction;
+      if (f.type == FaultType::EncoderNoise) y << YAML::Key << "noise" << YAML::Value << f.noise;
+      if (f.type == FaultType::TorqueBias) y << YAML::Key << "bias" << YAML::Value << f.bias;
+      y << YAML::EndMap;
+    }
     y << YAML::EndSeq;
   }
   const auto& n = s.noise;

@@ -1,6 +1,7 @@
 #include "leggo/sim/scenario_runner.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -8,6 +9,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/sim/fall_detector.hpp"
+#include "leggo/sim/fault_report.hpp"
 #include "leggo/sim/mujoco_warnings.hpp"
 #include "leggo/sim/run_log.hpp"
 #include "leggo/sim/run_recorder.hpp"
@@ -36,6 +38,30 @@ nlohmann::json plantJson(const PlantProfile& profile, const Simulator& sim) {
   return j;
 }
 
+// "RL failed at 15.23 s (tibia, torque_tracking)" for each leg newly failed;
+// the IMU's loss or return.
+std::string healthNotice(const control::LegHealthData& h, int failed_before, bool imu_before) {
+  std::string line;
+  if (h.failed_legs != failed_before) {
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const control::LegHealth& leg = h.legs[static_cast<std::size_t>(i)];
+      if (!leg.failed) continue;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s failed at %.2f s (%s, %s)", line.empty() ? "" : "; ",
+                    std::string(model::kLegNames[static_cast<std::size_t>(i)]).c_str(), leg.since,
+                    std::string(model::kJointNames[static_cast<std::size_t>(leg.joint)]).c_str(),
+                    std::string(control::toString(leg.reason)).c_str());
+      line += buf;
+    }
+  }
+  if (h.imu_ok != imu_before) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "%sIMU %s at %.2f s", line.empty() ? "" : "; ", h.imu_ok ? "back" : "lost", h.imu_since);
+    line += buf;
+  }
+  return "leg health: " + line;
+}
+
 void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOptions& options,
              std::chrono::steady_clock::time_point wall_start, RunResult& result) {
   const ScenarioSetup setup = loadScenarioSetup(scenario);
@@ -46,6 +72,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   sim_options.seed = options.seed.value_or(scenario.seed);
   Simulator sim(robot, scenario.terrain, sim_options);
   sim.reset(controller.standingPosture());
+  sim.setFaults(scenario.faults);
 
   const fs::path staged = folder.staging();
   CsvLogWriter log((staged / "log.csv").string());
@@ -71,6 +98,9 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   const auto loop_start = std::chrono::steady_clock::now();
   auto last_progress = loop_start;
   const Eigen::Vector2d start_xy = sim.truth().position.head<2>();
+  FaultReport faults(scenario.faults);
+  int failed_legs = 0;
+  bool imu_ok = true;
 
   for (long k = 0; k < max_ticks; ++k) {
     if (options.stop != nullptr && options.stop->load()) {
@@ -85,6 +115,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     sim.setBodyForce(scenario.pushAt(t));
     sim.step(command);
     const GroundTruth truth = sim.truth();
+    faults.observe(sim.time(), truth);
     const RunRow& row = recorder.record(twist, sensed, command, controller, sim, truth);
     log.write(row);
     if (video) video->capture(sim.model(), sim.data());
@@ -98,6 +129,13 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
       }
       last_limiter = limit.limiter;
       last_scale = limit.scale;
+    }
+    // And when the leg-health monitor declares a leg failed or the IMU lost.
+    const control::LegHealthData& health = controller.health();
+    if (health.failed_legs != failed_legs || health.imu_ok != imu_ok) {
+      if (options.notice) options.notice(healthNotice(health, failed_legs, imu_ok));
+      failed_legs = health.failed_legs;
+      imu_ok = health.imu_ok;
     }
     // Likewise when the closed loop raises the step frequency for the command.
     const locomotion::LocomotionData& loco = controller.locomotionData();
@@ -156,6 +194,9 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   result.mode = setup.params.mode;
   json["plant"] = plantJson(sim_options.plant, sim);
   if (result.fell) json["fall"] = result.fall_message;
+  const nlohmann::json fault_json = faults.finish(controller.health(), result.fell);
+  json["faults"] = fault_json["faults"];
+  json["false_alarms"] = fault_json["false_alarms"];
   const MujocoWarnings warnings = mujocoWarnings();
   json["mujoco_warnings"] = {{"count", warnings.count}, {"first", warnings.first}};
   if (options.video) {

@@ -1,6 +1,7 @@
 #include "leggo/sim/simulator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -175,6 +176,8 @@ void Simulator::reset(const plant::JointVector& q) {
   mj_forward(model_, data_);
   for (int k = 0; k < plant::kNumJoints; ++k) sea_[static_cast<std::size_t>(k)].reset(data_->qpos[7 + k]);
   applied_.setZero();
+  reading_.setZero();
+  for (FaultState& f : faults_) f.begun = false;
   sensing_delay_.reset();
   actuation_delay_.reset();
   actuation_delay_.push(plant::JointVector::Zero());  // the drives held no command before the first
@@ -196,9 +199,32 @@ plant::PlantState Simulator::measure() {
     // As a drive reports it (differences of readings, filtered), or the truth plus noise.
     m.qd[k] = options_.plant.velocity_filter > 0.0 ? encoder.update(m.q[k]) : data_->qvel[6 + k] + noise(n.joint_velocity);
     // The drive's spring-deflection torque (the applied torque for a first-order SEA).
-    m.tau[k] = applied_[k] + noise(n.joint_torque);
+    m.tau[k] = reading_[k] + noise(n.joint_torque);
   }
-  if (++ticks_since_imu_ >= ticks_per_imu_) {
+  bool imu_lost = false;
+  for (FaultState& f : faults_) {
+    if (!f.fault.activeAt(data_->time)) continue;
+    const int k = f.fault.jointIndex();
+    auto& encoder = encoders_[static_cast<std::size_t>(std::max(k, 0))];
+    switch (f.fault.type) {
+      case FaultType::EncoderFrozen:
+        if (!f.begun) f.held = m.q[k];
+        f.begun = true;
+        m.q[k] = f.held;
+        m.qd[k] = options_.plant.velocity_filter > 0.0 ? encoder.update(f.held) : 0.0;
+        break;
+      case FaultType::EncoderNoise:
+        m.q[k] = encoder.quantize(m.q[k] + f.fault.noise * gauss_());
+        if (options_.plant.velocity_filter > 0.0) m.qd[k] = encoder.update(m.q[k]);
+        break;
+      case FaultType::TorqueBias: m.tau[k] += f.fault.bias; break;
+      case FaultType::ImuDropout: imu_lost = true; break;
+      default: break;  // the actuator faults act in step()
+    }
+  }
+  if (imu_lost) {
+    ticks_since_imu_ = std::min(ticks_since_imu_ + 1, ticks_per_imu_);  // the next sample comes as it returns
+  } else if (++ticks_since_imu_ >= ticks_per_imu_) {
     ticks_since_imu_ = 0;
     const mjtNum* q = data_->sensordata + imu_quat_adr_;
     const Eigen::Vector3d tilt(noise(n.imu_orientation), noise(n.imu_orientation), noise(n.imu_orientation));
@@ -225,14 +251,72 @@ const plant::PlantState& Simulator::sense() {
   return sensing_delay_.push(sensed_);
 }
 
+void Simulator::setFaults(const Faults& faults) {
+  faults_.clear();
+  for (const Fault& f : faults) faults_.push_back(FaultState{f, false, 0.0});
+}
+
+// The torque on joint k this substep under an actuator fault (limp, locked,
+// broken linkage, weak); sets what its drive reports in reading_.
+double Simulator::faultedTorque(const FaultState& f, int k, double command, double dt) {
+  SeaActuator& sea = sea_[static_cast<std::size_t>(k)];
+  const double q = data_->qpos[7 + k], qd = data_->qvel[6 + k];
+  const double arm = sea.momentArm(q);
+  const TwoMassSeaParams& tm = options_.plant.two_mass;
+  switch (f.fault.type) {
+    case FaultType::Limp: {
+      // No motor force; the screw, back-driven, drags with its viscous friction.
+      sea.step(0.0, q, qd, dt);
+      reading_[k] = 0.0;
+      return -tm.viscous_friction * arm * arm * qd;
+    }
+    case FaultType::BrokenLinkage:
+      sea.step(command, q, qd, dt);  // the drive runs on, against nothing
+      reading_[k] = 0.0;
+      return 0.0;
+    case FaultType::Locked: {
+      // The jammed screw holds the motor end; the spring holds the joint.
+      // A first-order plant has no spring: a lock that yields 0.01 rad at
+      // the rated peak torque stands in for it.
+      const double stiffness = options_.plant.actuator == ActuatorModel::TwoMass
+                                   ? tm.spring_stiffness * draw_.spring_scale[static_cast<std::size_t>(k)] * arm * arm
+                                   : sea.peakTorque(f.held) / 0.01;
+      const double damping = tm.spring_damping * arm * arm;
+      const double tau = -stiffness * (q - f.held) - damping * qd;
+      reading_[k] = tau;
+      return tau;
+    }
+    case FaultType::Weak: {
+      const double cap = f.fault.fraction * sea.peakTorque(q);
+      const double tau = sea.step(std::clamp(command, -cap, cap), q, qd, dt);
+      reading_[k] = tau;
+      return tau;
+    }
+    default: break;
+  }
+  return sea.step(command, q, qd, dt);
+}
+
 void Simulator::step(const plant::JointCommand& command) {
   const plant::JointVector& tau = actuation_delay_.push(command.tau);
   const double dt = model_->opt.timestep;
   for (int s = 0; s < substeps_; ++s) {
-    for (int k = 0; k < plant::kNumJoints; ++k) {
-      applied_[k] = sea_[static_cast<std::size_t>(k)].step(tau[k], data_->qpos[7 + k], data_->qvel[6 + k], dt);
-      data_->qfrc_applied[6 + k] = applied_[k];
+    std::array<bool, plant::kNumJoints> faulted{};
+    for (FaultState& f : faults_) {
+      if (!onActuator(f.fault.type) || !f.fault.activeAt(data_->time)) continue;
+      const int k = f.fault.jointIndex();
+      if (faulted[static_cast<std::size_t>(k)]) continue;  // the first listed acts on a joint
+      faulted[static_cast<std::size_t>(k)] = true;
+      if (f.fault.type == FaultType::Locked && !f.begun) f.held = data_->qpos[7 + k];
+      f.begun = true;
+      applied_[k] = faultedTorque(f, k, tau[k], dt);
     }
+    for (int k = 0; k < plant::kNumJoints; ++k) {
+      if (faulted[static_cast<std::size_t>(k)]) continue;
+      applied_[k] = sea_[static_cast<std::size_t>(k)].step(tau[k], data_->qpos[7 + k], data_->qvel[6 + k], dt);
+      reading_[k] = applied_[k];
+    }
+    for (int k = 0; k < plant::kNumJoints; ++k) data_->qfrc_applied[6 + k] = applied_[k];
     const auto t0 = std::chrono::steady_clock::now();
     mj_step(model_, data_);
     step_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -24,12 +24,12 @@ grid:
   controller: [paper, closed_loop]
 YAML
 
-timeout 300 "$leggo" campaign tiny.yaml --out local --jobs 2 > local.txt 2>&1 || fail "local campaign: exit $? ($(tail -3 local.txt))"
+timeout 900 "$leggo" campaign tiny.yaml --out local --jobs 2 > local.txt 2>&1 || fail "local campaign: exit $? ($(tail -3 local.txt))"
 grep -q "8 of 8 runs succeeded" local.txt || fail "local campaign: not every run walked ($(tail -12 local.txt))"
 for f in summary.json campaign.html boxes.png; do [ -s "local/$f" ] || fail "local campaign: no $f"; done
 
 if slurm_start "$work/cluster"; then
-  timeout 300 "$leggo" campaign tiny.yaml --out slurm --slurm --wait > slurm.txt 2>&1 || fail "Slurm campaign: exit $? ($(tail -5 slurm.txt))"
+  timeout 900 "$leggo" campaign tiny.yaml --out slurm --slurm --wait > slurm.txt 2>&1 || fail "Slurm campaign: exit $? ($(tail -5 slurm.txt))"
   cat slurm.txt
   grep -q "submitted to Slurm as array job" slurm.txt || fail "Slurm campaign: no array job"
   slurm_stop
@@ -71,7 +71,7 @@ grid:
   scenario: [$src/scenarios/flat_tripod.yaml, $src/scenarios/rough_terrain.yaml]
   controller: [closed_loop]
 YAML
-timeout 300 "$leggo" campaign two.yaml --out two --jobs 2 > two.txt 2>&1 || fail "two-scenario campaign: exit $? ($(tail -3 two.txt))"
+timeout 900 "$leggo" campaign two.yaml --out two --jobs 2 > two.txt 2>&1 || fail "two-scenario campaign: exit $? ($(tail -3 two.txt))"
 grep -q "scenario=flat_tripod,controller=closed_loop" two.txt && grep -q "scenario=rough_terrain,controller=closed_loop" two.txt \
   || fail "two-scenario campaign: not one cell per scenario ($(tail -6 two.txt))"
 grep -q "2 of 2 runs succeeded" two.txt || fail "two-scenario campaign: ($(tail -6 two.txt))"

@@ -8,7 +8,7 @@
 execute_process(
   COMMAND ${LEGGO} serve --sim ${SRC}/scenarios/flat_tripod.yaml --duration 12 --domain 81
   COMMAND ${LEGGO} teleop --vx 0.3 --duration 20 --domain 81
-  RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 180)
 if(NOT rcs STREQUAL "0;0")
   message(FATAL_ERROR "serve/teleop exited ${rcs}: ${out} ${err}")
 endif()

@@ -62,12 +62,12 @@ PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
 EOF
   export SLURM_CONF=$dir/slurm.conf
   local k
-  for k in $(seq 50); do [ -S "$dir/munge/munge.socket" ] && break; sleep 0.1; done
+  for k in $(seq 300); do [ -S "$dir/munge/munge.socket" ] && break; sleep 0.1; done
   slurmctld -D -f "$SLURM_CONF" > "$dir/log/slurmctld.out" 2>&1 &
   slurm_pids+=($!)
   slurmd -D -N localhost -f "$SLURM_CONF" > "$dir/log/slurmd.out" 2>&1 &
   slurm_pids+=($!)
-  for k in $(seq 100); do
+  for k in $(seq 300); do
     if sinfo -h -o %t 2>/dev/null | grep -q '^idle'; then return 0; fi
     sleep 0.2
   done

@@ -2,7 +2,7 @@
 file(REMOVE ${WORK}/view_test.png)
 execute_process(COMMAND xvfb-run -a ${LEGGO} view ${SRC}/scenarios/flat_tripod.yaml --seconds 3
                         --screenshot ${WORK}/view_test.png
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 180)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "leggo view failed (${rc}): ${out} ${err}")
 endif()

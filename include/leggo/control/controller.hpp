@@ -20,6 +20,7 @@
 
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/controller_params.hpp"
+#include "leggo/control/leg_health.hpp"
 #include "leggo/control/state_estimator.hpp"
 #include "leggo/control/tip_controller.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
@@ -49,6 +50,8 @@ class Controller {
   /// Each foot's contact as the SEA torques tell it (computed every tick;
   /// the paper's controller does not use it).
   const LegContacts& contacts() const { return contact_data_.legs; }
+  /// Each leg's health as proprioception tells it (updated every walking tick).
+  const LegHealthData& health() const { return health_data_; }
   /// The body's estimated state (the robot's odometry), updated every tick.
   const BodyEstimate& estimate() const { return estimator_data_.body; }
   TipController& tipController() { return tip_; }
@@ -70,6 +73,10 @@ class Controller {
   StateEstimatorModel estimator_model_;
   StateEstimatorData estimator_data_;
   TrackHoldData track_;
+  LegHealthModel health_model_;
+  LegHealthData health_data_;
+  plant::JointVector sent_ = plant::JointVector::Zero();        // last tick's command, what the drives act on
+  plant::JointVector asked_rate_ = plant::JointVector::Zero();  // joint rates the commanded feet ask for
   std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;

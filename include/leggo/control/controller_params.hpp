@@ -9,6 +9,7 @@
 
 #include "leggo/control/body_feedback.hpp"
 #include "leggo/control/contact_detector.hpp"
+#include "leggo/control/leg_health.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/control/state_estimator.hpp"
 #include "leggo/control/track_hold.hpp"
@@ -51,6 +52,7 @@ struct ControllerParams {
   StateEstimatorParams estimator;
   BodyFeedbackParams body_feedback;  ///< used in ControllerMode::ClosedLoop
   TrackHoldParams track_hold;        ///< likewise
+  LegHealthParams health;            ///< leg failure detection (both modes)
 };
 
 }  // namespace leggo::control

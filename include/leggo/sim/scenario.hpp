@@ -10,6 +10,7 @@
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/gait/gait_table.hpp"
+#include "leggo/sim/fault.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "leggo/sim/terrain.hpp"
 #include "leggo/trajectory/tip_state.hpp"
@@ -60,6 +61,7 @@ struct Scenario {
   NoiseSpec noise;
   Payload payload;
   std::vector<Push> pushes;
+  Faults faults;                       ///< injected into the plant (fault.hpp)
   double fall_height = 0.2;            ///< m, body above the ground below which the robot has fallen
   double fall_tilt = 0.7;              ///< rad, roll or pitch beyond which it has fallen
 

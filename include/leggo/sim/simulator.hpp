@@ -17,6 +17,7 @@
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
 #include "leggo/sim/delay_line.hpp"
+#include "leggo/sim/fault.hpp"
 #include "leggo/sim/gaussian_noise.hpp"
 #include "leggo/sim/joint_encoder.hpp"
 #include "leggo/sim/model_builder.hpp"
@@ -94,6 +95,9 @@ class Simulator {
   /// An external force on the body at its centre of mass, world frame, N,
   /// held until changed (pushes).
   void setBodyForce(const Eigen::Vector3d& force);
+  /// The faults this run injects (fault.hpp), each from its time on; replaces
+  /// any set before. The controller is not told.
+  void setFaults(const Faults& faults);
   double stepWallSeconds() const { return step_wall_; }  ///< spent inside mj_step so far
   const mjModel* model() const { return model_; }
   mjData* data() { return data_; }
@@ -118,6 +122,16 @@ class Simulator {
   std::array<int, model::kNumLegs> tip_site_{};
   int body_id_ = -1, imu_quat_adr_ = -1, imu_gyro_adr_ = -1, imu_accel_adr_ = -1;
   plant::PlantState measure();
+  // Injected faults, and what each captured when it began (the frozen
+  // reading, the locked angle).
+  struct FaultState {
+    Fault fault;
+    bool begun = false;
+    double held = 0.0;
+  };
+  std::vector<FaultState> faults_;
+  plant::JointVector reading_ = plant::JointVector::Zero();  // the SEA torque the drives report, N·m
+  double faultedTorque(const FaultState& f, int k, double command, double dt);
 
   DelayLine<plant::PlantState, kMaxDelayTicks> sensing_delay_;
   DelayLine<plant::JointVector, kMaxDelayTicks> actuation_delay_;

@@ -1,0 +1,114 @@
+#pragma once
+// Leg failure detection from proprioception alone: what the plant interface
+// gives (joint encoders, SEA torques, the IMU) and what the controller
+// commanded. No ground truth, no fault flags from the plant. Per joint:
+//  - torque tracking: the measured SEA torque against the torque the drive
+//    should be giving — the command, delayed by the drives' latency and
+//    low-passed at their force bandwidth. A limp actuator, a broken linkage
+//    (the actuator's force no longer reaches the joint), a weakened actuator
+//    or a biased torque sensor keep the two apart; a healthy drive's
+//    transients (a stance's load stepping in) close within ~45 ms on the
+//    realistic plant, so the residual must stay out for `torque_persist`.
+//  - encoder plausibility: a reading that changes faster than the joint
+//    can move (noise bursts, a slipping encoder) or one outside the joint's
+//    range;
+//  - a stuck reading: bit-for-bit the same while the commanded foot motion
+//    asks the joint to travel. A frozen encoder does that, and so does a
+//    joint that cannot move: a limp or unlinked joint resting on its stop,
+//    whose torque is too small in swing to show in the torque residual.
+// and for the body: an IMU whose sample stops arriving.
+// A failure latches: the leg stays failed with the first reason found (a
+// broken leg does not heal itself; a person clears it by restarting).
+// Core layer: no MuJoCo, no I/O. Model and Data; updateLegHealth()
+// allocates, throws and logs nothing.
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+#include "leggo/model/robot_model.hpp"
+#include "leggo/plant/plant_state.hpp"
+
+namespace leggo::control {
+
+struct LegHealthParams {
+  // From config/controller.yaml's leg_health section (no defaults here).
+  double torque_residual = 0.0;        ///< N·m, the residual's allowance at zero torque
+  double torque_residual_share = 0.0;  ///< of the expected torque, added to the allowance
+  double torque_persist = 0.0;         ///< s the residual must stay out
+  int latency_ticks = 0;               ///< control ticks from a command to its measured torque
+  double rate_factor = 0.0;            ///< of the joint's rated top speed: a reading changing faster is implausible
+  int rate_events = 0;                 ///< implausible steps within `rate_window` that fail the joint
+  double rate_window = 0.0;            ///< s
+  double range_margin = 0.0;           ///< rad beyond the joint's limits a reading may lie
+  double frozen_travel = 0.0;          ///< rad the joint was asked to travel with its reading unchanged
+  double imu_timeout = 0.0;            ///< s without a new IMU sample
+};
+
+/// Why a leg was declared failed (the first detector that fired).
+enum class LegFault : std::uint8_t { None, TorqueTracking, EncoderRate, EncoderRange, ReadingStuck };
+std::string_view toString(LegFault f);
+
+class LegHealthModel {
+ public:
+  /// `robot` must outlive the model; `dt` is the control period, s.
+  LegHealthModel(const model::RobotModel& robot, const LegHealthParams& params, double dt);
+  const model::RobotModel& robot() const { return robot_; }
+  const LegHealthParams& params() const { return params_; }
+  double dt() const { return dt_; }
+  double bandwidthGain() const { return gain_; }  ///< per tick, of the expected torque's low-pass
+  int persistTicks() const { return persist_ticks_; }
+  int rateWindowTicks() const { return rate_window_ticks_; }
+  /// rad, the largest plausible change of joint k's reading in one tick (k: 0 coxa, 1 femur, 2 tibia).
+  double maxStep(int k) const { return max_step_[static_cast<std::size_t>(k)]; }
+
+ private:
+  const model::RobotModel& robot_;
+  LegHealthParams params_;
+  double dt_;
+  double gain_;
+  int persist_ticks_;
+  int rate_window_ticks_;
+  std::array<double, model::kJointsPerLeg> max_step_{};
+};
+
+/// What the monitor keeps for one joint.
+struct JointWatch {
+  static constexpr int kMaxLatency = 8;
+  std::array<double, kMaxLatency + 1> sent{};  ///< the last commands, newest at `head`
+  int head = 0;
+  double expected = 0.0;   ///< N·m, the torque the drive should be giving now
+  double residual = 0.0;   ///< N·m, expected − measured
+  int out_ticks = 0;       ///< consecutive ticks the residual has been out
+  int rate_events = 0;     ///< implausible steps in the current window
+  int rate_window = 0;     ///< ticks left in that window
+  double last_q = 0.0;
+  bool has_last = false;
+  double still_travel = 0.0;  ///< rad the joint was asked to travel since its reading last changed
+};
+
+struct LegHealth {
+  bool failed = false;
+  LegFault reason = LegFault::None;
+  int joint = -1;           ///< 0 coxa, 1 femur, 2 tibia; −1 none
+  double since = 0.0;       ///< s, plant time of the detection
+};
+
+struct LegHealthData {
+  std::array<JointWatch, plant::kNumJoints> joints{};
+  std::array<LegHealth, model::kNumLegs> legs{};
+  bool imu_ok = true;
+  double imu_since = 0.0;   ///< s, when the IMU was declared lost (or back)
+  double last_imu_stamp = -1.0;
+  double last_imu_arrival = 0.0;
+  int failed_legs = 0;
+};
+
+/// One tick. `state` is this tick's measurement; `sent` the torques
+/// commanded on the previous tick (what the drives are acting on);
+/// `asked_rate` each joint's velocity the commanded foot motion asks for,
+/// rad/s (J⁻¹ times the tip's commanded velocity).
+void updateLegHealth(const LegHealthModel& model, LegHealthData& data, const plant::PlantState& state,
+                     const plant::JointVector& sent, const plant::JointVector& asked_rate);
+
+}  // namespace leggo::control

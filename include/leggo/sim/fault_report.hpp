@@ -1,0 +1,40 @@
+#pragma once
+// What became of each injected fault, measured against the simulator's
+// ground truth for metrics.json: when the controller's leg-health monitor
+// declared it (detection delay), what it declared that nothing caused
+// (false alarms), and how the robot walked on after it: distance, speed as
+// a share of its speed before the fault, and heading deviation (how far it
+// strayed sideways from the line it was on, per metre walked).
+
+#include <nlohmann/json.hpp>
+
+#include <vector>
+
+#include "leggo/control/leg_health.hpp"
+#include "leggo/sim/fault.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::sim {
+
+class FaultReport {
+ public:
+  explicit FaultReport(const Faults& faults);
+  /// Every tick, after the step: plant time and ground truth.
+  void observe(double t, const GroundTruth& truth);
+  /// At the end of the run: the monitor's final state, whether it fell.
+  nlohmann::json finish(const control::LegHealthData& health, bool fell) const;
+
+ private:
+  struct Watch {
+    Fault fault;
+    bool started = false;
+    Eigen::Vector2d at = Eigen::Vector2d::Zero();  ///< m, where the body was when it struck
+    double heading = 0.0;                          ///< rad, the body's heading then
+  };
+  std::vector<Watch> watches_;
+  bool begun = false;
+  double start_t_ = 0.0, last_t_ = 0.0;
+  Eigen::Vector2d start_ = Eigen::Vector2d::Zero(), last_ = Eigen::Vector2d::Zero();
+};
+
+}  // namespace leggo::sim

@@ -1,0 +1,117 @@
+#include "leggo/control/leg_health.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace leggo::control {
+
+std::string_view toString(LegFault f) {
+  switch (f) {
+    case LegFault::None: return "none";
+    case LegFault::TorqueTracking: return "torque_tracking";
+    case LegFault::EncoderRate: return "encoder_rate";
+    case LegFault::EncoderRange: return "encoder_range";
+    case LegFault::ReadingStuck: return "reading_stuck";
+  }
+  return "unknown";
+}
+
+LegHealthModel::LegHealthModel(const model::RobotModel& robot, const LegHealthParams& params, double dt)
+    : robot_(robot),
+      params_(params),
+      dt_(dt),
+      // The drives' force loop as a first-order lag at the robot's rated bandwidth.
+      gain_(1.0 - std::exp(-2.0 * M_PI * robot.actuator.force_bandwidth * dt)),
+      persist_ticks_(std::max(1, static_cast<int>(std::lround(params.torque_persist / dt)))),
+      rate_window_ticks_(std::max(1, static_cast<int>(std::lround(params.rate_window / dt)))) {
+  params_.latency_ticks = std::clamp(params_.latency_ticks, 0, JointWatch::kMaxLatency);
+  for (int k = 0; k < model::kJointsPerLeg; ++k) {
+    max_step_[static_cast<std::size_t>(k)] =
+        params.rate_factor * robot.legs[0].joints[static_cast<std::size_t>(k)].max_speed * dt;
+  }
+}
+
+namespace {
+
+void declare(LegHealthData& data, int leg, int joint, LegFault why, double t) {
+  LegHealth& h = data.legs[static_cast<std::size_t>(leg)];
+  if (h.failed) return;  // the first reason stands
+  h.failed = true;
+  h.reason = why;
+  h.joint = joint;
+  h.since = t;
+  ++data.failed_legs;
+}
+
+// The torque the drive should be giving: the command from latency ticks ago
+// through the force loop's lag; out while |expected − measured| exceeds the
+// allowance, failed after persist ticks of that.
+bool torqueOut(const LegHealthModel& model, JointWatch& w, double sent, double measured) {
+  const LegHealthParams& p = model.params();
+  const int n = JointWatch::kMaxLatency + 1;
+  w.head = (w.head + 1) % n;
+  w.sent[static_cast<std::size_t>(w.head)] = sent;
+  const double delayed = w.sent[static_cast<std::size_t>((w.head - p.latency_ticks + n) % n)];
+  w.expected += model.bandwidthGain() * (delayed - w.expected);
+  w.residual = w.expected - measured;
+  const bool out = std::abs(w.residual) > p.torque_residual + p.torque_residual_share * std::abs(w.expected);
+  w.out_ticks = out ? w.out_ticks + 1 : 0;
+  return w.out_ticks >= model.persistTicks();
+}
+
+}  // namespace
+
+void updateLegHealth(const LegHealthModel& model, LegHealthData& data, const plant::PlantState& state,
+                     const plant::JointVector& sent, const plant::JointVector& asked_rate) {
+  const LegHealthParams& p = model.params();
+  const double dt = model.dt();
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    const model::LegModel& spec = model.robot().legs[static_cast<std::size_t>(leg)];
+    for (int k = 0; k < model::kJointsPerLeg; ++k) {
+      const int j = plant::jointIndex(leg, k);
+      JointWatch& w = data.joints[static_cast<std::size_t>(j)];
+      if (torqueOut(model, w, sent[j], state.tau[j])) declare(data, leg, k, LegFault::TorqueTracking, state.time);
+
+      const double q = state.q[j];
+      const model::JointSpec& limits = spec.joints[static_cast<std::size_t>(k)];
+      if (q < limits.min - p.range_margin || q > limits.max + p.range_margin || !std::isfinite(q)) {
+        declare(data, leg, k, LegFault::EncoderRange, state.time);
+      }
+      if (w.has_last) {
+        // Implausible jumps: `rate_events` of them within a window fail the joint.
+        if (w.rate_window > 0) {
+          --w.rate_window;
+        } else {
+          w.rate_events = 0;
+        }
+        if (std::abs(q - w.last_q) > model.maxStep(k)) {
+          if (w.rate_events == 0) w.rate_window = model.rateWindowTicks();
+          if (++w.rate_events >= p.rate_events) declare(data, leg, k, LegFault::EncoderRate, state.time);
+        }
+        // A reading that does not change while the joint is asked to move.
+        if (q == w.last_q) {
+          w.still_travel += std::abs(asked_rate[j]) * dt;
+          if (w.still_travel > p.frozen_travel) declare(data, leg, k, LegFault::ReadingStuck, state.time);
+        } else {
+          w.still_travel = 0.0;
+        }
+      }
+      w.last_q = q;
+      w.has_last = true;
+    }
+  }
+  // The IMU: its sample's stamp must advance within the timeout.
+  if (state.imu.stamp != data.last_imu_stamp) {
+    data.last_imu_stamp = state.imu.stamp;
+    data.last_imu_arrival = state.time;
+    if (!data.imu_ok) {
+      data.imu_ok = true;
+      data.imu_since = state.time;
+    }
+  } else if (data.imu_ok && state.time - data.last_imu_arrival > p.imu_timeout) {
+    data.imu_ok = false;
+    data.imu_since = state.time;
+  }
+}
+
+}  // namespace leggo::control

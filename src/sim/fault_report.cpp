@@ -1,0 +1,90 @@
+#include "leggo/sim/fault_report.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "leggo/model/heading.hpp"
+
+namespace leggo::sim {
+
+FaultReport::FaultReport(const Faults& faults) {
+  for (const Fault& f : faults) watches_.push_back(Watch{f});
+}
+
+void FaultReport::observe(double t, const GroundTruth& truth) {
+  const Eigen::Vector2d xy = truth.position.head<2>();
+  if (!begun) {
+    begun = true;
+    start_t_ = t;
+    start_ = xy;
+  }
+  last_t_ = t;
+  last_ = xy;
+  for (Watch& w : watches_) {
+    if (w.started || t < w.fault.t) continue;
+    w.started = true;
+    w.at = xy;
+    w.heading = model::headingOf(truth.orientation);
+  }
+}
+
+namespace {
+
+std::string legName(int leg) { return std::string(model::kLegNames[static_cast<std::size_t>(leg)]); }
+
+}  // namespace
+
+nlohmann::json FaultReport::finish(const control::LegHealthData& health, bool fell) const {
+  nlohmann::json faults = nlohmann::json::array();
+  std::array<bool, model::kNumLegs> explained{};
+  for (const Watch& w : watches_) {
+    const Fault& f = w.fault;
+    nlohmann::json j;
+    j["type"] = std::string(toString(f.type));
+    j["t"] = f.t;
+    if (onJoint(f.type)) {
+      j["leg"] = legName(f.leg);
+      j["joint"] = std::string(model::kJointNames[static_cast<std::size_t>(f.joint)]);
+      const control::LegHealth& h = health.legs[static_cast<std::size_t>(f.leg)];
+      const bool detected = h.failed && h.since >= f.t;
+      j["detected"] = detected;
+      if (detected) {
+        explained[static_cast<std::size_t>(f.leg)] = true;
+        j["detection_delay_s"] = h.since - f.t;
+        j["detected_as"] = std::string(control::toString(h.reason));
+        j["detected_joint"] = std::string(model::kJointNames[static_cast<std::size_t>(h.joint)]);
+      }
+    } else {
+      const bool detected = !health.imu_ok || health.imu_since >= f.t;
+      j["detected"] = detected;
+      if (detected) j["detection_delay_s"] = health.imu_since - f.t;  // the loss, or its end if it came back
+    }
+    if (w.started && last_t_ > f.t) {
+      // Along and across the line the body was on when the fault struck.
+      const Eigen::Vector2d dir(std::cos(w.heading), std::sin(w.heading));
+      const Eigen::Vector2d moved = last_ - w.at;
+      const double along = moved.dot(dir);
+      const double across = dir.x() * moved.y() - dir.y() * moved.x();
+      j["distance_after_m"] = along;
+      j["speed_after_mps"] = along / (last_t_ - f.t);
+      const double before = f.t > start_t_ ? (w.at - start_).norm() / (f.t - start_t_) : 0.0;
+      if (before > 1e-3) j["speed_retained"] = along / (last_t_ - f.t) / before;
+      if (along > 0.1) j["heading_deviation_cm_per_m"] = 100.0 * std::abs(across) / along;
+    }
+    j["fell"] = fell;
+    faults.push_back(j);
+  }
+  // Declared failures that no injected fault explains.
+  nlohmann::json false_alarms = nlohmann::json::array();
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    const control::LegHealth& h = health.legs[static_cast<std::size_t>(leg)];
+    if (!h.failed || explained[static_cast<std::size_t>(leg)]) continue;
+    false_alarms.push_back({{"leg", legName(leg)},
+                            {"joint", std::string(model::kJointNames[static_cast<std::size_t>(h.joint)])},
+                            {"reason", std::string(control::toString(h.reason))},
+                            {"t", h.since}});
+  }
+  return {{"faults", faults}, {"false_alarms", false_alarms}};
+}
+
+}  // namespace leggo::sim
