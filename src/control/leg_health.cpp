@@ -111,6 +111,7 @@ void updateLegHealth(const LegHealthModel& model, LegHealthData& data, const pla
   } else if (data.imu_ok && state.time - data.last_imu_arrival > p.imu_timeout) {
     data.imu_ok = false;
     data.imu_since = state.time;
+    if (data.imu_first_lost < 0.0) data.imu_first_lost = state.time;
   }
 }
 

@@ -13,14 +13,14 @@ FaultReport::FaultReport(const Faults& faults) {
 
 void FaultReport::observe(double t, const GroundTruth& truth) {
   const Eigen::Vector2d xy = truth.position.head<2>();
-  if (!begun) {
-    begun = true;
-    start_t_ = t;
-    start_ = xy;
-  }
   last_t_ = t;
   last_ = xy;
   for (Watch& w : watches_) {
+    if (!w.before_set && t >= w.fault.t - kBefore) {
+      w.before_set = true;
+      w.before = xy;
+      w.before_t = t;
+    }
     if (w.started || t < w.fault.t) continue;
     w.started = true;
     w.at = xy;
@@ -55,9 +55,9 @@ nlohmann::json FaultReport::finish(const control::LegHealthData& health, bool fe
         j["detected_joint"] = std::string(model::kJointNames[static_cast<std::size_t>(h.joint)]);
       }
     } else {
-      const bool detected = !health.imu_ok || health.imu_since >= f.t;
+      const bool detected = health.imu_first_lost >= f.t;
       j["detected"] = detected;
-      if (detected) j["detection_delay_s"] = health.imu_since - f.t;  // the loss, or its end if it came back
+      if (detected) j["detection_delay_s"] = health.imu_first_lost - f.t;
     }
     if (w.started && last_t_ > f.t) {
       // Along and across the line the body was on when the fault struck.
@@ -67,7 +67,7 @@ nlohmann::json FaultReport::finish(const control::LegHealthData& health, bool fe
       const double across = dir.x() * moved.y() - dir.y() * moved.x();
       j["distance_after_m"] = along;
       j["speed_after_mps"] = along / (last_t_ - f.t);
-      const double before = f.t > start_t_ ? (w.at - start_).norm() / (f.t - start_t_) : 0.0;
+      const double before = f.t > w.before_t ? (w.at - w.before).norm() / (f.t - w.before_t) : 0.0;
       if (before > 1e-3) j["speed_retained"] = along / (last_t_ - f.t) / before;
       if (along > 0.1) j["heading_deviation_cm_per_m"] = 100.0 * std::abs(across) / along;
     }

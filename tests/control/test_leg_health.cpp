@@ -187,8 +187,15 @@ TEST(LegHealth, AFrozenReadingIsFoundOnceTheFootHasAskedForTheTravel) {
   const Outcome o = simulate(Inject::Frozen, 10.0, 11.0);
   ASSERT_TRUE(watched(o).failed);
   EXPECT_EQ(watched(o).reason, LegFault::ReadingStuck);
-  // The asked travel, |0.3·2π·cos| integrated from 10 s, reaches frozen_travel within:
-  EXPECT_LE(watched(o).since, 10.0 + 0.1);
+  // When the asked travel, |0.3·2π·cos(2πt + j)| integrated from 10 s, first exceeds frozen_travel.
+  const double travel = test::controllerConfig().health.frozen_travel;
+  double asked = 0.0, expected = -1.0;
+  for (double t = 10.0; t < 11.0 && expected < 0.0; t += 1e-5) {
+    asked += std::abs(0.3 * 2.0 * std::numbers::pi * std::cos(2.0 * std::numbers::pi * t + kWatched)) * 1e-5;
+    if (asked > travel) expected = t;
+  }
+  ASSERT_GT(expected, 10.0);
+  EXPECT_NEAR(watched(o).since, expected, 3 * kDt);
   // A still reading that nothing asks to move is no fault.
   const Outcome rest = simulate(Inject::FrozenAtRest, 10.0, 11.0);
   EXPECT_FALSE(watched(rest).failed);

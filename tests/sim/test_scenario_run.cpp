@@ -113,6 +113,33 @@ TEST(ScenarioRun, TheStateEstimateAndContactsHoldAgainstTheSimulatorsTruth) {
   EXPECT_LT(e["velocity_rmse_mps"].get<double>(), 0.05);
   EXPECT_GT(metrics["contact_detection"]["f1"].get<double>(), 0.97);
   EXPECT_EQ(metrics["contact_detection"]["missed_touchdowns"].get<int>(), 0);
+  EXPECT_TRUE(metrics["false_alarms"].empty()) << metrics["false_alarms"].dump();  // no fault, no failed leg
+  fs::remove_all(dir);
+}
+
+// The paper's mine failure, in a short walk: the rear-left tibia's linkage
+// breaks. The controller is not told; its leg-health monitor must find the
+// leg within half a second (the target) and name no other.
+TEST(ScenarioRun, ABrokenTibiaLinkageIsFoundWithinHalfASecond) {
+  const fs::path dir = scratch("broken_tibia");
+  Scenario s = shortWalk(8.0);
+  Fault f;
+  f.type = FaultType::BrokenLinkage;
+  f.t = 5.0;
+  f.leg = 2;    // RL
+  f.joint = 2;  // tibia
+  s.faults = {f};
+  RunOptions o;
+  o.out_dir = (dir / "run").string();
+  runScenario(s, o);
+  const auto metrics = nlohmann::json::parse(readAll(dir / "run" / "metrics.json"));
+  ASSERT_EQ(metrics["faults"].size(), 1u);
+  const auto& found = metrics["faults"][0];
+  ASSERT_TRUE(found["detected"].get<bool>()) << found.dump();
+  EXPECT_EQ(found["leg"], "RL");
+  EXPECT_GE(found["detection_delay_s"].get<double>(), 0.0);
+  EXPECT_LE(found["detection_delay_s"].get<double>(), 0.5) << found.dump();
+  EXPECT_TRUE(metrics["false_alarms"].empty()) << metrics["false_alarms"].dump();
   fs::remove_all(dir);
 }
 
@@ -279,6 +306,53 @@ TEST(ScenarioFiles, AFileThatIsNowhereIsNamedWithWhereItWasLookedFor) {
     EXPECT_NE(what.find("/tmp/nowhere/controller.yaml"), std::string::npos) << what;  // beside the scenario
     EXPECT_NE(what.find("source tree"), std::string::npos) << what;
   }
+}
+
+// Faults: each type takes its own keys; the file, line and key of a bad one.
+TEST(ScenarioFiles, FaultsAreCheckedByTypeAndSurviveTheDump) {
+  const std::string head = "name: f\nrobot: ../config/robots/bruce.yaml\ncontroller: ../config/controller.yaml\n"
+                           "gaits: ../config/gaits.yaml\nterrain: {type: flat}\ngait: tripod\nstep_frequency: 1.0\n"
+                           "command: [{t: 0, vx: 0.1}]\nduration: 10\nfaults:\n";  // the fault on line 11
+  struct Bad {
+    std::string fault, key, words;
+  };
+  const std::vector<Bad> cases = {
+      {"  - {t: 1, type: wobbly, leg: RL, joint: tibia}", "faults[0].type", "broken_linkage"},
+      {"  - {t: 1, type: limp, leg: XL, joint: tibia}", "faults[0].leg", "FL, ML, RL"},
+      {"  - {t: 1, type: limp, leg: RL}", "faults[0].joint", "missing"},
+      {"  - {t: 1, type: weak, leg: RL, joint: femur, fraction: 1.5}", "faults[0].fraction", ""},
+      {"  - {t: 1, type: weak, leg: RL, joint: femur}", "faults[0].fraction", "missing"},
+      {"  - {t: 1, type: imu_dropout, leg: RL}", "faults[0].leg", ""},  // no leg for the IMU
+      {"  - {t: 1, type: limp, leg: RL, joint: tibia, bias: 3}", "faults[0].bias", ""},
+      {"  - {t: 1, type: torque_bias, leg: RL, joint: tibia, bias: 0}", "faults[0].bias", "no fault"},
+      {"  - {t: 12, type: limp, leg: RL, joint: tibia}", "faults[0].t", "duration"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.fault);
+    try {
+      loadScenarioFromString(head + c.fault + "\n", test::sourcePath("scenarios/f.yaml"));
+      ADD_FAILURE() << "accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_EQ(e.key(), c.key) << e.what();
+      EXPECT_EQ(e.line(), 11) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.words), std::string::npos) << e.what();
+    }
+  }
+  const Scenario good = loadScenarioFromString(
+      head + "  - {t: 2, type: weak, leg: MR, joint: femur, fraction: 0.4}\n"
+             "  - {t: 3, type: imu_dropout, duration: 0.5}\n"
+             "  - {t: 4, type: torque_bias, leg: FL, joint: coxa, bias: -6}\n",
+      test::sourcePath("scenarios/f.yaml"));
+  const Scenario again = loadScenarioFromString(scenarioYaml(good), test::sourcePath("scenarios/f.yaml"));
+  ASSERT_EQ(again.faults.size(), 3u);
+  EXPECT_EQ(again.faults[0].type, FaultType::Weak);
+  EXPECT_EQ(again.faults[0].leg, 4);
+  EXPECT_EQ(again.faults[0].joint, 1);
+  EXPECT_DOUBLE_EQ(again.faults[0].fraction, 0.4);
+  EXPECT_EQ(again.faults[1].type, FaultType::ImuDropout);
+  EXPECT_DOUBLE_EQ(again.faults[1].duration, 0.5);
+  EXPECT_FALSE(std::isfinite(again.faults[0].duration));
+  EXPECT_DOUBLE_EQ(again.faults[2].bias, -6.0);
 }
 
 TEST(ScenarioFiles, ShippedScenariosLoad) {

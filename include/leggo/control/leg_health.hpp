@@ -99,6 +99,7 @@ struct LegHealthData {
   std::array<LegHealth, model::kNumLegs> legs{};
   bool imu_ok = true;
   double imu_since = 0.0;   ///< s, when the IMU was declared lost (or back)
+  double imu_first_lost = -1.0;  ///< s, when it was first declared lost; −1: never
   double last_imu_stamp = -1.0;
   double last_imu_arrival = 0.0;
   int failed_legs = 0;

@@ -5,6 +5,7 @@
 // (false alarms), and how the robot walked on after it: distance, speed as
 // a share of its speed before the fault, and heading deviation (how far it
 // strayed sideways from the line it was on, per metre walked).
+// The speed before is the last FaultReport::kBefore seconds' before it.
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,9 @@ namespace leggo::sim {
 
 class FaultReport {
  public:
+  /// s: the speed before a fault is measured over this long before it (from
+  /// the start, when the fault comes sooner), not from the standing start.
+  static constexpr double kBefore = 3.0;
   explicit FaultReport(const Faults& faults);
   /// Every tick, after the step: plant time and ground truth.
   void observe(double t, const GroundTruth& truth);
@@ -28,13 +32,15 @@ class FaultReport {
   struct Watch {
     Fault fault;
     bool started = false;
+    bool before_set = false;
+    Eigen::Vector2d before = Eigen::Vector2d::Zero();  ///< m, where the body was kBefore seconds earlier
+    double before_t = 0.0;
     Eigen::Vector2d at = Eigen::Vector2d::Zero();  ///< m, where the body was when it struck
     double heading = 0.0;                          ///< rad, the body's heading then
   };
   std::vector<Watch> watches_;
-  bool begun = false;
-  double start_t_ = 0.0, last_t_ = 0.0;
-  Eigen::Vector2d start_ = Eigen::Vector2d::Zero(), last_ = Eigen::Vector2d::Zero();
+  double last_t_ = 0.0;
+  Eigen::Vector2d last_ = Eigen::Vector2d::Zero();
 };
 
 }  // namespace leggo::sim
