@@ -161,6 +161,12 @@ leg_health:                    # leg failure detection from the joint encoders a
   range_margin: 0.1            # rad beyond the joint limits; assumed: the limits' hard stops give ~0.05 rad
   frozen_travel: 0.15          # rad; measured: 0.05 (130 counts) fired on healthy tibias lagging a liftoff (rough terrain)
   imu_timeout: 0.05            # s; assumed: five missed samples of the 100 Hz IMU
+  # The reaction (closed_loop only): the first failed leg is lifted and held
+  # off the ground, and the gait becomes the five-leg wave without it
+  # (four feet always down; the stance forces spread over the five).
+  react: true
+  park_lift: 0.10              # m; assumed: the swing's clearance, reachable over the nominal foothold
+  park_time: 0.5               # s; assumed: about a swing's duration at 1 Hz
 
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
   transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static

@@ -117,6 +117,9 @@ control::LegHealthParams readLegHealth(Section s) {
   p.range_margin = s.number("range_margin", {0.0, 3.2}, "rad", "beyond the joint limits a reading may lie");
   p.frozen_travel = s.number("frozen_travel", positive(10.0), "rad", "asked travel with an unchanged reading");
   p.imu_timeout = s.number("imu_timeout", positive(10.0), "s", "without a new IMU sample");
+  p.react = s.boolean("react", "closed loop: park the first failed leg and walk on five");
+  p.park_lift = s.number("park_lift", nonNegative(0.5), "m", "height above its nominal foothold a parked foot is held");
+  p.park_time = s.number("park_time", positive(10.0), "s", "time to lift a failed leg to its park");
   s.finish();
   return p;
 }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "leggo/gait/five_leg_gaits.hpp"
+
 namespace leggo::control {
 namespace {
 
@@ -21,13 +23,51 @@ locomotion::LocomotionParams locomotionParams(const ControllerParams& params) {
 
 Controller::Controller(const model::RobotModel& robot, const ControllerParams& params,
                        const gait::GaitTable& gaits, std::string_view gait)
-    : robot_(robot), params_(params), loco_model_(robot, locomotionParams(params), gaits),
+    : robot_(robot), params_(params), gaits_(gait::withFiveLegGaits(gaits)),
+      loco_model_(robot, locomotionParams(params), gaits_),
       loco_data_(loco_model_, gait),
       tip_(robot, params.tip),
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
       contact_data_(contact_model_),
       estimator_model_(robot, params.estimator, 1.0 / params.control_rate),
-      health_model_(robot, params.health, 1.0 / params.control_rate) {}
+      health_model_(robot, params.health, 1.0 / params.control_rate) {
+  for (int i = 0; i < model::kNumLegs; ++i)
+    five_leg_gait_[static_cast<std::size_t>(i)] = loco_model_.gaitIndex(gait::fiveLegGaitName(i));
+}
+
+void Controller::react() {
+  if (parked_ >= 0 || health_data_.failed_legs == 0 || !params_.health.react ||
+      params_.mode != ControllerMode::ClosedLoop) {
+    return;
+  }
+  for (int i = 0; i < model::kNumLegs && parked_ < 0; ++i)
+    if (health_data_.legs[static_cast<std::size_t>(i)].failed) parked_ = i;
+  locomotion::setGait(loco_model_, loco_data_, five_leg_gait_[static_cast<std::size_t>(parked_)]);
+  park_from_ = loco_.legs[static_cast<std::size_t>(parked_)].tip.position;
+  park_elapsed_ = 0.0;
+}
+
+// The parked leg's foot goes from where it was to its park over park_time
+// on a minimum-jerk blend, and is held there; it is never in stance, so the
+// stance forces and the contact prior leave it out.
+void Controller::park() {
+  if (parked_ < 0) return;
+  const auto k = static_cast<std::size_t>(parked_);
+  park_elapsed_ += period();
+  const Eigen::Vector3d target = loco_model_.nominalFoothold(parked_) + params_.health.park_lift * Eigen::Vector3d::UnitZ();
+  const double T = params_.health.park_time;
+  const double u = std::min(1.0, park_elapsed_ / T);
+  const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
+  const double ds = u < 1.0 ? 30.0 * u * u * (1.0 - u) * (1.0 - u) / T : 0.0;
+  const double dds = u < 1.0 ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T) : 0.0;
+  locomotion::LegOutput& leg = loco_.legs[k];
+  leg.tip.position = park_from_ + s * (target - park_from_);
+  leg.tip.velocity = ds * (target - park_from_);
+  leg.tip.acceleration = dds * (target - park_from_);
+  leg.signal = gait::Signal::Midswing;
+  leg.progress = 0.5;
+  leg.swing_progress = 0.5;
+}
 
 BodyWrench Controller::bodyFeedback() const {
   if (params_.mode != ControllerMode::ClosedLoop) return BodyWrench{};
@@ -54,6 +94,7 @@ void Controller::sense(const plant::PlantState& state) {
 
 void Controller::observe(const plant::PlantState& state) {
   phase_.fill(gait::Signal::Stance);
+  observed_ = true;
   sense(state);
 }
 
@@ -70,7 +111,9 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip);
   }
   locomotion::setVertical(loco_data_, estimator_data_.body.orientation.inverse() * Eigen::Vector3d::UnitZ());
+  react();
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
+  park();
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);
 
@@ -80,9 +123,17 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   for (std::size_t i = 0; i < phase_.size(); ++i) {
     const bool clock_stance =
         !loco_data_.standing && loco_data_.generator.leg(static_cast<int>(i)).signal == gait::Signal::Stance;
-    phase_[i] = clock_stance ? gait::Signal::Stance : loco_.legs[i].signal;
+    phase_[i] = clock_stance && static_cast<int>(i) != parked_ ? gait::Signal::Stance : loco_.legs[i].signal;
   }
   sense(state);
+  if (observed_) {
+    // Something else commanded the joints until now (standing up, or the
+    // start): the monitor starts from what the drives measure.
+    primeLegHealth(health_data_, state);
+    sent_ = state.tau;
+    asked_rate_.setZero();
+    observed_ = false;
+  }
   updateLegHealth(health_model_, health_data_, state, sent_, asked_rate_);
 
   for (std::size_t i = 0; i < commands_.size(); ++i) {

@@ -61,6 +61,17 @@ bool torqueOut(const LegHealthModel& model, JointWatch& w, double sent, double m
 
 }  // namespace
 
+void primeLegHealth(LegHealthData& data, const plant::PlantState& state) {
+  for (int j = 0; j < plant::kNumJoints; ++j) {
+    JointWatch& w = data.joints[static_cast<std::size_t>(j)];
+    w.sent.fill(state.tau[j]);
+    w.expected = state.tau[j];
+    w.residual = 0.0;
+    w.out_ticks = 0;
+    w.still_travel = 0.0;
+  }
+}
+
 void updateLegHealth(const LegHealthModel& model, LegHealthData& data, const plant::PlantState& state,
                      const plant::JointVector& sent, const plant::JointVector& asked_rate) {
   const LegHealthParams& p = model.params();

@@ -17,6 +17,7 @@ const char* toString(RobotState s) {
     case RobotState::Standing: return "standing";
     case RobotState::Walking: return "walking";
     case RobotState::SittingDown: return "sitting_down";
+    case RobotState::Degraded: return "degraded";
     case RobotState::EStop: return "estop";
   }
   return "unknown";
@@ -104,7 +105,9 @@ void RobotStateMachine::tick(const plant::PlantState& s, const trajectory::Twist
   if (state_ != RobotState::EStop && state_ != RobotState::Idle) unsafe(s);
   const double dt = controller_.period();
   // The odometry runs whoever commands the joints.
-  if (state_ != RobotState::Standing && state_ != RobotState::Walking) controller_.observe(s);
+  if (state_ != RobotState::Standing && state_ != RobotState::Walking && state_ != RobotState::Degraded) {
+    controller_.observe(s);
+  }
   switch (state_) {
     case RobotState::Idle:
       out.tau.setZero();
@@ -126,6 +129,10 @@ void RobotStateMachine::tick(const plant::PlantState& s, const trajectory::Twist
     case RobotState::Walking:
       controller_.tick(s, twist, out);
       state_ = controller_.locomotionOutput().standing ? RobotState::Standing : RobotState::Walking;
+      if (controller_.parkedLeg() >= 0) state_ = RobotState::Degraded;
+      return;
+    case RobotState::Degraded:
+      controller_.tick(s, twist, out);
       return;
   }
 }

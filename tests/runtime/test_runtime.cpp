@@ -146,6 +146,36 @@ TEST(RobotStateMachine, StandsUpWalksAndSitsDownWithoutSlidingItsFeet) {
   for (int i = 0; i < 6; ++i) EXPECT_LT((rig.footWorld(i) - feet[static_cast<std::size_t>(i)]).norm(), 0.005) << i;
 }
 
+// A leg fails while walking (its tibia linkage breaks, the controller not
+// told): the machine turns Degraded once the controller has parked it, walks
+// on, refuses to sit on five legs, and an EStop and reset still work.
+TEST(RobotStateMachine, ABrokenLegWhileWalkingTurnsItDegraded) {
+  Rig rig;
+  rig.sim.reset(rig.machine.sittingPosture());
+  rig.machine.requestStand();
+  rig.run(shippedMachine().transition_time + 0.2);
+  ASSERT_EQ(rig.machine.state(), RobotState::Standing);
+  sim::Fault broken;  // two seconds into the walk
+  broken.type = sim::FaultType::BrokenLinkage;
+  broken.t = rig.sim.time() + 2.0;
+  broken.leg = 2;
+  broken.joint = 2;
+  rig.sim.setFaults({broken});
+  rig.run(2.0, {0.3, 0.0, 0.0});
+  EXPECT_EQ(rig.machine.state(), RobotState::Walking);
+  rig.run(1.5, {0.3, 0.0, 0.0});
+  EXPECT_EQ(rig.machine.state(), RobotState::Degraded);
+  EXPECT_EQ(rig.controller.parkedLeg(), 2);
+  const double x = rig.sim.truth().position.x();
+  rig.run(3.0, {0.3, 0.0, 0.0});
+  EXPECT_GT(rig.sim.truth().position.x() - x, 0.5) << "it should walk on";
+  rig.machine.requestSit();
+  EXPECT_EQ(rig.machine.state(), RobotState::Degraded);
+  rig.machine.estop("test");
+  rig.machine.reset();
+  EXPECT_EQ(rig.machine.state(), RobotState::Idle);
+}
+
 TEST(RobotStateMachine, EStopDampsTheJointsAndATiltStopsTheRobot) {
   Rig rig;
   plant::PlantState s;

@@ -119,10 +119,14 @@ TEST(ScenarioRun, TheStateEstimateAndContactsHoldAgainstTheSimulatorsTruth) {
 
 // The paper's mine failure, in a short walk: the rear-left tibia's linkage
 // breaks. The controller is not told; its leg-health monitor must find the
-// leg within half a second (the target) and name no other.
-TEST(ScenarioRun, ABrokenTibiaLinkageIsFoundWithinHalfASecond) {
+// leg within half a second (the target) and name no other, and the
+// closed loop walk on on five legs: no fall, at least half its speed before,
+// within 10 cm per metre of its line (the targets), the broken
+// leg's foot off the ground (MuJoCo's contact force) once it is parked.
+TEST(ScenarioRun, ABrokenTibiaLinkageIsFoundWithinHalfASecondAndBruceWalksOnFive) {
   const fs::path dir = scratch("broken_tibia");
-  Scenario s = shortWalk(8.0);
+  Scenario s = shortWalk(14.0);
+  s.command = {CommandPoint{0.0, {}}, CommandPoint{1.0, {0.3, 0.0, 0.0}}};
   Fault f;
   f.type = FaultType::BrokenLinkage;
   f.t = 5.0;
@@ -140,6 +144,29 @@ TEST(ScenarioRun, ABrokenTibiaLinkageIsFoundWithinHalfASecond) {
   EXPECT_GE(found["detection_delay_s"].get<double>(), 0.0);
   EXPECT_LE(found["detection_delay_s"].get<double>(), 0.5) << found.dump();
   EXPECT_TRUE(metrics["false_alarms"].empty()) << metrics["false_alarms"].dump();
+  EXPECT_FALSE(metrics["fell"].get<bool>());
+  EXPECT_GE(found["speed_retained"].get<double>(), 0.5) << found.dump();
+  EXPECT_LE(found["heading_deviation_cm_per_m"].get<double>(), 10.0) << found.dump();
+  // The log's RL_fn (MuJoCo's foot force): none from a second after the detection on.
+  std::ifstream log(dir / "run" / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  std::vector<std::string> names;
+  for (std::stringstream header(line); std::getline(header, line, ',');) names.push_back(line);
+  const auto column = static_cast<std::size_t>(std::find(names.begin(), names.end(), "RL_fn") - names.begin());
+  ASSERT_LT(column, names.size());
+  const double parked = f.t + found["detection_delay_s"].get<double>() + 1.0;
+  double largest = 0.0;
+  int rows = 0;
+  while (std::getline(log, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    if (std::stod(cells[0]) < parked) continue;
+    largest = std::max(largest, std::stod(cells[column]));
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000);
+  EXPECT_EQ(largest, 0.0) << "the parked foot touched the ground";
   fs::remove_all(dir);
 }
 

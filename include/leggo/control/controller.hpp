@@ -30,8 +30,8 @@ namespace leggo::control {
 
 class Controller {
  public:
-  /// Throws std::invalid_argument for an unknown gait. `robot` and `gaits`
-  /// must outlive the controller.
+  /// Throws std::invalid_argument for an unknown gait. `robot` must outlive
+  /// the controller; `gaits` is copied, with the five-leg gaits added.
   Controller(const model::RobotModel& robot, const ControllerParams& params, const gait::GaitTable& gaits,
              std::string_view gait);
 
@@ -52,6 +52,8 @@ class Controller {
   const LegContacts& contacts() const { return contact_data_.legs; }
   /// Each leg's health as proprioception tells it (updated every walking tick).
   const LegHealthData& health() const { return health_data_; }
+  /// The leg parked after its failure (closed loop), or −1.
+  int parkedLeg() const { return parked_; }
   /// The body's estimated state (the robot's odometry), updated every tick.
   const BodyEstimate& estimate() const { return estimator_data_.body; }
   TipController& tipController() { return tip_; }
@@ -65,6 +67,7 @@ class Controller {
  private:
   const model::RobotModel& robot_;
   ControllerParams params_;
+  gait::GaitTable gaits_;  // the given table and a five-leg gait per leg (five_leg_gaits.hpp)
   locomotion::LocomotionModel loco_model_;
   locomotion::LocomotionData loco_data_;
   TipController tip_;
@@ -77,6 +80,15 @@ class Controller {
   LegHealthData health_data_;
   plant::JointVector sent_ = plant::JointVector::Zero();        // last tick's command, what the drives act on
   plant::JointVector asked_rate_ = plant::JointVector::Zero();  // joint rates the commanded feet ask for
+  // The reaction to a failed leg: which leg is parked (−1 none), where its
+  // foot was when it began, how long ago, and each leg's five-leg gait.
+  bool observed_ = true;  // the last call was observe(): the joints' commands came from elsewhere
+  int parked_ = -1;
+  Eigen::Vector3d park_from_ = Eigen::Vector3d::Zero();
+  double park_elapsed_ = 0.0;
+  std::array<int, model::kNumLegs> five_leg_gait_{};
+  void react();  // park a newly failed leg, switch to its five-leg gait
+  void park();   // this tick's command for the parked leg
   std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;

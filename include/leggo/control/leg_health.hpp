@@ -43,6 +43,11 @@ struct LegHealthParams {
   double range_margin = 0.0;           ///< rad beyond the joint's limits a reading may lie
   double frozen_travel = 0.0;          ///< rad the joint was asked to travel with its reading unchanged
   double imu_timeout = 0.0;            ///< s without a new IMU sample
+  // The reaction (closed loop only): the first failed leg is parked and the
+  // robot walks on five (controller.hpp).
+  bool react = false;
+  double park_lift = 0.0;              ///< m above its nominal foothold the parked foot is held
+  double park_time = 0.0;              ///< s to lift it there
 };
 
 /// Why a leg was declared failed (the first detector that fired).
@@ -104,6 +109,11 @@ struct LegHealthData {
   double last_imu_arrival = 0.0;
   int failed_legs = 0;
 };
+
+/// Start watching afresh from this measurement, as if the drives had been
+/// giving what they measure (after ticks in which something else commanded
+/// the joints: the monitor never saw those commands). Failures stay.
+void primeLegHealth(LegHealthData& data, const plant::PlantState& state);
 
 /// One tick. `state` is this tick's measurement; `sent` the torques
 /// commanded on the previous tick (what the drives are acting on);

@@ -2,6 +2,10 @@
 // The robot's states around the controller:
 //   Idle -> StandingUp -> Standing <-> Walking,  Standing -> SittingDown -> Idle,
 //   and EStop from anywhere (joints in a damping mode) until reset().
+// Degraded: from Standing or Walking once the controller has parked a failed
+// leg (control/leg_health.hpp): walking on five legs, until an EStop and a
+// reset. It does not sit down (the crouch needs six feet): a sit request in
+// Degraded is refused.
 // Standing up and sitting down move the body straight up or down over the
 // nominal footholds: the feet keep their body-frame x and y, so they do not
 // slide, and the stance forces carry the robot's weight throughout. Safety: a
@@ -16,7 +20,7 @@
 
 namespace leggo::runtime {
 
-enum class RobotState : unsigned char { Idle, StandingUp, Standing, Walking, SittingDown, EStop };
+enum class RobotState : unsigned char { Idle, StandingUp, Standing, Walking, SittingDown, Degraded, EStop };
 const char* toString(RobotState s);
 
 
