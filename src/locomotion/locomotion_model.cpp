@@ -51,6 +51,18 @@ LocomotionModel::LocomotionModel(const model::RobotModel& robot, const Locomotio
   limits_.resize(gaits.gaits.size());
   for (int g = 0; g < gaitCount(); ++g) {
     auto& limits = limits_[static_cast<std::size_t>(g)];
+    // Gaits of the same duty factor and split (ripple and amble, the six
+    // five-leg gaits) walk the same steps: their limits are computed once.
+    bool shared = false;
+    for (int e = 0; e < g && !shared; ++e) {
+      const gait::GaitSpec &a = gait(e), &b = gait(g);
+      if (a.duty_factor == b.duty_factor && a.split.liftoff == b.split.liftoff &&
+          a.split.midswing == b.split.midswing && a.split.touchdown == b.split.touchdown) {
+        limits = limits_[static_cast<std::size_t>(e)];
+        shared = true;
+      }
+    }
+    if (shared) continue;
     model::CapabilityOptions options;
     options.duty_factor = gait(g).duty_factor;
     limits.joint_speed = model::speedLimit(robot, capability_.workspace, options).top_speed;
