@@ -44,6 +44,7 @@ void Controller::react() {
     if (health_data_.legs[static_cast<std::size_t>(i)].failed) parked_ = i;
   locomotion::setGait(loco_model_, loco_data_, five_leg_gait_[static_cast<std::size_t>(parked_)]);
   park_from_ = loco_.legs[static_cast<std::size_t>(parked_)].tip.position;
+  park_to_ = loco_model_.nominalFoothold(parked_) + params_.health.park_lift * Eigen::Vector3d::UnitZ();
   park_elapsed_ = 0.0;
 }
 
@@ -54,16 +55,16 @@ void Controller::park() {
   if (parked_ < 0) return;
   const auto k = static_cast<std::size_t>(parked_);
   park_elapsed_ += period();
-  const Eigen::Vector3d target = loco_model_.nominalFoothold(parked_) + params_.health.park_lift * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d span = park_to_ - park_from_;
   const double T = params_.health.park_time;
   const double u = std::min(1.0, park_elapsed_ / T);
   const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
   const double ds = u < 1.0 ? 30.0 * u * u * (1.0 - u) * (1.0 - u) / T : 0.0;
   const double dds = u < 1.0 ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T) : 0.0;
   locomotion::LegOutput& leg = loco_.legs[k];
-  leg.tip.position = park_from_ + s * (target - park_from_);
-  leg.tip.velocity = ds * (target - park_from_);
-  leg.tip.acceleration = dds * (target - park_from_);
+  leg.tip.position = park_from_ + s * span;
+  leg.tip.velocity = ds * span;
+  leg.tip.acceleration = dds * span;
   leg.signal = gait::Signal::Midswing;
   leg.progress = 0.5;
   leg.swing_progress = 0.5;

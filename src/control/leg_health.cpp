@@ -53,8 +53,8 @@ bool torqueOut(const LegHealthModel& model, JointWatch& w, double sent, double m
   w.sent[static_cast<std::size_t>(w.head)] = sent;
   const double delayed = w.sent[static_cast<std::size_t>((w.head - p.latency_ticks + n) % n)];
   w.expected += model.bandwidthGain() * (delayed - w.expected);
-  w.residual = w.expected - measured;
-  const bool out = std::abs(w.residual) > p.torque_residual + p.torque_residual_share * std::abs(w.expected);
+  const double residual = w.expected - measured;
+  const bool out = std::abs(residual) > p.torque_residual + p.torque_residual_share * std::abs(w.expected);
   w.out_ticks = out ? w.out_ticks + 1 : 0;
   return w.out_ticks >= model.persistTicks();
 }
@@ -66,7 +66,6 @@ void primeLegHealth(LegHealthData& data, const plant::PlantState& state) {
     JointWatch& w = data.joints[static_cast<std::size_t>(j)];
     w.sent.fill(state.tau[j]);
     w.expected = state.tau[j];
-    w.residual = 0.0;
     w.out_ticks = 0;
     w.still_travel = 0.0;
   }

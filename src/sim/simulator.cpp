@@ -204,19 +204,22 @@ plant::PlantState Simulator::measure() {
   bool imu_lost = false;
   for (FaultState& f : faults_) {
     if (!f.fault.activeAt(data_->time)) continue;
-    const int k = f.fault.jointIndex();
-    auto& encoder = encoders_[static_cast<std::size_t>(std::max(k, 0))];
+    const int k = f.fault.jointIndex();  // meaningless for imu_dropout, which uses no joint
     switch (f.fault.type) {
-      case FaultType::EncoderFrozen:
+      case FaultType::EncoderFrozen: {
         if (!f.begun) f.held = m.q[k];
         f.begun = true;
         m.q[k] = f.held;
+        auto& encoder = encoders_[static_cast<std::size_t>(k)];
         m.qd[k] = options_.plant.velocity_filter > 0.0 ? encoder.update(f.held) : 0.0;
         break;
-      case FaultType::EncoderNoise:
+      }
+      case FaultType::EncoderNoise: {
+        auto& encoder = encoders_[static_cast<std::size_t>(k)];
         m.q[k] = encoder.quantize(m.q[k] + f.fault.noise * gauss_());
         if (options_.plant.velocity_filter > 0.0) m.qd[k] = encoder.update(m.q[k]);
         break;
+      }
       case FaultType::TorqueBias: m.tau[k] += f.fault.bias; break;
       case FaultType::ImuDropout: imu_lost = true; break;
       default: break;  // the actuator faults act in step()

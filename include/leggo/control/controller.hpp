@@ -80,11 +80,13 @@ class Controller {
   LegHealthData health_data_;
   plant::JointVector sent_ = plant::JointVector::Zero();        // last tick's command, what the drives act on
   plant::JointVector asked_rate_ = plant::JointVector::Zero();  // joint rates the commanded feet ask for
-  // The reaction to a failed leg: which leg is parked (−1 none), where its
-  // foot was when it began, how long ago, and each leg's five-leg gait.
   bool observed_ = true;  // the last call was observe(): the joints' commands came from elsewhere
+  // The reaction to a failed leg: which leg is parked (−1 none), where its
+  // foot was when it began and where it goes, how long ago, and each leg's
+  // five-leg gait.
   int parked_ = -1;
   Eigen::Vector3d park_from_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d park_to_ = Eigen::Vector3d::Zero();
   double park_elapsed_ = 0.0;
   std::array<int, model::kNumLegs> five_leg_gait_{};
   void react();  // park a newly failed leg, switch to its five-leg gait

@@ -83,7 +83,6 @@ struct JointWatch {
   std::array<double, kMaxLatency + 1> sent{};  ///< the last commands, newest at `head`
   int head = 0;
   double expected = 0.0;   ///< N·m, the torque the drive should be giving now
-  double residual = 0.0;   ///< N·m, expected − measured
   int out_ticks = 0;       ///< consecutive ticks the residual has been out
   int rate_events = 0;     ///< implausible steps in the current window
   int rate_window = 0;     ///< ticks left in that window
