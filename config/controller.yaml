@@ -152,6 +152,17 @@ leg_health:                    # leg failure detection from the joint encoders a
   torque_residual_share: 0.3   # of the expected torque; assumed: the two-mass drive's overshoot and rise
   torque_persist: 0.1          # s; assumed: twice the longest healthy excursion measured (0.043 s)
   latency_ticks: 2             # ticks; assumed: one tick of actuation and one of sensing latency
+  # Steady tracking: while the expected torque changes by less than
+  # steady_rate (no touchdown or liftoff step under way) the measured torque
+  # must hold it far more tightly. A healthy drive stays out of 2 N·m + 5 %
+  # for at most 0.026 s there (measured: realistic plant, rough terrain and
+  # the course, seeds 1-5, 754 s); a 30 % actuator at its limit or an
+  # unlinked tibia under a light stance load stays out for good.
+  steady_residual: 2.0         # N·m; assumed: ten times the torque sensor's noise (0.2 N·m)
+  steady_residual_share: 0.05  # of the expected torque; assumed: the drive's steady tracking error
+  steady_rate: 300.0           # N·m/s; assumed: touchdowns and liftoffs step a femur's torque at thousands of N·m/s, a stance's load ramps at ~200
+  steady_window: 0.02          # s; assumed: 16 ticks, longer than the sensor noise's correlation
+  steady_persist: 0.05         # s; assumed: twice the longest healthy excursion measured (0.026 s)
   # Encoder plausibility: faster than the joint can move, outside its range,
   # or unchanged while the foot's commanded motion asks it to travel (a
   # frozen encoder, or a limp joint resting on its stop).

@@ -18,6 +18,7 @@ class LiveRobot {
         sim_(setup_.robot, scenario.terrain, setup_.sim),
         machine_(controller_, setup_.robot, setup_.runtime.machine) {
     sim_.reset(machine_.sittingPosture());
+    sim_.setFaults(scenario.faults);  // at the scenario's times: simulated time from the start, standing up included
     machine_.requestStand();
   }
   LiveRobot(const LiveRobot&) = delete;
@@ -27,7 +28,9 @@ class LiveRobot {
   const plant::PlantState& tick(const trajectory::Twist& twist) {
     const plant::PlantState& sensed = sim_.sense();
     const auto state = machine_.state();
-    const bool ready = state == runtime::RobotState::Standing || state == runtime::RobotState::Walking;
+    // Degraded walks on five legs: it takes the twists as Walking does.
+    const bool ready = state == runtime::RobotState::Standing || state == runtime::RobotState::Walking ||
+                       state == runtime::RobotState::Degraded;
     machine_.tick(sensed, ready ? twist : trajectory::Twist{}, command_);
     sim_.step(command_);
     return sensed;
@@ -37,6 +40,7 @@ class LiveRobot {
   sim::Simulator& simulator() { return sim_; }  ///< the viewer renders from its (mutable) MuJoCo data
   const runtime::RobotStateMachine& machine() const { return machine_; }
   const control::BodyEstimate& estimate() const { return controller_.estimate(); }
+  const control::Controller& controller() const { return controller_; }
   double period() const { return controller_.period(); }
   control::ControllerMode mode() const { return controller_.params().mode; }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }

@@ -2,7 +2,9 @@
 // simulated Bruce in real time behind the ROS 2 compatible DDS interface.
 // It stands up, walks the twists that arrive on cmd_vel (guarded: NaN
 // rejected, excess clamped, 0.5 s watchdog) and publishes odom and
-// joint_states at 50 Hz and imu at 100 Hz. At the end it prints the loop's
+// joint_states at 50 Hz, imu at 100 Hz and the legs' health on diagnostics
+// (1 Hz, and at once when it changes). A scenario's `faults` are injected
+// at their times. At the end it prints the loop's
 // period jitter and the age of commands when the tick used them.
 #include <algorithm>
 #include <atomic>
@@ -23,6 +25,7 @@
 #include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/dds_bridge.hpp"
+#include "leggo/runtime/health_diagnostics.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/realtime.hpp"
 #include "leggo/sim/scenario.hpp"
@@ -98,6 +101,19 @@ class ServePublisher {
       joints_.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
     }
     bridge_.publish(joints_);
+    publishHealthIfDue(live);
+  }
+
+  // rt/diagnostics at 1 Hz of simulated time, and at once on any change.
+  void publishHealthIfDue(const LiveRobot& live) {
+    const control::Controller& c = live.controller();
+    runtime::HealthSnapshot snap{&c.health(), c.parkedLeg(), live.machine().state(), live.machine().stopReason(),
+                                 live.simulator().time(), live.robot().name};
+    std::string sig = runtime::healthSignature(snap);
+    if (sig == last_health_ && snap.time < next_health_) return;
+    last_health_ = std::move(sig);
+    next_health_ = snap.time + 1.0;
+    bridge_.publish(runtime::healthDiagnostics(snap));
   }
 
   void publishImuIfNew(const plant::PlantState& sensed) {
@@ -135,6 +151,8 @@ class ServePublisher {
   ros::JointState joints_;
   ros::TFMessage odom_tf_;
   double last_imu_ = -1.0;
+  std::string last_health_;
+  double next_health_ = 0.0;
 };
 
 void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop, const runtime::DdsBridge& bridge,
@@ -156,6 +174,11 @@ void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop,
               u(b.handovers));
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
               u(c.timeouts));
+  const control::Controller& ctl = live.controller();
+  runtime::HealthSnapshot snap{&ctl.health(), ctl.parkedLeg(), live.machine().state(), live.machine().stopReason(),
+                               live.simulator().time(), live.robot().name};
+  for (const ros::DiagnosticStatus& d : runtime::healthDiagnostics(snap).status)
+    if (d.level != ros::DiagnosticStatus::kOk) std::printf("  %s: %s\n", d.name.c_str(), d.message.c_str());
   std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
               diagnostics::percentile(command_age_us, 0.5), diagnostics::percentile(command_age_us, 1.0));
 }
@@ -187,7 +210,7 @@ int serve(const ServeOptions& o) {
   runtime::CommandGuard guard(live->runtimeSettings().command);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";
-  std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in; odom, joint_states, imu, tf, clock and (latched) tf_static, robot_description out\n",
+  std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in; odom, joint_states, imu, tf, clock, diagnostics and (latched) tf_static, robot_description out\n",
               scenario.name.c_str(), scenario.terrain.type.c_str(), control::toString(live->mode()), o.domain,
               o.localhost ? " (localhost only)" : "");
   std::fflush(stdout);

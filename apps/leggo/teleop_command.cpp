@@ -1,7 +1,8 @@
 // `leggo teleop [--vx V --vy V --wz W --duration S] [--domain N]`: twists on
 // cmd_vel at 20 Hz. With no velocity given and a terminal, the keyboard
 // drives: arrows forward/back and turn, a/d sideways, space stops, q quits.
-// It prints the robot's odometry as it comes back.
+// It prints the robot's odometry as it comes back, and each change of the
+// robot's diagnostics (a failed leg, a lost IMU, its state).
 #include <termios.h>
 #include <unistd.h>
 
@@ -9,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "cli_checks.hpp"
@@ -78,6 +81,19 @@ int teleop(const TeleopOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   ros::Odometry odom;
+  ros::DiagnosticArray health;
+  std::map<std::string, std::string> said;  // each status's last message, to print changes only
+  auto sayChanges = [&] {
+    if (!bridge->latestDiagnostics(health)) return;
+    for (const ros::DiagnosticStatus& d : health.status) {
+      std::string& last = said[d.name];
+      if (last == d.message) continue;
+      const bool first = last.empty();
+      last = d.message;
+      if (first && d.level == ros::DiagnosticStatus::kOk) continue;  // healthy from the start: nothing to say
+      std::printf("%st %6.1f s  %s: %s\n", terminal ? "\r" : "", elapsed(), d.name.c_str(), d.message.c_str());
+    }
+  };
   int tick = 0;
   for (;;) {
     if (o.duration > 0 && elapsed() >= o.duration) break;
@@ -94,6 +110,7 @@ int teleop(const TeleopOptions& o) {
       }
     }
     bridge->publish(twist);
+    sayChanges();
     if (++tick % 20 == 0 && bridge->latestOdometry(odom)) {
       std::printf("%s t %6.1f s  cmd (%.2f, %.2f, %.2f)  odom x %6.2f m y %6.2f m%s", terminal ? "\r" : "", elapsed(),
                   twist.linear.x, twist.linear.y, twist.angular.z, odom.position.x, odom.position.y,
@@ -108,6 +125,16 @@ int teleop(const TeleopOptions& o) {
     return kExitNoRobot;
   }
   std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
+  if (bridge->latestDiagnostics(health)) {
+    int ok = 0;
+    for (const ros::DiagnosticStatus& d : health.status) ok += d.level == ros::DiagnosticStatus::kOk;
+    std::printf("leggo teleop: diagnostics %d of %zu ok", ok, health.status.size());
+    for (const ros::DiagnosticStatus& d : health.status)
+      if (d.level != ros::DiagnosticStatus::kOk) std::printf("; %s: %s", d.name.c_str(), d.message.c_str());
+    std::printf("\n");
+  } else {
+    std::printf("leggo teleop: no diagnostics received\n");
+  }
   // What rviz would get: the URDF and the frames.
   std::string urdf;
   ros::TFMessage dynamic, fixed;

@@ -103,7 +103,7 @@ control::TrackHoldParams readTrackHold(Section s) {
   return p;
 }
 
-control::LegHealthParams readLegHealth(Section s) {
+control::LegHealthParams readLegHealth(Section s, double control_rate) {
   control::LegHealthParams p;
   p.torque_residual = s.number("torque_residual", positive(500.0), "N·m", "torque residual allowed at zero torque");
   p.torque_residual_share = s.number("torque_residual_share", {0.0, 1.0}, "",
@@ -111,6 +111,16 @@ control::LegHealthParams readLegHealth(Section s) {
   p.torque_persist = s.number("torque_persist", {0.005, 5.0}, "s", "how long the residual must stay out");
   p.latency_ticks = static_cast<int>(s.integer("latency_ticks", 0, control::JointWatch::kMaxLatency, "ticks",
                                                "control ticks from a command to its measured torque"));
+  p.steady_residual = s.number("steady_residual", positive(500.0), "N·m", "steady torque residual allowed at zero torque");
+  p.steady_residual_share = s.number("steady_residual_share", {0.0, 1.0}, "",
+                                     "share of the expected torque added to the steady allowance");
+  p.steady_rate = s.number("steady_rate", positive(1e5), "N·m/s", "an expected torque changing slower is steady");
+  // The monitor keeps kMaxSteadyWindow ticks of the expected torque.
+  const double window_max = control::JointWatch::kMaxSteadyWindow / control_rate;
+  p.steady_window = s.number("steady_window", {1.0 / control_rate, window_max}, "s",
+                             "window over which steady_rate is measured (1 to " +
+                                 std::to_string(control::JointWatch::kMaxSteadyWindow) + " control ticks)");
+  p.steady_persist = s.number("steady_persist", {0.005, 5.0}, "s", "how long the steady residual must stay out");
   p.rate_factor = s.number("rate_factor", {1.0, 100.0}, "", "of the rated top speed: a faster reading is implausible");
   p.rate_events = static_cast<int>(s.integer("rate_events", 1, 1000, "", "implausible steps in rate_window that fail a joint"));
   p.rate_window = s.number("rate_window", {0.001, 5.0}, "s", "window for rate_events");
@@ -177,7 +187,8 @@ ControllerConfig build(Section root) {
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));
   c.body_feedback = readBodyFeedback(root.section("body_feedback", "closed loop: body wrench from the state estimate"));
   c.track_hold = readTrackHold(root.section("track_hold", "closed loop: heading and track against the state estimate"));
-  c.health = readLegHealth(root.section("leg_health", "leg failure detection from joint encoders and SEA torques"));
+  c.health = readLegHealth(root.section("leg_health", "leg failure detection from joint encoders and SEA torques"),
+                           c.control_rate);
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   root.finish();
   return c;

@@ -9,6 +9,7 @@ std::string_view toString(LegFault f) {
   switch (f) {
     case LegFault::None: return "none";
     case LegFault::TorqueTracking: return "torque_tracking";
+    case LegFault::TorqueSteady: return "torque_steady";
     case LegFault::EncoderRate: return "encoder_rate";
     case LegFault::EncoderRange: return "encoder_range";
     case LegFault::ReadingStuck: return "reading_stuck";
@@ -23,6 +24,10 @@ LegHealthModel::LegHealthModel(const model::RobotModel& robot, const LegHealthPa
       // The drives' force loop as a first-order lag at the robot's rated bandwidth.
       gain_(1.0 - std::exp(-2.0 * M_PI * robot.actuator.force_bandwidth * dt)),
       persist_ticks_(std::max(1, static_cast<int>(std::lround(params.torque_persist / dt)))),
+      steady_window_ticks_(
+          std::clamp(static_cast<int>(std::lround(params.steady_window / dt)), 1, JointWatch::kMaxSteadyWindow)),
+      steady_persist_ticks_(std::max(1, static_cast<int>(std::lround(params.steady_persist / dt)))),
+      steady_step_(params.steady_rate * steady_window_ticks_ * dt),
       rate_window_ticks_(std::max(1, static_cast<int>(std::lround(params.rate_window / dt)))) {
   params_.latency_ticks = std::clamp(params_.latency_ticks, 0, JointWatch::kMaxLatency);
   for (int k = 0; k < model::kJointsPerLeg; ++k) {
@@ -44,19 +49,34 @@ void declare(LegHealthData& data, int leg, int joint, LegFault why, double t) {
 }
 
 // The torque the drive should be giving: the command from latency ticks ago
-// through the force loop's lag; out while |expected − measured| exceeds the
-// allowance, failed after persist ticks of that.
-bool torqueOut(const LegHealthModel& model, JointWatch& w, double sent, double measured) {
+// through the force loop's lag. Two checks of |expected − measured|: the
+// wide allowance at any time (failed after persist ticks out), and the tight
+// one while the expected torque is steady (failed after steady_persist ticks
+// out). Returns which fired, or None.
+LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, double sent, double measured) {
   const LegHealthParams& p = model.params();
   const int n = JointWatch::kMaxLatency + 1;
   w.head = (w.head + 1) % n;
   w.sent[static_cast<std::size_t>(w.head)] = sent;
   const double delayed = w.sent[static_cast<std::size_t>((w.head - p.latency_ticks + n) % n)];
   w.expected += model.bandwidthGain() * (delayed - w.expected);
-  const double residual = w.expected - measured;
-  const bool out = std::abs(residual) > p.torque_residual + p.torque_residual_share * std::abs(w.expected);
+  const double residual = std::abs(w.expected - measured);
+  const double size = std::abs(w.expected);
+
+  const bool out = residual > p.torque_residual + p.torque_residual_share * size;
   w.out_ticks = out ? w.out_ticks + 1 : 0;
-  return w.out_ticks >= model.persistTicks();
+
+  const int m = JointWatch::kMaxSteadyWindow + 1;
+  w.past_head = (w.past_head + 1) % m;
+  w.past_expected[static_cast<std::size_t>(w.past_head)] = w.expected;
+  const double before = w.past_expected[static_cast<std::size_t>((w.past_head - model.steadyWindowTicks() + m) % m)];
+  const bool steady = std::abs(w.expected - before) < model.steadyStep();
+  const bool steady_out = steady && residual > p.steady_residual + p.steady_residual_share * size;
+  w.steady_out_ticks = steady_out ? w.steady_out_ticks + 1 : 0;
+
+  if (w.out_ticks >= model.persistTicks()) return LegFault::TorqueTracking;
+  if (w.steady_out_ticks >= model.steadyPersistTicks()) return LegFault::TorqueSteady;
+  return LegFault::None;
 }
 
 }  // namespace
@@ -67,6 +87,8 @@ void primeLegHealth(LegHealthData& data, const plant::PlantState& state) {
     w.sent.fill(state.tau[j]);
     w.expected = state.tau[j];
     w.out_ticks = 0;
+    w.past_expected.fill(state.tau[j]);
+    w.steady_out_ticks = 0;
     w.still_travel = 0.0;
   }
 }
@@ -80,7 +102,8 @@ void updateLegHealth(const LegHealthModel& model, LegHealthData& data, const pla
     for (int k = 0; k < model::kJointsPerLeg; ++k) {
       const int j = plant::jointIndex(leg, k);
       JointWatch& w = data.joints[static_cast<std::size_t>(j)];
-      if (torqueOut(model, w, sent[j], state.tau[j])) declare(data, leg, k, LegFault::TorqueTracking, state.time);
+      const LegFault torque = torqueCheck(model, w, sent[j], state.tau[j]);
+      if (torque != LegFault::None) declare(data, leg, k, torque, state.time);
 
       const double q = state.q[j];
       const model::JointSpec& limits = spec.joints[static_cast<std::size_t>(k)];

@@ -75,10 +75,12 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   dds::DataWriter* tf_static_writer = nullptr;
   dds::DataWriter* description_writer = nullptr;
   dds::DataWriter* clock_writer = nullptr;
+  dds::DataWriter* diagnostics_writer = nullptr;
   dds::DataReader* reader = nullptr;
   dds::DataReader* tf_reader = nullptr;           // operator: what a ROS tool would see
   dds::DataReader* tf_static_reader = nullptr;
   dds::DataReader* description_reader = nullptr;
+  dds::DataReader* diagnostics_reader = nullptr;
   BridgeRole role = BridgeRole::Robot;
 
   mutable std::mutex mutex;
@@ -88,7 +90,8 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   ros::Odometry odom;
   ros::TFMessage tf, tf_static;
   ros::String description;
-  bool have_tf = false, have_tf_static = false, have_description = false;
+  ros::DiagnosticArray diagnostics;
+  bool have_tf = false, have_tf_static = false, have_description = false, have_diagnostics = false;
   BridgeCounters counts;  // guarded by mutex
   CommandArbiter arbiter{0.5};
   ros::Bytes scratch;
@@ -151,6 +154,10 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
       }
       if (r == description_reader) {
         if (ros::decode(bytes, description)) have_description = true;
+        continue;
+      }
+      if (r == diagnostics_reader) {
+        if (ros::decode(bytes, diagnostics)) have_diagnostics = true;
         continue;
       }
       ++counts.received;
@@ -229,6 +236,7 @@ DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::ma
     impl_->tf_static_writer = impl_->writer(ros::kTfStaticTopic, ros::kTFMessageType, Impl::Profile::Latched);
     impl_->description_writer = impl_->writer(ros::kRobotDescriptionTopic, ros::kStringType, Impl::Profile::Latched);
     impl_->clock_writer = impl_->writer(ros::kClockTopic, ros::kClockType, Impl::Profile::Clock);
+    impl_->diagnostics_writer = impl_->writer(ros::kDiagnosticsTopic, ros::kDiagnosticArrayType);
     impl_->reader = impl_->readerFor(ros::kCmdVelTopic, ros::kTwistType);
   } else {
     impl_->cmd_writer = impl_->writer(ros::kCmdVelTopic, ros::kTwistType);
@@ -236,6 +244,7 @@ DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::ma
     impl_->tf_reader = impl_->readerFor(ros::kTfTopic, ros::kTFMessageType);
     impl_->tf_static_reader = impl_->readerFor(ros::kTfStaticTopic, ros::kTFMessageType, Impl::Profile::Latched);
     impl_->description_reader = impl_->readerFor(ros::kRobotDescriptionTopic, ros::kStringType, Impl::Profile::Latched);
+    impl_->diagnostics_reader = impl_->readerFor(ros::kDiagnosticsTopic, ros::kDiagnosticArrayType);
   }
   if (impl_->reader == nullptr) throw std::runtime_error("Fast-DDS: cannot create the data reader");
 }
@@ -283,6 +292,10 @@ void DdsBridge::publish(const ros::Clock& m) {
   ros::encode(m, impl_->scratch);
   impl_->send(impl_->clock_writer, impl_->scratch);
 }
+void DdsBridge::publish(const ros::DiagnosticArray& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->diagnostics_writer, impl_->scratch);
+}
 void DdsBridge::publishRawCommand(const ros::Bytes& bytes) {
   ros::Bytes copy = bytes;
   impl_->send(impl_->cmd_writer, copy);
@@ -318,6 +331,13 @@ bool DdsBridge::robotDescription(std::string& urdf) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   if (!impl_->have_description) return false;
   urdf = impl_->description.data;
+  return true;
+}
+
+bool DdsBridge::latestDiagnostics(ros::DiagnosticArray& out) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have_diagnostics) return false;
+  out = impl_->diagnostics;
   return true;
 }
 

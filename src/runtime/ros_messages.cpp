@@ -157,6 +157,23 @@ void encode(const String& m, Bytes& out) {
   w.str(m.data);
 }
 
+void encode(const DiagnosticArray& m, Bytes& out) {
+  Writer w(out);
+  w.header(m.header);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(m.status.size()));
+  for (const DiagnosticStatus& d : m.status) {
+    w.put<std::uint8_t>(d.level);
+    w.str(d.name);
+    w.str(d.message);
+    w.str(d.hardware_id);
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(d.values.size()));
+    for (const KeyValue& kv : d.values) {
+      w.str(kv.key);
+      w.str(kv.value);
+    }
+  }
+}
+
 void encode(const Clock& m, Bytes& out) {
   Writer w(out);
   w.put<std::int32_t>(m.clock.sec);
@@ -174,6 +191,28 @@ bool decode(const Bytes& in, TFMessage& m) {
   out.transforms.resize(n);
   for (TransformStamped& t : out.transforms) {
     if (!r.header(t.header) || !r.str(t.child_frame_id) || !r.vec3(t.translation) || !r.quat(t.rotation)) return false;
+  }
+  if (!r.atEndOrPadding()) return false;
+  m = std::move(out);
+  return true;
+}
+
+bool decode(const Bytes& in, DiagnosticArray& m) {
+  Reader r(in);
+  DiagnosticArray out;
+  std::uint32_t n = 0;
+  if (!r.encapsulationOk() || !r.header(out.header) || !r.get(n)) return false;
+  // A status takes at least 1 + 3 + 3 × 5 + 4 bytes, a key-value pair 10:
+  // counts beyond what the sample holds are refused before allocating.
+  if (n > in.size() / 23) return false;
+  out.status.resize(n);
+  for (DiagnosticStatus& d : out.status) {
+    std::uint32_t values = 0;
+    if (!r.get(d.level) || !r.str(d.name) || !r.str(d.message) || !r.str(d.hardware_id) || !r.get(values)) return false;
+    if (values > in.size() / 10) return false;
+    d.values.resize(values);
+    for (KeyValue& kv : d.values)
+      if (!r.str(kv.key) || !r.str(kv.value)) return false;
   }
   if (!r.atEndOrPadding()) return false;
   m = std::move(out);

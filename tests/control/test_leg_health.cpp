@@ -56,7 +56,7 @@ double angleAt(const model::RobotModel& robot, int j, double t, double& rate) {
   return 0.5 * (spec.min + spec.max) + 0.3 * std::sin(w * t + j);
 }
 
-enum class Inject { None, Limp, Bias, NoiseBurst, Spike, OutOfRange, Frozen, FrozenAtRest, ImuLost };
+enum class Inject { None, Limp, Short, Bias, NoiseBurst, Spike, OutOfRange, Frozen, FrozenAtRest, ImuLost };
 
 struct Outcome {
   LegHealthData health;
@@ -93,6 +93,7 @@ Outcome simulate(Inject inject, double fault_at, double seconds) {
       if (j == kWatched && faulty) {
         switch (inject) {
           case Inject::Limp: measured = noise(rng); break;
+          case Inject::Short: measured *= 0.85; break;  // 15 % short of whatever it is asked
           case Inject::Bias: measured += 15.0; break;
           case Inject::NoiseBurst: q += 0.05 * noise(rng) / 0.2; break;
           case Inject::Spike:
@@ -126,6 +127,8 @@ Outcome simulate(Inject inject, double fault_at, double seconds) {
 
 const LegHealth& watched(const Outcome& o) { return o.health.legs[kLeg]; }
 
+bool byTorque(LegFault f) { return f == LegFault::TorqueTracking || f == LegFault::TorqueSteady; }
+
 void expectOnlyWatchedLegFailed(const Outcome& o) {
   for (int leg = 0; leg < model::kNumLegs; ++leg) {
     if (leg != kLeg) {
@@ -151,10 +154,26 @@ TEST(LegHealth, ALimpActuatorIsFoundByItsTorqueResidualWithinItsPersistence) {
   const Outcome o = simulate(Inject::Limp, at, 12.0);
   const LegHealth& h = watched(o);
   ASSERT_TRUE(h.failed);
-  EXPECT_EQ(h.reason, LegFault::TorqueTracking);
+  EXPECT_TRUE(byTorque(h.reason)) << toString(h.reason);
   EXPECT_EQ(h.joint, kJoint);
   EXPECT_GE(h.since, at);
   EXPECT_LE(h.since, at + test::controllerConfig().health.torque_persist + 0.05);
+  expectOnlyWatchedLegFailed(o);
+}
+
+TEST(LegHealth, ADriveShortByFifteenPercentOfASteadyLoadIsFoundByTheSteadyCheck) {
+  // 10.5 N·m short of a 70 N·m stance load: inside the transient allowance
+  // (5 N·m + 30 % = 26 N·m) for good, outside the steady one (2 + 5 %).
+  const auto& p = test::controllerConfig().health;
+  ASSERT_LT(0.15 * 70.0, p.torque_residual + p.torque_residual_share * 0.85 * 70.0);
+  const double at = 10.1;  // mid-stance of the watched joint: its load is steady
+  const Outcome o = simulate(Inject::Short, at, 12.0);
+  const LegHealth& h = watched(o);
+  ASSERT_TRUE(h.failed);
+  EXPECT_EQ(h.reason, LegFault::TorqueSteady);
+  EXPECT_EQ(h.joint, kJoint);
+  EXPECT_GE(h.since, at);
+  EXPECT_LE(h.since, at + p.steady_persist + 0.02);
   expectOnlyWatchedLegFailed(o);
 }
 
@@ -162,7 +181,7 @@ TEST(LegHealth, ABiasedTorqueSensorIsFoundByItsResidual) {
   const Outcome o = simulate(Inject::Bias, 10.7, 12.0);  // in swing: small torques, the bias stands out
   const LegHealth& h = watched(o);
   ASSERT_TRUE(h.failed);
-  EXPECT_EQ(h.reason, LegFault::TorqueTracking);
+  EXPECT_TRUE(byTorque(h.reason)) << toString(h.reason);
   EXPECT_GE(h.since, 10.7);
   EXPECT_LE(h.since, 10.7 + 0.15);
 }

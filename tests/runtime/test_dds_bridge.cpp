@@ -51,6 +51,24 @@ TEST(DdsBridge, TwistOutOdometryBackAndHostileSamplesCounted) {
   }, 5.0));
   EXPECT_EQ(back.position.x, 1.25);
 
+  ros::DiagnosticArray health;
+  health.header.stamp = {6, 340000000};
+  ros::DiagnosticStatus leg;
+  leg.level = ros::DiagnosticStatus::kError;
+  leg.name = "leggo: leg RL";
+  leg.hardware_id = "RL";
+  leg.message = "failed";
+  leg.values = {{"joint", "tibia"}};
+  health.status = {leg};
+  ros::DiagnosticArray heard;
+  ASSERT_TRUE(waitFor([&] {
+    robot.publish(health);
+    return op.latestDiagnostics(heard);
+  }, 5.0));
+  ASSERT_EQ(heard.status.size(), 1u);
+  EXPECT_EQ(heard.status[0].level, ros::DiagnosticStatus::kError);
+  EXPECT_EQ(heard.status[0].values[0].value, "tibia");
+
   // Hostile: too short, wrong encapsulation.
   const auto before = robot.counters();
   op.publishRawCommand(ros::Bytes{0x00, 0x01, 0x00, 0x00, 1, 2, 3});

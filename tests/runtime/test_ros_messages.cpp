@@ -194,6 +194,57 @@ TEST(RosMessages, StringAndClockMatchTheReference) {
   EXPECT_EQ(out, c.b);
 }
 
+TEST(RosMessages, DiagnosticArrayMatchesTheReferenceAndRoundTrips) {
+  DiagnosticArray m;
+  m.header.stamp = {3, 9};
+  DiagnosticStatus s;
+  s.level = DiagnosticStatus::kError;
+  s.name = "leg";
+  s.message = "down";
+  s.hardware_id = "RL";
+  s.values = {{"j", "tibia"}};
+  m.status = {s};
+  Ref r;
+  r.u32(3);            // stamp.sec @0
+  r.u32(9);            // stamp.nanosec @4
+  r.u32(1);            // frame_id "" is one NUL @8
+  r.text("");          // @12
+  r.pad(3);            // to @16
+  r.u32(1);            // one status @16
+  r.b.push_back(2);    // level, a byte @20: no alignment
+  r.pad(3);            // to @24
+  r.u32(4);            // "leg" @24
+  r.text("leg");       // @28..31
+  r.u32(5);            // "down" @32
+  r.text("down");      // @36..40
+  r.pad(3);            // to @44
+  r.u32(3);            // "RL" @44
+  r.text("RL");        // @48..50
+  r.pad(1);            // to @52
+  r.u32(1);            // one key-value @52
+  r.u32(2);            // "j" @56
+  r.text("j");         // @60..61
+  r.pad(2);            // to @64
+  r.u32(6);            // "tibia" @64
+  r.text("tibia");     // @68..73
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+  DiagnosticArray back;
+  ASSERT_TRUE(decode(out, back));
+  ASSERT_EQ(back.status.size(), 1u);
+  EXPECT_EQ(back.status[0].level, DiagnosticStatus::kError);
+  EXPECT_EQ(back.status[0].hardware_id, "RL");
+  ASSERT_EQ(back.status[0].values.size(), 1u);
+  EXPECT_EQ(back.status[0].values[0].value, "tibia");
+  // A status count far beyond what the bytes hold is refused, not allocated.
+  Bytes hostile = out;
+  hostile[20] = 0xff, hostile[21] = 0xff, hostile[22] = 0xff, hostile[23] = 0x7f;
+  EXPECT_FALSE(decode(hostile, back));
+  Bytes cut(out.begin(), out.end() - 6);
+  EXPECT_FALSE(decode(cut, back));
+}
+
 TEST(RosMessages, MalformedSamplesAreRejected) {
   Bytes good;
   encode(Twist{{0.1, 0, 0}, {0, 0, 0}}, good);

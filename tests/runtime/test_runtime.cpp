@@ -12,6 +12,7 @@
 #include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/command_arbiter.hpp"
 #include "leggo/runtime/command_guard.hpp"
+#include "leggo/runtime/health_diagnostics.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
 #include "leggo/sim/simulator.hpp"
@@ -166,6 +167,20 @@ TEST(RobotStateMachine, ABrokenLegWhileWalkingTurnsItDegraded) {
   rig.run(1.5, {0.3, 0.0, 0.0});
   EXPECT_EQ(rig.machine.state(), RobotState::Degraded);
   EXPECT_EQ(rig.controller.parkedLeg(), 2);
+  // What rt/diagnostics says: the injected leg failed and parked, the rest
+  // healthy, the robot degraded.
+  const HealthSnapshot snap{&rig.controller.health(), rig.controller.parkedLeg(), rig.machine.state(), "",
+                            rig.sim.time(), "bruce"};
+  const ros::DiagnosticArray diag = healthDiagnostics(snap);
+  ASSERT_EQ(diag.status.size(), 8u);  // robot, six legs, IMU
+  EXPECT_EQ(diag.status[0].level, ros::DiagnosticStatus::kWarn);
+  for (int leg = 0; leg < 6; ++leg) {
+    const ros::DiagnosticStatus& d = diag.status[static_cast<std::size_t>(1 + leg)];
+    EXPECT_EQ(d.hardware_id, model::kLegNames[static_cast<std::size_t>(leg)]);
+    EXPECT_EQ(d.level, leg == 2 ? ros::DiagnosticStatus::kError : ros::DiagnosticStatus::kOk) << d.name << ": " << d.message;
+  }
+  EXPECT_NE(diag.status[3].message.find("parked"), std::string::npos) << diag.status[3].message;
+  EXPECT_EQ(diag.status[7].level, ros::DiagnosticStatus::kOk);
   const double x = rig.sim.truth().position.x();
   rig.run(3.0, {0.3, 0.0, 0.0});
   EXPECT_GT(rig.sim.truth().position.x() - x, 0.5) << "it should walk on";

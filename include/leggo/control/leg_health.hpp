@@ -9,6 +9,13 @@
 //    or a biased torque sensor keep the two apart; a healthy drive's
 //    transients (a stance's load stepping in) close within ~45 ms on the
 //    realistic plant, so the residual must stay out for `torque_persist`.
+//  - steady torque tracking: while the expected torque is steady (changing
+//    slower than `steady_rate`, so no touchdown or liftoff step is under
+//    way) a healthy drive holds it within a much tighter allowance. This
+//    finds what the transient allowance is too wide for: a drive that
+//    falls short by a few N·m under a steady stance load (a weakened
+//    actuator at its force limit, a broken linkage while the joint's load
+//    is still small).
 //  - encoder plausibility: a reading that changes faster than the joint
 //    can move (noise bursts, a slipping encoder) or one outside the joint's
 //    range;
@@ -37,6 +44,11 @@ struct LegHealthParams {
   double torque_residual_share = 0.0;  ///< of the expected torque, added to the allowance
   double torque_persist = 0.0;         ///< s the residual must stay out
   int latency_ticks = 0;               ///< control ticks from a command to its measured torque
+  double steady_residual = 0.0;        ///< N·m, the steady check's allowance at zero torque
+  double steady_residual_share = 0.0;  ///< of the expected torque, added to it
+  double steady_rate = 0.0;            ///< N·m/s: an expected torque changing slower is steady
+  double steady_window = 0.0;          ///< s over which that change is measured
+  double steady_persist = 0.0;         ///< s the steady residual must stay out
   double rate_factor = 0.0;            ///< of the joint's rated top speed: a reading changing faster is implausible
   int rate_events = 0;                 ///< implausible steps within `rate_window` that fail the joint
   double rate_window = 0.0;            ///< s
@@ -51,7 +63,7 @@ struct LegHealthParams {
 };
 
 /// Why a leg was declared failed (the first detector that fired).
-enum class LegFault : std::uint8_t { None, TorqueTracking, EncoderRate, EncoderRange, ReadingStuck };
+enum class LegFault : std::uint8_t { None, TorqueTracking, TorqueSteady, EncoderRate, EncoderRange, ReadingStuck };
 std::string_view toString(LegFault f);
 
 class LegHealthModel {
@@ -63,6 +75,9 @@ class LegHealthModel {
   double dt() const { return dt_; }
   double bandwidthGain() const { return gain_; }  ///< per tick, of the expected torque's low-pass
   int persistTicks() const { return persist_ticks_; }
+  int steadyWindowTicks() const { return steady_window_ticks_; }
+  int steadyPersistTicks() const { return steady_persist_ticks_; }
+  double steadyStep() const { return steady_step_; }  ///< N·m the expected torque may change over the window
   int rateWindowTicks() const { return rate_window_ticks_; }
   /// rad, the largest plausible change of joint k's reading in one tick (k: 0 coxa, 1 femur, 2 tibia).
   double maxStep(int k) const { return max_step_[static_cast<std::size_t>(k)]; }
@@ -73,6 +88,9 @@ class LegHealthModel {
   double dt_;
   double gain_;
   int persist_ticks_;
+  int steady_window_ticks_;
+  int steady_persist_ticks_;
+  double steady_step_;
   int rate_window_ticks_;
   std::array<double, model::kJointsPerLeg> max_step_{};
 };
@@ -80,10 +98,14 @@ class LegHealthModel {
 /// What the monitor keeps for one joint.
 struct JointWatch {
   static constexpr int kMaxLatency = 8;
+  static constexpr int kMaxSteadyWindow = 64;  ///< ticks (80 ms at 800 Hz)
   std::array<double, kMaxLatency + 1> sent{};  ///< the last commands, newest at `head`
   int head = 0;
   double expected = 0.0;   ///< N·m, the torque the drive should be giving now
   int out_ticks = 0;       ///< consecutive ticks the residual has been out
+  std::array<double, kMaxSteadyWindow + 1> past_expected{};  ///< newest at `past_head`
+  int past_head = 0;
+  int steady_out_ticks = 0;  ///< consecutive steady ticks the tight allowance has been out
   int rate_events = 0;     ///< implausible steps in the current window
   int rate_window = 0;     ///< ticks left in that window
   double last_q = 0.0;

@@ -5,7 +5,8 @@
 // the simulator's truth, for scoring it), rt/joint_states (JointState),
 // rt/imu (Imu), rt/tf (odom → base_link from the estimate), rt/tf_static and
 // rt/robot_description (latched: the fixed frames and the URDF), rt/clock
-// (simulated time) with ROS 2's type
+// (simulated time), rt/diagnostics (DiagnosticArray: per-leg health, the
+// IMU, the robot's state) with ROS 2's type
 // names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
 // volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
 // the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
@@ -31,8 +32,8 @@ struct DdsOptions {
 
 enum class BridgeRole : unsigned char {
   Robot,     ///< subscribes cmd_vel; publishes odom, ground_truth/odom, joint_states, imu, tf, tf_static,
-             ///< robot_description, clock
-  Operator,  ///< publishes cmd_vel; subscribes odom, tf, tf_static, robot_description (teleop, tests)
+             ///< robot_description, clock, diagnostics
+  Operator,  ///< publishes cmd_vel; subscribes odom, tf, tf_static, robot_description, diagnostics (teleop, tests)
 };
 
 /// What arrived on the topic the bridge listens to (cmd_vel for the robot,
@@ -64,6 +65,7 @@ class DdsBridge {
   void publishStatic(const ros::TFMessage& m);      ///< on rt/tf_static (latched)
   void publishRobotDescription(const std::string& urdf);  ///< on rt/robot_description (latched)
   void publish(const ros::Clock& m);                ///< on rt/clock
+  void publish(const ros::DiagnosticArray& m);      ///< on rt/diagnostics
 
   /// The newest valid command of the owning writer since the last call
   /// (robot role); false if none. Samples are validated (finite) and
@@ -77,6 +79,8 @@ class DdsBridge {
   bool latestTransforms(ros::TFMessage& dynamic, ros::TFMessage& fixed);
   /// The URDF from rt/robot_description (operator role); false if none yet.
   bool robotDescription(std::string& urdf);
+  /// The newest rt/diagnostics sample (operator role); false if none yet.
+  bool latestDiagnostics(ros::DiagnosticArray& out);
   /// Publish raw bytes on cmd_vel (operator role): for hostile-sample tests.
   void publishRawCommand(const ros::Bytes& bytes);
 

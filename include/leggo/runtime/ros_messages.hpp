@@ -1,8 +1,8 @@
 #pragma once
 // ROS 2 message types on the wire, with no ROS 2 installed: the fields of
 // geometry_msgs/Twist, sensor_msgs/Imu, sensor_msgs/JointState,
-// nav_msgs/Odometry, tf2_msgs/TFMessage, std_msgs/String and
-// rosgraph_msgs/Clock, and their CDR encoding exactly as ROS 2 (rmw_fastrtps)
+// nav_msgs/Odometry, tf2_msgs/TFMessage, std_msgs/String,
+// rosgraph_msgs/Clock and diagnostic_msgs/DiagnosticArray, and their CDR encoding exactly as ROS 2 (rmw_fastrtps)
 // puts it on DDS: little-endian XCDR1 with the 4-byte encapsulation header
 // 00 01 00 00, each primitive aligned to its size from the end of that header.
 // DDS topic and type names follow ROS 2's mangling (rt/..., pkg::msg::dds_::T_).
@@ -75,6 +75,25 @@ struct Clock {
   Time clock;
 };
 
+/// diagnostic_msgs/KeyValue.
+struct KeyValue {
+  std::string key, value;
+};
+/// diagnostic_msgs/DiagnosticStatus: one component's health.
+struct DiagnosticStatus {
+  static constexpr std::uint8_t kOk = 0, kWarn = 1, kError = 2, kStale = 3;  ///< the `level` byte
+  std::uint8_t level = kOk;
+  std::string name;         ///< "leggo: leg RL", as a diagnostic aggregator groups them
+  std::string message;      ///< one line for a person
+  std::string hardware_id;  ///< the leg, "imu" or the robot's name
+  std::vector<KeyValue> values;
+};
+/// diagnostic_msgs/DiagnosticArray.
+struct DiagnosticArray {
+  Header header;
+  std::vector<DiagnosticStatus> status;
+};
+
 // DDS names, as ROS 2 spells them.
 inline constexpr const char* kTwistType = "geometry_msgs::msg::dds_::Twist_";
 inline constexpr const char* kImuType = "sensor_msgs::msg::dds_::Imu_";
@@ -93,6 +112,8 @@ inline constexpr const char* kTfTopic = "rt/tf";                ///< odom → ba
 inline constexpr const char* kTfStaticTopic = "rt/tf_static";   ///< fixed frames (transient local)
 inline constexpr const char* kRobotDescriptionTopic = "rt/robot_description";  ///< the URDF (transient local)
 inline constexpr const char* kClockTopic = "rt/clock";          ///< simulated time
+inline constexpr const char* kDiagnosticArrayType = "diagnostic_msgs::msg::dds_::DiagnosticArray_";
+inline constexpr const char* kDiagnosticsTopic = "rt/diagnostics";  ///< per-leg health, the IMU, the robot's state
 
 void encode(const Twist& m, Bytes& out);
 void encode(const Imu& m, Bytes& out);
@@ -101,11 +122,13 @@ void encode(const Odometry& m, Bytes& out);
 void encode(const TFMessage& m, Bytes& out);
 void encode(const String& m, Bytes& out);
 void encode(const Clock& m, Bytes& out);
+void encode(const DiagnosticArray& m, Bytes& out);
 
 /// False (and `m` untouched) for a sample of the wrong size or encapsulation.
 bool decode(const Bytes& in, Twist& m);
 bool decode(const Bytes& in, Odometry& m);
 bool decode(const Bytes& in, TFMessage& m);
 bool decode(const Bytes& in, String& m);
+bool decode(const Bytes& in, DiagnosticArray& m);
 
 }  // namespace leggo::runtime::ros
