@@ -176,8 +176,13 @@ leg_health:                    # leg failure detection from the joint encoders a
   # off the ground, and the gait becomes the five-leg wave without it
   # (four feet always down; the stance forces spread over the five).
   react: true
-  park_lift: 0.10              # m; assumed: the swing's clearance, reachable over the nominal foothold
+  park_lift: 0.15              # m; measured: 0.10 left a broken tibia hanging 2 cm off the ground (flat, RL), 0.15 leaves 8 cm; reachable over the nominal foothold
   park_time: 0.5               # s; assumed: about a swing's duration at 1 Hz
+  # The body moves this share of the way towards the centre of the five
+  # remaining nominal footholds while the leg parks (for a corner leg of
+  # Bruce the whole way is 0.13 m), away from the edge of the four-foot
+  # supports that the five-leg wave walks on.
+  park_body_shift: 0.5         # share; assumed: half the way, inside the legs' reach at the nominal footholds
 
 runtime:                     # leggo serve: the robot state machine and the cmd_vel guard
   transition_time: 3.0       # s to stand up or sit down; assumed: slow enough to stay quasi-static

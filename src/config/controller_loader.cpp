@@ -130,6 +130,8 @@ control::LegHealthParams readLegHealth(Section s, double control_rate) {
   p.react = s.boolean("react", "closed loop: park the first failed leg and walk on five");
   p.park_lift = s.number("park_lift", nonNegative(0.5), "m", "height above its nominal foothold a parked foot is held");
   p.park_time = s.number("park_time", positive(10.0), "s", "time to lift a failed leg to its park");
+  p.park_body_shift = s.number("park_body_shift", {0.0, 1.0}, "",
+                               "share of the way the body moves towards the centre of the five remaining footholds");
   s.finish();
   return p;
 }

@@ -46,6 +46,15 @@ void Controller::react() {
   park_from_ = loco_.legs[static_cast<std::size_t>(parked_)].tip.position;
   park_to_ = loco_model_.nominalFoothold(parked_) + params_.health.park_lift * Eigen::Vector3d::UnitZ();
   park_elapsed_ = 0.0;
+  // The body moves over the five feet left: towards the centre of their
+  // nominal footholds, away from the parked one (level, in the body frame).
+  Eigen::Vector3d six = Eigen::Vector3d::Zero(), five = Eigen::Vector3d::Zero();
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    six += loco_model_.nominalFoothold(i) / model::kNumLegs;
+    if (i != parked_) five += loco_model_.nominalFoothold(i) / (model::kNumLegs - 1);
+  }
+  body_shift_ = params_.health.park_body_shift * (five - six);
+  body_shift_.z() = 0.0;
 }
 
 // The parked leg's foot goes from where it was to its park over park_time
@@ -68,6 +77,16 @@ void Controller::park() {
   leg.signal = gait::Signal::Midswing;
   leg.progress = 0.5;
   leg.swing_progress = 0.5;
+  // The body shifts on the same blend: every other foot moves back by it
+  // (stance feet push the body over, swing feet land where it will be).
+  shift_now_ = s * body_shift_;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    if (i == parked_) continue;
+    locomotion::TipState& tip = loco_.legs[static_cast<std::size_t>(i)].tip;
+    tip.position -= shift_now_;
+    tip.velocity -= ds * body_shift_;
+    tip.acceleration -= dds * body_shift_;
+  }
 }
 
 BodyWrench Controller::bodyFeedback() const {
@@ -109,7 +128,8 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   // Last tick's contacts (the detector runs on this tick's measurement below).
   for (int i = 0; i < model::kNumLegs; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip);
+    // The engine plans in its own frame, before the body shift (park()).
+    locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip + shift_now_);
   }
   locomotion::setVertical(loco_data_, estimator_data_.body.orientation.inverse() * Eigen::Vector3d::UnitZ());
   react();

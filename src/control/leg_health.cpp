@@ -34,6 +34,13 @@ LegHealthModel::LegHealthModel(const model::RobotModel& robot, const LegHealthPa
     max_step_[static_cast<std::size_t>(k)] =
         params.rate_factor * robot.legs[0].joints[static_cast<std::size_t>(k)].max_speed * dt;
   }
+  for (int j = 0; j < plant::kNumJoints; ++j)
+    linkage_[static_cast<std::size_t>(j)] = model::ActuatorLinkage::of(robot, j / model::kJointsPerLeg, j % model::kJointsPerLeg);
+}
+
+double LegHealthModel::available(int j, double q, double qd, double direction) const {
+  const double arm = linkage_[static_cast<std::size_t>(j)].momentArm(q);
+  return model::availableTorque(robot_.actuator.peak_force, robot_.actuator.max_linear_speed, arm, qd, direction);
 }
 
 namespace {
@@ -48,18 +55,22 @@ void declare(LegHealthData& data, int leg, int joint, LegFault why, double t) {
   ++data.failed_legs;
 }
 
-// The torque the drive should be giving: the command from latency ticks ago
-// through the force loop's lag. Two checks of |expected − measured|: the
-// wide allowance at any time (failed after persist ticks out), and the tight
-// one while the expected torque is steady (failed after steady_persist ticks
-// out). Returns which fired, or None.
-LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, double sent, double measured) {
+// The torque the drive should be giving: the command from latency ticks ago,
+// capped at what the drive can give at this angle and speed, through the
+// force loop's lag. Two checks of |expected − measured|: the wide allowance
+// at any time (failed after persist ticks out), and the tight one while the
+// expected and the measured torque are steady (failed after steady_persist
+// ticks out). Returns which fired, or None.
+LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const plant::PlantState& state, double sent) {
   const LegHealthParams& p = model.params();
   const int n = JointWatch::kMaxLatency + 1;
   w.head = (w.head + 1) % n;
   w.sent[static_cast<std::size_t>(w.head)] = sent;
-  const double delayed = w.sent[static_cast<std::size_t>((w.head - p.latency_ticks + n) % n)];
+  double delayed = w.sent[static_cast<std::size_t>((w.head - p.latency_ticks + n) % n)];
+  const double limit = model.available(j, state.q[j], state.qd[j], delayed >= 0.0 ? 1.0 : -1.0);
+  delayed = std::clamp(delayed, -limit, limit);
   w.expected += model.bandwidthGain() * (delayed - w.expected);
+  const double measured = state.tau[j];
   const double residual = std::abs(w.expected - measured);
   const double size = std::abs(w.expected);
 
@@ -69,8 +80,10 @@ LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, double sent, do
   const int m = JointWatch::kMaxSteadyWindow + 1;
   w.past_head = (w.past_head + 1) % m;
   w.past_expected[static_cast<std::size_t>(w.past_head)] = w.expected;
-  const double before = w.past_expected[static_cast<std::size_t>((w.past_head - model.steadyWindowTicks() + m) % m)];
-  const bool steady = std::abs(w.expected - before) < model.steadyStep();
+  w.past_measured[static_cast<std::size_t>(w.past_head)] = measured;
+  const auto back = static_cast<std::size_t>((w.past_head - model.steadyWindowTicks() + m) % m);
+  const bool steady = std::abs(w.expected - w.past_expected[back]) < model.steadyStep() &&
+                      std::abs(measured - w.past_measured[back]) < model.steadyStep();
   const bool steady_out = steady && residual > p.steady_residual + p.steady_residual_share * size;
   w.steady_out_ticks = steady_out ? w.steady_out_ticks + 1 : 0;
 
@@ -88,6 +101,7 @@ void primeLegHealth(LegHealthData& data, const plant::PlantState& state) {
     w.expected = state.tau[j];
     w.out_ticks = 0;
     w.past_expected.fill(state.tau[j]);
+    w.past_measured.fill(state.tau[j]);
     w.steady_out_ticks = 0;
     w.still_travel = 0.0;
   }
@@ -102,7 +116,7 @@ void updateLegHealth(const LegHealthModel& model, LegHealthData& data, const pla
     for (int k = 0; k < model::kJointsPerLeg; ++k) {
       const int j = plant::jointIndex(leg, k);
       JointWatch& w = data.joints[static_cast<std::size_t>(j)];
-      const LegFault torque = torqueCheck(model, w, sent[j], state.tau[j]);
+      const LegFault torque = torqueCheck(model, w, j, state, sent[j]);
       if (torque != LegFault::None) declare(data, leg, k, torque, state.time);
 
       const double q = state.q[j];

@@ -1,6 +1,7 @@
 # Core layer: Eigen only. No MuJoCo, DDS, file or logging headers here.
 add_library(leggo_model
   robot_model.cpp
+  actuator_linkage.cpp
   leg_kinematics.cpp
   capability.cpp)
 add_library(leggo::model ALIAS leggo_model)

@@ -2,20 +2,37 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
+#include "leggo/diagnostics/percentile.hpp"
 #include "leggo/model/heading.hpp"
+#include "leggo/sim/support_margin.hpp"
 
 namespace leggo::sim {
 
 FaultReport::FaultReport(const Faults& faults) {
-  for (const Fault& f : faults) watches_.push_back(Watch{f});
+  for (const Fault& f : faults) {
+    Watch w;
+    w.fault = f;
+    watches_.push_back(std::move(w));
+  }
 }
 
 void FaultReport::observe(double t, const GroundTruth& truth) {
   const Eigen::Vector2d xy = truth.position.head<2>();
   last_t_ = t;
   last_ = xy;
+  double margin = std::nan("");
+  if (ticks_++ % kMarginEvery == 0 && !watches_.empty()) {
+    std::array<Eigen::Vector2d, model::kNumLegs> feet;
+    for (std::size_t i = 0; i < feet.size(); ++i) feet[i] = (truth.position + truth.orientation * truth.tip[i]).head<2>();
+    margin = supportMargin(feet, truth.contact, truth.com.head<2>());
+  }
   for (Watch& w : watches_) {
+    if (std::isfinite(margin)) {
+      if (t >= w.fault.t - kBefore && t < w.fault.t) w.margin_before.push_back(margin);
+      if (t >= w.fault.t + kSettle) w.margin_after.push_back(margin);
+    }
     if (!w.before_set && t >= w.fault.t - kBefore) {
       w.before_set = true;
       w.before = xy;
@@ -70,6 +87,11 @@ nlohmann::json FaultReport::finish(const control::LegHealthData& health, bool fe
       const double before = f.t > w.before_t ? (w.at - w.before).norm() / (f.t - w.before_t) : 0.0;
       if (before > 1e-3) j["speed_retained"] = along / (last_t_ - f.t) / before;
       if (along > 0.1) j["heading_deviation_cm_per_m"] = 100.0 * std::abs(across) / along;
+    }
+    if (!w.margin_before.empty()) j["support_margin_median_before_m"] = diagnostics::percentile(w.margin_before, 0.5);
+    if (!w.margin_after.empty()) {
+      j["support_margin_median_after_m"] = diagnostics::percentile(w.margin_after, 0.5);
+      j["support_margin_p05_after_m"] = diagnostics::percentile(w.margin_after, 0.05);
     }
     j["fell"] = fell;
     faults.push_back(j);

@@ -15,21 +15,11 @@ TwoMassSeaParams withLimits(const SeaParams& p) {
 }
 }  // namespace
 
-SeaActuator::SeaActuator(const SeaParams& params) : p_(params), two_mass_(withLimits(params)) {
-  // The arm is largest where cos θ = b/a; put that at the joint's mid-range.
-  phi0_ = std::acos(std::clamp(p_.lever / p_.mount_distance, -1.0, 1.0)) - p_.mid_angle;
-}
+SeaActuator::SeaActuator(const SeaParams& params)
+    : p_(params), two_mass_(withLimits(params)), linkage_(p_.mount_distance, p_.lever, p_.mid_angle) {}
 
-double SeaActuator::momentArm(double q) const {
-  const double a = p_.mount_distance, b = p_.lever, theta = q + phi0_;
-  const double length = std::sqrt(a * a + b * b - 2.0 * a * b * std::cos(theta));
-  return std::max(1e-6, a * b * std::sin(theta) / length);
-}
-
-double SeaActuator::length(double q) const {
-  const double a = p_.mount_distance, b = p_.lever, theta = q + phi0_;
-  return std::sqrt(a * a + b * b - 2.0 * a * b * std::cos(theta));
-}
+double SeaActuator::momentArm(double q) const { return linkage_.momentArm(q); }
+double SeaActuator::length(double q) const { return linkage_.length(q); }
 
 void SeaActuator::reset(double q) {
   applied_ = thermal_ = saturation_ = spring_force_ = 0.0;
@@ -46,10 +36,7 @@ double SeaActuator::availableTorque(double q, double qd, double direction) const
 }
 
 double SeaActuator::availableTorqueWithArm(double arm, double qd, double direction) const {
-  const double peak = p_.peak_force * arm;
-  if (direction * qd <= 0.0) return peak;  // braking or at rest: the full force
-  const double max_speed = p_.max_linear_speed / arm;
-  return peak * std::max(0.0, 1.0 - std::abs(qd) / max_speed);
+  return model::availableTorque(p_.peak_force, p_.max_linear_speed, arm, qd, direction);
 }
 
 double SeaActuator::step(double command, double q, double qd, double dt) {

@@ -337,6 +337,8 @@ GroundTruth Simulator::truth() const {
   g.orientation = Eigen::Quaterniond(q[3], q[4], q[5], q[6]);
   g.linear_velocity = Eigen::Vector3d(data_->qvel[0], data_->qvel[1], data_->qvel[2]);
   g.angular_velocity = Eigen::Vector3d(data_->qvel[3], data_->qvel[4], data_->qvel[5]);  // free joint: body frame
+  const mjtNum* com = data_->subtree_com + 3 * body_id_;  // the body and every link below it
+  g.com = Eigen::Vector3d(com[0], com[1], com[2]);
   const Eigen::Matrix3d r = g.orientation.toRotationMatrix();
   for (int i = 0; i < model::kNumLegs; ++i) {
     const mjtNum* p = data_->site_xpos + 3 * tip_site_[static_cast<std::size_t>(i)];

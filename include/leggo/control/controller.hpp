@@ -88,6 +88,8 @@ class Controller {
   Eigen::Vector3d park_from_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d park_to_ = Eigen::Vector3d::Zero();
   double park_elapsed_ = 0.0;
+  Eigen::Vector3d body_shift_ = Eigen::Vector3d::Zero();    ///< m, body frame: where the body goes over the five feet
+  Eigen::Vector3d shift_now_ = Eigen::Vector3d::Zero();     ///< m, how far it has gone (the feet moved back by it)
   std::array<int, model::kNumLegs> five_leg_gait_{};
   void react();  // park a newly failed leg, switch to its five-leg gait
   void park();   // this tick's command for the parked leg

@@ -9,9 +9,13 @@
 //    or a biased torque sensor keep the two apart; a healthy drive's
 //    transients (a stance's load stepping in) close within ~45 ms on the
 //    realistic plant, so the residual must stay out for `torque_persist`.
-//  - steady torque tracking: while the expected torque is steady (changing
-//    slower than `steady_rate`, so no touchdown or liftoff step is under
-//    way) a healthy drive holds it within a much tighter allowance. This
+//    The expected torque is capped at what the drive can give at the
+//    joint's angle and speed (model/actuator_linkage.hpp): a command beyond
+//    it is the drive's limit, not a fault.
+//  - steady torque tracking: while both the expected and the measured
+//    torque are steady (changing slower than `steady_rate`, so no touchdown,
+//    liftoff or load step is under way and the drive is not slewing) a
+//    healthy drive holds it within a much tighter allowance. This
 //    finds what the transient allowance is too wide for: a drive that
 //    falls short by a few N·m under a steady stance load (a weakened
 //    actuator at its force limit, a broken linkage while the joint's load
@@ -33,6 +37,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "leggo/model/actuator_linkage.hpp"
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
 
@@ -60,6 +65,7 @@ struct LegHealthParams {
   bool react = false;
   double park_lift = 0.0;              ///< m above its nominal foothold the parked foot is held
   double park_time = 0.0;              ///< s to lift it there
+  double park_body_shift = 0.0;        ///< share of the way the body moves towards the five feet's centre
 };
 
 /// Why a leg was declared failed (the first detector that fired).
@@ -77,8 +83,10 @@ class LegHealthModel {
   int persistTicks() const { return persist_ticks_; }
   int steadyWindowTicks() const { return steady_window_ticks_; }
   int steadyPersistTicks() const { return steady_persist_ticks_; }
-  double steadyStep() const { return steady_step_; }  ///< N·m the expected torque may change over the window
+  double steadyStep() const { return steady_step_; }  ///< N·m a steady torque may change over the window
   int rateWindowTicks() const { return rate_window_ticks_; }
+  /// N·m: the most joint j (0..17) can give towards `direction` at (q, q̇).
+  double available(int j, double q, double qd, double direction) const;
   /// rad, the largest plausible change of joint k's reading in one tick (k: 0 coxa, 1 femur, 2 tibia).
   double maxStep(int k) const { return max_step_[static_cast<std::size_t>(k)]; }
 
@@ -93,6 +101,7 @@ class LegHealthModel {
   double steady_step_;
   int rate_window_ticks_;
   std::array<double, model::kJointsPerLeg> max_step_{};
+  std::array<model::ActuatorLinkage, plant::kNumJoints> linkage_{};
 };
 
 /// What the monitor keeps for one joint.
@@ -104,6 +113,7 @@ struct JointWatch {
   double expected = 0.0;   ///< N·m, the torque the drive should be giving now
   int out_ticks = 0;       ///< consecutive ticks the residual has been out
   std::array<double, kMaxSteadyWindow + 1> past_expected{};  ///< newest at `past_head`
+  std::array<double, kMaxSteadyWindow + 1> past_measured{};  ///< alike
   int past_head = 0;
   int steady_out_ticks = 0;  ///< consecutive steady ticks the tight allowance has been out
   int rate_events = 0;     ///< implausible steps in the current window

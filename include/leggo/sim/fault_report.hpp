@@ -4,7 +4,9 @@
 // declared it (detection delay), what it declared that nothing caused
 // (false alarms), and how the robot walked on after it: distance, speed as
 // a share of its speed before the fault, and heading deviation (how far it
-// strayed sideways from the line it was on, per metre walked).
+// strayed sideways from the line it was on, per metre walked), and the
+// static support margin (support_margin.hpp) before it and once the robot
+// has had kSettle seconds to react.
 // The speed before is the last FaultReport::kBefore seconds' before it.
 
 #include <nlohmann/json.hpp>
@@ -22,6 +24,8 @@ class FaultReport {
   /// s: the speed before a fault is measured over this long before it (from
   /// the start, when the fault comes sooner), not from the standing start.
   static constexpr double kBefore = 3.0;
+  /// s after a fault before its support margin counts: detection (≤ 0.5 s) and parking (0.5 s).
+  static constexpr double kSettle = 1.0;
   explicit FaultReport(const Faults& faults);
   /// Every tick, after the step: plant time and ground truth.
   void observe(double t, const GroundTruth& truth);
@@ -37,7 +41,10 @@ class FaultReport {
     double before_t = 0.0;
     Eigen::Vector2d at = Eigen::Vector2d::Zero();  ///< m, where the body was when it struck
     double heading = 0.0;                          ///< rad, the body's heading then
+    std::vector<double> margin_before, margin_after;  ///< m, sampled every kMarginEvery ticks
   };
+  static constexpr int kMarginEvery = 8;
+  long ticks_ = 0;
   std::vector<Watch> watches_;
   double last_t_ = 0.0;
   Eigen::Vector2d last_ = Eigen::Vector2d::Zero();

@@ -2,14 +2,8 @@
 // Series elastic actuator model of one joint, between the controller's torque
 // command and the physics (no MuJoCo here: plain, testable arithmetic).
 //
-// Linkage. A linear actuator of length L(θ) = √(a² + b² − 2ab cos θ) between
-// a fixed point at distance a from the joint and a lever of length b turns
-// force into torque with the moment arm r(θ) = ab sin θ / L(θ), θ = q + φ0.
-// The arm peaks at b when the actuator is perpendicular to the lever
-// (cos θ = b/a); b is the arm that turns the peak force into the joint's
-// rated peak torque and φ0 puts that optimum at mid-range, so available
-// torque F·r and speed v/r both vary with angle, the torque falling towards
-// the joint limits (paper, "Actuator Selection").
+// Linkage: model/actuator_linkage.hpp (the moment arm, and with it the
+// available torque and speed, vary with the joint angle).
 //
 // Two force paths (the plant profile chooses):
 // - first order (the ideal plant): the command is saturated at the available
@@ -23,6 +17,7 @@
 // A first-order thermal state, whose steady state at the continuous force is
 // 1, tracks continuous overload (of the motor's force).
 
+#include "leggo/model/actuator_linkage.hpp"
 #include "leggo/sim/plant_profile.hpp"
 #include "leggo/sim/two_mass_sea.hpp"
 
@@ -73,7 +68,7 @@ class SeaActuator {
 
   SeaParams p_;
   TwoMassSea two_mass_;
-  double phi0_;
+  model::ActuatorLinkage linkage_;
   double arm_q_ = 1e9;     // the angle the cached arm was computed at
   double arm_ = 0.0;
   double last_dt_ = -1.0;  // the loop and thermal factors below are for this step

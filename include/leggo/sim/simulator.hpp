@@ -60,6 +60,7 @@ struct GroundTruth {
   std::array<Eigen::Vector3d, model::kNumLegs> tip;            ///< foot centres in the body frame
   std::array<bool, model::kNumLegs> contact{};
   std::array<double, model::kNumLegs> normal_force{};          ///< N, foot–ground
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();               ///< the whole robot's centre of mass, world, m
 };
 
 class Simulator {

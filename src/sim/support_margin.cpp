@@ -1,0 +1,56 @@
+#include "leggo/sim/support_margin.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace leggo::sim {
+namespace {
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + u * ab - p).norm();
+}
+
+}  // namespace
+
+double supportMargin(const std::array<Eigen::Vector2d, model::kNumLegs>& feet,
+                     const std::array<bool, model::kNumLegs>& down, const Eigen::Vector2d& com) {
+  std::vector<Eigen::Vector2d> pts;
+  for (std::size_t i = 0; i < feet.size(); ++i)
+    if (down[i]) pts.push_back(feet[i]);
+  if (pts.empty()) return std::numeric_limits<double>::quiet_NaN();
+  // Andrew's monotone chain: the hull counter-clockwise, collinear points dropped.
+  std::sort(pts.begin(), pts.end(),
+            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(pts.size() == 1 ? 1 : k - 1);
+  if (hull.size() == 1) return -(hull[0] - com).norm();
+  double nearest = std::numeric_limits<double>::infinity();
+  bool inside = hull.size() >= 3;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const Eigen::Vector2d& a = hull[i];
+    const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
+    nearest = std::min(nearest, distanceToSegment(com, a, b));
+    if (cross(a, b, com) < 0.0) inside = false;  // right of a counter-clockwise edge
+  }
+  return inside ? nearest : -nearest;
+}
+
+}  // namespace leggo::sim
