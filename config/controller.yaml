@@ -163,6 +163,7 @@ leg_health:                    # leg failure detection from the joint encoders a
   steady_rate: 300.0           # N·m/s; assumed: touchdowns and liftoffs step a femur's torque at thousands of N·m/s, a stance's load ramps at ~200
   steady_window: 0.02          # s; assumed: 16 ticks, longer than the sensor noise's correlation
   steady_persist: 0.05         # s; assumed: twice the longest healthy excursion measured (0.026 s)
+  steady_speed_share: 0.5      # of the joint's rated top speed; measured: a healthy tibia swinging at 9 rad/s (1.1 m/s) read 0 N·m of a 4.5 N·m command
   # Encoder plausibility: faster than the joint can move, outside its range,
   # or unchanged while the foot's commanded motion asks it to travel (a
   # frozen encoder, or a limp joint resting on its stop).

@@ -47,6 +47,13 @@ struct ServeOptions {
   std::string mode;  // empty: the scenario's or controller file's
 };
 
+// What rt/diagnostics reports: the controller's leg health and the state machine's state.
+runtime::HealthSnapshot healthOf(const LiveRobot& live) {
+  const control::Controller& c = live.controller();
+  return {&c.health(), c.parkedLeg(), live.machine().state(), live.machine().stopReason(), live.simulator().time(),
+          live.robot().name};
+}
+
 // The robot's outputs, as ROS messages: odometry (the controller's state
 // estimate on rt/odom, the simulator's truth on rt/ground_truth/odom), the
 // odom → base_link transform, joint states and the simulated clock at 50 Hz,
@@ -106,9 +113,7 @@ class ServePublisher {
 
   // rt/diagnostics at 1 Hz of simulated time, and at once on any change.
   void publishHealthIfDue(const LiveRobot& live) {
-    const control::Controller& c = live.controller();
-    runtime::HealthSnapshot snap{&c.health(), c.parkedLeg(), live.machine().state(), live.machine().stopReason(),
-                                 live.simulator().time(), live.robot().name};
+    const runtime::HealthSnapshot snap = healthOf(live);
     std::string sig = runtime::healthSignature(snap);
     if (sig == last_health_ && snap.time < next_health_) return;
     last_health_ = std::move(sig);
@@ -174,10 +179,7 @@ void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop,
               u(b.handovers));
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
               u(c.timeouts));
-  const control::Controller& ctl = live.controller();
-  runtime::HealthSnapshot snap{&ctl.health(), ctl.parkedLeg(), live.machine().state(), live.machine().stopReason(),
-                               live.simulator().time(), live.robot().name};
-  for (const ros::DiagnosticStatus& d : runtime::healthDiagnostics(snap).status)
+  for (const ros::DiagnosticStatus& d : runtime::healthDiagnostics(healthOf(live)).status)
     if (d.level != ros::DiagnosticStatus::kOk) std::printf("  %s: %s\n", d.name.c_str(), d.message.c_str());
   std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
               diagnostics::percentile(command_age_us, 0.5), diagnostics::percentile(command_age_us, 1.0));

@@ -34,8 +34,12 @@ LegHealthModel::LegHealthModel(const model::RobotModel& robot, const LegHealthPa
     max_step_[static_cast<std::size_t>(k)] =
         params.rate_factor * robot.legs[0].joints[static_cast<std::size_t>(k)].max_speed * dt;
   }
-  for (int j = 0; j < plant::kNumJoints; ++j)
-    linkage_[static_cast<std::size_t>(j)] = model::ActuatorLinkage::of(robot, j / model::kJointsPerLeg, j % model::kJointsPerLeg);
+  for (int j = 0; j < plant::kNumJoints; ++j) {
+    const int leg = j / model::kJointsPerLeg, k = j % model::kJointsPerLeg;
+    linkage_[static_cast<std::size_t>(j)] = model::ActuatorLinkage::of(robot, leg, k);
+    steady_speed_[static_cast<std::size_t>(j)] =
+        params.steady_speed_share * robot.legs[static_cast<std::size_t>(leg)].joints[static_cast<std::size_t>(k)].max_speed;
+  }
 }
 
 double LegHealthModel::available(int j, double q, double qd, double direction) const {
@@ -59,8 +63,8 @@ void declare(LegHealthData& data, int leg, int joint, LegFault why, double t) {
 // capped at what the drive can give at this angle and speed, through the
 // force loop's lag. Two checks of |expected − measured|: the wide allowance
 // at any time (failed after persist ticks out), and the tight one while the
-// expected and the measured torque are steady (failed after steady_persist
-// ticks out). Returns which fired, or None.
+// expected and the measured torque are steady and the joint is not fast
+// (failed after steady_persist ticks out). Returns which fired, or None.
 LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const plant::PlantState& state, double sent) {
   const LegHealthParams& p = model.params();
   const int n = JointWatch::kMaxLatency + 1;
@@ -83,7 +87,8 @@ LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const pl
   w.past_measured[static_cast<std::size_t>(w.past_head)] = measured;
   const auto back = static_cast<std::size_t>((w.past_head - model.steadyWindowTicks() + m) % m);
   const bool steady = std::abs(w.expected - w.past_expected[back]) < model.steadyStep() &&
-                      std::abs(measured - w.past_measured[back]) < model.steadyStep();
+                      std::abs(measured - w.past_measured[back]) < model.steadyStep() &&
+                      std::abs(state.qd[j]) < model.steadySpeed(j);
   const bool steady_out = steady && residual > p.steady_residual + p.steady_residual_share * size;
   w.steady_out_ticks = steady_out ? w.steady_out_ticks + 1 : 0;
 

@@ -14,8 +14,10 @@
 //    it is the drive's limit, not a fault.
 //  - steady torque tracking: while both the expected and the measured
 //    torque are steady (changing slower than `steady_rate`, so no touchdown,
-//    liftoff or load step is under way and the drive is not slewing) a
-//    healthy drive holds it within a much tighter allowance. This
+//    liftoff or load step is under way and the drive is not slewing) and
+//    the joint moves slower than `steady_speed_share` of its rated speed
+//    (a drive near its top speed has no force to spare), a healthy drive
+//    holds it within a much tighter allowance. This
 //    finds what the transient allowance is too wide for: a drive that
 //    falls short by a few N·m under a steady stance load (a weakened
 //    actuator at its force limit, a broken linkage while the joint's load
@@ -54,6 +56,7 @@ struct LegHealthParams {
   double steady_rate = 0.0;            ///< N·m/s: an expected torque changing slower is steady
   double steady_window = 0.0;          ///< s over which that change is measured
   double steady_persist = 0.0;         ///< s the steady residual must stay out
+  double steady_speed_share = 0.0;     ///< of the joint's rated top speed: faster, the steady check rests
   double rate_factor = 0.0;            ///< of the joint's rated top speed: a reading changing faster is implausible
   int rate_events = 0;                 ///< implausible steps within `rate_window` that fail the joint
   double rate_window = 0.0;            ///< s
@@ -84,6 +87,8 @@ class LegHealthModel {
   int steadyWindowTicks() const { return steady_window_ticks_; }
   int steadyPersistTicks() const { return steady_persist_ticks_; }
   double steadyStep() const { return steady_step_; }  ///< N·m a steady torque may change over the window
+  /// rad/s: joint j (0..17) moving faster than this rests the steady check.
+  double steadySpeed(int j) const { return steady_speed_[static_cast<std::size_t>(j)]; }
   int rateWindowTicks() const { return rate_window_ticks_; }
   /// N·m: the most joint j (0..17) can give towards `direction` at (q, q̇).
   double available(int j, double q, double qd, double direction) const;
@@ -102,6 +107,7 @@ class LegHealthModel {
   int rate_window_ticks_;
   std::array<double, model::kJointsPerLeg> max_step_{};
   std::array<model::ActuatorLinkage, plant::kNumJoints> linkage_{};
+  std::array<double, plant::kNumJoints> steady_speed_{};
 };
 
 /// What the monitor keeps for one joint.
