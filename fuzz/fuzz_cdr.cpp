@@ -1,5 +1,6 @@
 // libFuzzer target for the CDR decoders of the DDS interface (cmd_vel's
-// Twist, odom's Odometry, tf's TFMessage, robot_description's String): any
+// Twist, odom's Odometry, tf's TFMessage, robot_description's String,
+// diagnostics' DiagnosticArray): any
 // bytes either decode or are refused, and what decodes re-encodes to bytes
 // that decode to the same message.
 #include <cstddef>
@@ -66,6 +67,25 @@ void checkString(const ros::Bytes& in) {
   if (!ros::decode(again, back) || back.data != m.data) std::abort();
 }
 
+void checkDiagnostics(const ros::Bytes& in) {
+  ros::DiagnosticArray m;
+  if (!ros::decode(in, m)) return;
+  ros::Bytes again;
+  ros::encode(m, again);
+  ros::DiagnosticArray back;
+  if (!ros::decode(again, back) || back.status.size() != m.status.size()) std::abort();
+  for (std::size_t i = 0; i < m.status.size(); ++i) {
+    const auto& a = m.status[i];
+    const auto& b = back.status[i];
+    if (a.level != b.level || a.name != b.name || a.message != b.message || a.hardware_id != b.hardware_id ||
+        a.values.size() != b.values.size()) {
+      std::abort();
+    }
+    for (std::size_t k = 0; k < a.values.size(); ++k)
+      if (a.values[k].key != b.values[k].key || a.values[k].value != b.values[k].value) std::abort();
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -74,5 +94,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   checkOdometry(bytes);
   checkTransforms(bytes);
   checkString(bytes);
+  checkDiagnostics(bytes);
   return 0;
 }
