@@ -123,6 +123,12 @@ add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
 leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
+# `cmake --install` into a scratch prefix; the installed binary, run outside
+# any checkout, finds its data in PREFIX/share/leggo and runs a scenario.
+add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
+  -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_prefix.cmake)
+leggo_test_timeout(cli.install_and_run_from_the_prefix 120)
 add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.cmake)

@@ -16,6 +16,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 REQUIRED)
 target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_sim glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json
   leggo_warnings)
-# Where `leggo` looks for config/ when no --robot is given and it is run from
-# outside the source tree.
-target_compile_definitions(leggo PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `cmake --install build --prefix P`: P/bin/leggo, and the data it finds
+# beside itself in P/share/leggo (include/leggo/sim/data_root.hpp).
+include(GNUInstallDirs)
+install(TARGETS leggo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/config ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tools
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/leggo USE_SOURCE_PERMISSIONS
+  PATTERN "__pycache__" EXCLUDE)

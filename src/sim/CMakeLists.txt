@@ -4,6 +4,7 @@ find_package(mujoco REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_library(leggo_sim
   contact_score.cpp
+  data_root.cpp
   support_margin.cpp
   estimation_score.cpp
   sea_actuator.cpp

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/sim/data_root.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -116,7 +117,7 @@ PlantProfile loadPlantProfileFromString(const std::string& text, const std::stri
 }
 
 std::string defaultPlantProfilePath() {
-  return (std::filesystem::path(LEGGO_SOURCE_DIR) / "config" / "plants" / "realistic.yaml").string();
+  return (dataRoot() / "config" / "plants" / "realistic.yaml").string();
 }
 
 }  // namespace leggo::sim

@@ -12,6 +12,7 @@
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
+#include "leggo/sim/data_root.hpp"
 #include "leggo/sim/plant_loader.hpp"
 #include "leggo/io/run_folder.hpp"
 
@@ -47,19 +48,20 @@ std::string resolve(Section& root, std::string_view key, std::string_view descri
   const fs::path beside = fs::path(scenario_file).parent_path() / p;
   if (found(beside)) return absolute(beside);
   if (found(p)) return absolute(p);
-  // In the source tree: as written from its root, or as a shipped scenario
-  // would mean it (from scenarios/, so that a copied scenario's ../config/…
-  // still finds the shipped files).
-  const fs::path in_source = fs::path(LEGGO_SOURCE_DIR) / p;
+  // In leggo's data (the source tree, or share/leggo when installed): as
+  // written from its root, or as a shipped scenario would mean it (from
+  // scenarios/, so that a copied scenario's ../config/… still finds the
+  // shipped files).
+  const fs::path in_source = dataRoot() / p;
   if (found(in_source)) return in_source.lexically_normal().string();
-  const fs::path in_scenarios = fs::path(LEGGO_SOURCE_DIR) / "scenarios" / p;
+  const fs::path in_scenarios = dataRoot() / "scenarios" / p;
   if (found(in_scenarios)) return in_scenarios.lexically_normal().string();
   const auto shown = [](const fs::path& candidate) {
     const std::string s = candidate.lexically_normal().string();
     return s.size() > 200 ? s.substr(0, 200) + "…" : s;
   };
   root.fail(key, "no such file '" + shown(p) + "': looked beside the scenario (" + shown(beside) +
-                     "), from the working directory (" + shown(absolute(p)) + ") and in leggo's source tree (" +
+                     "), from the working directory (" + shown(absolute(p)) + ") and in leggo's data folder (" +
                      shown(in_source) + ", " + shown(in_scenarios) + ")");
 }
 

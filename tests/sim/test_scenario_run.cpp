@@ -331,7 +331,7 @@ TEST(ScenarioFiles, AFileThatIsNowhereIsNamedWithWhereItWasLookedFor) {
     EXPECT_EQ(e.key(), "controller") << what;
     EXPECT_EQ(e.line(), 3) << what;
     EXPECT_NE(what.find("/tmp/nowhere/controller.yaml"), std::string::npos) << what;  // beside the scenario
-    EXPECT_NE(what.find("source tree"), std::string::npos) << what;
+    EXPECT_NE(what.find("data folder"), std::string::npos) << what;
   }
 }
 
