@@ -123,6 +123,9 @@ add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
 leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
+# Every `leggo` command the README shows: its subcommand, options and input files exist.
+add_test(NAME cli.readme_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_readme_commands.py
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR})
 # `cmake --install` into a scratch prefix; the installed binary, run outside
 # any checkout, finds its data in PREFIX/share/leggo and runs a scenario.
 add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
