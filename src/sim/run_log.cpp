@@ -12,26 +12,57 @@
 
 namespace leggo::sim {
 
-std::string logHeader() {
-  std::string h = "t,cmd_vx,cmd_vy,cmd_wz,twist_vx,twist_vy,twist_wz";
-  for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_signal";
+std::vector<LogColumn> logColumns() {
+  std::vector<LogColumn> c;
+  auto add = [&](const std::string& name, const char* unit, const char* meaning) { c.push_back({name, unit, meaning}); };
+  add("t", "s", "plant time");
+  for (const char* a : {"vx", "vy"}) add(std::string("cmd_") + a, "m/s", "the scenario's command, body frame");
+  add("cmd_wz", "rad/s", "the scenario's command, yaw rate");
+  for (const char* a : {"vx", "vy"}) add(std::string("twist_") + a, "m/s", "the twist the Locomotion Engine applies (ramped, limited)");
+  add("twist_wz", "rad/s", "the applied twist, yaw rate");
+  for (auto leg : model::kLegNames) add(std::string(leg) + "_signal", "", "gait signal: 0 stance, 1 liftoff, 2 midswing, 3 touchdown");
   for (auto leg : model::kLegNames) {
     const std::string l(leg);
-    h += "," + l + "_cmd_x," + l + "_cmd_y," + l + "_cmd_z," + l + "_tip_x," + l + "_tip_y," + l + "_tip_z";
+    for (const char* a : {"x", "y", "z"}) add(l + "_cmd_" + a, "m", "commanded tip position, body frame");
+    for (const char* a : {"x", "y", "z"}) add(l + "_tip_" + a, "m", "the tip where MuJoCo has it, body frame");
   }
   for (int i = 0; i < model::kNumLegs; ++i) {
     for (int k = 0; k < 3; ++k) {
       const std::string j = jointName(i, k);
-      h += "," + j + "_tau_cmd," + j + "_tau," + j + "_q," + j + "_qd";
+      add(j + "_tau_cmd", "N·m", "commanded joint torque");
+      add(j + "_tau", "N·m", "measured (SEA) joint torque, as the controller reads it");
+      add(j + "_q", "rad", "measured joint angle");
+      add(j + "_qd", "rad/s", "measured joint velocity");
     }
   }
-  h += ",body_x,body_y,body_z,body_qw,body_qx,body_qy,body_qz,body_vx,body_vy,body_vz,body_wx,body_wy,body_wz";
-  h += ",imu_qw,imu_qx,imu_qy,imu_qz,imu_gx,imu_gy,imu_gz,imu_ax,imu_ay,imu_az";
-  for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact," + std::string(leg) + "_fn";
-  h += ",stance_status,limiter,limit_scale";
-  for (auto leg : model::kLegNames) h += "," + std::string(leg) + "_contact_est," + std::string(leg) + "_fn_est";
-  h += ",est_x,est_y,est_z,est_vx,est_vy,est_vz,est_yaw";
-  h += ",step_frequency";
+  for (const char* a : {"x", "y", "z"}) add(std::string("body_") + a, "m", "body frame origin, world (MuJoCo)");
+  for (const char* a : {"qw", "qx", "qy", "qz"}) add(std::string("body_") + a, "", "body orientation quaternion, world (MuJoCo)");
+  for (const char* a : {"vx", "vy", "vz"}) add(std::string("body_") + a, "m/s", "body velocity, world (MuJoCo)");
+  for (const char* a : {"wx", "wy", "wz"}) add(std::string("body_") + a, "rad/s", "body angular velocity, body frame (MuJoCo)");
+  for (const char* a : {"qw", "qx", "qy", "qz"}) add(std::string("imu_") + a, "", "IMU orientation quaternion, as sensed");
+  for (const char* a : {"gx", "gy", "gz"}) add(std::string("imu_") + a, "rad/s", "IMU angular rate, as sensed");
+  for (const char* a : {"ax", "ay", "az"}) add(std::string("imu_") + a, "m/s²", "IMU specific force, as sensed");
+  for (auto leg : model::kLegNames) {
+    add(std::string(leg) + "_contact", "", "foot on the ground (MuJoCo), 0/1");
+    add(std::string(leg) + "_fn", "N", "foot normal force (MuJoCo)");
+  }
+  add("stance_status", "", "stance force solver: 0 balanced, 1 best effort, 2 unbalanceable, 3 no stance");
+  add("limiter", "", "command limiter: 0 none, 1 workspace, 2 joint speed, 3 invalid command");
+  add("limit_scale", "", "the limited command over the requested one");
+  for (auto leg : model::kLegNames) {
+    add(std::string(leg) + "_contact_est", "", "the contact detector's verdict (controller side), 0/1");
+    add(std::string(leg) + "_fn_est", "N", "the contact detector's normal force estimate");
+  }
+  for (const char* a : {"x", "y", "z"}) add(std::string("est_") + a, "m", "state estimate, body position, odometry frame");
+  for (const char* a : {"vx", "vy", "vz"}) add(std::string("est_") + a, "m/s", "state estimate, body velocity, odometry frame");
+  add("est_yaw", "rad", "state estimate, heading");
+  add("step_frequency", "Hz", "the gait clock's step frequency (0 standing)");
+  return c;
+}
+
+std::string logHeader() {
+  std::string h;
+  for (const LogColumn& c : logColumns()) h += (h.empty() ? "" : ",") + c.name;
   return h;
 }
 

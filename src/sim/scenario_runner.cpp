@@ -204,6 +204,10 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     if (!result.video_error.empty()) json["video_error"] = result.video_error;
   }
   io::writeNewFile(staged / "scenario.yaml", scenarioYaml(scenario));
+  // log.csv's columns with their units, for tools that plot it.
+  nlohmann::json columns = nlohmann::json::array();
+  for (const LogColumn& c : logColumns()) columns.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
+  io::writeNewFile(staged / "log_columns.json", nlohmann::json{{"file", "log.csv"}, {"columns", columns}}.dump(1) + "\n");
   // Last, so that a folder with a metrics.json saying complete has all its files.
   io::writeNewFile(staged / "metrics.json", json.dump(2) + "\n");
 }

@@ -41,6 +41,14 @@ struct RunRow {
   double step_frequency = 0.0;  ///< Hz, the gait clock's (0 standing)
 };
 
+/// One column of log.csv: its name, unit ("" for none) and meaning. The
+/// header and the run folder's log_columns.json both come from this list.
+struct LogColumn {
+  std::string name;
+  std::string unit;
+  std::string meaning;
+};
+std::vector<LogColumn> logColumns();
 std::string logHeader();
 
 /// Formats one row as a CSV line (fixed point, 6 decimals), newline included.
