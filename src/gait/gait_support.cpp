@@ -4,32 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "leggo/model/convex_hull.hpp"
+
 namespace leggo::gait {
 namespace {
 
 double frac(double x) { return x - std::floor(x); }
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
-
-// Andrew's monotone chain: the hull counter-clockwise, collinear points dropped.
-std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  if (p.size() < 3) return p;
-  std::vector<Eigen::Vector2d> hull(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-    hull[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
-    hull[k++] = p[i];
-  }
-  hull.resize(k - 1);
-  return hull;
-}
 
 // Signed distance from q to the nearest edge line of a counter-clockwise
 // hull: the smallest over edges of the distance to the left of each edge.
@@ -39,7 +19,7 @@ double insideMargin(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vecto
   for (std::size_t i = 0; i < hull.size(); ++i) {
     const Eigen::Vector2d& a = hull[i];
     const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
-    margin = std::min(margin, cross(a, b, q) / (b - a).norm());
+    margin = std::min(margin, model::cross(a, b, q) / (b - a).norm());
   }
   return margin;
 }
@@ -82,7 +62,7 @@ double staticStabilityMargin(const GaitSpec& gait, const std::array<Eigen::Vecto
     std::vector<Eigen::Vector2d> feet;
     for (std::size_t i = 0; i < footholds.size(); ++i)
       if (s.stance[i]) feet.push_back(footholds[i]);
-    const double m = insideMargin(convexHull(feet), com);
+    const double m = insideMargin(model::convexHull(feet), com);
     if (m < worst) {
       worst = m;
       if (phase != nullptr) *phase = 0.5 * (s.from + s.to);

@@ -3,14 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
+
+#include "leggo/model/convex_hull.hpp"
 
 namespace leggo::sim {
 namespace {
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
-}
 
 double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
@@ -27,20 +26,7 @@ double supportMargin(const std::array<Eigen::Vector2d, model::kNumLegs>& feet,
   for (std::size_t i = 0; i < feet.size(); ++i)
     if (down[i]) pts.push_back(feet[i]);
   if (pts.empty()) return std::numeric_limits<double>::quiet_NaN();
-  // Andrew's monotone chain: the hull counter-clockwise, collinear points dropped.
-  std::sort(pts.begin(), pts.end(),
-            [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::vector<Eigen::Vector2d> hull(2 * pts.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
-    hull[k++] = pts[i];
-  }
-  for (std::size_t i = pts.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
-    hull[k++] = pts[i];
-  }
-  hull.resize(pts.size() == 1 ? 1 : k - 1);
+  const std::vector<Eigen::Vector2d> hull = model::convexHull(std::move(pts));
   if (hull.size() == 1) return -(hull[0] - com).norm();
   double nearest = std::numeric_limits<double>::infinity();
   bool inside = hull.size() >= 3;
@@ -48,7 +34,7 @@ double supportMargin(const std::array<Eigen::Vector2d, model::kNumLegs>& feet,
     const Eigen::Vector2d& a = hull[i];
     const Eigen::Vector2d& b = hull[(i + 1) % hull.size()];
     nearest = std::min(nearest, distanceToSegment(com, a, b));
-    if (cross(a, b, com) < 0.0) inside = false;  // right of a counter-clockwise edge
+    if (model::cross(a, b, com) < 0.0) inside = false;  // right of a counter-clockwise edge
   }
   return inside ? nearest : -nearest;
 }
