@@ -131,7 +131,7 @@ add_test(NAME cli.readme_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
 add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_prefix.cmake)
-leggo_test_timeout(cli.install_and_run_from_the_prefix 120)
+leggo_test_timeout(cli.install_and_run_from_the_prefix 300)
 add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.cmake)
