@@ -16,7 +16,7 @@ TwoMassSeaParams withLimits(const SeaParams& p) {
 }  // namespace
 
 SeaActuator::SeaActuator(const SeaParams& params)
-    : p_(params), two_mass_(withLimits(params)), linkage_(p_.mount_distance, p_.lever, p_.mid_angle) {}
+    : p_(params), two_mass_(withLimits(params)), linkage_(params.linkage) {}
 
 double SeaActuator::momentArm(double q) const { return linkage_.momentArm(q); }
 double SeaActuator::length(double q) const { return linkage_.length(q); }

@@ -56,15 +56,12 @@ std::array<JointEncoder, plant::kNumJoints> makeEncoders(const PlantProfile& pla
 }  // namespace
 
 SeaParams seaParams(const model::RobotModel& robot, int joint) {
-  const auto& j = robot.legs[0].joints[static_cast<std::size_t>(joint)];
   SeaParams p;
   p.peak_force = robot.actuator.peak_force;
   p.continuous_force = robot.actuator.continuous_force;
   p.max_linear_speed = robot.actuator.max_linear_speed;
   p.bandwidth = robot.actuator.force_bandwidth;
-  p.mount_distance = robot.actuator.mount_distance;
-  p.lever = j.peak_torque / robot.actuator.peak_force;  // the arm that gives the rated peak torque
-  p.mid_angle = 0.5 * (j.min + j.max);
+  p.linkage = model::ActuatorLinkage::of(robot, 0, joint);
   p.thermal_time_constant = robot.actuator.thermal_time_constant;
   return p;
 }

@@ -30,9 +30,7 @@ struct SeaParams {
   double continuous_force = 0.0;     ///< N
   double max_linear_speed = 0.0;     ///< m/s
   double bandwidth = 0.0;            ///< Hz
-  double mount_distance = 0.0;       ///< m, a
-  double lever = 0.0;                ///< m, b
-  double mid_angle = 0.0;            ///< rad, joint angle where the arm is largest
+  model::ActuatorLinkage linkage;    ///< the joint's linkage (model/actuator_linkage.hpp)
   double thermal_time_constant = 0.0;  ///< s
   ActuatorModel model = ActuatorModel::FirstOrder;
   TwoMassSeaParams two_mass;  ///< when model is TwoMass (its force and speed limits are set from the above)
