@@ -34,6 +34,7 @@ add_subdirectory(src/io)           # output files and run folders that never los
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
 add_subdirectory(src/sim)          # sim: MuJoCo plant, terrains, scenarios
 add_subdirectory(src/runtime)      # runtime: real-time setup
+add_subdirectory(src/hardware)     # hardware: the shared-memory boundary to a drive driver
 add_subdirectory(apps/leggo)   # the `leggo` command line
 
 if(LEGGO_BUILD_TESTS)

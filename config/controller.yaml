@@ -195,3 +195,8 @@ runtime:                     # leggo serve: the robot state machine and the cmd_
   max_yaw_rate: 1.5          # rad/s; assumed: comparable tip speeds to the linear limit
   command_timeout: 0.5       # s; assumed: ten missed messages of 20 Hz teleop
   takeover_after: 0.5        # s; assumed: as the timeout: an operator silent that long has let go
+  # leggo serve --plant shm: a driver whose newest joint state is older than
+  # this many control periods has stopped (crashed, unplugged, hung); the robot
+  # e-stops. assumed: two periods tolerates one late frame of an 800 Hz bus
+  # (jitter), and detection then comes within three periods (3.75 ms).
+  driver_timeout_periods: 2  # periods

@@ -77,6 +77,16 @@ leggo_test(test_ros_messages runtime/test_ros_messages.cpp)
 target_link_libraries(test_ros_messages PRIVATE leggo_runtime)
 leggo_test(test_dds_bridge runtime/test_dds_bridge.cpp)
 target_link_libraries(test_dds_bridge PRIVATE leggo_runtime)
+leggo_test(test_plant_wire hardware/test_plant_wire.cpp)
+target_link_libraries(test_plant_wire PRIVATE leggo_hardware)
+# Over a real iceoryx RouDi, which the test program starts (one per machine:
+# the lock keeps the tests that need one from running side by side).
+find_package(iceoryx_posh CONFIG REQUIRED)
+add_executable(test_shm_link hardware/test_shm_link.cpp)
+target_link_libraries(test_shm_link PRIVATE leggo_hardware leggo_test_support iceoryx_posh::iceoryx_posh
+  GTest::gtest GTest::gtest_main leggo_warnings)
+set_source_files_properties(hardware/test_shm_link.cpp PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
+gtest_discover_tests(test_shm_link DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK iceoryx_roudi)
 
 # The command line: exit codes and output of `leggo model`.
 # `leggo model --json`: its derived numbers recomputed from its inputs and

@@ -19,5 +19,6 @@ Runner addCampaignCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);
 Runner addTeleopCommand(CLI::App& app);
 Runner addViewCommand(CLI::App& app);
+Runner addSimDriverCommand(CLI::App& app);
 
 }  // namespace leggo::app

@@ -5,5 +5,5 @@ namespace leggo::app {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitFell = 3;
-inline constexpr int kExitNoRobot = 4;  ///< leggo teleop: no robot answered (no odometry)
+inline constexpr int kExitNoRobot = 4;  ///< no peer answered: teleop heard no robot; serve --plant shm or sim-driver found no RouDi or no driver
 }  // namespace leggo::app

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   const leggo::app::Runner serve = leggo::app::addServeCommand(app);
   const leggo::app::Runner teleop = leggo::app::addTeleopCommand(app);
   const leggo::app::Runner view = leggo::app::addViewCommand(app);
+  const leggo::app::Runner sim_driver = leggo::app::addSimDriverCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     if (name == "serve") return serve();
     if (name == "teleop") return teleop();
     if (name == "view") return view();
+    if (name == "sim-driver") return sim_driver();
   } catch (const leggo::config::ConfigError& e) {
     std::cerr << "leggo " << name << ": " << e.what() << "\n";
     return leggo::app::kExitBadInput;

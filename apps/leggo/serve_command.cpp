@@ -1,5 +1,8 @@
-// `leggo serve --sim SCENARIO [--duration S] [--domain N] [--no-localhost]`:
-// simulated Bruce in real time behind the ROS 2 compatible DDS interface.
+// `leggo serve --sim SCENARIO [--plant sim|shm] [--link NAME] [--duration S] [--domain N] [--no-localhost]`:
+// Bruce's controller in real time behind the ROS 2 compatible DDS interface,
+// on the scenario's simulator in this process (`--plant sim`, the default) or
+// on a driver process over shared memory (`--plant shm`: `leggo sim-driver`,
+// or a robot's drives; serve_plant.hpp). One loop for both.
 // It stands up, walks the twists that arrive on cmd_vel (guarded: NaN
 // rejected, excess clamped, 0.5 s watchdog) and publishes odom and
 // joint_states at 50 Hz, imu at 100 Hz and the legs' health on diagnostics
@@ -21,6 +24,9 @@
 #include "exit_codes.hpp"
 #include "mode_option.hpp"
 #include "live_robot.hpp"
+#include "serve_plant.hpp"
+#include "shm_plant.hpp"
+#include "leggo/hardware/shm_link.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/command_guard.hpp"
@@ -45,17 +51,21 @@ struct ServeOptions {
   int domain = 0;
   bool localhost = true;
   std::string mode;  // empty: the scenario's or controller file's
+  std::string plant = "sim";  // sim: in this process; shm: a driver over shared memory
+  std::string link = hardware::kDefaultLinkName;
+  double driver_wait = 10.0;  // s for the driver's first state
+  int driver_timeout = 0;     // periods; 0: the controller file's runtime.driver_timeout_periods
 };
 
 // What rt/diagnostics reports: the controller's leg health and the state machine's state.
-runtime::HealthSnapshot healthOf(const LiveRobot& live) {
+runtime::HealthSnapshot healthOf(const LiveRobot& live, double time) {
   const control::Controller& c = live.controller();
-  return {&c.health(), c.parkedLeg(), live.machine().state(), live.machine().stopReason(), live.simulator().time(),
-          live.robot().name};
+  return {&c.health(), c.parkedLeg(), live.machine().state(), live.machine().stopReason(), time, live.robot().name};
 }
 
 // The robot's outputs, as ROS messages: odometry (the controller's state
-// estimate on rt/odom, the simulator's truth on rt/ground_truth/odom), the
+// estimate on rt/odom; where the plant is the simulator in this process, its
+// truth on rt/ground_truth/odom — a driver has none), the
 // odom → base_link transform, joint states and the simulated clock at 50 Hz,
 // each new IMU sample as it arrives; once, latched: the URDF and the fixed
 // frames (imu, the leg tips), so that rviz draws the robot with
@@ -88,10 +98,10 @@ class ServePublisher {
     odom_tf_.transforms[0].child_frame_id = "base_link";
   }
 
+  // Stamps are the plant's time (the simulator's, or the driver's clock since it started).
   void publishState(const LiveRobot& live, const plant::PlantState& sensed) {
-    const sim::Simulator& sim = live.simulator();
     const control::BodyEstimate& e = live.estimate();
-    const ros::Time stamp = ros::Time::fromSeconds(sim.time());
+    const ros::Time stamp = ros::Time::fromSeconds(sensed.time);
     bridge_.publish(ros::Clock{stamp});  // the stamps below are simulated time
     bridge_.publish(odometry(stamp, e.position, e.orientation, e.velocity, e.angular_velocity));
     ros::TransformStamped& t = odom_tf_.transforms[0];
@@ -99,8 +109,10 @@ class ServePublisher {
     t.translation = {e.position.x(), e.position.y(), e.position.z()};
     t.rotation = {e.orientation.x(), e.orientation.y(), e.orientation.z(), e.orientation.w()};
     bridge_.publish(odom_tf_);
-    const sim::GroundTruth g = sim.truth();
-    bridge_.publishGroundTruth(odometry(stamp, g.position, g.orientation, g.linear_velocity, g.angular_velocity));
+    if (const sim::Simulator* sim = live.simulator()) {
+      const sim::GroundTruth g = sim->truth();
+      bridge_.publishGroundTruth(odometry(stamp, g.position, g.orientation, g.linear_velocity, g.angular_velocity));
+    }
     joints_.header.stamp = stamp;
     for (int j = 0; j < 18; ++j) {
       joints_.position[static_cast<std::size_t>(j)] = sensed.q[j];
@@ -108,12 +120,12 @@ class ServePublisher {
       joints_.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
     }
     bridge_.publish(joints_);
-    publishHealthIfDue(live);
+    publishHealthIfDue(live, sensed.time);
   }
 
   // rt/diagnostics at 1 Hz of simulated time, and at once on any change.
-  void publishHealthIfDue(const LiveRobot& live) {
-    const runtime::HealthSnapshot snap = healthOf(live);
+  void publishHealthIfDue(const LiveRobot& live, double time) {
+    const runtime::HealthSnapshot snap = healthOf(live, time);
     std::string sig = runtime::healthSignature(snap);
     if (sig == last_health_ && snap.time < next_health_) return;
     last_health_ = std::move(sig);
@@ -160,18 +172,20 @@ class ServePublisher {
   double next_health_ = 0.0;
 };
 
-void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop, const runtime::DdsBridge& bridge,
+void printServeSummary(const LiveRobot& live, const ServePlant& plant, double time, const runtime::DdsBridge& bridge,
                        const runtime::CommandGuard& guard, const std::vector<double>& command_age_us) {
-  const auto stats = loop.statistics();
-  const auto g = live.simulator().truth();
   const auto& c = guard.counters();
-  std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m\n", live.simulator().time(),
-              runtime::toString(live.machine().state()), g.position.x(), g.position.y());
+  if (const sim::Simulator* sim = live.simulator()) {
+    const auto g = sim->truth();
+    std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m\n", time,
+                runtime::toString(live.machine().state()), g.position.x(), g.position.y());
+  } else {
+    const Eigen::Vector3d& p = live.estimate().position;
+    std::printf("leggo serve: %.1f s served, state %s, body at x %.2f m y %.2f m (the state estimate)\n", time,
+                runtime::toString(live.machine().state()), p.x(), p.y());
+  }
   const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
-  std::printf("  loop: %llu periods of %.0f us, jitter p50 %.1f us, p99 %.1f us, max %.1f us, "
-              "%llu overruns skipping %llu periods\n",
-              u(stats.periods), 1e6 * live.period(), stats.jitter_p50_us, stats.jitter_p99_us, stats.jitter_max_us,
-              u(stats.overruns), u(stats.skipped_periods));
+  plant.printSummary();
   const runtime::BridgeCounters b = bridge.counters();
   std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu from another writer "
               "(%llu writers, %llu handovers)\n",
@@ -179,7 +193,7 @@ void printServeSummary(const LiveRobot& live, const runtime::PeriodicLoop& loop,
               u(b.handovers));
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
               u(c.timeouts));
-  for (const ros::DiagnosticStatus& d : runtime::healthDiagnostics(healthOf(live)).status)
+  for (const ros::DiagnosticStatus& d : runtime::healthDiagnostics(healthOf(live, time)).status)
     if (d.level != ros::DiagnosticStatus::kOk) std::printf("  %s: %s\n", d.name.c_str(), d.message.c_str());
   std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
               diagnostics::percentile(command_age_us, 0.5), diagnostics::percentile(command_age_us, 1.0));
@@ -195,10 +209,29 @@ int serve(const ServeOptions& o) {
   try {
     scenario = sim::loadScenario(o.scenario);
     applyMode(o.mode, scenario);
-    live = std::make_unique<LiveRobot>(scenario);
+    live = std::make_unique<LiveRobot>(scenario, o.plant == "shm" ? LiveRobot::Plant::External
+                                                                  : LiveRobot::Plant::Simulated);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo serve: " << e.what() << "\n";
     return kExitBadInput;
+  }
+  const double period = live->period();
+  const long ticks = o.duration > 0 ? std::lround(o.duration / period) : -1;
+  const std::size_t expected_ticks = ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600;
+  std::unique_ptr<ServePlant> plant;
+  if (o.plant == "shm") {
+    std::printf("leggo serve: waiting up to %.0f s for a driver on link '%s' (iceoryx shared memory)\n",
+                o.driver_wait, o.link.c_str());
+    std::fflush(stdout);
+    try {
+      const int timeout = o.driver_timeout > 0 ? o.driver_timeout : live->runtimeSettings().driver_timeout_periods;
+      plant = std::make_unique<ShmPlant>(o.link, period, timeout, o.driver_wait, expected_ticks);
+    } catch (const hardware::LinkError& e) {
+      std::cerr << "leggo serve: " << e.what() << "\n";
+      return kExitNoRobot;
+    }
+  } else {
+    plant = std::make_unique<SimulatedPlant>(*live->simulator(), period, expected_ticks);
   }
   std::unique_ptr<runtime::DdsBridge> bridge;
   try {
@@ -212,14 +245,12 @@ int serve(const ServeOptions& o) {
   runtime::CommandGuard guard(live->runtimeSettings().command);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";
+  const std::string on = o.plant == "shm" ? "a driver on link '" + o.link + "'" : scenario.terrain.type;
   std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in; odom, joint_states, imu, tf, clock, diagnostics and (latched) tf_static, robot_description out\n",
-              scenario.name.c_str(), scenario.terrain.type.c_str(), control::toString(live->mode()), o.domain,
+              scenario.name.c_str(), on.c_str(), control::toString(live->mode()), o.domain,
               o.localhost ? " (localhost only)" : "");
   std::fflush(stdout);
 
-  const double period = live->period();
-  const long ticks = o.duration > 0 ? std::lround(o.duration / period) : -1;
-  runtime::PeriodicLoop loop(period, ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600);
   std::vector<double> command_age_us;
   command_age_us.reserve(100000);
   ServePublisher publisher(*bridge, live->robot());
@@ -231,7 +262,20 @@ int serve(const ServeOptions& o) {
   // stretch the timeout.
   const auto wall_start = std::chrono::steady_clock::now();
   const long state_every = std::max(1L, std::lround(1.0 / (50.0 * period)));  // 50 Hz
+  double plant_time = 0.0;
   for (long k = 0; (ticks < 0 || k < ticks) && !g_stop.load(); ++k) {
+    const plant::PlantState* sensed = plant->next();  // waits for the tick
+    if (sensed == nullptr) {
+      // The plant fell silent: stop the robot (once; EStop holds until a
+      // reset), and keep telling DDS so — the diagnostics say why.
+      if (live->machine().state() != runtime::RobotState::EStop) {
+        live->machine().estop(plant->silence());
+        std::fprintf(stderr, "leggo serve: e-stop: %s\n", plant->silence());
+      }
+      publisher.publishHealthIfDue(*live, plant_time);
+      continue;
+    }
+    plant_time = sensed->time;
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     ros::Twist incoming;
     double age = 0.0;
@@ -239,14 +283,13 @@ int serve(const ServeOptions& o) {
       guard.submit({incoming.linear.x, incoming.linear.y, incoming.angular.z}, now);
       if (command_age_us.size() < command_age_us.capacity()) command_age_us.push_back(1e6 * age);
     }
-    const plant::PlantState& sensed = live->tick(guard.current(now));
-    if (k % state_every == 0) publisher.publishState(*live, sensed);
-    publisher.publishImuIfNew(sensed);
-    loop.wait();
+    plant->apply(live->control(*sensed, guard.current(now)));
+    if (k % state_every == 0) publisher.publishState(*live, *sensed);
+    publisher.publishImuIfNew(*sensed);
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  printServeSummary(*live, loop, *bridge, guard, command_age_us);
+  printServeSummary(*live, *plant, plant_time, *bridge, guard, command_age_us);
   if (live->machine().state() == runtime::RobotState::EStop) {
     std::fprintf(stderr, "leggo serve: safe stop: %s\n", live->machine().stopReason());
     return kExitFell;
@@ -258,8 +301,22 @@ int serve(const ServeOptions& o) {
 
 Runner addServeCommand(CLI::App& app) {
   auto o = std::make_shared<ServeOptions>();
-  CLI::App* cmd = app.add_subcommand("serve", "simulated Bruce in real time behind the DDS interface");
-  cmd->add_option("--sim", o->scenario, "scenario YAML (robot, terrain, gait)")->required();
+  CLI::App* cmd = app.add_subcommand("serve", "Bruce's controller in real time behind the DDS interface, on the simulator or a driver");
+  cmd->add_option("--sim", o->scenario, "scenario YAML (robot, controller, gait; with --plant sim also terrain and plant)")
+      ->required();
+  cmd->add_option("--plant", o->plant, "sim: the scenario's simulator in this process; shm: a driver process over "
+                                       "iceoryx shared memory (leggo sim-driver, or a robot's)")
+      ->check(CLI::IsMember({"sim", "shm"}))
+      ->capture_default_str();
+  cmd->add_option("--link", o->link, "with --plant shm: the link's name (as the driver's --link)")->capture_default_str();
+  cmd->add_option("--driver-timeout", o->driver_timeout,
+                  "with --plant shm: periods a driver's newest state may age before the robot e-stops (default: the "
+                  "controller file's runtime.driver_timeout_periods, 2; a machine without a real-time kernel, a VM, "
+                  "stalls for a few ms now and then: 8 there)")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--driver-wait", o->driver_wait, "with --plant shm: seconds to wait for the driver's first state")
+      ->check(finiteIn(0.1, 3600.0))
+      ->capture_default_str();
   cmd->add_option("--duration", o->duration, "seconds to serve (default: until Ctrl-C)")->check(finiteIn(0.0, 1e6));
   cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
   cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1 (default: localhost only)");

@@ -64,7 +64,7 @@ int view(const ViewOptions& o) {
     std::cerr << "leggo view: " << e.what() << "\n";
     return kExitBadInput;
   }
-  sim::Simulator& sim = live->simulator();
+  sim::Simulator& sim = *live->simulator();
 
   if (glfwInit() != GLFW_TRUE) {
     std::cerr << "leggo view: cannot open a window (no display? try xvfb-run)\n";

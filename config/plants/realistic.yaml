@@ -55,6 +55,15 @@ physics:
   # (MuJoCo's rule for a stable contact), a few milliseconds for hard ground.
   ground_time_constant: 0.004  # s
 
+
+drive_watchdog:             # leggo sim-driver: what the drives do when the controller falls silent
+  # assumed: eight 800 Hz periods without a command (10 ms) is a dead
+  # controller, not jitter; a real drive's EtherCAT watchdog is set alike.
+  command_timeout: 0.01     # s
+  # assumed: as the controller's own e-stop damping (config/controller.yaml,
+  # runtime.estop_damping): lowers the body gently, no chatter.
+  damping: 5.0              # N·m·s/rad
+
 model_error:                # each seed draws the plant within these (uniform)
   body_mass: 0.05           # fraction; assumed: a 2.5 kg unknown in cabling, battery and fasteners
   com: 0.02                 # m; assumed: battery and payload placement, per horizontal axis

@@ -174,6 +174,8 @@ RuntimeSettings readRuntime(Section s) {
   r.command.max_angular = s.number("max_yaw_rate", positive(10.0), "rad/s", "cmd_vel yaw rate clamp");
   r.command.timeout = s.number("command_timeout", {0.01, 10.0}, "s", "silence on cmd_vel that stops the robot");
   r.takeover_after = s.number("takeover_after", {0.01, 10.0}, "s", "silence before another cmd_vel writer may take over");
+  r.driver_timeout_periods = static_cast<int>(
+      s.integer("driver_timeout_periods", 1, 100, "periods", "age of a hardware driver's newest state that stops the robot"));
   s.finish();
   return r;
 }

@@ -49,15 +49,18 @@ void RobotStateMachine::reset() {
   reason_ = "";
 }
 
-plant::JointVector RobotStateMachine::sittingPosture() const {
+plant::JointVector sittingPosture(const model::RobotModel& robot, double sit_height) {
   plant::JointVector q;
   for (int i = 0; i < model::kNumLegs; ++i) {
-    Eigen::Vector3d tip = controller_.locomotionModel().nominalFoothold(i);
-    tip.z() = -params_.sit_height + robot_.foot_radius;
-    q.segment<3>(3 * i) = model::inverseKinematics(robot_.legs[static_cast<std::size_t>(i)], tip).q;
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    Eigen::Vector3d tip = leg.nominal_foothold;  // its x and y: the locomotion model's nominal foothold's
+    tip.z() = -sit_height + robot.foot_radius;
+    q.segment<3>(3 * i) = model::inverseKinematics(leg, tip).q;
   }
   return q;
 }
+
+plant::JointVector RobotStateMachine::sittingPosture() const { return runtime::sittingPosture(robot_, params_.sit_height); }
 
 bool RobotStateMachine::unsafe(const plant::PlantState& s) {
   const Eigen::Vector3d up = s.imu.orientation * Eigen::Vector3d::UnitZ();

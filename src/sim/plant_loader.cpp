@@ -86,6 +86,12 @@ PlantProfile build(Section root, const std::string& source) {
     }
     ph.finish();
   }
+  {
+    Section w = root.section("drive_watchdog", "what the drives do when the controller falls silent");
+    p.drive_command_timeout = w.number("command_timeout", {1e-4, 1.0}, "s", "silence that makes the drives damp");
+    p.drive_damping = w.number("damping", nonNegative(100.0), "N·m·s/rad", "the drives' joint damping then");
+    w.finish();
+  }
   if (root.has("model_error")) {
     Section m = root.section("model_error", "how far each seed's plant may differ from the description");
     auto& e = p.model_error;

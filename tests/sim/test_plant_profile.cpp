@@ -64,6 +64,8 @@ TEST(PlantProfile, OutOfRangeValuesNameTheKey) {
       {"    max: 1.0", "    max: 0.5", "model_error.ground_friction.max"},
       {"ground_time_constant: 0.004", "ground_time_constant: 0.001", "physics.ground_time_constant"},  // < 2 steps
       {"rate: 1600", "rate: 100", "physics.rate"},
+      {"command_timeout: 0.01", "command_timeout: 0", "drive_watchdog.command_timeout"},
+      {"damping: 5.0", "damping: -1", "drive_watchdog.damping"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.with);

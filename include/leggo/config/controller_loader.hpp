@@ -15,6 +15,7 @@ struct RuntimeSettings {
   runtime::StateMachineParams machine;
   runtime::CommandLimits command;
   double takeover_after = 0.0;  ///< s of silence before another cmd_vel writer may take over
+  int driver_timeout_periods = 0;  ///< control periods a hardware driver's state may age before an e-stop
 };
 
 /// The controller file: the controller's parameters and the runtime's limits.

@@ -23,6 +23,11 @@ namespace leggo::runtime {
 enum class RobotState : unsigned char { Idle, StandingUp, Standing, Walking, SittingDown, Degraded, EStop };
 const char* toString(RobotState s);
 
+/// The joint posture of sitting: each foot under its nominal foothold, the
+/// body `sit_height` above the ground (where a plant starts, and a robot
+/// that sits down ends).
+plant::JointVector sittingPosture(const model::RobotModel& robot, double sit_height);
+
 
 class RobotStateMachine {
  public:

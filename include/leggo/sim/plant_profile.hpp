@@ -46,6 +46,9 @@ struct PlantProfile {
   double physics_rate = 0.0;     ///< Hz, MuJoCo steps per second (a whole number per control tick)
   double ground_time_constant = 0.0;  ///< s, MuJoCo solref time constant of firm ground
   ModelErrorSpec model_error;
+  // The drives' own watchdog, for `leggo sim-driver` (hardware/drive_watchdog.hpp).
+  double drive_command_timeout = 0.0;  ///< s without a command before the drives damp the joints
+  double drive_damping = 0.0;          ///< N·m·s/rad, the drives' damping then
 };
 
 /// Longest configurable delay, in control ticks (a 10 ms loop at 800 Hz).
