@@ -151,6 +151,13 @@ add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 leggo_test_timeout(cli.data_safety 400)
 set_tests_properties(cli.data_safety PROPERTIES PASS_REGULAR_EXPRESSION "data safety: all checks passed")
+# The hardware boundary: RouDi, `leggo sim-driver` and `leggo serve --plant
+# shm` as separate processes, teleop over DDS; each side killed in turn.
+add_test(NAME cli.hardware_boundary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardware_boundary.sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+leggo_test_timeout(cli.hardware_boundary 400)
+set_tests_properties(cli.hardware_boundary PROPERTIES PASS_REGULAR_EXPRESSION "hardware boundary: all checks passed"
+  RESOURCE_LOCK iceoryx_roudi PROCESSORS 2)
 # Issue 16's bad-input reproducers: exit 2 (or 1) with a message, no crash,
 # traceback, hang or silently wrong value.
 add_test(NAME cli.bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh

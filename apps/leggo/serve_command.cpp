@@ -263,11 +263,14 @@ int serve(const ServeOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const long state_every = std::max(1L, std::lround(1.0 / (50.0 * period)));  // 50 Hz
   double plant_time = 0.0;
+  bool plant_silent = false;
   for (long k = 0; (ticks < 0 || k < ticks) && !g_stop.load(); ++k) {
     const plant::PlantState* sensed = plant->next();  // waits for the tick
     if (sensed == nullptr) {
       // The plant fell silent: stop the robot (once; EStop holds until a
       // reset), and keep telling DDS so — the diagnostics say why.
+      if (!plant_silent) std::fprintf(stderr, "leggo serve: plant silent after %.3f s of plant time\n", plant_time);
+      plant_silent = true;
       if (live->machine().state() != runtime::RobotState::EStop) {
         live->machine().estop(plant->silence());
         std::fprintf(stderr, "leggo serve: e-stop: %s\n", plant->silence());
@@ -275,6 +278,8 @@ int serve(const ServeOptions& o) {
       publisher.publishHealthIfDue(*live, plant_time);
       continue;
     }
+    if (plant_silent) std::fprintf(stderr, "leggo serve: plant back at %.3f s of plant time\n", sensed->time);
+    plant_silent = false;
     plant_time = sensed->time;
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     ros::Twist incoming;

@@ -127,7 +127,8 @@ int simDriver(const SimDriverOptions& o) {
 
   DriverRecord record;
   record.round_trip_us.reserve(expected);
-  runtime::PeriodicLoop loop(period, expected);
+  // A bus cycle that overran runs at once: a skipped period would read as a silent driver.
+  runtime::PeriodicLoop loop(period, expected, runtime::OverrunPolicy::RunLate);
   hardware::CommandMessage newest;  // the last command received (a copy: the link's is lent until the next take)
   bool have_command = false;
   plant::JointCommand command;

@@ -22,7 +22,8 @@ void advance(timespec& t, long nanos) {
 
 }  // namespace
 
-PeriodicLoop::PeriodicLoop(double period_s, std::size_t expected_periods) : period_(period_s) {
+PeriodicLoop::PeriodicLoop(double period_s, std::size_t expected_periods, OverrunPolicy policy)
+    : period_(period_s), policy_(policy) {
   lateness_us_.reserve(expected_periods);
   clock_gettime(CLOCK_MONOTONIC, &next_);
 }
@@ -33,9 +34,19 @@ double PeriodicLoop::wait() {
   timespec now{};
   clock_gettime(CLOCK_MONOTONIC, &now);
   if (seconds(now) > seconds(next_)) {
-    // The work overran this deadline: count it and skip ahead rather than
-    // run a burst of late periods back to back.
     ++overruns_;
+    if (policy_ == OverrunPolicy::RunLate) {
+      // Run this late period now; only whole periods beyond it are skipped.
+      while (seconds(now) > seconds(next_) + period_) {
+        advance(next_, step);
+        ++skipped_;
+      }
+      const double late = seconds(now) - seconds(next_);
+      ++periods_;
+      if (lateness_us_.size() < lateness_us_.capacity()) lateness_us_.push_back(1e6 * late);
+      return late;
+    }
+    // Skip ahead rather than run a burst of late periods back to back.
     while (seconds(now) > seconds(next_)) {
       advance(next_, step);
       ++skipped_;

@@ -82,6 +82,26 @@ TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {
   EXPECT_GT(after.jitter_max_us, 0.0);  // a real clock never wakes exactly on time
 }
 
+TEST(PeriodicLoop, RunLateRunsAMissedPeriodAtOnceAndSkipsOnlyWholePeriodsBeyond) {
+  PeriodicLoop loop(0.004, 100, OverrunPolicy::RunLate);
+  loop.wait();
+  // 5 ms of work on a 4 ms period: the next period is 1 ms late, run at once
+  // (a Skip loop would sleep to the deadline after: a 3 ms gap more).
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const auto t0 = std::chrono::steady_clock::now();
+  const double late = loop.wait();
+  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_GT(late, 0.0);
+  EXPECT_LT(waited, 0.002) << "a late period must not sleep";
+  EXPECT_EQ(loop.statistics().overruns, 1u);
+  EXPECT_EQ(loop.statistics().skipped_periods, 0u);
+  // 13 ms behind a 4 ms period: three whole periods are skipped, the late one runs.
+  std::this_thread::sleep_for(std::chrono::milliseconds(15));
+  loop.wait();
+  EXPECT_GE(loop.statistics().skipped_periods, 2u);
+  EXPECT_LE(loop.statistics().skipped_periods, 4u);
+}
+
 TEST(CommandArbiter, FirstWriterOwnsUntilSilentThenHandsOver) {
   CommandArbiter a(0.5);
   const WriterId one{1}, two{2};

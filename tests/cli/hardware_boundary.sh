@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# The hardware boundary end to end (issue: leggo on a real robot): iceoryx's
+# RouDi, `leggo sim-driver` as the external drive driver and `leggo serve
+# --plant shm` as the controller, driven over DDS by `leggo teleop`.
+#   1. without RouDi, and without a driver: a clear error, exit 4
+#   2. teleop walks the robot ≥ 1 m through the boundary; then the controller
+#      is killed (-9): the driver's watchdog damps the joints within its
+#      timeout (the profile's drive_watchdog.command_timeout, 10 ms), checked
+#      once a period
+#   3. with the shipped driver timeout (2 periods), the driver is killed (-9)
+#      while the robot is served: serve e-stops within 3 periods of the
+#      driver's last state, says why, and exits 3
+# Walking in step 2 runs with --driver-timeout 40 (50 ms): a test machine
+# has no real-time kernel, and a loaded VM stalls a process for several ms
+# now and then (12.8 ms seen here with this test's four processes on two
+# cores) — the shipped 2 periods would stop the walk at the first stall;
+# step 3 measures the shipped setting.
+# Usage: hardware_boundary.sh LEGGO SOURCE_DIR WORK_DIR
+set -u
+leggo=$1 src=$2 work=$3/hardware_boundary
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+# shellcheck source=cli_lib.sh
+source "$src/tests/cli/cli_lib.sh"
+scenario_file=$src/scenarios/flat_tripod.yaml
+domain=83  # every DDS test has its own domain
+period_ms=1.25
+started=()
+cleanup() { for p in "${started[@]}"; do kill -9 "$p" 2>/dev/null; done; }
+trap cleanup EXIT
+t0=$SECONDS
+section() { echo "[$((SECONDS - t0)) s] $*"; }
+# wait_for FILE PATTERN SECONDS: until FILE has a line matching PATTERN
+wait_for() {
+  local i
+  for ((i = 0; i < $3 * 10; i++)); do grep -qE -- "$2" "$1" 2>/dev/null && return 0; sleep 0.1; done
+  return 1
+}
+# le A B: A <= B for decimals
+le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }'; }
+
+section "1. errors: no RouDi, no driver"
+if [ -S /tmp/roudi ] && pgrep -x iox-roudi >/dev/null; then
+  echo "a RouDi runs already on this machine: the no-RouDi check is skipped, that RouDi is used"
+  roudi_pid=""
+else
+  expect 4 "RouDi is not running.*iox-roudi" "serve --plant shm without RouDi" \
+    timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --duration 1 --domain $domain
+  expect 4 "RouDi is not running" "sim-driver without RouDi" timeout 120 "$leggo" sim-driver "$scenario_file" --duration 1
+  iox-roudi -l warning >roudi.log 2>&1 &
+  roudi_pid=$!
+  started+=("$roudi_pid")
+  wait_for roudi.log "RouDi is ready for clients" 30 || fail "iox-roudi did not come up: $(tail -3 roudi.log)"
+fi
+expect 4 "no driver answered on link 'leggo'.*sim-driver" "serve --plant shm without a driver" \
+  timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --driver-wait 1 --duration 1 --domain $domain
+
+section "2. walk through the boundary; kill the controller"
+# Background processes run bare (a `timeout` wrapper would take the kill
+# meant for leggo): their --duration bounds them, the trap ends them.
+"$leggo" sim-driver "$scenario_file" --duration 300 >driver_a.txt 2>&1 &
+driver=$!
+started+=("$driver")
+"$leggo" serve --sim "$scenario_file" --plant shm --driver-timeout 40 --duration 240 --domain $domain \
+  >serve_a.txt 2>&1 &
+serve=$!
+started+=("$serve")
+# teleop listens 40 s: serve's start-up (controller tables, standing up) took
+# 17 s under ASan on a loaded 2-core machine.
+timeout 120 "$leggo" teleop --vx 0.3 --duration 40 --domain $domain >teleop.txt 2>&1
+x=$(sed -nE 's/.*last odometry x ([-0-9.]+) m.*/\1/p' teleop.txt | tail -1)
+if [ -z "$x" ]; then
+  fail "teleop received no odometry: $(tail -3 teleop.txt) / serve: $(tail -5 serve_a.txt)"
+elif ! le 1.0 "$x"; then
+  fail "the robot walked only $x m through the shared-memory boundary: $(tail -8 serve_a.txt)"
+else
+  echo "walked $x m over DDS through the shared-memory boundary"
+fi
+grep -q "e-stop" serve_a.txt && fail "serve e-stopped while walking: $(grep e-stop serve_a.txt | head -2)"
+kill -9 "$serve"
+wait "$serve" 2>/dev/null
+wait_for driver_a.txt "controller silent at" 30 || fail "the driver did not notice the controller's death: $(tail -3 driver_a.txt)"
+kill -INT "$driver"
+wait "$driver"
+rc=$?
+[ "$rc" -eq 0 ] || fail "sim-driver exited $rc after SIGINT: $(tail -3 driver_a.txt)"
+silence=$(sed -nE 's/.*controller silent at [0-9.]+ s: drives damping, ([0-9.]+) ms after the last command.*/\1/p' driver_a.txt | head -1)
+timeout_ms=$(sed -nE 's/.*drives damp after ([0-9.]+) ms without a command.*/\1/p' driver_a.txt | head -1)
+if [ -z "$silence" ] || [ -z "$timeout_ms" ]; then
+  fail "no watchdog figures in the driver's output: $(cat driver_a.txt)"
+else
+  # Checked once a period: damping begins within a period of the timeout
+  # (two, for a scheduling stall of this machine at that moment).
+  limit=$(awk -v t="$timeout_ms" -v p=$period_ms 'BEGIN { print t + 2 * p }')
+  if le "$timeout_ms" "$silence" && le "$silence" "$limit"; then
+    echo "the controller killed: the drives damped $silence ms after its last command (timeout $timeout_ms ms)"
+  else
+    fail "the drives damped $silence ms after the last command; wanted $timeout_ms to $limit ms"
+  fi
+fi
+grep -qE "round trip, state sent -> the command answering it received: p50 [0-9.]+ us, p99 [0-9.]+ us" driver_a.txt ||
+  fail "no round-trip latency in the driver's summary: $(tail -8 driver_a.txt)"
+grep -E "round trip|loop:" driver_a.txt
+
+section "3. kill the driver: serve e-stops within 3 periods (shipped timeout)"
+"$leggo" sim-driver "$scenario_file" --duration 300 >driver_b.txt 2>&1 &
+driver=$!
+started+=("$driver")
+"$leggo" serve --sim "$scenario_file" --plant shm --duration 240 --domain $domain >serve_b.txt 2>err_b.txt &
+serve=$!
+started+=("$serve")
+wait_for driver_b.txt "controller connected" 180 || fail "serve never answered the driver: $(tail -3 serve_b.txt err_b.txt)"
+sleep 2
+kill -9 "$driver"
+wait "$driver" 2>/dev/null
+sleep 1  # serve notices within milliseconds; a second is plenty on a slow machine
+grep -q "e-stop: driver silent" err_b.txt || fail "serve did not stop the robot: $(tail -3 serve_b.txt err_b.txt)"
+kill -INT "$serve"
+wait "$serve"
+rc=$?
+[ "$rc" -eq 3 ] || fail "serve exited $rc after its driver died, wanted 3 (safe stop): $(tail -3 err_b.txt)"
+periods=$(sed -nE 's/.*driver lost: silent at the end; that silence was noticed [0-9.]+ ms \(([0-9.]+) periods\).*/\1/p' serve_b.txt)
+if [ -z "$periods" ]; then
+  fail "serve did not report the driver lost: $(cat serve_b.txt)"
+elif le "$periods" 3; then
+  echo "the driver killed: serve stopped the robot $periods periods after its last state"
+else
+  fail "serve noticed the dead driver $periods periods after its last state, wanted at most 3"
+fi
+grep -q "leggo: robot: e-stop: driver silent" serve_b.txt || fail "the diagnostics do not say why the robot stopped"
+
+if [ -n "${roudi_pid:-}" ]; then
+  kill -INT "$roudi_pid"
+  wait "$roudi_pid" 2>/dev/null
+fi
+section "done"
+if [ "$failures" -eq 0 ]; then
+  echo "hardware boundary: all checks passed"
+else
+  echo "hardware boundary: $failures checks failed"
+  exit 1
+fi
