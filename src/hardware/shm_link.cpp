@@ -162,7 +162,7 @@ void joinSharedMemory(const std::string& app_name) {
   std::string where;
   if (!roudiAnswers(where))
     throw LinkError("iceoryx's RouDi is not running (nothing answers on " + where +
-                    "): start it first, e.g. `iox-roudi -c config/iceoryx/roudi.toml` (Debian package iceoryx)");
+                    "): start `iox-roudi` first (Debian package iceoryx)");
   std::call_once(once, [&] {
     // iceoryx's warnings and errors reach stderr; its info and debug lines do not.
     iox::log::LogManager::GetLogManager().SetDefaultLogLevel(iox::log::LogLevel::kWarn,

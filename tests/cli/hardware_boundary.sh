@@ -10,6 +10,8 @@
 #   3. with the shipped driver timeout (2 periods), the driver is killed (-9)
 #      while the robot is served: serve e-stops within 3 periods of the
 #      driver's last state, says why, and exits 3
+#   4. the example driver (examples/driver) exchanges states and commands
+#      with serve, and its watchdog trips once serve has gone
 # Walking in step 2 runs with --driver-timeout 40 (50 ms): a test machine
 # has no real-time kernel, and a loaded VM stalls a process for several ms
 # now and then (12.8 ms seen here with this test's four processes on two
@@ -127,6 +129,25 @@ else
   fail "serve noticed the dead driver $periods periods after its last state, wanted at most 3"
 fi
 grep -q "leggo: robot: e-stop: driver silent" serve_b.txt || fail "the diagnostics do not say why the robot stopped"
+
+section "4. the example driver (the template in docs/hardware-driver.md) against serve"
+example=$(dirname "$leggo")/../../examples/driver/leggo-example-driver
+"$example" --duration 20 >example.txt 2>&1 &
+driver=$!
+started+=("$driver")
+wait_for example.txt "leggo-example-driver: link" 30 || fail "the example driver did not start: $(cat example.txt)"
+# Its fake drives are no robot: the state machine stops it (a joint out of
+# range) as it should; the link is what is checked here.
+timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --driver-timeout 40 --duration 2 --domain $domain \
+  >serve_c.txt 2>&1
+received=$(sed -nE 's/.*since the loop began: ([0-9]+) states received.*/\1/p' serve_c.txt)
+[ -n "$received" ] && [ "$received" -ge 1000 ] || fail "serve took ${received:-no} states from the example driver: $(tail -5 serve_c.txt)"
+sleep 1
+kill -INT "$driver"
+wait "$driver"
+grep -qE "[0-9]+ commands received \(0 lost\); watchdog tripped 1 times" example.txt ||
+  fail "the example driver's summary: $(cat example.txt)"
+grep "leggo-example-driver: [0-9]" example.txt
 
 if [ -n "${roudi_pid:-}" ]; then
   kill -INT "$roudi_pid"
