@@ -46,7 +46,7 @@ def main():
     checked = ran = 0
     for cmd, runnable in commands(readme):
         words = cmd.split()[1:]
-        if not words or not re.fullmatch(r"[a-z]+", words[0]):
+        if not words or not re.fullmatch(r"[a-z]+(-[a-z]+)*", words[0]):
             problems.append(f"'{cmd}': no subcommand")
             continue
         sub = words[:2] if words[0] == "bench" and len(words) > 1 and re.fullmatch(r"[a-z]+", words[1]) else words[:1]
