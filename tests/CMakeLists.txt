@@ -142,9 +142,10 @@ add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_prefix.cmake)
 leggo_test_timeout(cli.install_and_run_from_the_prefix 300)
-add_test(NAME cli.view_screenshot_under_xvfb COMMAND ${CMAKE_COMMAND}
-  -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.cmake)
+add_test(NAME cli.view_screenshot_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.view_screenshot_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "viewer: all checks passed")
+leggo_test_timeout(cli.view_screenshot_under_xvfb 600)
 # Issue 16's data-loss reproducers: nothing that leggo did not create is
 # ever replaced; signals, a full disk and an interrupted publish lose nothing.
 add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_safety.sh

@@ -13,7 +13,8 @@ add_executable(leggo
   shm_plant.cpp
   sim_driver_command.cpp
   teleop_command.cpp
-  view_command.cpp)
+  view_command.cpp
+  view_overlay.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 REQUIRED)
 target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_hardware leggo_sim glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json

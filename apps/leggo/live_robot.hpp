@@ -7,6 +7,7 @@
 // shared memory (`Plant::External`, serve_plant.hpp).
 
 #include <optional>
+#include <stdexcept>
 
 #include "leggo/control/controller.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
@@ -50,6 +51,15 @@ class LiveRobot {
     return sensed;
   }
 
+  /// The in-process simulator (Plant::Simulated; a logic error otherwise).
+  sim::Simulator& simulated() {
+    if (!sim_) throw std::logic_error("LiveRobot: no in-process simulator (external plant)");
+    return *sim_;
+  }
+  const sim::Simulator& simulated() const {
+    if (!sim_) throw std::logic_error("LiveRobot: no in-process simulator (external plant)");
+    return *sim_;
+  }
   /// nullptr for an external plant.
   const sim::Simulator* simulator() const { return sim_ ? &*sim_ : nullptr; }
   sim::Simulator* simulator() { return sim_ ? &*sim_ : nullptr; }  ///< the viewer renders from its (mutable) MuJoCo data

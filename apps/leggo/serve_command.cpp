@@ -231,7 +231,7 @@ int serve(const ServeOptions& o) {
       return kExitNoRobot;
     }
   } else {
-    plant = std::make_unique<SimulatedPlant>(*live->simulator(), period, expected_ticks);
+    plant = std::make_unique<SimulatedPlant>(live->simulated(), period, expected_ticks);
   }
   std::unique_ptr<runtime::DdsBridge> bridge;
   try {

@@ -148,7 +148,8 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   if (terrain.type == "tunnel") {
     const double len = terrain.start_pad + terrain.length + 2.0;
     for (double side : {1.0, -1.0}) {
-      x << "<geom type='box' pos='" << 0.5 * len - 1.0 << ' ' << side * (0.5 * terrain.width + 0.1) << ' '
+      // Named: the follow camera (follow_camera.hpp) finds the walls by it.
+      x << "<geom name='" << (side > 0 ? "tunnel_wall_left" : "tunnel_wall_right") << "' type='box' pos='" << 0.5 * len - 1.0 << ' ' << side * (0.5 * terrain.width + 0.1) << ' '
         << 0.5 * terrain.wall_height << "' size='" << 0.5 * len << " 0.1 " << 0.5 * terrain.wall_height
         << "' rgba='.5 .45 .4 1' contype='1' conaffinity='1'/>";
     }
