@@ -142,6 +142,10 @@ add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_prefix.cmake)
 leggo_test_timeout(cli.install_and_run_from_the_prefix 300)
+add_test(NAME cli.log_hdf5 COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/log_hdf5.cmake)
+leggo_test_timeout(cli.log_hdf5 300)
 add_test(NAME cli.view_screenshot_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_screenshot.sh
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.view_screenshot_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "viewer: all checks passed")

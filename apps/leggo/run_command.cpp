@@ -1,4 +1,4 @@
-// `leggo run SCENARIO [--out DIR] [--seed N] [--video]`: one simulated
+// `leggo run SCENARIO [--out DIR] [--seed N] [--video] [--log csv|hdf5|both]`: one simulated
 // experiment, headless, into a run folder (log.csv, metrics.json,
 // scenario.yaml, and video.mp4 with --video).
 // Exit status: 0 complete, 1 the run could not be written (e.g. a full disk),
@@ -48,6 +48,7 @@ struct RunCliOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   bool video = false;
+  std::string log = "csv";  // csv, hdf5 or both
   std::string mode;  // empty: the scenario's or controller file's
 };
 
@@ -65,6 +66,8 @@ int run(const RunCliOptions& o) {
   options.out_dir = o.out.empty() ? "runs/" + scenario.name : o.out;
   options.seed = o.seed;
   options.video = o.video;
+  options.log_csv = o.log != "hdf5";
+  options.log_hdf5 = o.log != "csv";
   options.stop = &g_interrupted;
   const bool terminal = isatty(fileno(stderr)) != 0;
   const double expected = scenario.duration;
@@ -138,6 +141,10 @@ Runner addRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "run folder (default runs/<scenario name>)");
   cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(sim::kMaxSeed));
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
+  cmd->add_option("--log", o->log, "the per-tick log: csv (log.csv, which leggo report reads), hdf5 (log.h5: "
+                                   "compressed, one dataset per column with its unit) or both")
+      ->check(CLI::IsMember({"csv", "hdf5", "both"}))
+      ->capture_default_str();
   addModeOption(cmd, o->mode);
   return [o]() { return run(*o); };
 }

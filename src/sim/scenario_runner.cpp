@@ -9,6 +9,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/sim/fall_detector.hpp"
+#include "leggo/sim/hdf5_log.hpp"
 #include "leggo/sim/fault_report.hpp"
 #include "leggo/sim/mujoco_warnings.hpp"
 #include "leggo/sim/run_log.hpp"
@@ -75,8 +76,17 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   sim.setFaults(scenario.faults);
 
   const fs::path staged = folder.staging();
-  CsvLogWriter log((staged / "log.csv").string());
-  if (!log.ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + log.error());
+  std::unique_ptr<CsvLogWriter> csv;
+  if (options.log_csv) {
+    csv = std::make_unique<CsvLogWriter>((staged / "log.csv").string());
+    if (!csv->ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv->error());
+  }
+  std::unique_ptr<Hdf5LogWriter> h5;
+  if (options.log_hdf5) {
+    h5 = std::make_unique<Hdf5LogWriter>((staged / "log.h5").string());
+    if (!h5->ok()) throw io::OutputError("cannot write log.h5: " + h5->error());
+  }
+  const auto logsOk = [&] { return (!csv || csv->ok()) && (!h5 || h5->ok()); };
 
   std::unique_ptr<VideoRecorder> video;
   if (options.video) {
@@ -107,7 +117,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
       result.interrupted = true;
       break;
     }
-    if (!log.ok()) break;  // a full disk: no point simulating what cannot be kept
+    if (!logsOk()) break;  // a full disk: no point simulating what cannot be kept
     const double t = sim.time();
     const trajectory::Twist twist = scenario.commandAt(t);
     const plant::PlantState& sensed = sim.sense();
@@ -117,7 +127,8 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     const GroundTruth truth = sim.truth();
     faults.observe(sim.time(), truth);
     const RunRow& row = recorder.record(twist, sensed, command, controller, sim, truth);
-    log.write(row);
+    if (csv) csv->write(row);
+    if (h5) h5->write(row);
     if (video) video->capture(sim.model(), sim.data());
 
     // Say when the command starts or stops being limited, and by what (as
@@ -163,9 +174,13 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   }
 
   const double loop_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  if (!log.close()) {
-    throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + log.error() +
+  if (csv && !csv->close()) {
+    throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv->error() +
                           "; nothing was published, " + folder.target().string() + " is unchanged");
+  }
+  if (h5 && !h5->close()) {
+    throw io::OutputError("cannot write log.h5: " + h5->error() + "; nothing was published, " +
+                          folder.target().string() + " is unchanged");
   }
   if (video) {
     result.video_frames = video->frames();
@@ -207,7 +222,13 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   // log.csv's columns with their units, for tools that plot it.
   nlohmann::json columns = nlohmann::json::array();
   for (const LogColumn& c : logColumns()) columns.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
-  io::writeNewFile(staged / "log_columns.json", nlohmann::json{{"file", "log.csv"}, {"columns", columns}}.dump(1) + "\n");
+  nlohmann::json files = nlohmann::json::array();
+  if (csv) files.push_back("log.csv");
+  if (h5) files.push_back("log.h5");
+  io::writeNewFile(staged / "log_columns.json",
+                   nlohmann::json{{"file", options.log_csv ? "log.csv" : "log.h5"}, {"files", files}, {"columns", columns}}
+                           .dump(1) +
+                       "\n");
   // Last, so that a folder with a metrics.json saying complete has all its files.
   io::writeNewFile(staged / "metrics.json", json.dump(2) + "\n");
 }

@@ -24,6 +24,8 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;         ///< overrides the scenario's
   const std::atomic<bool>* stop = nullptr;   ///< set (e.g. by SIGINT) to end the run early
   bool video = false;                        ///< also render video.mp4 (slows the run)
+  bool log_csv = true;                       ///< write log.csv
+  bool log_hdf5 = false;                     ///< write log.h5 (hdf5_log.hpp)
   /// Called about four times a second of wall time: (sim time, body x, real-time factor).
   std::function<void(double, double, double)> progress;
   /// Called with a line of news: when the command starts or stops being

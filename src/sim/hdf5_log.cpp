@@ -1,0 +1,156 @@
+#include "leggo/sim/hdf5_log.hpp"
+
+#include <hdf5.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "leggo/model/heading.hpp"
+
+namespace leggo::sim {
+namespace {
+
+constexpr std::size_t kBatchRows = 4096;  // five seconds of ticks; also the chunk length
+constexpr unsigned kDeflateLevel = 4;     // most of the gain of 9 at a fraction of its time (numeric logs)
+constexpr int kDecimals = 6;              // as log.csv prints them (run_log.cpp)
+
+bool setStringAttribute(hid_t object, const char* name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_cset(type, H5T_CSET_UTF8);  // units such as N·m and m/s²
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const bool ok = attr >= 0 && H5Awrite(attr, type, value.empty() ? "" : value.c_str()) >= 0;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  return ok;
+}
+
+bool setColumnList(hid_t file, const std::vector<LogColumn>& columns) {
+  std::vector<const char*> names;
+  for (const LogColumn& c : columns) names.push_back(c.name.c_str());
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const hsize_t n = names.size();
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const hid_t attr = H5Acreate2(file, "columns", type, space, H5P_DEFAULT, H5P_DEFAULT);
+  const bool ok = attr >= 0 && H5Awrite(attr, type, names.data()) >= 0;
+  if (attr >= 0) H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+  return ok;
+}
+
+}  // namespace
+
+void rowValues(const RunRow& r, std::vector<double>& v) {
+  v.clear();
+  v.push_back(r.t);
+  v.insert(v.end(), {r.command.vx, r.command.vy, r.command.wz, r.twist.vx, r.twist.vy, r.twist.wz});
+  for (int s : r.signal) v.push_back(s);
+  for (std::size_t i = 0; i < r.tip.size(); ++i) {
+    for (int a = 0; a < 3; ++a) v.push_back(r.tip_cmd[i][a]);
+    for (int a = 0; a < 3; ++a) v.push_back(r.tip[i][a]);
+  }
+  for (int j = 0; j < plant::kNumJoints; ++j) v.insert(v.end(), {r.tau_cmd[j], r.tau[j], r.q[j], r.qd[j]});
+  for (int a = 0; a < 3; ++a) v.push_back(r.body_position[a]);
+  v.insert(v.end(), {r.body_orientation.w(), r.body_orientation.x(), r.body_orientation.y(), r.body_orientation.z()});
+  for (int a = 0; a < 3; ++a) v.push_back(r.body_velocity[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(r.body_rate[a]);
+  v.insert(v.end(), {r.imu_orientation.w(), r.imu_orientation.x(), r.imu_orientation.y(), r.imu_orientation.z()});
+  for (int a = 0; a < 3; ++a) v.push_back(r.imu_gyro[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(r.imu_accel[a]);
+  for (std::size_t i = 0; i < r.contact.size(); ++i) v.insert(v.end(), {r.contact[i] ? 1.0 : 0.0, r.normal_force[i]});
+  v.insert(v.end(), {static_cast<double>(r.stance_status), static_cast<double>(r.limiter), r.limit_scale});
+  for (std::size_t i = 0; i < r.contact_est.size(); ++i) v.insert(v.end(), {r.contact_est[i] ? 1.0 : 0.0, r.normal_est[i]});
+  for (int a = 0; a < 3; ++a) v.push_back(r.est_position[a]);
+  for (int a = 0; a < 3; ++a) v.push_back(r.est_velocity[a]);
+  v.push_back(model::headingOf(r.est_orientation));
+  v.push_back(r.step_frequency);
+}
+
+Hdf5LogWriter::Hdf5LogWriter(const std::string& path) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, not printed
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) {
+    fail("cannot create the file");
+    return;
+  }
+  const std::vector<LogColumn> columns = logColumns();
+  if (!setColumnList(file_, columns)) fail("cannot write the column list");
+  const hsize_t zero = 0, unlimited = H5S_UNLIMITED, chunk = kBatchRows;
+  for (const LogColumn& c : columns) {
+    const hid_t space = H5Screate_simple(1, &zero, &unlimited);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(props, 1, &chunk);
+    // Kept to log.csv's six decimals (HDF5's scale-offset filter: values as
+    // integer micro-units, packed in as few bits as the chunk's range needs),
+    // then deflated: the same information as the CSV at a fraction of it.
+    H5Pset_scaleoffset(props, H5Z_SO_FLOAT_DSCALE, kDecimals);
+    H5Pset_deflate(props, kDeflateLevel);
+    const hid_t d = H5Dcreate2(file_, c.name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, props, H5P_DEFAULT);
+    H5Pclose(props);
+    H5Sclose(space);
+    if (d < 0 || !setStringAttribute(d, "unit", c.unit) || !setStringAttribute(d, "meaning", c.meaning)) {
+      fail("cannot create the dataset " + c.name);
+      if (d >= 0) H5Dclose(d);
+      return;
+    }
+    datasets_.push_back(d);
+  }
+  columns_.assign(datasets_.size(), {});
+  for (auto& c : columns_) c.reserve(kBatchRows);
+}
+
+Hdf5LogWriter::~Hdf5LogWriter() { close(); }
+
+void Hdf5LogWriter::fail(const std::string& what) {
+  if (failed_) return;
+  failed_ = true;
+  error_ = what + " (" + path_ + ")";
+}
+
+void Hdf5LogWriter::write(const RunRow& row) {
+  if (failed_ || file_ < 0) return;
+  rowValues(row, values_);
+  for (std::size_t k = 0; k < columns_.size() && k < values_.size(); ++k) columns_[k].push_back(values_[k]);
+  if (columns_.front().size() >= kBatchRows) flush();
+}
+
+bool Hdf5LogWriter::flush() {
+  if (failed_ || columns_.empty() || columns_.front().empty()) return !failed_;
+  const hsize_t n = columns_.front().size();
+  const hsize_t start = rows_written_, total = rows_written_ + n;
+  for (std::size_t k = 0; k < datasets_.size() && !failed_; ++k) {
+    const hid_t d = datasets_[k];
+    if (H5Dset_extent(d, &total) < 0) {
+      fail("cannot extend a dataset");
+      break;
+    }
+    const hid_t file_space = H5Dget_space(d);
+    H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &start, nullptr, &n, nullptr);
+    const hid_t memory = H5Screate_simple(1, &n, nullptr);
+    if (H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, file_space, H5P_DEFAULT, columns_[k].data()) < 0)
+      fail(std::string("cannot write (") + std::strerror(errno != 0 ? errno : EIO) + ")");
+    H5Sclose(memory);
+    H5Sclose(file_space);
+    columns_[k].clear();
+  }
+  rows_written_ = total;
+  return !failed_;
+}
+
+bool Hdf5LogWriter::close() {
+  if (file_ < 0) return !failed_;
+  flush();
+  for (const hid_t d : datasets_) H5Dclose(d);
+  datasets_.clear();
+  if (!failed_ && H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");
+  if (H5Fclose(file_) < 0) fail("cannot close");
+  file_ = -1;
+  return !failed_;
+}
+
+}  // namespace leggo::sim
