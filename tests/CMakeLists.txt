@@ -179,7 +179,8 @@ leggo_test_timeout(cli.campaign_local_and_slurm 600)
 set_tests_properties(cli.campaign_local_and_slurm PROPERTIES PASS_REGULAR_EXPRESSION "campaign: all checks passed" PROCESSORS 2)
 
 if(LEGGO_SANITIZE)
-  set_tests_properties(cli.serve_and_teleop_over_dds PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
+  set_tests_properties(cli.serve_and_teleop_over_dds cli.hardware_boundary PROPERTIES
+    ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
   set_tests_properties(cli.report_and_video cli.view_screenshot_under_xvfb PROPERTIES
     ENVIRONMENT_MODIFICATION "${leggo_mesa_env}")
 endif()
