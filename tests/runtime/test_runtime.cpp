@@ -83,23 +83,27 @@ TEST(PeriodicLoop, KeepsAbsoluteDeadlinesAndCountsOverruns) {
 }
 
 TEST(PeriodicLoop, RunLateRunsAMissedPeriodAtOnceAndSkipsOnlyWholePeriodsBeyond) {
-  PeriodicLoop loop(0.004, 100, OverrunPolicy::RunLate);
+  // Long periods, so that a loaded machine's scheduling (a few ms) cannot
+  // pass for the loop's own sleeping or skipping.
+  PeriodicLoop loop(0.050, 100, OverrunPolicy::RunLate);
   loop.wait();
-  // 5 ms of work on a 4 ms period: the next period is 1 ms late, run at once
-  // (a Skip loop would sleep to the deadline after: a 3 ms gap more).
-  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  // 60 ms of work on a 50 ms period: the next period is 10 ms late and runs
+  // at once (a Skip loop would sleep 40 ms to the deadline after).
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
   const auto t0 = std::chrono::steady_clock::now();
   const double late = loop.wait();
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GT(late, 0.0);
-  EXPECT_LT(waited, 0.002) << "a late period must not sleep";
+  EXPECT_LT(waited, 0.020) << "a late period must not sleep";
   EXPECT_EQ(loop.statistics().overruns, 1u);
   EXPECT_EQ(loop.statistics().skipped_periods, 0u);
-  // 13 ms behind a 4 ms period: three whole periods are skipped, the late one runs.
-  std::this_thread::sleep_for(std::chrono::milliseconds(15));
-  loop.wait();
+  // 170 ms on: about 120 ms behind the next deadline, so two whole periods
+  // are passed over and the late one runs.
+  std::this_thread::sleep_for(std::chrono::milliseconds(170));
+  const double late2 = loop.wait();
+  EXPECT_LT(late2, 0.050) << "never more than a period behind after a wait";
   EXPECT_GE(loop.statistics().skipped_periods, 2u);
-  EXPECT_LE(loop.statistics().skipped_periods, 4u);
+  EXPECT_LE(loop.statistics().skipped_periods, 3u);
 }
 
 TEST(CommandArbiter, FirstWriterOwnsUntilSilentThenHandsOver) {
