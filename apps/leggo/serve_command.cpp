@@ -264,12 +264,18 @@ int serve(const ServeOptions& o) {
   const long state_every = std::max(1L, std::lround(1.0 / (50.0 * period)));  // 50 Hz
   double plant_time = 0.0;
   bool plant_silent = false;
+  constexpr int kSilencesTold = 10;
+  int silences_told = 0;
   for (long k = 0; (ticks < 0 || k < ticks) && !g_stop.load(); ++k) {
     const plant::PlantState* sensed = plant->next();  // waits for the tick
     if (sensed == nullptr) {
       // The plant fell silent: stop the robot (once; EStop holds until a
       // reset), and keep telling DDS so — the diagnostics say why.
-      if (!plant_silent) std::fprintf(stderr, "leggo serve: plant silent after %.3f s of plant time\n", plant_time);
+      // Told as it happens, the first few times (a machine without a real-time
+      // kernel may stall often); the summary counts them all.
+      if (!plant_silent && ++silences_told <= kSilencesTold)
+        std::fprintf(stderr, "leggo serve: plant silent after %.3f s of plant time%s\n", plant_time,
+                     silences_told == kSilencesTold ? " (further silences are counted, not printed)" : "");
       plant_silent = true;
       if (live->machine().state() != runtime::RobotState::EStop) {
         live->machine().estop(plant->silence());
@@ -278,7 +284,8 @@ int serve(const ServeOptions& o) {
       publisher.publishHealthIfDue(*live, plant_time);
       continue;
     }
-    if (plant_silent) std::fprintf(stderr, "leggo serve: plant back at %.3f s of plant time\n", sensed->time);
+    if (plant_silent && silences_told <= kSilencesTold)
+      std::fprintf(stderr, "leggo serve: plant back at %.3f s of plant time\n", sensed->time);
     plant_silent = false;
     plant_time = sensed->time;
     const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

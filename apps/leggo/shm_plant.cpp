@@ -19,8 +19,9 @@ ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_peri
   link_ = std::make_unique<hardware::ControllerLink>(link_name);
   state_age_us_.reserve(expected_ticks);
   compute_us_.reserve(expected_ticks);
+  // A driver must be there before serve builds the rest (DDS, the URDF);
+  // the loop's first tick then takes the newest state, not this one.
   const hardware::StateMessage* first = link_->waitState(first_state_wait_s);
-  // A state queued before the wait began may be stale; the loop takes the next fresh one.
   if (first == nullptr)
     throw hardware::LinkError("no driver answered on link '" + link_name + "' within " +
                               std::to_string(static_cast<int>(first_state_wait_s)) +
@@ -32,9 +33,9 @@ ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_peri
 
 const plant::PlantState* ShmPlant::next() {
   std::int64_t now = monotonicNanoseconds();
-  // The first tick: serve's set-up since the first state (DDS, the URDF)
-  // is not the driver's silence; its clock starts now.
-  // What queued meanwhile is old: take the newest, and count the link from here.
+  // The first tick: serve's set-up since the first state (DDS, the URDF) is
+  // not the driver's silence, so its clock starts now; what queued meanwhile
+  // is old: take the newest, and count the link from here.
   if (!started_) {
     started_ = true;
     last_arrival_ns_ = now;

@@ -52,11 +52,30 @@ class Run:
             raise ReportError(f"{folder}/scenario.yaml: not a mapping")
         self._columns = None
 
+    def log_names(self):
+        """The log's column names, from log.csv or else log.h5 (`leggo run --log hdf5`)."""
+        csv_path = os.path.join(self.folder, "log.csv")
+        if os.path.exists(csv_path):
+            with open(csv_path, newline="") as f:
+                return next(csv.reader(f))
+        import h5py  # Debian's python3-h5py; only runs logged as HDF5 need it
+        with h5py.File(os.path.join(self.folder, "log.h5"), "r") as h5:
+            return [n.decode() if isinstance(n, bytes) else n for n in h5.attrs["columns"]]
+
     def columns(self, wanted):
-        """Columns of log.csv as lists of floats (read once, only those asked)."""
+        """Columns of the log as lists of floats (read once, only those asked):
+        log.csv, or log.h5 in a run that has no CSV."""
         if self._columns is None:
             self._columns = {}
         missing = [w for w in wanted if w not in self._columns]
+        if missing and not os.path.exists(os.path.join(self.folder, "log.csv")):
+            import h5py
+            with h5py.File(os.path.join(self.folder, "log.h5"), "r") as h5:
+                for w in missing:
+                    if w not in h5:
+                        raise ReportError(f"{self.folder}/log.h5 has no column '{w}'")
+                    self._columns[w] = [float(v) for v in h5[w][:]]
+            missing = []
         if missing:
             with open(os.path.join(self.folder, "log.csv"), newline="") as f:
                 reader = csv.reader(f)
@@ -601,9 +620,11 @@ def report():
     parser.add_argument("runs", nargs="+")
     args = parser.parse_args()
     for folder in args.runs:
-        for name in ("metrics.json", "log.csv", "scenario.yaml"):
+        for name in ("metrics.json", "scenario.yaml"):
             if not os.path.exists(os.path.join(folder, name)):
                 raise ReportError(f"{folder} is not a run folder (no {name})")
+        if not any(os.path.exists(os.path.join(folder, log)) for log in ("log.csv", "log.h5")):
+            raise ReportError(f"{folder} is not a run folder (no log.csv or log.h5)")
     os.makedirs(args.out, exist_ok=True)
     runs = [Run(f) for f in args.runs]
     groups = group(runs)
@@ -644,7 +665,7 @@ def report():
         figures.append(("Speed sweep: commanded, limited and walked speed", fig_sweep(sweeps, args.out)))
     closed = [r for r in (first("flat", [v]) for v in variants if not is_paper_controller(v)) if r]
     estimated = closed or [r for r in runs if "state_estimation" in r.metrics]
-    if estimated and "est_x" in open(os.path.join(estimated[0].folder, "log.csv")).readline():
+    if estimated and "est_x" in estimated[0].log_names():
         r = estimated[0]
         figures.append((f"State estimate against ground truth ({variant_label(variant_of(r))})", fig_estimation(r, args.out, tag(r))))
         figures.append((f"Touchdown detection against MuJoCo's contacts ({variant_label(variant_of(r))})",
