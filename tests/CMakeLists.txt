@@ -133,9 +133,14 @@ add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
 leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
-# Every `leggo` command the README shows: its subcommand, options and input files exist.
+# Every `leggo` command the README shows: its subcommand, options and input
+# files exist, and its synopses run as written in a short form (a run, its
+# report, a campaign and its summary, gait, model, serve, teleop, view,
+# sim-driver).
 add_test(NAME cli.readme_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_readme_commands.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR})
+leggo_test_timeout(cli.readme_commands 300)
+set_tests_properties(cli.readme_commands PROPERTIES RESOURCE_LOCK iceoryx_roudi)
 # `cmake --install` into a scratch prefix; the installed binary, run outside
 # any checkout, finds its data in PREFIX/share/leggo and runs a scenario.
 add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
@@ -183,4 +188,7 @@ if(LEGGO_SANITIZE)
     ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
   set_tests_properties(cli.report_and_video cli.view_screenshot_under_xvfb PROPERTIES
     ENVIRONMENT_MODIFICATION "${leggo_mesa_env}")
+  # The README's commands reach both: serve (Fast-DDS) and view and a video (Mesa).
+  set_tests_properties(cli.readme_commands PROPERTIES
+    ENVIRONMENT_MODIFICATION "${leggo_mesa_env};${leggo_fastdds_env}")
 endif()
