@@ -96,7 +96,11 @@ void onCursor(GLFWwindow* window, double x, double y) {
   int w = 0, h = 0;
   glfwGetWindowSize(window, &w, &h);
   const int action = c.left ? mjMOUSE_ROTATE_V : mjMOUSE_MOVE_V;  // as MuJoCo's simulate
-  if (c.right && v.camera->type == mjCAMERA_TRACKING) v.camera->type = mjCAMERA_FREE, c.camera = ViewCamera::Free;
+  if (c.right && v.camera->type == mjCAMERA_TRACKING) {
+    // Panning moves the point looked at, which a tracking camera would reset each frame.
+    v.camera->type = mjCAMERA_FREE;
+    c.camera = ViewCamera::Free;
+  }
   mjv_moveCamera(v.model, action, dx / h, dy / h, v.scene, v.camera);
 }
 

@@ -70,9 +70,8 @@ void ViewOverlay::draw(const LiveRobot& live, const ViewControls& controls, cons
   if (controls.paths) {
     static constexpr float kPath[4] = {0.95f, 0.75f, 0.1f, 0.9f};
     for (std::size_t i = 0; i < path_.size(); ++i) {
-      for (int k = 1; k < count_; ++k) {
+      for (int k = 1; k < count_; ++k) {  // from the newest sample back to the oldest
         const int a = (head_ - k + kPathLength) % kPathLength, b = (head_ - k - 1 + kPathLength) % kPathLength;
-        if (k + 1 > count_) break;
         addConnector(scene, mjGEOM_LINE, 2.0, path_[i][static_cast<std::size_t>(a)], path_[i][static_cast<std::size_t>(b)],
                      kPath);
       }
