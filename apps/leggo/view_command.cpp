@@ -60,7 +60,9 @@ void onButton(GLFWwindow* window, int button, int action, int mods) {
   ViewWindow& v = windowOf(window);
   ViewControls& c = v.controls;
   const bool down = action == GLFW_PRESS;
-  glfwGetCursorPos(window, &c.last_x, &c.last_y);
+  // Where the cursor was when the button went down is the last motion event
+  // before it (onCursor keeps it), not where it is now: a slow frame may
+  // handle the press after the drag has gone on.
   if (button == GLFW_MOUSE_BUTTON_LEFT) {
     c.left = down;
     c.pushing = down && (mods & GLFW_MOD_CONTROL) != 0;
@@ -214,6 +216,7 @@ int view(const ViewOptions& o) {
   glfwSetMouseButtonCallback(window, onButton);
   glfwSetCursorPosCallback(window, onCursor);
   glfwSetScrollCallback(window, onScroll);
+  glfwGetCursorPos(window, &v.controls.last_x, &v.controls.last_y);
 
   Gl gl;
   gl.make(live->simulated().model());
