@@ -21,14 +21,10 @@ ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_peri
   compute_us_.reserve(expected_ticks);
   // A driver must be there before serve builds the rest (DDS, the URDF);
   // the loop's first tick then takes the newest state, not this one.
-  const hardware::StateMessage* first = link_->waitState(first_state_wait_s);
-  if (first == nullptr)
+  if (link_->waitState(first_state_wait_s) == nullptr)
     throw hardware::LinkError("no driver answered on link '" + link_name + "' within " +
                               std::to_string(static_cast<int>(first_state_wait_s)) +
                               " s: start `leggo sim-driver SCENARIO` (or the robot's driver) with the same --link");
-  hardware::fromWire(*first, state_);
-  answers_ = first->sequence;
-  last_arrival_ns_ = monotonicNanoseconds();
 }
 
 const plant::PlantState* ShmPlant::next() {

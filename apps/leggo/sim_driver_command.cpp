@@ -52,7 +52,6 @@ struct SimDriverOptions {
 struct DriverRecord {
   std::vector<double> round_trip_us;  // state published → its answer arrived
   std::uint64_t periods = 0, answered = 0, late = 0, damped_periods = 0;
-  bool controller_seen = false;
 };
 
 void printDriverSummary(const DriverRecord& r, const runtime::PeriodicLoop& loop, const hardware::DriverLink& link,
@@ -149,14 +148,13 @@ int simDriver(const SimDriverOptions& o) {
       const hardware::CommandMessage* c = link->waitCommand(1e-9 * static_cast<double>(deadline - now));
       if (c == nullptr) continue;
       const std::int64_t at = hardware::monotonicNanoseconds();
-      newest = *c;
-      have_command = true;
-      watchdog.commanded(at);
-      if (!record.controller_seen) {
-        record.controller_seen = true;
+      if (!have_command) {
         std::printf("leggo sim-driver: controller connected at %.2f s\n", sensed.time);
         std::fflush(stdout);
       }
+      newest = *c;
+      have_command = true;
+      watchdog.commanded(at);
       if (sent != 0 && c->answers == sent) {
         answered = true;
         if (record.round_trip_us.size() < record.round_trip_us.capacity())

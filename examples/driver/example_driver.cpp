@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   }
   constexpr double kRate = 800.0;             // Hz: the bus cycle, as leggo's control_rate
   constexpr double kCommandTimeout = 0.010;   // s: the drives' watchdog (leggo's sim-driver uses the same)
-  constexpr double kDamping = 5.0;            // N·m·s/rad when it trips
+  constexpr double kDamping = 5.0;            // N·m·s/rad: when it trips, or the controller asks to damp
   const std::int64_t period_ns = static_cast<std::int64_t>(1e9 / kRate);
 
   std::unique_ptr<DriverLink> link;
@@ -122,7 +122,8 @@ int main(int argc, char** argv) {
       const CommandMessage* c = link->waitCommand(1e-9 * static_cast<double>(deadline - now));
       if (c == nullptr) continue;
       watchdog.commanded(monotonicNanoseconds());
-      for (int j = 0; j < kWireJoints; ++j) tau[j] = c->mode == CommandMode::Damp ? -kDamping * qd_now[j] : c->tau[j];
+      for (int j = 0; j < kWireJoints; ++j) tau[j] = c->tau[j];
+      if (c->mode == CommandMode::Damp) watchdog.damp(qd_now, tau, kWireJoints);
       if (c->answers == sent) {
         ++answered;
         break;

@@ -5,7 +5,6 @@
 #include <cerrno>
 #include <cstring>
 
-#include "leggo/model/heading.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -44,32 +43,6 @@ bool setColumnList(hid_t file, const std::vector<LogColumn>& columns) {
 }
 
 }  // namespace
-
-void rowValues(const RunRow& r, std::vector<double>& v) {
-  v.clear();
-  v.push_back(r.t);
-  v.insert(v.end(), {r.command.vx, r.command.vy, r.command.wz, r.twist.vx, r.twist.vy, r.twist.wz});
-  for (int s : r.signal) v.push_back(s);
-  for (std::size_t i = 0; i < r.tip.size(); ++i) {
-    for (int a = 0; a < 3; ++a) v.push_back(r.tip_cmd[i][a]);
-    for (int a = 0; a < 3; ++a) v.push_back(r.tip[i][a]);
-  }
-  for (int j = 0; j < plant::kNumJoints; ++j) v.insert(v.end(), {r.tau_cmd[j], r.tau[j], r.q[j], r.qd[j]});
-  for (int a = 0; a < 3; ++a) v.push_back(r.body_position[a]);
-  v.insert(v.end(), {r.body_orientation.w(), r.body_orientation.x(), r.body_orientation.y(), r.body_orientation.z()});
-  for (int a = 0; a < 3; ++a) v.push_back(r.body_velocity[a]);
-  for (int a = 0; a < 3; ++a) v.push_back(r.body_rate[a]);
-  v.insert(v.end(), {r.imu_orientation.w(), r.imu_orientation.x(), r.imu_orientation.y(), r.imu_orientation.z()});
-  for (int a = 0; a < 3; ++a) v.push_back(r.imu_gyro[a]);
-  for (int a = 0; a < 3; ++a) v.push_back(r.imu_accel[a]);
-  for (std::size_t i = 0; i < r.contact.size(); ++i) v.insert(v.end(), {r.contact[i] ? 1.0 : 0.0, r.normal_force[i]});
-  v.insert(v.end(), {static_cast<double>(r.stance_status), static_cast<double>(r.limiter), r.limit_scale});
-  for (std::size_t i = 0; i < r.contact_est.size(); ++i) v.insert(v.end(), {r.contact_est[i] ? 1.0 : 0.0, r.normal_est[i]});
-  for (int a = 0; a < 3; ++a) v.push_back(r.est_position[a]);
-  for (int a = 0; a < 3; ++a) v.push_back(r.est_velocity[a]);
-  v.push_back(model::headingOf(r.est_orientation));
-  v.push_back(r.step_frequency);
-}
 
 Hdf5LogWriter::Hdf5LogWriter(const std::string& path) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, not printed

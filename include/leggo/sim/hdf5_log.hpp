@@ -19,9 +19,6 @@
 
 namespace leggo::sim {
 
-/// A row's values in log.csv's column order (logColumns()): what formatRow() prints, as numbers.
-void rowValues(const RunRow& row, std::vector<double>& out);
-
 class Hdf5LogWriter {
  public:
   explicit Hdf5LogWriter(const std::string& path);

@@ -53,6 +53,9 @@ std::string logHeader();
 
 /// Formats one row as a CSV line (fixed point, 6 decimals), newline included.
 void formatRow(const RunRow& row, std::string& line);
+/// The same row's values in the same column order, as numbers (log.h5, hdf5_log.hpp).
+/// Kept beside formatRow(): the two must list the columns alike (cli.log_hdf5 compares them).
+void rowValues(const RunRow& row, std::vector<double>& out);
 
 /// Streams rows to a file. Formatting and writing run on a thread of their
 /// own: the closed loop only copies each row into a batch, and hands full
