@@ -140,7 +140,8 @@ leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
 add_test(NAME cli.readme_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_readme_commands.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR})
 leggo_test_timeout(cli.readme_commands 300)
-set_tests_properties(cli.readme_commands PROPERTIES RESOURCE_LOCK iceoryx_roudi)
+# xvfb: two `xvfb-run -a` starting together can pick the same display.
+set_tests_properties(cli.readme_commands PROPERTIES RESOURCE_LOCK "iceoryx_roudi;xvfb")
 # `cmake --install` into a scratch prefix; the installed binary, run outside
 # any checkout, finds its data in PREFIX/share/leggo and runs a scenario.
 add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
@@ -155,6 +156,7 @@ add_test(NAME cli.view_screenshot_under_xvfb COMMAND bash ${CMAKE_CURRENT_SOURCE
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.view_screenshot_under_xvfb PROPERTIES PASS_REGULAR_EXPRESSION "viewer: all checks passed")
 leggo_test_timeout(cli.view_screenshot_under_xvfb 600)
+set_tests_properties(cli.view_screenshot_under_xvfb PROPERTIES RESOURCE_LOCK xvfb)
 # Issue 16's data-loss reproducers: nothing that leggo did not create is
 # ever replaced; signals, a full disk and an interrupted publish lose nothing.
 add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_safety.sh
