@@ -39,6 +39,7 @@ wait_for() {
 }
 # le A B: A <= B for decimals
 le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }'; }
+lt() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
 
 section "1. errors: no RouDi, no driver"
 if [ -S /tmp/roudi ] && pgrep -x iox-roudi >/dev/null; then
@@ -86,17 +87,22 @@ wait "$driver"
 rc=$?
 [ "$rc" -eq 0 ] || fail "sim-driver exited $rc after SIGINT: $(tail -3 driver_a.txt)"
 silence=$(sed -nE 's/.*controller silent at [0-9.]+ s: drives damping, ([0-9.]+) ms after the last command.*/\1/p' driver_a.txt | head -1)
+before=$(sed -nE 's/.*controller silent at .*\(the check before: (-?[0-9.]+) ms\).*/\1/p' driver_a.txt | head -1)
 timeout_ms=$(sed -nE 's/.*drives damp after ([0-9.]+) ms without a command.*/\1/p' driver_a.txt | head -1)
-if [ -z "$silence" ] || [ -z "$timeout_ms" ]; then
+if [ -z "$silence" ] || [ -z "$before" ] || [ -z "$timeout_ms" ]; then
   fail "no watchdog figures in the driver's output: $(cat driver_a.txt)"
 else
-  # Checked once a period: damping begins within a period of the timeout
-  # (two, for a scheduling stall of this machine at that moment).
-  limit=$(awk -v t="$timeout_ms" -v p=$period_ms 'BEGIN { print t + 2 * p }')
-  if le "$timeout_ms" "$silence" && le "$silence" "$limit"; then
-    echo "the controller killed: the drives damped $silence ms after its last command (timeout $timeout_ms ms)"
+  # The watchdog must trip at its first check past the timeout: the check
+  # before it was still within the timeout, the tripping one past it. How
+  # long after the timeout that check came is the loop's scheduling: within
+  # a period on a quiet machine, but a loaded 2-core CI runner has stalled
+  # the loop 19 ms (its jitter line below), so that is reported, not failed.
+  if lt "$timeout_ms" "$silence" && le "$before" "$timeout_ms"; then
+    echo "the controller killed: the drives damped $silence ms after its last command (timeout $timeout_ms ms; the check before: $before ms)"
+    limit=$(awk -v t="$timeout_ms" -v p=$period_ms 'BEGIN { print t + 2 * p }')
+    le "$silence" "$limit" || echo "note: the loop checked $(awk -v s="$silence" -v b="$before" 'BEGIN { printf "%.2f", s - b }') ms after the check before (a stall of this machine; the period is $period_ms ms)"
   else
-    fail "the drives damped $silence ms after the last command; wanted $timeout_ms to $limit ms"
+    fail "the drives damped $silence ms after the last command, the check before at $before ms; wanted the first check past the $timeout_ms ms timeout"
   fi
 fi
 grep -qE "round trip, state sent -> the command answering it received: p50 [0-9.]+ us, p99 [0-9.]+ us" driver_a.txt ||

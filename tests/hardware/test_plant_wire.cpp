@@ -78,6 +78,7 @@ TEST(DriveWatchdog, DampsUntilCommandedAndAgainAfterTheTimeout) {
   EXPECT_TRUE(w.mustDamp(120 * ms));
   EXPECT_EQ(w.trips(), 1u) << "one trip, however long the silence";
   EXPECT_NEAR(w.lastTripSilence(), 0.011, 1e-12);
+  EXPECT_NEAR(w.checkBeforeLastTripSilence(), 0.010, 1e-12) << "the check before the trip: the 110 ms one";
   w.commanded(130 * ms);
   EXPECT_FALSE(w.mustDamp(131 * ms));
   const double qd[3] = {1.0, -2.0, 0.0};

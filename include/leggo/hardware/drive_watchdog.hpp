@@ -21,14 +21,18 @@ class DriveWatchdog {
   }
 
   /// Whether to damp at `now_ns`: no command yet, or none for longer than the timeout.
-  /// Counts each change into damping and keeps how long the silence was when it tripped.
+  /// Counts each change into damping and keeps how long the silence was when it tripped,
+  /// and at the check before (how late the trip came is the caller's loop, not this:
+  /// a loop that stalls checks late, and the check before shows the watchdog was not).
   bool mustDamp(std::int64_t now_ns) {
     const bool silent = !commanded_ || now_ns - last_command_ns_ > timeout_ns_;
     if (silent && !damping_now_ && commanded_) {
       ++trips_;
       last_trip_silence_ns_ = now_ns - last_command_ns_;
+      check_before_trip_silence_ns_ = last_check_ns_ - last_command_ns_;
     }
     damping_now_ = silent;
+    last_check_ns_ = now_ns;
     return silent;
   }
 
@@ -39,6 +43,8 @@ class DriveWatchdog {
 
   std::uint64_t trips() const { return trips_; }  ///< times commands stopped after having come
   double lastTripSilence() const { return 1e-9 * static_cast<double>(last_trip_silence_ns_); }  ///< s
+  /// s; the silence at the check before the last trip (≤ the timeout; negative if a command came between).
+  double checkBeforeLastTripSilence() const { return 1e-9 * static_cast<double>(check_before_trip_silence_ns_); }
   double timeout() const { return 1e-9 * static_cast<double>(timeout_ns_); }
 
  private:
@@ -49,6 +55,8 @@ class DriveWatchdog {
   bool damping_now_ = true;
   std::uint64_t trips_ = 0;
   std::int64_t last_trip_silence_ns_ = 0;
+  std::int64_t last_check_ns_ = 0;
+  std::int64_t check_before_trip_silence_ns_ = 0;
 };
 
 }  // namespace leggo::hardware
