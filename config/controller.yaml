@@ -40,6 +40,23 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
   # assumed: a 2 cm height difference taken up over a 0.5 s stance, slow
   # beside the legs' impedance loop.
   posture_speed: 0.05          # m/s
+  # The walk plane: the least-squares plane through the ground each foot last
+  # found. The body poses to this share of its slope (its z along the
+  # plane's normal, footholds following), so on a ramp the legs stand as on
+  # level ground instead of the downhill ones reaching down and the uphill
+  # ones folding. assumed: the whole slope, as OpenSHC's walk-plane posing.
+  walk_plane_share: 1.0        # of the slope
+  # assumed: 20°, the steepest ramp of the scenarios; beyond it the
+  # downhill shift of the centre of mass over the feet (0.39 m × sin 20° =
+  # 13 cm) eats too much of a tripod's support.
+  walk_plane_max_tilt: 0.35    # rad
+  # assumed: a slope lasts metres, a rock one foothold: 1.5 s (0.45 m at
+  # 0.3 m/s, three steps at 1 Hz) poses the body to a 3 m ramp while every
+  # foot is on it, and averages a rock under one foot over the touchdowns
+  # after it. Measured (rocks_10cm, seeds 1-10): 0.5 s tilted the body to
+  # each rock's plane and held the track worse (cross-track 0.23 m mean,
+  # 0.37 worst against 0.17 and 0.30; README, "The closed loop").
+  walk_plane_time: 1.5         # s
 
 tip_controller:
   impedance:                 # task frame = body frame axes x, y, z

@@ -41,6 +41,9 @@ locomotion::TerrainParams readTerrain(Section s) {
   p.contact_dwell = s.number("contact_dwell", {0.0, 0.5}, "s", "how long a contact must last to count as the ground");
   p.late_after = s.number("late_after", {0.0, 0.5}, "s", "after the planned touchdown, with no contact, before a foot reaches on down");
   p.posture_speed = s.number("posture_speed", positive(5.0), "m/s", "how fast a standing foot moves to the height its ground asks");
+  p.walk_plane_share = s.number("walk_plane_share", {0.0, 1.0}, "", "share of the walk plane's slope the body poses to");
+  p.walk_plane_max_tilt = s.number("walk_plane_max_tilt", {0.0, 0.7}, "rad", "the most the body tilts to the walk plane");
+  p.walk_plane_time = s.number("walk_plane_time", positive(10.0), "s", "time constant of the body's posing to a new walk plane");
   s.finish();
   return p;
 }

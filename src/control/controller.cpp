@@ -91,10 +91,14 @@ void Controller::park() {
 
 BodyWrench Controller::bodyFeedback() const {
   if (params_.mode != ControllerMode::ClosedLoop) return BodyWrench{};
-  // Height feedback only on a support of three feet or more.
+  // Posed to a walk plane, the body stands its stance height along the
+  // plane's normal, which is that height times the tilt's cosine along the
+  // vertical (what the estimate's height is measured along).
   const BodyEstimate& e = estimator_data_.body;
-  const double target = loco_model_.stanceHeight();
-  return control::bodyFeedback(params_.body_feedback, e, e.contact_legs >= 3 ? e.height : target, target, loco_.applied);
+  const double target = loco_model_.stanceHeight() * loco_.posed_normal.z();
+  // Height feedback only on a support of three feet or more.
+  return control::bodyFeedback(params_.body_feedback, e, e.contact_legs >= 3 ? e.height : target, target, loco_.applied,
+                               loco_.posed_normal);
 }
 
 plant::JointVector Controller::standingPosture() const {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "leggo/locomotion/walk_plane.hpp"
 #include "leggo/trajectory/stance_motion.hpp"
 
 namespace leggo::locomotion {
@@ -78,23 +79,60 @@ double computeStartupScale(const LocomotionModel& m, const LocomotionData& d) {
   return lo;
 }
 
-/// The legs' last ground heights' mean, m (along the vertical, relative to
-/// the body): the body's own height error, which every posture height leaves out.
-double groundMean(const LocomotionData& d) {
+/// A leg's ground relative to the slope the body poses to: its last ground
+/// height less the posed plane's height at its foothold (both along the
+/// vertical), within reach_depth of it. Without posing, the ground height
+/// itself within reach_depth.
+double offPlane(const LocomotionModel& m, const LocomotionData& d, int leg) {
+  const auto k = static_cast<std::size_t>(leg);
+  const double reach = m.params().terrain.reach_depth;
+  return std::clamp(d.legs[k].ground - d.plane_height[k], -reach, reach);
+}
+
+/// The legs' off-plane heights' mean, m: the body's own height error, which
+/// every posture height leaves out.
+double offPlaneMean(const LocomotionModel& m, const LocomotionData& d) {
   double sum = 0.0;
-  for (const LegData& leg : d.legs) sum += leg.ground;
-  return sum / static_cast<double>(d.legs.size());
+  for (int i = 0; i < model::kNumLegs; ++i) sum += offPlane(m, d, i);
+  return sum / static_cast<double>(model::kNumLegs);
 }
 
 /// Where a leg's foot stands for the ground it last found: its nominal
-/// foothold's height plus that ground's height relative to the others'. On a
-/// slope or a rock the feet keep the relative heights the ground has and the
-/// body its height above their mean; relative heights only, as a ground
-/// height found relative to the body also holds the body's own height error,
-/// which would otherwise feed back (the body sinks, the next foot is found
-/// higher, the body sinks further).
+/// foothold's height plus that ground's height relative to the others'
+/// (and to the slope the body poses to). On a rock the
+/// feet keep the relative heights the ground has and the body its height
+/// above their mean; on a slope the body posed to it has the slope's part
+/// in its own tilt. Relative heights only, as a ground height found relative
+/// to the body also holds the body's own height error, which would otherwise
+/// feed back (the body sinks, the next foot is found higher, the body sinks
+/// further).
 double postureHeight(const LocomotionModel& m, const LocomotionData& d, int leg) {
-  return m.nominalFoothold(leg).z() + d.legs[static_cast<std::size_t>(leg)].ground - groundMean(d);
+  return m.nominalFoothold(leg).z() + offPlane(m, d, leg) - offPlaneMean(m, d);
+}
+
+/// The walk plane through the grounds the feet last found, the part of its
+/// slope the body poses to (first-order filtered), that part's height at
+/// each nominal foothold and its normal, the body's z it asks for. Level frame: the
+/// nominal footholds turned by the estimated vertical; heights along it.
+void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
+  const TerrainParams& p = m.params().terrain;
+  const Eigen::Matrix3d level = levelFromBody(d.up);
+  std::array<Eigen::Vector3d, model::kNumLegs> points;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    points[k] = level * m.nominalFoothold(i);
+    points[k].z() = d.legs[k].ground;
+  }
+  WalkPlane plane;
+  if (p.walk_plane_share > 0.0 && dt > 0.0 && fitWalkPlane(points, plane)) {
+    const Eigen::Vector2d target = posedGradient(plane.gradient, p.walk_plane_share, p.walk_plane_max_tilt);
+    d.posed_gradient += (1.0 - std::exp(-dt / p.walk_plane_time)) * (target - d.posed_gradient);
+  }
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    d.plane_height[k] = d.posed_gradient.dot(points[k].head<2>());
+  }
+  d.posed_normal = planeNormal(d.posed_gradient);
 }
 
 /// Where and how a swing should land: the foothold run back through half a
@@ -150,8 +188,12 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   // height, along the vertical (the nominal foothold's z is its height below
   // a level body).
   auto found = [&]() {
+    // Not clamped here: on a slope the body poses to, a foot's ground can be
+    // further than reach_depth from the body's level and still be on the
+    // plane (the plane's fit needs it as found); offPlane() bounds what the
+    // foot is asked to reach.
     const double h = d.measured_tip[static_cast<std::size_t>(i)].dot(d.up);
-    leg.ground = std::clamp(h - m.nominalFoothold(i).z(), -terrain.reach_depth, terrain.reach_depth);
+    leg.ground = h - m.nominalFoothold(i).z();
   };
   // A standing foot moves to its posture height at posture_speed (the body
   // rises or sinks over it).
@@ -348,6 +390,7 @@ void writeOutput(const LocomotionData& d, LocomotionOutput& out) {
   out.limit = d.limit;
   out.frequency = d.standing ? 0.0 : d.generator.frequency();
   out.standing = d.standing;
+  out.posed_normal = d.posed_normal;
 }
 
 }  // namespace
@@ -410,6 +453,9 @@ void tick(const LocomotionModel& model, LocomotionData& d, double dt, Locomotion
   }
   predictTwist(d, 0.0, d.applied, d.applied_rate);
 
+  if (model.params().adapt_terrain) {
+    updateWalkPlane(model, d, dt);
+  }
   if (!d.standing) walk(model, d, dt);
   writeOutput(d, out);
 }

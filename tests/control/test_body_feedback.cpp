@@ -25,10 +25,13 @@ BodyFeedbackParams gains() {
   return p;
 }
 
+// Straight up in the level frame: the posed normal that holds the body level.
+const Eigen::Vector3d kLevel = Eigen::Vector3d::UnitZ();
+
 TEST(BodyFeedback, NothingToCorrectAsksNothing) {
   BodyEstimate e;
   e.velocity = Eigen::Vector3d(0.5, 0.0, 0.0);
-  const BodyWrench w = bodyFeedback(gains(), e, 0.39, 0.39, {0.5, 0.0, 0.0});
+  const BodyWrench w = bodyFeedback(gains(), e, 0.39, 0.39, {0.5, 0.0, 0.0}, kLevel);
   EXPECT_LT(w.force.norm(), 1e-12);
   EXPECT_LT(w.moment.norm(), 1e-12);
   EXPECT_LT((w.gravity - Eigen::Vector3d(0, 0, -model::kGravity)).norm(), 1e-12);
@@ -39,7 +42,7 @@ TEST(BodyFeedback, ARolledBodyIsRightedAndFeelsGravityTilted) {
   const double roll = 0.1;
   e.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
   e.angular_velocity = Eigen::Vector3d(0.2, -0.1, 0.0);
-  const BodyWrench w = bodyFeedback(gains(), e, 0.39, 0.39, {});
+  const BodyWrench w = bodyFeedback(gains(), e, 0.39, 0.39, {}, kLevel);
   // Rolled right-side up by +0.1 rad about x: the moment about x is −Ka sin(roll) − Da ω_x.
   EXPECT_NEAR(w.moment.x(), -300.0 * std::sin(roll) - 30.0 * 0.2, 1e-9);
   EXPECT_NEAR(w.moment.y(), 30.0 * 0.1, 1e-9);
@@ -48,13 +51,37 @@ TEST(BodyFeedback, ARolledBodyIsRightedAndFeelsGravityTilted) {
   EXPECT_LT((w.gravity - model::kGravity * Eigen::Vector3d(0.0, -std::sin(roll), -std::cos(roll))).norm(), 1e-12);
 }
 
+// Walk-plane posing, hand-derived: a 10° slope rising along +x has the
+// normal (−sin 10°, 0, cos 10°). A level body asked to pose to it is pitched
+// nose up (a negative moment about y, −Ka sin 10°); a body already pitched
+// nose up by 10° is asked nothing, while holding it level would pitch it
+// back down by the same moment. (No heading here: the level frame is the world's.)
+// Turned to face +y, the same slope rising along the body's x asks the same.
+TEST(BodyFeedback, PosesToTheWalkPlaneNormalItIsGiven) {
+  const double slope = 10.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d normal(-std::sin(slope), 0.0, std::cos(slope));  // level frame
+  BodyEstimate level;
+  const BodyWrench w = bodyFeedback(gains(), level, 0.39, 0.39, {}, normal);
+  EXPECT_NEAR(w.moment.y(), -300.0 * std::sin(slope), 1e-9);
+  EXPECT_NEAR(w.moment.x(), 0.0, 1e-12);
+  BodyEstimate posed;
+  posed.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(-slope, Eigen::Vector3d::UnitY()));  // nose up
+  EXPECT_LT(bodyFeedback(gains(), posed, 0.39, 0.39, {}, normal).moment.norm(), 1e-9);
+  EXPECT_NEAR(bodyFeedback(gains(), posed, 0.39, 0.39, {}, kLevel).moment.y(), 300.0 * std::sin(slope), 1e-9);
+  BodyEstimate turned;
+  turned.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()));
+  const BodyWrench t = bodyFeedback(gains(), turned, 0.39, 0.39, {}, normal);
+  EXPECT_NEAR(t.moment.y(), -300.0 * std::sin(slope), 1e-9);
+  EXPECT_NEAR(t.moment.x(), 0.0, 1e-12);
+}
+
 TEST(BodyFeedback, HeightSpeedAndYawRateErrorsAlongTheEstimatedHeading) {
   BodyEstimate e;
   // Facing world +y; walking 0.4 m/s of a commanded 0.5 m/s forward, sinking at 0.1 m/s, 2 cm low.
   e.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()));
   e.velocity = Eigen::Vector3d(0.0, 0.4, -0.1);
   e.angular_velocity = Eigen::Vector3d(0.0, 0.0, 0.1);
-  const BodyWrench w = bodyFeedback(gains(), e, 0.37, 0.39, {0.5, 0.0, 0.2});
+  const BodyWrench w = bodyFeedback(gains(), e, 0.37, 0.39, {0.5, 0.0, 0.2}, kLevel);
   EXPECT_NEAR(w.force.x(), 300.0 * 0.1, 1e-9);                  // forward, body frame
   EXPECT_NEAR(w.force.y(), 0.0, 1e-9);
   EXPECT_NEAR(w.force.z(), 2000.0 * 0.02 + 300.0 * 0.1, 1e-9);  // up

@@ -11,6 +11,9 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
+
+#include <Eigen/Geometry>
 
 #include "leggo/diagnostics/alloc_counter.hpp"
 #include "config_fixtures.hpp"
@@ -362,13 +365,23 @@ TEST(LocomotionEngine, ClampKeepsEachStanceInsideItsShareOfTheWorkspace) {
 // The closed loop's engine: a command beyond what the asked-for frequency
 // allows raises the frequency instead of being scaled down; swings end on
 // the contacts it is told of.
+LocomotionModel makeAdaptingModel(double walk_plane_share) {
+  LocomotionParams p = test::controllerConfig().locomotion;
+  p.adapt_frequency = true;
+  p.adapt_terrain = true;
+  p.terrain.walk_plane_share = walk_plane_share;
+  return LocomotionModel(test::bruce(), p, test::gaitTable());
+}
+
+// The closed loop's engine as configured (posing to the walk plane).
 const LocomotionModel& adaptingModel() {
-  static const LocomotionModel m = [] {
-    LocomotionParams p = test::controllerConfig().locomotion;
-    p.adapt_frequency = true;
-    p.adapt_terrain = true;
-    return LocomotionModel(test::bruce(), p, test::gaitTable());
-  }();
+  static const LocomotionModel m = makeAdaptingModel(test::controllerConfig().locomotion.terrain.walk_plane_share);
+  return m;
+}
+
+// The same with the body held level (no walk-plane posing).
+const LocomotionModel& levelAdaptingModel() {
+  static const LocomotionModel m = makeAdaptingModel(0.0);
   return m;
 }
 
@@ -405,12 +418,12 @@ TEST(LocomotionEngine, AdaptingRaisesTheFrequencyJustEnoughForTheCommand) {
 }
 
 // Terrain adaptation against a known ground, in the body frame of a level
-// body at constant height: leg 0's ground is 5 cm above its planned
+// body at constant height (the engine not posing it to the walk plane): leg 0's ground is 5 cm above its planned
 // foothold (a rock), leg 3's 5 cm below (a hole), the others' where planned;
 // a foot is told it is down when its commanded tip is at or below its
 // ground. The engine must stand each foot on its own ground, early or late.
 TEST(LocomotionEngine, AdaptingFeetStandOnTheGroundTheyMeetEarlyOrLate) {
-  const LocomotionModel& m = adaptingModel();
+  const LocomotionModel& m = levelAdaptingModel();
   const TerrainParams& terrain = m.params().terrain;
   LocomotionData d(m, "tripod");
   std::array<double, 6> ground{};
@@ -459,6 +472,77 @@ TEST(LocomotionEngine, AdaptingFeetStandOnTheGroundTheyMeetEarlyOrLate) {
   // others' (the mean taken off: the body's own height): leg 0 on its rock,
   // leg 3 in its hole, 10 cm apart.
   EXPECT_NEAR(d.legs[0].ground - d.legs[3].ground, 0.10, 0.01);
+}
+
+// Walk-plane posing against a known slope: a ramp rising 10° along the
+// body's x, fixed under a body at constant height that takes whatever
+// attitude the engine asks of it (its posed_normal, a tick later, as a body
+// feedback that tracked perfectly would). Feet are down where their
+// commanded tip is at or below the ramp (world frame). With posing the
+// body ends up pitched nose-up by the ramp's 10° and the stance feet stand
+// level in the body frame, as on flat ground; held level, the same engine
+// leaves them spread along the ramp by its rise.
+struct RampWalk {
+  double pitch = 0.0;        ///< rad, nose up positive, the body's at the end
+  double posed_slope = 0.0;  ///< the engine's posed gradient along x at the end
+  double foot_spread = 0.0;  ///< m, highest minus lowest stance foot (body z) over the last second
+};
+
+RampWalk walkOnARamp(const LocomotionModel& m, double slope) {
+  LocomotionData d(m, "tripod");
+  const double height = -m.nominalFoothold(0).z();  // body origin above the ramp at x = 0
+  const double rise = std::tan(slope);
+  Eigen::Matrix3d body_to_world = Eigen::Matrix3d::Identity();
+  auto groundZ = [&](const Eigen::Vector3d& world) { return rise * world.x() - height; };
+  locomotion::setTwist(d, {0.2, 0.0, 0.0});
+  LocomotionOutput o;
+  std::array<bool, 6> contact{};
+  std::array<Eigen::Vector3d, 6> where{};
+  for (int i = 0; i < 6; ++i) where[static_cast<std::size_t>(i)] = m.nominalFoothold(i);
+  RampWalk r;
+  double lo = 1e9, hi = -1e9;
+  const int ticks = static_cast<int>(10.0 / kDt);
+  for (int k = 0; k < ticks; ++k) {
+    for (int i = 0; i < 6; ++i) locomotion::setFoot(d, i, contact[static_cast<std::size_t>(i)], where[static_cast<std::size_t>(i)]);
+    locomotion::setVertical(d, body_to_world.transpose() * Eigen::Vector3d::UnitZ());
+    locomotion::tick(m, d, kDt, o);
+    for (std::size_t i = 0; i < 6; ++i) {
+      where[i] = o.legs[i].tip.position;
+      const Eigen::Vector3d world = body_to_world * where[i];
+      contact[i] = world.z() <= groundZ(world) + 1e-9;
+      if (k > ticks - static_cast<int>(1.0 / kDt) && o.legs[i].signal == Signal::Stance) {
+        lo = std::min(lo, where[i].z());
+        hi = std::max(hi, where[i].z());
+      }
+    }
+    // The body takes the attitude asked of it: z along the posed normal. It
+    // never turns about the vertical, so its level frame is the world's.
+    body_to_world = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), o.posed_normal).toRotationMatrix();
+  }
+  r.pitch = std::atan2(body_to_world(2, 0), body_to_world(0, 0));
+  r.posed_slope = d.posed_gradient.x();
+  r.foot_spread = hi - lo;
+  return r;
+}
+
+TEST(LocomotionEngine, AdaptingPosesTheBodyToTheWalkPlaneAndTheFeetFollow) {
+  const double slope = 10.0 * std::numbers::pi / 180.0;
+  ASSERT_GE(adaptingModel().params().terrain.walk_plane_max_tilt, slope) << "the configured tilt limit is below the test's ramp";
+  const RampWalk posed = walkOnARamp(adaptingModel(), slope);
+  const RampWalk level = walkOnARamp(levelAdaptingModel(), slope);
+  const double share = adaptingModel().params().terrain.walk_plane_share;
+  EXPECT_NEAR(posed.posed_slope, share * std::tan(slope), 0.02 * std::tan(slope));
+  EXPECT_NEAR(posed.pitch, std::atan(share * std::tan(slope)), 0.01);
+  EXPECT_NEAR(level.pitch, 0.0, 1e-9);
+  // Level body: the stance feet follow the ramp's rise across their spread
+  // (Bruce's footholds span about a metre fore-aft: ~0.1 m at 10°).
+  double reach = 0.0;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j)
+      reach = std::max(reach, adaptingModel().nominalFoothold(i).x() - adaptingModel().nominalFoothold(j).x());
+  EXPECT_GT(level.foot_spread, 0.6 * reach * std::tan(slope));
+  // Posed: they stand level in the body frame, to what a step's flow moves them.
+  EXPECT_LT(posed.foot_spread, (1.0 - share) * reach * std::tan(slope) + 0.01);
 }
 
 TEST(LocomotionEngine, ThePaperEngineIgnoresContacts) {

@@ -8,6 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <cstdlib>
+#include <vector>
+#include <numbers>
+#include <Eigen/Geometry>
 
 #include "bruce.hpp"
 #include "leggo/config/config_error.hpp"
@@ -197,6 +201,86 @@ TEST(ScenarioRun, TheClosedLoopHoldsItsTrackOnRocksWhereThePaperControllerDrifts
   EXPECT_LT(closed["lateral_velocity_rms_mps"].get<double>(), 0.5 * paper["lateral_velocity_rms_mps"].get<double>());
   // What there was to correct (measured, seed 1: 0.37 m against 0.05 m).
   EXPECT_GT(paper["cross_track_max_m"].get<double>(), 0.2);
+  fs::remove_all(dir);
+}
+
+// The columns of a run's log.csv, by name.
+struct LogTable {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  }
+};
+
+LogTable readLog(const fs::path& csv) {
+  LogTable t;
+  std::ifstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  for (std::stringstream h(line); std::getline(h, cell, ',');) t.names.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+// Walk-plane posing against MuJoCo's truth, on the shipped 20° ramp: with
+// the shipped controller the body pitches to the ramp and the front and
+// rear feet stand at the same height in the body frame (the legs as on
+// level ground); with posing off (walk_plane_share 0, the same file
+// otherwise) the body stays nearer level and the front feet stand over a
+// decimetre above the rear ones. Measured while every foot is on the ramp
+// (seed 1: posed 19.9°, 5 mm; level 7.1°, 0.18 m).
+TEST(ScenarioRun, OnARampTheBodyPosesToTheWalkPlaneAndTheFeetFollow) {
+  const fs::path dir = scratch("walk_plane");
+  Scenario ramp = loadScenario(test::sourcePath("scenarios/ramp_20deg.yaml"));
+  ramp.distance = 0.0;
+  ramp.duration = 19.0;  // 0.29 m/s: the body 2 m up the ramp, which starts at 2.5 m
+  std::string level_file = readAll(ramp.controller);
+  const std::string key = "walk_plane_share: ";
+  const std::size_t at = level_file.find(key);
+  ASSERT_NE(at, std::string::npos);
+  level_file.replace(at, level_file.find(' ', at + key.size()) - at, key + "0.0");
+  std::ofstream(dir / "controller_level.yaml") << level_file;
+  struct Posture { double pitch_deg = 0.0, front_minus_rear = 0.0; int samples = 0; };
+  Posture seen[2];
+  for (int posed = 0; posed < 2; ++posed) {
+    Scenario s = ramp;
+    if (!posed) s.controller = (dir / "controller_level.yaml").string();
+    RunOptions o;
+    o.out_dir = (dir / (posed ? "posed" : "level")).string();
+    ASSERT_FALSE(runScenario(s, o).fell);
+    const LogTable log = readLog(fs::path(o.out_dir) / "log.csv");
+    const std::size_t x = log.column("body_x"), qw = log.column("body_qw"), qx = log.column("body_qx"),
+                      qy = log.column("body_qy"), qz = log.column("body_qz");
+    const std::size_t fl = log.column("FL_tip_z"), fr = log.column("FR_tip_z"), rl = log.column("RL_tip_z"),
+                      rr = log.column("RR_tip_z");
+    Posture& p = seen[posed];
+    for (const auto& row : log.rows) {
+      // Every foot on the ramp (they reach 0.6 m either way), the body posed
+      // (walk_plane_time 1.5 s: about 0.45 m of walking).
+      if (row[x] < 3.9 || row[x] > 4.5) continue;
+      const Eigen::Quaterniond q(row[qw], row[qx], row[qy], row[qz]);
+      const Eigen::Vector3d nose = q.normalized() * Eigen::Vector3d::UnitX();
+      p.pitch_deg += std::atan2(nose.z(), nose.head<2>().norm()) * 180.0 / std::numbers::pi;
+      p.front_minus_rear += 0.5 * (row[fl] + row[fr]) - 0.5 * (row[rl] + row[rr]);
+      ++p.samples;
+    }
+    ASSERT_GT(p.samples, 100) << "the body never got up the ramp";
+    p.pitch_deg /= p.samples;
+    p.front_minus_rear /= p.samples;
+  }
+  const Posture& level = seen[0];
+  const Posture& posed = seen[1];
+  EXPECT_NEAR(posed.pitch_deg, 20.0, 2.0);
+  EXPECT_LT(std::abs(posed.front_minus_rear), 0.03);
+  EXPECT_LT(level.pitch_deg, 12.0);
+  EXPECT_GT(level.front_minus_rear, 0.10);
   fs::remove_all(dir);
 }
 

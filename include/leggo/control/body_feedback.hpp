@@ -9,8 +9,10 @@
 //          xy: Kv (v_cmd − v), v_cmd the commanded twist turned to the world
 //              by the estimated heading;
 //   moment (body frame)
-//          roll and pitch: Ka (z_b × up_b) − Da ω_xy, z_b × up_b the axis
-//              and sine of the tilt that would bring the body level;
+//          roll and pitch: Ka (z_b × n_b) − Da ω_xy, z_b × n_b the axis
+//              and sine of the tilt that would bring the body's z to n_b:
+//              the vertical (level), or the walk plane's normal on a slope
+//              the body poses to (locomotion/walk_plane.hpp);
 //          yaw: Dy (ω_cmd − ω_z);
 //   gravity in the body frame from the estimated attitude.
 // Core layer: pure functions of their inputs, no allocation.
@@ -42,8 +44,10 @@ struct BodyWrench {
 
 /// `height` is the body's measured height above its stance feet and
 /// `target_height` the one it should hold, m; `command` the twist walked
-/// (body frame).
+/// (body frame); `posed_normal` where the body's z should point, in the
+/// level frame of the estimated attitude (locomotion/walk_plane.hpp; unit
+/// z holds the body level).
 BodyWrench bodyFeedback(const BodyFeedbackParams& params, const BodyEstimate& estimate, double height,
-                        double target_height, const trajectory::Twist& command);
+                        double target_height, const trajectory::Twist& command, const Eigen::Vector3d& posed_normal);
 
 }  // namespace leggo::control

@@ -19,7 +19,10 @@
 // dropped, its load comes on); a foot not down when the clock's touchdown
 // comes keeps reaching down at reach_speed, unloaded, to reach_depth below
 // its planned foothold, until it is; and each leg's next foothold is planned
-// at the height (body frame) its last touchdown found the ground.
+// at the height (body frame) its last touchdown found the ground. With
+// walk_plane_share > 0 the body also poses to the plane fitted through those
+// grounds (walk_plane.hpp): the posed_normal it asks of the body feedback is
+// the plane's normal, and the footholds' heights leave out the slope posed to.
 //
 // Starting and stopping: a standing robot starts its gait clock when a
 // non-zero twist arrives; its first swings leave from rest. Until every leg
@@ -56,6 +59,9 @@ struct LocomotionOutput {
   CommandLimit limit;  ///< the latest command and how it was limited
   double frequency = 0.0;
   bool standing = true;
+  /// Where the body's z should point, level frame (walk_plane.hpp; unit):
+  /// straight up, or with walk-plane posing the posed plane's normal.
+  Eigen::Vector3d posed_normal = Eigen::Vector3d::UnitZ();
 };
 
 void setTwist(LocomotionData& data, const Twist& twist);

@@ -12,6 +12,9 @@ struct TerrainParams {
   double contact_dwell = 0.0;  ///< s a contact must last before a swing takes it for the ground
   double late_after = 0.0;     ///< s after the planned touchdown with no contact before a foot reaches on down
   double posture_speed = 0.0;  ///< m/s a standing foot moves at to the height its ground asks
+  double walk_plane_share = 0.0;     ///< of the walk plane's slope the body poses to (0: level)
+  double walk_plane_max_tilt = 0.0;  ///< rad, the most the body tilts to it
+  double walk_plane_time = 0.0;      ///< s, time constant the posed slope follows the fitted one with
 };
 
 struct LocomotionParams {
