@@ -44,7 +44,7 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
   # found. The body poses to this share of its slope (its z along the
   # plane's normal, footholds following), so on a ramp the legs stand as on
   # level ground instead of the downhill ones reaching down and the uphill
-  # ones folding. assumed: the whole slope, as OpenSHC's walk-plane posing.
+  # ones folding. assumed: the whole slope, the body parallel to its feet's plane.
   walk_plane_share: 1.0        # of the slope
   # assumed: 20°, the steepest ramp of the scenarios; beyond it the
   # downhill shift of the centre of mass over the feet (0.39 m × sin 20° =
