@@ -111,11 +111,13 @@ double postureHeight(const LocomotionModel& m, const LocomotionData& d, int leg)
 }
 
 /// The walk plane through the grounds the feet last found, the part of its
-/// slope the body poses to (first-order filtered), that part's height at
-/// each nominal foothold and its normal, the body's z it asks for. Level frame: the
-/// nominal footholds turned by the estimated vertical; heights along it.
+/// slope the body poses to (first-order filtered) and that part's height at
+/// each nominal foothold. Level frame: the nominal footholds turned by the
+/// estimated vertical; heights along it. Nothing to do without posing (the
+/// gradient and heights stay zero: a level body).
 void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
   const TerrainParams& p = m.params().terrain;
+  if (p.walk_plane_share <= 0.0) return;
   const Eigen::Matrix3d level = levelFromBody(d.up);
   std::array<Eigen::Vector3d, model::kNumLegs> points;
   for (int i = 0; i < model::kNumLegs; ++i) {
@@ -124,7 +126,7 @@ void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
     points[k].z() = d.legs[k].ground;
   }
   WalkPlane plane;
-  if (p.walk_plane_share > 0.0 && dt > 0.0 && fitWalkPlane(points, plane)) {
+  if (dt > 0.0 && fitWalkPlane(points, plane)) {
     const Eigen::Vector2d target = posedGradient(plane.gradient, p.walk_plane_share, p.walk_plane_max_tilt);
     d.posed_gradient += (1.0 - std::exp(-dt / p.walk_plane_time)) * (target - d.posed_gradient);
   }
@@ -132,7 +134,6 @@ void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
     const auto k = static_cast<std::size_t>(i);
     d.plane_height[k] = d.posed_gradient.dot(points[k].head<2>());
   }
-  d.posed_normal = planeNormal(d.posed_gradient);
 }
 
 /// Where and how a swing should land: the foothold run back through half a
@@ -390,7 +391,7 @@ void writeOutput(const LocomotionData& d, LocomotionOutput& out) {
   out.limit = d.limit;
   out.frequency = d.standing ? 0.0 : d.generator.frequency();
   out.standing = d.standing;
-  out.posed_normal = d.posed_normal;
+  out.posed_normal = planeNormal(d.posed_gradient);
 }
 
 }  // namespace
@@ -453,9 +454,7 @@ void tick(const LocomotionModel& model, LocomotionData& d, double dt, Locomotion
   }
   predictTwist(d, 0.0, d.applied, d.applied_rate);
 
-  if (model.params().adapt_terrain) {
-    updateWalkPlane(model, d, dt);
-  }
+  if (model.params().adapt_terrain) updateWalkPlane(model, d, dt);
   if (!d.standing) walk(model, d, dt);
   writeOutput(d, out);
 }

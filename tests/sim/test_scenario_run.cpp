@@ -37,6 +37,31 @@ std::string readAll(const fs::path& p) {
   return s.str();
 }
 
+// The columns of a run's log.csv, by name.
+struct LogTable {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  std::size_t column(const std::string& name) const {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return static_cast<std::size_t>(it - names.begin());
+  }
+};
+
+LogTable readLog(const fs::path& csv) {
+  LogTable t;
+  std::ifstream in(csv);
+  std::string line, cell;
+  std::getline(in, line);
+  for (std::stringstream h(line); std::getline(h, cell, ',');) t.names.push_back(cell);
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 // A short walk: the shipped flat scenario, cut to a few seconds.
 Scenario shortWalk(double seconds) {
   Scenario s = loadScenario(test::sourcePath("scenarios/flat_tripod.yaml"));
@@ -152,21 +177,15 @@ TEST(ScenarioRun, ABrokenTibiaLinkageIsFoundWithinHalfASecondAndBruceWalksOnFive
   EXPECT_GE(found["speed_retained"].get<double>(), 0.5) << found.dump();
   EXPECT_LE(found["heading_deviation_cm_per_m"].get<double>(), 10.0) << found.dump();
   // The log's RL_fn (MuJoCo's foot force): none from a second after the detection on.
-  std::ifstream log(dir / "run" / "log.csv");
-  std::string line;
-  std::getline(log, line);
-  std::vector<std::string> names;
-  for (std::stringstream header(line); std::getline(header, line, ',');) names.push_back(line);
-  const auto column = static_cast<std::size_t>(std::find(names.begin(), names.end(), "RL_fn") - names.begin());
-  ASSERT_LT(column, names.size());
+  const LogTable log = readLog(dir / "run" / "log.csv");
+  const std::size_t t = log.column("t"), column = log.column("RL_fn");
+  ASSERT_LT(column, log.names.size());
   const double parked = f.t + found["detection_delay_s"].get<double>() + 1.0;
   double largest = 0.0;
   int rows = 0;
-  while (std::getline(log, line)) {
-    std::vector<std::string> cells;
-    for (std::stringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
-    if (std::stod(cells[0]) < parked) continue;
-    largest = std::max(largest, std::stod(cells[column]));
+  for (const auto& row : log.rows) {
+    if (row[t] < parked) continue;
+    largest = std::max(largest, row[column]);
     ++rows;
   }
   EXPECT_GT(rows, 1000);
@@ -202,31 +221,6 @@ TEST(ScenarioRun, TheClosedLoopHoldsItsTrackOnRocksWhereThePaperControllerDrifts
   // What there was to correct (measured, seed 1: 0.37 m against 0.05 m).
   EXPECT_GT(paper["cross_track_max_m"].get<double>(), 0.2);
   fs::remove_all(dir);
-}
-
-// The columns of a run's log.csv, by name.
-struct LogTable {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  std::size_t column(const std::string& name) const {
-    const auto it = std::find(names.begin(), names.end(), name);
-    EXPECT_NE(it, names.end()) << name;
-    return static_cast<std::size_t>(it - names.begin());
-  }
-};
-
-LogTable readLog(const fs::path& csv) {
-  LogTable t;
-  std::ifstream in(csv);
-  std::string line, cell;
-  std::getline(in, line);
-  for (std::stringstream h(line); std::getline(h, cell, ',');) t.names.push_back(cell);
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    for (std::stringstream r(line); std::getline(r, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
-    t.rows.push_back(std::move(row));
-  }
-  return t;
 }
 
 // Walk-plane posing against MuJoCo's truth, on the shipped 20° ramp: with

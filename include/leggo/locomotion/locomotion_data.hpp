@@ -57,10 +57,9 @@ struct LocomotionData {
   std::array<Eigen::Vector3d, model::kNumLegs> measured_tip{};  ///< m, body frame, where each foot was measured then
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< the vertical in the body frame, as last told
   /// The part of the walk plane's slope the body poses to (level frame,
-  /// filtered; adapt_terrain only), and its normal: the body's z it asks for.
+  /// filtered; adapt_terrain only; its normal is the body's z it asks for).
   Eigen::Vector2d posed_gradient = Eigen::Vector2d::Zero();
   std::array<double, model::kNumLegs> plane_height{};  ///< m, that part's height at each nominal foothold
-  Eigen::Vector3d posed_normal = Eigen::Vector3d::UnitZ();
   gait::GaitGenerator generator;
   double startup_remaining = 0.0;   ///< s until the last first-stance leg lifts off
   double startup_stance_time = 0.0; ///< s, a stance at the starting timing
