@@ -24,7 +24,8 @@ ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_peri
   if (link_->waitState(first_state_wait_s) == nullptr)
     throw hardware::LinkError("no driver answered on link '" + link_name + "' within " +
                               std::to_string(static_cast<int>(first_state_wait_s)) +
-                              " s: start `leggo sim-driver SCENARIO` (or the robot's driver) with the same --link");
+                              " s: start `leggo sim-driver SCENARIO` (or the robot's driver) with the same --link"
+                              " (if one runs and a process on the link crashed before, restart iox-roudi)");
 }
 
 const plant::PlantState* ShmPlant::next() {

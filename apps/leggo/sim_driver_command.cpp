@@ -171,8 +171,8 @@ int simDriver(const SimDriverOptions& o) {
     }
     const bool damp = silent || (have_command && newest.mode == hardware::CommandMode::Damp);
     if (watchdog.trips() != trips_before) {
-      std::printf("leggo sim-driver: controller silent at %.2f s: drives damping, %.2f ms after the last command "
-                  "(the check before: %.2f ms)\n",
+      std::printf("leggo sim-driver: controller silent at %.2f s: drives damping, %.3f ms after the last command "
+                  "(the check before: %.3f ms)\n",
                   sensed.time, 1e3 * watchdog.lastTripSilence(), 1e3 * watchdog.checkBeforeLastTripSilence());
       std::fflush(stdout);
     }

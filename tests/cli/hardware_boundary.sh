@@ -39,7 +39,36 @@ wait_for() {
 }
 # le A B: A <= B for decimals
 le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }'; }
-lt() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
+
+# RouDi, the test's own; a restarted one's log is kept as roudi.N.log.
+start_roudi() {
+  iox-roudi -l warning >roudi.log 2>&1 &
+  roudi_pid=$!
+  started+=("$roudi_pid")
+  wait_for roudi.log "RouDi is ready for clients" 30 || fail "iox-roudi did not come up: $(tail -3 roudi.log)"
+}
+# A process killed (-9) while it publishes can die holding its port's lock
+# in shared memory; iceoryx 2.0's RouDi then hangs when it next touches that
+# port — a peer leaving, or its own clean-up (iceoryx issues #779, #1711).
+# CI met what this looks like once: after the driver was killed in step 3,
+# the example driver and serve of step 4 both ran and never saw each other
+# (not reproduced here: the kill must land inside a publish). So after each step
+# that kills a process, RouDi is restarted (as a user would after a crash,
+# docs/hardware-driver.md); one that hangs on SIGINT is killed.
+restart_roudi() {
+  [ -n "${roudi_pid:-}" ] || return 0  # not ours: left alone
+  kill -INT "$roudi_pid"
+  local i
+  for ((i = 0; i < 50; i++)); do kill -0 "$roudi_pid" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$roudi_pid" 2>/dev/null; then
+    echo "note: RouDi did not end on SIGINT within 5 s (hung on a killed process's port): killed"
+    kill -9 "$roudi_pid"
+  fi
+  wait "$roudi_pid" 2>/dev/null
+  roudi_runs=$((${roudi_runs:-0} + 1))
+  mv roudi.log "roudi.$roudi_runs.log"
+  start_roudi
+}
 
 section "1. errors: no RouDi, no driver"
 if [ -S /tmp/roudi ] && pgrep -x iox-roudi >/dev/null; then
@@ -49,10 +78,7 @@ else
   expect 4 "RouDi is not running.*iox-roudi" "serve --plant shm without RouDi" \
     timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --duration 1 --domain $domain
   expect 4 "RouDi is not running" "sim-driver without RouDi" timeout 120 "$leggo" sim-driver "$scenario_file" --duration 1
-  iox-roudi -l warning >roudi.log 2>&1 &
-  roudi_pid=$!
-  started+=("$roudi_pid")
-  wait_for roudi.log "RouDi is ready for clients" 30 || fail "iox-roudi did not come up: $(tail -3 roudi.log)"
+  start_roudi
 fi
 expect 4 "no driver answered on link 'leggo'.*sim-driver" "serve --plant shm without a driver" \
   timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --driver-wait 1 --duration 1 --domain $domain
@@ -97,7 +123,9 @@ else
   # long after the timeout that check came is the loop's scheduling: within
   # a period on a quiet machine, but a loaded 2-core CI runner has stalled
   # the loop 19 ms (its jitter line below), so that is reported, not failed.
-  if lt "$timeout_ms" "$silence" && le "$before" "$timeout_ms"; then
+  # (The watchdog trips past the timeout; at the printed microseconds a trip
+  # a few nanoseconds past it reads as the timeout itself, as CI once saw.)
+  if le "$timeout_ms" "$silence" && le "$before" "$timeout_ms"; then
     echo "the controller killed: the drives damped $silence ms after its last command (timeout $timeout_ms ms; the check before: $before ms)"
     limit=$(awk -v t="$timeout_ms" -v p=$period_ms 'BEGIN { print t + 2 * p }')
     le "$silence" "$limit" || echo "note: the loop checked $(awk -v s="$silence" -v b="$before" 'BEGIN { printf "%.2f", s - b }') ms after the check before (a stall of this machine; the period is $period_ms ms)"
@@ -110,6 +138,7 @@ grep -qE "round trip, state sent -> the command answering it received: p50 [0-9.
 grep -E "round trip|loop:" driver_a.txt
 
 section "3. kill the driver: serve e-stops within 3 periods (shipped timeout)"
+restart_roudi  # serve was killed in step 2
 "$leggo" sim-driver "$scenario_file" --duration 300 >driver_b.txt 2>&1 &
 driver=$!
 started+=("$driver")
@@ -137,6 +166,7 @@ fi
 grep -q "leggo: robot: e-stop: driver silent" serve_b.txt || fail "the diagnostics do not say why the robot stopped"
 
 section "4. the example driver (the template in docs/hardware-driver.md) against serve"
+restart_roudi  # the driver was killed in step 3
 example=$(dirname "$leggo")/../../examples/driver/leggo-example-driver
 "$example" --duration 20 >example.txt 2>&1 &
 driver=$!
