@@ -112,8 +112,11 @@ kill -INT "$driver"
 wait "$driver"
 rc=$?
 [ "$rc" -eq 0 ] || fail "sim-driver exited $rc after SIGINT: $(tail -3 driver_a.txt)"
-silence=$(sed -nE 's/.*controller silent at [0-9.]+ s: drives damping, ([0-9.]+) ms after the last command.*/\1/p' driver_a.txt | head -1)
-before=$(sed -nE 's/.*controller silent at .*\(the check before: (-?[0-9.]+) ms\).*/\1/p' driver_a.txt | head -1)
+# The kill is the last silence: a loaded machine can stall serve past the
+# watchdog's 10 ms while it walks (a clean-clone run beside a build showed eight such trips, each
+# followed by serve's next command) — those trips are the watchdog working.
+silence=$(sed -nE 's/.*controller silent at [0-9.]+ s: drives damping, ([0-9.]+) ms after the last command.*/\1/p' driver_a.txt | tail -1)
+before=$(sed -nE 's/.*controller silent at .*\(the check before: (-?[0-9.]+) ms\).*/\1/p' driver_a.txt | tail -1)
 timeout_ms=$(sed -nE 's/.*drives damp after ([0-9.]+) ms without a command.*/\1/p' driver_a.txt | head -1)
 if [ -z "$silence" ] || [ -z "$before" ] || [ -z "$timeout_ms" ]; then
   fail "no watchdog figures in the driver's output: $(cat driver_a.txt)"
