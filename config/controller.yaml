@@ -130,6 +130,29 @@ state_estimator:               # body position and velocity from the IMU and the
   yaw_bias_prior: 2.0e-4       # rad/s
   # assumed: a bias instability of ~1e-4 rad/s over minutes.
   yaw_bias_drift: 1.0e-5       # rad/s/√s
+  # Which filter estimates the body: linear_kf (the keys above; roll and
+  # pitch the IMU's) or invariant_ekf (below: the attitude its own, from
+  # the gyro, gravity and the feet; it shares the keys above but
+  # heading_noise and yaw_bias_*). README, "State estimation".
+  filter: linear_kf
+  invariant_ekf:
+    # assumed: the gyro's own noise is 1e-4 rad/s/√Hz (1e-3 rad/s at
+    # 100 Hz); the sample held over eight ticks while the body's rate
+    # changes (a few hundredths of rad/s within 10 ms at a touchdown) is
+    # ten times that.
+    gyro_noise: 1.0e-3         # rad/s/√Hz
+    # assumed: a GX5-class gyro's white noise in one 100 Hz sample.
+    still_gyro_noise: 1.0e-3   # rad/s
+    # assumed: a MEMS gyro's turn-on bias, about 1e-3 rad/s (0.06 °/s) each axis.
+    gyro_bias_prior: 1.0e-3    # rad/s
+    # assumed: as yaw_bias_drift, a bias instability of ~1e-4 rad/s over minutes.
+    gyro_bias_drift: 1.0e-5    # rad/s/√s
+    # assumed: a MEMS accelerometer's turn-on bias, a few hundredths of m/s².
+    accel_bias_prior: 0.05     # m/s²
+    # assumed: its instability, ~1e-3 m/s² over minutes.
+    accel_bias_drift: 1.0e-4   # m/s²/√s
+    # assumed: an AHRS at rest holds roll and pitch to a few milliradians.
+    tilt_prior: 0.01           # rad
 
 body_feedback:                 # closed_loop only: a body wrench from the state estimate (virtual model control)
   # assumed: 50.5 kg on 2 kN/m and 300 N·s/m rides at about 1 Hz with a

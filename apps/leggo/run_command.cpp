@@ -50,6 +50,7 @@ struct RunCliOptions {
   bool video = false;
   std::string log = "csv";  // csv, hdf5 or both
   std::string mode;  // empty: the scenario's or controller file's
+  std::string estimator;  // alike
 };
 
 int run(const RunCliOptions& o) {
@@ -57,6 +58,7 @@ int run(const RunCliOptions& o) {
   try {
     scenario = sim::loadScenario(o.scenario);
     applyMode(o.mode, scenario);
+    applyEstimator(o.estimator, scenario);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo run: " << e.what() << "\n";
     return kExitBadInput;
@@ -146,6 +148,7 @@ Runner addRunCommand(CLI::App& app) {
       ->check(CLI::IsMember({"csv", "hdf5", "both"}))
       ->capture_default_str();
   addModeOption(cmd, o->mode);
+  addEstimatorOption(cmd, o->estimator);
   return [o]() { return run(*o); };
 }
 

@@ -79,6 +79,20 @@ control::StateEstimatorParams readEstimator(Section s) {
   p.yaw_bias_prior = s.number("yaw_bias_prior", positive(1.0), "rad/s",
                               "spread of the vertical gyro bias left after standing still");
   p.yaw_bias_drift = s.number("yaw_bias_drift", nonNegative(1.0), "rad/s/√s", "random walk of the gyro bias");
+  p.filter = readEstimatorFilter(s, "filter", "the filter: linear_kf or invariant_ekf");
+  Section e = s.section("invariant_ekf", "the invariant EKF's own noise and priors");
+  control::InvariantEkfParams& i = p.invariant;
+  i.gyro_noise = e.number("gyro_noise", positive(1.0), "rad/s/√Hz", "of the gyro sample as the filter uses it");
+  i.still_gyro_noise = e.number("still_gyro_noise", positive(1.0), "rad/s",
+                                "of one gyro sample measuring its bias while the robot stands still");
+  i.gyro_bias_prior = e.number("gyro_bias_prior", positive(1.0), "rad/s", "spread of each gyro bias at the start");
+  i.gyro_bias_drift = e.number("gyro_bias_drift", nonNegative(1.0), "rad/s/√s", "random walk of the gyro bias");
+  i.accel_bias_prior = e.number("accel_bias_prior", positive(10.0), "m/s²",
+                                "spread of each accelerometer bias at the start");
+  i.accel_bias_drift = e.number("accel_bias_drift", nonNegative(10.0), "m/s²/√s",
+                                "random walk of the accelerometer bias");
+  i.tilt_prior = e.number("tilt_prior", positive(0.5), "rad", "spread of the IMU's roll and pitch at the start");
+  e.finish();
   s.finish();
   return p;
 }
@@ -204,6 +218,13 @@ ControllerConfig build(Section root) {
 }
 
 }  // namespace
+
+control::EstimatorFilter readEstimatorFilter(Section& section, const std::string& key, const std::string& description) {
+  const std::string name = section.text(key, description);
+  const auto filter = control::estimatorFilterNamed(name);
+  if (!filter) section.fail(key, "must be linear_kf or invariant_ekf, not '" + name + "'");
+  return *filter;
+}
 
 control::ControllerMode readControllerMode(Section& section, const std::string& description) {
   const std::string name = section.text("mode", description);

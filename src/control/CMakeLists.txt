@@ -6,6 +6,7 @@ add_library(leggo_control
   leg_dynamics.cpp
   contact_detector.cpp
   state_estimator.cpp
+  invariant_ekf.cpp
   body_feedback.cpp
   track_hold.cpp
   leg_health.cpp

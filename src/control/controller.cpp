@@ -30,6 +30,7 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
       contact_data_(contact_model_),
       estimator_model_(robot, params.estimator, 1.0 / params.control_rate),
+      ekf_model_(robot, params.estimator, 1.0 / params.control_rate),
       health_model_(robot, params.health, 1.0 / params.control_rate) {
   for (int i = 0; i < model::kNumLegs; ++i)
     five_leg_gait_[static_cast<std::size_t>(i)] = loco_model_.gaitIndex(gait::fiveLegGaitName(i));
@@ -94,7 +95,7 @@ BodyWrench Controller::bodyFeedback() const {
   // Posed to a walk plane, the body stands its stance height along the
   // plane's normal, which is that height times the tilt's cosine along the
   // vertical (what the estimate's height is measured along).
-  const BodyEstimate& e = estimator_data_.body;
+  const BodyEstimate& e = estimate();
   const double target = loco_model_.stanceHeight() * loco_.posed_normal.z();
   // Height feedback only on a support of three feet or more.
   return control::bodyFeedback(params_.body_feedback, e, e.contact_legs >= 3 ? e.height : target, target, loco_.applied,
@@ -113,7 +114,11 @@ plant::JointVector Controller::standingPosture() const {
 void Controller::sense(const plant::PlantState& state) {
   measureLegs(robot_, state.q, measured_);
   detectContacts(contact_model_, contact_data_, state, measured_, phase_);
-  estimateState(estimator_model_, estimator_data_, state, measured_, contact_data_.legs);
+  if (params_.estimator.filter == EstimatorFilter::InvariantEkf) {
+    estimateInvariant(ekf_model_, ekf_data_, state, measured_, contact_data_.legs);
+  } else {
+    estimateState(estimator_model_, estimator_data_, state, measured_, contact_data_.legs);
+  }
 }
 
 void Controller::observe(const plant::PlantState& state) {
@@ -126,7 +131,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   // The closed loop walks the command corrected back to its heading and track.
   const trajectory::Twist walked =
       params_.mode == ControllerMode::ClosedLoop
-          ? holdTrack(params_.track_hold, track_, estimator_data_.body, command, loco_.limit.scale, period())
+          ? holdTrack(params_.track_hold, track_, estimate(), command, loco_.limit.scale, period())
           : command;
   locomotion::setTwist(loco_data_, walked);
   // Last tick's contacts (the detector runs on this tick's measurement below).
@@ -135,7 +140,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     // The engine plans in its own frame, before the body shift (park()).
     locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip + shift_now_);
   }
-  locomotion::setVertical(loco_data_, estimator_data_.body.orientation.inverse() * Eigen::Vector3d::UnitZ());
+  locomotion::setVertical(loco_data_, estimate().orientation.inverse() * Eigen::Vector3d::UnitZ());
   react();
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   park();

@@ -156,15 +156,6 @@ bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data,
   return correct(data, hp, s, v_meas - v_predicted, p.innovation_gate);
 }
 
-// Whether the body cannot be turning: every foot settled on the ground and
-// every joint still.
-bool standingStill(const StateEstimatorModel& model, const StateEstimatorData& data,
-                   const LegContacts& contacts) {
-  for (std::size_t i = 0; i < contacts.size(); ++i)
-    if (!(contacts[i].probability > 0.5) || data.stance_time[i] <= model.params().settle_time) return false;
-  return data.mean_qd.cwiseAbs().maxCoeff() < model.params().still_joint_speed;
-}
-
 // The IMU's attitude turned by the heading taken off it: the still-mean
 // bias's integral and the filter's ψ.
 Eigen::Quaterniond attitude(const StateEstimatorData& data, const plant::ImuSample& imu) {
@@ -182,14 +173,12 @@ Eigen::Vector3d gyroBias(const StateEstimatorData& data, const Eigen::Matrix3d& 
 Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEstimatorData& data,
                                      const plant::PlantState& state, const LegContacts& contacts) {
   const plant::ImuSample& imu = state.imu;
-  // Encoder velocities jump by a count per tick: only their average tells
-  // still from slow; and still for a while, as a moving leg's averaged speed
-  // also passes zero, briefly, when it turns back.
-  data.mean_qd += (model.dt() / model.params().still_averaging) * (state.qd - data.mean_qd);
-  data.still_time = standingStill(model, data, contacts) ? data.still_time + model.dt() : 0.0;
+  const StateEstimatorParams& p = model.params();
+  updateStillness(data.stillness, state.qd, contacts, data.stance_time, p.settle_time, p.still_joint_speed,
+                  p.still_averaging, model.dt());
   if (imu.stamp != data.last_imu_stamp) {
     data.last_imu_stamp = imu.stamp;
-    if (data.still_time >= 2.0 * model.params().still_averaging) {
+    if (data.stillness.still_time >= 2.0 * p.still_averaging) {
       ++data.still_samples;
       data.gyro_bias += (imu.angular_velocity - data.gyro_bias) / static_cast<double>(data.still_samples);
       // The mean is the whole bias: the filter's b starts again from it.

@@ -255,6 +255,9 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.robot = resolve(root, "robot", "robot description file", path);
   s.controller = resolve(root, "controller", "controller parameter file", path);
   if (root.has("mode")) s.mode = config::readControllerMode(root, "paper or closed_loop, overriding the controller file's");
+  if (root.has("estimator"))
+    s.estimator = config::readEstimatorFilter(root, "estimator",
+                                              "linear_kf or invariant_ekf, overriding the controller file's");
   s.gaits = resolve(root, "gaits", "gait table file", path);
   s.plant = root.has("plant") ? resolve(root, "plant", "plant profile file", path) : defaultPlantProfilePath();
   {
@@ -358,6 +361,7 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   const config::ControllerConfig controller = config::loadController(scenario.controller);
   setup.params = controller;
   if (scenario.mode) setup.params.mode = *scenario.mode;
+  if (scenario.estimator) setup.params.estimator.filter = *scenario.estimator;
   setup.runtime = controller.runtime;
   setup.sim.plant = loadPlantProfile(scenario.plant);
   if (setup.gaits.find(scenario.gait) == nullptr) {
@@ -403,6 +407,7 @@ std::string scenarioYaml(const Scenario& s) {
   y << YAML::Key << "robot" << YAML::Value << s.robot;
   y << YAML::Key << "controller" << YAML::Value << s.controller;
   if (s.mode) y << YAML::Key << "mode" << YAML::Value << control::toString(*s.mode);
+  if (s.estimator) y << YAML::Key << "estimator" << YAML::Value << control::toString(*s.estimator);
   y << YAML::Key << "gaits" << YAML::Value << s.gaits;
   y << YAML::Key << "plant" << YAML::Value << s.plant;
   y << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap;

@@ -206,6 +206,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   json["scenario"] = scenario.name;
   json["seed"] = sim_options.seed;
   json["controller_mode"] = control::toString(setup.params.mode);
+  json["state_estimator_filter"] = control::toString(setup.params.estimator.filter);
   result.mode = setup.params.mode;
   json["plant"] = plantJson(sim_options.plant, sim);
   if (result.fell) json["fall"] = result.fall_message;

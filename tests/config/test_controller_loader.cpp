@@ -60,6 +60,8 @@ TEST(ControllerLoader, BadValuesNameTheirLineAndKey) {
       {"linear_jerk: 10.0 ", "linear_jerk: 0 ", "locomotion.linear_jerk"},
       {"liftoff_force: 14.0 ", "liftoff_force: 40.0 ", "contact_detector.liftoff_force"},  // not below touchdown
       {"phase_prior: 0.8 ", "phase_prior: 1.0 ", "contact_detector.phase_prior"},
+      {"filter: linear_kf", "filter: kalman", "state_estimator.filter"},
+      {"tilt_prior: 0.01 ", "tilt_prior: 1.0 ", "state_estimator.invariant_ekf.tilt_prior"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.with);

@@ -106,12 +106,20 @@ TEST(Controller, SaturatesAtPeakTorque) {
   EXPECT_GT(c.tipController().leg(0).saturated, 0);
 }
 
-class ControllerModes : public ::testing::TestWithParam<ControllerMode> {};
+struct ModeAndFilter {
+  ControllerMode mode;
+  EstimatorFilter filter;
+  const char* name;
+};
+class ControllerModes : public ::testing::TestWithParam<ModeAndFilter> {};
 
-// Both modes: the closed loop's contact detector, state estimator and body
-// feedback are in the tick as well.
+// Both modes, and the closed loop with either state estimator: the contact
+// detector, the estimator and the body feedback are in the tick as well.
 TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing) {
-  Controller c = makeController("tripod", GetParam());
+  ControllerParams params = test::controllerConfig();
+  params.mode = GetParam().mode;
+  params.estimator.filter = GetParam().filter;
+  Controller c(test::bruce(), params, test::gaitTable(), "tripod");
   plant::PlantState s;
   s.q = c.standingPosture();
   s.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, model::kGravity);  // standing still, level
@@ -147,8 +155,11 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
 }
 
 INSTANTIATE_TEST_SUITE_P(Controller, ControllerModes,
-                         ::testing::Values(ControllerMode::Paper, ControllerMode::ClosedLoop),
-                         [](const auto& p) { return std::string(p.param == ControllerMode::Paper ? "Paper" : "ClosedLoop"); });
+                         ::testing::Values(ModeAndFilter{ControllerMode::Paper, EstimatorFilter::LinearKf, "Paper"},
+                                           ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::LinearKf, "ClosedLoop"},
+                                           ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::InvariantEkf,
+                                                         "ClosedLoopInvariantEkf"}),
+                         [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace leggo::control

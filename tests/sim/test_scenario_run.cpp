@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 #include <cstdlib>
+#include <map>
 #include <vector>
 #include <numbers>
 #include <Eigen/Geometry>
@@ -143,6 +144,39 @@ TEST(ScenarioRun, TheStateEstimateAndContactsHoldAgainstTheSimulatorsTruth) {
   EXPECT_GT(metrics["contact_detection"]["f1"].get<double>(), 0.97);
   EXPECT_EQ(metrics["contact_detection"]["missed_touchdowns"].get<int>(), 0);
   EXPECT_TRUE(metrics["false_alarms"].empty()) << metrics["false_alarms"].dump();  // no fault, no failed leg
+  fs::remove_all(dir);
+}
+
+// Both filters on one walk: the paper's controller does not use the
+// estimate, so the two runs are the same walk (the logs' truth columns
+// agree) and only the estimates differ. Each must meet the targets
+// against MuJoCo's truth.
+TEST(ScenarioRun, BothStateEstimatorsHoldAgainstTheSimulatorsTruthOnOneWalk) {
+  const fs::path dir = scratch("estimators");
+  Scenario s = shortWalk(12.0);
+  s.mode = control::ControllerMode::Paper;
+  std::map<std::string, nlohmann::json> metrics;
+  std::map<std::string, LogTable> logs;
+  for (const auto filter : {control::EstimatorFilter::LinearKf, control::EstimatorFilter::InvariantEkf}) {
+    const std::string name = control::toString(filter);
+    s.estimator = filter;
+    RunOptions o;
+    o.out_dir = (dir / name).string();
+    runScenario(s, o);
+    metrics[name] = nlohmann::json::parse(readAll(dir / name / "metrics.json"));
+    logs.emplace(name, readLog(dir / name / "log.csv"));
+    EXPECT_EQ(metrics[name]["state_estimator_filter"], name);
+    const auto& e = metrics[name]["state_estimation"];
+    EXPECT_GT(e["distance_m"].get<double>(), 4.5) << name;
+    EXPECT_LT(e["translation_drift_percent"].get<double>(), 2.0) << name;
+    EXPECT_LT(e["yaw_drift_deg_per_m"].get<double>(), 0.5) << name;
+    EXPECT_LT(e["velocity_rmse_mps"].get<double>(), 0.05) << name;
+  }
+  const LogTable& a = logs.at("linear_kf");
+  const LogTable& b = logs.at("invariant_ekf");
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  EXPECT_EQ(a.rows.back()[a.column("body_x")], b.rows.back()[b.column("body_x")]);  // the same walk
+  EXPECT_NE(a.rows.back()[a.column("est_x")], b.rows.back()[b.column("est_x")]);    // two estimates of it
   fs::remove_all(dir);
 }
 

@@ -28,6 +28,8 @@ class Section;  // yaml_section.hpp
 /// A `mode` key (the controller file's, or a scenario's overriding it):
 /// `paper` or `closed_loop`; anything else fails at the key and its line.
 control::ControllerMode readControllerMode(Section& section, const std::string& description);
+/// `key` of `section`: linear_kf or invariant_ekf (else a ConfigError naming the two).
+control::EstimatorFilter readEstimatorFilter(Section& section, const std::string& key, const std::string& description);
 
 ControllerConfig loadController(const std::string& path);
 ControllerConfig loadControllerFromString(const std::string& text, const std::string& name);

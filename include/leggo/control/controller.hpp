@@ -21,6 +21,7 @@
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/control/leg_health.hpp"
+#include "leggo/control/invariant_ekf.hpp"
 #include "leggo/control/state_estimator.hpp"
 #include "leggo/control/tip_controller.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
@@ -55,7 +56,9 @@ class Controller {
   /// The leg parked after its failure (closed loop), or −1.
   int parkedLeg() const { return parked_; }
   /// The body's estimated state (the robot's odometry), updated every tick.
-  const BodyEstimate& estimate() const { return estimator_data_.body; }
+  const BodyEstimate& estimate() const {
+    return params_.estimator.filter == EstimatorFilter::InvariantEkf ? ekf_data_.body : estimator_data_.body;
+  }
   TipController& tipController() { return tip_; }
   /// The legs' kinematics at the joints last measured (by tick() or observe()).
   const MeasuredLegs& measuredLegs() const { return measured_; }
@@ -75,6 +78,8 @@ class Controller {
   ContactDetectorData contact_data_;
   StateEstimatorModel estimator_model_;
   StateEstimatorData estimator_data_;
+  InvariantEkfModel ekf_model_;  // the other filter (state_estimator.filter); only the chosen one runs
+  InvariantEkfData ekf_data_;
   TrackHoldData track_;
   LegHealthModel health_model_;
   LegHealthData health_data_;

@@ -43,6 +43,17 @@ inline std::optional<ControllerMode> controllerModeNamed(std::string_view name) 
   return std::nullopt;
 }
 
+/// "linear_kf" or "invariant_ekf", as the controller file's state_estimator.filter spells it.
+inline const char* toString(EstimatorFilter f) {
+  return f == EstimatorFilter::LinearKf ? "linear_kf" : "invariant_ekf";
+}
+/// The filter a name spells, if it spells one.
+inline std::optional<EstimatorFilter> estimatorFilterNamed(std::string_view name) {
+  if (name == toString(EstimatorFilter::LinearKf)) return EstimatorFilter::LinearKf;
+  if (name == toString(EstimatorFilter::InvariantEkf)) return EstimatorFilter::InvariantEkf;
+  return std::nullopt;
+}
+
 struct ControllerParams {
   ControllerMode mode = ControllerMode::Paper;
   double control_rate = 0.0;  ///< Hz

@@ -48,13 +48,29 @@
 
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/measured_legs.hpp"
+#include "leggo/control/stillness.hpp"
 #include "leggo/model/robot_model.hpp"
 #include "leggo/plant/plant_state.hpp"
 
 namespace leggo::control {
 
+/// Which filter estimates the body: this file's linear KF, or the invariant EKF of invariant_ekf.hpp.
+enum class EstimatorFilter { LinearKf, InvariantEkf };
+
+/// The invariant EKF's own parameters (state_estimator.invariant_ekf).
+struct InvariantEkfParams {
+  double gyro_noise = 0.0;        ///< rad/s/√Hz, of the gyro sample as the filter uses it (held)
+  double still_gyro_noise = 0.0;  ///< rad/s, of one gyro sample measuring the bias while still
+  double gyro_bias_prior = 0.0;   ///< rad/s, spread of each gyro bias at the start
+  double gyro_bias_drift = 0.0;   ///< rad/s/√s, random walk of the gyro bias
+  double accel_bias_prior = 0.0;  ///< m/s², spread of each accelerometer bias at the start
+  double accel_bias_drift = 0.0;  ///< m/s²/√s, random walk of the accelerometer bias
+  double tilt_prior = 0.0;        ///< rad, spread of the IMU's roll and pitch that start the filter
+};
+
 struct StateEstimatorParams {
   // From config/controller.yaml's state_estimator section (no defaults here).
+  EstimatorFilter filter = EstimatorFilter::LinearKf;
   double acceleration_noise = 0.0;   ///< m/s²/√Hz, of the IMU-propagated body acceleration
   double foot_drift = 0.0;           ///< m/√s, random walk of a foot in contact (slip)
   double foot_position_noise = 0.0;  ///< m, of a foot's kinematic position
@@ -66,6 +82,7 @@ struct StateEstimatorParams {
   double heading_noise = 0.0;        ///< rad/√s, random walk of the IMU's heading
   double yaw_bias_prior = 0.0;       ///< rad/s, spread of the vertical gyro bias at the start
   double yaw_bias_drift = 0.0;       ///< rad/s/√s, random walk of the gyro bias
+  InvariantEkfParams invariant;
 };
 
 /// What the robot knows of its own body.
@@ -107,9 +124,8 @@ struct StateEstimatorData {
   State x = State::Zero();
   Covariance P = Covariance::Zero();
   std::array<double, model::kNumLegs> stance_time{};  ///< s each foot has been in contact
-  plant::JointVector mean_qd = plant::JointVector::Zero();  ///< rad/s, joint speeds averaged (first order)
+  Stillness stillness;
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();  ///< rad/s, mean gyro reading while still
-  double still_time = 0.0;      ///< s the robot has stood still
   long still_samples = 0;       ///< IMU samples in that mean
   double last_imu_stamp = -1.0;  ///< s, of the newest IMU sample used
   double heading_correction = 0.0;  ///< rad, the IMU heading's integrated still-mean bias, taken off (and ψ)

@@ -49,6 +49,9 @@ struct Scenario {
   /// The controller's mode, overriding the controller file's (the scenario's
   /// optional `mode` key, or `--mode` on the command line); unset: the file's.
   std::optional<control::ControllerMode> mode;
+  /// The state estimator's filter, overriding the controller file's (the
+  /// scenario's optional `estimator` key, or `--estimator`); unset: the file's.
+  std::optional<control::EstimatorFilter> estimator;
   std::string gaits;
   std::string plant;          ///< plant profile (absent in the file: config/plants/realistic.yaml)
   TerrainSpec terrain;

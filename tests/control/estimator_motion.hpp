@@ -1,0 +1,91 @@
+#pragma once
+// A known body motion for the state estimators' tests (test_state_estimator,
+// test_invariant_ekf): feet fixed in the world, the body moving and turning
+// above them, the joints from inverse kinematics of where each foot then is
+// in the body frame, their velocities from the Jacobian, the IMU reading the
+// motion's exact acceleration and rate.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "bruce.hpp"
+#include "leggo/control/contact_detector.hpp"
+#include "leggo/control/measured_legs.hpp"
+#include "leggo/model/leg_kinematics.hpp"
+#include "leggo/plant/plant_state.hpp"
+
+namespace leggo::test {
+
+using control::LegContacts;
+using control::MeasuredLegs;
+
+inline constexpr double kDt = 1.0 / 800.0;
+
+// Point feet: a round foot's rolling moves its centre, which fixed feet do not.
+inline model::RobotModel pointFooted() {
+  model::RobotModel robot = bruce();
+  robot.foot_radius = 0.0;
+  return robot;
+}
+
+inline MeasuredLegs measured(const model::RobotModel& robot, const plant::PlantState& state) {
+  MeasuredLegs legs;
+  control::measureLegs(robot, state.q, legs);
+  return legs;
+}
+
+inline LegContacts allDown() {
+  LegContacts c;
+  for (auto& leg : c) {
+    leg.contact = true;
+    leg.probability = 1.0;
+  }
+  return c;
+}
+
+// A body moving and yawing over six still feet, from rest:
+// p = p0 + A (1 − cos w t), ψ = Ψ (1 − cos w t), level. Fills the joints and the IMU of the plant state.
+struct Motion {
+  const model::RobotModel& robot;
+  Eigen::Vector3d amplitude{0.03, 0.02, 0.01};
+  double yaw_amplitude = 0.06;
+  double w = 2.0 * std::numbers::pi * 0.7;
+  Eigen::Vector3d p0{0.0, 0.0, 0.0};
+  std::array<Eigen::Vector3d, 6> feet;  // world
+
+  explicit Motion(const model::RobotModel& r) : robot(r) {
+    p0.z() = r.stance_height;
+    for (std::size_t i = 0; i < feet.size(); ++i) feet[i] = p0 + r.legs[i].nominal_foothold;
+  }
+  Eigen::Vector3d position(double t) const { return p0 + amplitude * (1.0 - std::cos(w * t)); }
+  Eigen::Vector3d velocity(double t) const { return amplitude * w * std::sin(w * t); }
+  Eigen::Vector3d acceleration(double t) const { return amplitude * w * w * std::cos(w * t); }
+  double yaw(double t) const { return yaw_amplitude * (1.0 - std::cos(w * t)); }
+  double yawRate(double t) const { return yaw_amplitude * w * std::sin(w * t); }
+
+  void measure(double t, plant::PlantState& s) const {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd(yaw(t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Vector3d omega(0.0, 0.0, yawRate(t));  // body frame (level, so also world)
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(3 * i);
+      const Eigen::Vector3d tip = r.transpose() * (feet[i] - position(t));
+      const auto ik = model::inverseKinematics(robot.legs[i], tip);
+      ASSERT_EQ(ik.status, model::IkStatus::Ok);
+      // ṙ (body frame) of a still foot: −ω × r − Rᵀ ṗ.
+      const Eigen::Vector3d tip_rate = -omega.cross(tip) - r.transpose() * velocity(t);
+      model::JointVector qd;
+      ASSERT_EQ(model::jointVelocities(robot.legs[i], ik.q, tip_rate, qd), model::VelocityStatus::Ok);
+      s.q.segment<3>(k) = ik.q;
+      s.qd.segment<3>(k) = qd;
+    }
+    s.time = t;
+    s.imu.orientation = Eigen::Quaterniond(r);
+    s.imu.angular_velocity = omega;
+    s.imu.linear_acceleration = r.transpose() * (acceleration(t) + Eigen::Vector3d(0.0, 0.0, model::kGravity));
+    s.imu.stamp = t;
+  }
+};
+
+}  // namespace leggo::test
