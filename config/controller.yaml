@@ -133,9 +133,16 @@ state_estimator:               # body position and velocity from the IMU and the
   # Which filter estimates the body: linear_kf (the keys above; roll and
   # pitch the IMU's) or invariant_ekf (below: the attitude its own, from
   # the gyro, gravity and the feet; it shares the keys above but
-  # heading_noise and yaw_bias_*). README, "State estimation".
+  # acceleration_noise, heading_noise and yaw_bias_*). README, "State estimation".
   filter: linear_kf
   invariant_ekf:
+    # assumed: the accelerometer's own noise (2e-3 m/s²/√Hz) and what the
+    # held 100 Hz sample misses of a walk's body acceleration (~0.3 m/s²
+    # changing within 10 ms: 0.3 × √0.01 s = 0.03 m/s²/√Hz), with a margin of
+    # three. It sets how hard gravity holds the filter's roll and pitch: at
+    # the linear KF's 0.5 a tilt error lasted minutes and stairs the height
+    # (measured: vertical drift -0.10 to -0.14 m in 20 m, flat seeds 1-2, paper mode).
+    accel_noise: 0.1           # m/s²/√Hz
     # assumed: the gyro's own noise is 1e-4 rad/s/√Hz (1e-3 rad/s at
     # 100 Hz); the sample held over eight ticks while the body's rate
     # changes (a few hundredths of rad/s within 10 ms at a touchdown) is

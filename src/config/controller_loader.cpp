@@ -82,6 +82,8 @@ control::StateEstimatorParams readEstimator(Section s) {
   p.filter = readEstimatorFilter(s, "filter", "the filter: linear_kf or invariant_ekf");
   Section e = s.section("invariant_ekf", "the invariant EKF's own noise and priors");
   control::InvariantEkfParams& i = p.invariant;
+  i.accel_noise = e.number("accel_noise", positive(100.0), "m/s²/√Hz",
+                           "of the specific-force sample as the filter uses it");
   i.gyro_noise = e.number("gyro_noise", positive(1.0), "rad/s/√Hz", "of the gyro sample as the filter uses it");
   i.still_gyro_noise = e.number("still_gyro_noise", positive(1.0), "rad/s",
                                 "of one gyro sample measuring its bias while the robot stands still");

@@ -105,7 +105,7 @@ void predict(const Model& model, InvariantEkfData& d, const Eigen::Vector3d& ome
   g.middleRows<3>(kP) = skew(d.position) * r;
   for (std::size_t i = 0; i < d.feet.size(); ++i) g.middleRows<3>(foot(i)) = skew(d.feet[i]) * r;
   P.noalias() += (ip.gyro_noise * ip.gyro_noise * dt) * (g * g.transpose());
-  P.block<3, 3>(kV, kV).diagonal().array() += p.acceleration_noise * p.acceleration_noise * dt;
+  P.block<3, 3>(kV, kV).diagonal().array() += ip.accel_noise * ip.accel_noise * dt;
   for (std::size_t i = 0; i < d.feet.size(); ++i)
     P.block<3, 3>(foot(i), foot(i)).diagonal().array() += p.foot_drift * p.foot_drift * dt;
   P.block<3, 3>(kBg, kBg).diagonal().array() += ip.gyro_bias_drift * ip.gyro_bias_drift * dt;

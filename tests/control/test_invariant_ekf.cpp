@@ -76,12 +76,12 @@ TEST(InvariantEkf, TakesAWrongStartingTiltOffWithGravityAndTheFeet) {
   // that the accelerometer, less the bias estimate, must show level too.
   // How fast: a tilt error is a constant acceleration error, told from the
   // velocity's random walk only after T ≈ q / σ_a², q the acceleration
-  // noise's density — minutes at the shipped 0.5 m/s²/√Hz (which stands for
-  // what the held 100 Hz sample leaves out in a walk), so this exact
-  // synthetic accelerometer is given an accelerometer's own noise.
+  // noise's density — tens of seconds at the shipped accel_noise (which
+  // stands for what the held 100 Hz sample leaves out in a walk), so this
+  // exact synthetic accelerometer is given an accelerometer's own noise.
   const model::RobotModel robot = pointFooted();
   StateEstimatorParams params = ekfParams();
-  params.acceleration_noise = 0.02;  // m/s²/√Hz
+  params.invariant.accel_noise = 0.02;  // m/s²/√Hz
   const InvariantEkfModel model(robot, params, kDt);
   InvariantEkfData data;
   Motion still(robot);

@@ -31,7 +31,12 @@
 //              still), each new gyro sample measures b_g (the body cannot
 //              turn).
 // A round foot rolls: its centre moves at ω_foot × (ρ up), as in the linear
-// KF. The heading is unobservable (no magnetometer), and random-walks.
+// KF. The heading is unobservable (no magnetometer), and random-walks. Roll
+// and pitch are observable through gravity, but a tilt error is told from
+// the velocity's random walk only after about q / σ², q the acceleration
+// noise's density (invariant_ekf.accel_noise): its own key, as the linear
+// KF's acceleration_noise (0.5 m/s²/√Hz, a margin for its translation) would
+// leave the tilt to the gyro for minutes.
 //
 // Core layer: no MuJoCo, no I/O. estimateInvariant() allocates, throws and logs nothing.
 

@@ -59,6 +59,7 @@ enum class EstimatorFilter { LinearKf, InvariantEkf };
 
 /// The invariant EKF's own parameters (state_estimator.invariant_ekf).
 struct InvariantEkfParams {
+  double accel_noise = 0.0;       ///< m/s²/√Hz, of the specific-force sample as the filter uses it (held)
   double gyro_noise = 0.0;        ///< rad/s/√Hz, of the gyro sample as the filter uses it (held)
   double still_gyro_noise = 0.0;  ///< rad/s, of one gyro sample measuring the bias while still
   double gyro_bias_prior = 0.0;   ///< rad/s, spread of each gyro bias at the start
