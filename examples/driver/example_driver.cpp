@@ -138,9 +138,10 @@ int main(int argc, char** argv) {
   }
   const LinkCounters c = link->counters();
   std::printf("leggo-example-driver: %llu periods, %llu answered in time; %llu commands received (%llu lost); "
-              "watchdog tripped %llu times\n",
+              "watchdog tripped %llu times%s\n",
               static_cast<unsigned long long>(periods), static_cast<unsigned long long>(answered),
               static_cast<unsigned long long>(c.received), static_cast<unsigned long long>(c.lost),
-              static_cast<unsigned long long>(watchdog.trips()));
+              static_cast<unsigned long long>(watchdog.trips()),
+              watchdog.mustDamp(monotonicNanoseconds()) ? ", damping at the end" : "");
   return 0;
 }

@@ -12,11 +12,12 @@
 #      driver's last state, says why, and exits 3
 #   4. the example driver (examples/driver) exchanges states and commands
 #      with serve, and its watchdog trips once serve has gone
-# Walking in step 2 runs with --driver-timeout 40 (50 ms): a test machine
-# has no real-time kernel, and a loaded VM stalls a process for several ms
-# now and then (12.8 ms seen here with this test's four processes on two
-# cores) — the shipped 2 periods would stop the walk at the first stall;
-# step 3 measures the shipped setting.
+# Walking in step 2 runs with --driver-timeout 100 (0.125 s, its largest): a test machine
+# has no real-time kernel, and a loaded VM stalls a process now and then
+# (12.8 ms seen here with this test's four processes on two cores, 52 ms
+# under the sanitizers with two simulations beside it) — the shipped 2
+# periods would stop the walk at the first stall; step 3 measures the
+# shipped setting.
 # Usage: hardware_boundary.sh LEGGO SOURCE_DIR WORK_DIR
 set -u
 leggo=$1 src=$2 work=$3/hardware_boundary
@@ -57,6 +58,11 @@ start_roudi() {
 # docs/hardware-driver.md); one that hangs on SIGINT is killed.
 restart_roudi() {
   [ -n "${roudi_pid:-}" ] || return 0  # not ours: left alone
+  # RouDi, told to stop, asks every process it knows to end; one killed that
+  # it has not yet noticed (its monitor takes 1.5 s, more on a loaded
+  # machine) fails that request, and RouDi 2.0 then aborts: so first until
+  # it has noticed.
+  wait_for roudi.log "not responding .* removing it" 20 || echo "note: RouDi did not notice the killed process within 20 s"
   kill -INT "$roudi_pid"
   local i
   for ((i = 0; i < 50; i++)); do kill -0 "$roudi_pid" 2>/dev/null || break; sleep 0.1; done
@@ -89,7 +95,7 @@ section "2. walk through the boundary; kill the controller"
 "$leggo" sim-driver "$scenario_file" --duration 300 >driver_a.txt 2>&1 &
 driver=$!
 started+=("$driver")
-"$leggo" serve --sim "$scenario_file" --plant shm --driver-timeout 40 --duration 240 --domain $domain \
+"$leggo" serve --sim "$scenario_file" --plant shm --driver-timeout 100 --duration 240 --domain $domain \
   >serve_a.txt 2>&1 &
 serve=$!
 started+=("$serve")
@@ -171,7 +177,9 @@ grep -q "leggo: robot: e-stop: driver silent" serve_b.txt || fail "the diagnosti
 section "4. the example driver (the template in docs/hardware-driver.md) against serve"
 restart_roudi  # the driver was killed in step 3
 example=$(dirname "$leggo")/../../examples/driver/leggo-example-driver
-"$example" --duration 20 >example.txt 2>&1 &
+# It runs until told to stop (serve took over 20 s to start on a loaded
+# machine, and the example, then given 20 s, ended before serve did).
+"$example" --duration 600 >example.txt 2>&1 &
 driver=$!
 started+=("$driver")
 wait_for example.txt "leggo-example-driver: link" 30 || fail "the example driver did not start: $(cat example.txt)"
@@ -184,7 +192,9 @@ received=$(sed -nE 's/.*since the loop began: ([0-9]+) states received.*/\1/p' s
 sleep 1
 kill -INT "$driver"
 wait "$driver"
-grep -qE "[0-9]+ commands received \(0 lost\); watchdog tripped 1 times" example.txt ||
+# Damping once serve has gone (a loaded machine can also stall serve past
+# the 10 ms now and then while it runs: more trips, each the watchdog working).
+grep -qE "[0-9]+ commands received \(0 lost\); watchdog tripped [1-9][0-9]* times, damping at the end" example.txt ||
   fail "the example driver's summary: $(cat example.txt)"
 grep "leggo-example-driver: [0-9]" example.txt
 

@@ -5,14 +5,15 @@
 # failed and parked, the robot degraded) and the robot must walk on. (teleop should outlive
 # serve, which writes its summary into the pipe between them; with a slow
 # start under the sanitizers it may not, and serve then ignores the closed pipe.)
-# teleop listens for 40 s: serve's start-up (model, controller tables, standing
-# up) took 17 s under ASan on a loaded 2-core machine, and a CI machine can be
-# several times slower still.
+# teleop listens for 60 s: serve's start-up (model, controller tables, standing
+# up) took 17 s under ASan on a loaded 2-core machine, and 32 s on one running
+# two simulations beside the tests (teleop, then listening 40 s, missed the
+# broken leg's diagnostics at 7 s of walking).
 # Domain 81: every DDS test has its own (test_dds_bridge: 77–79), so tests run
 # in parallel never hear each other.
 execute_process(
   COMMAND ${LEGGO} serve --sim ${SRC}/tests/data/scenarios/serve_broken_tibia.yaml --duration 12 --domain 81
-  COMMAND ${LEGGO} teleop --vx 0.3 --duration 40 --domain 81
+  COMMAND ${LEGGO} teleop --vx 0.3 --duration 60 --domain 81
   RESULTS_VARIABLE rcs OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 180)
 if(NOT rcs STREQUAL "0;0")
   message(FATAL_ERROR "serve/teleop exited ${rcs}: ${out} ${err}")
