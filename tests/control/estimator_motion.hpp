@@ -88,4 +88,12 @@ struct Motion {
   }
 };
 
+// The body standing still over its feet.
+inline Motion standingStill(const model::RobotModel& robot) {
+  Motion m(robot);
+  m.amplitude.setZero();
+  m.yaw_amplitude = 0.0;
+  return m;
+}
+
 }  // namespace leggo::test

@@ -21,6 +21,7 @@ using test::kDt;
 using test::measured;
 using test::Motion;
 using test::pointFooted;
+using test::standingStill;
 
 double yawOf(const Eigen::Quaterniond& q) {
   const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
@@ -84,9 +85,7 @@ TEST(InvariantEkf, TakesAWrongStartingTiltOffWithGravityAndTheFeet) {
   params.invariant.accel_noise = 0.02;  // m/s²/√Hz
   const InvariantEkfModel model(robot, params, kDt);
   InvariantEkfData data;
-  Motion still(robot);
-  still.amplitude.setZero();
-  still.yaw_amplitude = 0.0;
+  Motion still = standingStill(robot);
   plant::PlantState state;
   const LegContacts contacts = allDown();
   const double wrong = 0.5 * std::numbers::pi / 180.0;  // rad
@@ -111,9 +110,7 @@ TEST(InvariantEkf, MeasuresTheGyroBiasStandingStill) {
   const StateEstimatorParams params = ekfParams();
   const InvariantEkfModel model(robot, params, kDt);
   InvariantEkfData data;
-  Motion still(robot);
-  still.amplitude.setZero();
-  still.yaw_amplitude = 0.0;
+  Motion still = standingStill(robot);
   const Eigen::Vector3d bias(1e-3, -2e-3, 5e-4);  // rad/s
   plant::PlantState state;
   const LegContacts contacts = allDown();
@@ -138,9 +135,7 @@ TEST(InvariantEkf, ASlippingFootDoesNotDragTheBody) {
   const model::RobotModel robot = pointFooted();
   const InvariantEkfModel model(robot, ekfParams(), kDt);
   InvariantEkfData data;
-  Motion still(robot);
-  still.amplitude.setZero();
-  still.yaw_amplitude = 0.0;
+  Motion still = standingStill(robot);
   plant::PlantState state;
   const LegContacts contacts = allDown();
   Eigen::Vector3d before = Eigen::Vector3d::Zero();

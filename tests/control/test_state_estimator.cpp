@@ -26,6 +26,7 @@ using test::kDt;
 using test::measured;
 using test::Motion;
 using test::pointFooted;
+using test::standingStill;
 
 
 TEST(StateEstimator, FollowsABodyMovingAndTurningOverStillFeet) {
@@ -80,9 +81,7 @@ TEST(StateEstimator, MeasuresTheGyroBiasStandingStillAndTakesItsHeadingDriftOff)
   const StateEstimatorParams& params = test::controllerConfig().estimator;
   const StateEstimatorModel model(robot, params, kDt);
   StateEstimatorData data;
-  Motion still(robot);
-  still.amplitude.setZero();
-  still.yaw_amplitude = 0.0;
+  Motion still = standingStill(robot);
   const Eigen::Vector3d bias(1e-3, -2e-3, 5e-4);  // rad/s
   plant::PlantState state;
   const LegContacts contacts = allDown();
@@ -143,9 +142,7 @@ TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {
   const model::RobotModel robot = pointFooted();
   const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
   StateEstimatorData data;
-  Motion still(robot);
-  still.amplitude.setZero();
-  still.yaw_amplitude = 0.0;
+  Motion still = standingStill(robot);
   plant::PlantState state;
   const LegContacts contacts = allDown();
   Eigen::Vector3d before = Eigen::Vector3d::Zero();
