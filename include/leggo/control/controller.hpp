@@ -20,8 +20,8 @@
 
 #include "leggo/control/contact_detector.hpp"
 #include "leggo/control/controller_params.hpp"
-#include "leggo/control/leg_health.hpp"
 #include "leggo/control/invariant_ekf.hpp"
+#include "leggo/control/leg_health.hpp"
 #include "leggo/control/state_estimator.hpp"
 #include "leggo/control/tip_controller.hpp"
 #include "leggo/locomotion/locomotion_engine.hpp"
@@ -78,7 +78,7 @@ class Controller {
   ContactDetectorData contact_data_;
   StateEstimatorModel estimator_model_;
   StateEstimatorData estimator_data_;
-  InvariantEkfModel ekf_model_;  // the other filter (state_estimator.filter); only the chosen one runs
+  InvariantEkfModel ekf_model_;  // state_estimator.filter chooses which of the two filters runs
   InvariantEkfData ekf_data_;
   TrackHoldData track_;
   LegHealthModel health_model_;
