@@ -30,7 +30,6 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
       contact_model_(robot, params.contact, 1.0 / params.control_rate),
       contact_data_(contact_model_),
       estimator_model_(robot, params.estimator, 1.0 / params.control_rate),
-      ekf_model_(robot, params.estimator, 1.0 / params.control_rate),
       health_model_(robot, params.health, 1.0 / params.control_rate) {
   for (int i = 0; i < model::kNumLegs; ++i)
     five_leg_gait_[static_cast<std::size_t>(i)] = loco_model_.gaitIndex(gait::fiveLegGaitName(i));
@@ -115,7 +114,7 @@ void Controller::sense(const plant::PlantState& state) {
   measureLegs(robot_, state.q, measured_);
   detectContacts(contact_model_, contact_data_, state, measured_, phase_);
   if (params_.estimator.filter == EstimatorFilter::InvariantEkf) {
-    estimateInvariant(ekf_model_, ekf_data_, state, measured_, contact_data_.legs);
+    estimateInvariant(estimator_model_, ekf_data_, state, measured_, contact_data_.legs);
   } else {
     estimateState(estimator_model_, estimator_data_, state, measured_, contact_data_.legs);
   }

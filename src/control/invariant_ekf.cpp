@@ -11,13 +11,13 @@ namespace leggo::control {
 namespace {
 
 using Model = InvariantEkfModel;
-constexpr int kN = Model::kStates;
-constexpr Eigen::Index kR = Model::kAttitude;
-constexpr Eigen::Index kV = Model::kVelocity;
-constexpr Eigen::Index kP = Model::kPosition;
-constexpr Eigen::Index kBg = Model::kGyroBias;
-constexpr Eigen::Index kBa = Model::kAccelBias;
-constexpr Eigen::Index foot(std::size_t leg) { return Model::kFeet + 3 * static_cast<Eigen::Index>(leg); }
+constexpr int kN = invariant_ekf::kStates;
+constexpr Eigen::Index kR = invariant_ekf::kAttitude;
+constexpr Eigen::Index kV = invariant_ekf::kVelocity;
+constexpr Eigen::Index kP = invariant_ekf::kPosition;
+constexpr Eigen::Index kBg = invariant_ekf::kGyroBias;
+constexpr Eigen::Index kBa = invariant_ekf::kAccelBias;
+constexpr Eigen::Index foot(std::size_t leg) { return invariant_ekf::kFeet + 3 * static_cast<Eigen::Index>(leg); }
 
 using Rows = Eigen::Matrix<double, 3, kN>;
 using Gain = Eigen::Matrix<double, kN, 3>;
@@ -161,9 +161,6 @@ void correctGyroBias(const Model& model, InvariantEkfData& d, const Eigen::Vecto
 }
 
 }  // namespace
-
-InvariantEkfModel::InvariantEkfModel(const model::RobotModel& robot, const StateEstimatorParams& params, double dt)
-    : robot_(robot), params_(params), dt_(dt) {}
 
 void resetInvariant(const InvariantEkfModel& model, InvariantEkfData& data, const plant::PlantState& state,
                     const MeasuredLegs& legs) {

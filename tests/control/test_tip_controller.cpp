@@ -70,9 +70,10 @@ TEST(LegKinematics, JacobianRateMatchesFiniteDifferences) {
   }
 }
 
-Controller makeController(const std::string& gait = "tripod", ControllerMode mode = ControllerMode::Paper) {
+// The paper's controller (the shipped file's mode is the closed loop).
+Controller makeController(const std::string& gait = "tripod") {
   ControllerParams params = test::controllerConfig();
-  params.mode = mode;
+  params.mode = ControllerMode::Paper;
   return Controller(test::bruce(), params, test::gaitTable(), gait);
 }
 

@@ -76,9 +76,8 @@ class Controller {
   TipController tip_;
   ContactDetectorModel contact_model_;
   ContactDetectorData contact_data_;
-  StateEstimatorModel estimator_model_;
+  StateEstimatorModel estimator_model_;  // both filters' (state_estimator.filter chooses which runs)
   StateEstimatorData estimator_data_;
-  InvariantEkfModel ekf_model_;  // state_estimator.filter chooses which of the two filters runs
   InvariantEkfData ekf_data_;
   TrackHoldData track_;
   LegHealthModel health_model_;

@@ -52,28 +52,20 @@
 
 namespace leggo::control {
 
-class InvariantEkfModel {
- public:
-  static constexpr int kStates = 9 + 3 * model::kNumLegs + 6;
-  static constexpr int kAttitude = 0, kVelocity = 3, kPosition = 6, kFeet = 9;
-  static constexpr int kGyroBias = kFeet + 3 * model::kNumLegs;
-  static constexpr int kAccelBias = kGyroBias + 3;
-  /// `robot` must outlive the model; `dt` is the control period, s. The
-  /// parameters are the state_estimator section's: its shared keys and its
-  /// `invariant_ekf` part.
-  InvariantEkfModel(const model::RobotModel& robot, const StateEstimatorParams& params, double dt);
-  const model::RobotModel& robot() const { return robot_; }
-  const StateEstimatorParams& params() const { return params_; }
-  double dt() const { return dt_; }
+/// The filter's model is the linear KF's: the robot, the state_estimator
+/// section (its shared keys and its `invariant_ekf` part), the control period.
+using InvariantEkfModel = StateEstimatorModel;
 
- private:
-  const model::RobotModel& robot_;
-  StateEstimatorParams params_;
-  double dt_;
-};
+/// The layout of the error state (ξ_R, ξ_v, ξ_p, ξ_d…, ζ_g, ζ_a).
+namespace invariant_ekf {
+inline constexpr int kStates = 9 + 3 * model::kNumLegs + 6;
+inline constexpr int kAttitude = 0, kVelocity = 3, kPosition = 6, kFeet = 9;
+inline constexpr int kGyroBias = kFeet + 3 * model::kNumLegs;
+inline constexpr int kAccelBias = kGyroBias + 3;
+}  // namespace invariant_ekf
 
 struct InvariantEkfData {
-  using Covariance = Eigen::Matrix<double, InvariantEkfModel::kStates, InvariantEkfModel::kStates>;
+  using Covariance = Eigen::Matrix<double, invariant_ekf::kStates, invariant_ekf::kStates>;
   Eigen::Matrix3d attitude = Eigen::Matrix3d::Identity();  ///< R, body to world
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< m/s, world
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< m, body origin, world (odometry) frame
