@@ -1,8 +1,10 @@
-// Per-leg kinematics costs, the building blocks of the 800 Hz tick.
+// Per-leg kinematics and dynamics costs, the building blocks of the 800 Hz tick.
 // Run: build/bench/bench_kinematics
 #include <benchmark/benchmark.h>
 
 #include "leggo/config/robot_loader.hpp"
+#include "leggo/control/kdl_leg_dynamics.hpp"
+#include "leggo/control/leg_dynamics.hpp"
 #include "leggo/model/capability.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
@@ -51,6 +53,30 @@ void JointVelocities(benchmark::State& state) {
   }
 }
 BENCHMARK(JointVelocities);
+
+// The leg's inverse dynamics, twelve calls a tick: the controller's own
+// recursion and KDL's generic solver on the same chain.
+const leggo::model::JointVector kStanceRate(0.4, -1.2, 2.0), kStanceAccel(5.0, -30.0, 40.0);
+
+void InverseDynamics(benchmark::State& state) {
+  const leggo::control::LegDynamics dynamics(bruce().legs[0], Eigen::Vector3d(0, 0, -9.81));
+  leggo::model::JointVector tau;
+  for (auto _ : state) {
+    dynamics.torques(kStance, kStanceRate, kStanceAccel, tau);
+    benchmark::DoNotOptimize(tau);
+  }
+}
+BENCHMARK(InverseDynamics);
+
+void InverseDynamicsKdl(benchmark::State& state) {
+  leggo::control::KdlLegDynamics dynamics(bruce().legs[0], Eigen::Vector3d(0, 0, -9.81));
+  leggo::model::JointVector tau;
+  for (auto _ : state) {
+    dynamics.torques(kStance, kStanceRate, kStanceAccel, tau);
+    benchmark::DoNotOptimize(tau);
+  }
+}
+BENCHMARK(InverseDynamicsKdl);
 
 void CapabilityAnalysis(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(leggo::model::analyseCapability(bruce()));

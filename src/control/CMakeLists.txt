@@ -4,6 +4,7 @@ find_package(orocos_kdl REQUIRED)
 add_library(leggo_control
   stance_force_solver.cpp
   leg_dynamics.cpp
+  kdl_leg_dynamics.cpp
   contact_detector.cpp
   state_estimator.cpp
   invariant_ekf.cpp

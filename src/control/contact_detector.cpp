@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-
 namespace leggo::control {
 
 ContactDetectorModel::ContactDetectorModel(const model::RobotModel& robot, const ContactDetectorParams& params,
@@ -13,11 +12,13 @@ ContactDetectorModel::ContactDetectorModel(const model::RobotModel& robot, const
       params_(params),
       dt_(dt),
       // The exact discrete first-order low-pass at the filter's cut-off.
-      gain_(1.0 - std::exp(-2.0 * std::numbers::pi * params.torque_filter * dt)) {}
+      gain_(1.0 - std::exp(-2.0 * std::numbers::pi * params.torque_filter * dt)) {
+  for (std::size_t i = 0; i < dynamics_.size(); ++i)
+    dynamics_[i] = LegDynamics(robot.legs[i], Eigen::Vector3d(0.0, 0.0, -model::kGravity));
+}
 
-ContactDetectorData::ContactDetectorData(const ContactDetectorModel& model) {
-  for (std::size_t i = 0; i < dynamics.size(); ++i) {
-    dynamics[i] = std::make_unique<LegDynamics>(model.robot().legs[i], Eigen::Vector3d(0.0, 0.0, -model::kGravity));
+ContactDetectorData::ContactDetectorData(const ContactDetectorModel& /*model*/) {
+  for (std::size_t i = 0; i < last_qd.size(); ++i) {
     last_qd[i].setZero();
     external[i].setZero();
   }
@@ -40,7 +41,7 @@ void detectContacts(const ContactDetectorModel& model, ContactDetectorData& data
                                                : model::JointVector::Zero();
     data.last_qd[i] = qd;
     model::JointVector id;
-    if (!data.dynamics[i]->torques(q, qd, qdd, id)) continue;  // keeps the last estimate
+    model.dynamics(i).torques(q, qd, qdd, id);
     const model::JointVector raw = id + armature * qdd - tau;
     data.external[i] += model.filterGain() * (raw - data.external[i]);
     // F = J⁻ᵀ (Jᵀ F); a singular leg (straight) gives no estimate this tick.

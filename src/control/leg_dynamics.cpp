@@ -1,80 +1,91 @@
 #include "leggo/control/leg_dynamics.hpp"
 
-#include <kdl/rigidbodyinertia.hpp>
-#include <kdl/rotationalinertia.hpp>
+#include <Eigen/Geometry>
+#include <cmath>
 
 namespace leggo::control {
 namespace {
 
-// KDL's recursive Newton–Euler works in each segment's tip frame
-// (pose(q) = joint(q) · f_tip), so the inertia must be given there: our link
-// frames sit at the joint, the tip `length` further along x.
-KDL::RigidBodyInertia inertiaOf(const model::LinkInertia& link, double length) {
-  const Eigen::Vector3d& i = link.inertia;
-  return KDL::RigidBodyInertia(link.mass, KDL::Vector(link.com.x() - length, link.com.y(), link.com.z()),
-                               KDL::RotationalInertia(i.x(), i.y(), i.z(), 0.0, 0.0, 0.0));
+// Joint axes in their own link frames: coxa yaw about z, femur pitch about
+// −y (positive lifts), tibia pitch about +y (positive folds down). A vector
+// v in link i's frame is R_i v in the frame before it, R_i the rotation by
+// q_i about its axis; the helpers apply R_iᵀ and R_i without forming them
+// (the coxa's R_1 is never needed: its load goes no further than the body).
+Eigen::Vector3d intoCoxa(double c, double s, const Eigen::Vector3d& v) {  // R_z(q)ᵀ v
+  return {c * v.x() + s * v.y(), -s * v.x() + c * v.y(), v.z()};
+}
+// About the axis σ·y (σ = −1 femur, +1 tibia): R = R_y(σq), cos σq = c, sin σq = σs.
+Eigen::Vector3d intoPitch(double c, double s, const Eigen::Vector3d& v) {  // R_y(θ)ᵀ v, sin θ = s
+  return {c * v.x() - s * v.z(), v.y(), s * v.x() + c * v.z()};
+}
+Eigen::Vector3d outOfPitch(double c, double s, const Eigen::Vector3d& v) {  // R_y(θ) v
+  return {c * v.x() + s * v.z(), v.y(), -s * v.x() + c * v.z()};
 }
 
-}  // namespace
-
-KDL::Chain legChain(const model::LegModel& leg) {
-  KDL::Chain chain;
-  chain.addSegment(KDL::Segment("mount", KDL::Joint(KDL::Joint::None),
-                                KDL::Frame(KDL::Rotation::RotZ(leg.mountYaw()),
-                                           KDL::Vector(leg.pivot.x(), leg.pivot.y(), leg.pivot.z()))));
-  appendLegSegments(chain, leg);
-  return chain;
-}
-
-void appendLegSegments(KDL::Chain& chain, const model::LegModel& leg) {
-  // Coxa yaw about z -> femur pitch (positive lifts: about −y) -> tibia
-  // pitch (positive folds down: about +y), each with its link's inertia.
-  const KDL::Vector origin(0, 0, 0);
-  chain.addSegment(KDL::Segment("coxa", KDL::Joint("coxa", origin, KDL::Vector(0, 0, 1), KDL::Joint::RotAxis),
-                                KDL::Frame(KDL::Vector(leg.links.coxa, 0, 0)), inertiaOf(leg.inertia[0], leg.links.coxa)));
-  chain.addSegment(KDL::Segment("femur", KDL::Joint("femur", origin, KDL::Vector(0, -1, 0), KDL::Joint::RotAxis),
-                                KDL::Frame(KDL::Vector(leg.links.femur, 0, 0)), inertiaOf(leg.inertia[1], leg.links.femur)));
-  chain.addSegment(KDL::Segment("tibia", KDL::Joint("tibia", origin, KDL::Vector(0, 1, 0), KDL::Joint::RotAxis),
-                                KDL::Frame(KDL::Vector(leg.links.tibia, 0, 0)), inertiaOf(leg.inertia[2], leg.links.tibia)));
-}
-
-namespace {
-// The solver's chain starts at the coxa pivot, in the leg frame: the fixed
-// mount adds nothing to joint torques but a frame product per call, so
-// gravity is turned into the leg frame instead.
-KDL::Chain chainFromPivot(const model::LegModel& leg) {
-  KDL::Chain chain;
-  appendLegSegments(chain, leg);
-  return chain;
-}
-KDL::Vector gravityInLegFrame(const model::LegModel& leg, const Eigen::Vector3d& g) {
-  const double c = leg.mountCos(), s = leg.mountSin();
-  return KDL::Vector(c * g.x() + s * g.y(), -s * g.x() + c * g.y(), g.z());
-}
 }  // namespace
 
 LegDynamics::LegDynamics(const model::LegModel& leg, const Eigen::Vector3d& gravity_body)
-    : chain_(chainFromPivot(leg)),
-      solver_(std::make_unique<KDL::ChainIdSolver_RNE>(chain_, gravityInLegFrame(leg, gravity_body))),
-      q_(3),
-      qd_(3),
-      qdd_(3),
-      tau_(3),
-      external_(chain_.getNrOfSegments(), KDL::Wrench::Zero()) {}
+    : coxa_(leg.links.coxa), femur_(leg.links.femur) {
+  for (std::size_t i = 0; i < links_.size(); ++i) {
+    links_[i].mass = leg.inertia[i].mass;
+    links_[i].com = leg.inertia[i].com;
+    links_[i].inertia = leg.inertia[i].inertia;
+  }
+  // The leg frame is the body frame turned by the mount's yaw.
+  const double c = leg.mountCos(), s = leg.mountSin();
+  gravity_leg_ = Eigen::Vector3d(c * gravity_body.x() + s * gravity_body.y(),
+                                 -s * gravity_body.x() + c * gravity_body.y(), gravity_body.z());
+}
 
-bool LegDynamics::torques(const model::JointVector& q, const model::JointVector& qd,
-                          const model::JointVector& qdd, model::JointVector& tau) {
-  for (unsigned k = 0; k < 3; ++k) {
-    q_(k) = q[k];
-    qd_(k) = qd[k];
-    qdd_(k) = qdd[k];
+void LegDynamics::torques(const model::JointVector& q, const model::JointVector& qd,
+                          const model::JointVector& qdd, model::JointVector& tau) const {
+  const Eigen::Vector3d z1(0, 0, 1), z2(0, -1, 0), z3(0, 1, 0);
+  const double c1 = std::cos(q[0]), s1 = std::sin(q[0]);
+  const double c2 = std::cos(q[1]), s2 = -std::sin(q[1]);  // rotation by −q2 about y
+  const double c3 = std::cos(q[2]), s3 = std::sin(q[2]);
+  const Eigen::Vector3d p2(coxa_, 0, 0), p3(femur_, 0, 0);
+
+  // Outward: each link's angular velocity and acceleration and its joint's
+  // linear acceleration, in its own frame; the base accelerates at −g, which
+  // puts gravity into every link's force.
+  const Eigen::Vector3d a0 = -gravity_leg_;
+  const Eigen::Vector3d w1 = z1 * qd[0];
+  const Eigen::Vector3d al1 = z1 * qdd[0];
+  const Eigen::Vector3d a1 = intoCoxa(c1, s1, a0);
+
+  const Eigen::Vector3d w2_in = intoPitch(c2, s2, w1);
+  const Eigen::Vector3d w2 = w2_in + z2 * qd[1];
+  const Eigen::Vector3d al2 = intoPitch(c2, s2, al1) + z2 * qdd[1] + w2_in.cross(z2 * qd[1]);
+  const Eigen::Vector3d a2 = intoPitch(c2, s2, a1 + al1.cross(p2) + w1.cross(w1.cross(p2)));
+
+  const Eigen::Vector3d w3_in = intoPitch(c3, s3, w2);
+  const Eigen::Vector3d w3 = w3_in + z3 * qd[2];
+  const Eigen::Vector3d al3 = intoPitch(c3, s3, al2) + z3 * qdd[2] + w3_in.cross(z3 * qd[2]);
+  const Eigen::Vector3d a3 = intoPitch(c3, s3, a2 + al2.cross(p3) + w2.cross(w2.cross(p3)));
+
+  // Each link's net force and moment about its centre of mass (Newton, Euler).
+  const std::array<const Eigen::Vector3d*, 3> w{&w1, &w2, &w3}, al{&al1, &al2, &al3}, a{&a1, &a2, &a3};
+  std::array<Eigen::Vector3d, 3> force, moment;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Link& l = links_[i];
+    const Eigen::Vector3d a_com = *a[i] + al[i]->cross(l.com) + w[i]->cross(w[i]->cross(l.com));
+    force[i] = l.mass * a_com;
+    const Eigen::Vector3d iw = l.inertia.cwiseProduct(*w[i]);
+    moment[i] = l.inertia.cwiseProduct(*al[i]) + w[i]->cross(iw);
   }
-  if (solver_->CartToJnt(q_, qd_, qdd_, external_, tau_) < 0) {
-    tau.setZero();
-    return false;
-  }
-  for (unsigned k = 0; k < 3; ++k) tau[k] = tau_(k);
-  return true;
+
+  // Inward: what each joint carries, the outer links' loads turned back into
+  // its frame; the torque is the moment about its axis.
+  const Eigen::Vector3d f3 = force[2];
+  const Eigen::Vector3d n3 = moment[2] + links_[2].com.cross(force[2]);
+  const Eigen::Vector3d f3_in2 = outOfPitch(c3, s3, f3);
+  const Eigen::Vector3d f2 = force[1] + f3_in2;
+  const Eigen::Vector3d n2 = moment[1] + outOfPitch(c3, s3, n3) + links_[1].com.cross(force[1]) + p3.cross(f3_in2);
+  const Eigen::Vector3d f2_in1 = outOfPitch(c2, s2, f2);
+  const Eigen::Vector3d n1 = moment[0] + outOfPitch(c2, s2, n2) + links_[0].com.cross(force[0]) + p2.cross(f2_in1);
+  tau[0] = n1.dot(z1);
+  tau[1] = n2.dot(z2);
+  tau[2] = n3.dot(z3);
 }
 
 }  // namespace leggo::control

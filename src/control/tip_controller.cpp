@@ -11,7 +11,7 @@ TipController::TipController(const model::RobotModel& robot, const TipController
   // along the body's −z, as for a level body.
   const Eigen::Vector3d gravity(0.0, 0.0, -model::kGravity);
   for (std::size_t i = 0; i < dynamics_.size(); ++i)
-    dynamics_[i] = std::make_unique<LegDynamics>(robot.legs[i], gravity);
+    dynamics_[i] = LegDynamics(robot.legs[i], gravity);
 }
 
 model::JointVector TipController::impedanceTorque(const model::LegModel& leg, const model::JointVector& q,
@@ -78,7 +78,7 @@ void TipController::tick(const std::array<LegCommandInput, model::kNumLegs>& com
     model::jointVelocities(j_des, desired.acceleration - bias, out.qdd_des);
 
     if (params_.inverse_dynamics) {
-      dynamics_[i]->torques(out.q_des, out.qd_des, out.qdd_des, out.tau_id);
+      dynamics_[i].torques(out.q_des, out.qd_des, out.qdd_des, out.tau_id);
     } else {
       out.tau_id.setZero();
     }

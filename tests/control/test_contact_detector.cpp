@@ -1,17 +1,20 @@
 // The contact detector on synthetic measurements with known contacts: a leg
 // moving along a known joint trajectory (analytic q, q̇, q̈) whose measured
-// torques are its links' inverse dynamics plus the armature minus Jᵀ F for a
+// torques are its links' inverse dynamics (KDL's solver: the detector runs
+// its own) plus the armature minus Jᵀ F for a
 // foot force F that is switched on and off. The estimated force must settle
 // on F, contact must follow it with the hysteresis, within the filter's lag,
 // and the gait phase must move the probability as a prior does.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "bruce.hpp"
 #include "config_fixtures.hpp"
 #include "leggo/control/contact_detector.hpp"
+#include "leggo/control/kdl_leg_dynamics.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
 
 namespace leggo::control {
@@ -38,10 +41,11 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
   const ContactDetectorModel model(robot, params, kDt);
   ContactDetectorData data(model);
   std::array<Synthetic, 6> legs;
-  std::array<std::unique_ptr<LegDynamics>, 6> id;
+  // The measured torques come from KDL's solver, not the detector's own.
+  std::array<std::unique_ptr<KdlLegDynamics>, 6> id;
   for (std::size_t i = 0; i < 6; ++i) {
     legs[i].q0 = model::inverseKinematics(robot.legs[i], robot.legs[i].nominal_foothold).q;
-    id[i] = std::make_unique<LegDynamics>(robot.legs[i], Eigen::Vector3d(0, 0, -model::kGravity));
+    id[i] = std::make_unique<KdlLegDynamics>(robot.legs[i], Eigen::Vector3d(0, 0, -model::kGravity));
   }
   const Eigen::Vector3d load(8.0, -5.0, 150.0);  // N, ground on foot, body frame: mostly up
   std::array<gait::Signal, 6> phase{};
@@ -108,7 +112,7 @@ TEST(ContactDetector, TheGaitPhaseActsAsAPrior) {
   swing.fill(gait::Signal::Midswing);
   const double mid = 0.5 * (params.touchdown_force + params.liftoff_force);
   for (std::size_t i = 0; i < 6; ++i) {
-    LegDynamics id(robot.legs[i], Eigen::Vector3d(0, 0, -model::kGravity));
+    KdlLegDynamics id(robot.legs[i], Eigen::Vector3d(0, 0, -model::kGravity));
     model::JointVector g;
     const model::JointVector q = state.q.segment<3>(static_cast<Eigen::Index>(3 * i));
     ASSERT_TRUE(id.torques(q, model::JointVector::Zero(), model::JointVector::Zero(), g));

@@ -1,7 +1,8 @@
 // Forward kinematics and the tip Jacobian against orocos-KDL chains built
-// from the same robot description (control::legChain, the chain the inverse
-// dynamics uses): an independent implementation of the same geometry (KDL
-// composes frames and joint twists; leggo uses closed-form expressions).
+// from the same robot description (control::legChain, the chain of the KDL
+// inverse dynamics the controller's own is held to): an independent
+// implementation of the same geometry (KDL composes frames and joint
+// twists; leggo uses closed-form expressions).
 #include <gtest/gtest.h>
 
 #include <kdl/chain.hpp>
@@ -10,7 +11,7 @@
 #include <random>
 
 #include "bruce.hpp"
-#include "leggo/control/leg_dynamics.hpp"
+#include "leggo/control/kdl_leg_dynamics.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::model {

@@ -274,6 +274,15 @@ TEST(ScenarioRun, OnARampTheBodyPosesToTheWalkPlaneAndTheFeetFollow) {
   const std::size_t at = level_file.find(key);
   ASSERT_NE(at, std::string::npos);
   level_file.replace(at, level_file.find(' ', at + key.size()) - at, key + "0.0");
+  // Held level on the ramp a rear tibia, flung through its swing, passes
+  // three times its rated speed and the leg-health monitor takes it for a
+  // failed encoder (seeds 1 and 3): parked, that leg would stand 15 cm up
+  // and the posture measured would be a five-legged one. The reaction is off
+  // in the level file; the shipped, posed walk raises no alarm.
+  const std::string react = "react: true";
+  const std::size_t r = level_file.find(react);
+  ASSERT_NE(r, std::string::npos);
+  level_file.replace(r, react.size(), "react: false");
   std::ofstream(dir / "controller_level.yaml") << level_file;
   struct Posture { double pitch_deg = 0.0, front_minus_rear = 0.0; int samples = 0; };
   Posture seen[2];
@@ -283,6 +292,10 @@ TEST(ScenarioRun, OnARampTheBodyPosesToTheWalkPlaneAndTheFeetFollow) {
     RunOptions o;
     o.out_dir = (dir / (posed ? "posed" : "level")).string();
     ASSERT_FALSE(runScenario(s, o).fell);
+    if (posed) {
+      const auto metrics = nlohmann::json::parse(readAll(fs::path(o.out_dir) / "metrics.json"));
+      EXPECT_TRUE(metrics["false_alarms"].empty()) << metrics["false_alarms"].dump();
+    }
     const LogTable log = readLog(fs::path(o.out_dir) / "log.csv");
     const std::size_t x = log.column("body_x"), qw = log.column("body_qw"), qx = log.column("body_qx"),
                       qy = log.column("body_qy"), qz = log.column("body_qz");

@@ -1,4 +1,4 @@
-// The controller's inverse dynamics (orocos-KDL, per leg) against MuJoCo's
+// The controller's inverse dynamics (its recursive Newton–Euler, per leg) against MuJoCo's
 // mj_inverse on the simulator's own model — the MJCF leggo builds for runs,
 // with its armature and linkage damping — rather than on a hand-written
 // single-leg model. The robot hangs in the air with its base at rest and not
@@ -41,7 +41,7 @@ TEST(SimInverseDynamics, KdlPlusArmatureAndDampingIsMjInverseOnTheRunModel) {
     d->qpos[2] = 3.0;  // high above the ground: no contact
     for (int leg = 0; leg < model::kNumLegs; ++leg) {
       const auto& lm = robot.legs[static_cast<std::size_t>(leg)];
-      control::LegDynamics kdl(lm, Eigen::Vector3d(0, 0, -g));
+      const control::LegDynamics dynamics(lm, Eigen::Vector3d(0, 0, -g));
       model::JointVector q, qd, qdd, tau;
       std::array<int, 3> dof{}, qadr{};
       for (int k = 0; k < 3; ++k) {
@@ -58,7 +58,7 @@ TEST(SimInverseDynamics, KdlPlusArmatureAndDampingIsMjInverseOnTheRunModel) {
         d->qvel[dof[static_cast<std::size_t>(k)]] = qd[k];
         d->qacc[dof[static_cast<std::size_t>(k)]] = qdd[k];
       }
-      ASSERT_TRUE(kdl.torques(q, qd, qdd, tau));
+      dynamics.torques(q, qd, qdd, tau);
       mj_inverse(m, d.get());  // the other legs' settings do not reach this leg: the base is at rest
       for (int k = 0; k < 3; ++k) {
         const int a = dof[static_cast<std::size_t>(k)];
@@ -74,7 +74,7 @@ TEST(SimInverseDynamics, KdlPlusArmatureAndDampingIsMjInverseOnTheRunModel) {
   // The armature and damping the model carries are real: leaving them out
   // would miss by this much (so the comparison above can fail).
   EXPECT_GT(largest_plant_term, 0.5);
-  std::printf("KDL + armature + damping vs mj_inverse: worst %.2e N·m; plant terms up to %.2f N·m\n", worst,
+  std::printf("leg dynamics + armature + damping vs mj_inverse: worst %.2e N·m; plant terms up to %.2f N·m\n", worst,
               largest_plant_term);
 }
 

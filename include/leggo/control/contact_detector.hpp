@@ -2,7 +2,7 @@
 // Touchdown and liftoff without foot sensors: each foot's ground force
 // estimated from the measured SEA torques against the leg's own dynamics,
 //     Jᵀ F = M(q) q̈ + C(q, q̇) q̇ + G(q) + J_a q̈ − τ_meas,
-// (orocos-KDL's inverse dynamics of the leg's links, the description's
+// (the recursive Newton–Euler inverse dynamics of the leg's links, the description's
 // armature J_a, q̈ from successive measured velocities), low-pass filtered,
 // F = J⁻ᵀ(…), and its component along "up" (from the IMU's attitude) compared
 // with two thresholds (hysteresis): above `touchdown_force` a foot is in
@@ -10,12 +10,11 @@
 // force's likelihood with the gait phase (the prior a stance or swing phase
 // gives). Core layer: no MuJoCo, no I/O.
 //
-// Model and Data: the parameters and the robot are the model; the per-leg
-// dynamics solvers (KDL keeps its buffers), filters and states the data.
+// Model and Data: the parameters, the robot and its legs' dynamics are the
+// model; the filters and states the data.
 // detectContacts() allocates, throws and logs nothing.
 
 #include <array>
-#include <memory>
 
 #include "leggo/control/leg_dynamics.hpp"
 #include "leggo/control/measured_legs.hpp"
@@ -50,9 +49,11 @@ class ContactDetectorModel {
   const ContactDetectorParams& params() const { return params_; }
   double dt() const { return dt_; }
   double filterGain() const { return gain_; }  ///< per tick, of the first-order low-pass
+  const LegDynamics& dynamics(std::size_t leg) const { return dynamics_[leg]; }
 
  private:
   const model::RobotModel& robot_;
+  std::array<LegDynamics, model::kNumLegs> dynamics_;
   ContactDetectorParams params_;
   double dt_;
   double gain_;
@@ -60,7 +61,6 @@ class ContactDetectorModel {
 
 struct ContactDetectorData {
   explicit ContactDetectorData(const ContactDetectorModel& model);
-  std::array<std::unique_ptr<LegDynamics>, model::kNumLegs> dynamics;
   std::array<model::JointVector, model::kNumLegs> last_qd;
   std::array<model::JointVector, model::kNumLegs> external;  ///< filtered Jᵀ F, N·m
   bool primed = false;  ///< a previous velocity is at hand

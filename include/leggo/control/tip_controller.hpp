@@ -78,7 +78,7 @@ class TipController {
 
   const model::RobotModel& robot_;
   TipControllerParams params_;
-  std::array<std::unique_ptr<LegDynamics>, model::kNumLegs> dynamics_;
+  std::array<LegDynamics, model::kNumLegs> dynamics_;
   std::array<LegControl, model::kNumLegs> legs_;
   StanceForces stance_;
 };

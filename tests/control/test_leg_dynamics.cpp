@@ -1,15 +1,21 @@
-// Inverse dynamics (orocos-KDL recursive Newton–Euler) against MuJoCo's
-// mj_inverse on a fixed-base single-leg model written here from the same
-// robot description: two independent dynamics engines.
+// The controller's inverse dynamics (the recursive Newton–Euler written out
+// for the leg) against two independent engines: orocos-KDL's generic solver
+// on the description's chain, and MuJoCo's mj_inverse on a fixed-base
+// single-leg model written here from the same robot description (KDL's
+// solver is held to MuJoCo too, so the reference itself is checked).
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <random>
 #include <sstream>
 
 #include "bruce.hpp"
+#include "leggo/control/kdl_leg_dynamics.hpp"
 #include "leggo/control/leg_dynamics.hpp"
 
 namespace leggo::control {
@@ -58,18 +64,21 @@ std::unique_ptr<mjModel, MjModelDeleter> loadFromString(const std::string& xml) 
   return std::unique_ptr<mjModel, MjModelDeleter>(m);
 }
 
+// Both solvers against mj_inverse on random states inside the joint limits.
 TEST(LegDynamicsVsMuJoCo, InverseDynamicsAgreesWithMjInverse) {
   std::mt19937_64 rng(8);
   std::uniform_real_distribution<double> rate(-8.0, 8.0), accel(-200.0, 200.0);
   int checked = 0;
+  double largest = 0.0;
   for (const auto& leg : test::bruce().legs) {
     auto m = loadFromString(singleLegMjcf(leg));
     ASSERT_NE(m, nullptr);
     ASSERT_EQ(m->nv, 3);
     std::unique_ptr<mjData, MjDataDeleter> d(mj_makeData(m.get()));
-    LegDynamics kdl(leg, Eigen::Vector3d(0, 0, -9.81));
+    const LegDynamics dynamics(leg, Eigen::Vector3d(0, 0, -9.81));
+    KdlLegDynamics kdl(leg, Eigen::Vector3d(0, 0, -9.81));
     for (int n = 0; n < 300; ++n) {
-      model::JointVector q, qd, qdd, tau;
+      model::JointVector q, qd, qdd, tau, tau_kdl;
       for (int k = 0; k < 3; ++k) {
         const auto& lim = leg.joints[static_cast<std::size_t>(k)];
         q[k] = std::uniform_real_distribution<double>(lim.min, lim.max)(rng);
@@ -80,20 +89,57 @@ TEST(LegDynamicsVsMuJoCo, InverseDynamicsAgreesWithMjInverse) {
         d->qacc[k] = qdd[k];
       }
       mj_inverse(m.get(), d.get());
-      ASSERT_TRUE(kdl.torques(q, qd, qdd, tau));
-      for (int k = 0; k < 3; ++k) ASSERT_NEAR(tau[k], d->qfrc_inverse[k], 1e-6) << "joint " << k;
+      dynamics.torques(q, qd, qdd, tau);
+      ASSERT_TRUE(kdl.torques(q, qd, qdd, tau_kdl));
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_NEAR(tau[k], d->qfrc_inverse[k], 1e-6) << "joint " << k;
+        ASSERT_NEAR(tau_kdl[k], d->qfrc_inverse[k], 1e-6) << "joint " << k << " (KDL)";
+        largest = std::max(largest, std::abs(tau[k]));
+      }
       ++checked;
     }
   }
   EXPECT_EQ(checked, 6 * 300);
+  EXPECT_GT(largest, 5.0);  // the states load the joints: a zero torque would not pass
+}
+
+// The written-out recursion against KDL's generic one to rounding, with
+// gravity along any direction in the body frame (the body tilted) and
+// velocities and accelerations beyond the limits a walk reaches, so that
+// every Coriolis and centripetal term is large.
+TEST(LegDynamicsVsKdl, AgreesToRoundingForAnyGravityAndState) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (const auto& leg : test::bruce().legs) {
+    for (int g = 0; g < 5; ++g) {
+      const Eigen::Vector3d gravity = 9.81 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+      const LegDynamics dynamics(leg, gravity);
+      KdlLegDynamics kdl(leg, gravity);
+      for (int n = 0; n < 200; ++n) {
+        const model::JointVector q(3.2 * unit(rng), 3.2 * unit(rng), 3.2 * unit(rng));
+        const model::JointVector qd(20.0 * unit(rng), 20.0 * unit(rng), 20.0 * unit(rng));
+        const model::JointVector qdd(500.0 * unit(rng), 500.0 * unit(rng), 500.0 * unit(rng));
+        model::JointVector tau, tau_kdl;
+        dynamics.torques(q, qd, qdd, tau);
+        ASSERT_TRUE(kdl.torques(q, qd, qdd, tau_kdl));
+        for (int k = 0; k < 3; ++k) {
+          const double scale = std::max(1.0, std::abs(tau_kdl[k]));
+          ASSERT_NEAR(tau[k], tau_kdl[k], 1e-12 * scale) << "leg " << static_cast<int>(leg.id) << " joint " << k;
+          worst = std::max(worst, std::abs(tau[k] - tau_kdl[k]) / scale);
+        }
+      }
+    }
+  }
+  std::printf("leg dynamics vs KDL: worst relative difference %.1e\n", worst);
 }
 
 TEST(LegDynamicsVsMuJoCo, GravityTermHoldsTheLegStill) {
   // Zero velocity and acceleration: only gravity, and it must be non-trivial.
   const auto& leg = test::bruce().leg(model::LegId::ML);
-  LegDynamics kdl(leg, Eigen::Vector3d(0, 0, -9.81));
+  const LegDynamics dynamics(leg, Eigen::Vector3d(0, 0, -9.81));
   model::JointVector tau;
-  ASSERT_TRUE(kdl.torques({0.0, 0.0, M_PI / 2}, model::JointVector::Zero(), model::JointVector::Zero(), tau));
+  dynamics.torques({0.0, 0.0, M_PI / 2}, model::JointVector::Zero(), model::JointVector::Zero(), tau);
   EXPECT_NEAR(tau[0], 0.0, 1e-12);  // the coxa's axis is vertical
   EXPECT_GT(std::abs(tau[1]), 0.5);  // the femur holds the leg's weight
 }
