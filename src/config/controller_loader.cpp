@@ -142,6 +142,8 @@ control::LegHealthParams readLegHealth(Section s, double control_rate) {
   p.steady_persist = s.number("steady_persist", {0.005, 5.0}, "s", "how long the steady residual must stay out");
   p.steady_speed_share = s.number("steady_speed_share", {0.0, 1.0}, "",
                                   "of the joint's rated top speed: a faster joint rests the steady check");
+  p.saturation_hold = s.number("saturation_hold", {0.0, 5.0}, "s",
+                               "the steady check rests this long after a command past the drive's limit");
   p.rate_factor = s.number("rate_factor", {1.0, 100.0}, "", "of the rated top speed: a faster reading is implausible");
   p.rate_events = static_cast<int>(s.integer("rate_events", 1, 1000, "", "implausible steps in rate_window that fail a joint"));
   p.rate_window = s.number("rate_window", {0.001, 5.0}, "s", "window for rate_events");

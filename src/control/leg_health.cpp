@@ -27,6 +27,7 @@ LegHealthModel::LegHealthModel(const model::RobotModel& robot, const LegHealthPa
       steady_window_ticks_(
           std::clamp(static_cast<int>(std::lround(params.steady_window / dt)), 1, JointWatch::kMaxSteadyWindow)),
       steady_persist_ticks_(std::max(1, static_cast<int>(std::lround(params.steady_persist / dt)))),
+      saturation_hold_ticks_(static_cast<int>(std::lround(params.saturation_hold / dt))),
       steady_step_(params.steady_rate * steady_window_ticks_ * dt),
       rate_window_ticks_(std::max(1, static_cast<int>(std::lround(params.rate_window / dt)))) {
   params_.latency_ticks = std::clamp(params_.latency_ticks, 0, JointWatch::kMaxLatency);
@@ -65,6 +66,14 @@ void declare(LegHealthData& data, int leg, int joint, LegFault why, double t) {
 // at any time (failed after persist ticks out), and the tight one while the
 // expected and the measured torque are steady and the joint is not fast
 // (failed after steady_persist ticks out). Returns which fired, or None.
+//
+// A command past the drive's limit opens its force loop: the motor pushes
+// at its peak and the spring's force then follows the rotor's momentum,
+// which a first-order lag does not model: braked no harder than the motor's
+// peak, the rotor of a joint stopped hard runs on after the joint and
+// unloads the spring by 10-15 % for a tenth of a second (measured on the realistic plant at 1.4 m/s: 88 N·m of a
+// 103 N·m limit). The steady check rests while the command is past the
+// limit and saturation_hold after; the wide allowance still watches.
 LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const plant::PlantState& state, double sent) {
   const LegHealthParams& p = model.params();
   const int n = JointWatch::kMaxLatency + 1;
@@ -72,6 +81,7 @@ LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const pl
   w.sent[static_cast<std::size_t>(w.head)] = sent;
   double delayed = w.sent[static_cast<std::size_t>((w.head - p.latency_ticks + n) % n)];
   const double limit = model.available(j, state.q[j], state.qd[j], delayed >= 0.0 ? 1.0 : -1.0);
+  w.saturated_ticks = std::abs(delayed) > limit ? model.saturationHoldTicks() + 1 : std::max(0, w.saturated_ticks - 1);
   delayed = std::clamp(delayed, -limit, limit);
   w.expected += model.bandwidthGain() * (delayed - w.expected);
   const double measured = state.tau[j];
@@ -88,7 +98,7 @@ LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const pl
   const auto back = static_cast<std::size_t>((w.past_head - model.steadyWindowTicks() + m) % m);
   const bool steady = std::abs(w.expected - w.past_expected[back]) < model.steadyStep() &&
                       std::abs(measured - w.past_measured[back]) < model.steadyStep() &&
-                      std::abs(state.qd[j]) < model.steadySpeed(j);
+                      std::abs(state.qd[j]) < model.steadySpeed(j) && w.saturated_ticks == 0;
   const bool steady_out = steady && residual > p.steady_residual + p.steady_residual_share * size;
   w.steady_out_ticks = steady_out ? w.steady_out_ticks + 1 : 0;
 
@@ -108,6 +118,7 @@ void primeLegHealth(LegHealthData& data, const plant::PlantState& state) {
     w.past_expected.fill(state.tau[j]);
     w.past_measured.fill(state.tau[j]);
     w.steady_out_ticks = 0;
+    w.saturated_ticks = 0;
     w.still_travel = 0.0;
   }
 }

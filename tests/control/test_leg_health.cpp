@@ -7,6 +7,7 @@
 // meant for it, on the right joint; the healthy signals must raise nothing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -56,7 +57,20 @@ double angleAt(const model::RobotModel& robot, int j, double t, double& rate) {
   return 0.5 * (spec.min + spec.max) + 0.3 * std::sin(w * t + j);
 }
 
-enum class Inject { None, Limp, Short, Bias, NoiseBurst, Spike, OutOfRange, Frozen, FrozenAtRest, ImuLost };
+enum class Inject {
+  None, Limp, Short, Bias, NoiseBurst, Spike, OutOfRange, Frozen, FrozenAtRest, ImuLost, Saturated, NearLimit
+};
+
+// Saturated: for kSaturatedFor from the fault time the watched femur is
+// commanded past its drive's limit (1.5 times it), then for kSwingFor just
+// within it (0.95), and all that time its drive gives 15 % less than the
+// limit: the force loop open, the rotor's momentum unloading the spring,
+// which it has not given back the moment the command comes within the
+// limit (as on the two-mass plant). NearLimit: the same drive with the
+// command at 0.95 of the limit throughout — a drive short of what it can
+// give, which is a fault.
+constexpr double kSaturatedFor = 0.2;  // s
+constexpr double kSwingFor = 0.08;     // s
 
 struct Outcome {
   LegHealthData health;
@@ -64,9 +78,12 @@ struct Outcome {
   std::size_t allocations = 0;
 };
 
-Outcome simulate(Inject inject, double fault_at, double seconds) {
+Outcome simulate(Inject inject, double fault_at, double seconds,
+                 const LegHealthParams& params = test::controllerConfig().health) {
   const auto& robot = test::bruce();
-  const LegHealthModel model(robot, test::controllerConfig().health, kDt);
+  const LegHealthModel model(robot, params, kDt);
+  // The watched drive's limit: the rated peak force through its linkage.
+  const model::ActuatorLinkage linkage = model::ActuatorLinkage::of(robot, kLeg, kJoint);
   Outcome out;
   std::array<Drive, plant::kNumJoints> drives{};
   std::array<std::array<double, 3>, plant::kNumJoints> pipe{};  // two ticks of latency to each drive
@@ -87,9 +104,13 @@ Outcome simulate(Inject inject, double fault_at, double seconds) {
       p[2] = p[1];
       p[1] = p[0];
       p[0] = sent[j];
-      double measured = drives[static_cast<std::size_t>(j)].step(p[2], kDt) + noise(rng);
       double rate = 0.0;
       double q = angleAt(robot, j, t, rate);
+      // A drive caps its command at its limit.
+      const double limit = j == kWatched ? robot.actuator.peak_force * linkage.momentArm(q) : 1e9;
+      double measured = drives[static_cast<std::size_t>(j)].step(std::clamp(p[2], -limit, limit), kDt) + noise(rng);
+      const bool short_of_limit = (inject == Inject::Saturated || inject == Inject::NearLimit) && faulty &&
+                                  t < fault_at + kSaturatedFor + kSwingFor;
       if (j == kWatched && faulty) {
         switch (inject) {
           case Inject::Limp: measured = noise(rng); break;
@@ -109,6 +130,10 @@ Outcome simulate(Inject inject, double fault_at, double seconds) {
             q = held;
             rate = 0.0;  // nothing asks it to move
             break;
+          case Inject::Saturated:
+          case Inject::NearLimit:
+            if (short_of_limit) measured = -0.85 * limit + noise(rng);
+            break;
           default: break;
         }
       }
@@ -120,6 +145,13 @@ Outcome simulate(Inject inject, double fault_at, double seconds) {
     updateLegHealth(model, out.health, state, sent, asked);
     if (!out.health.imu_ok && out.imu_lost_at < 0.0) out.imu_lost_at = t;
     for (int j = 0; j < plant::kNumJoints; ++j) sent[j] = commandAt(j, t);
+    const double peak = robot.actuator.peak_force * linkage.momentArm(state.q[kWatched]);
+    if (inject == Inject::Saturated && t >= fault_at && t < fault_at + kSaturatedFor) {
+      sent[kWatched] = -1.5 * peak;
+    } else if ((inject == Inject::Saturated || inject == Inject::NearLimit) && t >= fault_at &&
+               t < fault_at + kSaturatedFor + kSwingFor) {
+      sent[kWatched] = -0.95 * peak;
+    }
   }
   out.allocations = counter.count();
   return out;
@@ -174,6 +206,44 @@ TEST(LegHealth, ADriveShortByFifteenPercentOfASteadyLoadIsFoundByTheSteadyCheck)
   EXPECT_EQ(h.joint, kJoint);
   EXPECT_GE(h.since, at);
   EXPECT_LE(h.since, at + p.steady_persist + 0.02);
+  expectOnlyWatchedLegFailed(o);
+}
+
+TEST(LegHealth, ADriveShortOfItsLimitWhileCommandedPastItIsNotAFault) {
+  // Mid-stance, steady: 15 % short of the limit is outside the steady
+  // allowance (2 N·m + 5 %) for 0.28 s, over five times steady_persist.
+  const auto& p = test::controllerConfig().health;
+  ASSERT_GT(kSwingFor, p.steady_persist);
+  ASSERT_GE(p.saturation_hold, kSwingFor);
+  const double at = 10.1;
+  const Outcome o = simulate(Inject::Saturated, at, 12.0);
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    const LegHealth& h = o.health.legs[static_cast<std::size_t>(leg)];
+    EXPECT_FALSE(h.failed) << "leg " << leg << " failed at " << h.since << " s: " << toString(h.reason);
+  }
+  // Resting only while the command is past the limit: the spring's swing
+  // after it fails the femur.
+  LegHealthParams no_hold = p;
+  no_hold.saturation_hold = 0.0;
+  const Outcome without = simulate(Inject::Saturated, at, 12.0, no_hold);
+  const LegHealth& h = watched(without);
+  ASSERT_TRUE(h.failed);
+  EXPECT_EQ(h.reason, LegFault::TorqueSteady);
+  EXPECT_GE(h.since, at + kSaturatedFor);
+}
+
+TEST(LegHealth, ADriveShortOfItsLimitWhileCommandedWithinItIsFound) {
+  const auto& p = test::controllerConfig().health;
+  const double at = 10.1;
+  const Outcome o = simulate(Inject::NearLimit, at, 12.0);
+  const LegHealth& h = watched(o);
+  ASSERT_TRUE(h.failed);
+  EXPECT_EQ(h.reason, LegFault::TorqueSteady);
+  EXPECT_EQ(h.joint, kJoint);
+  EXPECT_GE(h.since, at);
+  // The command steps at the fault: a window and the loop's lag pass before
+  // the torques are steady again.
+  EXPECT_LE(h.since, at + p.steady_window + 0.02 + p.steady_persist);
   expectOnlyWatchedLegFailed(o);
 }
 

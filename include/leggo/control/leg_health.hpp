@@ -57,6 +57,7 @@ struct LegHealthParams {
   double steady_window = 0.0;          ///< s over which that change is measured
   double steady_persist = 0.0;         ///< s the steady residual must stay out
   double steady_speed_share = 0.0;     ///< of the joint's rated top speed: faster, the steady check rests
+  double saturation_hold = 0.0;        ///< s the steady check rests after the command was past the drive's limit
   double rate_factor = 0.0;            ///< of the joint's rated top speed: a reading changing faster is implausible
   int rate_events = 0;                 ///< implausible steps within `rate_window` that fail the joint
   double rate_window = 0.0;            ///< s
@@ -86,6 +87,7 @@ class LegHealthModel {
   int persistTicks() const { return persist_ticks_; }
   int steadyWindowTicks() const { return steady_window_ticks_; }
   int steadyPersistTicks() const { return steady_persist_ticks_; }
+  int saturationHoldTicks() const { return saturation_hold_ticks_; }
   double steadyStep() const { return steady_step_; }  ///< N·m a steady torque may change over the window
   /// rad/s: joint j (0..17) moving faster than this rests the steady check.
   double steadySpeed(int j) const { return steady_speed_[static_cast<std::size_t>(j)]; }
@@ -103,6 +105,7 @@ class LegHealthModel {
   int persist_ticks_;
   int steady_window_ticks_;
   int steady_persist_ticks_;
+  int saturation_hold_ticks_;
   double steady_step_;
   int rate_window_ticks_;
   std::array<double, model::kJointsPerLeg> max_step_{};
@@ -122,6 +125,7 @@ struct JointWatch {
   std::array<double, kMaxSteadyWindow + 1> past_measured{};  ///< alike
   int past_head = 0;
   int steady_out_ticks = 0;  ///< consecutive steady ticks the tight allowance has been out
+  int saturated_ticks = 0;   ///< ticks left of the steady check's rest after the drive was at its limit
   int rate_events = 0;     ///< implausible steps in the current window
   int rate_window = 0;     ///< ticks left in that window
   double last_q = 0.0;
