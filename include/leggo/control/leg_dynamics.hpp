@@ -4,8 +4,8 @@
 // about z, femur pitch about −y, tibia pitch about +y, each link's frame at
 // its joint, the next joint `length` along its x). The tick calls it twelve
 // times (the Tip Controller's feed-forward and the contact detector's force
-// estimate, six legs each); KDL's generic solver took 0.9 µs a call here,
-// written out for this chain it is a tenth of that. KDL's chain of the same
+// estimate, six legs each); KDL's generic solver took 0.7 µs a call here,
+// written out for this chain it takes 0.12 µs (bench/bench_kinematics). KDL's chain of the same
 // description (kdl_leg_dynamics.hpp) is the reference the tests hold it to,
 // and MuJoCo's mj_inverse the second one. The body is the fixed base: the
 // torques hold and accelerate the leg's own links. Plain values, no
