@@ -212,9 +212,9 @@ leg_health:                    # leg failure detection from the joint encoders a
   steady_persist: 0.05         # s; assumed: twice the longest healthy excursion measured (0.026 s)
   steady_speed_share: 0.5      # of the joint's rated top speed; measured: a healthy tibia swinging at 9 rad/s (1.1 m/s) read 0 N·m of a 4.5 N·m command
   # A command past the drive's limit opens its force loop: the spring's force
-  # then follows the rotor's momentum (a hard braking left a healthy femur at
-  # 88 N·m of its 103 N·m limit for 0.1 s, 1.4 m/s), so the steady check
-  # rests while the command is past the limit and this long after.
+  # then follows the rotor's momentum (a touchdown reversing a femur left its
+  # healthy drive at 88 N·m of its 103 N·m limit for 0.1 s, 1.4 m/s), so the
+  # steady check rests while the command is past the limit and this long after.
   saturation_hold: 0.1         # s; assumed: half a period of the drive's rotor-spring resonance (5.4 Hz at 350 kN/m, 300 kg reflected)
   # Encoder plausibility: faster than the joint can move, outside its range,
   # or unchanged while the foot's commanded motion asks it to travel (a

@@ -68,10 +68,11 @@ void declare(LegHealthData& data, int leg, int joint, LegFault why, double t) {
 // (failed after steady_persist ticks out). Returns which fired, or None.
 //
 // A command past the drive's limit opens its force loop: the motor pushes
-// at its peak and the spring's force then follows the rotor's momentum,
-// which a first-order lag does not model: braked no harder than the motor's
-// peak, the rotor of a joint stopped hard runs on after the joint and
-// unloads the spring by 10-15 % for a tenth of a second (measured on the realistic plant at 1.4 m/s: 88 N·m of a
+// at its peak and no harder, and the spring's force then follows the
+// rotor's momentum, which a first-order lag does not model. A touchdown
+// that reverses a joint reverses its rotor (hundreds of kg reflected) too;
+// the rotor overshoots the slowing joint and unloads the spring by 10-15 %
+// for a tenth of a second (the realistic plant at 1.4 m/s: 88 N·m of a
 // 103 N·m limit). The steady check rests while the command is past the
 // limit and saturation_hold after; the wide allowance still watches.
 LegFault torqueCheck(const LegHealthModel& model, JointWatch& w, int j, const plant::PlantState& state, double sent) {
