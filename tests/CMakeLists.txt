@@ -89,6 +89,9 @@ target_link_libraries(test_shm_link PRIVATE leggo_hardware leggo_test_support ic
   GTest::gtest GTest::gtest_main leggo_warnings)
 set_source_files_properties(hardware/test_shm_link.cpp PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")
 gtest_discover_tests(test_shm_link DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK iceoryx_roudi)
+add_executable(test_link_close hardware/test_link_close.cpp)
+target_link_libraries(test_link_close PRIVATE leggo_hardware GTest::gtest GTest::gtest_main leggo_warnings)
+gtest_discover_tests(test_link_close DISCOVERY_TIMEOUT 60)
 
 # The command line: exit codes and output of `leggo model`.
 # `leggo model --json`: its derived numbers recomputed from its inputs and

@@ -302,11 +302,11 @@ int serve(const ServeOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   printServeSummary(*live, *plant, plant_time, *bridge, guard, command_age_us);
-  if (live->machine().state() == runtime::RobotState::EStop) {
-    std::fprintf(stderr, "leggo serve: safe stop: %s\n", live->machine().stopReason());
-    return kExitFell;
-  }
-  return kExitOk;
+  const bool stopped = live->machine().state() == runtime::RobotState::EStop;
+  if (stopped) std::fprintf(stderr, "leggo serve: safe stop: %s\n", live->machine().stopReason());
+  const int code = stopped ? kExitFell : kExitOk;
+  plant->release(code);
+  return code;
 }
 
 }  // namespace

@@ -26,6 +26,9 @@ class ServePlant {
   virtual const char* silence() const = 0;
   /// The plant's part of serve's summary: its timing and counts.
   virtual void printSummary() const = 0;
+  /// Lets go of the plant as serve ends with `exit_code` (a link that cannot
+  /// be closed ends the process with that code: hardware::closeLinkWithin).
+  virtual void release(int /*exit_code*/) {}
 };
 
 class SimulatedPlant final : public ServePlant {

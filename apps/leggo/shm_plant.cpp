@@ -126,4 +126,8 @@ void ShmPlant::printSummary() const {
   }
 }
 
+void ShmPlant::release(int exit_code) {
+  hardware::closeLinkWithin(hardware::kLinkCloseGrace, exit_code, "leggo serve", [this] { link_.reset(); });
+}
+
 }  // namespace leggo::app

@@ -28,6 +28,7 @@ class ShmPlant final : public ServePlant {
   void apply(const plant::JointCommand& command) override;
   const char* silence() const override { return reason_; }
   void printSummary() const override;
+  void release(int exit_code) override;
 
  private:
   std::unique_ptr<hardware::ControllerLink> link_;

@@ -188,6 +188,7 @@ int simDriver(const SimDriverOptions& o) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
   printDriverSummary(record, loop, *link, watchdog, sim->time(), period);
+  hardware::closeLinkWithin(hardware::kLinkCloseGrace, kExitOk, "leggo sim-driver", [&] { link.reset(); });
   return kExitOk;
 }
 

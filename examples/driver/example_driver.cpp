@@ -143,5 +143,8 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(c.received), static_cast<unsigned long long>(c.lost),
               static_cast<unsigned long long>(watchdog.trips()),
               watchdog.mustDamp(monotonicNanoseconds()) ? ", damping at the end" : "");
+  // 5. Close the link without hanging on it: a controller killed while it
+  //    published can leave a lock of our command port held for ever.
+  closeLinkWithin(kLinkCloseGrace, 0, "leggo-example-driver", [&] { link.reset(); });
   return 0;
 }

@@ -7,9 +7,14 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <mutex>
+#include <thread>
 #include <type_traits>
 #include <utility>
 
@@ -27,6 +32,31 @@ std::int64_t monotonicNanoseconds() {
   timespec t{};
   clock_gettime(CLOCK_MONOTONIC, &t);
   return static_cast<std::int64_t>(t.tv_sec) * 1'000'000'000 + t.tv_nsec;
+}
+
+void closeLinkWithin(double grace_s, int exit_code, const char* who, const std::function<void()>& close) {
+  std::mutex m;
+  std::condition_variable cv;
+  bool closed = false;
+  std::thread watchdog([&] {
+    std::unique_lock<std::mutex> lock(m);
+    if (cv.wait_for(lock, std::chrono::duration<double>(grace_s), [&] { return closed; })) return;
+    std::fflush(stdout);
+    std::fprintf(stderr,
+                 "%s: the shared-memory link did not close within %.1f s: a process that died on it holds one of "
+                 "its locks (killed while it published); ending without closing it (restart iox-roudi before the "
+                 "next run)\n",
+                 who, grace_s);
+    std::fflush(stderr);
+    std::_Exit(exit_code);
+  });
+  close();
+  {
+    const std::lock_guard<std::mutex> lock(m);
+    closed = true;
+  }
+  cv.notify_one();
+  watchdog.join();
 }
 
 namespace {

@@ -55,7 +55,11 @@ start_roudi() {
 # the example driver and serve of step 4 both ran and never saw each other
 # (not reproduced here: the kill must land inside a publish). So after each step
 # that kills a process, RouDi is restarted (as a user would after a crash,
-# docs/hardware-driver.md); one that hangs on SIGINT is killed.
+# docs/hardware-driver.md); one that hangs on SIGINT is killed. The survivor
+# can hang closing its port too (CI: sim-driver, after SIGINT, once serve had
+# been killed): serve and sim-driver then end by themselves after 3 s with
+# the status they meant (hardware::closeLinkWithin), which is what the exit
+# checks below see.
 restart_roudi() {
   [ -n "${roudi_pid:-}" ] || return 0  # not ours: left alone
   # RouDi, told to stop, asks every process it knows to end; one killed that

@@ -14,6 +14,7 @@
 // running on the machine: joinSharedMemory() says so if it is not.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -48,6 +49,17 @@ struct LinkCounters {
 
 /// CLOCK_MONOTONIC in ns: the stamps' clock, the same in every process on the machine.
 std::int64_t monotonicNanoseconds();
+
+/// Runs `close` (a link's destruction) — unless it blocks: a process killed
+/// while it published on the link can die holding a lock of one of its
+/// ports in shared memory, and iceoryx 2.0 then blocks for ever whoever
+/// touches that port next (its issues #779, #1711; seen in CI: `leggo
+/// sim-driver` stopped by SIGINT after its controller was killed). After
+/// `grace_s` the process ends with `exit_code`, saying why on stderr
+/// (`who` leads the line). Call it last: what the program had to say, said.
+void closeLinkWithin(double grace_s, int exit_code, const char* who, const std::function<void()>& close);
+/// s the commands give a link to close (closing takes milliseconds).
+inline constexpr double kLinkCloseGrace = 3.0;
 
 class DriverLink {
  public:
