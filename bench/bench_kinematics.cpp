@@ -58,25 +58,17 @@ BENCHMARK(JointVelocities);
 // recursion and KDL's generic solver on the same chain.
 const leggo::model::JointVector kStanceRate(0.4, -1.2, 2.0), kStanceAccel(5.0, -30.0, 40.0);
 
+template <class Dynamics>
 void InverseDynamics(benchmark::State& state) {
-  const leggo::control::LegDynamics dynamics(bruce().legs[0], Eigen::Vector3d(0, 0, -9.81));
+  Dynamics dynamics(bruce().legs[0], Eigen::Vector3d(0, 0, -9.81));
   leggo::model::JointVector tau;
   for (auto _ : state) {
     dynamics.torques(kStance, kStanceRate, kStanceAccel, tau);
     benchmark::DoNotOptimize(tau);
   }
 }
-BENCHMARK(InverseDynamics);
-
-void InverseDynamicsKdl(benchmark::State& state) {
-  leggo::control::KdlLegDynamics dynamics(bruce().legs[0], Eigen::Vector3d(0, 0, -9.81));
-  leggo::model::JointVector tau;
-  for (auto _ : state) {
-    dynamics.torques(kStance, kStanceRate, kStanceAccel, tau);
-    benchmark::DoNotOptimize(tau);
-  }
-}
-BENCHMARK(InverseDynamicsKdl);
+BENCHMARK(InverseDynamics<leggo::control::LegDynamics>);
+BENCHMARK(InverseDynamics<leggo::control::KdlLegDynamics>);
 
 void CapabilityAnalysis(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(leggo::model::analyseCapability(bruce()));

@@ -48,8 +48,8 @@ KDL::Chain chainFromPivot(const model::LegModel& leg) {
   return chain;
 }
 KDL::Vector gravityInLegFrame(const model::LegModel& leg, const Eigen::Vector3d& g) {
-  const double c = leg.mountCos(), s = leg.mountSin();
-  return KDL::Vector(c * g.x() + s * g.y(), -s * g.x() + c * g.y(), g.z());
+  const Eigen::Vector3d in_leg = model::bodyToLeg(leg) * g;
+  return KDL::Vector(in_leg.x(), in_leg.y(), in_leg.z());
 }
 }  // namespace
 

@@ -22,20 +22,26 @@ Eigen::Vector3d outOfPitch(double c, double s, const Eigen::Vector3d& v) {  // R
   return {c * v.x() + s * v.z(), v.y(), -s * v.x() + c * v.z()};
 }
 
+// A link's net force and its moment about its centre of mass (Newton,
+// Euler) from its angular velocity and acceleration and its joint's linear
+// acceleration, all in its own frame.
+struct Load {
+  Eigen::Vector3d force, moment;
+};
+Load netLoad(const model::LinkInertia& l, const Eigen::Vector3d& w, const Eigen::Vector3d& al,
+             const Eigen::Vector3d& a) {
+  const Eigen::Vector3d a_com = a + al.cross(l.com) + w.cross(w.cross(l.com));
+  const Eigen::Vector3d iw = l.inertia.cwiseProduct(w);
+  return {l.mass * a_com, l.inertia.cwiseProduct(al) + w.cross(iw)};
+}
+
 }  // namespace
 
 LegDynamics::LegDynamics(const model::LegModel& leg, const Eigen::Vector3d& gravity_body)
-    : coxa_(leg.links.coxa), femur_(leg.links.femur) {
-  for (std::size_t i = 0; i < links_.size(); ++i) {
-    links_[i].mass = leg.inertia[i].mass;
-    links_[i].com = leg.inertia[i].com;
-    links_[i].inertia = leg.inertia[i].inertia;
-  }
-  // The leg frame is the body frame turned by the mount's yaw.
-  const double c = leg.mountCos(), s = leg.mountSin();
-  gravity_leg_ = Eigen::Vector3d(c * gravity_body.x() + s * gravity_body.y(),
-                                 -s * gravity_body.x() + c * gravity_body.y(), gravity_body.z());
-}
+    : links_(leg.inertia),
+      coxa_(leg.links.coxa),
+      femur_(leg.links.femur),
+      gravity_leg_(model::bodyToLeg(leg) * gravity_body) {}
 
 void LegDynamics::torques(const model::JointVector& q, const model::JointVector& qd,
                           const model::JointVector& qdd, model::JointVector& tau) const {
@@ -63,26 +69,19 @@ void LegDynamics::torques(const model::JointVector& q, const model::JointVector&
   const Eigen::Vector3d al3 = intoPitch(c3, s3, al2) + z3 * qdd[2] + w3_in.cross(z3 * qd[2]);
   const Eigen::Vector3d a3 = intoPitch(c3, s3, a2 + al2.cross(p3) + w2.cross(w2.cross(p3)));
 
-  // Each link's net force and moment about its centre of mass (Newton, Euler).
-  const std::array<const Eigen::Vector3d*, 3> w{&w1, &w2, &w3}, al{&al1, &al2, &al3}, a{&a1, &a2, &a3};
-  std::array<Eigen::Vector3d, 3> force, moment;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Link& l = links_[i];
-    const Eigen::Vector3d a_com = *a[i] + al[i]->cross(l.com) + w[i]->cross(w[i]->cross(l.com));
-    force[i] = l.mass * a_com;
-    const Eigen::Vector3d iw = l.inertia.cwiseProduct(*w[i]);
-    moment[i] = l.inertia.cwiseProduct(*al[i]) + w[i]->cross(iw);
-  }
+  const Load l1 = netLoad(links_[0], w1, al1, a1);
+  const Load l2 = netLoad(links_[1], w2, al2, a2);
+  const Load l3 = netLoad(links_[2], w3, al3, a3);
 
   // Inward: what each joint carries, the outer links' loads turned back into
   // its frame; the torque is the moment about its axis.
-  const Eigen::Vector3d f3 = force[2];
-  const Eigen::Vector3d n3 = moment[2] + links_[2].com.cross(force[2]);
+  const Eigen::Vector3d f3 = l3.force;
+  const Eigen::Vector3d n3 = l3.moment + links_[2].com.cross(l3.force);
   const Eigen::Vector3d f3_in2 = outOfPitch(c3, s3, f3);
-  const Eigen::Vector3d f2 = force[1] + f3_in2;
-  const Eigen::Vector3d n2 = moment[1] + outOfPitch(c3, s3, n3) + links_[1].com.cross(force[1]) + p3.cross(f3_in2);
+  const Eigen::Vector3d f2 = l2.force + f3_in2;
+  const Eigen::Vector3d n2 = l2.moment + outOfPitch(c3, s3, n3) + links_[1].com.cross(l2.force) + p3.cross(f3_in2);
   const Eigen::Vector3d f2_in1 = outOfPitch(c2, s2, f2);
-  const Eigen::Vector3d n1 = moment[0] + outOfPitch(c2, s2, n2) + links_[0].com.cross(force[0]) + p2.cross(f2_in1);
+  const Eigen::Vector3d n1 = l1.moment + outOfPitch(c2, s2, n2) + links_[0].com.cross(l1.force) + p2.cross(f2_in1);
   tau[0] = n1.dot(z1);
   tau[1] = n2.dot(z2);
   tau[2] = n3.dot(z3);

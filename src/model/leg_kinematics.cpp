@@ -9,9 +9,6 @@
 #include <limits>
 
 namespace leggo::model {
-namespace {
-
-// Leg frame to body frame (mount yaw), and its inverse.
 Eigen::Matrix3d legToBody(const LegModel& leg) {
   const double c = leg.mountCos(), s = leg.mountSin();
   Eigen::Matrix3d r;
@@ -19,6 +16,8 @@ Eigen::Matrix3d legToBody(const LegModel& leg) {
   return r;
 }
 Eigen::Matrix3d bodyToLeg(const LegModel& leg) { return legToBody(leg).transpose(); }
+
+namespace {
 
 Eigen::Matrix3d jacobianInLegFrame(const LegModel& leg, const LegTrig& t) {
   const auto& l = leg.links;

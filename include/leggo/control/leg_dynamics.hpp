@@ -30,12 +30,7 @@ class LegDynamics {
                model::JointVector& tau) const;
 
  private:
-  struct Link {
-    double mass = 0.0;                                 ///< kg
-    Eigen::Vector3d com = Eigen::Vector3d::Zero();     ///< m, in the link's frame (at its joint)
-    Eigen::Vector3d inertia = Eigen::Vector3d::Zero(); ///< kg·m², principal about com, link axes
-  };
-  std::array<Link, 3> links_{};
+  std::array<model::LinkInertia, model::kJointsPerLeg> links_{};  ///< the description's: com in each link's frame
   double coxa_ = 0.0, femur_ = 0.0;                  ///< m: joint 2 from joint 1, joint 3 from joint 2
   Eigen::Vector3d gravity_leg_ = Eigen::Vector3d::Zero();  ///< m/s², in the leg frame at the coxa pivot
 };

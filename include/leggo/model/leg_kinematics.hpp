@@ -40,6 +40,11 @@ enum class VelocityStatus : unsigned char {
   Invalid,       ///< NaN/inf input: zero velocities returned
 };
 
+/// The rotation from the leg frame (the body's turned by the mount's yaw) to
+/// the body frame, and back.
+Eigen::Matrix3d legToBody(const LegModel& leg);
+Eigen::Matrix3d bodyToLeg(const LegModel& leg);
+
 /// Foot centre in the leg frame (origin at the coxa pivot).
 Eigen::Vector3d tipInLegFrame(const LegModel& leg, const JointVector& q);
 /// Foot centre in the body frame.
