@@ -85,10 +85,27 @@ contact_detector:              # touchdown and liftoff from the measured SEA tor
   # 14-bit encoders' velocity-difference noise out of the force estimate
   # (tuned on flat seeds 2 and 5, the course's seed 3 and rough seed 2; README).
   torque_filter: 80.0          # Hz
-  # assumed: about a sixth of a tripod foot's share of Bruce's weight
-  # (50.5 kg × g / 3 = 165 N) means contact, a twelfth that it has gone; the
-  # leg's own dynamics errors (linkage friction, model error) stay below that.
-  touchdown_force: 28.0        # N
+  # The joints' friction, which the drives' torque overcomes before any of
+  # it reaches the ground: left out, it showed as a ±5-9 N normal force on a
+  # foot in the air, switching sign with the joints' motion (flat seed 2:
+  # regressed on the joint speeds, 9 N standard deviation at a 20 Hz filter,
+  # 2 N left). assumed: what a bench test of the joints would give, the
+  # realistic plant's nominal (config/plants/realistic.yaml draws each
+  # joint within ±50 % of it).
+  joint_coulomb: 1.0           # N·m
+  joint_viscous: 0.1           # N·m·s/rad
+  # assumed: the 100 Hz-filtered 14-bit velocity's noise, a few hundredths
+  # of rad/s; slower than that the motion's sign is not known.
+  friction_speed: 0.05         # rad/s
+  # With the friction taken off, the estimate on a foot in the air is
+  # 7.7 N standard deviation, 99th percentile 18.5 N (flat seeds 2 and 4;
+  # 11 N and 25 N without). assumed: contact above that 99th percentile, an
+  # eighth of a tripod foot's share of Bruce's weight (50.5 kg × g / 3 =
+  # 165 N). Gone below 14 N, as before the friction was modelled: a foot
+  # unloading at the end of its stance rolls and slips, and 10 N kept such
+  # feet in the state estimate longer (rocks_10cm seeds 1-5: yaw drift up to
+  # 0.09 against 0.05 deg/m, cross-track 0.23 m mean against 0.21).
+  touchdown_force: 20.0        # N
   liftoff_force: 14.0          # N
   phase_prior: 0.8             # assumed: the gait schedule is right four times in five
 

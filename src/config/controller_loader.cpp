@@ -56,6 +56,9 @@ control::ContactDetectorParams readContact(Section s) {
   if (p.liftoff_force >= p.touchdown_force) s.fail("liftoff_force", "must be below touchdown_force (hysteresis)");
   p.phase_prior = s.number("phase_prior", {0.5, 1.0, true, true}, "",
                            "contact probability a stance phase alone gives (swing: 1 minus it)");
+  p.joint_coulomb = s.number("joint_coulomb", nonNegative(50.0), "N·m", "the joints' nominal Coulomb friction");
+  p.joint_viscous = s.number("joint_viscous", nonNegative(50.0), "N·m·s/rad", "the joints' nominal viscous friction");
+  p.friction_speed = s.number("friction_speed", positive(10.0), "rad/s", "joint speed below which Coulomb friction fades");
   s.finish();
   return p;
 }

@@ -42,7 +42,10 @@ void detectContacts(const ContactDetectorModel& model, ContactDetectorData& data
     data.last_qd[i] = qd;
     model::JointVector id;
     model.dynamics(i).torques(q, qd, qdd, id);
-    const model::JointVector raw = id + armature * qdd - tau;
+    // What the drive spends on the joints' friction reaches neither the links nor the ground.
+    const model::JointVector friction =
+        p.joint_coulomb * (qd / p.friction_speed).array().tanh().matrix() + p.joint_viscous * qd;
+    const model::JointVector raw = id + armature * qdd + friction - tau;
     data.external[i] += model.filterGain() * (raw - data.external[i]);
     // F = J⁻ᵀ (Jᵀ F); a singular leg (straight) gives no estimate this tick.
     const Eigen::Matrix3d jt = legs[i].jacobian.transpose();

@@ -69,9 +69,12 @@ ContactScore ContactScorer::finish() const {
     for (std::size_t k = 1; k < truth.size(); ++k) {
       if (truth[k] == truth[k - 1]) continue;
       const bool touchdown = truth[k];
-      (touchdown ? s.touchdowns : s.liftoffs)++;
       std::size_t next = k + 1;
       while (next < truth.size() && truth[next] == truth[k]) ++next;
+      // An episode the run's end cuts short of min_episode is neither an
+      // event nor an impact yet: nothing can tell which it would have been.
+      if (next == truth.size() && t_.back() - t_[k] < min_episode_) break;
+      (touchdown ? s.touchdowns : s.liftoffs)++;
       // The detector early (it changed at most `early` before, and held), or
       // its first matching transition before the next true event.
       bool found = false;

@@ -59,6 +59,8 @@ TEST(ControllerLoader, BadValuesNameTheirLineAndKey) {
       {"max_tilt: 0.7 ", "max_tilt: 3 ", "runtime.max_tilt"},
       {"linear_jerk: 10.0 ", "linear_jerk: 0 ", "locomotion.linear_jerk"},
       {"liftoff_force: 14.0 ", "liftoff_force: 40.0 ", "contact_detector.liftoff_force"},  // not below touchdown
+      {"joint_coulomb: 1.0 ", "joint_coulomb: -1.0 ", "contact_detector.joint_coulomb"},
+      {"friction_speed: 0.05 ", "friction_speed: 0 ", "contact_detector.friction_speed"},
       {"phase_prior: 0.8 ", "phase_prior: 1.0 ", "contact_detector.phase_prior"},
       {"filter: linear_kf", "filter: kalman", "state_estimator.filter"},
       {"tilt_prior: 0.01 ", "tilt_prior: 1.0 ", "state_estimator.invariant_ekf.tilt_prior"},

@@ -1,7 +1,8 @@
 // The contact detector on synthetic measurements with known contacts: a leg
 // moving along a known joint trajectory (analytic q, q̇, q̈) whose measured
 // torques are its links' inverse dynamics (KDL's solver: the detector runs
-// its own) plus the armature minus Jᵀ F for a
+// its own) plus the armature, plus the joints' friction (Coulomb as a sign,
+// the way MuJoCo's frictionloss holds it, and viscous), minus Jᵀ F for a
 // foot force F that is switched on and off. The estimated force must settle
 // on F, contact must follow it with the hysteresis, within the filter's lag,
 // and the gait phase must move the probability as a prior does.
@@ -35,9 +36,16 @@ struct Synthetic {
   }
 };
 
-TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
+struct Recovered {
+  double worst_in_contact = 0.0, worst_in_air = 0.0;  ///< N, |F̂ − F| once settled
+  double on_at = -1.0, off_at = -1.0;                   ///< s, the detector's touchdown and liftoff
+  std::size_t allocations = 0;
+};
+
+// Leg 2 (RL) carries `load` in [0.5, 1.3) s; the detector with `params`
+// watches all six legs, whose joints have the friction `coulomb`, `viscous`.
+Recovered recover(const ContactDetectorParams& params, const Eigen::Vector3d& load, double coulomb, double viscous) {
   const auto& robot = test::bruce();
-  const ContactDetectorParams& params = test::controllerConfig().contact;
   const ContactDetectorModel model(robot, params, kDt);
   ContactDetectorData data(model);
   std::array<Synthetic, 6> legs;
@@ -47,21 +55,26 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
     legs[i].q0 = model::inverseKinematics(robot.legs[i], robot.legs[i].nominal_foothold).q;
     id[i] = std::make_unique<KdlLegDynamics>(robot.legs[i], Eigen::Vector3d(0, 0, -model::kGravity));
   }
-  const Eigen::Vector3d load(8.0, -5.0, 150.0);  // N, ground on foot, body frame: mostly up
   std::array<gait::Signal, 6> phase{};
   plant::PlantState state;
-  double on_at = -1.0, off_at = -1.0;
-  double worst_in_contact = 0.0, worst_in_air = 0.0;
+  Recovered r;
   MeasuredLegs kinematics;
   const diagnostics::AllocationCounter counter;
   for (int k = 0; k < 1600; ++k) {
     const double t = k * kDt;
-    const bool loaded = t >= 0.5 && t < 1.3;  // leg 2 (RL) carries the load in [0.5, 1.3) s
+    const bool loaded = t >= 0.5 && t < 1.3;
+    // Where a joint reverses, Coulomb friction has no one value (it holds the
+    // joint at whatever the drive gives up to its limit): not scored there.
+    bool reversing = false;
     for (std::size_t i = 0; i < 6; ++i) {
       model::JointVector qd, qdd, tau;
       const model::JointVector q = legs[i].at(t, qd, qdd);
-      ASSERT_TRUE(id[i]->torques(q, qd, qdd, tau));
+      if (!id[i]->torques(q, qd, qdd, tau)) ADD_FAILURE() << "KDL's solver failed at t = " << t;
       tau += robot.actuator.armature * qdd;
+      for (Eigen::Index j = 0; j < 3; ++j) {
+        tau[j] += coulomb * (qd[j] > 0.0 ? 1.0 : -1.0) + viscous * qd[j];
+        reversing = reversing || std::abs(qd[j]) < 5.0 * params.friction_speed;
+      }
       if (i == 2 && loaded) tau -= model::tipJacobian(robot.legs[i], q).transpose() * load;
       state.q.segment<3>(static_cast<Eigen::Index>(3 * i)) = q;
       state.qd.segment<3>(static_cast<Eigen::Index>(3 * i)) = qd;
@@ -71,19 +84,31 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
     measureLegs(robot, state.q, kinematics);
     detectContacts(model, data, state, kinematics, phase);
     const LegContact& c = data.legs[2];
-    if (c.contact && on_at < 0.0) on_at = t;
-    if (!c.contact && on_at > 0.0 && off_at < 0.0) off_at = t;
+    if (c.contact && r.on_at < 0.0) r.on_at = t;
+    if (!c.contact && r.on_at > 0.0 && r.off_at < 0.0) r.off_at = t;
     // Settled (five filter time constants after each switch).
     const double settle = 5.0 / (2.0 * std::numbers::pi * params.torque_filter);
-    if (loaded && t > 0.5 + settle) worst_in_contact = std::max(worst_in_contact, (c.force - load).norm());
+    if (reversing) continue;
+    if (loaded && t > 0.5 + settle) r.worst_in_contact = std::max(r.worst_in_contact, (c.force - load).norm());
     if (t > 0.1 && !(t >= 0.5 && t < 1.3 + settle))
-      for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 5u}) worst_in_air = std::max(worst_in_air, data.legs[i].force.norm());
+      for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 5u})
+        r.worst_in_air = std::max(r.worst_in_air, data.legs[i].force.norm());
   }
-  EXPECT_EQ(counter.count(), 0u);
+  r.allocations = counter.count();
+  return r;
+}
+
+TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
+  const ContactDetectorParams& params = test::controllerConfig().contact;
+  const Eigen::Vector3d load(8.0, -5.0, 150.0);  // N, ground on foot, body frame: mostly up
+  // The joints' friction as the shipped detector assumes it.
+  const Recovered r = recover(params, load, params.joint_coulomb, params.joint_viscous);
+  EXPECT_EQ(r.allocations, 0u);
   // The force: F back from Jᵀ F to well under a newton; none where there is none
   // (the finite-difference q̈ against the analytic one costs a little).
-  EXPECT_LT(worst_in_contact, 1.0);
-  EXPECT_LT(worst_in_air, 1.0);
+  EXPECT_LT(r.worst_in_contact, 1.0);
+  EXPECT_LT(r.worst_in_air, 1.0);
+  const double on_at = r.on_at, off_at = r.off_at;
   // Touchdown when the filtered normal force crosses touchdown_force, liftoff
   // below liftoff_force: for a first-order filter after a step to 150 N the
   // crossings are at τ ln(150/(150−33)) and τ ln(150/16).
@@ -93,6 +118,21 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
   ASSERT_GT(off_at, 0.0);
   EXPECT_NEAR(on_at - 0.5, tau_f * std::log(n / (n - params.touchdown_force)), 2.5 * kDt);
   EXPECT_NEAR(off_at - 1.3, tau_f * std::log(n / params.liftoff_force), 2.5 * kDt);
+}
+
+// A detector that leaves the friction out reads it as a force on the foot
+// (what it did before: a few newtons, switching with the joints' motion).
+TEST(ContactDetector, TheJointsFrictionIsNotTakenForAFootForce) {
+  ContactDetectorParams params = test::controllerConfig().contact;
+  ASSERT_GT(params.joint_coulomb, 0.0);
+  const Eigen::Vector3d load(8.0, -5.0, 150.0);
+  const double coulomb = params.joint_coulomb, viscous = params.joint_viscous;
+  params.joint_coulomb = 0.0;
+  params.joint_viscous = 0.0;
+  EXPECT_GT(recover(params, load, coulomb, viscous).worst_in_air, 2.0);
+  // And the friction the detector assumes is what it takes off: none there, none taken.
+  const ContactDetectorParams& shipped = test::controllerConfig().contact;
+  EXPECT_GT(recover(shipped, load, 0.0, 0.0).worst_in_air, 2.0);
 }
 
 TEST(ContactDetector, TheGaitPhaseActsAsAPrior) {

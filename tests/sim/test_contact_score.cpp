@@ -1,6 +1,7 @@
 // The contact scorer on hand-made sequences whose answers are counted here:
 // a clean detection 3 ticks late, a bounce shorter than the debounce (an
-// impact, not scored), a missed touchdown, and an early detection.
+// impact, not scored), a missed touchdown, an early detection, and a
+// contact the run's end cuts short.
 #include <gtest/gtest.h>
 
 #include "leggo/sim/contact_score.hpp"
@@ -63,6 +64,16 @@ TEST(ContactScorer, CountsDelaysImpactsAndMisses) {
   const ContactScore d = score("0000011111111110000000", "0001111111111110000000");
   EXPECT_EQ(d.missed_touchdowns, 0);
   EXPECT_NEAR(d.touchdown_delay_median_ms, -2.0, 1e-9);
+
+  // A contact the run's end cuts off after 2 ticks (under the 4.5 ms
+  // debounce) may be a tap: not a touchdown, so not a missed one. One that
+  // lasted 6 ticks (5 ms) before the end is one.
+  const ContactScore f = score("0000011111000000000011", "0000000111110000000000");
+  EXPECT_EQ(f.touchdowns, 1);
+  EXPECT_EQ(f.missed_touchdowns, 0);
+  const ContactScore g = score("0000011111000000111111", "0000000111110000000000");
+  EXPECT_EQ(g.touchdowns, 2);
+  EXPECT_EQ(g.missed_touchdowns, 1);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 #pragma once
 // Touchdown and liftoff without foot sensors: each foot's ground force
 // estimated from the measured SEA torques against the leg's own dynamics,
-//     Jᵀ F = M(q) q̈ + C(q, q̇) q̇ + G(q) + J_a q̈ − τ_meas,
+//     Jᵀ F = M(q) q̈ + C(q, q̇) q̇ + G(q) + J_a q̈ + τ_f(q̇) − τ_meas,
 // (the recursive Newton–Euler inverse dynamics of the leg's links, the description's
-// armature J_a, q̈ from successive measured velocities), low-pass filtered,
+// armature J_a, q̈ from successive measured velocities, the joints' nominal
+// friction τ_f = c·tanh(q̇/v_s) + b·q̇), low-pass filtered,
 // F = J⁻ᵀ(…), and its component along "up" (from the IMU's attitude) compared
 // with two thresholds (hysteresis): above `touchdown_force` a foot is in
 // contact, below `liftoff_force` it is not. A contact probability fuses that
@@ -30,6 +31,9 @@ struct ContactDetectorParams {
   double touchdown_force = 0.0;  ///< N along up: above it, a foot is in contact
   double liftoff_force = 0.0;    ///< N along up: below it, a foot is not (below touchdown_force)
   double phase_prior = 0.0;      ///< (0.5, 1): contact probability a stance phase alone gives (swing: 1 − it)
+  double joint_coulomb = 0.0;    ///< N·m, the joints' nominal Coulomb friction c
+  double joint_viscous = 0.0;    ///< N·m·s/rad, their nominal viscous friction b
+  double friction_speed = 0.0;   ///< rad/s, v_s: below it the Coulomb term fades (velocity noise has no sign)
 };
 
 struct LegContact {

@@ -14,6 +14,7 @@
 // impact, not scored. A detector transition up to `early` before a true
 // event counts, with a negative delay; a true touchdown with no detector
 // touchdown before the foot's next true liftoff is missed (likewise liftoff).
+// An episode the run's end cuts shorter than `min_episode` is not scored.
 // Not real-time code: the run's states are kept and scored at the end.
 
 #include <array>
