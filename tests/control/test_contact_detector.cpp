@@ -110,8 +110,8 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
   EXPECT_LT(r.worst_in_air, 1.0);
   const double on_at = r.on_at, off_at = r.off_at;
   // Touchdown when the filtered normal force crosses touchdown_force, liftoff
-  // below liftoff_force: for a first-order filter after a step to 150 N the
-  // crossings are at τ ln(150/(150−33)) and τ ln(150/16).
+  // below liftoff_force: for a first-order filter after a step to n = 150 N
+  // the crossings are at τ ln(n/(n − touchdown_force)) and τ ln(n/liftoff_force).
   const double tau_f = 1.0 / (2.0 * std::numbers::pi * params.torque_filter);
   const double n = load.z();
   ASSERT_GT(on_at, 0.0);
