@@ -9,6 +9,8 @@
 #include <limits>
 
 namespace leggo::model {
+
+// Leg frame to body frame (mount yaw), and its inverse.
 Eigen::Matrix3d legToBody(const LegModel& leg) {
   const double c = leg.mountCos(), s = leg.mountSin();
   Eigen::Matrix3d r;

@@ -42,9 +42,11 @@ struct Recovered {
   std::size_t allocations = 0;
 };
 
-// Leg 2 (RL) carries `load` in [0.5, 1.3) s; the detector with `params`
+const Eigen::Vector3d kLoad(8.0, -5.0, 150.0);  // N, ground on foot, body frame: mostly up
+
+// Leg 2 (RL) carries kLoad in [0.5, 1.3) s; the detector with `params`
 // watches all six legs, whose joints have the friction `coulomb`, `viscous`.
-Recovered recover(const ContactDetectorParams& params, const Eigen::Vector3d& load, double coulomb, double viscous) {
+Recovered recover(const ContactDetectorParams& params, double coulomb, double viscous) {
   const auto& robot = test::bruce();
   const ContactDetectorModel model(robot, params, kDt);
   ContactDetectorData data(model);
@@ -75,7 +77,7 @@ Recovered recover(const ContactDetectorParams& params, const Eigen::Vector3d& lo
         tau[j] += coulomb * (qd[j] > 0.0 ? 1.0 : -1.0) + viscous * qd[j];
         reversing = reversing || std::abs(qd[j]) < 5.0 * params.friction_speed;
       }
-      if (i == 2 && loaded) tau -= model::tipJacobian(robot.legs[i], q).transpose() * load;
+      if (i == 2 && loaded) tau -= model::tipJacobian(robot.legs[i], q).transpose() * kLoad;
       state.q.segment<3>(static_cast<Eigen::Index>(3 * i)) = q;
       state.qd.segment<3>(static_cast<Eigen::Index>(3 * i)) = qd;
       state.tau.segment<3>(static_cast<Eigen::Index>(3 * i)) = tau;
@@ -89,7 +91,7 @@ Recovered recover(const ContactDetectorParams& params, const Eigen::Vector3d& lo
     // Settled (five filter time constants after each switch).
     const double settle = 5.0 / (2.0 * std::numbers::pi * params.torque_filter);
     if (reversing) continue;
-    if (loaded && t > 0.5 + settle) r.worst_in_contact = std::max(r.worst_in_contact, (c.force - load).norm());
+    if (loaded && t > 0.5 + settle) r.worst_in_contact = std::max(r.worst_in_contact, (c.force - kLoad).norm());
     if (t > 0.1 && !(t >= 0.5 && t < 1.3 + settle))
       for (std::size_t i : {0u, 1u, 2u, 3u, 4u, 5u})
         r.worst_in_air = std::max(r.worst_in_air, data.legs[i].force.norm());
@@ -100,24 +102,22 @@ Recovered recover(const ContactDetectorParams& params, const Eigen::Vector3d& lo
 
 TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
   const ContactDetectorParams& params = test::controllerConfig().contact;
-  const Eigen::Vector3d load(8.0, -5.0, 150.0);  // N, ground on foot, body frame: mostly up
   // The joints' friction as the shipped detector assumes it.
-  const Recovered r = recover(params, load, params.joint_coulomb, params.joint_viscous);
+  const Recovered r = recover(params, params.joint_coulomb, params.joint_viscous);
   EXPECT_EQ(r.allocations, 0u);
   // The force: F back from Jᵀ F to well under a newton; none where there is none
   // (the finite-difference q̈ against the analytic one costs a little).
   EXPECT_LT(r.worst_in_contact, 1.0);
   EXPECT_LT(r.worst_in_air, 1.0);
-  const double on_at = r.on_at, off_at = r.off_at;
   // Touchdown when the filtered normal force crosses touchdown_force, liftoff
   // below liftoff_force: for a first-order filter after a step to n = 150 N
   // the crossings are at τ ln(n/(n − touchdown_force)) and τ ln(n/liftoff_force).
   const double tau_f = 1.0 / (2.0 * std::numbers::pi * params.torque_filter);
-  const double n = load.z();
-  ASSERT_GT(on_at, 0.0);
-  ASSERT_GT(off_at, 0.0);
-  EXPECT_NEAR(on_at - 0.5, tau_f * std::log(n / (n - params.touchdown_force)), 2.5 * kDt);
-  EXPECT_NEAR(off_at - 1.3, tau_f * std::log(n / params.liftoff_force), 2.5 * kDt);
+  const double n = kLoad.z();
+  ASSERT_GT(r.on_at, 0.0);
+  ASSERT_GT(r.off_at, 0.0);
+  EXPECT_NEAR(r.on_at - 0.5, tau_f * std::log(n / (n - params.touchdown_force)), 2.5 * kDt);
+  EXPECT_NEAR(r.off_at - 1.3, tau_f * std::log(n / params.liftoff_force), 2.5 * kDt);
 }
 
 // A detector that leaves the friction out reads it as a force on the foot
@@ -125,14 +125,13 @@ TEST(ContactDetector, RecoversAKnownFootForceAndSwitchesWithHysteresis) {
 TEST(ContactDetector, TheJointsFrictionIsNotTakenForAFootForce) {
   ContactDetectorParams params = test::controllerConfig().contact;
   ASSERT_GT(params.joint_coulomb, 0.0);
-  const Eigen::Vector3d load(8.0, -5.0, 150.0);
   const double coulomb = params.joint_coulomb, viscous = params.joint_viscous;
   params.joint_coulomb = 0.0;
   params.joint_viscous = 0.0;
-  EXPECT_GT(recover(params, load, coulomb, viscous).worst_in_air, 2.0);
+  EXPECT_GT(recover(params, coulomb, viscous).worst_in_air, 2.0);
   // And the friction the detector assumes is what it takes off: none there, none taken.
   const ContactDetectorParams& shipped = test::controllerConfig().contact;
-  EXPECT_GT(recover(shipped, load, 0.0, 0.0).worst_in_air, 2.0);
+  EXPECT_GT(recover(shipped, 0.0, 0.0).worst_in_air, 2.0);
 }
 
 TEST(ContactDetector, TheGaitPhaseActsAsAPrior) {
