@@ -29,6 +29,18 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
   reach_depth: 0.10            # m
   # assumed: about the swing's own descent speed (10 cm in a fifth of a 1 Hz step).
   reach_speed: 0.5             # m/s
+  # A swing meets its foothold still moving down at this speed, and one
+  # that finds no ground there goes on down (landing, then reaching): the
+  # touchdown curve would otherwise end at rest, its last 2 mm taking
+  # 30 ms, and a foot aimed a few millimetres into soft ground (a stance
+  # foot's loaded depth; grass) met it early and hovered on it at 6-17 N,
+  # inside the force estimate's noise, until its stance loaded it (the
+  # course's grass, seeds 1-5: touchdown p95 30-46 ms there). assumed:
+  # under the swing's own descent (0.5 m/s above); measured, the course at
+  # 0.3 m/s, seeds 1-5: 0.2 m/s gave a touchdown p95 of 15-24 ms, 0.3 gave
+  # 11-15, 0.4 gave 7.5-10 but a missed touchdown on flat seed 5 (README,
+  # "The closed loop").
+  touchdown_speed: 0.3         # m/s
   # assumed: the start of the touchdown curve shakes the force estimate past
   # the touchdown force for a tick or two (measured: flat seed 4, true force
   # zero); a foot on the ground stays there. At the swing's descent speed

@@ -38,6 +38,7 @@ locomotion::TerrainParams readTerrain(Section s) {
   locomotion::TerrainParams p;
   p.reach_depth = s.number("reach_depth", {0.0, 0.5}, "m", "how far below its planned foothold a late foot reaches");
   p.reach_speed = s.number("reach_speed", positive(5.0), "m/s", "how fast a late foot reaches down");
+  p.touchdown_speed = s.number("touchdown_speed", {0.0, 2.0}, "m/s", "how fast a swing still moves down as it reaches its foothold");
   p.contact_dwell = s.number("contact_dwell", {0.0, 0.5}, "s", "how long a contact must last to count as the ground");
   p.late_after = s.number("late_after", {0.0, 0.5}, "s", "after the planned touchdown, with no contact, before a foot reaches on down");
   p.posture_speed = s.number("posture_speed", positive(5.0), "m/s", "how fast a standing foot moves to the height its ground asks");

@@ -164,6 +164,10 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
   // Where this leg last found the ground, if it adapts to terrain (a frozen
   // foothold has it already).
   if (m.params().adapt_terrain && frozen_position == nullptr) target.touchdown.position.z() = postureHeight(m, d, leg);
+  // And still moving down as it gets there (body frame: on a posed slope,
+  // along the walk plane's normal), so that ground a little higher than
+  // planned is met at the swing's end, not on its slow approach.
+  if (m.params().adapt_terrain) target.touchdown.velocity.z() -= m.params().terrain.touchdown_speed;
   target.swing_height = m.params().swing_height;
   return target;
 }

@@ -61,6 +61,7 @@ TEST(ControllerLoader, BadValuesNameTheirLineAndKey) {
       {"liftoff_force: 14.0 ", "liftoff_force: 40.0 ", "contact_detector.liftoff_force"},  // not below touchdown
       {"joint_coulomb: 1.0 ", "joint_coulomb: -1.0 ", "contact_detector.joint_coulomb"},
       {"friction_speed: 0.05 ", "friction_speed: 0 ", "contact_detector.friction_speed"},
+      {"touchdown_speed: 0.3 ", "touchdown_speed: -0.3 ", "terrain_adaptation.touchdown_speed"},
       {"phase_prior: 0.8 ", "phase_prior: 1.0 ", "contact_detector.phase_prior"},
       {"filter: linear_kf", "filter: kalman", "state_estimator.filter"},
       {"tilt_prior: 0.01 ", "tilt_prior: 1.0 ", "state_estimator.invariant_ekf.tilt_prior"},

@@ -474,6 +474,69 @@ TEST(LocomotionEngine, AdaptingFeetStandOnTheGroundTheyMeetEarlyOrLate) {
   EXPECT_NEAR(d.legs[0].ground - d.legs[3].ground, 0.10, 0.01);
 }
 
+// The closed loop's swings meet their footholds still moving down at
+// touchdown_speed (a foot aimed a few millimetres into soft ground meets it
+// at the swing's end rather than hovering on it through the touchdown
+// curve's slow end); the paper's arrive at the stance's own velocity, no
+// vertical part on a level walk. Measured from the commanded positions
+// (finite differences over the last ticks of each touchdown curve), not
+// the plan's velocities; and no swing dips below its foothold before it
+// ends.
+struct SwingEnds {
+  double mean_vz = 0.0;   ///< m/s, the descent over each swing's last two ticks, averaged
+  double worst_dip = 0.0; ///< m, lowest commanded swing tip below the ground (≥ 0: none)
+  int swings = 0;
+};
+
+SwingEnds swingEnds(const LocomotionModel& m) {
+  LocomotionData d(m, "tripod");
+  const double ground = m.nominalFoothold(0).z();
+  locomotion::setTwist(d, {0.3, 0.0, 0.0});
+  LocomotionOutput o;
+  std::array<bool, 6> contact{};
+  std::array<Eigen::Vector3d, 6> where{};
+  for (int i = 0; i < 6; ++i) where[static_cast<std::size_t>(i)] = m.nominalFoothold(i);
+  std::array<double, 6> z1{}, z2{};  // the previous two ticks' commanded heights
+  std::array<Signal, 6> last{};
+  last.fill(Signal::Stance);
+  SwingEnds r;
+  double sum = 0.0;
+  for (int k = 0; k < static_cast<int>(6.0 / kDt); ++k) {
+    for (int i = 0; i < 6; ++i) locomotion::setFoot(d, i, contact[static_cast<std::size_t>(i)], where[static_cast<std::size_t>(i)]);
+    locomotion::tick(m, d, kDt, o);
+    for (std::size_t i = 0; i < 6; ++i) {
+      const auto& leg = o.legs[i];
+      const double z = leg.tip.position.z();
+      contact[i] = z <= ground + 1e-9;
+      where[i] = leg.tip.position;
+      if (leg.signal != Signal::Stance) r.worst_dip = std::min(r.worst_dip, z - ground);
+      // The first stance tick after a touchdown curve (not the start-up's first swings).
+      if (k * kDt > 1.5 && last[i] == Signal::Touchdown && leg.signal == Signal::Stance) {
+        sum += (z1[i] - z2[i]) / kDt;
+        ++r.swings;
+      }
+      z2[i] = z1[i];
+      z1[i] = z;
+      last[i] = leg.signal;
+    }
+  }
+  r.mean_vz = r.swings > 0 ? sum / r.swings : 0.0;
+  return r;
+}
+
+TEST(LocomotionEngine, AdaptingSwingsMeetTheGroundStillMovingDown) {
+  const double speed = levelAdaptingModel().params().terrain.touchdown_speed;
+  ASSERT_GT(speed, 0.05) << "the shipped file no longer lands swings moving down";
+  const SwingEnds adapting = swingEnds(levelAdaptingModel());
+  ASSERT_GE(adapting.swings, 20);
+  EXPECT_NEAR(adapting.mean_vz, -speed, 0.1 * speed);
+  EXPECT_GT(adapting.worst_dip, -1e-6);
+  const SwingEnds open = swingEnds(bruceModel());
+  ASSERT_GE(open.swings, 20);
+  EXPECT_NEAR(open.mean_vz, 0.0, 0.1 * speed);
+  EXPECT_GT(open.worst_dip, -1e-6);
+}
+
 // Walk-plane posing against a known slope: a ramp rising 10° along the
 // body's x, fixed under a body at constant height that takes whatever
 // attitude the engine asks of it (its posed_normal, a tick later, as a body

@@ -9,6 +9,7 @@ namespace leggo::locomotion {
 struct TerrainParams {
   double reach_depth = 0.0;  ///< m below its planned foothold a late foot keeps reaching for the ground
   double reach_speed = 0.0;  ///< m/s it reaches down at
+  double touchdown_speed = 0.0;  ///< m/s a swing still moves down at as it reaches its foothold
   double contact_dwell = 0.0;  ///< s a contact must last before a swing takes it for the ground
   double late_after = 0.0;     ///< s after the planned touchdown with no contact before a foot reaches on down
   double posture_speed = 0.0;  ///< m/s a standing foot moves at to the height its ground asks
