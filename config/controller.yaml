@@ -29,8 +29,8 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
   reach_depth: 0.10            # m
   # assumed: about the swing's own descent speed (10 cm in a fifth of a 1 Hz step).
   reach_speed: 0.5             # m/s
-  # A swing meets its foothold still moving down at this speed, and one
-  # that finds no ground there goes on down (landing, then reaching): the
+  # A swing meets its foothold still moving down at this speed (one that
+  # finds no ground there lands and then reaches, late_after below): the
   # touchdown curve would otherwise end at rest, its last 2 mm taking
   # 30 ms, and a foot aimed a few millimetres into soft ground (a stance
   # foot's loaded depth; grass) met it early and hovered on it at 6-17 N,

@@ -17,7 +17,9 @@
 // Terrain (adapt_terrain, the closed loop): a foot told it is down during
 // its touchdown curve is in stance from there (the rest of its swing is
 // dropped, its load comes on); every swing meets its foothold still moving
-// down at touchdown_speed; a foot not down when the clock's touchdown
+// down at touchdown_speed (by design the one break in C¹ of a tip's
+// trajectory: the ground, or the stance command, stops it there); a foot
+// not down when the clock's touchdown
 // comes keeps reaching down at reach_speed, unloaded, to reach_depth below
 // its planned foothold, until it is; and each leg's next foothold is planned
 // at the height (body frame) its last touchdown found the ground. With
