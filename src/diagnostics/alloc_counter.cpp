@@ -6,16 +6,23 @@
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
+// Constant-initialised, so reaching it from operator new allocates nothing.
+thread_local std::size_t t_allocations = 0;
+
+void count() {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  ++t_allocations;
+}
 
 void* allocate(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  count();
   if (size == 0) size = 1;
   if (void* p = std::malloc(size)) return p;
   throw std::bad_alloc();
 }
 
 void* allocateAligned(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  count();
   const auto a = static_cast<std::size_t>(align);
   const std::size_t rounded = (size + a - 1) / a * a;
   if (void* p = std::aligned_alloc(a, rounded == 0 ? a : rounded)) return p;
@@ -25,6 +32,7 @@ void* allocateAligned(std::size_t size, std::align_val_t align) {
 
 namespace leggo::diagnostics {
 std::size_t allocationCount() { return g_allocations.load(std::memory_order_relaxed); }
+std::size_t threadAllocationCount() { return t_allocations; }
 }  // namespace leggo::diagnostics
 
 void* operator new(std::size_t size) { return allocate(size); }

@@ -169,7 +169,10 @@ TEST(ShmLink, AnExchangeAllocatesNothing) {
     return got != nullptr && got->answers == s->sequence;
   };
   for (int k = 0; k < 10; ++k) ASSERT_TRUE(exchange(k));  // warm-up
-  diagnostics::AllocationCounter counter;
+  // This thread's allocations: both ends exchange on it. iceoryx's runtime
+  // sends RouDi a keep-alive every 300 ms from a thread of its own, which
+  // allocates (a process-wide count saw 7 under ASan in a loaded CI run).
+  diagnostics::ThreadAllocationCounter counter;
   bool all = true;
   for (int k = 0; k < 1000; ++k) all = exchange(k) && all;
   EXPECT_EQ(counter.count(), 0u);

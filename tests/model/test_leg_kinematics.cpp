@@ -5,9 +5,11 @@
 
 #include <Eigen/LU>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "leggo/diagnostics/alloc_counter.hpp"
 #include "bruce.hpp"
@@ -198,6 +200,28 @@ TEST(AllocationCounter, SeesAHeapAllocation) {
   auto* volatile p = new int(3);
   delete p;
   EXPECT_EQ(counter.count(), 1u);
+}
+
+// The per-thread counter sees this thread's allocations and not another's
+// (the other thread is started before counting: starting it allocates here).
+TEST(AllocationCounter, TheThreadCounterSeesOnlyItsThread) {
+  std::atomic<int> stage{0};
+  std::thread other([&stage] {
+    while (stage.load() != 1) std::this_thread::yield();
+    auto* volatile p = new int(4);
+    delete p;
+    stage.store(2);
+  });
+  const ThreadAllocationCounter mine;
+  const AllocationCounter all;
+  stage.store(1);
+  while (stage.load() != 2) std::this_thread::yield();
+  EXPECT_EQ(mine.count(), 0u);
+  EXPECT_EQ(all.count(), 1u);
+  auto* volatile q = new int(5);
+  delete q;
+  EXPECT_EQ(mine.count(), 1u);
+  other.join();
 }
 }  // namespace
 }  // namespace leggo::diagnostics

@@ -11,11 +11,27 @@ namespace leggo::diagnostics {
 /// Heap allocations made by this process so far (every operator new variant).
 std::size_t allocationCount();
 
-/// Counts the allocations made between its construction and count().
+/// Heap allocations made by the calling thread so far.
+std::size_t threadAllocationCount();
+
+/// Counts the allocations made between its construction and count(), by
+/// the whole process.
 class AllocationCounter {
  public:
   AllocationCounter() : start_(allocationCount()) {}
   std::size_t count() const { return allocationCount() - start_; }
+
+ private:
+  std::size_t start_;
+};
+
+/// The same for the constructing thread alone: for code that runs beside a
+/// library's own threads (iceoryx's runtime keeps a keep-alive task that
+/// allocates on its own schedule, whatever this thread does).
+class ThreadAllocationCounter {
+ public:
+  ThreadAllocationCounter() : start_(threadAllocationCount()) {}
+  std::size_t count() const { return threadAllocationCount() - start_; }
 
  private:
   std::size_t start_;
