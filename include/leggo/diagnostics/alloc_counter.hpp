@@ -14,27 +14,22 @@ std::size_t allocationCount();
 /// Heap allocations made by the calling thread so far.
 std::size_t threadAllocationCount();
 
-/// Counts the allocations made between its construction and count(), by
-/// the whole process.
-class AllocationCounter {
+/// Counts the allocations `Count` sees between its construction and count().
+template <std::size_t (*Count)()>
+class CountSince {
  public:
-  AllocationCounter() : start_(allocationCount()) {}
-  std::size_t count() const { return allocationCount() - start_; }
+  CountSince() : start_(Count()) {}
+  std::size_t count() const { return Count() - start_; }
 
  private:
   std::size_t start_;
 };
 
-/// The same for the constructing thread alone: for code that runs beside a
-/// library's own threads (iceoryx's runtime keeps a keep-alive task that
-/// allocates on its own schedule, whatever this thread does).
-class ThreadAllocationCounter {
- public:
-  ThreadAllocationCounter() : start_(threadAllocationCount()) {}
-  std::size_t count() const { return threadAllocationCount() - start_; }
-
- private:
-  std::size_t start_;
-};
+/// By the whole process.
+using AllocationCounter = CountSince<allocationCount>;
+/// By the constructing thread alone: for code that runs beside a library's
+/// own threads (iceoryx's runtime keeps a keep-alive task that allocates on
+/// its own schedule, whatever this thread does).
+using ThreadAllocationCounter = CountSince<threadAllocationCount>;
 
 }  // namespace leggo::diagnostics
