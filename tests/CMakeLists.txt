@@ -168,6 +168,12 @@ add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 leggo_test_timeout(cli.data_safety 400)
 set_tests_properties(cli.data_safety PROPERTIES PASS_REGULAR_EXPRESSION "data safety: all checks passed")
+# One run per folder: a second `leggo run` into a folder being written is
+# refused naming the first (ten tries); a killed run's lock is taken over.
+add_test(NAME cli.run_folder_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folder_lock.sh
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+leggo_test_timeout(cli.run_folder_lock 600)
+set_tests_properties(cli.run_folder_lock PROPERTIES PASS_REGULAR_EXPRESSION "run folder lock: all checks passed")
 # The hardware boundary: RouDi, `leggo sim-driver` and `leggo serve --plant
 # shm` as separate processes, teleop over DDS; each side killed in turn.
 add_test(NAME cli.hardware_boundary COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hardware_boundary.sh

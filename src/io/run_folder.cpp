@@ -104,6 +104,8 @@ RunFolder::RunFolder(const std::string& target) {
     fs::create_directories(target_.parent_path(), ec);
     if (ec) throw OutputError("cannot create " + quote(target_.parent_path()) + ": " + ec.message());
   }
+  lock_.emplace(target_, "leggo run");
+  if (!lock_->note().empty()) notes_.push_back(lock_->note());
   recover();
   const FolderInspection t = inspectFolder(target_);
   if (t.state == FolderState::Foreign) {

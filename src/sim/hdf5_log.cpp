@@ -41,10 +41,26 @@ bool setColumnList(hid_t file, const std::vector<LogColumn>& columns) {
   return ok;
 }
 
+// Once per process, before any other HDF5 call. HDF5 1.10 frees a file
+// whose closing flush fails (a full disk) but keeps its id registered; the
+// exit handler it installs by default then closes that id again and
+// crashes (SIGSEGV after "nothing was published"). Every file this writer
+// opens is closed by close(), on every path out of a run, so the handler
+// has nothing to do and is not installed.
+void initHdf5() {
+  static const bool done = [] {
+    H5dont_atexit();
+    H5open();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, not printed
+    return true;
+  }();
+  (void)done;
+}
+
 }  // namespace
 
 Hdf5LogWriter::Hdf5LogWriter(const std::string& path) : path_(path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as return codes, not printed
+  initHdf5();
   file_ = H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0) {
     fail("cannot create the file");
@@ -78,10 +94,13 @@ Hdf5LogWriter::Hdf5LogWriter(const std::string& path) : path_(path) {
 
 Hdf5LogWriter::~Hdf5LogWriter() { close(); }
 
+// With the system's reason where HDF5's file driver left one (errno is
+// cleared before each batch and before closing, so it is this failure's).
 void Hdf5LogWriter::fail(const std::string& what) {
   if (failed_) return;
   failed_ = true;
-  error_ = what + " (" + path_ + ")";
+  const int e = errno;
+  error_ = what + (e != 0 ? std::string(": ") + std::strerror(e) : std::string()) + " (" + path_ + ")";
 }
 
 void Hdf5LogWriter::write(const RunRow& row) {
@@ -93,6 +112,7 @@ void Hdf5LogWriter::write(const RunRow& row) {
 
 bool Hdf5LogWriter::flush() {
   if (failed_ || columns_.empty() || columns_.front().empty()) return !failed_;
+  errno = 0;
   const hsize_t n = columns_.front().size();
   const hsize_t start = rows_written_, total = rows_written_ + n;
   for (std::size_t k = 0; k < datasets_.size() && !failed_; ++k) {
@@ -104,8 +124,7 @@ bool Hdf5LogWriter::flush() {
     const hid_t file_space = H5Dget_space(d);
     H5Sselect_hyperslab(file_space, H5S_SELECT_SET, &start, nullptr, &n, nullptr);
     const hid_t memory = H5Screate_simple(1, &n, nullptr);
-    if (H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, file_space, H5P_DEFAULT, columns_[k].data()) < 0)
-      fail(std::string("cannot write (") + std::strerror(errno != 0 ? errno : EIO) + ")");
+    if (H5Dwrite(d, H5T_NATIVE_DOUBLE, memory, file_space, H5P_DEFAULT, columns_[k].data()) < 0) fail("cannot write");
     H5Sclose(memory);
     H5Sclose(file_space);
     columns_[k].clear();
@@ -117,6 +136,7 @@ bool Hdf5LogWriter::flush() {
 bool Hdf5LogWriter::close() {
   if (file_ < 0) return !failed_;
   flush();
+  errno = 0;
   for (const hid_t d : datasets_) H5Dclose(d);
   datasets_.clear();
   if (!failed_ && H5Fflush(file_, H5F_SCOPE_GLOBAL) < 0) fail("cannot flush");

@@ -92,10 +92,18 @@ if mount -t tmpfs -o size=1m tmpfs full 2>/dev/null; then
   scenario fill 3 > fill.yaml  # a ~3 MB log
   expect_rc 0 "a tiny run on the small disk" "$leggo" run tiny.yaml --out full/D
   cp -r full/D keep
-  expect_rc 1 "a run that fills the disk" "$leggo" run fill.yaml --out full/D
-  grep -q "No space left on device" err.txt || fail "full disk: unclear message: $(cat err.txt)"
-  diff -r keep full/D >/dev/null || fail "full disk: the previous run folder changed"
-  [ ! -e full/D.partial ] || fail "full disk: D.partial left behind"
+  # Each log kind, and a video beside the log: exit 1 (not a signal: HDF5
+  # once crashed in its exit handler, 139), a message naming the file, the
+  # previous run intact, nothing left behind.
+  for kind in "--log csv" "--log hdf5" "--log both" "--log csv --video"; do
+    # shellcheck disable=SC2086
+    expect_rc 1 "a run that fills the disk ($kind)" "$leggo" run fill.yaml --out full/D $kind
+    grep -q "No space left on device" err.txt || fail "full disk ($kind): unclear message: $(cat err.txt)"
+    grep -q "nothing was published" err.txt || fail "full disk ($kind): no word that nothing was published: $(cat err.txt)"
+    diff -r keep full/D >/dev/null || fail "full disk ($kind): the previous run folder changed"
+    [ ! -e full/D.partial ] || fail "full disk ($kind): D.partial left behind"
+    [ ! -e full/.D.lock ] || fail "full disk ($kind): the folder's lock left behind"
+  done
   umount full
   rm -rf keep
 else

@@ -5,12 +5,16 @@
 // itself (the ground truth), not through the code under test.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "leggo/io/folder_lock.hpp"
 #include "leggo/io/output_file.hpp"
 #include "leggo/io/run_folder.hpp"
 
@@ -134,8 +138,11 @@ TEST_F(RunFolderTest, ACompleteRunReplacesACompleteRunWhole) {
 
 TEST_F(RunFolderTest, AnInterruptedRunNeverReplacesACompleteOne) {
   makeRun(dir_ / "D", true, "old");
-  RunFolder f((dir_ / "D").string());
-  const fs::path where = runInto(f, false, "cut short");
+  fs::path where;
+  {
+    RunFolder f((dir_ / "D").string());
+    where = runInto(f, false, "cut short");
+  }
   EXPECT_EQ(where, fs::path((dir_ / "D").string() + ".partial"));
   EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nold\n");
   EXPECT_EQ(read(where / "log.csv"), "t\ncut short\n");
@@ -197,6 +204,83 @@ TEST(PlainNames, OnlySinglePathComponents) {
     EXPECT_FALSE(isPlainName(bad)) << bad;
   }
   EXPECT_FALSE(isPlainName(std::string(129, 'a')));
+}
+
+// One run per folder (a Slurm task re-submitted while the first still runs):
+// the second RunFolder is refused before it touches anything, and says who
+// holds the folder.
+TEST_F(RunFolderTest, ASecondRunIntoTheSameFolderIsRefusedNamingTheFirst) {
+  makeRun(dir_ / "D", true, "previous");
+  RunFolder first((dir_ / "D").string());
+  write(first.staging() / "log.csv", "t\nfirst\n");
+  try {
+    RunFolder second((dir_ / "D").string());
+    ADD_FAILURE() << "a second RunFolder on a locked target was not refused";
+  } catch (const OutputRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("PID " + std::to_string(::getpid())), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("leggo run"), std::string::npos) << e.what();
+  }
+  // The refusal changed nothing of the first run's.
+  EXPECT_EQ(read(first.staging() / "log.csv"), "t\nfirst\n");
+  EXPECT_EQ(read(dir_ / "D" / "log.csv"), "t\nprevious\n");
+  EXPECT_EQ(runInto(first, true, "first"), dir_ / "D");
+}
+
+TEST_F(RunFolderTest, TheLockIsHeldUntilTheRunIsPublishedAndThenRemoved) {
+  const fs::path lock = FolderLock::lockPath(dir_ / "D");
+  EXPECT_EQ(lock, dir_ / ".D.lock");
+  {
+    RunFolder f((dir_ / "D/").string());  // a trailing slash names the same folder and lock
+    EXPECT_TRUE(fs::is_regular_file(lock));
+    runInto(f, true, "one");
+    EXPECT_THROW(RunFolder((dir_ / "D").string()), OutputRefused);  // published, but not yet let go
+  }
+  EXPECT_FALSE(fs::exists(lock));
+  RunFolder again((dir_ / "D").string());
+  EXPECT_TRUE(again.notes().empty());  // nothing stale to take over
+}
+
+// A holder killed with -9 leaves its lock file (the kernel drops the lock
+// itself): the next run takes it over and says so.
+TEST_F(RunFolderTest, ALockLeftByAKilledRunIsTakenOverAndSaidSo) {
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RunFolder held((dir_ / "D").string());
+    ::pause();
+    std::_Exit(0);
+  }
+  // Until the child holds it, a RunFolder here may still get the lock: wait for the child's PID in the file.
+  const fs::path lock = FolderLock::lockPath(dir_ / "D");
+  for (int i = 0; i < 2000 && read(lock).find("pid " + std::to_string(child)) == std::string::npos; ++i) ::usleep(5000);
+  try {
+    RunFolder refused((dir_ / "D").string());
+    ADD_FAILURE() << "the child's lock did not hold";
+  } catch (const OutputRefused& e) {
+    EXPECT_NE(std::string(e.what()).find("PID " + std::to_string(child)), std::string::npos) << e.what();
+  }
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(fs::exists(lock));  // left behind: the child had no chance to remove it
+  RunFolder taken((dir_ / "D").string());
+  // Two notes: the lock taken over, and the child's unfinished staging folder removed.
+  ASSERT_EQ(taken.notes().size(), 2u);
+  EXPECT_NE(taken.notes()[0].find("took over"), std::string::npos) << taken.notes()[0];
+  EXPECT_NE(taken.notes()[0].find("PID " + std::to_string(child)), std::string::npos) << taken.notes()[0];
+  EXPECT_NE(taken.notes()[1].find("unfinished run"), std::string::npos) << taken.notes()[1];
+}
+
+TEST_F(RunFolderTest, ALockPathThatIsNotARegularFileIsRefusedAndLeftAlone) {
+  fs::create_directories(dir_ / ".D.lock" / "inside");
+  EXPECT_THROW(RunFolder((dir_ / "D").string()), OutputRefused);
+  EXPECT_TRUE(fs::is_directory(dir_ / ".D.lock" / "inside"));
+  write(dir_ / "elsewhere", "mine");
+  fs::create_symlink(dir_ / "elsewhere", dir_ / ".E.lock");
+  EXPECT_THROW(RunFolder((dir_ / "E").string()), OutputRefused);
+  EXPECT_EQ(read(dir_ / "elsewhere"), "mine");
+  EXPECT_FALSE(fs::exists(dir_ / "D.partial"));
+  EXPECT_FALSE(fs::exists(dir_ / "E.partial"));
 }
 
 class OutputFileTest : public RunFolderTest {};

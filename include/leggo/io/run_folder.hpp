@@ -14,13 +14,18 @@
 //   where the file system cannot exchange, two renames through
 //   `<target>.old`; a publish cut short by a kill is finished or rolled back
 //   by the next RunFolder on the same target.
+// - One run at a time: a RunFolder holds the target's FolderLock from
+//   before it touches anything until it is destroyed (after publish()); a
+//   second RunFolder on the same target is refused, naming the holder.
 
 #include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "leggo/io/folder_lock.hpp"
 #include "leggo/io/output_file.hpp"
 
 namespace leggo::io {
@@ -53,10 +58,11 @@ bool isPlainName(std::string_view name);
 
 class RunFolder {
  public:
-  /// Checks `target` (a trailing slash is fine), finishes or rolls back an
+  /// Locks `target` (a trailing slash is fine), finishes or rolls back an
   /// interrupted publish, and creates a fresh staging folder holding the
-  /// marker. Throws OutputRefused when the target or a staging sibling is
-  /// not leggo's to replace, OutputError when it cannot be created.
+  /// marker. Throws OutputRefused when another run holds the target's lock,
+  /// or the target or a staging sibling is not leggo's to replace;
+  /// OutputError when it cannot be created.
   explicit RunFolder(const std::string& target);
 
   const std::filesystem::path& target() const { return target_; }
@@ -83,6 +89,7 @@ class RunFolder {
   std::filesystem::path staging_;
   std::filesystem::path old_;
   std::vector<std::string> notes_;
+  std::optional<FolderLock> lock_;  // held from construction to destruction
 };
 
 }  // namespace leggo::io
