@@ -3,8 +3,8 @@
 // on the scenario's simulator in this process (`--plant sim`, the default) or
 // on a driver process over shared memory (`--plant shm`: `leggo sim-driver`,
 // or a robot's drives; serve_plant.hpp). One loop for both.
-// It stands up, walks the twists that arrive on cmd_vel (guarded: NaN
-// rejected, excess clamped, 0.5 s watchdog) and publishes odom and
+// It stands up, walks the twists that arrive on cmd_vel (guarded: NaN and
+// anything beyond 10x the limits rejected, excess clamped, 0.5 s watchdog) and publishes odom and
 // joint_states at 50 Hz, imu at 100 Hz and the legs' health on diagnostics
 // (1 Hz, and at once when it changes). A scenario's `faults` are injected
 // at their times. At the end it prints the loop's
@@ -52,15 +52,22 @@ struct ServeOptions {
   bool localhost = true;
   std::string mode;  // empty: the scenario's or controller file's
   std::string plant = "sim";  // sim: in this process; shm: a driver over shared memory
-  std::string link = hardware::kDefaultLinkName;
+  std::string link = hardware::defaultLinkName();
   double driver_wait = 10.0;  // s for the driver's first state
   int driver_timeout = 0;     // periods; 0: the controller file's runtime.driver_timeout_periods
 };
 
-// What rt/diagnostics reports: the controller's leg health and the state machine's state.
-runtime::HealthSnapshot healthOf(const LiveRobot& live, double time) {
+// What rt/diagnostics reports: the controller's leg health and the state
+// machine's state; stale sensors while the plant has been silent `silent_for` s.
+runtime::HealthSnapshot healthOf(const LiveRobot& live, double time, double silent_for = -1.0) {
   const control::Controller& c = live.controller();
-  return {&c.health(), c.parkedLeg(), live.machine().state(), live.machine().stopReason(), time, live.robot().name};
+  return {&c.health(), c.parkedLeg(),       live.machine().state(), live.machine().stopReason(),
+          time,        live.robot().name, silent_for};
+}
+
+// Seconds on the monotonic clock since `start`.
+double since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // The robot's outputs, as ROS messages: odometry (the controller's state
@@ -99,7 +106,7 @@ class ServePublisher {
   }
 
   // Stamps are the plant's time (the simulator's, or the driver's clock since it started).
-  void publishState(const LiveRobot& live, const plant::PlantState& sensed) {
+  void publishState(const LiveRobot& live, const plant::PlantState& sensed, double wall_now) {
     const control::BodyEstimate& e = live.estimate();
     const ros::Time stamp = ros::Time::fromSeconds(sensed.time);
     bridge_.publish(ros::Clock{stamp});  // the stamps below are simulated time
@@ -120,16 +127,16 @@ class ServePublisher {
       joints_.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
     }
     bridge_.publish(joints_);
-    publishHealthIfDue(live, sensed.time);
+    publishHealthIfDue(live, sensed.time, wall_now);
   }
 
-  // rt/diagnostics at 1 Hz of simulated time, and at once on any change.
-  void publishHealthIfDue(const LiveRobot& live, double time) {
-    const runtime::HealthSnapshot snap = healthOf(live, time);
-    std::string sig = runtime::healthSignature(snap);
-    if (sig == last_health_ && snap.time < next_health_) return;
-    last_health_ = std::move(sig);
-    next_health_ = snap.time + 1.0;
+  // rt/diagnostics at 1 Hz of the monotonic clock (`wall_now`, s), and at
+  // once on any change; stamped with the plant's last time. While the plant
+  // is silent its time stands still, so the schedule must not follow it (it
+  // did: one ERROR, then nothing).
+  void publishHealthIfDue(const LiveRobot& live, double plant_time, double wall_now, double silent_for = -1.0) {
+    const runtime::HealthSnapshot snap = healthOf(live, plant_time, silent_for);
+    if (!schedule_.due(wall_now, runtime::healthSignature(snap))) return;
     bridge_.publish(runtime::healthDiagnostics(snap));
   }
 
@@ -168,8 +175,7 @@ class ServePublisher {
   ros::JointState joints_;
   ros::TFMessage odom_tf_;
   double last_imu_ = -1.0;
-  std::string last_health_;
-  double next_health_ = 0.0;
+  runtime::DiagnosticsSchedule schedule_{1.0};
 };
 
 void printServeSummary(const LiveRobot& live, const ServePlant& plant, double time, const runtime::DdsBridge& bridge,
@@ -187,10 +193,10 @@ void printServeSummary(const LiveRobot& live, const ServePlant& plant, double ti
   const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
   plant.printSummary();
   const runtime::BridgeCounters b = bridge.counters();
-  std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu from another writer "
-              "(%llu writers, %llu handovers)\n",
-              u(b.received), u(b.accepted), u(b.malformed), u(b.invalid), u(b.other_writer), u(b.writers),
-              u(b.handovers));
+  std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu beyond %.0fx the "
+              "limits, %llu from another writer (%llu writers, %llu handovers)\n",
+              u(b.received), u(b.accepted), u(b.malformed), u(b.invalid), u(b.absurd),
+              runtime::kAbsurdCommandFactor, u(b.other_writer), u(b.writers), u(b.handovers));
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(c.accepted), u(c.clamped),
               u(c.timeouts));
   for (const ros::DiagnosticStatus& d : runtime::healthDiagnostics(healthOf(live, time)).status)
@@ -237,7 +243,8 @@ int serve(const ServeOptions& o) {
   try {
     bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Robot,
                                                   runtime::DdsOptions{o.domain, o.localhost,
-                                                                      live->runtimeSettings().takeover_after});
+                                                                      live->runtimeSettings().takeover_after,
+                                                                      live->runtimeSettings().command});
   } catch (const std::exception& e) {
     std::cerr << "leggo serve: " << e.what() << "\n";
     return 1;
@@ -263,6 +270,7 @@ int serve(const ServeOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const long state_every = std::max(1L, std::lround(1.0 / (50.0 * period)));  // 50 Hz
   double plant_time = 0.0;
+  double last_state_wall = 0.0;  // s on the monotonic clock when the plant's last state came
   bool plant_silent = false;
   constexpr int kSilencesTold = 10;
   int silences_told = 0;
@@ -274,21 +282,24 @@ int serve(const ServeOptions& o) {
       // Told as it happens, the first few times (a machine without a real-time
       // kernel may stall often); the summary counts them all.
       if (!plant_silent && ++silences_told <= kSilencesTold)
-        std::fprintf(stderr, "leggo serve: plant silent after %.3f s of plant time%s\n", plant_time,
+        std::fprintf(stderr, "leggo serve: no state from the plant after %.3f s of plant time: %s%s\n", plant_time,
+                     plant->silence(),
                      silences_told == kSilencesTold ? " (further silences are counted, not printed)" : "");
       plant_silent = true;
       if (live->machine().state() != runtime::RobotState::EStop) {
         live->machine().estop(plant->silence());
         std::fprintf(stderr, "leggo serve: e-stop: %s\n", plant->silence());
       }
-      publisher.publishHealthIfDue(*live, plant_time);
+      const double wall = since(wall_start);
+      publisher.publishHealthIfDue(*live, plant_time, wall, wall - last_state_wall);
       continue;
     }
     if (plant_silent && silences_told <= kSilencesTold)
       std::fprintf(stderr, "leggo serve: plant back at %.3f s of plant time\n", sensed->time);
     plant_silent = false;
     plant_time = sensed->time;
-    const double now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double now = since(wall_start);
+    last_state_wall = now;
     ros::Twist incoming;
     double age = 0.0;
     if (bridge->takeCommand(incoming, &age)) {
@@ -296,7 +307,7 @@ int serve(const ServeOptions& o) {
       if (command_age_us.size() < command_age_us.capacity()) command_age_us.push_back(1e6 * age);
     }
     plant->apply(live->control(*sensed, guard.current(now)));
-    if (k % state_every == 0) publisher.publishState(*live, *sensed);
+    if (k % state_every == 0) publisher.publishState(*live, *sensed, now);
     publisher.publishImuIfNew(*sensed);
   }
   std::signal(SIGINT, SIG_DFL);

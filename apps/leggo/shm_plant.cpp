@@ -10,6 +10,13 @@ namespace leggo::app {
 
 using hardware::monotonicNanoseconds;
 
+namespace {
+// A driver that restarts once is a restart; this many within a second is
+// two drivers publishing on one link, each sequence turning the other's back.
+constexpr int kTwoSenderRestarts = 3;
+constexpr std::int64_t kTwoSenderWindowNs = 1'000'000'000;
+}  // namespace
+
 ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_periods, double first_state_wait_s,
                    std::size_t expected_ticks)
     : link_name_(link_name), period_(period),
@@ -30,6 +37,7 @@ ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_peri
 
 const plant::PlantState* ShmPlant::next() {
   std::int64_t now = monotonicNanoseconds();
+  if (two_senders_) return damp();  // no state can be trusted: stopped for good
   // The first tick: serve's set-up since the first state (DDS, the URDF) is
   // not the driver's silence, so its clock starts now; what queued meanwhile
   // is old: take the newest, and count the link from here.
@@ -51,6 +59,7 @@ const plant::PlantState* ShmPlant::next() {
     const hardware::StateMessage* m = link_->waitState(1e-9 * static_cast<double>(deadline - now));
     now = monotonicNanoseconds();
     if (m == nullptr) continue;
+    if (twoSenders(now)) return damp();
     hardware::fromWire(*m, state_);
     answers_ = m->sequence;
     last_arrival_ns_ = now;
@@ -73,7 +82,11 @@ const plant::PlantState* ShmPlant::next() {
                     link_name_.c_str(), 1e3 * after, after / period_);
     }
   }
-  // Ask the drives to damp, in case they still listen.
+  return damp();
+}
+
+// Ask the drives to damp, in case they still listen.
+const plant::PlantState* ShmPlant::damp() {
   if (hardware::CommandMessage* c = link_->loanCommand()) {
     *c = hardware::CommandMessage{};
     c->mode = hardware::CommandMode::Damp;
@@ -81,6 +94,24 @@ const plant::PlantState* ShmPlant::next() {
     link_->publishCommand();
   }
   return nullptr;
+}
+
+bool ShmPlant::twoSenders(std::int64_t now) {
+  const std::uint64_t restarts = link_->counters().restarts;
+  if (restarts == restarts_seen_) return false;
+  if (now - restart_window_ns_ > kTwoSenderWindowNs) {
+    restart_window_ns_ = now;
+    restarts_in_window_ = 0;
+  }
+  restarts_in_window_ += static_cast<int>(restarts - restarts_seen_);
+  restarts_seen_ = restarts;
+  if (restarts_in_window_ < kTwoSenderRestarts) return false;
+  two_senders_ = true;
+  std::snprintf(reason_, sizeof reason_,
+                "two drivers on link '%s': their states' sequence numbers interleave (%d restarts within 1 s); "
+                "stop one of them",
+                link_name_.c_str(), restarts_in_window_);
+  return true;
 }
 
 void ShmPlant::apply(const plant::JointCommand& command) {

@@ -5,7 +5,10 @@
 // next one, the controller answers it with a command carrying its sequence
 // number. A driver whose newest state is older than `timeout_periods`
 // control periods is silent: next() gives nullptr and serve e-stops; the
-// commands then ask the drives to damp. Nothing in next() or apply()
+// commands then ask the drives to damp. States from two senders at once (a
+// second driver that did not go through DriverLink's lock: their sequence
+// numbers interleave, read as restarts several times a second) stop the
+// robot the same way, for good, saying so. Nothing in next() or apply()
 // allocates.
 
 #include <memory>
@@ -31,6 +34,11 @@ class ShmPlant final : public ServePlant {
   void release(int exit_code) override;
 
  private:
+  /// Whether the link's restarts, `now`, say that two drivers send states (sets reason_).
+  bool twoSenders(std::int64_t now);
+  /// Sends a Damp command; returns nullptr (no state) for next().
+  const plant::PlantState* damp();
+
   std::unique_ptr<hardware::ControllerLink> link_;
   std::string link_name_;
   double period_;
@@ -45,6 +53,11 @@ class ShmPlant final : public ServePlant {
   double first_silence_after_ = 0.0;  // s from the last state to the decision, the first time
   double last_silence_after_ = 0.0;   // … the latest time
   double timeout_periods_;
+  // Two senders: restarts counted over a window of the monotonic clock.
+  std::uint64_t restarts_seen_ = 0;
+  std::int64_t restart_window_ns_ = 0;
+  int restarts_in_window_ = 0;
+  bool two_senders_ = false;
   char reason_[160] = "";
   std::vector<double> state_age_us_;  // driver's stamp → this tick took it
   std::vector<double> compute_us_;    // state taken → its command sent

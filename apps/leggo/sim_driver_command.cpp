@@ -44,7 +44,7 @@ extern "C" void onDriverSignal(int) { g_stop.store(true); }
 
 struct SimDriverOptions {
   std::string scenario;
-  std::string link = hardware::kDefaultLinkName;
+  std::string link = hardware::defaultLinkName();
   double duration = 0.0;  // 0: until Ctrl-C
   std::optional<std::uint64_t> seed;
 };

@@ -69,7 +69,7 @@ std::int64_t addNs(timespec& t, std::int64_t ns) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string link_name = kDefaultLinkName;
+  std::string link_name = defaultLinkName();
   double duration = 0.0;  // 0: until Ctrl-C
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--link") == 0 && i + 1 < argc) {

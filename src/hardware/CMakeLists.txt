@@ -5,7 +5,7 @@ find_package(iceoryx_posh CONFIG REQUIRED)
 find_package(iceoryx_hoofs CONFIG REQUIRED)
 add_library(leggo_hardware shm_link.cpp plant_wire.cpp)
 target_include_directories(leggo_hardware PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(leggo_hardware PUBLIC leggo_model PRIVATE iceoryx_posh::iceoryx_posh leggo_warnings)
+target_link_libraries(leggo_hardware PUBLIC leggo_model PRIVATE leggo_io iceoryx_posh::iceoryx_posh leggo_warnings)
 # iceoryx 2.0's own templates (cxx::expected, unique_ptr), instantiated in
 # this file, trip GCC 12's -Wnull-dereference flow analysis: their code, not
 # ours, and the only file that includes them.

@@ -7,6 +7,8 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
@@ -18,6 +20,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "leggo/io/output_file.hpp"
+#include "leggo/io/owner_lock.hpp"
 #include "iceoryx_hoofs/cxx/optional.hpp"
 #include "iceoryx_hoofs/log/logmanager.hpp"
 #include "iceoryx_posh/iceoryx_posh_types.hpp"
@@ -73,6 +77,41 @@ bool roudiAnswers(std::string& where) {
   const bool ok = ::connect(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
   ::close(fd);
   return ok;
+}
+
+std::string& appName() {
+  static std::string name = "a leggo process";
+  return name;
+}
+
+// A link name becomes a file name (its locks) and an iceoryx id.
+void checkLinkName(const std::string& link) {
+  const bool plain = !link.empty() && link.size() <= iox::capro::IdString_t::capacity() && link.front() != '.' &&
+                     std::all_of(link.begin(), link.end(), [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '.' || c == '_' || c == '-';
+                     });
+  if (!plain) {
+    throw LinkError("the link's name must be 1 to " + std::to_string(iox::capro::IdString_t::capacity()) +
+                    " characters of letters, digits and ._- (not starting with a dot), not '" + link + "'");
+  }
+}
+
+// This end's owner lock on the link, or a LinkError naming who has it.
+std::unique_ptr<io::OwnerLock> claimEnd(const std::string& link, const char* end, const char* has) {
+  checkLinkName(link);
+  const std::string me = appName() + ", PID " + std::to_string(::getpid());
+  std::string holder;
+  std::unique_ptr<io::OwnerLock> lock;
+  try {
+    lock = io::OwnerLock::tryTake(linkLockPath(link, end), appName(), holder);
+  } catch (const io::OutputError& e) {
+    throw LinkError(std::string("cannot claim link '") + link + "' for this " + end + ": " + e.what());
+  }
+  if (!lock) {
+    throw LinkError("link '" + link + "' " + has + ": " + holder + "; this " + end + " (" + me +
+                    ") is refused. One " + end + " per link: stop the other, or give each its own --link");
+  }
+  return lock;
 }
 
 iox::capro::IdString_t idString(const std::string& s, const char* what) {
@@ -187,6 +226,13 @@ bool roudiRunning() {
   return roudiAnswers(where);
 }
 
+std::string defaultLinkName() { return "leggo-" + std::to_string(::getuid()); }
+
+std::string linkLockPath(const std::string& link_name, const char* end) {
+  // Beside RouDi's own socket: machine-wide, as the link is.
+  return std::string(iox::platform::IOX_UDS_SOCKET_PATH_PREFIX) + "leggo-link." + link_name + "." + end + ".lock";
+}
+
 void joinSharedMemory(const std::string& app_name) {
   static std::once_flag once;
   std::string where;
@@ -197,6 +243,7 @@ void joinSharedMemory(const std::string& app_name) {
     // iceoryx's warnings and errors reach stderr; its info and debug lines do not.
     iox::log::LogManager::GetLogManager().SetDefaultLogLevel(iox::log::LogLevel::kWarn,
                                                              iox::log::LogLevelOutput::kHideLogLevel);
+    appName() = app_name;
     const std::string name = app_name + "-" + std::to_string(::getpid());
     iox::runtime::PoshRuntime::initRuntime(iox::RuntimeName_t(iox::cxx::TruncateToCapacity, name.c_str()));
   });
@@ -204,7 +251,10 @@ void joinSharedMemory(const std::string& app_name) {
 
 struct DriverLink::Impl {
   Impl(const std::string& link)
-      : state(service(link, kStateEvent), counters), command(service(link, kCommandEvent), counters) {}
+      : owner(claimEnd(link, "driver", "already has a driver")),
+        state(service(link, kStateEvent), counters),
+        command(service(link, kCommandEvent), counters) {}
+  std::unique_ptr<io::OwnerLock> owner;  // first: no port is offered before the link is this driver's
   LinkCounters counters;
   Sender<StateMessage> state;
   Receiver<CommandMessage> command;
@@ -220,7 +270,10 @@ LinkCounters DriverLink::counters() const { return impl_->counters; }
 
 struct ControllerLink::Impl {
   Impl(const std::string& link)
-      : state(service(link, kStateEvent), counters), command(service(link, kCommandEvent), counters) {}
+      : owner(claimEnd(link, "controller", "is already served by a controller")),
+        state(service(link, kStateEvent), counters),
+        command(service(link, kCommandEvent), counters) {}
+  std::unique_ptr<io::OwnerLock> owner;  // first: no port is offered before the link is this controller's
   LinkCounters counters;
   Receiver<StateMessage> state;
   Sender<CommandMessage> command;

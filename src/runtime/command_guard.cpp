@@ -5,8 +5,14 @@
 
 namespace leggo::runtime {
 
+bool isAbsurdCommand(const trajectory::Twist& twist, const CommandLimits& limits) {
+  return std::hypot(twist.vx, twist.vy) > kAbsurdCommandFactor * limits.max_linear ||
+         std::abs(twist.wz) > kAbsurdCommandFactor * limits.max_angular;
+}
+
 bool CommandGuard::submit(const trajectory::Twist& twist, double now) {
-  if (!std::isfinite(twist.vx) || !std::isfinite(twist.vy) || !std::isfinite(twist.wz)) {
+  if (!std::isfinite(twist.vx) || !std::isfinite(twist.vy) || !std::isfinite(twist.wz) ||
+      isAbsurdCommand(twist, limits_)) {
     ++counters_.rejected;
     return false;
   }

@@ -94,6 +94,7 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   bool have_tf = false, have_tf_static = false, have_description = false, have_diagnostics = false;
   BridgeCounters counts;  // guarded by mutex
   CommandArbiter arbiter{0.5};
+  CommandLimits command_limits;
   ros::Bytes scratch;
 
   std::set<std::string> registered;  // a type is registered once, whatever its topics
@@ -187,6 +188,10 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
         return;
       }
     }
+    if (isAbsurdCommand({m.linear.x, m.linear.y, m.angular.z}, command_limits)) {
+      ++counts.absurd;
+      return;
+    }
     const auto now = std::chrono::steady_clock::now();
     WriterId writer{};  // the writer's GUID: the 16 octets of its instance handle
     for (std::size_t i = 0; i < writer.size(); ++i) writer[i] = info.publication_handle.value[i];
@@ -204,6 +209,7 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
 DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::make_unique<Impl>()) {
   impl_->role = role;
   impl_->arbiter = CommandArbiter(options.takeover_after);
+  impl_->command_limits = options.command_limits;
   dds::DomainParticipantQos qos = dds::PARTICIPANT_QOS_DEFAULT;
   qos.name("leggo");
   if (options.localhost_only) {

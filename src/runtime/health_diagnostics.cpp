@@ -11,11 +11,20 @@ std::string seconds(double t) {
   return b;
 }
 
-ros::DiagnosticStatus legStatus(const control::LegHealth& h, int leg, bool parked) {
+// "no state from the plant for 2.500 s": what a stale status says.
+std::string staleFor(double silent_for) { return "stale: no state from the plant for " + seconds(silent_for) + " s"; }
+
+ros::DiagnosticStatus legStatus(const control::LegHealth& h, int leg, bool parked, double silent_for) {
   ros::DiagnosticStatus d;
   const std::string name(model::kLegNames[static_cast<std::size_t>(leg)]);
   d.name = "leggo: leg " + name;
   d.hardware_id = name;
+  if (silent_for >= 0.0) {
+    d.level = ros::DiagnosticStatus::kStale;
+    d.message = staleFor(silent_for) + (h.failed ? " (last known: failed)" : " (last known: ok)");
+    d.values = {{"health", "stale"}, {"last_known", h.failed ? "failed" : "ok"}, {"silent_s", seconds(silent_for)}};
+    return d;
+  }
   if (!h.failed) {
     d.level = ros::DiagnosticStatus::kOk;
     d.message = "ok";
@@ -36,10 +45,16 @@ ros::DiagnosticStatus legStatus(const control::LegHealth& h, int leg, bool parke
   return d;
 }
 
-ros::DiagnosticStatus imuStatus(const control::LegHealthData& h) {
+ros::DiagnosticStatus imuStatus(const control::LegHealthData& h, double silent_for) {
   ros::DiagnosticStatus d;
   d.name = "leggo: imu";
   d.hardware_id = "imu";
+  if (silent_for >= 0.0) {
+    d.level = ros::DiagnosticStatus::kStale;
+    d.message = staleFor(silent_for);
+    d.values = {{"health", "stale"}, {"silent_s", seconds(silent_for)}};
+    return d;
+  }
   d.level = h.imu_ok ? ros::DiagnosticStatus::kOk : ros::DiagnosticStatus::kError;
   d.message = h.imu_ok ? "samples arriving" : "no sample since " + seconds(h.imu_since) + " s";
   d.values = {{"health", h.imu_ok ? "ok" : "lost"}};
@@ -76,8 +91,9 @@ ros::DiagnosticArray healthDiagnostics(const HealthSnapshot& s) {
   a.header.stamp = ros::Time::fromSeconds(s.time);
   a.status.push_back(robotStatus(s));
   for (int leg = 0; leg < model::kNumLegs; ++leg)
-    a.status.push_back(legStatus(s.health->legs[static_cast<std::size_t>(leg)], leg, leg == s.parked_leg));
-  a.status.push_back(imuStatus(*s.health));
+    a.status.push_back(
+        legStatus(s.health->legs[static_cast<std::size_t>(leg)], leg, leg == s.parked_leg, s.plant_silent_for));
+  a.status.push_back(imuStatus(*s.health, s.plant_silent_for));
   return a;
 }
 
@@ -86,7 +102,15 @@ std::string healthSignature(const HealthSnapshot& s) {
   sig += s.health->imu_ok ? " imu" : " no-imu";
   for (const control::LegHealth& h : s.health->legs) sig += h.failed ? " F" + std::to_string(static_cast<int>(h.reason)) : " ok";
   sig += " parked " + std::to_string(s.parked_leg);
+  if (s.plant_silent_for >= 0.0) sig += " stale";
   return sig;
+}
+
+bool DiagnosticsSchedule::due(double now, const std::string& signature) {
+  if (signature == last_ && now < next_) return false;
+  last_ = signature;
+  next_ = now + interval_;
+  return true;
 }
 
 }  // namespace leggo::runtime

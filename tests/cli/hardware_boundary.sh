@@ -12,6 +12,11 @@
 #      driver's last state, says why, and exits 3
 #   4. the example driver (examples/driver) exchanges states and commands
 #      with serve, and its watchdog trips once serve has gone
+#   5. one driver and one controller per link: a second of either is
+#      refused at once, naming the first
+# Every process here uses this test's own link name (a default link is
+# per user: another test run of the same user on this machine must not
+# join it).
 # Walking in step 2 runs with --driver-timeout 100 (0.125 s, its largest): a test machine
 # has no real-time kernel, and a loaded VM stalls a process now and then
 # (12.8 ms seen here with this test's four processes on two cores, 52 ms
@@ -26,6 +31,7 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 source "$src/tests/cli/cli_lib.sh"
 scenario_file=$src/scenarios/flat_tripod.yaml
 domain=83  # every DDS test has its own domain
+link=hardware-boundary-$$
 period_ms=1.25
 started=()
 cleanup() { for p in "${started[@]}"; do kill -9 "$p" 2>/dev/null; done; }
@@ -90,17 +96,17 @@ else
   expect 4 "RouDi is not running" "sim-driver without RouDi" timeout 120 "$leggo" sim-driver "$scenario_file" --duration 1
   start_roudi
 fi
-expect 4 "no driver answered on link 'leggo'.*sim-driver" "serve --plant shm without a driver" \
-  timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --driver-wait 1 --duration 1 --domain $domain
+expect 4 "no driver answered on link '$link'.*sim-driver" "serve --plant shm without a driver" \
+  timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --link "$link" --driver-wait 1 --duration 1 --domain $domain
 
 section "2. walk through the boundary; kill the controller"
 # Background processes run bare (a `timeout` wrapper would take the kill
 # meant for leggo): their --duration bounds them, the trap ends them.
-"$leggo" sim-driver "$scenario_file" --duration 300 >driver_a.txt 2>&1 &
+"$leggo" sim-driver "$scenario_file" --link "$link" --duration 300 >driver_a.txt 2>&1 &
 driver=$!
 started+=("$driver")
-"$leggo" serve --sim "$scenario_file" --plant shm --driver-timeout 100 --duration 240 --domain $domain \
-  >serve_a.txt 2>&1 &
+"$leggo" serve --sim "$scenario_file" --plant shm --link "$link" --driver-timeout 100 --duration 240 \
+  --domain $domain >serve_a.txt 2>&1 &
 serve=$!
 started+=("$serve")
 # teleop listens 40 s: serve's start-up (controller tables, standing up) took
@@ -152,10 +158,11 @@ grep -E "round trip|loop:" driver_a.txt
 
 section "3. kill the driver: serve e-stops within 3 periods (shipped timeout)"
 restart_roudi  # serve was killed in step 2
-"$leggo" sim-driver "$scenario_file" --duration 300 >driver_b.txt 2>&1 &
+"$leggo" sim-driver "$scenario_file" --link "$link" --duration 300 >driver_b.txt 2>&1 &
 driver=$!
 started+=("$driver")
-"$leggo" serve --sim "$scenario_file" --plant shm --duration 240 --domain $domain >serve_b.txt 2>err_b.txt &
+"$leggo" serve --sim "$scenario_file" --plant shm --link "$link" --duration 240 --domain $domain \
+  >serve_b.txt 2>err_b.txt &
 serve=$!
 started+=("$serve")
 wait_for driver_b.txt "controller connected" 180 || fail "serve never answered the driver: $(tail -3 serve_b.txt err_b.txt)"
@@ -164,6 +171,15 @@ kill -9 "$driver"
 wait "$driver" 2>/dev/null
 sleep 1  # serve notices within milliseconds; a second is plenty on a slow machine
 grep -q "e-stop: driver silent" err_b.txt || fail "serve did not stop the robot: $(tail -3 serve_b.txt err_b.txt)"
+# While the driver stays dead, rt/diagnostics keeps coming (once a second:
+# it once sent one ERROR and then nothing) and calls the sensors stale (it
+# once went on saying "imu: samples arriving"). teleop prints each status
+# whose message changed; the stale ones count the seconds.
+timeout 60 "$leggo" teleop --vx 0 --duration 4 --domain $domain >teleop_b.txt 2>&1
+stale=$(grep -c "leggo: imu: stale: no state from the plant for" teleop_b.txt)
+[ "$stale" -ge 3 ] || fail "rt/diagnostics said the IMU stale $stale times in 4 s, wanted a report each second: $(cat teleop_b.txt)"
+grep -q "leggo: robot: e-stop: driver silent" teleop_b.txt || fail "rt/diagnostics did not say why the robot stopped: $(cat teleop_b.txt)"
+grep -q "samples arriving" teleop_b.txt && fail "rt/diagnostics called a dead driver's IMU healthy: $(cat teleop_b.txt)"
 kill -INT "$serve"
 wait "$serve"
 rc=$?
@@ -183,14 +199,14 @@ restart_roudi  # the driver was killed in step 3
 example=$(dirname "$leggo")/../../examples/driver/leggo-example-driver
 # It runs until told to stop (serve took over 20 s to start on a loaded
 # machine, and the example, then given 20 s, ended before serve did).
-"$example" --duration 600 >example.txt 2>&1 &
+"$example" --link "$link" --duration 600 >example.txt 2>&1 &
 driver=$!
 started+=("$driver")
 wait_for example.txt "leggo-example-driver: link" 30 || fail "the example driver did not start: $(cat example.txt)"
 # Its fake drives are no robot: the state machine stops it (a joint out of
 # range) as it should; the link is what is checked here.
-timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --driver-timeout 40 --duration 2 --domain $domain \
-  >serve_c.txt 2>&1
+timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --link "$link" --driver-timeout 40 --duration 2 \
+  --domain $domain >serve_c.txt 2>&1
 received=$(sed -nE 's/.*since the loop began: ([0-9]+) states received.*/\1/p' serve_c.txt)
 [ -n "$received" ] && [ "$received" -ge 1000 ] || fail "serve took ${received:-no} states from the example driver: $(tail -5 serve_c.txt)"
 sleep 1
@@ -201,6 +217,29 @@ wait "$driver"
 grep -qE "[0-9]+ commands received \(0 lost\); watchdog tripped [1-9][0-9]* times, damping at the end" example.txt ||
   fail "the example driver's summary: $(cat example.txt)"
 grep "leggo-example-driver: [0-9]" example.txt
+
+section "5. one driver, one controller per link"
+# Two drivers on one link used to run side by side: both answered every
+# command, and serve counted their interleaved sequences as thousands of
+# restarts without saying why. Now the second is refused, naming the first.
+"$leggo" sim-driver "$scenario_file" --link "$link" --duration 300 >driver_d.txt 2>&1 &
+driver=$!
+started+=("$driver")
+wait_for driver_d.txt "link '$link'" 60 || fail "sim-driver did not start: $(cat driver_d.txt)"
+expect 4 "link '$link' already has a driver: PID $driver \(leggo-sim-driver.*this driver \(leggo-example-driver, PID [0-9]+\) is refused" \
+  "a second driver on the link" timeout 60 "$example" --link "$link" --duration 5
+"$leggo" serve --sim "$scenario_file" --plant shm --link "$link" --driver-timeout 100 --duration 120 \
+  --domain $domain >serve_d.txt 2>&1 &
+serve=$!
+started+=("$serve")
+wait_for driver_d.txt "controller connected" 180 || fail "serve never answered the driver: $(tail -3 serve_d.txt)"
+expect 4 "link '$link' is already served by a controller: PID $serve \(leggo-serve" "a second controller on the link" \
+  timeout 120 "$leggo" serve --sim "$scenario_file" --plant shm --link "$link" --driver-wait 1 --duration 1 --domain $domain
+kill -INT "$serve"
+wait "$serve"
+kill -INT "$driver"
+wait "$driver"
+grep -q " 0 driver restarts" serve_d.txt || fail "the first serve saw driver restarts beside a refused second driver: $(grep restarts serve_d.txt)"
 
 if [ -n "${roudi_pid:-}" ]; then
   kill -INT "$roudi_pid"

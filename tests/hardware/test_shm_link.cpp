@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <thread>
 
 #include "iceoryx_posh/popo/publisher.hpp"
@@ -190,6 +191,55 @@ TEST(ShmLink, ANameIceoryxCannotCarryIsRefusedWithTheLimit) {
     EXPECT_NE(std::string(e.what()).find("1 to 100 characters"), std::string::npos) << e.what();
   }
   EXPECT_THROW(DriverLink(""), LinkError);
+}
+
+// One driver and one controller per link: two drivers both answered every
+// command and the controller counted their interleaved sequences as
+// thousands of restarts. The second of either end is refused, naming the
+// first; once the first has gone the link is free again.
+TEST(ShmLink, ASecondDriverOrControllerOnALinkIsRefusedNamingTheFirst) {
+  join();
+  const std::string me = "PID " + std::to_string(::getpid());
+  {
+    DriverLink first("test_one_each");
+    try {
+      DriverLink second("test_one_each");
+      ADD_FAILURE() << "a second driver joined the link";
+    } catch (const LinkError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("already has a driver: " + me + " (leggo-test-shm-link"), std::string::npos) << what;
+      EXPECT_NE(what.find("this driver (leggo-test-shm-link, " + me + ") is refused"), std::string::npos) << what;
+    }
+    ControllerLink controller("test_one_each");  // the other end is still free
+    try {
+      ControllerLink again("test_one_each");
+      ADD_FAILURE() << "a second controller joined the link";
+    } catch (const LinkError& e) {
+      EXPECT_NE(std::string(e.what()).find("is already served by a controller: " + me), std::string::npos) << e.what();
+    }
+    // The refusals left the first pair working.
+    ASSERT_TRUE(within2s([&] { return first.controllerConnected() && controller.driverConnected(); }));
+    ASSERT_EQ(sendState(first, 0.5), 1u);
+    const StateMessage* s = controller.waitState(1.0);
+    ASSERT_NE(s, nullptr);
+    EXPECT_DOUBLE_EQ(s->q[0], 0.5);
+  }
+  EXPECT_FALSE(std::filesystem::exists(linkLockPath("test_one_each", "driver"))) << "the lock outlived its driver";
+  DriverLink next("test_one_each");  // free again
+  EXPECT_TRUE(std::filesystem::exists(linkLockPath("test_one_each", "driver")));
+}
+
+TEST(ShmLink, TheDefaultLinkIsTheUsersOwnAndANameMustBePlain) {
+  EXPECT_EQ(defaultLinkName(), "leggo-" + std::to_string(::getuid()));
+  join();
+  for (const std::string bad : {"../etc", "a/b", ".hidden", "tab\there", "sp ace"}) {
+    try {
+      DriverLink d(bad);
+      ADD_FAILURE() << "accepted the link name '" << bad << "'";
+    } catch (const LinkError& e) {
+      EXPECT_NE(std::string(e.what()).find("letters, digits and ._-"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "leggo/io/folder_lock.hpp"
+#include "leggo/io/owner_lock.hpp"
 #include "leggo/io/output_file.hpp"
 #include "leggo/io/run_folder.hpp"
 

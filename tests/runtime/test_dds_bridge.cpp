@@ -111,7 +111,42 @@ TEST(DdsBridge, AFloodOfNaNNeverOverwritesTheLastValidCommand) {
   ASSERT_TRUE(robot.takeCommand(got));
   EXPECT_EQ(got.linear.x, 0.38);
   const BridgeCounters c = robot.counters();
-  EXPECT_EQ(c.received, c.accepted + c.invalid + c.malformed + c.other_writer);
+  EXPECT_EQ(c.received, c.accepted + c.invalid + c.absurd + c.malformed + c.other_writer);
+}
+
+// A twist beyond ten times the robot's limits (vx = 1e308 drove it at top
+// speed, wz = 1e308 spun it at 2 rad/s) is rejected in the listener and
+// counted, like NaN: it never replaces the last valid command.
+TEST(DdsBridge, ATwistBeyondTenTimesTheLimitsIsRejectedAndCounted) {
+  DdsOptions options;
+  options.domain = 84;
+  options.command_limits = {1.2, 1.0, 0.5};
+  DdsBridge robot(BridgeRole::Robot, options);
+  DdsBridge op(BridgeRole::Operator, options);
+  ASSERT_TRUE(waitFor([&] { return robot.matched() >= 2 && op.matched() >= 2; }, 10.0));
+  ros::Twist valid;
+  valid.linear.x = 0.4;
+  ros::Twist got;
+  ASSERT_TRUE(waitFor([&] {
+    op.publish(valid);
+    return robot.takeCommand(got);
+  }, 5.0));
+  const std::uint64_t accepted = robot.counters().accepted;
+  op.publish(valid);
+  ASSERT_TRUE(waitFor([&] { return robot.counters().accepted > accepted; }, 5.0));
+  ros::Twist fast, spin, sideways;
+  fast.linear.x = 1e308;
+  spin.angular.z = 1e308;
+  sideways.linear.y = -12.5;  // just beyond 10 × 1.2 m/s
+  for (const ros::Twist& t : {fast, spin, sideways}) op.publish(t);
+  ASSERT_TRUE(waitFor([&] { return robot.counters().absurd >= 3; }, 5.0));
+  ASSERT_TRUE(robot.takeCommand(got));
+  EXPECT_EQ(got.linear.x, 0.4);
+  EXPECT_EQ(got.angular.z, 0.0);
+  const BridgeCounters c = robot.counters();
+  EXPECT_EQ(c.absurd, 3u);
+  EXPECT_EQ(c.invalid, 0u);
+  EXPECT_EQ(c.received, c.accepted + c.invalid + c.absurd + c.malformed + c.other_writer);
 }
 
 // Two operators at once (+0.5 and −0.5 m/s): the first owns cmd_vel, the

@@ -46,6 +46,30 @@ TEST(CommandGuard, RejectsNonFiniteClampsExcessAndStopsWhenCommandsStop) {
   EXPECT_DOUBLE_EQ(g.current(1.0).vx, 0.2);
 }
 
+// vx = 1e308 used to walk the robot at its top speed (clamped); a value
+// beyond ten times the limit is no command anyone meant: rejected like NaN,
+// and the last valid twist stands. Up to ten times it is clamped as before.
+TEST(CommandGuard, ATwistBeyondTenTimesItsLimitIsRejectedNotClamped) {
+  const CommandLimits limits{1.0, 0.5, 0.5};
+  CommandGuard g(limits);
+  ASSERT_TRUE(g.submit({0.3, 0.0, 0.1}, 0.0));
+  for (const trajectory::Twist& t : std::vector<trajectory::Twist>{
+           {1e308, 0.0, 0.0}, {0.0, -1e308, 0.0}, {0.0, 0.0, 1e308}, {7.1, 7.1, 0.0}, {0.0, 0.0, -5.01}}) {
+    EXPECT_TRUE(isAbsurdCommand(t, limits)) << t.vx << " " << t.vy << " " << t.wz;
+    EXPECT_FALSE(g.submit(t, 0.1));
+  }
+  EXPECT_EQ(g.counters().rejected, 5u);
+  EXPECT_EQ(g.counters().clamped, 0u);
+  EXPECT_DOUBLE_EQ(g.current(0.1).vx, 0.3);  // the last valid one stands
+  EXPECT_DOUBLE_EQ(g.current(0.1).wz, 0.1);
+  // At ten times the limit (not beyond): clamped to the limit.
+  EXPECT_FALSE(isAbsurdCommand({6.0, 8.0, -5.0}, limits));
+  EXPECT_TRUE(g.submit({6.0, 8.0, -5.0}, 0.2));
+  EXPECT_NEAR(std::hypot(g.current(0.2).vx, g.current(0.2).vy), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(g.current(0.2).wz, -0.5);
+  EXPECT_EQ(g.counters().clamped, 1u);
+}
+
 // The one percentile rule (nearest rank, index round(p·(n − 1))) on values
 // whose ranks are known, in any order.
 TEST(Percentile, NearestRankOnTheSortedValues) {
@@ -213,6 +237,47 @@ TEST(RobotStateMachine, ABrokenLegWhileWalkingTurnsItDegraded) {
   rig.machine.estop("test");
   rig.machine.reset();
   EXPECT_EQ(rig.machine.state(), RobotState::Idle);
+}
+
+// A driver died: serve published one ERROR and then nothing (its 1 Hz
+// schedule ran on the plant's time, which stood still), and went on calling
+// the IMU "samples arriving". Now the schedule runs on the caller's clock and
+// repeats an unchanged ERROR once a second; the sensors' statuses are STALE.
+TEST(HealthDiagnostics, WhileThePlantIsSilentTheSensorsAreStaleAndTheErrorRepeats) {
+  control::LegHealthData health;
+  health.legs[2].failed = true;
+  health.legs[2].joint = 2;
+  HealthSnapshot snap{&health, -1, RobotState::EStop, "driver silent: no joint state", 12.5, "bruce", 2.25};
+  const ros::DiagnosticArray diag = healthDiagnostics(snap);
+  ASSERT_EQ(diag.status.size(), 8u);
+  EXPECT_EQ(diag.status[0].level, ros::DiagnosticStatus::kError);  // the robot: e-stop, with why
+  EXPECT_NE(diag.status[0].message.find("driver silent"), std::string::npos);
+  for (std::size_t k = 1; k < 8; ++k) {
+    EXPECT_EQ(diag.status[k].level, ros::DiagnosticStatus::kStale) << diag.status[k].name;
+    EXPECT_NE(diag.status[k].message.find("no state from the plant for 2.250 s"), std::string::npos)
+        << diag.status[k].message;
+  }
+  EXPECT_NE(diag.status[3].message.find("last known: failed"), std::string::npos) << diag.status[3].message;
+  EXPECT_EQ(diag.status[7].name, "leggo: imu");
+  // Back: the sensors' own judgement again, and the signature says it changed.
+  const std::string stale_signature = healthSignature(snap);
+  snap.plant_silent_for = -1.0;
+  EXPECT_NE(healthSignature(snap), stale_signature);
+  EXPECT_EQ(healthDiagnostics(snap).status[7].level, ros::DiagnosticStatus::kOk);
+  EXPECT_EQ(healthDiagnostics(snap).status[3].level, ros::DiagnosticStatus::kError);
+
+  // The schedule: five seconds of calls at 100 Hz with one unchanged
+  // signature publish at 0, 1, 2, 3 and 4 s; a change publishes at once.
+  DiagnosticsSchedule schedule(1.0);
+  std::vector<double> published;
+  for (int k = 0; k < 500; ++k) {
+    const double now = 0.01 * k;
+    if (schedule.due(now, stale_signature)) published.push_back(now);
+  }
+  ASSERT_EQ(published.size(), 5u);
+  for (std::size_t i = 0; i < published.size(); ++i) EXPECT_NEAR(published[i], static_cast<double>(i), 0.011);
+  EXPECT_FALSE(schedule.due(4.995, stale_signature));
+  EXPECT_TRUE(schedule.due(4.995, "changed"));
 }
 
 TEST(RobotStateMachine, EStopDampsTheJointsAndATiltStopsTheRobot) {

@@ -31,8 +31,17 @@ class LinkError : public std::runtime_error {
 /// Whether a RouDi answers on this machine now.
 bool roudiRunning();
 
+/// The link name when none is given: "leggo-<user id>", so that two users
+/// (or a user and a test run that names its own) do not join each other's
+/// robot by default.
+std::string defaultLinkName();
+
+/// Where a link end's owner lock lives: one file per link and end
+/// ("driver" or "controller"), machine-wide like RouDi itself.
+std::string linkLockPath(const std::string& link_name, const char* end);
+
 /// Registers this process with iceoryx's RouDi, once per process, as
-/// `app_name` followed by the process id. Throws LinkError when no RouDi
+/// `app_name` followed by the process id (the name the link locks give). Throws LinkError when no RouDi
 /// answers (instead of iceoryx's own 60 s wait and abort).
 void joinSharedMemory(const std::string& app_name);
 
@@ -61,10 +70,18 @@ void closeLinkWithin(double grace_s, int exit_code, const char* who, const std::
 /// s the commands give a link to close (closing takes milliseconds).
 inline constexpr double kLinkCloseGrace = 3.0;
 
+// One driver and one controller per link. Each end holds an owner lock on
+// the link for its life (io::OwnerLock: released by the kernel if the
+// process dies); a second driver, or a second controller, is refused with a
+// LinkError naming the one that has it (two drivers both answered every
+// command, and the controller saw their interleaved sequences as thousands
+// of restarts).
+
 class DriverLink {
  public:
   /// Offers `link_name`'s state and subscribes to its commands. joinSharedMemory() first.
-  explicit DriverLink(const std::string& link_name = kDefaultLinkName);
+  /// Throws LinkError when another driver has the link.
+  explicit DriverLink(const std::string& link_name = defaultLinkName());
   ~DriverLink();
   DriverLink(const DriverLink&) = delete;
   DriverLink& operator=(const DriverLink&) = delete;
@@ -90,7 +107,8 @@ class DriverLink {
 class ControllerLink {
  public:
   /// Subscribes to `link_name`'s states and offers its commands. joinSharedMemory() first.
-  explicit ControllerLink(const std::string& link_name = kDefaultLinkName);
+  /// Throws LinkError when another controller serves the link.
+  explicit ControllerLink(const std::string& link_name = defaultLinkName());
   ~ControllerLink();
   ControllerLink(const ControllerLink&) = delete;
   ControllerLink& operator=(const ControllerLink&) = delete;

@@ -25,11 +25,11 @@ inline constexpr std::uint32_t kWireVersion = 1;
 inline constexpr int kWireJoints = 18;
 
 /// iceoryx service names: service "leggo", instance = the link's name
-/// (`--link`, default "leggo"), event "state" or "command".
+/// (`--link`, default "leggo-<user id>": shm_link.hpp's defaultLinkName()),
+/// event "state" or "command".
 inline constexpr const char* kServiceName = "leggo";
 inline constexpr const char* kStateEvent = "state";
 inline constexpr const char* kCommandEvent = "command";
-inline constexpr const char* kDefaultLinkName = "leggo";
 
 /// StateMessage::flags
 inline constexpr std::uint32_t kStateImuValid = 1u << 0;  ///< the imu_* fields hold a sample

@@ -25,7 +25,7 @@
 #include <string_view>
 #include <vector>
 
-#include "leggo/io/folder_lock.hpp"
+#include "leggo/io/owner_lock.hpp"
 #include "leggo/io/output_file.hpp"
 
 namespace leggo::io {

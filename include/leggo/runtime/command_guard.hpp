@@ -1,9 +1,11 @@
 #pragma once
 // Safety on the command path (from the autonomy computer, a keyboard, or a
-// scenario): a twist with NaN or infinity is rejected and counted; one beyond
-// the limits is clamped and counted; no valid twist for `timeout` seconds
-// is a lost link: the command decays to zero (the Locomotion Engine's ramps
-// then decelerate the robot and it stands). Allocation-free.
+// scenario): a twist with NaN or infinity is rejected and counted; so is one
+// beyond kAbsurdCommandFactor times the limits (vx = 1e308 is a corrupt or
+// hostile sample, not a wish to walk at top speed); one beyond the limits
+// but within that is clamped and counted; no valid twist for `timeout`
+// seconds is a lost link: the command decays to zero (the Locomotion
+// Engine's ramps then decelerate the robot and it stands). Allocation-free.
 
 #include <cstdint>
 
@@ -13,9 +15,16 @@
 namespace leggo::runtime {
 
 
+/// A twist whose planar speed or yaw rate exceeds this many times its limit
+/// has no physical meaning for the robot: rejected, like NaN.
+inline constexpr double kAbsurdCommandFactor = 10.0;
+
+/// Whether `twist` (vx, vy, wz) is beyond kAbsurdCommandFactor × `limits`.
+bool isAbsurdCommand(const trajectory::Twist& twist, const CommandLimits& limits);
+
 struct CommandCounters {
   std::uint64_t accepted = 0;
-  std::uint64_t rejected = 0;  ///< NaN or infinite
+  std::uint64_t rejected = 0;  ///< NaN or infinite, or beyond kAbsurdCommandFactor × the limits
   std::uint64_t clamped = 0;   ///< beyond the limits
   std::uint64_t timeouts = 0;  ///< times the watchdog stopped the robot
 };

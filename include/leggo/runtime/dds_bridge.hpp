@@ -15,9 +15,11 @@
 // Fast-DDS headers stay out of this header (pimpl).
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
+#include "leggo/runtime/command_guard.hpp"
 #include "leggo/runtime/ros_messages.hpp"
 
 namespace leggo::runtime {
@@ -28,6 +30,11 @@ struct DdsOptions {
   /// s of silence before another cmd_vel writer may take over (robot role;
   /// `leggo serve` takes it from the controller file's runtime.takeover_after).
   double takeover_after = 0.0;
+  /// Robot role: cmd_vel samples beyond kAbsurdCommandFactor × these limits
+  /// (command_guard.hpp) are rejected in the listener, like NaN, so that they
+  /// never replace a good command (`leggo serve`: the controller file's
+  /// runtime limits; unlimited by default).
+  CommandLimits command_limits{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), 0.0};
 };
 
 enum class BridgeRole : unsigned char {
@@ -43,6 +50,7 @@ struct BridgeCounters {
   std::uint64_t accepted = 0;      ///< kept as the latest valid sample
   std::uint64_t malformed = 0;     ///< did not decode (wrong size, encapsulation, ...)
   std::uint64_t invalid = 0;       ///< decoded, but NaN or infinite (cmd_vel)
+  std::uint64_t absurd = 0;        ///< decoded, but beyond kAbsurdCommandFactor × the limits (cmd_vel)
   std::uint64_t other_writer = 0;  ///< valid, but another writer owns cmd_vel (CommandArbiter)
   std::uint64_t handovers = 0;     ///< cmd_vel ownership moved to another writer
   std::uint64_t writers = 0;       ///< distinct writers of valid cmd_vel samples (up to 16)

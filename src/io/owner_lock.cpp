@@ -1,4 +1,4 @@
-#include "leggo/io/folder_lock.hpp"
+#include "leggo/io/owner_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <ctime>
+#include <utility>
 
 #include "leggo/io/output_file.hpp"
 
@@ -87,70 +88,76 @@ bool sameFile(int fd, const fs::path& path) {
 
 }  // namespace
 
+OwnerLock::OwnerLock(fs::path path, int fd, std::string previous)
+    : path_(std::move(path)), fd_(fd), previous_(std::move(previous)) {}
+
+std::unique_ptr<OwnerLock> OwnerLock::tryTake(const fs::path& path, std::string_view command, std::string& holder) {
+  for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
+    const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+    if (fd < 0) {
+      if (errno == ELOOP || errno == EISDIR || errno == ENXIO) {
+        throw OutputRefused(quote(path) + " exists and is not a regular file; leggo keeps a lock there. Move it away");
+      }
+      throw OutputError("cannot create the lock " + quote(path) + ": " + std::strerror(errno));
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+      ::close(fd);
+      throw OutputRefused(quote(path) + " exists and is not a regular file; leggo keeps a lock there. Move it away");
+    }
+    int error = 0;
+    if (!tryLock(fd, error)) {
+      holder = holderOf(fd);
+      if (holder.empty()) holder = "another process";
+      ::close(fd);
+      if (error == EAGAIN || error == EACCES || error == EWOULDBLOCK) return nullptr;
+      throw OutputError("cannot lock " + quote(path) + ": " + std::strerror(error));
+    }
+    // Locked — but perhaps a file its last holder had already removed: then
+    // lock the one that is there now.
+    if (!sameFile(fd, path)) {
+      ::close(fd);
+      continue;
+    }
+    std::string previous = holderOf(fd);
+    const std::string text = "pid " + std::to_string(::getpid()) + "\ncommand " + std::string(command) +
+                             "\nstarted " + nowUtc() + "\n";
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
+      const int e = errno;
+      ::unlink(path.c_str());
+      ::close(fd);
+      throw OutputError("cannot write the lock " + quote(path) + ": " + std::strerror(e));
+    }
+    return std::unique_ptr<OwnerLock>(new OwnerLock(path, fd, std::move(previous)));
+  }
+  throw OutputError("cannot lock " + quote(path) + ": it was removed and re-created " + std::to_string(kMaxAttempts) +
+                    " times while leggo took it");
+}
+
+OwnerLock::~OwnerLock() {
+  // Removed while still held, so that whoever opens it next either finds it
+  // gone or finds it removed (sameFile) and starts again.
+  ::unlink(path_.c_str());
+  ::close(fd_);
+}
+
 fs::path FolderLock::lockPath(const fs::path& folder) {
   fs::path p = folder.lexically_normal();
   if (!p.empty() && !p.has_filename()) p = p.parent_path();
   return p.parent_path() / ("." + p.filename().string() + ".lock");
 }
 
-FolderLock::FolderLock(const fs::path& folder, std::string_view command) : path_(lockPath(folder)) {
-  for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
-    const int fd = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
-    if (fd < 0) {
-      if (errno == ELOOP || errno == EISDIR || errno == ENXIO) {
-        throw OutputRefused(quote(path_) + " exists and is not a regular file; leggo keeps its lock for " +
-                            quote(folder) + " there. Move it away");
-      }
-      throw OutputError("cannot create the lock " + quote(path_) + ": " + std::strerror(errno));
-    }
-    struct stat st {};
-    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-      ::close(fd);
-      throw OutputRefused(quote(path_) + " exists and is not a regular file; leggo keeps its lock for " +
-                          quote(folder) + " there. Move it away");
-    }
-    int error = 0;
-    if (!tryLock(fd, error)) {
-      const std::string holder = holderOf(fd);
-      ::close(fd);
-      if (error == EAGAIN || error == EACCES || error == EWOULDBLOCK) {
-        throw OutputRefused(quote(folder) + " is being written by " +
-                            (holder.empty() ? std::string("another process") : holder) +
-                            "; one run writes a folder at a time. Wait for it to end, or give another --out");
-      }
-      throw OutputError("cannot lock " + quote(path_) + ": " + std::strerror(error));
-    }
-    // Locked — but perhaps a file its last holder had already removed: then
-    // lock the one that is there now.
-    if (!sameFile(fd, path_)) {
-      ::close(fd);
-      continue;
-    }
-    const std::string previous = holderOf(fd);
-    if (!previous.empty()) {
-      note_ = "took over the lock of " + quote(folder) + " left by " + previous + ", which is no longer running";
-    }
-    const std::string text = "pid " + std::to_string(::getpid()) + "\ncommand " + std::string(command) +
-                             "\nstarted " + nowUtc() + "\n";
-    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
-      const int e = errno;
-      ::unlink(path_.c_str());
-      ::close(fd);
-      throw OutputError("cannot write the lock " + quote(path_) + ": " + std::strerror(e));
-    }
-    fd_ = fd;
-    return;
+FolderLock::FolderLock(const fs::path& folder, std::string_view command) {
+  std::string holder;
+  lock_ = OwnerLock::tryTake(lockPath(folder), command, holder);
+  if (!lock_) {
+    throw OutputRefused(quote(folder) + " is being written by " + holder +
+                        "; one run writes a folder at a time. Wait for it to end, or give another --out");
   }
-  throw OutputError("cannot lock " + quote(path_) + ": it was removed and re-created " +
-                    std::to_string(kMaxAttempts) + " times while leggo took it");
-}
-
-FolderLock::~FolderLock() {
-  if (fd_ < 0) return;
-  // Removed while still held, so that whoever opens it next either finds it
-  // gone or finds it removed (sameFile) and starts again.
-  ::unlink(path_.c_str());
-  ::close(fd_);
+  if (!lock_->previousHolder().empty()) {
+    note_ = "took over the lock of " + quote(folder) + " left by " + lock_->previousHolder() +
+            ", which is no longer running";
+  }
 }
 
 }  // namespace leggo::io
