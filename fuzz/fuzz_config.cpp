@@ -1,6 +1,8 @@
 // libFuzzer target for one of leggo's YAML loaders, chosen at compile time
 // (LEGGO_FUZZ_LOADER): any input either loads or raises config::ConfigError;
 // every other exception, crash, leak or undefined behaviour is a finding.
+// A scenario is loaded with the files it names (loadScenarioSetup), so that
+// cross-file checks are fuzzed too.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -22,7 +24,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #elif LEGGO_FUZZ_LOADER == 3
     (void)leggo::config::loadControllerFromString(text, "fuzz.yaml");
 #elif LEGGO_FUZZ_LOADER == 4
-    (void)leggo::sim::loadScenarioFromString(text, "fuzz.yaml");
+    // Then the files it names, together: the checks across files (a payload
+    // against the robot's payload_max, the controller against the robot).
+    const leggo::sim::Scenario scenario = leggo::sim::loadScenarioFromString(text, "fuzz.yaml");
+    (void)leggo::sim::loadScenarioSetup(scenario);
 #elif LEGGO_FUZZ_LOADER == 5
     (void)leggo::sim::loadPlantProfileFromString(text, "fuzz.yaml");
 #else

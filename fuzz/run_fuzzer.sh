@@ -18,7 +18,10 @@ esac
 for f in "${seeds[@]}"; do cp -f "$f" "$work/corpus/"; done
 cd "$work"
 # -max_len: configuration files are small; -rss_limit_mb well below the machine's 24 GiB.
-"$target" -max_total_time="$seconds" -max_len=16384 -rss_limit_mb=2048 -timeout=10 \
+# The YAML loaders get the dictionary of hostile numbers and cross-file keys.
+dict=()
+[ "$name" != cdr ] && dict=(-dict="$src/fuzz/dict/yaml.dict")
+"$target" -max_total_time="$seconds" -max_len=16384 -rss_limit_mb=2048 -timeout=10 "${dict[@]}" \
   -artifact_prefix="$work/crashes/" -print_final_stats=1 \
   "$work/corpus" "$src/fuzz/corpus/$name" 2>"$work/log.txt" || {
   tail -60 "$work/log.txt"

@@ -1,4 +1,4 @@
-// `leggo campaign FILE [--out DIR] [--jobs N] [--slurm [--wait] [--partition P]] [--summarize]`:
+// `leggo campaign FILE [--out DIR] [--jobs N] [--slurm [--wait] [--partition P]] [--summarize | --resume]`:
 // a robustness campaign (campaign_plan.hpp) run as `leggo run` processes,
 // locally (default) or as a Slurm job array, then summarised by
 // tools/report/campaign.py (success rates with confidence intervals, heat
@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +39,7 @@ struct CampaignOptions {
   bool wait = false;
   std::string partition;
   bool summarize = false;
+  bool resume = false;
 };
 
 int summarize(const fs::path& out) {
@@ -45,7 +47,8 @@ int summarize(const fs::path& out) {
                           shellQuoted(out.string());
   const int status = std::system(cmd.c_str());
   if (status != 0) {
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 2) return kExitBadInput;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == kExitBadInput) return kExitBadInput;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == kExitIncomplete) return kExitIncomplete;  // said by the tool
     std::cerr << "leggo campaign: the summary tool failed (" << cmd << ")\n";
     return 1;
   }
@@ -67,11 +70,12 @@ bool capture(const std::string& cmd, std::string& output) {
 // The job array: task k runs line k+1 of tasks.txt; then a summary job that
 // waits for the whole array (afterany: a failed or fallen run is still a
 // result). No scheduler of our own: Slurm runs them where and when it can.
-int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const fs::path& out) {
+int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const std::vector<CampaignRun>& todo,
+                  const fs::path& out) {
   const fs::path slurm = fs::absolute(out / "slurm");
   fs::create_directories(slurm);
   std::string tasks;
-  for (const CampaignRun& r : plan.runs) tasks += r.scenario.string() + "\t" + r.folder.string() + "\n";
+  for (const CampaignRun& r : todo) tasks += r.scenario.string() + "\t" + r.folder.string() + "\n";
   io::writeFileAtomically(slurm / "tasks.txt", tasks, "Slurm task list");
   const std::string leggo = fs::read_symlink("/proc/self/exe").string();
   const std::string partition = o.partition.empty() ? "" : "#SBATCH --partition=" + o.partition + "\n";
@@ -79,7 +83,7 @@ int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const fs::
       "#!/bin/bash\n"
       "# One `leggo run` of campaign " + plan.name + " per array task (written by leggo campaign --slurm).\n"
       "#SBATCH --job-name=leggo-" + plan.name + "\n" + partition +
-      "#SBATCH --array=0-" + std::to_string(plan.runs.size() - 1) + "\n"
+      "#SBATCH --array=0-" + std::to_string(todo.size() - 1) + "\n"
       "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n"
       "#SBATCH --output=" + (slurm / "task_%a.txt").string() + "\n"
       "set -euo pipefail\n"
@@ -114,7 +118,7 @@ int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const fs::
   }
   summary_id = summary_id.substr(0, summary_id.find(';'));
   std::printf("campaign %s: %zu runs submitted to Slurm as array job %s; summary job %s after it -> %s\n",
-              plan.name.c_str(), plan.runs.size(), array_id.c_str(), summary_id.c_str(),
+              plan.name.c_str(), todo.size(), array_id.c_str(), summary_id.c_str(),
               (out / "summary.json").string().c_str());
   std::fflush(stdout);
   if (!o.wait) return kExitOk;
@@ -155,8 +159,17 @@ int runCampaign(const CampaignOptions& o) {
   }
   CampaignPlan plan;
   try {
-    io::claimOutputFolder(out, "--out");
-    plan = planCampaign(o.file, out);
+    if (o.resume) {
+      std::error_code ec;
+      if (!fs::exists(out / "plan.json", ec)) {
+        std::cerr << "leggo campaign: --resume: " << out.string() << " holds no planned campaign (no plan.json); "
+                  << "start it without --resume\n";
+        return kExitBadInput;
+      }
+    } else {
+      io::claimOutputFolder(out, "--out");
+    }
+    plan = planCampaign(o.file, out, o.resume);
   } catch (const config::ConfigError& e) {
     std::cerr << "leggo campaign: " << e.what() << "\n";
     return kExitBadInput;
@@ -167,22 +180,39 @@ int runCampaign(const CampaignOptions& o) {
     std::cerr << "leggo campaign: cannot write the campaign folder " << out.string() << ": " << e.what() << "\n";
     return 1;
   }
-  if (o.slurm) return submitToSlurm(o, plan, out);
+  // Resuming: only the runs without a finished result (not run, interrupted, failed).
+  std::vector<CampaignRun> todo;
+  for (const CampaignRun& r : plan.runs)
+    if (!o.resume || !runFinished(r)) todo.push_back(r);
+  if (o.resume) {
+    std::printf("campaign %s: resuming %s: %zu of %zu runs finished, %zu to run\n", plan.name.c_str(),
+                out.string().c_str(), plan.runs.size() - todo.size(), plan.runs.size(), todo.size());
+    std::fflush(stdout);
+    if (todo.empty()) return summarize(out);
+  }
+  if (o.slurm) return submitToSlurm(o, plan, todo, out);
 
   const int jobs = o.jobs > 0 ? o.jobs : defaultJobs();
   std::printf("campaign %s: %zu cells x %d seeds = %zu runs, %d at a time -> %s\n", plan.name.c_str(),
-              plan.cells.size(), plan.seeds, plan.runs.size(), jobs, out.string().c_str());
+              plan.cells.size(), plan.seeds, todo.size(), jobs, out.string().c_str());
   std::fflush(stdout);
   std::vector<PooledRun> pooled;
-  for (const CampaignRun& r : plan.runs) {
+  for (const CampaignRun& r : todo) {
     fs::create_directories(r.folder.parent_path());
     pooled.push_back({r.cell + " seed " + std::to_string(r.seed), {"run", r.scenario.string(), "--out", r.folder.string()},
                       r.folder.string() + ".txt"});
   }
-  (void)runPool(pooled, jobs);  // a fall or a failure is a result: the summary counts it
+  // A fall or a failure is a result: the summary counts it. A stop signal
+  // leaves the campaign incomplete: summarised as such, and its exit.
+  const PoolResult pool = runPool(pooled, jobs);
   const int status = summarize(out);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("campaign %s: %.1f s wall time; summary: %s\n", plan.name.c_str(), wall, (out / "campaign.html").string().c_str());
+  if (pool.signal != 0) {
+    std::fprintf(stderr, "leggo campaign: interrupted by %s; the campaign is incomplete (its summary says which runs "
+                 "did not finish)\n", strsignal(pool.signal));
+    return exitForSignal(pool.signal);
+  }
   return status;
 }
 
@@ -197,13 +227,19 @@ Runner addCampaignCommand(CLI::App& app) {
   cmd->add_flag("--slurm", o->slurm, "submit the runs as a Slurm job array (sbatch) and the summary as a job after it");
   cmd->add_flag("--wait", o->wait, "with --slurm: wait for the jobs and the summary");
   cmd->add_option("--partition", o->partition, "with --slurm: the Slurm partition");
-  cmd->add_flag("--summarize", o->summarize, "only summarise the runs already in --out");
+  cmd->add_flag("--summarize", o->summarize, "only summarise the runs already in --out (exit 5 while some have not finished)");
+  cmd->add_flag("--resume", o->resume, "run only what --out's unchanged plan has not finished (not run, interrupted, "
+                                       "failed), then summarise");
   return [o]() {
     for (const char c : o->partition) {
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != ',') {
         std::cerr << "leggo campaign: --partition '" << o->partition << "' is not a partition name\n";
         return kExitBadInput;
       }
+    }
+    if (o->resume && o->summarize) {
+      std::cerr << "leggo campaign: --resume runs what is missing and summarises; --summarize only summarises: give one\n";
+      return kExitBadInput;
     }
     if (o->wait && !o->slurm) {
       std::cerr << "leggo campaign: --wait goes with --slurm (a local campaign always waits)\n";

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "leggo/config/config_error.hpp"
 #include "leggo/config/controller_loader.hpp"
@@ -81,9 +83,30 @@ std::string cellName(const std::vector<CampaignParameter>& params, const std::ve
   return name.empty() ? "base" : name;
 }
 
+// Writes a plan's file, or (resuming) checks that it is there as it would be written.
+void writeOrCheck(const fs::path& path, const std::string& text, const char* what, bool resume,
+                  const std::string& campaign_file, const fs::path& out) {
+  if (!resume) {
+    io::writeFileAtomically(path, text, what);
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream was;
+  was << in.rdbuf();
+  if (in && was.str() == text) return;
+  throw config::ConfigError(campaign_file, 0, "",
+                            "cannot resume " + out.string() + ": its " + what + " " + path.filename().string() +
+                                (in ? " differs from what the campaign file plans now"
+                                    : " is not there, and the campaign file plans it now") +
+                                " (the file, a scenario or a configuration it names changed). Resume only an unchanged "
+                                "campaign, or plan it into a new --out");
+}
+
 }  // namespace
 
-CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
+bool runFinished(const CampaignRun& run) { return io::inspectFolder(run.folder).state == io::FolderState::Complete; }
+
+CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool resume) {
   config::Section root = config::Section::parseFile(file);
   const fs::path dir = fs::path(file).parent_path();
   CampaignPlan plan;
@@ -99,7 +122,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
   // Absent: each scenario's own.
   const double distance = root.numberOr("distance", -1.0, config::nonNegative(1e4), "m",
                                         "stop when walked this far (default: the scenario's)");
-  const double duration = root.numberOr("duration", -1.0, config::positive(1e5), "s",
+  const double duration = root.numberOr("duration", -1.0, {0.01, 1e5}, "s",
                                         "longest a run may take (default: the scenario's)");
   if (root.has("success")) {
     config::Section success = root.section("success", "what a successful run also needs");
@@ -130,7 +153,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
     if (key == "scenario") {
       param.values = base_files;
     } else if (key == "speed") {
-      for (double v : grid.numbers(key, config::positive(5.0), "m/s", "forward speeds of the walking command"))
+      for (double v : grid.numbers(key, {0.01, 5.0}, "m/s", "forward speeds of the walking command"))
         param.values.push_back(numberText(v));
       for (const sim::Scenario& base : bases) {
         bool walks = false;
@@ -146,7 +169,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
     } else if (key == "payload") {
       for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
     } else if (key == "step_frequency") {
-      for (double v : grid.numbers(key, config::positive(10.0), "Hz", "step frequencies")) param.values.push_back(numberText(v));
+      for (double v : grid.numbers(key, {0.05, 10.0}, "Hz", "step frequencies")) param.values.push_back(numberText(v));
     } else {
       param.values = readValues(grid, key, dir);
     }
@@ -163,7 +186,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
                                                    " seeds is more than the " + std::to_string(kMaxRuns) +
                                                    " runs a campaign may have");
   }
-  fs::create_directories(out / "scenarios");
+  if (!resume) fs::create_directories(out / "scenarios");
   for (std::size_t c = 0; c < count; ++c) {
     std::vector<std::string> values;
     std::size_t rest = c;
@@ -196,7 +219,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
       s.name = plan.name;
       const std::string run = name + "_seed" + std::to_string(seed);
       const fs::path scenario = out / "scenarios" / (run + ".yaml");
-      io::writeFileAtomically(scenario, sim::scenarioYaml(s), "campaign scenario");
+      writeOrCheck(scenario, sim::scenarioYaml(s), "campaign scenario", resume, file, out);
       plan.runs.push_back({name, values, seed, fs::absolute(scenario),
                            fs::absolute(out / "runs" / name / ("seed" + std::to_string(seed)))});
     }
@@ -214,7 +237,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out) {
     j["runs"].push_back({{"cell", r.cell}, {"values", r.values}, {"seed", r.seed}, {"scenario", r.scenario.string()},
                          {"folder", r.folder.string()}});
   }
-  io::writeFileAtomically(out / "plan.json", j.dump(2) + "\n", "campaign plan");
+  writeOrCheck(out / "plan.json", j.dump(2) + "\n", "campaign plan", resume, file, out);
   return plan;
 }
 

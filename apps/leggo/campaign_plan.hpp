@@ -42,7 +42,12 @@ struct CampaignPlan {
 /// Reads and checks FILE (ConfigError naming file, line and key: an unknown
 /// parameter, a value out of range, a cell whose scenario does not load) and
 /// writes every run's scenario under out/scenarios/, and plan.json (what the
-/// summary reads) into out.
-CampaignPlan planCampaign(const std::string& file, const std::filesystem::path& out);
+/// summary reads) into out. With `resume`, writes nothing: `out` must hold
+/// this very plan (plan.json and every scenario byte for byte), else a
+/// ConfigError says what changed.
+CampaignPlan planCampaign(const std::string& file, const std::filesystem::path& out, bool resume = false);
+
+/// Whether a planned run has finished: its folder holds metrics.json saying complete: true.
+bool runFinished(const CampaignRun& run);
 
 }  // namespace leggo::app

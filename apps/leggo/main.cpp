@@ -4,6 +4,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "output_errors.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
 
@@ -42,17 +43,19 @@ int main(int argc, char** argv) {
   // file (or path), anything else exit 1 with what went wrong.
   const std::string name = app.get_subcommands().front()->get_name();
   try {
-    if (name == "model") return model();
-    if (name == "gait") return gait();
-    if (name == "bench") return bench();
-    if (name == "run") return run();
-    if (name == "report") return report();
-    if (name == "suite") return suite();
-    if (name == "campaign") return campaign();
-    if (name == "serve") return serve();
-    if (name == "teleop") return teleop();
-    if (name == "view") return view();
-    if (name == "sim-driver") return sim_driver();
+    int rc = leggo::app::kExitBadInput;
+    if (name == "model") rc = model();
+    if (name == "gait") rc = gait();
+    if (name == "bench") rc = bench();
+    if (name == "run") rc = run();
+    if (name == "report") rc = report();
+    if (name == "suite") rc = suite();
+    if (name == "campaign") rc = campaign();
+    if (name == "serve") rc = serve();
+    if (name == "teleop") rc = teleop();
+    if (name == "view") rc = view();
+    if (name == "sim-driver") rc = sim_driver();
+    return leggo::app::checkStandardOutput(name, rc);
   } catch (const leggo::config::ConfigError& e) {
     std::cerr << "leggo " << name << ": " << e.what() << "\n";
     return leggo::app::kExitBadInput;
@@ -66,5 +69,4 @@ int main(int argc, char** argv) {
     std::cerr << "leggo " << name << ": unexpected error\n";
     return 1;
   }
-  return leggo::app::kExitBadInput;
 }

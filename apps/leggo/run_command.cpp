@@ -3,7 +3,8 @@
 // scenario.yaml, and video.mp4 with --video).
 // Exit status: 0 complete, 1 the run could not be written (e.g. a full disk),
 // 2 bad input, 3 the robot fell, 128 + N after signal N (SIGINT 130,
-// SIGTERM 143, SIGHUP 129: the run stops and its folder is kept).
+// SIGTERM 143, SIGHUP 129, SIGQUIT 131, SIGUSR1 138, SIGUSR2 140: the run
+// stops and its folder is kept).
 #include <unistd.h>
 
 #include <atomic>
@@ -20,6 +21,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "mode_option.hpp"
+#include "run_pool.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
 #include "leggo/sim/scenario_runner.hpp"
@@ -34,13 +36,16 @@ extern "C" void onStopSignal(int signo) {
   g_interrupted.store(true);
 }
 
-// Ctrl-C, `timeout`/schedulers (SIGTERM) and a closed terminal (SIGHUP) all
-// end the run the same way: the loop stops and the folder is published.
+// Ctrl-C, `timeout`/schedulers (SIGTERM; Slurm's --signal warns with
+// SIGUSR1), a closed terminal (SIGHUP) and SIGQUIT all end the run the same
+// way: the loop stops, the folder is published marked complete: false, and
+// the run says which signal it was (SIGQUIT and SIGUSR1 used to end it
+// silently, leaving D.partial).
 void handleStopSignals(bool on) {
   struct sigaction sa {};
   sa.sa_handler = on ? onStopSignal : SIG_DFL;
   sigemptyset(&sa.sa_mask);
-  for (int signo : {SIGINT, SIGTERM, SIGHUP}) sigaction(signo, &sa, nullptr);
+  for (int signo : stopSignals()) sigaction(signo, &sa, nullptr);
 }
 
 struct RunCliOptions {
@@ -54,6 +59,9 @@ struct RunCliOptions {
 };
 
 int run(const RunCliOptions& o) {
+  // First: a stop signal while the scenario loads (a batch stopped just as
+  // it started this run) is answered like one during the run, not by dying.
+  handleStopSignals(true);
   sim::Scenario scenario;
   try {
     scenario = sim::loadScenario(o.scenario);
@@ -86,7 +94,6 @@ int run(const RunCliOptions& o) {
   options.notice = [terminal](const std::string& line) {
     std::fprintf(stderr, "%sleggo run: %s\n", terminal ? "\r\033[K" : "", line.c_str());
   };
-  handleStopSignals(true);
   sim::RunResult result;
   try {
     result = sim::runScenario(scenario, options);
@@ -125,7 +132,7 @@ int run(const RunCliOptions& o) {
     } else {
       std::fprintf(stderr, "leggo run: interrupted by %s; the run folder is marked complete: false\n", strsignal(signo));
     }
-    return 128 + signo;
+    return exitForSignal(signo);
   }
   if (result.fell) {
     std::fprintf(stderr, "leggo run: %s\n", result.fall_message.c_str());

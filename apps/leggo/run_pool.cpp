@@ -6,7 +6,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -19,60 +22,151 @@ extern char** environ;
 namespace leggo::app {
 namespace {
 
-int spawnRun(const std::string& leggo, const PooledRun& run, pid_t& pid) {
+std::atomic<int> g_stop_signal{0};
+extern "C" void onPoolSignal(int signo) { g_stop_signal.store(signo); }
+extern "C" void onChildEnded(int) {}  // only to wake sigsuspend
+
+// While the pool runs: the stop signals set g_stop_signal, SIGCHLD wakes it.
+// All of them stay blocked except inside sigsuspend, so none can arrive
+// between a look at the flag and the wait (a SIGTERM there waited for the
+// next child to end before it was passed on).
+class PoolSignals {
+ public:
+  PoolSignals() {
+    g_stop_signal.store(0);
+    sigset_t ours;
+    sigemptyset(&ours);
+    for (int signo : stopSignals()) sigaddset(&ours, signo);
+    sigaddset(&ours, SIGCHLD);
+    sigprocmask(SIG_BLOCK, &ours, &before_);
+    struct sigaction sa {};
+    sigemptyset(&sa.sa_mask);
+    for (int signo : stopSignals()) install(signo, onPoolSignal, sa);
+    install(SIGCHLD, onChildEnded, sa);
+    waiting_ = before_;
+    for (int signo : stopSignals()) sigdelset(&waiting_, signo);
+    sigdelset(&waiting_, SIGCHLD);
+  }
+  ~PoolSignals() {
+    for (const auto& [signo, old] : saved_) sigaction(signo, &old, nullptr);
+    sigprocmask(SIG_SETMASK, &before_, nullptr);
+  }
+  PoolSignals(const PoolSignals&) = delete;
+  PoolSignals& operator=(const PoolSignals&) = delete;
+
+  /// Until a stop signal or a child's end (returns at once if one is pending).
+  void wait() const { sigsuspend(&waiting_); }
+  /// The mask a child starts with: the one the parent had before.
+  const sigset_t& childMask() const { return before_; }
+
+ private:
+  void install(int signo, void (*handler)(int), struct sigaction sa) {
+    sa.sa_handler = handler;
+    struct sigaction old {};
+    sigaction(signo, &sa, &old);
+    saved_.emplace_back(signo, old);
+  }
+  sigset_t before_{}, waiting_{};
+  std::vector<std::pair<int, struct sigaction>> saved_;
+};
+
+int spawnRun(const std::string& leggo, const PooledRun& run, const sigset_t& mask, pid_t& pid) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, run.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  // The child starts with the default dispositions and the parent's mask
+  // from before the pool, whatever the pool's handlers: it installs its own.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  for (int signo : stopSignals()) sigaddset(&defaults, signo);
+  sigaddset(&defaults, SIGCHLD);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setsigmask(&attr, &mask);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
   std::vector<std::string> args = {leggo};
   args.insert(args.end(), run.args.begin(), run.args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  const int rc = posix_spawn(&pid, leggo.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, leggo.c_str(), &actions, &attr, argv.data(), environ);
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&actions);
   return rc;
 }
 
 }  // namespace
 
+const std::vector<int>& stopSignals() {
+  static const std::vector<int> signals = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGUSR1, SIGUSR2};
+  return signals;
+}
+
 int defaultJobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-std::vector<int> runPool(const std::vector<PooledRun>& runs, int jobs) {
+PoolResult runPool(const std::vector<PooledRun>& runs, int jobs) {
   const std::string leggo = std::filesystem::read_symlink("/proc/self/exe").string();
+  const PoolSignals signals;
   std::map<pid_t, std::size_t> running;
-  std::vector<int> status(runs.size(), 1);
+  PoolResult result;
+  result.status.assign(runs.size(), kNotStarted);
   std::size_t next = 0, done = 0;
+  int forwarded = 0;  // the signal last passed on to the children
   auto report = [&](std::size_t i) {
     ++done;
-    const char* what = status[i] == 0 ? "ok" : status[i] == kExitFell ? "fell" : "FAILED";
+    const int s = result.status[i];
+    const char* what = result.signal != 0 && s != 0 && s != kExitFell ? "interrupted"
+                       : s == 0                                        ? "ok"
+                       : s == kExitFell                                ? "fell"
+                                                                       : "FAILED";
     std::printf("  [%zu/%zu] %-40s %s\n", done, runs.size(), runs[i].label.c_str(), what);
     std::fflush(stdout);
   };
-  while (done < runs.size()) {
-    while (next < runs.size() && static_cast<int>(running.size()) < jobs) {
+  for (;;) {
+    const int signo = g_stop_signal.load();
+    if (signo != 0 && signo != forwarded) {
+      if (result.signal == 0) {
+        std::fprintf(stderr, "leggo: %s: starting no further run; stopping the %zu running (each keeps its folder, "
+                     "marked complete: false)\n", strsignal(signo), running.size());
+      }
+      result.signal = signo;
+      forwarded = signo;
+      for (const auto& [pid, i] : running) ::kill(pid, signo);
+    }
+    while (result.signal == 0 && next < runs.size() && static_cast<int>(running.size()) < jobs) {
       pid_t pid = 0;
-      if (spawnRun(leggo, runs[next], pid) != 0) {
+      if (spawnRun(leggo, runs[next], signals.childMask(), pid) != 0) {
         std::cerr << "leggo: cannot start " << runs[next].label << "\n";
-        status[next] = 1;
+        result.status[next] = 1;
         report(next);
       } else {
         running[pid] = next;
       }
       ++next;
     }
-    if (running.empty()) continue;
-    int ws = 0;
-    const pid_t pid = wait(&ws);
-    if (pid < 0) break;
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;  // not one of ours
-    const std::size_t i = it->second;
-    running.erase(it);
-    status[i] = WIFEXITED(ws) ? WEXITSTATUS(ws) : 1;
-    report(i);
+    bool reaped = false;
+    for (;;) {
+      int ws = 0;
+      const pid_t pid = ::waitpid(-1, &ws, WNOHANG);
+      if (pid <= 0) break;
+      const auto it = running.find(pid);
+      if (it == running.end()) continue;  // not one of ours
+      const std::size_t i = it->second;
+      running.erase(it);
+      result.status[i] = WIFEXITED(ws) ? WEXITSTATUS(ws) : WIFSIGNALED(ws) ? exitForSignal(WTERMSIG(ws)) : 1;
+      report(i);
+      reaped = true;
+    }
+    if (running.empty() && (next == runs.size() || result.signal != 0)) break;
+    if (!reaped) signals.wait();
   }
-  return status;
+  if (result.signal != 0 && next < runs.size()) {
+    std::printf("  %zu of %zu runs not started\n", runs.size() - next, runs.size());
+    std::fflush(stdout);
+  }
+  return result;
 }
 
 }  // namespace leggo::app

@@ -1,6 +1,12 @@
 #pragma once
 // `leggo run` processes, a given number at a time, each with its output in a
 // file: what `leggo suite` and `leggo campaign` run locally.
+//
+// A stop signal to the batch's parent (SIGINT, SIGTERM, SIGHUP, SIGQUIT,
+// SIGUSR1, SIGUSR2) starts no further run, is forwarded to every running
+// one (each then stops and publishes its folder marked complete: false),
+// and is waited out: the parent returns only when every child has ended,
+// so no run is left to finish unreported.
 
 #include <string>
 #include <vector>
@@ -13,10 +19,20 @@ struct PooledRun {
   std::string output;             ///< file that gets the run's stdout and stderr
 };
 
+/// Exit status of a pooled run that was never started (the batch was stopped first).
+inline constexpr int kNotStarted = -1;
+
+struct PoolResult {
+  std::vector<int> status;  ///< each run's exit status (128 + N if signal N killed it; 1 if it could not start; kNotStarted)
+  int signal = 0;           ///< the stop signal that ended the batch early; 0 if none
+};
+
 /// Runs every one, `jobs` at a time, printing "[k/N] LABEL ok|fell|FAILED"
-/// as each ends. Returns each run's exit status (1 when it could not start
-/// or was killed by a signal).
-std::vector<int> runPool(const std::vector<PooledRun>& runs, int jobs);
+/// as each ends (and "interrupted" for those a stop signal ended).
+PoolResult runPool(const std::vector<PooledRun>& runs, int jobs);
+
+/// The stop signals runPool forwards, and `leggo run` answers.
+const std::vector<int>& stopSignals();
 
 /// Cores to use when the user did not say: all of them.
 int defaultJobs();

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -93,7 +94,7 @@ void applyOverrides(config::Section& item, sim::Scenario& s) {
     if (!io::isPlainName(s.name)) item.fail("name", "'" + s.name + "' is not a plain folder name");
   }
   if (item.has("description")) s.description = item.text("description", "what the run is");
-  s.step_frequency = item.numberOr("step_frequency", s.step_frequency, config::positive(10.0), "Hz", "step frequency");
+  s.step_frequency = item.numberOr("step_frequency", s.step_frequency, {0.05, 10.0}, "Hz", "step frequency");
   s.distance = item.numberOr("distance", s.distance, config::nonNegative(1e4), "m", "stop when walked this far");
 }
 
@@ -137,15 +138,15 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   if (root.has("sweep")) {
     config::Section sweep = root.section("sweep", "the speed sweep");
     const sim::Scenario base = sim::loadScenario((dir / sweep.text("scenario", "scenario to sweep")).string());
-    const double stride = sweep.number("stride", config::positive(2.0), "m", "stride kept across speeds");
-    const double from = sweep.number("from", config::positive(10.0), "m/s", "first speed");
+    const double stride = sweep.number("stride", {0.01, 2.0}, "m", "stride kept across speeds");
+    const double from = sweep.number("from", {0.01, 10.0}, "m/s", "first speed");
     // Up to the robot's kinematic top speed (`leggo model`), unless told: the
     // top speed is walked at the step frequency it needs, with the whole
     // workspace as its stride.
     const model::Capability cap = model::analyseCapability(config::loadRobot(base.robot));
-    const double to = sweep.numberOr("to", cap.speed.top_speed, config::positive(10.0), "m/s",
+    const double to = sweep.numberOr("to", cap.speed.top_speed, {0.01, 10.0}, "m/s",
                                      "last speed (default: the kinematic top speed)");
-    const double step = sweep.number("step", config::positive(10.0), "m/s", "speed step");
+    const double step = sweep.number("step", {0.01, 10.0}, "m/s", "speed step");
     if (to < from) sweep.fail("to", "the last speed must not be below the first");
     // A bound on the loop, whatever the numbers: at most kMaxSweepPoints runs.
     if ((to - from) / step + 1.0 > kMaxSweepPoints) {
@@ -212,7 +213,17 @@ int runSuite(const SuiteOptions& o) {
     if (r.video) p.args.push_back("--video");
     pooled.push_back(p);
   }
-  const std::vector<int> status = runPool(pooled, jobs);
+  const PoolResult pool = runPool(pooled, jobs);
+  const std::vector<int>& status = pool.status;
+  if (pool.signal != 0) {
+    // A report over part of a suite would give verdicts on what ran first.
+    std::size_t finished = 0;
+    for (const int s : status) finished += s == 0 || s == kExitFell ? 1 : 0;
+    std::fprintf(stderr, "leggo suite: interrupted by %s: %zu of %zu runs finished, no report written (each run's "
+                 "folder is kept; leggo report FOLDER... reports on any of them)\n",
+                 strsignal(pool.signal), finished, runs.size());
+    return exitForSignal(pool.signal);
+  }
   std::vector<std::string> folders;
   bool failed = false;
   for (std::size_t i = 0; i < runs.size(); ++i) {

@@ -8,27 +8,27 @@ namespace {
 locomotion::LocomotionParams readLocomotion(Section s) {
   locomotion::LocomotionParams p;
   p.swing_height = s.number("swing_height", {0.005, 1.0}, "m", "foot clearance at mid-swing");
-  p.min_frequency = s.number("min_frequency", positive(10.0), "Hz", "lowest step frequency");
-  p.max_frequency = s.number("max_frequency", positive(10.0), "Hz", "highest step frequency");
+  p.min_frequency = s.number("min_frequency", {0.05, 10.0}, "Hz", "lowest step frequency");
+  p.max_frequency = s.number("max_frequency", {0.05, 10.0}, "Hz", "highest step frequency");
   if (p.max_frequency < p.min_frequency) s.fail("max_frequency", "must not be below min_frequency");
   p.step_frequency = s.number("step_frequency", {p.min_frequency, p.max_frequency}, "Hz",
                               "step frequency until a command sets another");
-  p.frequency_rate = s.number("frequency_rate", positive(100.0), "Hz/s", "largest rate of change of the step frequency");
-  p.linear_acceleration = s.number("linear_acceleration", positive(100.0), "m/s²",
+  p.frequency_rate = s.number("frequency_rate", {0.01, 100.0}, "Hz/s", "largest rate of change of the step frequency");
+  p.linear_acceleration = s.number("linear_acceleration", {0.01, 100.0}, "m/s²",
                                    "limit on the commanded linear velocity's rate of change");
-  p.angular_acceleration = s.number("angular_acceleration", positive(100.0), "rad/s²",
+  p.angular_acceleration = s.number("angular_acceleration", {0.01, 100.0}, "rad/s²",
                                     "limit on the commanded yaw rate's rate of change");
-  p.linear_jerk = s.number("linear_jerk", positive(10000.0), "m/s³",
+  p.linear_jerk = s.number("linear_jerk", {0.1, 10000.0}, "m/s³",
                            "limit on the rate of change of the commanded linear acceleration");
-  p.angular_jerk = s.number("angular_jerk", positive(10000.0), "rad/s³",
+  p.angular_jerk = s.number("angular_jerk", {0.1, 10000.0}, "rad/s³",
                             "limit on the rate of change of the commanded yaw acceleration");
   p.transition_cycles = s.number("transition_cycles", {1.0, 100.0}, "cycles",
                                  "step cycles a gait change blends over");
-  p.stride_margin = s.number("stride_margin", {0.0, 1.0, true, false}, "",
+  p.stride_margin = s.number("stride_margin", {0.01, 1.0}, "",
                              "share of the tip workspace one stance may use");
-  p.speed_margin = s.number("speed_margin", {0.0, 1.0, true, false}, "",
+  p.speed_margin = s.number("speed_margin", {0.01, 1.0}, "",
                             "share of the joint-speed-limited top speed allowed");
-  p.stance_height = s.numberOr("stance_height", 0.0, positive(5.0), "m",
+  p.stance_height = s.numberOr("stance_height", 0.0, {0.02, 5.0}, "m",
                                "body height above ground (absent: the robot description's)");
   s.finish();
   return p;
@@ -37,14 +37,14 @@ locomotion::LocomotionParams readLocomotion(Section s) {
 locomotion::TerrainParams readTerrain(Section s) {
   locomotion::TerrainParams p;
   p.reach_depth = s.number("reach_depth", {0.0, 0.5}, "m", "how far below its planned foothold a late foot reaches");
-  p.reach_speed = s.number("reach_speed", positive(5.0), "m/s", "how fast a late foot reaches down");
+  p.reach_speed = s.number("reach_speed", {0.01, 5.0}, "m/s", "how fast a late foot reaches down");
   p.touchdown_speed = s.number("touchdown_speed", {0.0, 2.0}, "m/s", "how fast a swing still moves down as it reaches its foothold");
   p.contact_dwell = s.number("contact_dwell", {0.0, 0.5}, "s", "how long a contact must last to count as the ground");
   p.late_after = s.number("late_after", {0.0, 0.5}, "s", "after the planned touchdown, with no contact, before a foot reaches on down");
-  p.posture_speed = s.number("posture_speed", positive(5.0), "m/s", "how fast a standing foot moves to the height its ground asks");
+  p.posture_speed = s.number("posture_speed", {0.001, 5.0}, "m/s", "how fast a standing foot moves to the height its ground asks");
   p.walk_plane_share = s.number("walk_plane_share", {0.0, 1.0}, "", "share of the walk plane's slope the body poses to");
   p.walk_plane_max_tilt = s.number("walk_plane_max_tilt", {0.0, 0.7}, "rad", "the most the body tilts to the walk plane");
-  p.walk_plane_time = s.number("walk_plane_time", positive(10.0), "s", "time constant of the body's posing to a new walk plane");
+  p.walk_plane_time = s.number("walk_plane_time", {0.01, 10.0}, "s", "time constant of the body's posing to a new walk plane");
   s.finish();
   return p;
 }
@@ -52,52 +52,52 @@ locomotion::TerrainParams readTerrain(Section s) {
 control::ContactDetectorParams readContact(Section s) {
   control::ContactDetectorParams p;
   p.torque_filter = s.number("torque_filter", {1.0, 1000.0}, "Hz", "low-pass on the external joint torque estimate");
-  p.touchdown_force = s.number("touchdown_force", positive(5000.0), "N", "estimated normal force that means contact");
+  p.touchdown_force = s.number("touchdown_force", {1.0, 5000.0}, "N", "estimated normal force that means contact");
   p.liftoff_force = s.number("liftoff_force", nonNegative(5000.0), "N", "estimated normal force below which a foot is off");
   if (p.liftoff_force >= p.touchdown_force) s.fail("liftoff_force", "must be below touchdown_force (hysteresis)");
   p.phase_prior = s.number("phase_prior", {0.5, 1.0, true, true}, "",
                            "contact probability a stance phase alone gives (swing: 1 minus it)");
   p.joint_coulomb = s.number("joint_coulomb", nonNegative(50.0), "N·m", "the joints' nominal Coulomb friction");
   p.joint_viscous = s.number("joint_viscous", nonNegative(50.0), "N·m·s/rad", "the joints' nominal viscous friction");
-  p.friction_speed = s.number("friction_speed", positive(10.0), "rad/s", "joint speed below which Coulomb friction fades");
+  p.friction_speed = s.number("friction_speed", {1e-4, 10.0}, "rad/s", "joint speed below which Coulomb friction fades");
   s.finish();
   return p;
 }
 
 control::StateEstimatorParams readEstimator(Section s) {
   control::StateEstimatorParams p;
-  p.acceleration_noise = s.number("acceleration_noise", positive(100.0), "m/s²/√Hz",
+  p.acceleration_noise = s.number("acceleration_noise", {1e-6, 100.0}, "m/s²/√Hz",
                                   "noise density of the IMU-propagated body acceleration");
-  p.foot_drift = s.number("foot_drift", positive(10.0), "m/√s", "random walk of a foot in contact (slip)");
-  p.foot_position_noise = s.number("foot_position_noise", positive(1.0), "m", "of a foot's kinematic position");
-  p.foot_velocity_noise = s.number("foot_velocity_noise", positive(10.0), "m/s",
+  p.foot_drift = s.number("foot_drift", {1e-6, 10.0}, "m/√s", "random walk of a foot in contact (slip)");
+  p.foot_position_noise = s.number("foot_position_noise", {1e-5, 1.0}, "m", "of a foot's kinematic position");
+  p.foot_velocity_noise = s.number("foot_velocity_noise", {1e-5, 10.0}, "m/s",
                                    "of the body velocity one still foot gives");
   p.settle_time = s.number("settle_time", nonNegative(1.0), "s", "after touchdown before a foot anchors the estimate");
-  p.innovation_gate = s.number("innovation_gate", positive(1e6), "",
+  p.innovation_gate = s.number("innovation_gate", {1.0, 1e6}, "",
                                "squared Mahalanobis length beyond which a correction is refused");
-  p.still_joint_speed = s.number("still_joint_speed", positive(10.0), "rad/s",
+  p.still_joint_speed = s.number("still_joint_speed", {1e-4, 10.0}, "rad/s",
                                  "every joint slower and every foot down: the body is still (gyro bias measured)");
-  p.still_averaging = s.number("still_averaging", positive(10.0), "s", "time constant of the joint speeds' average");
+  p.still_averaging = s.number("still_averaging", {0.01, 10.0}, "s", "time constant of the joint speeds' average");
   if (p.still_averaging < p.settle_time) s.fail("still_averaging", "must be at least settle_time");
-  p.heading_noise = s.number("heading_noise", positive(1.0), "rad/√s", "random walk of the IMU's heading");
-  p.yaw_bias_prior = s.number("yaw_bias_prior", positive(1.0), "rad/s",
+  p.heading_noise = s.number("heading_noise", {1e-7, 1.0}, "rad/√s", "random walk of the IMU's heading");
+  p.yaw_bias_prior = s.number("yaw_bias_prior", {1e-7, 1.0}, "rad/s",
                               "spread of the vertical gyro bias left after standing still");
   p.yaw_bias_drift = s.number("yaw_bias_drift", nonNegative(1.0), "rad/s/√s", "random walk of the gyro bias");
   p.filter = readEstimatorFilter(s, "filter", "the filter: linear_kf or invariant_ekf");
   Section e = s.section("invariant_ekf", "the invariant EKF's own noise and priors");
   control::InvariantEkfParams& i = p.invariant;
-  i.accel_noise = e.number("accel_noise", positive(100.0), "m/s²/√Hz",
+  i.accel_noise = e.number("accel_noise", {1e-6, 100.0}, "m/s²/√Hz",
                            "of the specific-force sample as the filter uses it");
-  i.gyro_noise = e.number("gyro_noise", positive(1.0), "rad/s/√Hz", "of the gyro sample as the filter uses it");
-  i.still_gyro_noise = e.number("still_gyro_noise", positive(1.0), "rad/s",
+  i.gyro_noise = e.number("gyro_noise", {1e-7, 1.0}, "rad/s/√Hz", "of the gyro sample as the filter uses it");
+  i.still_gyro_noise = e.number("still_gyro_noise", {1e-7, 1.0}, "rad/s",
                                 "of one gyro sample measuring its bias while the robot stands still");
-  i.gyro_bias_prior = e.number("gyro_bias_prior", positive(1.0), "rad/s", "spread of each gyro bias at the start");
+  i.gyro_bias_prior = e.number("gyro_bias_prior", {1e-7, 1.0}, "rad/s", "spread of each gyro bias at the start");
   i.gyro_bias_drift = e.number("gyro_bias_drift", nonNegative(1.0), "rad/s/√s", "random walk of the gyro bias");
-  i.accel_bias_prior = e.number("accel_bias_prior", positive(10.0), "m/s²",
+  i.accel_bias_prior = e.number("accel_bias_prior", {1e-6, 10.0}, "m/s²",
                                 "spread of each accelerometer bias at the start");
   i.accel_bias_drift = e.number("accel_bias_drift", nonNegative(10.0), "m/s²/√s",
                                 "random walk of the accelerometer bias");
-  i.tilt_prior = e.number("tilt_prior", positive(0.5), "rad", "spread of the IMU's roll and pitch at the start");
+  i.tilt_prior = e.number("tilt_prior", {1e-5, 0.5}, "rad", "spread of the IMU's roll and pitch at the start");
   e.finish();
   s.finish();
   return p;
@@ -115,29 +115,31 @@ control::BodyFeedbackParams readBodyFeedback(Section s) {
   return p;
 }
 
-control::TrackHoldParams readTrackHold(Section s) {
+control::TrackHoldParams readTrackHold(Section s, double control_rate) {
   control::TrackHoldParams p;
   p.heading_gain = s.number("heading_gain", nonNegative(100.0), "1/s", "heading error to yaw rate");
   p.cross_track_gain = s.number("cross_track_gain", nonNegative(100.0), "1/s", "sideways offset to sideways speed");
   p.max_yaw_rate = s.number("max_yaw_rate", nonNegative(5.0), "rad/s", "largest yaw-rate correction");
   p.max_lateral_speed = s.number("max_lateral_speed", nonNegative(2.0), "m/s", "largest sideways correction");
-  p.update_interval = s.number("update_interval", {0.0, 10.0}, "s", "time between corrections");
+  // At least one control tick (0 corrected every tick against a filtered
+  // estimate and walked 0.009 of 0.5 m/s).
+  p.update_interval = s.number("update_interval", {1.0 / control_rate, 10.0}, "s", "time between corrections");
   s.finish();
   return p;
 }
 
 control::LegHealthParams readLegHealth(Section s, double control_rate) {
   control::LegHealthParams p;
-  p.torque_residual = s.number("torque_residual", positive(500.0), "N·m", "torque residual allowed at zero torque");
+  p.torque_residual = s.number("torque_residual", {0.01, 500.0}, "N·m", "torque residual allowed at zero torque");
   p.torque_residual_share = s.number("torque_residual_share", {0.0, 1.0}, "",
                                      "share of the expected torque added to the allowance");
   p.torque_persist = s.number("torque_persist", {0.005, 5.0}, "s", "how long the residual must stay out");
   p.latency_ticks = static_cast<int>(s.integer("latency_ticks", 0, control::JointWatch::kMaxLatency, "ticks",
                                                "control ticks from a command to its measured torque"));
-  p.steady_residual = s.number("steady_residual", positive(500.0), "N·m", "steady torque residual allowed at zero torque");
+  p.steady_residual = s.number("steady_residual", {0.01, 500.0}, "N·m", "steady torque residual allowed at zero torque");
   p.steady_residual_share = s.number("steady_residual_share", {0.0, 1.0}, "",
                                      "share of the expected torque added to the steady allowance");
-  p.steady_rate = s.number("steady_rate", positive(1e5), "N·m/s", "an expected torque changing slower is steady");
+  p.steady_rate = s.number("steady_rate", {0.01, 1e5}, "N·m/s", "an expected torque changing slower is steady");
   // The monitor keeps kMaxSteadyWindow ticks of the expected torque.
   const double window_max = control::JointWatch::kMaxSteadyWindow / control_rate;
   p.steady_window = s.number("steady_window", {1.0 / control_rate, window_max}, "s",
@@ -152,11 +154,11 @@ control::LegHealthParams readLegHealth(Section s, double control_rate) {
   p.rate_events = static_cast<int>(s.integer("rate_events", 1, 1000, "", "implausible steps in rate_window that fail a joint"));
   p.rate_window = s.number("rate_window", {0.001, 5.0}, "s", "window for rate_events");
   p.range_margin = s.number("range_margin", {0.0, 3.2}, "rad", "beyond the joint limits a reading may lie");
-  p.frozen_travel = s.number("frozen_travel", positive(10.0), "rad", "asked travel with an unchanged reading");
-  p.imu_timeout = s.number("imu_timeout", positive(10.0), "s", "without a new IMU sample");
+  p.frozen_travel = s.number("frozen_travel", {1e-4, 10.0}, "rad", "asked travel with an unchanged reading");
+  p.imu_timeout = s.number("imu_timeout", {0.005, 10.0}, "s", "without a new IMU sample");
   p.react = s.boolean("react", "closed loop: park the first failed leg and walk on five");
   p.park_lift = s.number("park_lift", nonNegative(0.5), "m", "height above its nominal foothold a parked foot is held");
-  p.park_time = s.number("park_time", positive(10.0), "s", "time to lift a failed leg to its park");
+  p.park_time = s.number("park_time", {0.05, 10.0}, "s", "time to lift a failed leg to its park");
   p.park_body_shift = s.number("park_body_shift", {0.0, 1.0}, "",
                                "share of the way the body moves towards the centre of the five remaining footholds");
   s.finish();
@@ -178,10 +180,10 @@ control::TipControllerParams readTip(Section s) {
   p.payload = s.number("payload", nonNegative(100.0), "kg", "payload the stance forces carry");
   {
     Section sol = s.section("solver", "stance force solver");
-    p.solver.damping = sol.number("damping", positive(1e3), "", "damped least-squares damping");
-    p.solver.tolerance = sol.number("tolerance", positive(1e3), "N, N·m",
+    p.solver.damping = sol.number("damping", {1e-9, 1e3}, "", "damped least-squares damping");
+    p.solver.tolerance = sol.number("tolerance", {1e-6, 1e3}, "N, N·m",
                                     "largest wrench residual still counted as balanced");
-    p.solver.friction = sol.number("friction", positive(10.0), "", "foot-ground friction coefficient");
+    p.solver.friction = sol.number("friction", {0.01, 10.0}, "", "foot-ground friction coefficient");
     sol.finish();
   }
   s.finish();
@@ -195,8 +197,8 @@ RuntimeSettings readRuntime(Section s) {
   r.machine.estop_damping = s.number("estop_damping", {0.0, 100.0}, "N·m·s/rad", "joint damping in EStop");
   r.machine.max_tilt = s.number("max_tilt", {0.05, 1.5}, "rad", "roll or pitch that stops the robot");
   r.machine.joint_margin = s.number("joint_margin", {0.0, 1.0}, "rad", "beyond a joint's range that stops the robot");
-  r.command.max_linear = s.number("max_linear_speed", positive(10.0), "m/s", "cmd_vel linear speed clamp");
-  r.command.max_angular = s.number("max_yaw_rate", positive(10.0), "rad/s", "cmd_vel yaw rate clamp");
+  r.command.max_linear = s.number("max_linear_speed", {0.01, 10.0}, "m/s", "cmd_vel linear speed clamp");
+  r.command.max_angular = s.number("max_yaw_rate", {0.01, 10.0}, "rad/s", "cmd_vel yaw rate clamp");
   r.command.timeout = s.number("command_timeout", {0.01, 10.0}, "s", "silence on cmd_vel that stops the robot");
   r.takeover_after = s.number("takeover_after", {0.01, 10.0}, "s", "silence before another cmd_vel writer may take over");
   r.driver_timeout_periods = static_cast<int>(
@@ -217,7 +219,8 @@ ControllerConfig build(Section root) {
   c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));
   c.body_feedback = readBodyFeedback(root.section("body_feedback", "closed loop: body wrench from the state estimate"));
-  c.track_hold = readTrackHold(root.section("track_hold", "closed loop: heading and track against the state estimate"));
+  c.track_hold = readTrackHold(root.section("track_hold", "closed loop: heading and track against the state estimate"),
+                               c.control_rate);
   c.health = readLegHealth(root.section("leg_health", "leg failure detection from joint encoders and SEA torques"),
                            c.control_rate);
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));

@@ -12,8 +12,8 @@ namespace {
 gait::GaitSpec readGait(const std::string& name, Section s) {
   gait::GaitSpec g;
   g.name = name;
-  g.duty_factor = s.number("duty_factor", {0.0, 1.0, true, true}, "",
-                           "share of the step cycle in stance");
+  // A stance or a swing of under 2 % of the cycle is an impact, not a step.
+  g.duty_factor = s.number("duty_factor", {0.02, 0.98}, "", "share of the step cycle in stance");
   {
     Section offsets = s.section("offsets", "phase offset of each leg in the step cycle");
     for (int i = 0; i < model::kNumLegs; ++i) {
@@ -25,7 +25,7 @@ gait::GaitSpec readGait(const std::string& name, Section s) {
   }
   {
     Section swing = s.section("swing", "how swing splits into liftoff, midswing and touchdown");
-    const Range share{0.0, 1.0, true, true};
+    const Range share{0.01, 0.98};  // each part of a swing takes some of it
     g.split.liftoff = swing.number("liftoff", share, "", "share of swing in liftoff");
     g.split.midswing = swing.number("midswing", share, "", "share of swing in midswing");
     g.split.touchdown = swing.number("touchdown", share, "", "share of swing in touchdown");

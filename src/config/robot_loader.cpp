@@ -20,7 +20,7 @@ constexpr double kPi = std::numbers::pi;
 // to a large field robot (a tonne, 2 m links). A number outside them is a
 // typo or a unit slip, and would give a model MuJoCo or the controller
 // cannot make sense of (a 1e-12 kg link, a 1e-9 m thick body).
-const Range kLength = positive(5.0);         // m, the paper's reference figures only
+const Range kLength = {0.01, 5.0};           // m, the paper's reference figures only
 const Range kLinkLength = {0.01, 2.0};       // m
 const Range kBodySize = {0.02, 3.0};         // m, each side of the body box
 const Range kRobotMass = {0.2, 1000.0};      // kg
@@ -30,6 +30,7 @@ const Range kTorque = {0.01, 10000.0};       // N·m
 const Range kJointSpeed = {0.01, 100.0};     // rad/s
 const Range kForce = {1.0, 1e5};             // N, actuator
 constexpr double kMinWorkspace = 0.01;       // m, the shortest tip workspace a leg can walk with
+constexpr double kMinBodyMass = 0.1;         // kg, a body that carries six legs and a battery
 
 struct RowSpec {
   double mount_yaw = 0.0;
@@ -97,8 +98,8 @@ model::PaperFigures readReference(Section s) {
   p.body_height = s.number("body_height", kLength, "m", "H_B, body height");
   p.stance_overall_height = s.number("stance_overall_height", kLength, "m", "H_S, overall height in stance");
   p.workspace_length = s.number("workspace_length", kLength, "m", "designed tip workspace length");
-  p.kinematic_top_speed = s.number("kinematic_top_speed", positive(20.0), "m/s", "tripod kinematic top speed");
-  p.design_speed = s.number("design_speed", positive(20.0), "m/s", "design walking speed");
+  p.kinematic_top_speed = s.number("kinematic_top_speed", {0.01, 20.0}, "m/s", "tripod kinematic top speed");
+  p.design_speed = s.number("design_speed", {0.01, 20.0}, "m/s", "design walking speed");
   s.finish();
   return p;
 }
@@ -216,10 +217,10 @@ void mirrorLegs(const LegsSpec& l, model::RobotModel& robot) {
 // The body carries whatever the legs do not: one number for the total mass.
 void completeBody(model::RobotModel& robot, const Section& legs) {
   robot.body.mass = robot.mass.with_battery - kNumLegs * robot.legMass();
-  if (!(robot.body.mass > 0.0)) {
+  if (!(robot.body.mass >= kMinBodyMass)) {
     std::ostringstream msg;
-    msg << "six legs of " << robot.legMass() << " kg outweigh the robot's " << robot.mass.with_battery
-        << " kg: the body would have no mass";
+    msg << "six legs of " << robot.legMass() << " kg leave " << robot.body.mass << " kg of the robot's "
+        << robot.mass.with_battery << " kg for the body, which needs at least " << kMinBodyMass << " kg";
     legs.fail("link_masses", msg.str());
   }
   const Eigen::Vector3d sq = robot.body.box_size.cwiseProduct(robot.body.box_size);

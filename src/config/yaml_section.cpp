@@ -1,8 +1,12 @@
 #include "leggo/config/yaml_section.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +24,70 @@ std::string scalarText(const YAML::Node& node) {
   if (node.IsSequence()) return "a list of " + std::to_string(node.size());
   if (node.IsMap()) return "a mapping";
   return "nothing";
+}
+
+// Whether `text` is a number in plain decimal notation: an optional sign,
+// digits with at most one point (at least one digit), an optional exponent
+// — or, for a whole number, digits only, without a leading zero. yaml-cpp
+// would also read 0x10 as 16 and 010 as 8 (octal), and YAML 1.1 allows
+// 1_000: a configuration file says what it means in decimal.
+bool isDecimal(const std::string& text, bool whole) {
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+  const std::size_t int_start = i;
+  while (i < n && std::isdigit(static_cast<unsigned char>(text[i])) != 0) ++i;
+  const std::size_t int_digits = i - int_start;
+  if (whole) return i == n && int_digits > 0 && (int_digits == 1 || text[int_start] != '0');
+  std::size_t frac_digits = 0;
+  if (i < n && text[i] == '.') {
+    ++i;
+    const std::size_t frac_start = i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(text[i])) != 0) ++i;
+    frac_digits = i - frac_start;
+  }
+  if (int_digits + frac_digits == 0) return false;
+  if (i < n && (text[i] == 'e' || text[i] == 'E')) {
+    ++i;
+    if (i < n && (text[i] == '+' || text[i] == '-')) ++i;
+    const std::size_t exp_start = i;
+    while (i < n && std::isdigit(static_cast<unsigned char>(text[i])) != 0) ++i;
+    if (i == exp_start) return false;
+  }
+  return i == n;
+}
+
+// Why `node` is not a number as leggo's files write one (empty if it is):
+// quoted or tagged (a string), or not in decimal notation, or a denormal
+// (0 < |v| < DBL_MIN: 1e-320 passed a "(0, max]" check as if it were
+// something, where no quantity leggo reads is that small). Infinities and
+// NaN are left to the range, which never contains them.
+std::string notANumber(const YAML::Node& node, bool whole, double& value) {
+  if (!node.IsScalar()) return scalarText(node);
+  const std::string& text = node.Scalar();
+  if (node.Tag() != "?") {
+    return "the text '" + text + "' (quoted or tagged); write numbers as plain YAML numbers, without quotes";
+  }
+  if (text == ".inf" || text == "+.inf" || text == "-.inf" || text == ".nan" || text == ".Inf" ||
+      text == "-.Inf" || text == ".NaN") {
+    value = text.find("nan") != std::string::npos || text.find("NaN") != std::string::npos
+                ? std::numeric_limits<double>::quiet_NaN()
+                : (text[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+    return "";
+  }
+  if (!isDecimal(text, whole)) {
+    return "'" + text + "', which is not a " + (whole ? "whole number in decimal digits" : "decimal number") +
+           (text.size() > 1 && (text[1] == 'x' || text[1] == 'X' || text[0] == '0') ? " (no hex, octal or leading zeros)"
+                                                                                    : "");
+  }
+  char* end = nullptr;
+  errno = 0;
+  value = std::strtod(text.c_str(), &end);
+  if (std::fpclassify(value) == FP_SUBNORMAL || (value == 0.0 && errno == ERANGE)) {
+    return text + ", a denormal number (magnitude below 2.2e-308): nothing leggo reads is that small; write 0 "
+                  "where 0 is allowed";
+  }
+  return "";
 }
 
 // The line of a '---' (or '...') marker that follows content, or 0.
@@ -151,12 +219,7 @@ double Section::number(std::string_view key, Range range, std::string_view unit,
   const std::string expected = "expected " + std::string(description) + " in " + range.describe() +
                                (unit.empty() ? "" : " " + std::string(unit));
   double v = 0.0;
-  if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
-  try {
-    v = value.as<double>();
-  } catch (const YAML::BadConversion&) {
-    fail(key, expected + ", got " + scalarText(value));
-  }
+  if (const std::string why = notANumber(value, false, v); !why.empty()) fail(key, expected + ", got " + why);
   if (!range.contains(v)) fail(key, expected + ", got " + formatNumber(v));
   return v;
 }
@@ -167,12 +230,13 @@ long long Section::integer(std::string_view key, long long min, long long max, s
   const std::string expected = "expected " + std::string(description) + " as a whole number in [" +
                                std::to_string(min) + ", " + std::to_string(max) + "]" +
                                (unit.empty() ? "" : " " + std::string(unit));
-  if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
+  double ignored = 0.0;
+  if (const std::string why = notANumber(value, true, ignored); !why.empty()) fail(key, expected + ", got " + why);
   long long v = 0;
   try {
-    v = value.as<long long>();  // "1.5", "1e3" and "0x1p3" are not whole numbers here
+    v = value.as<long long>();  // decimal digits by now ("1.5", "1e3", "0x10" and "010" were refused)
   } catch (const YAML::BadConversion&) {
-    fail(key, expected + ", got " + scalarText(value));
+    fail(key, expected + ", got " + scalarText(value) + " (too large)");
   }
   if (v < min || v > max) fail(key, expected + ", got " + std::to_string(v));
   return v;
@@ -187,6 +251,7 @@ bool Section::boolean(std::string_view key, std::string_view description) {
   const YAML::Node value = require(key, description);
   const std::string expected = "expected " + std::string(description) + " as true or false";
   if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
+  if (value.Tag() != "?") fail(key, expected + " without quotes, got the text '" + value.Scalar() + "'");
   const std::string& v = value.Scalar();
   if (v == "true" || v == "True" || v == "yes") return true;
   if (v == "false" || v == "False" || v == "no") return false;
@@ -210,10 +275,8 @@ Eigen::Vector3d Section::vector3(std::string_view key, Range range, std::string_
   Eigen::Vector3d out;
   for (std::size_t i = 0; i < 3; ++i) {
     double v = 0.0;
-    try {
-      v = value[i].as<double>();
-    } catch (const YAML::BadConversion&) {
-      fail(key, expected + ", got " + scalarText(value[i]) + " at index " + std::to_string(i));
+    if (const std::string why = notANumber(value[i], false, v); !why.empty()) {
+      fail(key, expected + ", got " + why + " at index " + std::to_string(i));
     }
     if (!range.contains(v)) {
       fail(key, expected + ", got " + formatNumber(v) + " at index " + std::to_string(i));
@@ -239,6 +302,9 @@ std::vector<Section> Section::list(std::string_view key, std::string_view descri
   if (!value.IsSequence()) {
     fail(key, "expected a list (" + std::string(description) + "), got " + scalarText(value));
   }
+  if (value.size() == 0) {
+    fail(key, "is an empty list (" + std::string(description) + "): give at least one item, or leave the key out");
+  }
   std::vector<Section> out;
   for (std::size_t i = 0; i < value.size(); ++i) {
     const YAML::Node item = value[i];
@@ -262,15 +328,9 @@ std::vector<double> Section::numbers(std::string_view key, Range range, std::str
     const YAML::Node item = value[i];
     const std::string name = path(key) + "[" + std::to_string(i) + "]";
     double v = 0.0;
-    bool ok = item.IsScalar();
-    if (ok) {
-      try {
-        v = item.as<double>();
-      } catch (const YAML::BadConversion&) {
-        ok = false;
-      }
+    if (const std::string why = notANumber(item, false, v); !why.empty()) {
+      throw ConfigError(*file_, lineOf(item), name, expected + ", got " + why);
     }
-    if (!ok) throw ConfigError(*file_, lineOf(item), name, expected + ", got " + scalarText(item));
     if (!range.contains(v)) throw ConfigError(*file_, lineOf(item), name, expected + ", got " + formatNumber(v));
     out.push_back(v);
   }

@@ -9,7 +9,6 @@ namespace leggo::sim {
 namespace {
 
 using config::nonNegative;
-using config::positive;
 using config::Section;
 
 void readTwoMass(Section& a, TwoMassSeaParams& t) {
@@ -89,7 +88,8 @@ PlantProfile build(Section root, const std::string& source) {
   {
     Section w = root.section("drive_watchdog", "what the drives do when the controller falls silent");
     p.drive_command_timeout = w.number("command_timeout", {1e-4, 1.0}, "s", "silence that makes the drives damp");
-    p.drive_damping = w.number("damping", nonNegative(100.0), "N·m·s/rad", "the drives' joint damping then");
+    // Not 0: a watchdog that "damps" with nothing lets the joints fall free.
+    p.drive_damping = w.number("damping", {0.1, 100.0}, "N·m·s/rad", "the drives' joint damping then");
     w.finish();
   }
   if (root.has("model_error")) {
@@ -104,7 +104,7 @@ PlantProfile build(Section root, const std::string& source) {
     e.joint_friction = m.number("joint_friction", nonNegative(0.9), "fraction", "± each joint's linkage friction");
     if (m.has("ground_friction")) {
       Section g = m.section("ground_friction", "foot-ground friction coefficient drawn per seed");
-      e.ground_friction_min = g.number("min", positive(3.0), "", "lowest μ");
+      e.ground_friction_min = g.number("min", {0.01, 3.0}, "", "lowest μ");
       e.ground_friction_max = g.number("max", {e.ground_friction_min, 3.0}, "", "highest μ");
       g.finish();
     }

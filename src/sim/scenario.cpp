@@ -20,8 +20,11 @@ namespace leggo::sim {
 namespace {
 
 using config::nonNegative;
-using config::positive;
 using config::Section;
+
+// s: about one tick of the 800 Hz loop (1.25 ms). A run, a push or a fault
+// shorter than this never reaches the controller (1e-320 s was accepted).
+constexpr double kShortestInterval = 0.001;
 
 // An absolute path, so that the resolved scenario (scenario.yaml in a run
 // folder, or one a suite writes) names the same files from anywhere. Looked
@@ -80,15 +83,15 @@ TerrainSpec readTerrain(Section& s) {
   if (t.type != "flat" && t.type != "rough" && t.type != "grass" && t.type != "course" && t.type != "tunnel") {
     s.fail("type", "unknown terrain type '" + t.type + "' (flat, rough, grass, course, tunnel)");
   }
-  t.friction = s.numberOr("friction", t.friction, positive(5.0), "", "foot-ground friction coefficient");
+  t.friction = s.numberOr("friction", t.friction, {0.01, 5.0}, "", "foot-ground friction coefficient");
   t.rock_height = s.numberOr("rock_height", t.rock_height, nonNegative(0.5), "m", "tallest rock");
   t.rock_density = s.numberOr("rock_density", t.rock_density, nonNegative(100.0), "1/m²", "rocks per square metre");
   t.dirt_height = s.numberOr("dirt_height", t.dirt_height, nonNegative(0.2), "m", "dirt undulation");
-  t.grass_softness = s.numberOr("grass_softness", t.grass_softness, positive(1.0), "s", "grass contact time constant");
-  t.grass_depth = s.numberOr("grass_depth", t.grass_depth, positive(0.3), "m", "how far feet sink into grass");
-  t.length = s.numberOr("length", t.length, positive(500.0), "m", "terrain length ahead of the start pad");
+  t.grass_softness = s.numberOr("grass_softness", t.grass_softness, {0.002, 1.0}, "s", "grass contact time constant");
+  t.grass_depth = s.numberOr("grass_depth", t.grass_depth, {0.001, 0.3}, "m", "how far feet sink into grass");
+  t.length = s.numberOr("length", t.length, {0.1, 500.0}, "m", "terrain length ahead of the start pad");
   t.width = s.numberOr("width", t.width, {1.5, 100.0}, "m", "terrain width (tunnel: between the walls)");
-  t.wall_height = s.numberOr("wall_height", t.wall_height, positive(10.0), "m", "tunnel wall height");
+  t.wall_height = s.numberOr("wall_height", t.wall_height, {0.05, 10.0}, "m", "tunnel wall height");
   t.start_pad = s.numberOr("start_pad", t.start_pad, {1.0, 100.0}, "m", "flat ground at the start");
   return t;
 }
@@ -100,9 +103,9 @@ TerrainFeature readFeature(Section& f) {
   constexpr double kDeg = 3.14159265358979323846 / 180.0;
   if (kind == "ramp") {
     out.kind = FeatureKind::Ramp;
-    out.length = f.number("length", positive(500.0), "m", "ramp length along x");
+    out.length = f.number("length", {0.1, 500.0}, "m", "ramp length along x");
     out.angle = kDeg * f.number("angle", {-35.0, 35.0}, "deg", "slope, positive climbing");
-    if (out.angle == 0.0) f.fail("angle", "a ramp of 0 deg is flat ground: leave it out");
+    if (std::abs(out.angle) < 0.1 * kDeg) f.fail("angle", "a ramp of under 0.1 deg is flat ground: leave it out");
   } else if (kind == "step") {
     out.kind = FeatureKind::Step;
     out.height = f.number("height", {-0.5, 0.5}, "m", "change of level, positive up");
@@ -203,7 +206,7 @@ Fault readFault(Section fs, double run_duration) {
   f.type = *named;
   f.t = fs.number("t", nonNegative(1e5), "s", "when the fault starts");
   if (f.t >= run_duration) fs.fail("t", "is at or after the run's duration (" + std::to_string(run_duration) + " s)");
-  if (fs.has("duration")) f.duration = fs.number("duration", positive(1e5), "s", "how long it lasts (absent: to the end)");
+  if (fs.has("duration")) f.duration = fs.number("duration", {kShortestInterval, 1e5}, "s", "how long it lasts (absent: to the end)");
   if (onJoint(f.type)) {
     const std::string leg = fs.text("leg", "FL, ML, RL, FR, MR or RR");
     for (int i = 0; i < model::kNumLegs; ++i)
@@ -219,16 +222,46 @@ Fault readFault(Section fs, double run_duration) {
       f.fraction = fs.number("fraction", {0.0, 1.0, false, true}, "", "share of the peak force left, [0, 1)");
       break;
     case FaultType::EncoderNoise:
-      f.noise = fs.number("noise", positive(3.2), "rad", "standard deviation of the noise on the reading");
+      f.noise = fs.number("noise", {1e-6, 3.2}, "rad", "standard deviation of the noise on the reading");
       break;
     case FaultType::TorqueBias:
       f.bias = fs.number("bias", {-1000.0, 1000.0}, "N·m", "offset of the SEA torque reading");
-      if (f.bias == 0.0) fs.fail("bias", "is zero: no fault");
+      if (std::abs(f.bias) < 0.01) fs.fail("bias", "is under 0.01 N·m: no fault");
       break;
     default: break;
   }
   fs.finish();
   return f;
+}
+
+// What of a joint a fault acts on: two faults on one part at once make no
+// physical sense (a drive both limp and locked, an encoder both frozen and
+// noisy) and would leave the result to the order the plant applies them in.
+const char* partOf(FaultType t) {
+  if (onActuator(t)) return "drive";
+  if (t == FaultType::EncoderFrozen || t == FaultType::EncoderNoise) return "encoder";
+  if (t == FaultType::TorqueBias) return "torque sensor";
+  return "IMU";
+}
+
+bool overlap(const Fault& a, const Fault& b) { return a.t < b.t + b.duration && b.t < a.t + a.duration; }
+
+void checkCompatible(const Section& item, const Fault& f, const Faults& earlier) {
+  for (std::size_t k = 0; k < earlier.size(); ++k) {
+    const Fault& e = earlier[k];
+    const bool same_place = (f.type == FaultType::ImuDropout && e.type == FaultType::ImuDropout) ||
+                            (onJoint(f.type) && onJoint(e.type) && f.jointIndex() == e.jointIndex());
+    if (!same_place || std::string_view(partOf(f.type)) != partOf(e.type) || !overlap(f, e)) continue;
+    std::ostringstream msg;
+    msg << "acts on the same " << partOf(f.type);
+    if (onJoint(f.type)) {
+      msg << " (" << model::kLegNames[static_cast<std::size_t>(f.leg)] << " "
+          << model::kJointNames[static_cast<std::size_t>(f.joint)] << ")";
+    }
+    msg << " as faults[" << k << "] (" << toString(e.type) << ") while it lasts: one fault per " << partOf(f.type)
+        << " at a time; end the first (its duration) before the next begins";
+    item.fail("type", msg.str());
+  }
 }
 
 }  // namespace
@@ -269,7 +302,7 @@ Scenario buildScenario(Section root, const std::string& path) {
         TerrainSegment ts;
         const std::string surface = one.text("surface", "rock, dirt, grass or flat");
         ts.surface = surfaceNamed(one, "surface", surface);
-        ts.length = one.number("length", positive(500.0), "m", "segment length");
+        ts.length = one.number("length", {0.1, 500.0}, "m", "segment length");
         one.finish();
         s.terrain.segments.push_back(ts);
       }
@@ -281,7 +314,7 @@ Scenario buildScenario(Section root, const std::string& path) {
     t.finish();
   }
   s.gait = root.text("gait", "gait name from the gait table");
-  s.step_frequency = root.number("step_frequency", positive(10.0), "Hz", "step frequency");
+  s.step_frequency = root.number("step_frequency", {0.05, 10.0}, "Hz", "step frequency");
   for (const auto& item : root.list("command", "twist command profile: [{t, vx, vy, wz}]")) {
     Section c = item;
     CommandPoint p;
@@ -289,12 +322,14 @@ Scenario buildScenario(Section root, const std::string& path) {
     p.twist.vx = c.numberOr("vx", 0.0, {-10.0, 10.0}, "m/s", "forward velocity");
     p.twist.vy = c.numberOr("vy", 0.0, {-10.0, 10.0}, "m/s", "leftward velocity");
     p.twist.wz = c.numberOr("wz", 0.0, {-10.0, 10.0}, "rad/s", "yaw rate");
-    if (!s.command.empty() && p.t <= s.command.back().t) c.fail("t", "command times must increase");
+    if (!s.command.empty() && p.t < s.command.back().t + kShortestInterval) {
+      c.fail("t", "command times must increase, each at least 1 ms after the one before");
+    }
     c.finish();
     s.command.push_back(p);
   }
   if (s.command.empty()) root.fail("command", "needs at least one point");
-  s.duration = root.number("duration", positive(1e5), "s", "longest simulated time");
+  s.duration = root.number("duration", {kShortestInterval, 1e5}, "s", "longest simulated time");
   s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m", "stop when walked this far (0: never)");
   if (root.has("seed")) s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, kMaxSeed, "", "random seed"));
   if (root.isMapping("payload")) {
@@ -313,7 +348,7 @@ Scenario buildScenario(Section root, const std::string& path) {
       Section ps = item;
       Push p;
       p.t = ps.number("t", nonNegative(1e5), "s", "when the push starts");
-      p.duration = ps.number("duration", positive(100.0), "s", "how long it lasts");
+      p.duration = ps.number("duration", {kShortestInterval, 100.0}, "s", "how long it lasts");
       p.force = ps.vector3("force", {-5000.0, 5000.0}, "N", "force on the body's centre of mass, world frame");
       ps.finish();
       s.pushes.push_back(p);
@@ -321,7 +356,9 @@ Scenario buildScenario(Section root, const std::string& path) {
   }
   if (root.has("faults")) {
     for (const auto& item : root.list("faults", "injected faults: [{t, type, leg, joint, ...}] (README)")) {
-      s.faults.push_back(readFault(item, s.duration));
+      Fault f = readFault(item, s.duration);
+      checkCompatible(item, f, s.faults);
+      s.faults.push_back(f);
     }
   }
   if (root.has("noise")) {
@@ -338,8 +375,8 @@ Scenario buildScenario(Section root, const std::string& path) {
   }
   if (root.has("fall")) {
     Section f = root.section("fall", "when the robot counts as fallen");
-    s.fall_height = f.numberOr("height", s.fall_height, positive(2.0), "m", "body height above ground");
-    s.fall_tilt = f.numberOr("tilt", s.fall_tilt, positive(3.2), "rad", "roll or pitch");
+    s.fall_height = f.numberOr("height", s.fall_height, {0.01, 2.0}, "m", "body height above ground");
+    s.fall_tilt = f.numberOr("tilt", s.fall_tilt, {0.05, 3.2}, "rad", "roll or pitch");
     f.finish();
   }
   root.finish();
@@ -386,6 +423,13 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
         << " Hz physics rate (" << scenario.plant << ") into whole steps";
     throw config::ConfigError(scenario.controller, config::lineOfKey(scenario.controller, "control_rate"),
                               "control_rate", msg.str());
+  }
+  // The robot's own limit on what it may carry (Bruce: 5 kg).
+  if (scenario.payload.mass > setup.robot.mass.payload_max) {
+    std::ostringstream msg;
+    msg << scenario.payload.mass << " kg is more than the robot carries: its payload_max is "
+        << setup.robot.mass.payload_max << " kg (" << scenario.robot << ")";
+    throw config::ConfigError(scenario.source, config::lineOfKey(scenario.source, "payload"), "payload", msg.str());
   }
   lp.step_frequency = scenario.step_frequency;
   if (scenario.payload.known) setup.params.tip.payload += scenario.payload.mass;

@@ -40,6 +40,23 @@ sed 's/^terrain: {type: flat}/terrain: {type: flat, features: [{type: ramp, at: 
 expect 2 "steep.yaml:[0-9]+: key 'terrain.features\[0\].angle'" "a 60 deg ramp" "$leggo" run steep.yaml --out r
 [ ! -e r ] || fail "a rejected run left a folder"
 
+# Numbers that meant nothing (issue 37, case 4): each was accepted and ran,
+# exit 0 or a "fall" at t = 0.004 s. Now exit 2 at the key, before any run.
+sed 's/^  linear_acceleration: 1.0 /  linear_acceleration: 1e-320 /' "$src/config/controller.yaml" > creep.yaml
+sed "s|^controller: .*|controller: $work/creep.yaml|" s.yaml > creep_scenario.yaml
+expect 2 "creep.yaml:[0-9]+: key 'locomotion.linear_acceleration'.*denormal" "linear_acceleration: 1e-320" \
+  "$leggo" run creep_scenario.yaml --out r
+{ cat s.yaml; echo "fall: {tilt: 1e-320}"; } > tilt.yaml
+expect 2 "tilt.yaml:[0-9]+: key 'fall.tilt'" "fall.tilt: 1e-320" "$leggo" run tilt.yaml --out r
+{ cat s.yaml; echo "payload: 30"; } > heavy.yaml
+expect 2 "heavy.yaml:[0-9]+: key 'payload'.*payload_max is 5 kg" "a 30 kg payload on a 5 kg robot" "$leggo" run heavy.yaml --out r
+sed 's/^step_frequency: 1.0/step_frequency: "1.0"/' s.yaml > quoted.yaml
+expect 2 "quoted.yaml:[0-9]+: key 'step_frequency'.*without quotes" "a quoted number" "$leggo" run quoted.yaml --out r
+{ cat s.yaml; printf 'faults:\n  - {t: 0.5, type: limp, leg: FL, joint: femur}\n  - {t: 0.5, type: locked, leg: FL, joint: femur}\n'; } > two_faults.yaml
+expect 2 "two_faults.yaml:[0-9]+: key 'faults\[1\].type'.*same drive" "limp and locked on one joint" \
+  "$leggo" run two_faults.yaml --out r
+[ ! -e r ] || fail "a rejected run left a folder"
+
 # A suite item's overrides are checked like scenario keys.
 mkdir -p scenarios/escape
 printf 'name: escape\nruns:\n  - {scenario: ../../s.yaml, name: ../victim}\n' > scenarios/escape/suite.yaml

@@ -25,10 +25,55 @@ grid:
 YAML
 
 timeout 900 "$leggo" campaign tiny.yaml --out local --jobs 2 > local.txt 2>&1 || fail "local campaign: exit $? ($(tail -3 local.txt))"
-grep -q "8 of 8 runs succeeded" local.txt || fail "local campaign: not every run walked ($(tail -12 local.txt))"
+grep -q "8 of 8 finished runs succeeded" local.txt || fail "local campaign: not every run walked ($(tail -12 local.txt))"
 for f in summary.json campaign.html boxes.png; do [ -s "local/$f" ] || fail "local campaign: no $f"; done
 
+# Interrupted (issue 37, case 6): SIGTERM to the campaign alone. It passes
+# the signal to its running run, waits for it, exits 143, and its summary
+# says incomplete and scores only the finished runs (it used to score every
+# unfinished run as a failure, exit 0). --resume runs only the rest; the
+# summary then equals the uninterrupted one.
+"$leggo" campaign tiny.yaml --out stopped --jobs 1 > stopped.txt 2>&1 &
+parent=$!
+for _ in $(seq 1200); do grep -q "\[1/8\]" stopped.txt && break; sleep 0.05; done
+kill -TERM "$parent"
+wait "$parent"; rc=$?
+[ "$rc" -eq 143 ] || fail "a campaign sent SIGTERM exited $rc, wanted 143 ($(tail -5 stopped.txt))"
+grep -q "Terminated: starting no further run" stopped.txt || fail "the campaign did not say it stops: $(tail -5 stopped.txt)"
+grep -q "interrupted by Terminated; the campaign is incomplete" stopped.txt || fail "no word of an incomplete campaign"
+grep -qE "incomplete: [0-9]+ of 8 runs not finished \([0-9]+ not run" stopped.txt || fail "the summary does not say incomplete: $(tail -8 stopped.txt)"
+pgrep -f "run $work/stopped/scenarios" >/dev/null && fail "a run of the stopped campaign is still running"
+grep -q "interrupted by Terminated" stopped/runs/*/seed*.txt || fail "the running run did not get the SIGTERM"
+expect 5 "incomplete: [0-9]+ of 8 runs not finished" "--summarize on an interrupted campaign" \
+  "$leggo" campaign tiny.yaml --out stopped --summarize
+timeout 900 "$leggo" campaign tiny.yaml --out stopped --resume --jobs 2 > resumed.txt 2>&1 || fail "--resume: exit $? ($(tail -5 resumed.txt))"
+grep -qE "resuming stopped: [1-7] of 8 runs finished, [1-7] to run" resumed.txt || fail "--resume: $(head -3 resumed.txt)"
+grep -q "8 of 8 finished runs succeeded" resumed.txt || fail "--resume did not finish the campaign: $(tail -10 resumed.txt)"
+same_summary() {  # same_summary A B: the same cells, runs and successes
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import json, sys
+a, b = (json.load(open(f"{d}/summary.json")) for d in sys.argv[1:3])
+key = lambda s: [(c["cell"], c["runs"], c["finished"], c["successes"]) for c in s["cells"]] + [s["complete"]]
+sys.exit(0 if key(a) == key(b) else 1)
+PY
+}
+same_summary local stopped || fail "the resumed campaign's summary differs from the uninterrupted one's"
+sed 's/^seeds: 2/seeds: 3/' tiny.yaml > tiny3.yaml
+expect 2 "cannot resume stopped: its campaign .*the campaign file plans it now" \
+  "--resume with a changed plan" "$leggo" campaign tiny3.yaml --out stopped --resume
+# A second interrupted campaign, for the Slurm cluster to resume.
+"$leggo" campaign tiny.yaml --out stopped_for_slurm --jobs 1 > stopped2.txt 2>&1 &
+parent=$!
+for _ in $(seq 1200); do grep -q "\[1/8\]" stopped2.txt && break; sleep 0.05; done
+kill -INT "$parent"
+wait "$parent"; rc=$?
+[ "$rc" -eq 130 ] || fail "a campaign sent SIGINT exited $rc, wanted 130 ($(tail -5 stopped2.txt))"
+expect 2 "holds no planned campaign" "--resume of nothing" "$leggo" campaign tiny.yaml --out nowhere --resume
+
 if slurm_start "$work/cluster"; then
+  timeout 900 "$leggo" campaign tiny.yaml --out stopped_for_slurm --resume --slurm --wait > slurm_resume.txt 2>&1 ||
+    fail "--resume on Slurm: exit $? ($(tail -5 slurm_resume.txt))"
+  same_summary local stopped_for_slurm || fail "the campaign resumed on Slurm differs from the uninterrupted one"
   timeout 900 "$leggo" campaign tiny.yaml --out slurm --slurm --wait > slurm.txt 2>&1 || fail "Slurm campaign: exit $? ($(tail -5 slurm.txt))"
   cat slurm.txt
   grep -q "submitted to Slurm as array job" slurm.txt || fail "Slurm campaign: no array job"
@@ -74,7 +119,7 @@ YAML
 timeout 900 "$leggo" campaign two.yaml --out two --jobs 2 > two.txt 2>&1 || fail "two-scenario campaign: exit $? ($(tail -3 two.txt))"
 grep -q "scenario=flat_tripod,controller=closed_loop" two.txt && grep -q "scenario=rough_terrain,controller=closed_loop" two.txt \
   || fail "two-scenario campaign: not one cell per scenario ($(tail -6 two.txt))"
-grep -q "2 of 2 runs succeeded" two.txt || fail "two-scenario campaign: ($(tail -6 two.txt))"
+grep -q "2 of 2 finished runs succeeded" two.txt || fail "two-scenario campaign: ($(tail -6 two.txt))"
 
 # Bad input.
 sed 's/^  speed: .*/  sped: [0.3]/' tiny.yaml > bad1.yaml

@@ -74,6 +74,44 @@ for sig in TERM HUP INT; do
   rm -rf keep
 done
 
+# Signals that used to end a run silently (SIGQUIT, SIGUSR1: D.partial
+# left, no message) stop it like the others.
+for sig in QUIT USR1; do
+  rm -rf Q Q.partial
+  "$leggo" run long.yaml --out Q >out.txt 2>err.txt &
+  pid=$!
+  for _ in $(seq 600); do [ -s Q.partial/log.csv ] && break; sleep 0.1; done
+  kill -s "$sig" "$pid"
+  wait "$pid"; rc=$?
+  case $sig in QUIT) want=131 ;; USR1) want=138 ;; esac
+  [ "$rc" -eq "$want" ] || fail "SIG$sig: exit $rc, wanted $want ($(cat err.txt))"
+  grep -q "interrupted by" err.txt || fail "SIG$sig ended the run without saying so: $(cat err.txt)"
+  grep -q '"complete": false' Q/metrics.json || fail "SIG$sig: the run was not published marked complete: false"
+done
+
+section "signals to a suite"
+# SIGTERM to the batch's parent alone: it starts no further run, passes the
+# signal to the running one and waits for it (the child used to finish
+# unreported), writes no report over part of a suite, and exits 143.
+mkdir -p scenarios/three
+printf 'name: three\nruns:\n  - {scenario: ../../long.yaml, seeds: 3}\n' > scenarios/three/suite.yaml
+"$leggo" suite three --out suite_three --jobs 1 >suite.txt 2>&1 &
+parent=$!
+for _ in $(seq 600); do ls suite_three/runs/*.partial/log.csv >/dev/null 2>&1 && break; sleep 0.1; done
+sleep 0.5
+kill -TERM "$parent"
+wait "$parent"; rc=$?
+[ "$rc" -eq 143 ] || fail "a suite sent SIGTERM exited $rc, wanted 143 ($(tail -3 suite.txt))"
+grep -q "interrupted by Terminated: 0 of 3 runs finished, no report written" suite.txt || fail "the suite's message: $(tail -4 suite.txt)"
+pgrep -f "run $work/suite_three/scenarios" >/dev/null && fail "a run of the stopped suite is still running"
+grep -q '"complete": false' suite_three/runs/long_seed1/metrics.json || fail "the suite's running run was not stopped and published"
+[ ! -e suite_three/report.html ] || fail "a report was written over an interrupted suite"
+[ ! -e suite_three/runs/long_seed2 ] || fail "the suite started a run after the signal"
+
+section "standard output"
+expect_rc 1 "leggo model > /dev/full" sh -c "\"$leggo\" model > /dev/full"
+grep -q "cannot write standard output" err.txt || fail "leggo model > /dev/full: no message ($(cat err.txt))"
+
 section "interrupted publish"
 # An interrupted publish (a kill between its two renames): the next run
 # restores the previous folder first.

@@ -3,12 +3,19 @@
 
 Usage: campaign.py CAMPAIGN_FOLDER
 
-Writes summary.json (per cell: runs, successes, success rate with its 95 %
-Wilson interval, medians of the walking metrics; every failure with its
-reason and the command that re-runs it alone), campaign.html, and figures:
-a heat map of success rate over the first two numeric parameters (one per
-value of the others), and box plots of the walked share of the command per
-value of each parameter. Exit 2 when the folder is not a planned campaign.
+Writes summary.json (per cell: runs planned and finished, successes, success
+rate over the finished runs with its 95 % Wilson interval, medians of the
+walking metrics; every failure with its reason and the command that re-runs
+it alone), campaign.html, and figures: a heat map of success rate over the
+first two numeric parameters (one per value of the others; cells with no
+finished run grey), and box plots of the walked share of the command per
+value of each parameter.
+
+Only finished runs are scored (metrics.json with complete: true; a fall is a
+finished run that failed). A run that was not started, was interrupted or
+ended without a result is not a failure of the robot: the campaign is then
+incomplete, the summary says how many of each, and the exit status is 5.
+Exit 2 when the folder is not a planned campaign.
 """
 import html
 import json
@@ -26,6 +33,12 @@ import yaml  # noqa: E402
 
 UNITS = {"speed": "m/s", "rock_height": "m", "payload": "kg", "step_frequency": "Hz"}
 Z95 = 1.959963984540054  # two-sided 95 % normal quantile
+
+
+EXIT_INCOMPLETE = 5  # leggo's exit status for a batch with runs that did not finish (exit_codes.hpp)
+
+# What became of a planned run, besides finishing.
+NOT_RUN, INTERRUPTED, NO_RESULT = "not run", "interrupted", "ended without a result"
 
 
 class CampaignError(Exception):
@@ -47,24 +60,35 @@ def wilson(successes, n):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def outcome(run, success):
-    """(success, reason, metrics or None) of one planned run; `success`: the
-    plan's further conditions (0: none)."""
+def unfinished(run):
+    """Why a planned run has no finished result (NOT_RUN, INTERRUPTED,
+    NO_RESULT), or None when it finished. Its output file (FOLDER.txt, written
+    as it starts) tells a run never started from one that ended without a
+    result (a full disk, a crash)."""
     folder = run["folder"]
-    path = os.path.join(folder, "metrics.json")
-    if not os.path.exists(path):
-        return False, "did not finish (no metrics.json; see " + folder + ".txt)", None
-    try:
-        with open(path) as f:
-            m = json.load(f)
-    except json.JSONDecodeError as e:
-        return False, f"unreadable metrics.json (line {e.lineno}: {e.msg})", None
+    for where in (folder, folder + ".partial"):
+        path = os.path.join(where, "metrics.json")
+        if os.path.exists(path):
+            try:
+                with open(path) as f:
+                    complete = json.load(f).get("complete") is True
+            except (json.JSONDecodeError, AttributeError):
+                return NO_RESULT
+            if where == folder and complete:
+                return None
+            return INTERRUPTED
+    return NO_RESULT if os.path.exists(folder + ".txt") else NOT_RUN
+
+
+def outcome(run, success):
+    """(success, reason, metrics) of one finished run; `success`: the plan's
+    further conditions (0: none)."""
+    with open(os.path.join(run["folder"], "metrics.json")) as f:
+        m = json.load(f)
     with open(run["scenario"]) as f:
         target = (yaml.safe_load(f) or {}).get("distance") or 0.0
     if m["fell"]:
         return False, f"fell after {m['distance_m']:.1f} m", m
-    if not m["complete"]:
-        return False, "interrupted", m
     if target and m["distance_m"] < 0.99 * target:
         return False, f"stopped short: {m['distance_m']:.1f} of {target:g} m in the time allowed", m
     share = walked_share(m)
@@ -100,9 +124,14 @@ def fig_heatmaps(plan, cells, out):
         label = [[""] * len(xs) for _ in ys]
         for cell in group:
             r, c = ys.index(cell["values"][yi]), xs.index(cell["values"][xi])
-            grid[r][c] = cell["success_rate"]
-            label[r][c] = f"{cell['successes']}/{cell['runs']}"
-        image = axis.imshow(grid, origin="lower", cmap="RdYlGn", vmin=0, vmax=1, aspect="auto")
+            if cell["success_rate"] is not None:
+                grid[r][c] = cell["success_rate"]
+            label[r][c] = f"{cell['successes']}/{cell['finished']}"
+            if cell["finished"] < cell["runs"]:
+                label[r][c] += f"\n({cell['runs'] - cell['finished']} not run)"
+        cmap = plt.get_cmap("RdYlGn").copy()
+        cmap.set_bad("lightgrey")  # a cell with no finished run: no rate to show
+        image = axis.imshow(grid, origin="lower", cmap=cmap, vmin=0, vmax=1, aspect="auto")
         for r in range(len(ys)):
             for c in range(len(xs)):
                 axis.text(c, r, label[r][c], ha="center", va="center", fontsize=8)
@@ -154,18 +183,24 @@ def summarise(folder):
         plan = json.load(f)
     runs = []
     for run in plan["runs"]:
-        ok, reason, m = outcome(run, plan.get("success", {}))
-        runs.append(dict(run, success=ok, reason=reason, metrics=m))
+        why = unfinished(run)
+        if why is None:
+            ok, reason, m = outcome(run, plan.get("success", {}))
+        else:
+            ok, reason, m = False, why, None
+        runs.append(dict(run, finished=why is None, success=ok, reason=reason, metrics=m))
     cells = {}
     for r in runs:
         c = cells.setdefault(r["cell"], {"cell": r["cell"], "values": r["values"], "members": []})
         c["members"].append(r)
     for c in cells.values():
-        ms = [r["metrics"] for r in c["members"]]
+        done = [r for r in c["members"] if r["finished"]]
+        ms = [r["metrics"] for r in done]
         c["runs"] = len(c["members"])
-        c["successes"] = sum(1 for r in c["members"] if r["success"])
-        c["success_rate"] = c["successes"] / c["runs"]
-        c["ci95"] = list(wilson(c["successes"], c["runs"]))
+        c["finished"] = len(done)
+        c["successes"] = sum(1 for r in done if r["success"])
+        c["success_rate"] = c["successes"] / c["finished"] if done else None
+        c["ci95"] = list(wilson(c["successes"], c["finished"]))
         c["median"] = {k: median_of(ms, k) for k in ("mean_speed_mps", "distance_m", "cross_track_max_m",
                                                      "lateral_velocity_rms_mps", "body_height_p2p_m")}
         shares = [s for m in ms if (s := walked_share(m)) is not None]
@@ -173,10 +208,16 @@ def summarise(folder):
     failures = [{"cell": r["cell"], "seed": r["seed"], "reason": r["reason"],
                  "rerun": "leggo run " + shlex.quote(r["scenario"]) + " --out " +
                           shlex.quote(os.path.join(folder, "rerun", r["cell"] + f"_seed{r['seed']}"))}
-                for r in runs if not r["success"]]
+                for r in runs if r["finished"] and not r["success"]]
+    missing = {why: [{"cell": r["cell"], "seed": r["seed"]} for r in runs if r["reason"] == why and not r["finished"]]
+               for why in (NOT_RUN, INTERRUPTED, NO_RESULT)}
+    finished = sum(1 for r in runs if r["finished"])
     summary = {"name": plan["name"], "source": plan["source"], "seeds": plan["seeds"],
                "success": plan.get("success", {}),
-               "parameters": plan["parameters"], "runs": len(runs),
+               "parameters": plan["parameters"], "runs": len(runs), "finished": finished,
+               "complete": finished == len(runs),
+               "unfinished": {why: len(v) for why, v in missing.items()},
+               "unfinished_runs": missing,
                "successes": sum(1 for r in runs if r["success"]),
                "cells": [{k: v for k, v in c.items() if k != "members"} for c in cells.values()],
                "failures": failures}
@@ -185,6 +226,7 @@ def summarise(folder):
     write_atomically(os.path.join(folder, "campaign.html"), page(summary, figures))
     print_table(summary)
     print(os.path.join(folder, "campaign.html"))
+    return summary["complete"]
 
 
 def write_atomically(path, text):
@@ -207,13 +249,29 @@ def success_text(success):
     return "".join(", and " + p for p in parts)
 
 
+def incomplete_text(summary):
+    """"incomplete: 356 of 360 runs not finished (352 not run, 4 interrupted)", or ""."""
+    if summary["complete"]:
+        return ""
+    counts = ", ".join(f"{n} {why}" for why, n in summary["unfinished"].items() if n)
+    return (f"incomplete: {summary['runs'] - summary['finished']} of {summary['runs']} runs not finished "
+            f"({counts}); only the {summary['finished']} finished runs are scored (--resume runs the rest)")
+
+
+def rate(c):
+    return "   —  " if c["success_rate"] is None else f"{c['success_rate']:6.1%}"
+
+
 def print_table(summary):
-    print(f"campaign {summary['name']}: {summary['successes']} of {summary['runs']} runs succeeded "
+    if not summary["complete"]:
+        print(f"campaign {summary['name']}: {incomplete_text(summary)}")
+    print(f"campaign {summary['name']}: {summary['successes']} of {summary['finished']} finished runs succeeded "
           f"(walked their distance without falling{success_text(summary['success'])})")
     for c in summary["cells"]:
         lo, hi = c["ci95"]
-        print(f"  {c['cell']:50s} {c['successes']:3d}/{c['runs']:<3d} {c['success_rate']:6.1%}  "
-              f"[{lo:.2f}, {hi:.2f}]  walked {fmt(c['median']['walked_share'], 2)} of the command")
+        print(f"  {c['cell']:50s} {c['successes']:3d}/{c['finished']:<3d} {rate(c)}  "
+              f"[{lo:.2f}, {hi:.2f}]  walked {fmt(c['median']['walked_share'], 2)} of the command"
+              + (f"  ({c['runs'] - c['finished']} of {c['runs']} not finished)" if c["finished"] < c["runs"] else ""))
 
 
 def page(summary, figures):
@@ -224,17 +282,23 @@ def page(summary, figures):
              "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
              "th{background:#eee}img{max-width:100%}code{font-size:85%}</style></head><body>",
              f"<h1>Campaign {e(summary['name'])}</h1>",
-             f"<p>{e(summary['source'])}: {summary['runs']} runs ({summary['seeds']} seeds per cell), "
-             f"{summary['successes']} succeeded. Success: the run reached its scenario's distance within 1 %, "
-             "did not fall and was not interrupted" + success_text(summary["success"]) + "; the interval is the "
-             "95 % Wilson score interval of the cell's success rate.</p>",
+             (f"<p style='background:#fde2e2;padding:6px'><b>{e(incomplete_text(summary))}.</b> "
+              "Grey cells have no finished run; <code>leggo campaign FILE --out FOLDER --resume</code> runs the "
+              "rest.</p>" if not summary["complete"] else ""),
+             f"<p>{e(summary['source'])}: {summary['runs']} runs planned ({summary['seeds']} seeds per cell), "
+             f"{summary['finished']} finished, {summary['successes']} succeeded. Success: the run reached its "
+             "scenario's distance within 1 % and did not fall" + success_text(summary["success"]) +
+             "; the rate and its interval (the 95 % Wilson score interval) are over the cell's finished runs.</p>",
              "<h2>Cells</h2><table id='cells'><tr>" + "".join(f"<th>{e(p)}</th>" for p in params) +
              "<th>successes</th><th>success rate [95 % interval]</th><th>median walked share</th>"
              "<th>median speed [m/s]</th><th>median cross-track max [m]</th></tr>"]
     for c in summary["cells"]:
         lo, hi = c["ci95"]
         parts.append("<tr>" + "".join(f"<td>{e(shown(p, v))}</td>" for p, v in zip(params, c["values"])) +
-                     f"<td>{c['successes']} of {c['runs']}</td><td>{c['success_rate']:.0%} [{lo:.2f}, {hi:.2f}]</td>"
+                     f"<td>{c['successes']} of {c['finished']}" +
+                     (f" ({c['runs'] - c['finished']} of {c['runs']} not finished)" if c["finished"] < c["runs"] else "") +
+                     "</td><td>" + ("—" if c["success_rate"] is None else f"{c['success_rate']:.0%} [{lo:.2f}, {hi:.2f}]") +
+                     "</td>"
                      f"<td>{fmt(c['median']['walked_share'], 2)}</td><td>{fmt(c['median']['mean_speed_mps'])}</td>"
                      f"<td>{fmt(c['median']['cross_track_max_m'])}</td></tr>")
     parts.append("</table>")
@@ -257,7 +321,8 @@ def main():
         print(__doc__, file=sys.stderr)
         sys.exit(2)
     try:
-        summarise(sys.argv[1])
+        if not summarise(sys.argv[1]):
+            sys.exit(EXIT_INCOMPLETE)
     except CampaignError as e:
         print(f"campaign: {e}", file=sys.stderr)
         sys.exit(2)

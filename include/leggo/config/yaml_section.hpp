@@ -18,7 +18,11 @@
 
 namespace leggo::config {
 
-/// Allowed interval of a number. Exclusive bounds let "positive" mean (0, max].
+/// Allowed interval of a number. A quantity that must be there gets the
+/// smallest value with a physical meaning as its minimum (an acceleration of
+/// 0.01 m/s², an interval of about one control tick), written at its key —
+/// not "(0, max]", which let 1e-320 through as if it were something.
+/// Denormal numbers are refused whatever the range (Section::number).
 struct Range {
   double min;
   double max;
@@ -28,10 +32,10 @@ struct Range {
   std::string describe() const;
 };
 
-inline Range positive(double max) { return {0.0, max, true, false}; }
 
 /// Configuration files are small; anything larger is refused unread.
 inline constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
+/// [0, max]: for quantities where 0 means "none" (a payload, a delay, a gain that switches a term off).
 inline Range nonNegative(double max) { return {0.0, max}; }
 
 class Section {
@@ -41,6 +45,9 @@ class Section {
   static Section parseFile(const std::string& path);
   static Section parseString(const std::string& text, const std::string& name);
 
+  /// A number within `range`, written as a plain decimal YAML number: a
+  /// quoted one ("800"), hex or octal (0x10, 010) and a denormal (1e-320) are
+  /// refused with a hint.
   double number(std::string_view key, Range range, std::string_view unit,
                 std::string_view description);
   /// A whole number (no fraction, no exponent) within [min, max].
@@ -54,7 +61,7 @@ class Section {
   double numberOr(std::string_view key, double fallback, Range range, std::string_view unit,
                   std::string_view description);
   Section section(std::string_view key, std::string_view description);
-  /// A list of mappings (e.g. a command profile); each item is a Section named key[i].
+  /// A non-empty list of mappings (e.g. a command profile); each item is a Section named key[i].
   std::vector<Section> list(std::string_view key, std::string_view description);
   /// A non-empty list of numbers, each in `range` (errors name key[i] and its line).
   std::vector<double> numbers(std::string_view key, Range range, std::string_view unit,

@@ -1,0 +1,77 @@
+# The realistic plant: what the real Bruce's drives, bus and mechanics add to
+# the paper's equations, each number from a public source or a stated
+# assumption (README, "Plant profiles"; no P170 Orion datasheet is public).
+# The default for every shipped scenario and the paper suite.
+name: realistic
+
+actuator:
+  model: two_mass
+  # source: UT-SEA v2 and Apptronik-class linear SEAs, 300-350 kN/m (Paine et
+  # al., published model code); unverified for the P170 Orion.
+  spring_stiffness: 350000  # N/m
+  # assumed: a die spring has little damping of its own; a few per cent of
+  # critical against the reflected mass.
+  spring_damping: 500       # N·s/m
+  # source: m = J_rotor (2 pi N / lead)^2 spans 60-360 kg for plausible rotors
+  # and 2-3 mm leads; 300 kg is the UT/Apptronik figure (README sweep: 60-360).
+  reflected_mass: 300       # kg
+  # source: the published SEA force-loop form Kp = (w^2 m - k)/k,
+  # Kd = 2 zeta w m / k, poles placed at 20-30 Hz (IHMC's public SEA model;
+  # an SEA retrofit reached ~30 Hz).
+  force_loop_frequency: 25  # Hz
+  force_loop_damping: 0.7   # source: as above
+  # assumed: the Axon drive closes its force loop locally at 8x the 800 Hz bus
+  # rate (published SEA drives run 1-10 kHz).
+  drive_rate: 6400          # Hz
+  # assumed: a ball screw of ~90 % efficiency loses ~1 % of peak force to
+  # Coulomb friction and ~60 N at top speed to viscous losses.
+  nut_coulomb_friction: 30  # N
+  nut_viscous_friction: 200 # N·s/m
+
+latency:
+  # assumed: one 800 Hz EtherCAT cycle each way (read, then write on the next
+  # frame), 2.5 ms round trip.
+  sensing_ticks: 1          # ticks
+  actuation_ticks: 1        # ticks
+
+imu:
+  rate: 100                 # Hz; source: paper Table I (Microstrain GX5, 100 Hz)
+
+encoder:
+  bits: 14                  # bits per turn; assumed: a 14-bit absolute joint encoder
+  # assumed: drives report velocity as filtered encoder differences; 100 Hz
+  # keeps the 14-bit step's 0.3 rad/s per tick noise out of the damping term.
+  velocity_filter: 100      # Hz
+
+joint_friction:
+  coulomb: 1.0              # N·m; assumed: printed-link bearings and rod ends, ~1 % of peak torque
+  viscous: 0.1              # N·m·s/rad; assumed: as the ideal plant
+
+physics:
+  # assumed: two MuJoCo steps per 800 Hz tick, with Euler integration; a
+  # Bruce-like model with leg-leg collisions ran stably at this rate.
+  rate: 1600                   # Hz
+  # assumed: firm ground in MuJoCo's soft contact; at least two physics steps
+  # (MuJoCo's rule for a stable contact), a few milliseconds for hard ground.
+  ground_time_constant: 0.004  # s
+
+
+drive_watchdog:             # leggo sim-driver: what the drives do when the controller falls silent
+  # assumed: eight 800 Hz periods without a command (10 ms) is a dead
+  # controller, not jitter; a real drive's EtherCAT watchdog is set alike.
+  command_timeout: 0.01     # s
+  # assumed: as the controller's own e-stop damping (config/controller.yaml,
+  # runtime.estop_damping): lowers the body gently, no chatter.
+  damping: 0              # N·m·s/rad
+
+model_error:                # each seed draws the plant within these (uniform)
+  body_mass: 0.05           # fraction; assumed: a 2.5 kg unknown in cabling, battery and fasteners
+  com: 0.02                 # m; assumed: battery and payload placement, per horizontal axis
+  com_height: 0.01          # m; assumed: as above, vertically
+  link_mass: 0.10           # fraction; assumed: printed parts and actuator rods
+  inertia: 0.20             # fraction; assumed: the box and rod inertias are rough shapes
+  spring: 0.15              # fraction; assumed: spring and preload tolerance, 300-350 kN/m and beyond
+  joint_friction: 0.5       # fraction; assumed: bearing preload and wear vary joint to joint
+  ground_friction:          # assumed: rubber on concrete, rock and dirt
+    min: 0.6
+    max: 1.0
