@@ -96,9 +96,9 @@ def short_variant(words, work, root):
 
 
 def order(cmd):
-    """Runs before what reads them: a run before report, a campaign before its summary."""
+    """Runs before what reads them: a run before report, a campaign before its summary and its resumption."""
     words = cmd.split()[1:]
-    return ({"run": 0, "campaign": 1}.get(words[0], 2), "--summarize" in words, cmd)
+    return ({"run": 0, "campaign": 1}.get(words[0], 2), "--summarize" in words or "--resume" in words, cmd)
 
 
 def main():

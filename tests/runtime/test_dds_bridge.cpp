@@ -119,7 +119,7 @@ TEST(DdsBridge, AFloodOfNaNNeverOverwritesTheLastValidCommand) {
 // counted, like NaN: it never replaces the last valid command.
 TEST(DdsBridge, ATwistBeyondTenTimesTheLimitsIsRejectedAndCounted) {
   DdsOptions options;
-  options.domain = 84;
+  options.domain = 86;  // 84 is the README check's
   options.command_limits = {1.2, 1.0, 0.5};
   DdsBridge robot(BridgeRole::Robot, options);
   DdsBridge op(BridgeRole::Operator, options);
