@@ -169,6 +169,12 @@ add_test(NAME cli.data_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/data_
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 leggo_test_timeout(cli.data_safety 400)
 set_tests_properties(cli.data_safety PROPERTIES PASS_REGULAR_EXPRESSION "data safety: all checks passed")
+# The generated reference: docs/reference/ equals `leggo describe` now, and
+# describe lists every key the loaders' sources read.
+add_test(NAME reference.up_to_date COMMAND ${CMAKE_COMMAND} -DLEGGO=$<TARGET_FILE:leggo>
+  -DDIR=${PROJECT_SOURCE_DIR}/docs/reference -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/LeggoReference.cmake)
+add_test(NAME reference.covers_every_key COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe.py
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 # One run per folder: a second `leggo run` into a folder being written is
 # refused naming the first (ten tries); a killed run's lock is taken over.
 add_test(NAME cli.run_folder_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folder_lock.sh

@@ -20,5 +20,6 @@ Runner addServeCommand(CLI::App& app);
 Runner addTeleopCommand(CLI::App& app);
 Runner addViewCommand(CLI::App& app);
 Runner addSimDriverCommand(CLI::App& app);
+Runner addDescribeCommand(CLI::App& app);
 
 }  // namespace leggo::app

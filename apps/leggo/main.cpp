@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   const leggo::app::Runner teleop = leggo::app::addTeleopCommand(app);
   const leggo::app::Runner view = leggo::app::addViewCommand(app);
   const leggo::app::Runner sim_driver = leggo::app::addSimDriverCommand(app);
+  const leggo::app::Runner describe = leggo::app::addDescribeCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
     if (name == "teleop") rc = teleop();
     if (name == "view") rc = view();
     if (name == "sim-driver") rc = sim_driver();
+    if (name == "describe") rc = describe();
     return leggo::app::checkStandardOutput(name, rc);
   } catch (const leggo::config::ConfigError& e) {
     std::cerr << "leggo " << name << ": " << e.what() << "\n";

@@ -105,7 +105,49 @@ int secondDocumentLine(const std::string& text) {
   return 0;
 }
 
+thread_local KeyRecorder* t_recorder = nullptr;
+
+// "command[3].vx" -> "command[].vx": one entry per key, whichever item.
+std::string withoutIndices(const std::string& path) {
+  std::string out;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    if (path[i] == '[') {
+      out += "[]";
+      while (i < path.size() && path[i] != ']') ++i;
+    } else {
+      out += path[i];
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+KeyRecorder::KeyRecorder() : previous_(t_recorder) { t_recorder = this; }
+KeyRecorder::~KeyRecorder() { t_recorder = previous_; }
+
+void KeyRecorder::add(KeyDoc doc) {
+  if (doc.fallback.empty() && optional_.count(doc.path) > 0) doc.fallback = kOptional;
+  for (KeyDoc& k : keys_) {
+    if (k.path != doc.path) continue;
+    if (k.fallback.empty()) k.fallback = doc.fallback;
+    return;
+  }
+  keys_.push_back(std::move(doc));
+}
+
+void KeyRecorder::markOptional(const std::string& path) {
+  optional_.insert(path);
+  for (KeyDoc& k : keys_)
+    if (k.path == path && k.fallback.empty()) k.fallback = kOptional;
+}
+
+void Section::record(std::string_view key, std::string type, std::string allowed, std::string_view unit,
+                     std::string_view description, std::string fallback) const {
+  if (t_recorder == nullptr) return;
+  t_recorder->add({withoutIndices(path(key)), std::move(type), std::move(allowed), std::string(unit),
+                   std::string(description), std::move(fallback)});
+}
 
 bool Range::contains(double v) const {
   if (!std::isfinite(v)) return false;
@@ -186,10 +228,16 @@ int Section::lineOf(const YAML::Node& node) const {
   return line >= 0 ? line + 1 : 0;
 }
 
-bool Section::has(std::string_view key) const {
+bool Section::contains(std::string_view key) const {
   for (const auto& k : keys_)
     if (k == key) return true;
   return false;
+}
+
+// A loader that asks whether a key is there treats it as optional.
+bool Section::has(std::string_view key) const {
+  if (t_recorder != nullptr) t_recorder->markOptional(withoutIndices(path(key)));
+  return contains(key);
 }
 
 bool Section::isMapping(std::string_view key) const {
@@ -206,7 +254,7 @@ void Section::fail(std::string_view key, const std::string& message) const {
 }
 
 YAML::Node Section::require(std::string_view key, std::string_view description) {
-  if (!has(key)) {
+  if (!contains(key)) {
     fail(key, "missing (" + std::string(description) + ")");
   }
   consumed_.insert(std::string(key));
@@ -215,6 +263,7 @@ YAML::Node Section::require(std::string_view key, std::string_view description) 
 
 double Section::number(std::string_view key, Range range, std::string_view unit,
                        std::string_view description) {
+  record(key, "number", range.describe(), unit, description);
   const YAML::Node value = require(key, description);
   const std::string expected = "expected " + std::string(description) + " in " + range.describe() +
                                (unit.empty() ? "" : " " + std::string(unit));
@@ -226,6 +275,7 @@ double Section::number(std::string_view key, Range range, std::string_view unit,
 
 long long Section::integer(std::string_view key, long long min, long long max, std::string_view unit,
                            std::string_view description) {
+  record(key, "whole number", "[" + std::to_string(min) + ", " + std::to_string(max) + "]", unit, description);
   const YAML::Node value = require(key, description);
   const std::string expected = "expected " + std::string(description) + " as a whole number in [" +
                                std::to_string(min) + ", " + std::to_string(max) + "]" +
@@ -244,10 +294,12 @@ long long Section::integer(std::string_view key, long long min, long long max, s
 
 double Section::numberOr(std::string_view key, double fallback, Range range, std::string_view unit,
                          std::string_view description) {
-  return has(key) ? number(key, range, unit, description) : fallback;
+  record(key, "number", range.describe(), unit, description, formatNumber(fallback));
+  return contains(key) ? number(key, range, unit, description) : fallback;
 }
 
 bool Section::boolean(std::string_view key, std::string_view description) {
+  record(key, "true or false", "", "", description);
   const YAML::Node value = require(key, description);
   const std::string expected = "expected " + std::string(description) + " as true or false";
   if (!value.IsScalar()) fail(key, expected + ", got " + scalarText(value));
@@ -259,6 +311,7 @@ bool Section::boolean(std::string_view key, std::string_view description) {
 }
 
 std::string Section::text(std::string_view key, std::string_view description) {
+  record(key, "text", "", "", description);
   const YAML::Node value = require(key, description);
   if (!value.IsScalar() || value.Scalar().empty()) {
     fail(key, "expected " + std::string(description) + " as text, got " + scalarText(value));
@@ -268,6 +321,7 @@ std::string Section::text(std::string_view key, std::string_view description) {
 
 Eigen::Vector3d Section::vector3(std::string_view key, Range range, std::string_view unit,
                                  std::string_view description) {
+  record(key, "[x, y, z]", "each in " + range.describe(), unit, description);
   const YAML::Node value = require(key, description);
   const std::string expected = "expected " + std::string(description) + " as [x, y, z], each in " +
                                range.describe() + (unit.empty() ? "" : " " + std::string(unit));
@@ -287,6 +341,7 @@ Eigen::Vector3d Section::vector3(std::string_view key, Range range, std::string_
 }
 
 Section Section::section(std::string_view key, std::string_view description) {
+  record(key, "mapping", "", "", description);
   const YAML::Node value = require(key, description);
   if (!value.IsMap()) {
     fail(key, "expected a mapping (" + std::string(description) + "), got " + scalarText(value));
@@ -298,6 +353,7 @@ Section Section::section(std::string_view key, std::string_view description) {
 }
 
 std::vector<Section> Section::list(std::string_view key, std::string_view description) {
+  record(key, "list of mappings", "at least one", "", description);
   const YAML::Node value = require(key, description);
   if (!value.IsSequence()) {
     fail(key, "expected a list (" + std::string(description) + "), got " + scalarText(value));
@@ -319,6 +375,7 @@ std::vector<Section> Section::list(std::string_view key, std::string_view descri
 
 std::vector<double> Section::numbers(std::string_view key, Range range, std::string_view unit,
                                      std::string_view description) {
+  record(key, "list of numbers", "each in " + range.describe(), unit, description);
   const YAML::Node value = require(key, description);
   const std::string expected = "expected " + std::string(description) + " in " + range.describe() +
                                (unit.empty() ? "" : " " + std::string(unit));
@@ -338,6 +395,7 @@ std::vector<double> Section::numbers(std::string_view key, Range range, std::str
 }
 
 std::vector<std::string> Section::texts(std::string_view key, std::string_view description) {
+  record(key, "list of texts", "at least one", "", description);
   const YAML::Node value = require(key, description);
   if (!value.IsSequence() || value.size() == 0) {
     fail(key, "expected a non-empty list (" + std::string(description) + "), got " + scalarText(value));

@@ -38,6 +38,41 @@ inline constexpr std::uintmax_t kMaxFileBytes = 1 << 20;
 /// [0, max]: for quantities where 0 means "none" (a payload, a delay, a gain that switches a term off).
 inline Range nonNegative(double max) { return {0.0, max}; }
 
+/// What a loader reads at one key, as the loader itself says it: the
+/// source of `leggo describe` and of the generated reference
+/// (docs/reference/). List items are written `key[]`.
+struct KeyDoc {
+  std::string path;         ///< dotted, e.g. "locomotion.swing_height", "command[].vx"
+  std::string type;         ///< "number", "whole number", "text", "true or false", "[x, y, z]", ...
+  std::string allowed;      ///< the range ("[0.005, 1]") or "" when any value of the type is
+  std::string unit;         ///< SI unit, "" for none
+  std::string description;  ///< the loader's one-line meaning
+  std::string fallback;     ///< the value taken when the key is absent; "" when the key is required
+};
+
+/// While one is alive on a thread, every Section on that thread records the
+/// keys its getters read (in the order they are read, each path once).
+/// Loading a file that sets every key under a recorder lists them all.
+class KeyRecorder {
+ public:
+  KeyRecorder();
+  ~KeyRecorder();
+  KeyRecorder(const KeyRecorder&) = delete;
+  KeyRecorder& operator=(const KeyRecorder&) = delete;
+  const std::vector<KeyDoc>& keys() const { return keys_; }
+  /// Adds (or, for a path already seen, completes) a key.
+  void add(KeyDoc doc);
+  /// A key the loader asked about (Section::has): it may be left out.
+  void markOptional(const std::string& path);
+  /// KeyDoc::fallback of an optional key without a default value.
+  static constexpr const char* kOptional = "(optional)";
+
+ private:
+  std::vector<KeyDoc> keys_;
+  std::set<std::string> optional_;
+  KeyRecorder* previous_;
+};
+
 class Section {
  public:
   /// Parse a whole file: a regular file of at most kMaxFileBytes holding
@@ -86,6 +121,10 @@ class Section {
  private:
   Section(std::shared_ptr<const std::string> file, YAML::Node node, std::string prefix, int line);
   YAML::Node require(std::string_view key, std::string_view description);
+  bool contains(std::string_view key) const;  ///< has(), unrecorded
+  /// For the active KeyRecorder, if any.
+  void record(std::string_view key, std::string type, std::string allowed, std::string_view unit,
+              std::string_view description, std::string fallback = "") const;
   int lineOf(const YAML::Node& node) const;
 
   std::shared_ptr<const std::string> file_;
