@@ -30,6 +30,7 @@
 #include "leggo/config/config_error.hpp"
 #include "leggo/sim/follow_camera.hpp"
 #include "leggo/sim/scenario.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::app {
 namespace {
@@ -77,7 +78,7 @@ void onButton(GLFWwindow* window, int button, int action, int mods) {
 // camera's right, screen up its forward; 0.5 N per pixel, at most 150 N (a
 // firm shove on a 50 kg robot: 300 N for 3 s slid it 12 m).
 Eigen::Vector3d pushForce(const ViewControls& c, const mjvCamera& camera) {
-  const double az = camera.azimuth * M_PI / 180.0;
+  const double az = model::radians(camera.azimuth);
   const Eigen::Vector3d forward(std::cos(az), std::sin(az), 0.0), right(std::sin(az), -std::cos(az), 0.0);
   Eigen::Vector3d f = 0.5 * ((c.last_x - c.press_x) * right - (c.last_y - c.press_y) * forward);
   if (f.norm() > 150.0) f *= 150.0 / f.norm();
@@ -152,7 +153,7 @@ void hud(const LiveRobot& live, const ViewWindow& v, std::string& names, std::st
                 runtime::toString(live.machine().state()), control::toString(live.mode()), sim.time(),
                 c.paused ? "  PAUSED" : "", c.speed, toString(c.camera), c.twist.vx, c.twist.vy, c.twist.wz, limited.vx,
                 limited.vy, limited.wz, walked.x(), walked.y(), e.angular_velocity.z(), truly.x(), truly.y(),
-                g.angular_velocity.z(), yawOf(e.orientation) * 180.0 / M_PI, yawOf(g.orientation) * 180.0 / M_PI,
+                g.angular_velocity.z(), model::degrees(yawOf(e.orientation)), model::degrees(yawOf(g.orientation)),
                 contacts.c_str(), (e.position - g.position).norm(), v.push.norm());
   values = buf;
   names = "state\ntime\ncamera\ncommand (keys)\nlimited (walked by the engine)\nwalked (state estimate)\n"

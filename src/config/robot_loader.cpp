@@ -8,6 +8,7 @@
 #include "leggo/config/yaml_section.hpp"
 #include "leggo/model/capability.hpp"
 #include "leggo/model/leg_kinematics.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::config {
 namespace {
@@ -15,7 +16,7 @@ namespace {
 using model::kJointsPerLeg;
 using model::kNumLegs;
 
-constexpr double kPi = std::numbers::pi;
+using model::kPi;
 // Physical ranges: from a tabletop hexapod (a few hundred grams, 1 cm links)
 // to a large field robot (a tonne, 2 m links). A number outside them is a
 // typo or a unit slip, and would give a model MuJoCo or the controller

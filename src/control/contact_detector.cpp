@@ -1,4 +1,5 @@
 #include "leggo/control/contact_detector.hpp"
+#include "leggo/model/math.hpp"
 
 #include <Eigen/LU>
 #include <cmath>
@@ -12,7 +13,7 @@ ContactDetectorModel::ContactDetectorModel(const model::RobotModel& robot, const
       params_(params),
       dt_(dt),
       // The exact discrete first-order low-pass at the filter's cut-off.
-      gain_(1.0 - std::exp(-2.0 * std::numbers::pi * params.torque_filter * dt)) {
+      gain_(model::lowPassGain(params.torque_filter, dt)) {
   for (std::size_t i = 0; i < dynamics_.size(); ++i)
     dynamics_[i] = LegDynamics(robot.legs[i], Eigen::Vector3d(0.0, 0.0, -model::kGravity));
 }

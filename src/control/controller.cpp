@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "leggo/gait/five_leg_gaits.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::control {
 namespace {
@@ -67,9 +68,9 @@ void Controller::park() {
   const Eigen::Vector3d span = park_to_ - park_from_;
   const double T = params_.health.park_time;
   const double u = std::min(1.0, park_elapsed_ / T);
-  const double s = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-  const double ds = u < 1.0 ? 30.0 * u * u * (1.0 - u) * (1.0 - u) / T : 0.0;
-  const double dds = u < 1.0 ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (T * T) : 0.0;
+  const double s = model::minimumJerk(u);
+  const double ds = u < 1.0 ? model::minimumJerkRate(u) / T : 0.0;
+  const double dds = u < 1.0 ? model::minimumJerkAcceleration(u) / (T * T) : 0.0;
   locomotion::LegOutput& leg = loco_.legs[k];
   leg.tip.position = park_from_ + s * span;
   leg.tip.velocity = ds * span;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "leggo/model/leg_kinematics.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::control {
 
@@ -25,11 +26,7 @@ using Vector = Eigen::Matrix<double, kN, 1>;
 
 const Eigen::Vector3d kGravityVector(0.0, 0.0, -model::kGravity);
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d m;
-  m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
-  return m;
-}
+using model::skew;
 
 Eigen::Matrix3d expSO3(const Eigen::Vector3d& w) {
   const double angle = w.norm();

@@ -1,4 +1,5 @@
 #include "leggo/control/leg_health.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ LegHealthModel::LegHealthModel(const model::RobotModel& robot, const LegHealthPa
       params_(params),
       dt_(dt),
       // The drives' force loop as a first-order lag at the robot's rated bandwidth.
-      gain_(1.0 - std::exp(-2.0 * M_PI * robot.actuator.force_bandwidth * dt)),
+      gain_(model::lowPassGain(robot.actuator.force_bandwidth, dt)),
       persist_ticks_(std::max(1, static_cast<int>(std::lround(params.torque_persist / dt)))),
       steady_window_ticks_(
           std::clamp(static_cast<int>(std::lround(params.steady_window / dt)), 1, JointWatch::kMaxSteadyWindow)),

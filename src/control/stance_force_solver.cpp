@@ -1,17 +1,13 @@
 #include "leggo/control/stance_force_solver.hpp"
+#include "leggo/model/math.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 
 namespace leggo::control {
-namespace {
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-}  // namespace
+
+using model::skew;
 
 const char* toString(StanceStatus s) {
   switch (s) {

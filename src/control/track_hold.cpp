@@ -5,11 +5,12 @@
 #include <numbers>
 
 #include "leggo/model/heading.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::control {
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+double wrap(double a) { return model::wrapAngle(a); }
 
 }  // namespace
 

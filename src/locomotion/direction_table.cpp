@@ -1,4 +1,5 @@
 #include "leggo/locomotion/direction_table.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace leggo::locomotion {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using model::kPi;
 
 Eigen::Vector3d fromAngles(double lon, double lat) {
   return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};

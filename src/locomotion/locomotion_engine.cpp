@@ -7,6 +7,7 @@
 
 #include "leggo/locomotion/walk_plane.hpp"
 #include "leggo/trajectory/stance_motion.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::locomotion {
 namespace {
@@ -128,7 +129,7 @@ void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
   WalkPlane plane;
   if (dt > 0.0 && fitWalkPlane(points, plane)) {
     const Eigen::Vector2d target = posedGradient(plane.gradient, p.walk_plane_share, p.walk_plane_max_tilt);
-    d.posed_gradient += (1.0 - std::exp(-dt / p.walk_plane_time)) * (target - d.posed_gradient);
+    d.posed_gradient += model::lowPassGainOfTimeConstant(p.walk_plane_time, dt) * (target - d.posed_gradient);
   }
   for (int i = 0; i < model::kNumLegs; ++i) {
     const auto k = static_cast<std::size_t>(i);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "leggo/model/leg_kinematics.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::model {
 namespace {
@@ -121,8 +122,8 @@ SpeedLimit speedLimit(const RobotModel& robot, const std::array<LegWorkspace, kN
       // Stance: front of the stride to the back at the body speed (per unit v: -1).
       scanPoint(leg, {front - u * stride, base.y(), base.z()}, -1.0, stance);
       // Swing: back to front along a minimum-jerk profile.
-      const double progress = u * u * u * (10.0 - 15.0 * u + 6.0 * u * u);
-      const double speed = beta / (1.0 - beta) * 30.0 * u * u * (1.0 - u) * (1.0 - u);
+      const double progress = minimumJerk(u);
+      const double speed = beta / (1.0 - beta) * minimumJerkRate(u);
       scanPoint(leg, {back + progress * stride, base.y(), base.z()}, speed, swing);
     }
     const bool in_swing = swing.worst > stance.worst;

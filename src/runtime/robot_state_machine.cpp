@@ -1,4 +1,5 @@
 #include "leggo/runtime/robot_state_machine.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +7,8 @@
 namespace leggo::runtime {
 namespace {
 // Minimum-jerk blend 0 → 1 and its derivative: no velocity step at either end.
-double blend(double u) { return u * u * u * (10.0 - 15.0 * u + 6.0 * u * u); }
-double blendRate(double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); }
+using model::minimumJerk;
+using model::minimumJerkRate;
 }  // namespace
 
 const char* toString(RobotState s) {
@@ -84,7 +85,7 @@ bool RobotStateMachine::unsafe(const plant::PlantState& s) {
 void RobotStateMachine::crouch(const plant::PlantState& s, double height, double load_share, plant::JointCommand& out) {
   // Feet over their nominal footholds at the given body height, moving only
   // vertically in the body frame; the Tip Controller tracks them.
-  const double rate = blendRate(phase_) / params_.transition_time;
+  const double rate = minimumJerkRate(phase_) / params_.transition_time;
   const double span = robot_.stance_height - params_.sit_height;
   const double sign = state_ == RobotState::StandingUp ? 1.0 : -1.0;
   for (int i = 0; i < model::kNumLegs; ++i) {
@@ -121,7 +122,7 @@ void RobotStateMachine::tick(const plant::PlantState& s, const trajectory::Twist
     case RobotState::StandingUp:
     case RobotState::SittingDown: {
       phase_ = std::min(1.0, phase_ + dt / params_.transition_time);
-      const double u = blend(phase_);
+      const double u = minimumJerk(phase_);
       const double up = state_ == RobotState::StandingUp ? u : 1.0 - u;
       const double height = params_.sit_height + up * (robot_.stance_height - params_.sit_height);
       crouch(s, height, 1.0, out);  // the legs carry the whole robot throughout

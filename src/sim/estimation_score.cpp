@@ -5,12 +5,13 @@
 #include <numbers>
 
 #include "leggo/model/heading.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::sim {
 
 namespace {
 
-double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+double wrap(double a) { return model::wrapAngle(a); }
 
 }  // namespace
 
@@ -50,7 +51,7 @@ EstimationScore EstimationScorer::finish() const {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s.translation_drift_percent = distance >= 1.0 ? 100.0 * error.norm() / distance : nan;
   s.vertical_drift = error.z();
-  s.yaw_drift_deg_per_m = distance >= 1.0 ? std::abs(yaw_error) * 180.0 / std::numbers::pi / distance : nan;
+  s.yaw_drift_deg_per_m = distance >= 1.0 ? model::degrees(std::abs(yaw_error)) / distance : nan;
   s.velocity_rmse = std::sqrt(sq_velocity_ / static_cast<double>(n_));
   s.lateral_velocity_rmse = std::sqrt(sq_lateral_ / static_cast<double>(n_));
   return s;

@@ -2,6 +2,7 @@
 
 #include "leggo/model/heading.hpp"
 #include "leggo/model/robot_model.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -65,7 +66,6 @@ nlohmann::json toJson(const Metrics& m) {
 
 namespace {
 
-constexpr double kRad2Deg = 180.0 / 3.14159265358979323846;
 constexpr double kSamplePeriod = 0.1;  // s between path samples for the cross-track error
 
 // Distance from p to the segment a–b.
@@ -111,7 +111,7 @@ void MetricsAccumulator::add(const RunRow& r) {
   prev_t_ = r.t;
   // Heading, unwrapped, and how well the yaw rate follows the command.
   double dyaw = yaw_raw - last_yaw_raw_;
-  dyaw -= 2.0 * 3.14159265358979323846 * std::round(dyaw / (2.0 * 3.14159265358979323846));
+  dyaw -= 2.0 * model::kPi * std::round(dyaw / (2.0 * model::kPi));
   yaw_ += dyaw;
   last_yaw_raw_ = yaw_raw;
   const double world_yaw_rate = (r.body_orientation * r.body_rate).z();
@@ -202,7 +202,7 @@ Metrics MetricsAccumulator::finish() const {
   m.sea_deflection_peak_m = deflection_peak_;
   if (walk_ticks_ > 0) {
     const double n = static_cast<double>(walk_ticks_);
-    m.heading_change_deg = kRad2Deg * (yaw_ - yaw_start_);
+    m.heading_change_deg = model::degrees(yaw_ - yaw_start_);
     m.yaw_rate_rms_error_radps = std::sqrt(sum_yaw_rate_err2_ / n);
     m.path_length_m = path_;
     m.walked_commanded_ratio = ref_path_ > 0.0 ? path_ / ref_path_ : 0.0;
@@ -211,8 +211,8 @@ Metrics MetricsAccumulator::finish() const {
     for (std::size_t k = 1; k < 4; ++k) {
       if (limiter_ticks_[k] > 0) m.limited_by[kNames[k]] = static_cast<double>(limiter_ticks_[k]) / n;
     }
-    m.body_roll_rms_deg = kRad2Deg * std::sqrt(sum_roll2_ / n);
-    m.body_pitch_rms_deg = kRad2Deg * std::sqrt(sum_pitch2_ / n);
+    m.body_roll_rms_deg = model::degrees(std::sqrt(sum_roll2_ / n));
+    m.body_pitch_rms_deg = model::degrees(std::sqrt(sum_pitch2_ / n));
     m.cost_of_transport = path_ > 0.0 ? work_ / (mass_ * model::kGravity * path_) : 0.0;
     // Cross-track: each body sample against the reference polyline near the
     // last match (the body lags or leads the reference; it never jumps).

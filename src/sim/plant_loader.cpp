@@ -4,6 +4,7 @@
 
 #include "leggo/config/yaml_section.hpp"
 #include "leggo/sim/data_root.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -23,7 +24,7 @@ void readTwoMass(Section& a, TwoMassSeaParams& t) {
   t.viscous_friction = a.number("nut_viscous_friction", nonNegative(1e5), "N·s/m", "viscous friction on the nut");
   // The loop form needs ω²m > k: a closed loop slower than the bare
   // spring–mass would need negative gain.
-  const double w = 2.0 * 3.141592653589793 * t.loop_frequency;
+  const double w = 2.0 * model::kPi * t.loop_frequency;
   if (w * w * t.reflected_mass <= t.spring_stiffness) {
     a.fail("force_loop_frequency", "must exceed the spring-mass resonance sqrt(k/m)/2pi (the loop gain Kp = "
                                    "(w^2 m - k)/k would be negative)");

@@ -15,6 +15,7 @@
 #include "leggo/sim/data_root.hpp"
 #include "leggo/sim/plant_loader.hpp"
 #include "leggo/io/run_folder.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::sim {
 namespace {
@@ -100,12 +101,11 @@ TerrainFeature readFeature(Section& f) {
   TerrainFeature out;
   const std::string kind = f.text("type", "ramp, step, stairs or box");
   out.at = f.number("at", {0.0, 1e4}, "m", kind == "box" ? "x of the box's centre" : "x where it starts");
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   if (kind == "ramp") {
     out.kind = FeatureKind::Ramp;
     out.length = f.number("length", {0.1, 500.0}, "m", "ramp length along x");
-    out.angle = kDeg * f.number("angle", {-35.0, 35.0}, "deg", "slope, positive climbing");
-    if (std::abs(out.angle) < 0.1 * kDeg) f.fail("angle", "a ramp of under 0.1 deg is flat ground: leave it out");
+    out.angle = model::radians(f.number("angle", {-35.0, 35.0}, "deg", "slope, positive climbing"));
+    if (std::abs(out.angle) < model::radians(0.1)) f.fail("angle", "a ramp of under 0.1 deg is flat ground: leave it out");
   } else if (kind == "step") {
     out.kind = FeatureKind::Step;
     out.height = f.number("height", {-0.5, 0.5}, "m", "change of level, positive up");
@@ -470,14 +470,13 @@ std::string scenarioYaml(const Scenario& s) {
     y << YAML::EndSeq;
   }
   if (!t.features.empty()) {
-    constexpr double kDeg = 180.0 / 3.14159265358979323846;
     y << YAML::Key << "features" << YAML::Value << YAML::BeginSeq;
     for (const auto& f : t.features) {
       y << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
       switch (f.kind) {
         case FeatureKind::Ramp:
           y << YAML::Value << "ramp" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "length"
-            << YAML::Value << f.length << YAML::Key << "angle" << YAML::Value << f.angle * kDeg;
+            << YAML::Value << f.length << YAML::Key << "angle" << YAML::Value << model::degrees(f.angle);
           break;
         case FeatureKind::Step:
           y << YAML::Value << "step" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "height"

@@ -1,4 +1,5 @@
 #include "leggo/sim/sea_actuator.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,8 +44,8 @@ double SeaActuator::step(double command, double q, double qd, double dt) {
   if (!std::isfinite(command)) command = 0.0;
   if (dt != last_dt_) {
     // Exact discretisations of the first-order force loop and thermal state over dt.
-    loop_alpha_ = 1.0 - std::exp(-2.0 * std::numbers::pi * p_.bandwidth * dt);
-    thermal_alpha_ = 1.0 - std::exp(-dt / p_.thermal_time_constant);
+    loop_alpha_ = model::lowPassGain(p_.bandwidth, dt);
+    thermal_alpha_ = model::lowPassGainOfTimeConstant(p_.thermal_time_constant, dt);
     last_dt_ = dt;
   }
   // The arm changes by well under 0.1 % per milliradian: recomputing it only

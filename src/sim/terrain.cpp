@@ -1,4 +1,5 @@
 #include "leggo/sim/terrain.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <array>
@@ -65,9 +66,9 @@ Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
   // Dirt: a gentle random undulation (sum of a few sine waves).
   std::array<double, 8> kx{}, ky{}, ph{};
   for (std::size_t k = 0; k < kx.size(); ++k) {
-    kx[k] = 2 * std::numbers::pi * (0.3 + 1.5 * unit(rng));
-    ky[k] = 2 * std::numbers::pi * (0.3 + 1.5 * unit(rng));
-    ph[k] = 2 * std::numbers::pi * unit(rng);
+    kx[k] = 2 * model::kPi * (0.3 + 1.5 * unit(rng));
+    ky[k] = 2 * model::kPi * (0.3 + 1.5 * unit(rng));
+    ph[k] = 2 * model::kPi * unit(rng);
   }
   for (int r = 0; r < hf.rows; ++r) {
     for (int c = 0; c < hf.cols; ++c) {

@@ -1,4 +1,5 @@
 #include "leggo/sim/two_mass_sea.hpp"
+#include "leggo/model/math.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ constexpr double kStictionSpeed = 2.77e-4;
 }  // namespace
 
 TwoMassSea::TwoMassSea(const TwoMassSeaParams& p) : p_(p) {
-  const double w = 2.0 * std::numbers::pi * p_.loop_frequency;
+  const double w = 2.0 * model::kPi * p_.loop_frequency;
   kp_ = (w * w * p_.reflected_mass - p_.spring_stiffness) / p_.spring_stiffness;
   kd_ = 2.0 * p_.loop_damping * w * p_.reflected_mass / p_.spring_stiffness;
 }

@@ -5,6 +5,7 @@
 // true velocity). Plain arithmetic, one call per control tick.
 
 #include <cmath>
+#include "leggo/model/math.hpp"
 
 namespace leggo::sim {
 
@@ -13,8 +14,8 @@ class JointEncoder {
   /// `bits` per turn (0: exact angle); `filter_hz` for the velocity (0: no
   /// velocity from differences — the caller uses the true one); `rate` Hz.
   JointEncoder(int bits, double filter_hz, double rate)
-      : quantum_(bits > 0 ? 2.0 * 3.14159265358979323846 / std::ldexp(1.0, bits) : 0.0),
-        alpha_(filter_hz > 0.0 ? 1.0 - std::exp(-2.0 * 3.14159265358979323846 * filter_hz / rate) : 1.0),
+      : quantum_(bits > 0 ? 2.0 * model::kPi / std::ldexp(1.0, bits) : 0.0),
+        alpha_(filter_hz > 0.0 ? model::lowPassGain(filter_hz, 1.0 / rate) : 1.0),
         rate_(rate) {}
 
   /// The quantized angle, rad.
