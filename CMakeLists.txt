@@ -23,7 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 
-# Layers of DESIGN.md, one target each; arrows only point down.
+# Layers (docs/ARCHITECTURE.md), one target each; arrows only point down.
 add_subdirectory(src/model)        # core: robot model and leg kinematics (Eigen only)
 add_subdirectory(src/gait)         # core: gait generator
 add_subdirectory(src/trajectory)   # core: stance flow and swing Bézier curves

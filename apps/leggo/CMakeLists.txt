@@ -15,7 +15,8 @@ add_executable(leggo
   teleop_command.cpp
   view_command.cpp
   view_overlay.cpp
-  describe_command.cpp)
+  describe_command.cpp
+  output_errors.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 REQUIRED)
 target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_hardware leggo_sim glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -154,13 +154,7 @@ void printTickReport(const nlohmann::json& out, const BenchOptions& o, double co
 }
 
 int runTick(const BenchOptions& o) {
-  Configuration loaded;
-  try {
-    loaded = loadConfiguration(o.files);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo bench: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  const Configuration loaded = loadConfiguration(o.files);
   control::Controller controller(loaded.robot, loaded.controller, loaded.gaits, "tripod");
   plant::PlantState state;
   state.q = controller.standingPosture();
@@ -204,30 +198,18 @@ int runSim(const SimBenchOptions& o) {
   const std::filesystem::path scratch =
       std::filesystem::temp_directory_path() / ("leggo_bench_sim_" + std::to_string(::getpid()));
   for (const auto& path : scenarios) {
-    sim::Scenario scenario;
-    std::string plant;
-    try {
-      scenario = sim::loadScenario(path);
-      if (!o.plant.empty()) scenario.plant = o.plant;
-      plant = sim::loadPlantProfile(scenario.plant).name;  // a bad profile is bad input, before any run
-    } catch (const config::ConfigError& e) {
-      std::cerr << "leggo bench: " << e.what() << "\n";
-      return kExitBadInput;
-    }
+    sim::Scenario scenario = sim::loadScenario(path);
+    if (!o.plant.empty()) scenario.plant = o.plant;
+    const std::string plant = sim::loadPlantProfile(scenario.plant).name;  // a bad profile is bad input, before any run
     std::vector<double> rtf, outside;
     bool fell = false;
     for (int r = 0; r < o.repeats; ++r) {
       sim::RunOptions options;
       options.out_dir = (scratch / scenario.name).string();
-      try {
-        const sim::RunResult result = sim::runScenario(scenario, options);
-        fell = fell || result.fell;
-        rtf.push_back(result.metrics.real_time_factor);
-        outside.push_back(result.metrics.outside_step_share);
-      } catch (const std::exception& e) {
-        std::cerr << "leggo bench: " << e.what() << "\n";
-        return kExitBadInput;
-      }
+      const sim::RunResult result = sim::runScenario(scenario, options);
+      fell = fell || result.fell;
+      rtf.push_back(result.metrics.real_time_factor);
+      outside.push_back(result.metrics.outside_step_share);
     }
     out[scenario.name] = {{"plant", plant},
                           {"real_time_factor_median", diagnostics::percentile(rtf, 0.5)},

@@ -21,6 +21,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "output_errors.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
 #include "run_pool.hpp"
@@ -170,15 +171,8 @@ int runCampaign(const CampaignOptions& o) {
       io::claimOutputFolder(out, "--out");
     }
     plan = planCampaign(o.file, out, o.resume);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo campaign: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const io::OutputRefused& e) {
-    std::cerr << "leggo campaign: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {  // io::OutputError, fs::filesystem_error
-    std::cerr << "leggo campaign: cannot write the campaign folder " << out.string() << ": " << e.what() << "\n";
-    return 1;
+  } catch (const std::exception& e) {  // bad input, or a folder that cannot be written (io::OutputError, fs)
+    return exitFor("campaign", e);
   }
   // Resuming: only the runs without a finished result (not run, interrupted, failed).
   std::vector<CampaignRun> todo;

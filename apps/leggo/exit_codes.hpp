@@ -1,5 +1,5 @@
 #pragma once
-// Exit status, a contract with scripts (DESIGN.md, "The command line").
+// Exit status, a contract with scripts (the README says it per command).
 
 namespace leggo::app {
 inline constexpr int kExitOk = 0;

@@ -42,12 +42,7 @@ int badInput(const std::string& message) {
 }
 
 int run(const GaitOptions& o) {
-  Configuration loaded;
-  try {
-    loaded = loadConfiguration(o.files);
-  } catch (const config::ConfigError& e) {
-    return badInput(e.what());
-  }
+  const Configuration loaded = loadConfiguration(o.files);
   const model::RobotModel& robot = loaded.robot;
   const gait::GaitTable& gaits = loaded.gaits;
   const config::ControllerConfig& controller = loaded.controller;
@@ -78,7 +73,7 @@ int run(const GaitOptions& o) {
     if (!o.plot.empty()) io::requireReplaceableFile(o.plot, "--plot");
     csv.emplace(o.csv, "--csv");
   } catch (const io::OutputError& e) {
-    return badInput(e.what());
+    return exitFor("gait", e);
   }
   auto& out = csv->stream();
   if (o.wide) {
@@ -130,7 +125,7 @@ int run(const GaitOptions& o) {
   try {
     csv->commit();
   } catch (const io::OutputError& e) {
-    return reportOutputError("gait", e);
+    return exitFor("gait", e);
   }
 
   const auto& lim = lo.limit;

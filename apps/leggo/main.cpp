@@ -1,4 +1,4 @@
-// leggo: one command line, one subcommand per job (DESIGN.md, "The command line").
+// leggo: one command line, one subcommand per job (commands.hpp).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -39,9 +39,9 @@ int main(int argc, char** argv) {
     return leggo::app::kExitBadInput;
   }
 
-  // Every subcommand handles its own errors; this is the net under them, so
-  // that nothing ends in std::terminate: bad input is exit 2 and names the
-  // file (or path), anything else exit 1 with what went wrong.
+  // A command lets its errors through to here, where output_errors.hpp's
+  // one mapping gives the message and the exit status; nothing ends in
+  // std::terminate.
   const std::string name = app.get_subcommands().front()->get_name();
   try {
     int rc = leggo::app::kExitBadInput;
@@ -58,15 +58,8 @@ int main(int argc, char** argv) {
     if (name == "sim-driver") rc = sim_driver();
     if (name == "describe") rc = describe();
     return leggo::app::checkStandardOutput(name, rc);
-  } catch (const leggo::config::ConfigError& e) {
-    std::cerr << "leggo " << name << ": " << e.what() << "\n";
-    return leggo::app::kExitBadInput;
-  } catch (const leggo::io::OutputRefused& e) {
-    std::cerr << "leggo " << name << ": " << e.what() << "\n";
-    return leggo::app::kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "leggo " << name << ": " << e.what() << "\n";
-    return 1;
+    return leggo::app::exitFor(name, e);
   } catch (...) {
     std::cerr << "leggo " << name << ": unexpected error\n";
     return 1;

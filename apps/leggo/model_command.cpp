@@ -34,7 +34,7 @@ int exportText(const std::string& path, const std::string& text, const char* opt
   try {
     io::writeFileAtomically(path, text, option);
   } catch (const io::OutputError& e) {
-    return reportOutputError("model", e);
+    return exitFor("model", e);
   }
   return kExitOk;
 }
@@ -67,7 +67,8 @@ ImpliedDimensions impliedDimensions(const model::RobotModel& robot) {
 
 // A linear actuator on a lever: torque = force × arm, so the arm that turns
 // the peak force into the joint's peak torque also turns the actuator's linear
-// speed into a joint speed. DESIGN.md notes the paper's speeds look swapped.
+// speed into a joint speed. The paper's Table III speeds look swapped:
+// 0.277 m/s over 25 mm is 11 rad/s, over 35 mm 7.9 rad/s.
 struct ActuatorImplied {
   double moment_arm = 0.0;          ///< m, peak torque / peak force
   double continuous_torque = 0.0;   ///< N·m, continuous force × arm
@@ -221,22 +222,11 @@ Runner addModelCommand(CLI::App& app) {
   return [opts]() {
     const std::string path =
         opts->robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : opts->robot;
-    model::RobotModel robot;
-    try {
-      robot = config::loadRobot(path);
-    } catch (const config::ConfigError& e) {
-      std::cerr << "leggo model: " << e.what() << "\n";
-      return kExitBadInput;
-    }
+    const model::RobotModel robot = config::loadRobot(path);
     if (!opts->mjcf.empty()) {
       // With the default (realistic) plant's physics and friction, as `leggo run` simulates it.
       sim::ModelOptions options;
-      try {
-        sim::applyPlant(sim::loadPlantProfile(sim::defaultPlantProfilePath()), options);
-      } catch (const config::ConfigError& e) {
-        std::cerr << "leggo model: " << e.what() << "\n";
-        return kExitBadInput;
-      }
+      sim::applyPlant(sim::loadPlantProfile(sim::defaultPlantProfilePath()), options);
       options.standalone = true;  // motors, joint sensors, a standing keyframe: usable in MuJoCo's own tools
       const std::string mjcf = sim::buildMjcf(robot, sim::TerrainSpec{}, sim::Heightfield{}, options);
       if (const int rc = exportText(opts->mjcf, mjcf, "--mjcf"); rc != kExitOk) return rc;

@@ -40,7 +40,7 @@ int makeReport(const std::vector<std::string>& runs, const std::string& out) {
   try {
     io::claimOutputFolder(out, "--out");
   } catch (const io::OutputError& e) {
-    return reportOutputError("report", e);
+    return exitFor("report", e);
   }
   std::string cmd = "/usr/bin/python3 " + shellQuoted(defaultConfigPath("tools/report/report.py")) + " --out " + shellQuoted(out);
   for (const auto& run : runs) cmd += " " + shellQuoted(run);

@@ -20,6 +20,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "output_errors.hpp"
 #include "mode_option.hpp"
 #include "run_pool.hpp"
 #include "leggo/config/config_error.hpp"
@@ -45,7 +46,15 @@ void handleStopSignals(bool on) {
   struct sigaction sa {};
   sa.sa_handler = on ? onStopSignal : SIG_DFL;
   sigemptyset(&sa.sa_mask);
-  for (int signo : stopSignals()) sigaction(signo, &sa, nullptr);
+  sigset_t stops;
+  sigemptyset(&stops);
+  for (int signo : stopSignals()) {
+    sigaction(signo, &sa, nullptr);
+    sigaddset(&stops, signo);
+  }
+  // A batch starts its runs with these blocked (run_pool.cpp): one that came
+  // before the handlers is delivered now, to them.
+  if (on) sigprocmask(SIG_UNBLOCK, &stops, nullptr);
 }
 
 struct RunCliOptions {
@@ -62,15 +71,9 @@ int run(const RunCliOptions& o) {
   // First: a stop signal while the scenario loads (a batch stopped just as
   // it started this run) is answered like one during the run, not by dying.
   handleStopSignals(true);
-  sim::Scenario scenario;
-  try {
-    scenario = sim::loadScenario(o.scenario);
-    applyMode(o.mode, scenario);
-    applyEstimator(o.estimator, scenario);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo run: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  applyMode(o.mode, scenario);
+  applyEstimator(o.estimator, scenario);
   sim::RunOptions options;
   // The loader allows only plain names, so the default stays inside runs/.
   options.out_dir = o.out.empty() ? "runs/" + scenario.name : o.out;
@@ -97,15 +100,9 @@ int run(const RunCliOptions& o) {
   sim::RunResult result;
   try {
     result = sim::runScenario(scenario, options);
-  } catch (const config::ConfigError& e) {
-    std::cerr << (terminal ? "\n" : "") << "leggo run: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const io::OutputRefused& e) {
-    std::cerr << (terminal ? "\n" : "") << "leggo run: " << e.what() << "\n";
-    return kExitBadInput;
   } catch (const std::exception& e) {
-    std::cerr << (terminal ? "\n" : "") << "leggo run: " << e.what() << "\n";
-    return 1;
+    if (terminal) std::fputc('\n', stderr);  // off the progress bar's line
+    return exitFor("run", e);
   }
   handleStopSignals(false);
   if (terminal) std::fprintf(stderr, "\n");

@@ -46,6 +46,12 @@ class PoolSignals {
     waiting_ = before_;
     for (int signo : stopSignals()) sigdelset(&waiting_, signo);
     sigdelset(&waiting_, SIGCHLD);
+    // A child starts with the stop signals blocked: one passed on before it
+    // has its handlers stays pending until `leggo run` installs them and
+    // unblocks (it would otherwise die of it, leaving no word and no folder).
+    child_ = before_;
+    for (int signo : stopSignals()) sigaddset(&child_, signo);
+    sigdelset(&child_, SIGCHLD);
   }
   ~PoolSignals() {
     for (const auto& [signo, old] : saved_) sigaction(signo, &old, nullptr);
@@ -56,8 +62,8 @@ class PoolSignals {
 
   /// Until a stop signal or a child's end (returns at once if one is pending).
   void wait() const { sigsuspend(&waiting_); }
-  /// The mask a child starts with: the one the parent had before.
-  const sigset_t& childMask() const { return before_; }
+  /// The mask a child starts with: the parent's from before, the stop signals blocked.
+  const sigset_t& childMask() const { return child_; }
 
  private:
   void install(int signo, void (*handler)(int), struct sigaction sa) {
@@ -66,7 +72,7 @@ class PoolSignals {
     sigaction(signo, &sa, &old);
     saved_.emplace_back(signo, old);
   }
-  sigset_t before_{}, waiting_{};
+  sigset_t before_{}, waiting_{}, child_{};
   std::vector<std::pair<int, struct sigaction>> saved_;
 };
 
@@ -75,8 +81,8 @@ int spawnRun(const std::string& leggo, const PooledRun& run, const sigset_t& mas
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 1, run.output.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  // The child starts with the default dispositions and the parent's mask
-  // from before the pool, whatever the pool's handlers: it installs its own.
+  // The child starts with the default dispositions, whatever the pool's
+  // handlers, and childMask(): it installs its own handlers and unblocks.
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
   sigset_t defaults;

@@ -210,17 +210,10 @@ int serve(const ServeOptions& o) {
   // kill the robot's loop: writes to it fail quietly instead. First thing, so
   // that even the banner cannot.
   std::signal(SIGPIPE, SIG_IGN);
-  sim::Scenario scenario;
-  std::unique_ptr<LiveRobot> live;
-  try {
-    scenario = sim::loadScenario(o.scenario);
-    applyMode(o.mode, scenario);
-    live = std::make_unique<LiveRobot>(scenario, o.plant == "shm" ? LiveRobot::Plant::External
-                                                                  : LiveRobot::Plant::Simulated);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo serve: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  applyMode(o.mode, scenario);
+  auto live = std::make_unique<LiveRobot>(scenario, o.plant == "shm" ? LiveRobot::Plant::External
+                                                                     : LiveRobot::Plant::Simulated);
   const double period = live->period();
   const long ticks = o.duration > 0 ? std::lround(o.duration / period) : -1;
   const std::size_t expected_ticks = ticks > 0 ? static_cast<std::size_t>(ticks) : 800 * 3600;
@@ -229,26 +222,14 @@ int serve(const ServeOptions& o) {
     std::printf("leggo serve: waiting up to %.0f s for a driver on link '%s' (iceoryx shared memory)\n",
                 o.driver_wait, o.link.c_str());
     std::fflush(stdout);
-    try {
-      const int timeout = o.driver_timeout > 0 ? o.driver_timeout : live->runtimeSettings().driver_timeout_periods;
-      plant = std::make_unique<ShmPlant>(o.link, period, timeout, o.driver_wait, expected_ticks);
-    } catch (const hardware::LinkError& e) {
-      std::cerr << "leggo serve: " << e.what() << "\n";
-      return kExitNoRobot;
-    }
+    const int timeout = o.driver_timeout > 0 ? o.driver_timeout : live->runtimeSettings().driver_timeout_periods;
+    plant = std::make_unique<ShmPlant>(o.link, period, timeout, o.driver_wait, expected_ticks);
   } else {
     plant = std::make_unique<SimulatedPlant>(live->simulated(), period, expected_ticks);
   }
-  std::unique_ptr<runtime::DdsBridge> bridge;
-  try {
-    bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Robot,
-                                                  runtime::DdsOptions{o.domain, o.localhost,
-                                                                      live->runtimeSettings().takeover_after,
-                                                                      live->runtimeSettings().command});
-  } catch (const std::exception& e) {
-    std::cerr << "leggo serve: " << e.what() << "\n";
-    return 1;
-  }
+  auto bridge = std::make_unique<runtime::DdsBridge>(
+      runtime::BridgeRole::Robot, runtime::DdsOptions{o.domain, o.localhost, live->runtimeSettings().takeover_after,
+                                                      live->runtimeSettings().command});
   runtime::CommandGuard guard(live->runtimeSettings().command);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo serve: " << rt.message << "\n";

@@ -85,29 +85,15 @@ void printDriverSummary(const DriverRecord& r, const runtime::PeriodicLoop& loop
 
 int simDriver(const SimDriverOptions& o) {
   std::signal(SIGPIPE, SIG_IGN);  // a closed reader must not kill the plant's loop
-  sim::Scenario scenario;
-  sim::ScenarioSetup setup;
-  std::unique_ptr<sim::Simulator> sim;
-  try {
-    scenario = sim::loadScenario(o.scenario);
-    if (o.seed) scenario.seed = *o.seed;
-    setup = sim::loadScenarioSetup(scenario);
-    sim = std::make_unique<sim::Simulator>(setup.robot, scenario.terrain, setup.sim);
-    // Seated, where `leggo serve`'s state machine starts (it stands the robot up).
-    sim->reset(runtime::sittingPosture(setup.robot, setup.runtime.machine.sit_height));
-    sim->setFaults(scenario.faults);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo sim-driver: " << e.what() << "\n";
-    return kExitBadInput;
-  }
-  std::unique_ptr<hardware::DriverLink> link;
-  try {
-    hardware::joinSharedMemory("leggo-sim-driver");
-    link = std::make_unique<hardware::DriverLink>(o.link);
-  } catch (const hardware::LinkError& e) {
-    std::cerr << "leggo sim-driver: " << e.what() << "\n";
-    return kExitNoRobot;
-  }
+  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  if (o.seed) scenario.seed = *o.seed;
+  const sim::ScenarioSetup setup = sim::loadScenarioSetup(scenario);
+  auto sim = std::make_unique<sim::Simulator>(setup.robot, scenario.terrain, setup.sim);
+  // Seated, where `leggo serve`'s state machine starts (it stands the robot up).
+  sim->reset(runtime::sittingPosture(setup.robot, setup.runtime.machine.sit_height));
+  sim->setFaults(scenario.faults);
+  hardware::joinSharedMemory("leggo-sim-driver");  // a LinkError (no RouDi, a taken link) is exit 4, in main
+  auto link = std::make_unique<hardware::DriverLink>(o.link);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();
   if (!rt.message.empty()) std::cerr << "leggo sim-driver: " << rt.message << "\n";
 

@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "output_errors.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
@@ -192,15 +193,8 @@ int runSuite(const SuiteOptions& o) {
     io::claimOutputFolder(out, "--out");
     runs = planSuite(manifest, out);
     for (const SuiteRun& r : runs) fs::create_directories(out / "runs" / r.variant);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo suite: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const io::OutputRefused& e) {
-    std::cerr << "leggo suite: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {  // io::OutputError, fs::filesystem_error
-    std::cerr << "leggo suite: cannot write the suite folder " << out.string() << ": " << e.what() << "\n";
-    return 1;
+  } catch (const std::exception& e) {  // bad input, or a folder that cannot be written (io::OutputError, fs)
+    return exitFor("suite", e);
   }
   // The longest runs (with video) first, so that they do not trail at the end.
   std::stable_partition(runs.begin(), runs.end(), [](const SuiteRun& r) { return r.video; });

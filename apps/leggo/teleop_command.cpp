@@ -61,13 +61,7 @@ class RawTerminal {
 };
 
 int teleop(const TeleopOptions& o) {
-  std::unique_ptr<runtime::DdsBridge> bridge;
-  try {
-    bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Operator, runtime::DdsOptions{o.domain, o.localhost});
-  } catch (const std::exception& e) {
-    std::cerr << "leggo teleop: " << e.what() << "\n";
-    return 1;
-  }
+  auto bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Operator, runtime::DdsOptions{o.domain, o.localhost});
   const bool scripted = o.vx || o.vy || o.wz || isatty(STDIN_FILENO) == 0;
   ros::Twist twist;
   twist.linear.x = o.vx.value_or(0.0);

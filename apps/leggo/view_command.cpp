@@ -185,16 +185,9 @@ struct Gl {
 };
 
 int view(const ViewOptions& o) {
-  sim::Scenario scenario;
-  std::unique_ptr<LiveRobot> live;
-  try {
-    scenario = sim::loadScenario(o.scenario);
-    applyMode(o.mode, scenario);
-    live = std::make_unique<LiveRobot>(scenario);
-  } catch (const config::ConfigError& e) {
-    std::cerr << "leggo view: " << e.what() << "\n";
-    return kExitBadInput;
-  }
+  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  applyMode(o.mode, scenario);
+  auto live = std::make_unique<LiveRobot>(scenario);
 
   if (glfwInit() != GLFW_TRUE) {
     std::cerr << "leggo view: cannot open a window (no display? try xvfb-run)\n";

@@ -6,7 +6,7 @@
 
 #include "leggo/config/config_error.hpp"
 #include "leggo/control/controller_params.hpp"
-#include "leggo/runtime/runtime_params.hpp"
+#include "leggo/config/runtime_params.hpp"
 
 namespace leggo::config {
 

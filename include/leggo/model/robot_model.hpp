@@ -17,7 +17,7 @@ inline constexpr int kNumLegs = 6;
 inline constexpr double kGravity = 9.81;
 inline constexpr int kJointsPerLeg = 3;
 
-// Legs are named by place (DESIGN.md): front/middle/rear, left/right.
+// Legs are named by place: front/middle/rear, left/right.
 enum class LegId : std::uint8_t { FL = 0, ML, RL, FR, MR, RR };
 inline constexpr std::array<std::string_view, kNumLegs> kLegNames = {"FL", "ML", "RL",
                                                                      "FR", "MR", "RR"};

@@ -9,7 +9,7 @@
 
 #include <cstdint>
 
-#include "leggo/runtime/runtime_params.hpp"
+#include "leggo/config/runtime_params.hpp"
 #include "leggo/trajectory/tip_state.hpp"
 
 namespace leggo::runtime {

@@ -16,7 +16,7 @@
 
 #include "leggo/control/controller.hpp"
 #include "leggo/plant/plant_state.hpp"
-#include "leggo/runtime/runtime_params.hpp"
+#include "leggo/config/runtime_params.hpp"
 
 namespace leggo::runtime {
 

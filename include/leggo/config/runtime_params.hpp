@@ -1,6 +1,8 @@
 #pragma once
 // The runtime's parameters, plain data: read and range-checked from the
 // controller file's `runtime:` section by config/controller_loader.hpp.
+// Here, beside their loader, so that config never includes a runtime
+// header; the runtime (command_guard, robot_state_machine) uses them.
 
 namespace leggo::runtime {
 
