@@ -175,6 +175,9 @@ add_test(NAME reference.up_to_date COMMAND ${CMAKE_COMMAND} -DLEGGO=$<TARGET_FIL
   -DDIR=${PROJECT_SOURCE_DIR}/docs/reference -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/LeggoReference.cmake)
 add_test(NAME reference.covers_every_key COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
+# The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
+add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_layers.py
+  ${PROJECT_SOURCE_DIR})
 # One run per folder: a second `leggo run` into a folder being written is
 # refused naming the first (ten tries); a killed run's lock is taken over.
 add_test(NAME cli.run_folder_lock COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_folder_lock.sh
