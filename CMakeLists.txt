@@ -36,7 +36,7 @@ add_subdirectory(src/sim)          # sim: MuJoCo plant, terrains, scenarios
 add_subdirectory(src/runtime)      # runtime: real-time setup
 add_subdirectory(src/hardware)     # hardware: the shared-memory boundary to a drive driver
 add_subdirectory(apps/leggo)   # the `leggo` command line
-add_subdirectory(examples/driver)  # a drive driver template for a robot team (docs/hardware-driver.md)
+add_subdirectory(examples/driver)  # a drive driver template for a robot team (docs/guide/hardware-driver.md)
 
 if(LEGGO_BUILD_TESTS)
   enable_testing()

@@ -139,12 +139,13 @@ add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
 leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
-# Every `leggo` command the README shows: its subcommand, options and input
+# Every `leggo` command the README and the guides show: its subcommand, options and input
 # files exist, and its synopses run as written in a short form (a run, its
 # report, a campaign and its summary, gait, model, serve, teleop, view,
 # sim-driver).
+file(GLOB leggo_guides ${PROJECT_SOURCE_DIR}/docs/guide/*.md)
 add_test(NAME cli.readme_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_readme_commands.py
-  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR})
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/README.md ${leggo_guides})
 leggo_test_timeout(cli.readme_commands 300)
 # xvfb: two `xvfb-run -a` starting together can pick the same display.
 set_tests_properties(cli.readme_commands PROPERTIES RESOURCE_LOCK "iceoryx_roudi;xvfb")

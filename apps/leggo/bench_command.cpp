@@ -198,7 +198,7 @@ int runSim(const SimBenchOptions& o) {
   const std::filesystem::path scratch =
       std::filesystem::temp_directory_path() / ("leggo_bench_sim_" + std::to_string(::getpid()));
   for (const auto& path : scenarios) {
-    sim::Scenario scenario = sim::loadScenario(path);
+    sim::Scenario scenario = sim::loadScenario(inputFile(path));
     if (!o.plant.empty()) scenario.plant = o.plant;
     const std::string plant = sim::loadPlantProfile(scenario.plant).name;  // a bad profile is bad input, before any run
     std::vector<double> rtf, outside;

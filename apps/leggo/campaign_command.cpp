@@ -142,7 +142,8 @@ int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const std:
   return kExitOk;
 }
 
-int runCampaign(const CampaignOptions& o) {
+int runCampaign(CampaignOptions o) {
+  o.file = inputFile(o.file);  // as given, else from leggo's data folder
   const auto start = std::chrono::steady_clock::now();
   const fs::path out = o.out.empty() ? fs::path("runs") / ("campaign_" + fs::path(o.file).stem().string()) : fs::path(o.out);
   if (o.summarize) {
@@ -215,7 +216,7 @@ int runCampaign(const CampaignOptions& o) {
 Runner addCampaignCommand(CLI::App& app) {
   auto o = std::make_shared<CampaignOptions>();
   CLI::App* cmd = app.add_subcommand("campaign", "a robustness campaign: scenarios x parameters x seeds, summarised");
-  cmd->add_option("file", o->file, "campaign file (scenarios/campaigns/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", o->file, "campaign file (scenarios/campaigns/*.yaml)")->required();
   cmd->add_option("--out", o->out, "campaign folder (default runs/campaign_<file name>)");
   cmd->add_option("--jobs", o->jobs, "local runs at a time (default: all cores)")->check(CLI::Range(1, 64));
   cmd->add_flag("--slurm", o->slurm, "submit the runs as a Slurm job array (sbatch) and the summary as a job after it");

@@ -19,6 +19,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "output_errors.hpp"
 #include "mode_option.hpp"
@@ -71,7 +72,7 @@ int run(const RunCliOptions& o) {
   // First: a stop signal while the scenario loads (a batch stopped just as
   // it started this run) is answered like one during the run, not by dying.
   handleStopSignals(true);
-  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   applyEstimator(o.estimator, scenario);
   sim::RunOptions options;

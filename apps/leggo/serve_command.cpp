@@ -21,6 +21,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "mode_option.hpp"
 #include "live_robot.hpp"
@@ -210,7 +211,7 @@ int serve(const ServeOptions& o) {
   // kill the robot's loop: writes to it fail quietly instead. First thing, so
   // that even the banner cannot.
   std::signal(SIGPIPE, SIG_IGN);
-  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   auto live = std::make_unique<LiveRobot>(scenario, o.plant == "shm" ? LiveRobot::Plant::External
                                                                      : LiveRobot::Plant::Simulated);

@@ -1,7 +1,7 @@
 // `leggo sim-driver SCENARIO [--link NAME] [--duration S] [--seed N]`: the
 // scenario's simulated Bruce as an external drive driver — what a robot's
 // EtherCAT or CAN driver is to `leggo serve --plant shm` — over iceoryx
-// shared memory (docs/hardware-driver.md). It steps in real time, one
+// shared memory (docs/guide/hardware-driver.md). It steps in real time, one
 // control period at a time, as a bus cycle would:
 //   publish the joints' and IMU's state k; wait up to half a period for the
 //   command that answers k (else keep the newest it has: counted late);
@@ -24,6 +24,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/diagnostics/percentile.hpp"
@@ -85,7 +86,7 @@ void printDriverSummary(const DriverRecord& r, const runtime::PeriodicLoop& loop
 
 int simDriver(const SimDriverOptions& o) {
   std::signal(SIGPIPE, SIG_IGN);  // a closed reader must not kill the plant's loop
-  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
   if (o.seed) scenario.seed = *o.seed;
   const sim::ScenarioSetup setup = sim::loadScenarioSetup(scenario);
   auto sim = std::make_unique<sim::Simulator>(setup.robot, scenario.terrain, setup.sim);

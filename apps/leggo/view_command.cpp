@@ -22,6 +22,7 @@
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "live_robot.hpp"
 #include "mode_option.hpp"
@@ -185,7 +186,7 @@ struct Gl {
 };
 
 int view(const ViewOptions& o) {
-  sim::Scenario scenario = sim::loadScenario(o.scenario);
+  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   auto live = std::make_unique<LiveRobot>(scenario);
 

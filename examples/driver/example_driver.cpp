@@ -1,5 +1,5 @@
 // A drive driver for leggo, as a robot's team would write one: the template
-// of docs/hardware-driver.md. Every control period (800 Hz) it
+// of docs/guide/hardware-driver.md. Every control period (800 Hz) it
 //   1. reads the drives and the IMU          (here: FakeDrives, replace it)
 //   2. publishes them as a StateMessage       (in place, in shared memory)
 //   3. waits up to half a period for the controller's CommandMessage

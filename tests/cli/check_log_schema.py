@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Check a run's log.csv header against the column line documented in the
-README's `log.csv` section (an independent statement of the schema: the
+guide's `log.csv` section (an independent statement of the schema: the
 test fails if either the code or the documentation changes alone), and the
 run's log_columns.json beside it: the same names in the same order, each
 with the unit the README's prose gives its kind of column (restated here).
 
-usage: check_log_schema.py README.md log.csv
+usage: check_log_schema.py docs/guide/running-scenarios.md log.csv
 """
 import itertools
 import json
@@ -19,7 +19,7 @@ JOINTS = [f"{leg}_{j}" for leg in LEGS for j in ("coxa", "femur", "tibia")]
 
 def documented(readme):
     text = open(readme, encoding="utf-8").read()
-    section = text.split("### `log.csv`", 1)[1]
+    section = re.split(r"^#+ `log\.csv`", text, maxsplit=1, flags=re.M)[1]
     block = re.search(r"```\n(.*?)\n```", section, re.S)
     if not block:
         sys.exit("README: no column line in the log.csv section")

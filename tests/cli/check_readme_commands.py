@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""The README's `leggo` commands against the binary: each one's subcommand
+"""The `leggo` commands of the README and the guides (docs/guide/*.md)
+against the binary: each one's subcommand
 exists, every option it names is one the subcommand takes (from its own
 --help), every input file it names (a .yaml or .py path in the repository)
 exists; and each synopsis of its code blocks is run as written, in its
@@ -12,7 +13,7 @@ they are checked, not run. What is not run here says why (the paper suite's
 64 runs: the quickstart; Slurm and the shared-memory sequence: their own
 tests).
 
-Usage: check_readme_commands.py LEGGO README REPO_ROOT
+Usage: check_readme_commands.py LEGGO REPO_ROOT DOC.md...
 """
 import os
 import re
@@ -21,9 +22,9 @@ import subprocess
 import sys
 import tempfile
 
-def commands(readme):
+def commands(docs):
     """(command, runnable): code-block lines are whole commands, prose spans mentions."""
-    text = open(readme).read()
+    text = "\n".join(open(d).read() for d in docs)
     found = {}
     prose = re.sub(r"```.*?```", "", text, flags=re.S)
     for span in re.findall(r"`(leggo [^`]+)`", prose):
@@ -50,6 +51,8 @@ def short_variant(words, work, root):
     line = " ".join(words)
     if sub == "suite":
         return None, "the paper suite (64 runs) is what ./scripts/quickstart runs"
+    if sub == "campaign" and "scenarios/campaigns/" in line:
+        return None, "a shipped campaign runs for minutes: cli.campaign runs a small one, and FILE here runs it"
     if "--slurm" in words:
         return None, "needs a Slurm cluster: cli.campaign starts one"
     if line.endswith("&") or "--plant shm" in line:
@@ -102,7 +105,7 @@ def order(cmd):
 
 
 def main():
-    leggo, readme, root = sys.argv[1:4]
+    leggo, root, docs = sys.argv[1], sys.argv[2], sys.argv[3:]
     leggo, root = os.path.abspath(leggo), os.path.abspath(root)
     problems = []
     checked = ran = 0
@@ -110,7 +113,7 @@ def main():
     with open(os.path.join(work, "tiny_campaign.yaml"), "w") as f:
         f.write(f"name: tiny\nscenario: {root}/scenarios/flat_tripod.yaml\nseeds: 1\ndistance: 0.5\n"
                 "duration: 6.0\ngrid:\n  speed: [0.3]\n")
-    for cmd, runnable in sorted(commands(readme), key=lambda c: order(c[0])):
+    for cmd, runnable in sorted(commands(docs), key=lambda c: order(c[0])):
         words = cmd.split()[1:]
         if not words or not re.fullmatch(r"[a-z]+(-[a-z]+)*", words[0]):
             problems.append(f"'{cmd}': no subcommand")
@@ -153,8 +156,8 @@ def main():
             print(f"ran: `{shown}`: exit {p.returncode}")
     shutil.rmtree(work, ignore_errors=True)
     for p in problems:
-        print("README:", p)
-    print(f"{checked} README commands checked against `--help`, {ran} run; {len(problems)} problems")
+        print("FAIL:", p)
+    print(f"{checked} commands of {len(docs)} documents checked against `--help`, {ran} run; {len(problems)} problems")
     sys.exit(1 if problems or checked < 10 or ran < 8 else 0)
 
 

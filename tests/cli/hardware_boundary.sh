@@ -61,7 +61,7 @@ start_roudi() {
 # the example driver and serve of step 4 both ran and never saw each other
 # (not reproduced here: the kill must land inside a publish). So after each step
 # that kills a process, RouDi is restarted (as a user would after a crash,
-# docs/hardware-driver.md); one that hangs on SIGINT is killed. The survivor
+# docs/guide/hardware-driver.md); one that hangs on SIGINT is killed. The survivor
 # can hang closing its port too (CI: sim-driver, after SIGINT, once serve had
 # been killed): serve and sim-driver then end by themselves after 3 s with
 # the status they meant (hardware::closeLinkWithin), which is what the exit
@@ -194,7 +194,7 @@ else
 fi
 grep -q "leggo: robot: e-stop: driver silent" serve_b.txt || fail "the diagnostics do not say why the robot stopped"
 
-section "4. the example driver (the template in docs/hardware-driver.md) against serve"
+section "4. the example driver (the template in docs/guide/hardware-driver.md) against serve"
 restart_roudi  # the driver was killed in step 3
 example=$(dirname "$leggo")/../../examples/driver/leggo-example-driver
 # It runs until told to stop (serve took over 20 s to start on a loaded

@@ -45,7 +45,7 @@ function(check what)
   message(STATUS "ok, ${what}: ${out}")
 endfunction()
 # The log's header is the schema the README documents (not the code's own header function).
-check("log.csv schema" ${CMAKE_CURRENT_LIST_DIR}/check_log_schema.py ${SRC}/README.md ${WORK}/report_runs/paper_1/log.csv)
+check("log.csv schema" ${CMAKE_CURRENT_LIST_DIR}/check_log_schema.py ${SRC}/docs/guide/running-scenarios.md ${WORK}/report_runs/paper_1/log.csv)
 check("metrics.json from log.csv" ${CMAKE_CURRENT_LIST_DIR}/check_metrics_from_log.py ${folders})
 file(SIZE ${WORK}/report_runs/paper_1/video.mp4 size)
 if(size LESS 10000)

@@ -1,6 +1,6 @@
 #pragma once
 // The two ends of the hardware boundary over iceoryx zero-copy shared memory
-// (wire_format.hpp has the messages; docs/hardware-driver.md the protocol):
+// (wire_format.hpp has the messages; docs/guide/hardware-driver.md the protocol):
 //   DriverLink      in the drive driver: publishes states, takes commands
 //   ControllerLink  in `leggo serve --plant shm`: takes states, publishes commands
 // Messages are written in place into a chunk loaned from shared memory and

@@ -1,5 +1,5 @@
 #pragma once
-// The wire format between leggo's controller and a drive driver (docs/hardware-driver.md).
+// The wire format between leggo's controller and a drive driver (docs/guide/hardware-driver.md).
 //
 // Two fixed-size messages travel over iceoryx shared memory, one of each per
 // control period:
