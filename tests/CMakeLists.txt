@@ -85,6 +85,7 @@ target_link_libraries(test_plant_wire PRIVATE leggo_hardware)
 # Over a real iceoryx RouDi, which the test program starts (one per machine:
 # the lock keeps the tests that need one from running side by side).
 find_package(iceoryx_posh CONFIG REQUIRED)
+leggo_test(test_sender_watch hardware/test_sender_watch.cpp)
 add_executable(test_shm_link hardware/test_shm_link.cpp)
 target_link_libraries(test_shm_link PRIVATE leggo_hardware leggo_test_support iceoryx_posh::iceoryx_posh
   GTest::gtest GTest::gtest_main leggo_warnings)

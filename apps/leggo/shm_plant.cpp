@@ -10,12 +10,6 @@ namespace leggo::app {
 
 using hardware::monotonicNanoseconds;
 
-namespace {
-// A driver that restarts once is a restart; this many within a second is
-// two drivers publishing on one link, each sequence turning the other's back.
-constexpr int kTwoSenderRestarts = 3;
-constexpr std::int64_t kTwoSenderWindowNs = 1'000'000'000;
-}  // namespace
 
 ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_periods, double first_state_wait_s,
                    std::size_t expected_ticks)
@@ -37,7 +31,7 @@ ShmPlant::ShmPlant(const std::string& link_name, double period, int timeout_peri
 
 const plant::PlantState* ShmPlant::next() {
   std::int64_t now = monotonicNanoseconds();
-  if (two_senders_) return damp();  // no state can be trusted: stopped for good
+  if (senders_.twoSenders()) return damp();  // no state can be trusted: stopped for good
   // The first tick: serve's set-up since the first state (DDS, the URDF) is
   // not the driver's silence, so its clock starts now; what queued meanwhile
   // is old: take the newest, and count the link from here.
@@ -97,20 +91,11 @@ const plant::PlantState* ShmPlant::damp() {
 }
 
 bool ShmPlant::twoSenders(std::int64_t now) {
-  const std::uint64_t restarts = link_->counters().restarts;
-  if (restarts == restarts_seen_) return false;
-  if (now - restart_window_ns_ > kTwoSenderWindowNs) {
-    restart_window_ns_ = now;
-    restarts_in_window_ = 0;
-  }
-  restarts_in_window_ += static_cast<int>(restarts - restarts_seen_);
-  restarts_seen_ = restarts;
-  if (restarts_in_window_ < kTwoSenderRestarts) return false;
-  two_senders_ = true;
+  if (!senders_.update(link_->counters().restarts, now)) return false;
   std::snprintf(reason_, sizeof reason_,
                 "two drivers on link '%s': their states' sequence numbers interleave (%d restarts within 1 s); "
                 "stop one of them",
-                link_name_.c_str(), restarts_in_window_);
+                link_name_.c_str(), senders_.restartsInWindow());
   return true;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "serve_plant.hpp"
+#include "leggo/hardware/sender_watch.hpp"
 #include "leggo/hardware/shm_link.hpp"
 
 namespace leggo::app {
@@ -53,11 +54,7 @@ class ShmPlant final : public ServePlant {
   double first_silence_after_ = 0.0;  // s from the last state to the decision, the first time
   double last_silence_after_ = 0.0;   // … the latest time
   double timeout_periods_;
-  // Two senders: restarts counted over a window of the monotonic clock.
-  std::uint64_t restarts_seen_ = 0;
-  std::int64_t restart_window_ns_ = 0;
-  int restarts_in_window_ = 0;
-  bool two_senders_ = false;
+  hardware::SenderWatch senders_;  // two drivers on the link: e-stop for good
   char reason_[160] = "";
   std::vector<double> state_age_us_;  // driver's stamp → this tick took it
   std::vector<double> compute_us_;    // state taken → its command sent
