@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <limits>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace leggo::config {
@@ -76,9 +76,12 @@ std::string notANumber(const YAML::Node& node, bool whole, double& value) {
     return "";
   }
   if (!isDecimal(text, whole)) {
+    const std::size_t d = text.find_first_not_of("+-");
+    const bool radix = d != std::string::npos && d + 1 < text.size() && text[d] == '0' &&
+                       (text[d + 1] == 'x' || text[d + 1] == 'X' || text[d + 1] == 'o' ||
+                        std::isdigit(static_cast<unsigned char>(text[d + 1])) != 0);
     return "'" + text + "', which is not a " + (whole ? "whole number in decimal digits" : "decimal number") +
-           (text.size() > 1 && (text[1] == 'x' || text[1] == 'X' || text[0] == '0') ? " (no hex, octal or leading zeros)"
-                                                                                    : "");
+           (radix ? " (no hex, octal or leading zeros)" : "");
   }
   char* end = nullptr;
   errno = 0;

@@ -222,10 +222,14 @@ TEST(HostileNumbers, NumbersArePlainDecimalYamlNumbers) {
       {"\"800\"", "without quotes"}, {"'0.5'", "without quotes"}, {"!!str 800", "without quotes"},
       {"0x10", "no hex, octal"},     {"1_000", "not a decimal"},  {"1e-320", "denormal"},
       {"-4.9e-324", "denormal"},     {"1e-400", "denormal"},      {".inf", "got inf"},
-      {"1e400", "got inf"},          {"0.5.1", "not a decimal"},  {"e5", "not a decimal"}};
+      {"1e400", "got inf"},          {"0.5.1", "not a decimal"},  {"e5", "not a decimal"},
+      {"-0x2", "no hex, octal"}};
   for (const auto& [value, hint] : bad) {
     const std::string what = refusalOf([&] { numberOf(value); });
     EXPECT_NE(what.find(hint), std::string::npos) << value << ": " << what;
+    if (value == "0.5.1") {
+      EXPECT_EQ(what.find("hex"), std::string::npos) << "no radix hint for " << value;
+    }
     EXPECT_NE(what.find("n.yaml:1"), std::string::npos) << value << ": " << what;
   }
   // Whole numbers: decimal digits, no leading zero (yaml-cpp read 010 as 8).
