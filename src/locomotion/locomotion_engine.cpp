@@ -173,6 +173,21 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
   return target;
 }
 
+/// The ramp's twist and rate at `fraction` of a tick of `dt` s: from the
+/// tick's start at constant jerk (the change of rate over the tick), which
+/// is exact within one of the ramp's constant-jerk phases.
+void twistWithinTick(const LocomotionData& d, double fraction, double dt, Twist& twist, Twist& rate) {
+  const double tau = fraction * dt;
+  auto at = [&](double v0, double r0, double r1, double& v, double& r) {
+    const double jerk = dt > 0.0 ? (r1 - r0) / dt : 0.0;
+    v = v0 + r0 * tau + 0.5 * jerk * tau * tau;
+    r = r0 + jerk * tau;
+  };
+  at(d.previous.vx, d.previous_rate.vx, d.applied_rate.vx, twist.vx, rate.vx);
+  at(d.previous.vy, d.previous_rate.vy, d.applied_rate.vy, twist.vy, rate.vy);
+  at(d.previous.wz, d.previous_rate.wz, d.applied_rate.wz, twist.wz, rate.wz);
+}
+
 void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   LegData& leg = d.legs[static_cast<std::size_t>(i)];
   const gait::LegTiming& t = d.generator.leg(i);
@@ -216,8 +231,16 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     leg.early = false;
     leg.landing = false;
     leg.reaching = false;
-    // Stance up to the instant of liftoff, then a swing planned from there.
-    const TipState start = stanceTip(flowStance(d.applied, leg.tip.position, t.event_fraction * dt));
+    // Stance up to the instant of liftoff, then a swing planned from there,
+    // starting with the stance's velocity and acceleration at that instant:
+    // while the twist ramps, those of the twist then, not at the tick's end
+    // (which gave the swing a velocity step of one tick's ramp).
+    TipState start;
+    start.position = flowStance(d.applied, leg.tip.position, t.event_fraction * dt);
+    Twist twist, rate;
+    twistWithinTick(d, t.event_fraction, dt, twist, rate);
+    start.velocity = stanceVelocity(twist, start.position);
+    start.acceleration = stanceAcceleration(twist, rate, start.position, start.velocity);
     const double s_event = std::max(0.0, t.swing_progress - t.swing_rate * dt * (1.0 - t.event_fraction));
     leg.target = touchdownTarget(m, d, i, t, nullptr);
     leg.target.liftoff_point = start.position;
@@ -457,6 +480,8 @@ void tick(const LocomotionModel& model, LocomotionData& d, double dt, Locomotion
     d.linear.advance(dt);
     d.angular.advance(dt);
   }
+  d.previous = d.applied;
+  d.previous_rate = d.applied_rate;
   predictTwist(d, 0.0, d.applied, d.applied_rate);
 
   if (model.params().adapt_terrain) updateWalkPlane(model, d, dt);

@@ -305,6 +305,52 @@ TEST(LocomotionEngine, CommandChangesEvery100msAreC2ByTickRefinement) {
   }
 }
 
+// While the twist ramps, every liftoff is C²: the finite difference of the
+// reported velocities across the liftoff tick lies between the reported
+// accelerations at its two ends (their mean, for a continuous
+// acceleration), on every axis. The swing used to start with the velocity of
+// the twist at the tick's end instead of at the liftoff instant: one tick's
+// ramp too fast (leggo gait --vx 0.3, FL at 0.25 s: dv/dt -1.84 m/s² between
+// accelerations of -1.0 and -0.68). A refinement test cannot see that step:
+// it shrinks with the tick.
+TEST(LocomotionEngine, LiftoffsWhileTheTwistRampsAreC2ByFiniteDifferences) {
+  static const std::array<Twist, 5> kSequence = {Twist{0.3, 0, 0}, {0.5, 0.1, 0}, {0.2, -0.1, 0.3}, {-0.2, 0, -0.2},
+                                                 {0.4, 0, 0.1}};
+  for (const char* gait : {"tripod", "amble", "wave"}) {
+    SCOPED_TRACE(gait);
+    Engine e(gait);
+    LocomotionOutput o;
+    std::array<TipState, 6> last{};
+    int checked = 0;
+    double worst = 0.0;
+    const double dt = kDt;
+    for (int k = 1; k <= static_cast<int>(8.0 / dt); ++k) {
+      const double t = k * dt;
+      const auto step = static_cast<std::size_t>(std::min(4.0, std::floor(t / 0.7)));
+      e.setTwist(kSequence[step]);  // a new command every 0.7 s: the ramp is seldom settled
+      e.tick(dt, o);
+      const bool ramping = std::abs(o.applied_rate.vx) + std::abs(o.applied_rate.vy) + std::abs(o.applied_rate.wz) > 1e-6;
+      for (std::size_t i = 0; i < 6; ++i) {
+        if (k > 1 && ramping && e.gaitGenerator().leg(static_cast<int>(i)).lifted_off) {
+          const Eigen::Vector3d fd = (o.legs[i].tip.velocity - last[i].velocity) / dt;
+          for (int axis = 0; axis < 3; ++axis) {
+            const double a0 = last[i].acceleration[axis], a1 = o.legs[i].tip.acceleration[axis];
+            const double beyond = std::max({0.0, fd[axis] - std::max(a0, a1), std::min(a0, a1) - fd[axis]});
+            worst = std::max(worst, beyond);
+            EXPECT_LT(beyond, 0.02) << "leg " << i << " axis " << axis << " at t = " << t << ": dv/dt " << fd[axis]
+                                    << " m/s² between accelerations " << a0 << " and " << a1;
+          }
+          ++checked;
+        }
+        last[i] = o.legs[i].tip;
+      }
+    }
+    EXPECT_GE(checked, 8) << "too few liftoffs while ramping to test anything";
+    std::printf("[ info ] %s: %d liftoffs while ramping, dv/dt at most %.4f m/s² outside its accelerations\n", gait,
+                checked, worst);
+  }
+}
+
 TEST(LocomotionEngine, EveryTipIsReachableAtTheEdgesOfTheAllowedSpeedRange) {
   const auto& robot = test::bruce();
   const std::vector<Twist> huge = {{5, 0, 0}, {-5, 0, 0}, {0, 3, 0}, {0, -3, 0}, {0, 0, 3}, {0, 0, -3},

@@ -51,6 +51,8 @@ struct LocomotionData {
   SmoothRamp<1> angular;     ///< ωz
   Twist applied;             ///< the ramp's twist this tick
   Twist applied_rate;        ///< its rate (continuous: the ramp bounds jerk)
+  Twist previous;            ///< the ramp's twist at the start of this tick (the last tick's applied)
+  Twist previous_rate;       ///< … and its rate
 
   std::array<LegData, model::kNumLegs> legs;
   std::array<bool, model::kNumLegs> contact{};  ///< each foot's contact as last told (setFoot)
