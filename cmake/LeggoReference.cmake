@@ -1,7 +1,7 @@
 # docs/reference/ is `leggo describe KIND` for every kind, written by the
 # `reference` target and checked by the test reference.up_to_date.
 # cmake -DLEGGO=BIN -DDIR=docs/reference -DMODE=write|check -P LeggoReference.cmake
-set(kinds controller robot gaits plant scenario log)
+set(kinds controller robot gaits plant scenario log metrics)
 set(stale "")
 foreach(kind ${kinds})
   execute_process(COMMAND ${LEGGO} describe ${kind} OUTPUT_VARIABLE text RESULT_VARIABLE rc ERROR_VARIABLE err)

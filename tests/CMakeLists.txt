@@ -177,6 +177,8 @@ add_test(NAME reference.up_to_date COMMAND ${CMAKE_COMMAND} -DLEGGO=$<TARGET_FIL
   -DDIR=${PROJECT_SOURCE_DIR}/docs/reference -DMODE=check -P ${PROJECT_SOURCE_DIR}/cmake/LeggoReference.cmake)
 add_test(NAME reference.covers_every_key COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
+add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe_metrics.py
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 # The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
 add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_layers.py
   ${PROJECT_SOURCE_DIR})

@@ -56,6 +56,16 @@ struct Metrics {
 
 nlohmann::json toJson(const Metrics& m);
 
+/// One key of a run's metrics.json: what `leggo describe metrics` prints.
+struct MetricDoc {
+  const char* key;      ///< dotted; `[]` for the items of a list
+  const char* unit;     ///< "" for none
+  const char* meaning;  ///< "(when …)" for a key only some runs have
+};
+/// Every key a run's metrics.json holds: toJson's, and what the scenario
+/// runner and the fault report add (a test compares them with a real run's).
+const std::vector<MetricDoc>& metricDocs();
+
 class MetricsAccumulator {
  public:
   /// `mass`: the robot's, kg, for the cost of transport.
