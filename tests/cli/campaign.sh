@@ -33,15 +33,18 @@ for f in summary.json campaign.html boxes.png; do [ -s "local/$f" ] || fail "loc
 # says incomplete and scores only the finished runs (it used to score every
 # unfinished run as a failure, exit 0). --resume runs only the rest; the
 # summary then equals the uninterrupted one.
-"$leggo" campaign tiny.yaml --out stopped --jobs 1 > stopped.txt 2>&1 &
-parent=$!
-for _ in $(seq 1200); do grep -q "\[1/8\]" stopped.txt && break; sleep 0.05; done
-kill -TERM "$parent"
-wait "$parent"; rc=$?
-[ "$rc" -eq 143 ] || fail "a campaign sent SIGTERM exited $rc, wanted 143 ($(tail -5 stopped.txt))"
-grep -q "Terminated: starting no further run" stopped.txt || fail "the campaign did not say it stops: $(tail -5 stopped.txt)"
-grep -q "interrupted by Terminated; the campaign is incomplete" stopped.txt || fail "no word of an incomplete campaign"
-grep -qE "incomplete: [0-9]+ of 8 runs not finished \([0-9]+ not run" stopped.txt || fail "the summary does not say incomplete: $(tail -8 stopped.txt)"
+stop_campaign() {  # stop_campaign OUT SIGNAL WANTED_EXIT: start tiny.yaml into OUT, signal it after its first run
+  "$leggo" campaign tiny.yaml --out "$1" --jobs 1 > "$1.out" 2>&1 &
+  local parent=$! rc
+  for _ in $(seq 1200); do grep -q "\[1/8\]" "$1.out" && break; sleep 0.05; done
+  kill -s "$2" "$parent"
+  wait "$parent"; rc=$?
+  [ "$rc" -eq "$3" ] || fail "a campaign sent SIG$2 exited $rc, wanted $3 ($(tail -5 "$1.out"))"
+}
+stop_campaign stopped TERM 143
+grep -q "Terminated: starting no further run" stopped.out || fail "the campaign did not say it stops: $(tail -5 stopped.out)"
+grep -q "interrupted by Terminated; the campaign is incomplete" stopped.out || fail "no word of an incomplete campaign"
+grep -qE "incomplete: [0-9]+ of 8 runs not finished \([0-9]+ not run" stopped.out || fail "the summary does not say incomplete: $(tail -8 stopped.out)"
 pgrep -f "run $work/stopped/scenarios" >/dev/null && fail "a run of the stopped campaign is still running"
 grep -q "interrupted by Terminated" stopped/runs/*/seed*.txt || fail "the running run did not get the SIGTERM"
 expect 5 "incomplete: [0-9]+ of 8 runs not finished" "--summarize on an interrupted campaign" \
@@ -62,12 +65,7 @@ sed 's/^seeds: 2/seeds: 3/' tiny.yaml > tiny3.yaml
 expect 2 "cannot resume stopped: its campaign .*the campaign file plans it now" \
   "--resume with a changed plan" "$leggo" campaign tiny3.yaml --out stopped --resume
 # A second interrupted campaign, for the Slurm cluster to resume.
-"$leggo" campaign tiny.yaml --out stopped_for_slurm --jobs 1 > stopped2.txt 2>&1 &
-parent=$!
-for _ in $(seq 1200); do grep -q "\[1/8\]" stopped2.txt && break; sleep 0.05; done
-kill -INT "$parent"
-wait "$parent"; rc=$?
-[ "$rc" -eq 130 ] || fail "a campaign sent SIGINT exited $rc, wanted 130 ($(tail -5 stopped2.txt))"
+stop_campaign stopped_for_slurm INT 130
 expect 2 "holds no planned campaign" "--resume of nothing" "$leggo" campaign tiny.yaml --out nowhere --resume
 
 if slurm_start "$work/cluster"; then

@@ -22,6 +22,21 @@ bool waitFor(F done, double seconds) {
   return done();
 }
 
+// Both participants matched, and the operator's `valid` twist taken once by
+// the robot, then sent again and arrived but not yet taken: the state in
+// which a flood of bad samples must not overwrite it.
+void holdAValidCommand(DdsBridge& robot, DdsBridge& op, const ros::Twist& valid) {
+  ASSERT_TRUE(waitFor([&] { return robot.matched() >= 2 && op.matched() >= 2; }, 10.0));
+  ros::Twist got;
+  ASSERT_TRUE(waitFor([&] {
+    op.publish(valid);
+    return robot.takeCommand(got);
+  }, 5.0));
+  const std::uint64_t accepted = robot.counters().accepted;
+  op.publish(valid);
+  ASSERT_TRUE(waitFor([&] { return robot.counters().accepted > accepted; }, 5.0));
+}
+
 TEST(DdsBridge, TwistOutOdometryBackAndHostileSamplesCounted) {
   DdsOptions options;
   options.domain = 77;  // away from anyone's default domain
@@ -88,18 +103,11 @@ TEST(DdsBridge, AFloodOfNaNNeverOverwritesTheLastValidCommand) {
   options.domain = 78;
   DdsBridge robot(BridgeRole::Robot, options);
   DdsBridge op(BridgeRole::Operator, options);
-  ASSERT_TRUE(waitFor([&] { return robot.matched() >= 2 && op.matched() >= 2; }, 10.0));
   ros::Twist valid;
   valid.linear.x = 0.38;
   ros::Twist got;
-  ASSERT_TRUE(waitFor([&] {
-    op.publish(valid);
-    return robot.takeCommand(got);
-  }, 5.0));
   // A valid sample arrives and waits for the tick (not taken yet) ...
-  const std::uint64_t accepted = robot.counters().accepted;
-  op.publish(valid);
-  ASSERT_TRUE(waitFor([&] { return robot.counters().accepted > accepted; }, 5.0));
+  ASSERT_NO_FATAL_FAILURE(holdAValidCommand(robot, op, valid));
   // ... then the flood.
   ros::Twist nan;
   nan.linear.x = std::nan("");
@@ -123,17 +131,10 @@ TEST(DdsBridge, ATwistBeyondTenTimesTheLimitsIsRejectedAndCounted) {
   options.command_limits = {1.2, 1.0, 0.5};
   DdsBridge robot(BridgeRole::Robot, options);
   DdsBridge op(BridgeRole::Operator, options);
-  ASSERT_TRUE(waitFor([&] { return robot.matched() >= 2 && op.matched() >= 2; }, 10.0));
   ros::Twist valid;
   valid.linear.x = 0.4;
   ros::Twist got;
-  ASSERT_TRUE(waitFor([&] {
-    op.publish(valid);
-    return robot.takeCommand(got);
-  }, 5.0));
-  const std::uint64_t accepted = robot.counters().accepted;
-  op.publish(valid);
-  ASSERT_TRUE(waitFor([&] { return robot.counters().accepted > accepted; }, 5.0));
+  ASSERT_NO_FATAL_FAILURE(holdAValidCommand(robot, op, valid));
   ros::Twist fast, spin, sideways;
   fast.linear.x = 1e308;
   spin.angular.z = 1e308;
