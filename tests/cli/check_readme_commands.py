@@ -55,8 +55,10 @@ def short_variant(words, work, root):
         return None, "a shipped campaign runs for minutes: cli.campaign runs a small one, and FILE here runs it"
     if "--slurm" in words:
         return None, "needs a Slurm cluster: cli.campaign starts one"
-    if line.endswith("&") or "--plant shm" in line:
+    if "--plant shm" in line or sub == "sim-driver" and line.endswith("&"):
         return None, "the shared-memory sequence: cli.hardware_boundary runs it"
+    if line.endswith("&"):
+        return None, "runs in the background beside another command: cli.serve_and_teleop_over_dds runs such a pair"
     if sub == "campaign":
         line = line.replace("[--out DIR]", "--out DIR")  # its summary reads the same folder
     minimal = re.sub(r"\[[^\]]*\]", " ", line).split()
