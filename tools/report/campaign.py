@@ -163,7 +163,7 @@ def fig_boxes(plan, runs, out):
         axis.set_xlabel(f"{p['name']}" + (f" [{UNITS[p['name']]}]" if p["name"] in UNITS else ""))
         axis.set_ylabel("walked / commanded speed")
         axis.grid(True, alpha=0.3)
-    fig.suptitle(f"Campaign {plan['name']}: walked share of the command, per parameter value (all runs)")
+    fig.suptitle(f"Campaign {plan['name']}: walked share of the command, per parameter value (finished runs)")
     for ext in ("png", "svg"):
         fig.savefig(os.path.join(out, f"boxes.{ext}"), dpi=110, bbox_inches="tight")
     plt.close(fig)
@@ -255,7 +255,7 @@ def incomplete_text(summary):
         return ""
     counts = ", ".join(f"{n} {why}" for why, n in summary["unfinished"].items() if n)
     return (f"incomplete: {summary['runs'] - summary['finished']} of {summary['runs']} runs not finished "
-            f"({counts}); only the {summary['finished']} finished runs are scored (--resume runs the rest)")
+            f"({counts}); only the {summary['finished']} finished runs are scored")
 
 
 def rate(c):
@@ -264,7 +264,7 @@ def rate(c):
 
 def print_table(summary):
     if not summary["complete"]:
-        print(f"campaign {summary['name']}: {incomplete_text(summary)}")
+        print(f"campaign {summary['name']}: {incomplete_text(summary)} (--resume runs the rest)")
     print(f"campaign {summary['name']}: {summary['successes']} of {summary['finished']} finished runs succeeded "
           f"(walked their distance without falling{success_text(summary['success'])})")
     for c in summary["cells"]:
