@@ -8,11 +8,6 @@
 #include "leggo/model/math.hpp"
 
 namespace leggo::control {
-namespace {
-
-double wrap(double a) { return model::wrapAngle(a); }
-
-}  // namespace
 
 trajectory::Twist holdTrack(const TrackHoldParams& p, TrackHoldData& d, const BodyEstimate& e,
                             const trajectory::Twist& command, double scale, double dt) {
@@ -29,7 +24,7 @@ trajectory::Twist holdTrack(const TrackHoldParams& p, TrackHoldData& d, const Bo
     d.heading = heading;
   } else {
     // Move the reference by the command walked, along the reference heading.
-    d.heading = wrap(d.heading + scale * command.wz * dt);
+    d.heading = model::wrapAngle(d.heading + scale * command.wz * dt);
     const double c = std::cos(d.heading), s = std::sin(d.heading);
     d.x += scale * (c * command.vx - s * command.vy) * dt;
     d.y += scale * (s * command.vx + c * command.vy) * dt;
@@ -41,7 +36,7 @@ trajectory::Twist holdTrack(const TrackHoldParams& p, TrackHoldData& d, const Bo
   const double left = -s * dx + c * dy;
   d.x += along * c;
   d.y += along * s;
-  const double heading_error = wrap(d.heading - heading);
+  const double heading_error = model::wrapAngle(d.heading - heading);
   d.heading_error = heading_error;
   d.cross_track = left;
 

@@ -9,12 +9,6 @@
 
 namespace leggo::sim {
 
-namespace {
-
-double wrap(double a) { return model::wrapAngle(a); }
-
-}  // namespace
-
 void EstimationScorer::add(const RunRow& row) {
   if (!started_) {
     started_ = true;
@@ -47,7 +41,8 @@ EstimationScore EstimationScorer::finish() const {
   // The odometry frame's heading is the IMU's at the start (the world's,
   // but for noise); its origin is where the robot stood.
   const Eigen::Vector3d error = (est_end_ - est0_) - (true_end_ - true0_);
-  const double yaw_error = wrap(model::headingOf(est_end_orientation_) - model::headingOf(true_end_orientation_));
+  const double yaw_error =
+      model::wrapAngle(model::headingOf(est_end_orientation_) - model::headingOf(true_end_orientation_));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   s.translation_drift_percent = distance >= 1.0 ? 100.0 * error.norm() / distance : nan;
   s.vertical_drift = error.z();
