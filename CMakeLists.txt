@@ -32,7 +32,8 @@ add_subdirectory(src/control)      # core: the Tip Controller and the whole cont
 add_subdirectory(src/diagnostics)  # allocation counting for tests and benchmarks
 add_subdirectory(src/io)           # output files and run folders that never lose data
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
-add_subdirectory(src/sim)          # sim: MuJoCo plant, terrains, scenarios
+add_subdirectory(src/sim)          # sim: the simulated plant (MuJoCo, SEAs, terrains)
+add_subdirectory(src/experiment)   # experiment: scenarios, runs, logs, metrics, video
 add_subdirectory(src/runtime)      # runtime: real-time setup
 add_subdirectory(src/hardware)     # hardware: the shared-memory boundary to a drive driver
 add_subdirectory(apps/leggo)   # the `leggo` command line

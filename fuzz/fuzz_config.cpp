@@ -12,7 +12,7 @@
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/sim/plant_loader.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
@@ -26,8 +26,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 #elif LEGGO_FUZZ_LOADER == 4
     // Then the files it names, together: the checks across files (a payload
     // against the robot's payload_max, the controller against the robot).
-    const leggo::sim::Scenario scenario = leggo::sim::loadScenarioFromString(text, "fuzz.yaml");
-    (void)leggo::sim::loadScenarioSetup(scenario);
+    const leggo::experiment::Scenario scenario = leggo::experiment::loadScenarioFromString(text, "fuzz.yaml");
+    (void)leggo::experiment::loadScenarioSetup(scenario);
 #elif LEGGO_FUZZ_LOADER == 5
     (void)leggo::sim::loadPlantProfileFromString(text, "fuzz.yaml");
 #else

@@ -19,7 +19,7 @@ add_executable(leggo
   output_errors.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 REQUIRED)
-target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_hardware leggo_sim glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_hardware leggo_experiment glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json
   leggo_warnings)
 # `cmake --install build --prefix P`: P/bin/leggo, and the data it finds
 # beside itself in P/share/leggo (include/leggo/sim/data_root.hpp).

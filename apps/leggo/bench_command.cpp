@@ -31,7 +31,7 @@
 #include "leggo/diagnostics/percentile.hpp"
 #include "leggo/runtime/realtime.hpp"
 #include "leggo/sim/plant_loader.hpp"
-#include "leggo/sim/scenario_runner.hpp"
+#include "leggo/experiment/scenario_runner.hpp"
 #include <filesystem>
 #include <unistd.h>
 
@@ -198,15 +198,15 @@ int runSim(const SimBenchOptions& o) {
   const std::filesystem::path scratch =
       std::filesystem::temp_directory_path() / ("leggo_bench_sim_" + std::to_string(::getpid()));
   for (const auto& path : scenarios) {
-    sim::Scenario scenario = sim::loadScenario(inputFile(path));
+    experiment::Scenario scenario = experiment::loadScenario(inputFile(path));
     if (!o.plant.empty()) scenario.plant = o.plant;
     const std::string plant = sim::loadPlantProfile(scenario.plant).name;  // a bad profile is bad input, before any run
     std::vector<double> rtf, outside;
     bool fell = false;
     for (int r = 0; r < o.repeats; ++r) {
-      sim::RunOptions options;
+      experiment::RunOptions options;
       options.out_dir = (scratch / scenario.name).string();
-      const sim::RunResult result = sim::runScenario(scenario, options);
+      const experiment::RunResult result = experiment::runScenario(scenario, options);
       fell = fell || result.fell;
       rtf.push_back(result.metrics.real_time_factor);
       outside.push_back(result.metrics.outside_step_share);

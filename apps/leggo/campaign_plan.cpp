@@ -54,7 +54,7 @@ std::vector<std::string> readValues(config::Section& grid, const std::string& na
   return grid.texts(name, "gait names from the gait table");  // gait
 }
 
-void apply(const std::string& name, const std::string& value, sim::Scenario& s) {
+void apply(const std::string& name, const std::string& value, experiment::Scenario& s) {
   if (name == "speed") {
     for (auto& p : s.command)
       if (p.twist.vx != 0.0) p.twist.vx = std::stod(value);
@@ -139,8 +139,8 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
       base_files.push_back((dir / f).lexically_normal().string());
   }
   if (base_files.empty()) root.fail("scenario", "a campaign needs a scenario: `scenario: FILE`, or `scenario: [FILE, ...]` in its grid");
-  std::vector<sim::Scenario> bases;
-  for (const std::string& f : base_files) bases.push_back(sim::loadScenario(f));
+  std::vector<experiment::Scenario> bases;
+  for (const std::string& f : base_files) bases.push_back(experiment::loadScenario(f));
   for (const std::string& key : grid.keys()) {
     bool known = false;
     for (const char* p : kParameters) known = known || key == p;
@@ -155,14 +155,14 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
     } else if (key == "speed") {
       for (double v : grid.numbers(key, {0.01, 5.0}, "m/s", "forward speeds of the walking command"))
         param.values.push_back(numberText(v));
-      for (const sim::Scenario& base : bases) {
+      for (const experiment::Scenario& base : bases) {
         bool walks = false;
         for (const auto& p : base.command) walks = walks || p.twist.vx != 0.0;
         if (!walks) grid.fail(key, base.source + ": the command never walks forward, so there is no speed to vary");
       }
     } else if (key == "rock_height") {
       for (double v : grid.numbers(key, config::nonNegative(0.5), "m", "tallest rocks")) param.values.push_back(numberText(v));
-      for (const sim::Scenario& base : bases) {
+      for (const experiment::Scenario& base : bases) {
         if (base.terrain.type != "rough" && base.terrain.type != "course")
           grid.fail(key, base.source + ": its terrain is '" + base.terrain.type + "', which has no rocks (rough or course has)");
       }
@@ -199,7 +199,7 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
     for (std::size_t i = 0; i < plan.parameters.size(); ++i)
       if (plan.parameters[i].name == "scenario")
         which = static_cast<std::size_t>(std::find(base_files.begin(), base_files.end(), values[i]) - base_files.begin());
-    sim::Scenario cell = bases[which];
+    experiment::Scenario cell = bases[which];
     if (distance >= 0.0) cell.distance = distance;
     if (duration > 0.0) cell.duration = duration;
     for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell);
@@ -207,19 +207,19 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
     // A cell the scenario loader refuses (a gait not in the table, a step
     // frequency outside the controller's range) is the campaign file's error.
     try {
-      (void)sim::loadScenarioSetup(cell);
+      (void)experiment::loadScenarioSetup(cell);
     } catch (const config::ConfigError& e) {
       throw config::ConfigError(file, config::lineOfKey(file, "grid"), "grid",
                                 "cell " + name + " is not a valid scenario: " + e.what());
     }
     plan.cells.push_back(values);
     for (int seed = 1; seed <= plan.seeds; ++seed) {
-      sim::Scenario s = cell;
+      experiment::Scenario s = cell;
       s.seed = static_cast<std::uint64_t>(seed);
       s.name = plan.name;
       const std::string run = name + "_seed" + std::to_string(seed);
       const fs::path scenario = out / "scenarios" / (run + ".yaml");
-      writeOrCheck(scenario, sim::scenarioYaml(s), "campaign scenario", resume, file, out);
+      writeOrCheck(scenario, experiment::scenarioYaml(s), "campaign scenario", resume, file, out);
       plan.runs.push_back({name, values, seed, fs::absolute(scenario),
                            fs::absolute(out / "runs" / name / ("seed" + std::to_string(seed)))});
     }

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 
 namespace leggo::app {
 

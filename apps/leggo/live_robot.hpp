@@ -11,7 +11,7 @@
 
 #include "leggo/control/controller.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 
 namespace leggo::app {
 
@@ -20,8 +20,8 @@ class LiveRobot {
   enum class Plant { Simulated, External };
 
   /// Throws config::ConfigError for a scenario that does not load.
-  explicit LiveRobot(const sim::Scenario& scenario, Plant plant = Plant::Simulated)
-      : setup_(sim::loadScenarioSetup(scenario)),
+  explicit LiveRobot(const experiment::Scenario& scenario, Plant plant = Plant::Simulated)
+      : setup_(experiment::loadScenarioSetup(scenario)),
         controller_(setup_.robot, setup_.params, setup_.gaits, scenario.gait),
         machine_(controller_, setup_.robot, setup_.runtime.machine) {
     if (plant == Plant::Simulated) {
@@ -73,7 +73,7 @@ class LiveRobot {
   const model::RobotModel& robot() const { return setup_.robot; }
 
  private:
-  sim::ScenarioSetup setup_;  // before the members that refer to it
+  experiment::ScenarioSetup setup_;  // before the members that refer to it
   control::Controller controller_;
   runtime::RobotStateMachine machine_;
   std::optional<sim::Simulator> sim_;

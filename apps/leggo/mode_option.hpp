@@ -6,7 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 
 namespace leggo::app {
 
@@ -19,7 +19,7 @@ inline void addModeOption(CLI::App* cmd, std::string& mode) {
 
 /// Applies a --mode given on the command line (empty: none was; the option
 /// has checked the name).
-inline void applyMode(const std::string& mode, sim::Scenario& scenario) {
+inline void applyMode(const std::string& mode, experiment::Scenario& scenario) {
   if (!mode.empty()) scenario.mode = control::controllerModeNamed(mode);
 }
 
@@ -31,7 +31,7 @@ inline void addEstimatorOption(CLI::App* cmd, std::string& filter) {
       ->check(CLI::IsMember({"linear_kf", "invariant_ekf"}));
 }
 
-inline void applyEstimator(const std::string& filter, sim::Scenario& scenario) {
+inline void applyEstimator(const std::string& filter, experiment::Scenario& scenario) {
   if (!filter.empty()) scenario.estimator = control::estimatorFilterNamed(filter);
 }
 

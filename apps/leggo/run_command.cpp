@@ -26,7 +26,7 @@
 #include "run_pool.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
-#include "leggo/sim/scenario_runner.hpp"
+#include "leggo/experiment/scenario_runner.hpp"
 
 namespace leggo::app {
 namespace {
@@ -72,10 +72,10 @@ int run(const RunCliOptions& o) {
   // First: a stop signal while the scenario loads (a batch stopped just as
   // it started this run) is answered like one during the run, not by dying.
   handleStopSignals(true);
-  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
+  experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   applyEstimator(o.estimator, scenario);
-  sim::RunOptions options;
+  experiment::RunOptions options;
   // The loader allows only plain names, so the default stays inside runs/.
   options.out_dir = o.out.empty() ? "runs/" + scenario.name : o.out;
   options.seed = o.seed;
@@ -98,9 +98,9 @@ int run(const RunCliOptions& o) {
   options.notice = [terminal](const std::string& line) {
     std::fprintf(stderr, "%sleggo run: %s\n", terminal ? "\r\033[K" : "", line.c_str());
   };
-  sim::RunResult result;
+  experiment::RunResult result;
   try {
-    result = sim::runScenario(scenario, options);
+    result = experiment::runScenario(scenario, options);
   } catch (const std::exception& e) {
     if (terminal) std::fputc('\n', stderr);  // off the progress bar's line
     return exitFor("run", e);
@@ -146,7 +146,7 @@ Runner addRunCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("run", "run one simulated experiment into a run folder");
   cmd->add_option("scenario", o->scenario, "scenario YAML")->required();
   cmd->add_option("--out", o->out, "run folder (default runs/<scenario name>)");
-  cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(sim::kMaxSeed));
+  cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(experiment::kMaxSeed));
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
   cmd->add_option("--log", o->log, "the per-tick log: csv (log.csv, which leggo report reads), hdf5 (log.h5: "
                                    "compressed, one dataset per column with its unit) or both")

@@ -35,7 +35,7 @@
 #include "leggo/runtime/health_diagnostics.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/realtime.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 #include "leggo/sim/model_builder.hpp"
 
 namespace leggo::app {
@@ -211,7 +211,7 @@ int serve(const ServeOptions& o) {
   // kill the robot's loop: writes to it fail quietly instead. First thing, so
   // that even the banner cannot.
   std::signal(SIGPIPE, SIG_IGN);
-  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
+  experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   auto live = std::make_unique<LiveRobot>(scenario, o.plant == "shm" ? LiveRobot::Plant::External
                                                                      : LiveRobot::Plant::Simulated);

@@ -34,7 +34,7 @@
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/realtime.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 #include "leggo/sim/simulator.hpp"
 
 namespace leggo::app {
@@ -86,9 +86,9 @@ void printDriverSummary(const DriverRecord& r, const runtime::PeriodicLoop& loop
 
 int simDriver(const SimDriverOptions& o) {
   std::signal(SIGPIPE, SIG_IGN);  // a closed reader must not kill the plant's loop
-  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
+  experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   if (o.seed) scenario.seed = *o.seed;
-  const sim::ScenarioSetup setup = sim::loadScenarioSetup(scenario);
+  const experiment::ScenarioSetup setup = experiment::loadScenarioSetup(scenario);
   auto sim = std::make_unique<sim::Simulator>(setup.robot, scenario.terrain, setup.sim);
   // Seated, where `leggo serve`'s state machine starts (it stands the robot up).
   sim->reset(runtime::sittingPosture(setup.robot, setup.runtime.machine.sit_height));
@@ -188,7 +188,7 @@ Runner addSimDriverCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario YAML (robot, terrain, plant, faults)")->required();
   cmd->add_option("--link", o->link, "the link's name (as serve's --link)")->capture_default_str();
   cmd->add_option("--duration", o->duration, "seconds to run (default: until Ctrl-C)")->check(finiteIn(0.0, 1e6));
-  cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(sim::kMaxSeed));
+  cmd->add_option("--seed", o->seed, "random seed, overriding the scenario's")->check(wholeUpTo(experiment::kMaxSeed));
   return [o]() { return simDriver(*o); };
 }
 

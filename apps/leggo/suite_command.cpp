@@ -28,7 +28,7 @@
 #include "leggo/io/output_file.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/model/capability.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 #include "report.hpp"
 #include "run_pool.hpp"
 
@@ -89,7 +89,7 @@ constexpr int kMaxSweepPoints = 100;
 // What a suite item may change of the scenario it names, so that a suite
 // references the shipped scenarios instead of copying them: a name (its own
 // run folder), a description, the step frequency and the distance.
-void applyOverrides(config::Section& item, sim::Scenario& s) {
+void applyOverrides(config::Section& item, experiment::Scenario& s) {
   if (item.has("name")) {
     s.name = item.text("name", "run name (a plain folder name)");
     if (!io::isPlainName(s.name)) item.fail("name", "'" + s.name + "' is not a plain folder name");
@@ -106,28 +106,28 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   const std::vector<Variant> variants = readVariants(root, dir);
   std::vector<SuiteRun> runs;
   // `seed_index`: which of a repeated run's seeds this is (1..N), 0 for a single run.
-  auto emit = [&](const sim::Scenario& base, const std::string& name, bool video, int seed_index = 0) {
+  auto emit = [&](const experiment::Scenario& base, const std::string& name, bool video, int seed_index = 0) {
     for (const Variant& v : variants) {
       if (v.seeds > 0 && seed_index > v.seeds) continue;
-      sim::Scenario s = base;
+      experiment::Scenario s = base;
       s.name = name;
       if (v.mode) s.mode = v.mode;
       if (!v.plant.empty()) s.plant = v.plant;
       fs::create_directories(out / "scenarios" / v.name);
       const fs::path file = out / "scenarios" / v.name / (name + ".yaml");
-      io::writeFileAtomically(file, sim::scenarioYaml(s), "suite scenario");
+      io::writeFileAtomically(file, experiment::scenarioYaml(s), "suite scenario");
       runs.push_back({name, v.name, file, video && v.video});
     }
   };
   for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
     const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
-    sim::Scenario base = sim::loadScenario(file);
+    experiment::Scenario base = experiment::loadScenario(file);
     applyOverrides(item, base);
     const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
     if (item.has("seeds")) {
       const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds 1..N");
       for (int k = 1; k <= static_cast<int>(count); ++k) {
-        sim::Scenario s = base;
+        experiment::Scenario s = base;
         s.seed = static_cast<std::uint64_t>(k);
         emit(s, base.name + "_seed" + std::to_string(k), video && k == 1, k);
       }
@@ -138,7 +138,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   }
   if (root.has("sweep")) {
     config::Section sweep = root.section("sweep", "the speed sweep");
-    const sim::Scenario base = sim::loadScenario((dir / sweep.text("scenario", "scenario to sweep")).string());
+    const experiment::Scenario base = experiment::loadScenario((dir / sweep.text("scenario", "scenario to sweep")).string());
     const double stride = sweep.number("stride", {0.01, 2.0}, "m", "stride kept across speeds");
     const double from = sweep.number("from", {0.01, 10.0}, "m/s", "first speed");
     // Up to the robot's kinematic top speed (`leggo model`), unless told: the
@@ -164,7 +164,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     for (int k = 0; from + k * step < to - 1e-6; ++k) speeds.push_back(from + k * step);
     speeds.push_back(to);
     for (const double v : speeds) {
-      sim::Scenario s = base;
+      experiment::Scenario s = base;
       for (auto& p : s.command)
         if (p.twist.vx != 0.0) p.twist.vx = v;
       s.step_frequency = std::clamp(v * duty / stride, controller.locomotion.min_frequency, f_max);

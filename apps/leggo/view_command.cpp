@@ -29,8 +29,8 @@
 #include "view_controls.hpp"
 #include "view_overlay.hpp"
 #include "leggo/config/config_error.hpp"
-#include "leggo/sim/follow_camera.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/follow_camera.hpp"
+#include "leggo/experiment/scenario.hpp"
 #include "leggo/model/math.hpp"
 
 namespace leggo::app {
@@ -115,8 +115,8 @@ void onScroll(GLFWwindow* window, double, double dy) {
 
 void applyCamera(ViewCamera mode, const sim::Simulator& sim, mjvCamera& camera) {
   switch (mode) {
-    case ViewCamera::Follow: sim::setFollowCamera(sim.model(), camera); break;
-    case ViewCamera::Chase: sim::setChaseCamera(sim.model(), camera); break;
+    case ViewCamera::Follow: experiment::setFollowCamera(sim.model(), camera); break;
+    case ViewCamera::Chase: experiment::setChaseCamera(sim.model(), camera); break;
     case ViewCamera::Free: {
       const sim::GroundTruth g = sim.truth();
       camera.type = mjCAMERA_FREE;  // where the view is now, no longer following
@@ -186,7 +186,7 @@ struct Gl {
 };
 
 int view(const ViewOptions& o) {
-  sim::Scenario scenario = sim::loadScenario(inputFile(o.scenario));
+  experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   auto live = std::make_unique<LiveRobot>(scenario);
 

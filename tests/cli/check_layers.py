@@ -24,7 +24,9 @@ ALLOWED = {
     "locomotion": {"model", "gait", "trajectory"},
     "control": {"model", "gait", "trajectory", "locomotion", "plant"},
     "config": {"model", "gait", "trajectory", "locomotion", "plant", "control"},
-    "sim": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics"},
+    "sim": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "diagnostics"},
+    "experiment": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics",
+                   "sim"},
     "hardware": {"model", "plant", "io"},
     "runtime": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics"},
 }

@@ -23,7 +23,7 @@
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
 #include "leggo/sim/plant_loader.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 
 namespace leggo::config {
 namespace {
@@ -196,7 +196,7 @@ TEST(HostileNumbers, NoKeyTakesADenormalAndNoneThatRefusesZeroTakesATinyNumber) 
                      [](const std::string& t) { (void)sim::loadPlantProfileFromString(t, "plant.yaml"); });
   }
   checkEveryNumber("every scenario key", everyScenarioKey(),
-                   [](const std::string& t) { (void)sim::loadScenarioFromString(t, kScenarioPath); });
+                   [](const std::string& t) { (void)experiment::loadScenarioFromString(t, kScenarioPath); });
 }
 
 double numberOf(const std::string& yaml_value) {
@@ -281,8 +281,8 @@ TEST(HostileNumbers, TheIssuesCasesAreRefusedNamingTheKey) {
   const auto scenario = [](const std::string& extra) {
     return refusalOf([&] {
       const std::string text = readFile(kScenarioPath) + extra;
-      const sim::Scenario s = sim::loadScenarioFromString(text, kScenarioPath);
-      (void)sim::loadScenarioSetup(s);
+      const experiment::Scenario s = experiment::loadScenarioFromString(text, kScenarioPath);
+      (void)experiment::loadScenarioSetup(s);
     });
   };
   EXPECT_NE(scenario("fall: {tilt: 1e-320}\n").find("fall.tilt"), std::string::npos);
@@ -306,7 +306,7 @@ TEST(HostileNumbers, TheIssuesCasesAreRefusedNamingTheKey) {
     const auto at = text.find("  segments:");
     ASSERT_NE(at, std::string::npos);
     text = text.substr(0, at) + "  segments: []\n" + text.substr(text.find("gait:", at));
-    (void)sim::loadScenarioFromString(text, kScenarioPath);
+    (void)experiment::loadScenarioFromString(text, kScenarioPath);
   });
   EXPECT_NE(empty.find("terrain.segments"), std::string::npos) << empty;
   EXPECT_NE(empty.find("empty list"), std::string::npos) << empty;

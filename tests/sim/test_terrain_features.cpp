@@ -10,7 +10,7 @@
 
 #include "bruce.hpp"
 #include "leggo/config/config_error.hpp"
-#include "leggo/sim/scenario.hpp"
+#include "leggo/experiment/scenario.hpp"
 #include "leggo/sim/simulator.hpp"
 #include "sim_fixtures.hpp"
 
@@ -129,9 +129,9 @@ TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
       "name: f\nrobot: ../config/robots/bruce.yaml\ncontroller: ../config/controller.yaml\n"
       "gaits: ../config/gaits.yaml\ngait: tripod\nstep_frequency: 1.0\ncommand: [{t: 0}]\nduration: 1\n";
   auto load = [&](const std::string& terrain) {
-    return loadScenarioFromString(head + "terrain:\n" + terrain, test::sourcePath("scenarios/f.yaml"));
+    return experiment::loadScenarioFromString(head + "terrain:\n" + terrain, test::sourcePath("scenarios/f.yaml"));
   };
-  const Scenario ok = load("  type: flat\n  features:\n    - {type: ramp, at: 2, length: 3, angle: 15}\n");
+  const experiment::Scenario ok = load("  type: flat\n  features:\n    - {type: ramp, at: 2, length: 3, angle: 15}\n");
   ASSERT_EQ(ok.terrain.features.size(), 1u);
   EXPECT_NEAR(ok.terrain.features[0].angle, 15 * kDeg, 1e-12);
   struct Bad {

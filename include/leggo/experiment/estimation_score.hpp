@@ -1,0 +1,47 @@
+#pragma once
+// How well the state estimator (controller side: IMU and leg kinematics)
+// knows where the body is, scored against MuJoCo's body state (ground truth,
+// never given to the controller), with the legged-odometry field's metrics:
+//   translation drift  |Δp_est − Δp_true| at the end of the run over the
+//                      distance travelled, % (Δ from the first tick: the
+//                      odometry frame starts where the robot stands);
+//   vertical drift     the end's height error, m;
+//   yaw drift          the end's heading error over the distance, deg/m;
+//   velocity RMSE      of the world-frame body velocity, m/s, every tick.
+// The distance travelled is the truth's horizontal path, sampled every
+// 0.1 s so that the body's bobbing within a step does not count. A run that
+// travelled less than a metre has no per-metre figures (they are NaN).
+// Not real-time code.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "leggo/experiment/run_log.hpp"
+
+namespace leggo::experiment {
+
+struct EstimationScore {
+  double distance = 0.0;                   ///< m, horizontal path of the true body
+  double translation_drift_percent = 0.0;  ///< of the distance
+  double vertical_drift = 0.0;             ///< m, signed (estimate − truth)
+  double yaw_drift_deg_per_m = 0.0;        ///< |heading error| over the distance
+  double velocity_rmse = 0.0;              ///< m/s, 3-D
+  double lateral_velocity_rmse = 0.0;      ///< m/s, of the body-frame sideways velocity
+};
+
+class EstimationScorer {
+ public:
+  void add(const RunRow& row);
+  EstimationScore finish() const;
+
+ private:
+  bool started_ = false;
+  Eigen::Vector3d true0_, est0_, last_sample_;
+  double last_sample_t_ = 0.0, distance_ = 0.0;
+  double sq_velocity_ = 0.0, sq_lateral_ = 0.0;
+  long n_ = 0;
+  Eigen::Vector3d true_end_, est_end_;
+  Eigen::Quaterniond true_end_orientation_, est_end_orientation_;
+};
+
+}  // namespace leggo::experiment

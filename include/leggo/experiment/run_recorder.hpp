@@ -1,0 +1,38 @@
+#pragma once
+// What a run keeps of each control tick: the log row (controller outputs,
+// ground truth, sensors), the metrics it feeds, and the actuator states the
+// metrics need beside it. One call per tick; the caller owns the files.
+
+#include <array>
+#include <string>
+
+#include "leggo/control/controller.hpp"
+#include "leggo/experiment/metrics.hpp"
+#include "leggo/experiment/run_log.hpp"
+#include "leggo/sim/simulator.hpp"
+
+namespace leggo::experiment {
+
+class RunRecorder {
+ public:
+  RunRecorder(double step_frequency, double mass) : metrics_(step_frequency, mass) {}
+
+  /// Fill the row for the tick just simulated and add it to the metrics.
+  const RunRow& record(const trajectory::Twist& command, const plant::PlantState& sensed,
+                       const plant::JointCommand& joint_command, const control::Controller& controller,
+                       const sim::Simulator& sim, const sim::GroundTruth& truth);
+
+  Metrics finish() const { return metrics_.finish(); }
+
+ private:
+  RunRow row_;
+  MetricsAccumulator metrics_;
+  std::array<double, plant::kNumJoints> thermal_{}, sea_force_{}, sea_deflection_{};
+};
+
+/// "t = 1.002 s: command (vx 1.000 m/s, …) limited by workspace to (vx 0.597, …), scale 0.597 at 1.000 Hz"
+std::string limitNotice(const locomotion::CommandLimit& limit, double t);
+/// "t = 1.002 s: step frequency raised from 1.000 Hz to 1.675 Hz for the command" (or "back to").
+std::string frequencyNotice(double asked, double target, double t);
+
+}  // namespace leggo::experiment

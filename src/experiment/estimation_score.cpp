@@ -1,0 +1,55 @@
+#include "leggo/experiment/estimation_score.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "leggo/model/heading.hpp"
+#include "leggo/model/math.hpp"
+
+namespace leggo::experiment {
+
+void EstimationScorer::add(const RunRow& row) {
+  if (!started_) {
+    started_ = true;
+    true0_ = row.body_position;
+    est0_ = row.est_position;
+    last_sample_ = row.body_position;
+    last_sample_t_ = row.t;
+  }
+  if (row.t - last_sample_t_ >= 0.1 - 1e-9) {
+    distance_ += (row.body_position - last_sample_).head<2>().norm();
+    last_sample_ = row.body_position;
+    last_sample_t_ = row.t;
+  }
+  const Eigen::Vector3d error = row.est_velocity - row.body_velocity;
+  sq_velocity_ += error.squaredNorm();
+  const Eigen::Vector3d side = row.body_orientation * Eigen::Vector3d::UnitY();
+  sq_lateral_ += std::pow(error.dot(side), 2);
+  ++n_;
+  true_end_ = row.body_position;
+  est_end_ = row.est_position;
+  true_end_orientation_ = row.body_orientation;
+  est_end_orientation_ = row.est_orientation;
+}
+
+EstimationScore EstimationScorer::finish() const {
+  EstimationScore s;
+  if (n_ == 0) return s;
+  const double distance = distance_ + (true_end_ - last_sample_).head<2>().norm();  // and the last part-sample
+  s.distance = distance;
+  // The odometry frame's heading is the IMU's at the start (the world's,
+  // but for noise); its origin is where the robot stood.
+  const Eigen::Vector3d error = (est_end_ - est0_) - (true_end_ - true0_);
+  const double yaw_error =
+      model::wrapAngle(model::headingOf(est_end_orientation_) - model::headingOf(true_end_orientation_));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  s.translation_drift_percent = distance >= 1.0 ? 100.0 * error.norm() / distance : nan;
+  s.vertical_drift = error.z();
+  s.yaw_drift_deg_per_m = distance >= 1.0 ? model::degrees(std::abs(yaw_error)) / distance : nan;
+  s.velocity_rmse = std::sqrt(sq_velocity_ / static_cast<double>(n_));
+  s.lateral_velocity_rmse = std::sqrt(sq_lateral_ / static_cast<double>(n_));
+  return s;
+}
+
+}  // namespace leggo::experiment

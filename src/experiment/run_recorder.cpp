@@ -1,0 +1,82 @@
+#include "leggo/experiment/run_recorder.hpp"
+
+#include <sstream>
+
+namespace leggo::experiment {
+
+const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant::PlantState& sensed,
+                                  const plant::JointCommand& joint_command, const control::Controller& controller,
+                                  const sim::Simulator& sim, const sim::GroundTruth& truth) {
+  RunRow& row = row_;
+  const locomotion::LocomotionOutput& out = controller.locomotionOutput();
+  row.t = sim.time();
+  row.command = command;
+  row.twist = out.applied;
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    row.signal[u] = static_cast<int>(out.legs[u].signal);
+    row.tip_cmd[u] = out.legs[u].tip.position;
+    row.tip[u] = truth.tip[u];
+    row.contact[u] = truth.contact[u];
+    row.normal_force[u] = truth.normal_force[u];
+    row.contact_est[u] = controller.contacts()[u].contact;
+    row.normal_est[u] = controller.contacts()[u].normal;
+  }
+  row.tau_cmd = joint_command.tau;
+  row.tau = sim.appliedTorque();
+  const mjData* d = sim.data();
+  for (int j = 0; j < plant::kNumJoints; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    row.q[j] = d->qpos[7 + j];
+    row.qd[j] = d->qvel[6 + j];
+    const sim::SeaActuator& sea = sim.actuators()[u];
+    thermal_[u] = sea.thermalLoad();
+    sea_force_[u] = sea.springForce();
+    sea_deflection_[u] = sea.deflection();
+  }
+  row.body_position = truth.position;
+  row.body_orientation = truth.orientation;
+  row.body_velocity = truth.linear_velocity;
+  row.body_rate = truth.angular_velocity;
+  row.imu_orientation = sensed.imu.orientation;
+  row.imu_gyro = sensed.imu.angular_velocity;
+  row.imu_accel = sensed.imu.linear_acceleration;
+  const control::BodyEstimate& estimate = controller.estimate();
+  row.est_position = estimate.position;
+  row.est_velocity = estimate.velocity;
+  row.est_orientation = estimate.orientation;
+  row.stance_status = static_cast<int>(controller.tipController().stanceForces().status);
+  row.limiter = static_cast<int>(out.limit.limiter);
+  row.limit_scale = out.limit.scale;
+  row.step_frequency = out.frequency;
+  metrics_.add(row);
+  metrics_.addThermal(thermal_);
+  metrics_.addActuators(sea_force_, sea_deflection_);
+  return row;
+}
+
+std::string limitNotice(const locomotion::CommandLimit& limit, double t) {
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << "t = " << t << " s: command (vx " << limit.requested.vx << " m/s, vy " << limit.requested.vy
+      << " m/s, wz " << limit.requested.wz << " rad/s) ";
+  if (!limit.clamped()) return msg.str() + "no longer limited";
+  msg << "limited by " << locomotion::toString(limit.limiter) << " to (vx " << limit.limited.vx << ", vy "
+      << limit.limited.vy << ", wz " << limit.limited.wz << "), scale " << limit.scale << " at "
+      << limit.frequency << " Hz";
+  return msg.str();
+}
+
+std::string frequencyNotice(double asked, double target, double t) {
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << "t = " << t << " s: step frequency ";
+  if (target > asked) {
+    msg << "raised from " << asked << " Hz to " << target << " Hz for the command";
+  } else {
+    msg << "back to " << asked << " Hz";
+  }
+  return msg.str();
+}
+
+}  // namespace leggo::experiment
