@@ -34,10 +34,11 @@ add_subdirectory(src/io)           # output files and run folders that never los
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
 add_subdirectory(src/sim)          # sim: the simulated plant (MuJoCo, SEAs, terrains)
 add_subdirectory(src/experiment)   # experiment: scenarios, runs, logs, metrics, video
-add_subdirectory(src/runtime)      # runtime: real-time setup
 add_subdirectory(src/hardware)     # hardware: the shared-memory boundary to a drive driver
+add_subdirectory(src/runtime)      # runtime: the serve loop, state machine, DDS
 add_subdirectory(apps/leggo)   # the `leggo` command line
 add_subdirectory(examples/driver)  # a drive driver template for a robot team (docs/guide/hardware-driver.md)
+add_subdirectory(examples/serve_robot)  # the serve loop in a program of its own, without the simulator
 
 if(LEGGO_BUILD_TESTS)
   enable_testing()

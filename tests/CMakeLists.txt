@@ -180,6 +180,11 @@ add_test(NAME reference.covers_every_key COMMAND /usr/bin/python3 ${CMAKE_CURREN
 add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe_metrics.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 # The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
+# The serve loop without the simulator: the program built on the runtime
+# alone (examples/serve_robot) holds no simulator symbol (nm, ldd).
+add_test(NAME architecture.serve_without_simulator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_serve_symbols.sh
+  $<TARGET_FILE:leggo-serve-robot>)
+set_tests_properties(architecture.serve_without_simulator PROPERTIES PASS_REGULAR_EXPRESSION "all checks passed")
 add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_layers.py
   ${PROJECT_SOURCE_DIR})
 # One run per folder: a second `leggo run` into a folder being written is

@@ -10,7 +10,6 @@ add_executable(leggo
   campaign_plan.cpp
   campaign_command.cpp
   serve_command.cpp
-  shm_plant.cpp
   sim_driver_command.cpp
   teleop_command.cpp
   view_command.cpp
@@ -22,7 +21,7 @@ find_package(glfw3 REQUIRED)
 target_link_libraries(leggo PRIVATE leggo_config leggo_control leggo_locomotion leggo_model leggo_alloc_counter leggo_runtime leggo_hardware leggo_experiment glfw lodepng CLI11::CLI11 nlohmann_json::nlohmann_json
   leggo_warnings)
 # `cmake --install build --prefix P`: P/bin/leggo, and the data it finds
-# beside itself in P/share/leggo (include/leggo/sim/data_root.hpp).
+# beside itself in P/share/leggo (include/leggo/io/data_root.hpp).
 include(GNUInstallDirs)
 install(TARGETS leggo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/config ${PROJECT_SOURCE_DIR}/scenarios ${PROJECT_SOURCE_DIR}/tools

@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "leggo/config/config_error.hpp"
-#include "leggo/sim/data_root.hpp"
+#include "leggo/io/data_root.hpp"
 
 namespace leggo::app {
 
@@ -22,7 +22,7 @@ inline std::string inputFile(const std::string& given) {
   if (given.empty() || fs::exists(given, ec)) return given;
   const fs::path p(given);
   if (p.is_absolute()) return given;  // the loader says it does not exist
-  const fs::path in_data = sim::dataRoot() / p;
+  const fs::path in_data = io::dataRoot() / p;
   if (fs::exists(in_data, ec)) return in_data.lexically_normal().string();
   throw config::ConfigError(given, 0, "", "no such file: looked in the working directory (" +
                                               fs::absolute(p, ec).lexically_normal().string() +
@@ -33,7 +33,7 @@ inline std::string inputFile(const std::string& given) {
 inline std::string defaultConfigPath(const std::string& relative) {
   std::error_code ec;  // a name the OS refuses is not found, never thrown
   if (std::filesystem::exists(relative, ec)) return relative;
-  const std::filesystem::path in_source = sim::dataRoot() / relative;
+  const std::filesystem::path in_source = io::dataRoot() / relative;
   if (std::filesystem::exists(in_source, ec)) return in_source.string();
   return relative;  // let the loader report it missing, naming the path
 }

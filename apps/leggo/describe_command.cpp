@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "leggo/sim/data_root.hpp"
+#include "leggo/io/data_root.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/gait_loader.hpp"
@@ -77,7 +77,7 @@ std::string shown(const std::string& kind, const std::string& path) {
 std::vector<config::KeyDoc> keysOf(const Kind& kind) {
   config::KeyRecorder recorder;
   // leggo's own files (source tree or install), never a same-named one in the working directory.
-  for (const std::string& f : kind.examples) load(kind.name, (sim::dataRoot() / f).string());
+  for (const std::string& f : kind.examples) load(kind.name, (io::dataRoot() / f).string());
   std::vector<config::KeyDoc> keys;
   for (config::KeyDoc k : recorder.keys()) {
     k.path = shown(kind.name, k.path);

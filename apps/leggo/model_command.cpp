@@ -234,7 +234,7 @@ Runner addModelCommand(CLI::App& app) {
                   opts->mjcf.c_str(), robot.name.c_str(), 3 * model::kNumLegs);
     }
     if (!opts->urdf.empty()) {
-      if (const int rc = exportText(opts->urdf, sim::buildUrdf(robot), "--urdf"); rc != kExitOk) return rc;
+      if (const int rc = exportText(opts->urdf, config::buildUrdf(robot), "--urdf"); rc != kExitOk) return rc;
       std::printf("wrote %s: URDF of %s (base_link, %d revolute *_joint joints, the leg tips and the imu frame)\n",
                   opts->urdf.c_str(), robot.name.c_str(), 3 * model::kNumLegs);
     }

@@ -24,7 +24,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
-#include "live_robot.hpp"
+#include "simulated_robot.hpp"
 #include "mode_option.hpp"
 #include "view_controls.hpp"
 #include "view_overlay.hpp"
@@ -132,7 +132,7 @@ double yawOf(const Eigen::Quaterniond& q) {
 }
 
 // The HUD: two columns, names and values.
-void hud(const LiveRobot& live, const ViewWindow& v, std::string& names, std::string& values) {
+void hud(const SimulatedRobot& live, const ViewWindow& v, std::string& names, std::string& values) {
   const sim::Simulator& sim = live.simulated();
   const control::Controller& ctl = live.controller();
   const ViewControls& c = v.controls;
@@ -188,7 +188,7 @@ struct Gl {
 int view(const ViewOptions& o) {
   experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
-  auto live = std::make_unique<LiveRobot>(scenario);
+  auto live = std::make_unique<SimulatedRobot>(scenario);
 
   if (glfwInit() != GLFW_TRUE) {
     std::cerr << "leggo view: cannot open a window (no display? try xvfb-run)\n";
@@ -232,7 +232,7 @@ int view(const ViewOptions& o) {
     if (c.reset) {  // a new run of the scenario: robot, controller and simulator from the start
       c.reset = false;
       gl.free();
-      live = std::make_unique<LiveRobot>(scenario);
+      live = std::make_unique<SimulatedRobot>(scenario);
       gl.make(live->simulated().model());
       applyCamera(c.camera == ViewCamera::Free ? ViewCamera::Follow : c.camera, live->simulated(), gl.camera);
       v.model = live->simulated().model();

@@ -41,7 +41,7 @@ void addSphere(mjvScene& scene, const Eigen::Vector3d& at, double radius, const 
 
 }  // namespace
 
-ViewOverlay::ViewOverlay(const LiveRobot& live) {
+ViewOverlay::ViewOverlay(const SimulatedRobot& live) {
   const mjModel* m = live.simulated().model();
   for (int i = 0; i < model::kNumLegs; ++i) {
     const std::string site = std::string(model::kLegNames[static_cast<std::size_t>(i)]) + "_tip";
@@ -61,7 +61,7 @@ void ViewOverlay::record(const sim::Simulator& sim) {
   if (count_ < kPathLength) ++count_;
 }
 
-void ViewOverlay::draw(const LiveRobot& live, const ViewControls& controls, const Eigen::Vector3d& push,
+void ViewOverlay::draw(const SimulatedRobot& live, const ViewControls& controls, const Eigen::Vector3d& push,
                        mjvScene& scene) const {
   const sim::Simulator& sim = live.simulated();
   const sim::GroundTruth truth = sim.truth();

@@ -12,17 +12,17 @@
 
 #include <Eigen/Core>
 
-#include "live_robot.hpp"
+#include "simulated_robot.hpp"
 #include "view_controls.hpp"
 
 namespace leggo::app {
 
 class ViewOverlay {
  public:
-  explicit ViewOverlay(const LiveRobot& live);
+  explicit ViewOverlay(const SimulatedRobot& live);
   /// Samples the feet (call once per control tick; keeps every 8th: 3 s of path at 800 Hz).
   void record(const sim::Simulator& sim);
-  void draw(const LiveRobot& live, const ViewControls& controls, const Eigen::Vector3d& push, mjvScene& scene) const;
+  void draw(const SimulatedRobot& live, const ViewControls& controls, const Eigen::Vector3d& push, mjvScene& scene) const;
 
  private:
   static constexpr int kPathLength = 300;

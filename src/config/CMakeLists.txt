@@ -4,7 +4,9 @@ add_library(leggo_config consistency.cpp
   yaml_section.cpp
   robot_loader.cpp
   gait_loader.cpp
-  controller_loader.cpp)
+  controller_loader.cpp
+  robot_urdf.cpp
+  robot_setup.cpp)
 add_library(leggo::config ALIAS leggo_config)
 target_include_directories(leggo_config PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(leggo_config PUBLIC leggo_model leggo_gait leggo_locomotion leggo_control yaml-cpp PRIVATE leggo_warnings)

@@ -28,7 +28,7 @@ std::vector<LogColumn> logColumns() {
   }
   for (int i = 0; i < model::kNumLegs; ++i) {
     for (int k = 0; k < 3; ++k) {
-      const std::string j = sim::jointName(i, k);
+      const std::string j = config::jointName(i, k);
       add(j + "_tau_cmd", "N·m", "commanded joint torque");
       add(j + "_tau", "N·m", "measured (SEA) joint torque, as the controller reads it");
       add(j + "_q", "rad", "measured joint angle");

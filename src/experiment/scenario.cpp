@@ -12,7 +12,7 @@
 #include "leggo/config/gait_loader.hpp"
 #include "leggo/config/robot_loader.hpp"
 #include "leggo/config/yaml_section.hpp"
-#include "leggo/sim/data_root.hpp"
+#include "leggo/io/data_root.hpp"
 #include "leggo/sim/plant_loader.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/model/math.hpp"
@@ -56,9 +56,9 @@ std::string resolve(Section& root, std::string_view key, std::string_view descri
   // written from its root, or as a shipped scenario would mean it (from
   // scenarios/, so that a copied scenario's ../config/… still finds the
   // shipped files).
-  const fs::path in_source = sim::dataRoot() / p;
+  const fs::path in_source = io::dataRoot() / p;
   if (found(in_source)) return in_source.lexically_normal().string();
-  const fs::path in_scenarios = sim::dataRoot() / "scenarios" / p;
+  const fs::path in_scenarios = io::dataRoot() / "scenarios" / p;
   if (found(in_scenarios)) return in_scenarios.lexically_normal().string();
   const auto shown = [](const fs::path& candidate) {
     const std::string s = candidate.lexically_normal().string();
@@ -393,28 +393,10 @@ Scenario loadScenarioFromString(const std::string& text, const std::string& name
 
 ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   ScenarioSetup setup;
-  setup.robot = config::loadRobot(scenario.robot);
-  setup.gaits = config::loadGaits(scenario.gaits);
-  const config::ControllerConfig controller = config::loadController(scenario.controller);
-  setup.params = controller;
-  if (scenario.mode) setup.params.mode = *scenario.mode;
-  if (scenario.estimator) setup.params.estimator.filter = *scenario.estimator;
-  setup.runtime = controller.runtime;
+  static_cast<config::RobotSetup&>(setup) = config::loadRobotSetup(
+      {scenario.robot, scenario.controller, scenario.gaits, scenario.gait, scenario.step_frequency, scenario.mode,
+       scenario.estimator, scenario.source});
   setup.sim.plant = sim::loadPlantProfile(scenario.plant);
-  if (setup.gaits.find(scenario.gait) == nullptr) {
-    std::string names;
-    for (const auto& g : setup.gaits.gaits) names += (names.empty() ? "" : ", ") + g.name;
-    throw config::ConfigError(scenario.source, 0, "gait",
-                              "'" + scenario.gait + "' is not in " + scenario.gaits + " (" + names + ")");
-  }
-  auto& lp = setup.params.locomotion;
-  if (scenario.step_frequency < lp.min_frequency || scenario.step_frequency > lp.max_frequency) {
-    std::ostringstream msg;
-    msg << scenario.step_frequency << " Hz is outside the controller's [" << lp.min_frequency << ", "
-        << lp.max_frequency << "] Hz";
-    throw config::ConfigError(scenario.source, 0, "step_frequency", msg.str());
-  }
-  config::checkConsistency(setup.robot, setup.gaits, scenario.gaits, setup.params, scenario.controller);
   // The simulator runs a whole number of physics steps per control tick.
   const double steps = setup.sim.plant.physics_rate / setup.params.control_rate;
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
@@ -431,7 +413,6 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
         << setup.robot.mass.payload_max << " kg (" << scenario.robot << ")";
     throw config::ConfigError(scenario.source, config::lineOfKey(scenario.source, "payload"), "payload", msg.str());
   }
-  lp.step_frequency = scenario.step_frequency;
   if (scenario.payload.known) setup.params.tip.payload += scenario.payload.mass;
   setup.sim.model.payload = scenario.payload.mass;
   setup.sim.model.payload_position = scenario.payload.position;

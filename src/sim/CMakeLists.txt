@@ -4,7 +4,6 @@
 # (src/experiment) is built on it, never the reverse.
 find_package(mujoco REQUIRED)
 add_library(leggo_sim
-  data_root.cpp
   sea_actuator.cpp
   two_mass_sea.cpp
   plant_loader.cpp
@@ -15,6 +14,5 @@ add_library(leggo_sim
   mujoco_warnings.cpp
   simulator.cpp
   fault.cpp)
-target_compile_definitions(leggo_sim PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(leggo_sim PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(leggo_sim PUBLIC leggo_control leggo_config leggo_model mujoco::mujoco yaml-cpp PRIVATE leggo_warnings)
+target_link_libraries(leggo_sim PUBLIC leggo_control leggo_config leggo_io leggo_model mujoco::mujoco yaml-cpp PRIVATE leggo_warnings)

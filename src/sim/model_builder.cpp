@@ -6,14 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "leggo/config/robot_urdf.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::sim {
 namespace {
 
 std::ostream& vec(std::ostream& o, const Eigen::Vector3d& v) { return o << v.x() << ' ' << v.y() << ' ' << v.z(); }
-
-const char* kAxes[3] = {"0 0 1", "0 -1 0", "0 1 0"};  // coxa yaw, femur pitch up, tibia fold down
 
 void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const ModelOptions& opt) {
   const auto& leg = robot.legs[static_cast<std::size_t>(i)];
@@ -25,14 +24,14 @@ void legMjcf(std::ostream& x, const model::RobotModel& robot, int i, const Model
   for (int k = 0; k < 3; ++k) {
     const auto& in = leg.inertia[static_cast<std::size_t>(k)];
     const auto& lim = leg.joints[static_cast<std::size_t>(k)];
-    if (k > 0) x << "<body name='" << jointName(i, k) << "' pos='" << len[static_cast<std::size_t>(k - 1)] << " 0 0'>";
+    if (k > 0) x << "<body name='" << config::jointName(i, k) << "' pos='" << len[static_cast<std::size_t>(k - 1)] << " 0 0'>";
     x << "<inertial pos='";
     vec(x, in.com) << "' mass='" << in.mass << "' diaginertia='";
     vec(x, in.inertia) << "'/>";
-    x << "<joint name='" << jointName(i, k) << "' type='hinge' axis='" << kAxes[k] << "' range='" << lim.min << ' '
+    x << "<joint name='" << config::jointName(i, k) << "' type='hinge' axis='" << config::kJointAxes[k] << "' range='" << lim.min << ' '
       << lim.max << "' damping='" << opt.joint_damping << "' frictionloss='" << opt.joint_frictionloss << "' armature='" << robot.actuator.armature << "'/>";
     const double end = k == 2 ? len[2] - robot.foot_radius : len[static_cast<std::size_t>(k)];
-    x << "<geom name='" << jointName(i, k) << "_link' type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << r
+    x << "<geom name='" << config::jointName(i, k) << "_link' type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << r
       << "' mass='0' " << contact << "/>";
     // The printed link as it looks (for video only: no contact, no mass).
     x << "<geom type='capsule' fromto='0 0 0 " << end << " 0 0' size='" << 0.6 * robot.link_radius
@@ -84,13 +83,6 @@ void applyPlant(const PlantProfile& plant, ModelOptions& options) {
   options.joint_damping = plant.joint_viscous;
   options.joint_frictionloss = plant.joint_coulomb;
   options.ground_timeconst = plant.ground_time_constant;
-}
-
-std::string urdfJointName(int leg, int joint) { return jointName(leg, joint) + "_joint"; }
-
-std::string jointName(int leg, int joint) {
-  return std::string(model::kLegNames[static_cast<std::size_t>(leg)]) + "_" +
-         std::string(model::kJointNames[static_cast<std::size_t>(joint)]);
 }
 
 std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
@@ -181,15 +173,15 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   // A leg's coxa and tibia never touch; keep MuJoCo from testing it.
   x << "<contact>";
   for (int i = 0; i < model::kNumLegs; ++i)
-    x << "<exclude body1='" << jointName(i, 0) << "' body2='" << jointName(i, 2) << "'/>";
+    x << "<exclude body1='" << config::jointName(i, 0) << "' body2='" << config::jointName(i, 2) << "'/>";
   x << "</contact>";
   x << "<sensor><framequat name='imu_quat' objtype='site' objname='imu'/><gyro name='imu_gyro' site='imu'/>"
     << "<accelerometer name='imu_accel' site='imu'/>";
   if (opt.standalone) {
     for (int i = 0; i < model::kNumLegs; ++i)
       for (int k = 0; k < 3; ++k)
-        x << "<jointpos name='" << jointName(i, k) << "_pos' joint='" << jointName(i, k) << "'/><jointvel name='"
-          << jointName(i, k) << "_vel' joint='" << jointName(i, k) << "'/>";
+        x << "<jointpos name='" << config::jointName(i, k) << "_pos' joint='" << config::jointName(i, k) << "'/><jointvel name='"
+          << config::jointName(i, k) << "_vel' joint='" << config::jointName(i, k) << "'/>";
   }
   x << "</sensor>";
   if (opt.standalone) {
@@ -197,7 +189,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     for (int i = 0; i < model::kNumLegs; ++i) {
       for (int k = 0; k < 3; ++k) {
         const double peak = robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].peak_torque;
-        x << "<motor name='" << jointName(i, k) << "_motor' joint='" << jointName(i, k) << "' gear='1' ctrlrange='"
+        x << "<motor name='" << config::jointName(i, k) << "_motor' joint='" << config::jointName(i, k) << "' gear='1' ctrlrange='"
           << -peak << ' ' << peak << "'/>";
       }
     }
@@ -239,67 +231,6 @@ std::string indentXml(const std::string& xml) {
     pos = end + 1;
   }
   return out;
-}
-
-std::string buildUrdf(const model::RobotModel& robot) {
-  std::ostringstream x;
-  x << std::setprecision(15);  // round-trips the description's decimals as written
-  auto inertial = [&](const model::LinkInertia& in) {
-    x << "    <inertial><origin xyz='";
-    vec(x, in.com) << "' rpy='0 0 0'/><mass value='" << in.mass << "'/><inertia ixx='" << in.inertia.x()
-                   << "' ixy='0' ixz='0' iyy='" << in.inertia.y() << "' iyz='0' izz='" << in.inertia.z()
-                   << "'/></inertial>\n";
-  };
-  x << "<?xml version='1.0'?>\n<!-- Generated by leggo from " << robot.source << "; do not edit. -->\n"
-    << "<robot name='" << robot.name << "'>\n  <link name='base_link'>\n";
-  model::LinkInertia body;
-  body.mass = robot.body.mass;
-  body.com = robot.body.com;
-  body.inertia = robot.body.inertia;
-  inertial(body);
-  x << "    <visual><origin xyz='";
-  vec(x, robot.body.box_centre) << "'/><geometry><box size='";
-  vec(x, robot.body.box_size) << "'/></geometry></visual>\n    <collision><origin xyz='";
-  vec(x, robot.body.box_centre) << "'/><geometry><box size='";
-  vec(x, robot.body.box_size) << "'/></geometry></collision>\n  </link>\n";
-  for (int i = 0; i < model::kNumLegs; ++i) {
-    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
-    const std::array<double, 3> len = {leg.links.coxa, leg.links.femur, leg.links.tibia};
-    std::string parent = "base_link";
-    for (int k = 0; k < 3; ++k) {
-      const std::string name = jointName(i, k);
-      const auto& lim = leg.joints[static_cast<std::size_t>(k)];
-      x << "  <link name='" << name << "'>\n";
-      inertial(leg.inertia[static_cast<std::size_t>(k)]);
-      x << "    <visual><origin xyz='" << 0.5 * len[static_cast<std::size_t>(k)]
-        << " 0 0' rpy='0 1.5707963267948966 0'/><geometry><cylinder radius='" << 0.5 * robot.foot_radius
-        << "' length='" << len[static_cast<std::size_t>(k)] << "'/></geometry></visual>\n";
-      if (k == 2) {
-        x << "    <collision><origin xyz='" << len[2] << " 0 0'/><geometry><sphere radius='" << robot.foot_radius
-          << "'/></geometry></collision>\n";
-      }
-      x << "  </link>\n  <joint name='" << urdfJointName(i, k) << "' type='revolute'>\n    <parent link='" << parent
-        << "'/><child link='" << name << "'/>\n    <origin xyz='";
-      if (k == 0) {
-        vec(x, leg.pivot) << "' rpy='0 0 " << leg.mountYaw() << "'/>\n";
-      } else {
-        x << len[static_cast<std::size_t>(k - 1)] << " 0 0' rpy='0 0 0'/>\n";
-      }
-      x << "    <axis xyz='" << kAxes[k] << "'/>\n    <limit lower='" << lim.min << "' upper='" << lim.max
-        << "' effort='" << lim.peak_torque << "' velocity='" << lim.max_speed << "'/>\n  </joint>\n";
-      parent = name;
-    }
-    // The foot centre, as a frame for tools that want the tip.
-    const std::string tip = std::string(model::kLegNames[static_cast<std::size_t>(i)]) + "_tip";
-    x << "  <link name='" << tip << "'/>\n  <joint name='" << tip << "_fixed' type='fixed'>\n    <parent link='"
-      << parent << "'/><child link='" << tip << "'/>\n    <origin xyz='" << len[2] << " 0 0'/>\n  </joint>\n";
-  }
-  // The IMU (the frame of `imu` messages), at the body's centre of mass as in the MJCF.
-  x << "  <link name='imu'/>\n  <joint name='imu_fixed' type='fixed'>\n    <parent link='base_link'/><child link='imu'/>\n"
-    << "    <origin xyz='";
-  vec(x, robot.body.com) << "' rpy='0 0 0'/>\n  </joint>\n";
-  x << "</robot>\n";
-  return x.str();
 }
 
 }  // namespace leggo::sim

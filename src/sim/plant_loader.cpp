@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "leggo/config/yaml_section.hpp"
-#include "leggo/sim/data_root.hpp"
+#include "leggo/io/data_root.hpp"
 #include "leggo/model/math.hpp"
 
 namespace leggo::sim {
@@ -124,7 +124,7 @@ PlantProfile loadPlantProfileFromString(const std::string& text, const std::stri
 }
 
 std::string defaultPlantProfilePath() {
-  return (dataRoot() / "config" / "plants" / "realistic.yaml").string();
+  return (io::dataRoot() / "config" / "plants" / "realistic.yaml").string();
 }
 
 }  // namespace leggo::sim

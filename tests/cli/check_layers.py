@@ -24,11 +24,12 @@ ALLOWED = {
     "locomotion": {"model", "gait", "trajectory"},
     "control": {"model", "gait", "trajectory", "locomotion", "plant"},
     "config": {"model", "gait", "trajectory", "locomotion", "plant", "control"},
-    "sim": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "diagnostics"},
+    "sim": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics"},
     "experiment": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics",
                    "sim"},
     "hardware": {"model", "plant", "io"},
-    "runtime": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics"},
+    "runtime": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics",
+                "hardware"},
 }
 CORE = ["model", "gait", "trajectory", "locomotion", "plant", "control"]
 # Headers the core never includes: simulators, middleware, files, parsers, logging.

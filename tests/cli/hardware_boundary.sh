@@ -218,6 +218,24 @@ grep -qE "[0-9]+ commands received \(0 lost\); watchdog tripped [1-9][0-9]* time
   fail "the example driver's summary: $(cat example.txt)"
 grep "leggo-example-driver: [0-9]" example.txt
 
+section "4b. the serve loop as a program of its own (examples/serve_robot), no scenario, no simulator"
+restart_roudi
+"$leggo" sim-driver "$scenario_file" --link "$link" --duration 300 >driver_e.txt 2>&1 &
+driver=$!
+started+=("$driver")
+wait_for driver_e.txt "link '$link'" 60 || fail "sim-driver did not start: $(cat driver_e.txt)"
+robot_program=$(dirname "$leggo")/../../examples/serve_robot/leggo-serve-robot
+timeout 120 "$robot_program" "$src/config/robots/bruce.yaml" "$src/config/controller.yaml" "$src/config/gaits.yaml" \
+  --link "$link" --driver-timeout 100 --duration 4 --domain $domain >serve_e.txt 2>&1
+rc=$?
+[ "$rc" -eq 0 ] || fail "leggo-serve-robot exited $rc: $(tail -5 serve_e.txt)"
+received=$(sed -nE 's/.*since the loop began: ([0-9]+) states received.*/\1/p' serve_e.txt)
+[ -n "$received" ] && [ "$received" -ge 1000 ] || fail "leggo-serve-robot took ${received:-no} states: $(tail -5 serve_e.txt)"
+grep -qE "state (standing_up|standing)," serve_e.txt || fail "leggo-serve-robot did not stand: $(head -3 serve_e.txt)"
+kill -INT "$driver"
+wait "$driver"
+grep "leggo-serve-robot: " serve_e.txt | head -1
+
 section "5. one driver, one controller per link"
 # Two drivers on one link used to run side by side: both answered every
 # command, and serve counted their interleaved sequences as thousands of

@@ -45,8 +45,8 @@ TEST(SimInverseDynamics, KdlPlusArmatureAndDampingIsMjInverseOnTheRunModel) {
       model::JointVector q, qd, qdd, tau;
       std::array<int, 3> dof{}, qadr{};
       for (int k = 0; k < 3; ++k) {
-        const int j = mj_name2id(m, mjOBJ_JOINT, jointName(leg, k).c_str());
-        ASSERT_GE(j, 0) << jointName(leg, k);
+        const int j = mj_name2id(m, mjOBJ_JOINT, config::jointName(leg, k).c_str());
+        ASSERT_GE(j, 0) << config::jointName(leg, k);
         dof[static_cast<std::size_t>(k)] = m->jnt_dofadr[j];
         qadr[static_cast<std::size_t>(k)] = m->jnt_qposadr[j];
         const auto& lim = lm.joints[static_cast<std::size_t>(k)];

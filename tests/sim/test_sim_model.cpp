@@ -48,7 +48,7 @@ TEST(SimModel, MassesAndJointRangesComeFromTheDescription) {
   ASSERT_EQ(m->njnt, 1 + 18);
   for (int i = 0; i < 6; ++i) {
     for (int k = 0; k < 3; ++k) {
-      const int id = mj_name2id(m, mjOBJ_JOINT, jointName(i, k).c_str());
+      const int id = mj_name2id(m, mjOBJ_JOINT, config::jointName(i, k).c_str());
       ASSERT_GE(id, 0);
       EXPECT_EQ(m->jnt_qposadr[id], 7 + 3 * i + k);
       EXPECT_DOUBLE_EQ(m->jnt_range[2 * id], robot.legs[static_cast<std::size_t>(i)].joints[static_cast<std::size_t>(k)].min);
@@ -153,7 +153,7 @@ TEST(SimModel, StandaloneMjcfStandsOnItsOwnMotorsFromItsKeyframe) {
   EXPECT_EQ(m->nsensor, 3 + 36);
   for (int a = 0; a < m->nu; ++a) {
     const double peak = robot.legs[static_cast<std::size_t>(a / 3)].joints[static_cast<std::size_t>(a % 3)].peak_torque;
-    EXPECT_EQ(m->actuator_trnid[2 * a], mj_name2id(m, mjOBJ_JOINT, jointName(a / 3, a % 3).c_str()));
+    EXPECT_EQ(m->actuator_trnid[2 * a], mj_name2id(m, mjOBJ_JOINT, config::jointName(a / 3, a % 3).c_str()));
     EXPECT_DOUBLE_EQ(m->actuator_ctrlrange[2 * a + 1], peak);
   }
   mjData* d = mj_makeData(m);
@@ -201,7 +201,7 @@ TEST(SimModel, MujocoWarningsAreCountedNotWrittenToAStrayFile) {
 }
 
 TEST(SimModel, UrdfHasEveryJointWithItsLimits) {
-  const std::string urdf = buildUrdf(test::bruce());
+  const std::string urdf = config::buildUrdf(test::bruce());
   int revolute = 0;
   for (std::size_t p = urdf.find("type='revolute'"); p != std::string::npos; p = urdf.find("type='revolute'", p + 1)) ++revolute;
   EXPECT_EQ(revolute, 18);

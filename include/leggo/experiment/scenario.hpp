@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "leggo/config/controller_loader.hpp"
+#include "leggo/config/robot_setup.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/gait/gait_table.hpp"
 #include "leggo/sim/fault.hpp"
@@ -83,14 +84,11 @@ Scenario loadScenario(const std::string& path);
 Scenario loadScenarioFromString(const std::string& text, const std::string& name);
 
 /// What a scenario names, loaded and checked against it: the robot, the gait
-/// table, and the controller's parameters with the scenario's step frequency
-/// and payload in them. Throws config::ConfigError (an unknown gait, a step
-/// frequency outside the controller's range, or a bad file).
-struct ScenarioSetup {
-  model::RobotModel robot;
-  gait::GaitTable gaits;
-  control::ControllerParams params;
-  config::RuntimeSettings runtime;  ///< leggo serve's limits, from the controller file
+/// table, and the controller's parameters with the scenario's gait, step
+/// frequency and payload in them (config/robot_setup.hpp), and the plant.
+/// Throws config::ConfigError (an unknown gait, a step frequency outside the
+/// controller's range, a payload beyond the robot's, or a bad file).
+struct ScenarioSetup : config::RobotSetup {
   sim::SimOptions sim;  ///< control rate, noise, seed and payload for the simulator
 };
 ScenarioSetup loadScenarioSetup(const Scenario& scenario);

@@ -1,6 +1,7 @@
 #pragma once
-// The MuJoCo model (MJCF text) and a URDF, generated from the robot
-// description — no dimension is restated anywhere else.
+// The MuJoCo model (MJCF text), generated from the robot description — no
+// dimension is restated anywhere else (its URDF: config/robot_urdf.hpp; the
+// two share joint names and axes).
 //
 // Collision layout (contype/conaffinity bits): the ground is 1/1; the body
 // box 2/1 (touches the ground); leg links 4/5 (touch the ground and other
@@ -8,6 +9,7 @@
 
 #include <string>
 
+#include "leggo/config/robot_urdf.hpp"
 #include "leggo/model/robot_model.hpp"
 #include "leggo/sim/plant_profile.hpp"
 #include "leggo/sim/terrain.hpp"
@@ -45,13 +47,5 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
 /// no comments, no text content).
 std::string indentXml(const std::string& xml);
 
-/// The robot alone, for ROS users' tools (links, joints, limits, inertias).
-std::string buildUrdf(const model::RobotModel& robot);
-
-/// Names used in both: "FL_coxa" etc. (MJCF joints and bodies, URDF links).
-std::string jointName(int leg, int joint);
-/// The URDF's joint names, apart from its links' ("FL_coxa_joint"): what
-/// `joint_states` names, as ROS tools match the two.
-std::string urdfJointName(int leg, int joint);
 
 }  // namespace leggo::sim

@@ -6,9 +6,9 @@
 
 #include <filesystem>
 
-namespace leggo::sim {
+namespace leggo::io {
 
 /// The folder holding config/, scenarios/ and tools/ (found once, then kept).
 const std::filesystem::path& dataRoot();
 
-}  // namespace leggo::sim
+}  // namespace leggo::io

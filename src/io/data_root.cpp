@@ -1,8 +1,8 @@
-#include "leggo/sim/data_root.hpp"
+#include "leggo/io/data_root.hpp"
 
 #include <system_error>
 
-namespace leggo::sim {
+namespace leggo::io {
 namespace {
 
 std::filesystem::path findDataRoot() {
@@ -22,4 +22,4 @@ const std::filesystem::path& dataRoot() {
   return root;
 }
 
-}  // namespace leggo::sim
+}  // namespace leggo::io

@@ -1,4 +1,4 @@
-#include "shm_plant.hpp"
+#include "leggo/runtime/shm_plant.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include "leggo/diagnostics/percentile.hpp"
 #include "leggo/hardware/plant_wire.hpp"
 
-namespace leggo::app {
+namespace leggo::runtime {
 
 using hardware::monotonicNanoseconds;
 
@@ -146,4 +146,4 @@ void ShmPlant::release(int exit_code) {
   hardware::closeLinkWithin(hardware::kLinkCloseGrace, exit_code, "leggo serve", [this] { link_.reset(); });
 }
 
-}  // namespace leggo::app
+}  // namespace leggo::runtime

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "serve_plant.hpp"
+#include "leggo/runtime/serve_plant.hpp"
 #include "leggo/hardware/sender_watch.hpp"
 #include "leggo/hardware/shm_link.hpp"
 
-namespace leggo::app {
+namespace leggo::runtime {
 
 class ShmPlant final : public ServePlant {
  public:
@@ -60,4 +60,4 @@ class ShmPlant final : public ServePlant {
   std::vector<double> compute_us_;    // state taken → its command sent
 };
 
-}  // namespace leggo::app
+}  // namespace leggo::runtime

@@ -1,0 +1,114 @@
+#include "leggo/runtime/serve_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "leggo/diagnostics/percentile.hpp"
+
+namespace leggo::runtime {
+
+ServeLoop::~ServeLoop() = default;
+
+void ServeLoop::configure(config::RobotSetup setup, const ServeSettings& settings) {
+  if (active()) throw std::logic_error("ServeLoop::configure while active");
+  settings_ = settings;
+  live_ = std::make_unique<LiveRobot>(std::move(setup));
+  guard_.emplace(live_->runtimeSettings().command);
+  state_every_ = std::max(1L, std::lround(1.0 / (50.0 * live_->period())));  // 50 Hz
+  command_age_us_.clear();
+  command_age_us_.reserve(100000);
+}
+
+void ServeLoop::activate(ServePlant& plant) {
+  if (!configured()) throw std::logic_error("ServeLoop::activate before configure");
+  const config::RuntimeSettings& rs = live_->runtimeSettings();
+  bridge_ = std::make_unique<DdsBridge>(
+      BridgeRole::Robot, DdsOptions{settings_.domain, settings_.localhost_only, rs.takeover_after, rs.command});
+  publisher_ = std::make_unique<ServePublisher>(*bridge_, live_->robot());
+  plant_ = &plant;
+  started_ = std::chrono::steady_clock::now();
+  tick_ = 0;
+  silent_ = false;
+}
+
+double ServeLoop::sinceActivation() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+TickReport ServeLoop::update() {
+  TickReport report;
+  const plant::PlantState* sensed = plant_->next();  // waits for the tick
+  const double now = sinceActivation();
+  const long k = tick_++;
+  if (sensed == nullptr) {
+    // The plant fell silent: stop the robot (once; EStop holds until a
+    // reset), and keep telling DDS so — the diagnostics say why.
+    report.fell_silent = !silent_;
+    silent_ = true;
+    if (live_->machine().state() != RobotState::EStop) {
+      live_->machine().estop(plant_->silence());
+      report.estopped = true;
+    }
+    publisher_->publishHealthIfDue(*live_, plant_time_, now, now - last_state_wall_);
+    return report;
+  }
+  report.resumed = silent_;
+  report.controlled = true;
+  silent_ = false;
+  plant_time_ = sensed->time;
+  last_state_wall_ = now;
+  ros::Twist incoming;
+  double age = 0.0;
+  if (bridge_->takeCommand(incoming, &age)) {
+    guard_->submit({incoming.linear.x, incoming.linear.y, incoming.angular.z}, now);
+    if (command_age_us_.size() < command_age_us_.capacity()) command_age_us_.push_back(1e6 * age);
+  }
+  plant_->apply(live_->control(*sensed, guard_->current(now)));
+  if (k % state_every_ == 0)
+    publisher_->publishState(*live_, *sensed, plant_->truth(truth_) ? &truth_ : nullptr, now);
+  publisher_->publishImuIfNew(*sensed);
+  return report;
+}
+
+ServeSummary ServeLoop::deactivate() {
+  ServeSummary s;
+  if (!active()) return s;
+  s.bridge = bridge_->counters();
+  s.guard = guard_->counters();
+  s.plant_time = plant_time_;
+  s.command_age_us = command_age_us_;
+  publisher_.reset();
+  bridge_.reset();
+  plant_ = nullptr;
+  return s;
+}
+
+void ServeLoop::printSummary(const ServeSummary& s, const ServePlant& plant, const char* program) const {
+  PlantTruth truth;
+  const char* state = toString(live_->machine().state());
+  if (plant.truth(truth)) {
+    std::printf("%s: %.1f s served, state %s, body at x %.2f m y %.2f m\n", program, s.plant_time, state,
+                truth.position.x(), truth.position.y());
+  } else {
+    const Eigen::Vector3d& p = live_->estimate().position;
+    std::printf("%s: %.1f s served, state %s, body at x %.2f m y %.2f m (the state estimate)\n", program,
+                s.plant_time, state, p.x(), p.y());
+  }
+  const auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+  plant.printSummary();
+  const BridgeCounters& b = s.bridge;
+  std::printf("  cmd_vel: %llu samples received: %llu used, %llu malformed, %llu NaN/inf, %llu beyond %.0fx the "
+              "limits, %llu from another writer (%llu writers, %llu handovers)\n",
+              u(b.received), u(b.accepted), u(b.malformed), u(b.invalid), u(b.absurd), kAbsurdCommandFactor,
+              u(b.other_writer), u(b.writers), u(b.handovers));
+  std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(s.guard.accepted),
+              u(s.guard.clamped), u(s.guard.timeouts));
+  for (const ros::DiagnosticStatus& d : healthDiagnostics(healthOf(*live_, s.plant_time)).status)
+    if (d.level != ros::DiagnosticStatus::kOk) std::printf("  %s: %s\n", d.name.c_str(), d.message.c_str());
+  std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",
+              diagnostics::percentile(s.command_age_us, 0.5), diagnostics::percentile(s.command_age_us, 1.0));
+}
+
+}  // namespace leggo::runtime
