@@ -180,6 +180,9 @@ add_test(NAME reference.covers_every_key COMMAND /usr/bin/python3 ${CMAKE_CURREN
 add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe_metrics.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 # The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
+# No function in src/, include/, apps/ or examples/ over 80 lines.
+add_test(NAME architecture.function_length COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_function_length.py
+  ${PROJECT_SOURCE_DIR})
 # The serve loop without the simulator: the program built on the runtime
 # alone (examples/serve_robot) holds no simulator symbol (nm, ldd).
 add_test(NAME architecture.serve_without_simulator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_serve_symbols.sh

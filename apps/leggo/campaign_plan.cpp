@@ -102,6 +102,107 @@ void writeOrCheck(const fs::path& path, const std::string& text, const char* wha
                                 "campaign, or plan it into a new --out");
 }
 
+// One grid parameter's values, checked against the base scenarios.
+CampaignParameter readParameter(config::Section& grid, const std::string& key,
+                                const std::vector<experiment::Scenario>& bases,
+                                const std::vector<std::string>& base_files, const fs::path& dir) {
+  CampaignParameter param{key, {}};
+  if (key == "scenario") {
+    param.values = base_files;
+  } else if (key == "speed") {
+    for (double v : grid.numbers(key, {0.01, 5.0}, "m/s", "forward speeds of the walking command"))
+      param.values.push_back(numberText(v));
+    for (const experiment::Scenario& base : bases) {
+      bool walks = false;
+      for (const auto& p : base.command) walks = walks || p.twist.vx != 0.0;
+      if (!walks) grid.fail(key, base.source + ": the command never walks forward, so there is no speed to vary");
+    }
+  } else if (key == "rock_height") {
+    for (double v : grid.numbers(key, config::nonNegative(0.5), "m", "tallest rocks")) param.values.push_back(numberText(v));
+    for (const experiment::Scenario& base : bases) {
+      if (base.terrain.type != "rough" && base.terrain.type != "course")
+        grid.fail(key, base.source + ": its terrain is '" + base.terrain.type + "', which has no rocks (rough or course has)");
+    }
+  } else if (key == "payload") {
+    for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
+  } else if (key == "step_frequency") {
+    for (double v : grid.numbers(key, {0.05, 10.0}, "Hz", "step frequencies")) param.values.push_back(numberText(v));
+  } else {
+    param.values = readValues(grid, key, dir);
+  }
+  return param;
+}
+
+// The cells (every combination, the first parameter slowest) and their runs,
+// seeds 1..N each; each run's scenario written (or, resuming, checked).
+void planCells(CampaignPlan& plan, const std::vector<experiment::Scenario>& bases,
+               const std::vector<std::string>& base_files, std::pair<double, double> distance_duration,
+               const std::string& file, const fs::path& out, bool resume) {
+  const auto [distance, duration] = distance_duration;
+  std::size_t count = 1;
+  for (const auto& p : plan.parameters) count *= p.values.size();
+  if (count * static_cast<std::size_t>(plan.seeds) > kMaxRuns) {
+    throw config::ConfigError(file, 0, "grid", std::to_string(count) + " cells × " + std::to_string(plan.seeds) +
+                                                   " seeds is more than the " + std::to_string(kMaxRuns) +
+                                                   " runs a campaign may have");
+  }
+  if (!resume) fs::create_directories(out / "scenarios");
+  for (std::size_t c = 0; c < count; ++c) {
+    std::vector<std::string> values;
+    std::size_t rest = c;
+    for (std::size_t i = plan.parameters.size(); i-- > 0;) {
+      const auto& vals = plan.parameters[i].values;
+      values.insert(values.begin(), vals[rest % vals.size()]);
+      rest /= vals.size();
+    }
+    std::size_t which = 0;  // the cell's base scenario
+    for (std::size_t i = 0; i < plan.parameters.size(); ++i)
+      if (plan.parameters[i].name == "scenario")
+        which = static_cast<std::size_t>(std::find(base_files.begin(), base_files.end(), values[i]) - base_files.begin());
+    experiment::Scenario cell = bases[which];
+    if (distance >= 0.0) cell.distance = distance;
+    if (duration > 0.0) cell.duration = duration;
+    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell);
+    const std::string name = cellName(plan.parameters, values);
+    // A cell the scenario loader refuses (a gait not in the table, a step
+    // frequency outside the controller's range) is the campaign file's error.
+    try {
+      (void)experiment::loadScenarioSetup(cell);
+    } catch (const config::ConfigError& e) {
+      throw config::ConfigError(file, config::lineOfKey(file, "grid"), "grid",
+                                "cell " + name + " is not a valid scenario: " + e.what());
+    }
+    plan.cells.push_back(values);
+    for (int seed = 1; seed <= plan.seeds; ++seed) {
+      experiment::Scenario s = cell;
+      s.seed = static_cast<std::uint64_t>(seed);
+      s.name = plan.name;
+      const std::string run = name + "_seed" + std::to_string(seed);
+      const fs::path scenario = out / "scenarios" / (run + ".yaml");
+      writeOrCheck(scenario, experiment::scenarioYaml(s), "campaign scenario", resume, file, out);
+      plan.runs.push_back({name, values, seed, fs::absolute(scenario),
+                           fs::absolute(out / "runs" / name / ("seed" + std::to_string(seed)))});
+    }
+  }
+}
+
+// plan.json: what the campaign runs, for the summary and a resumption.
+void writePlanJson(const CampaignPlan& plan, const std::string& file, const fs::path& out, bool resume) {
+  nlohmann::json j;
+  j["name"] = plan.name;
+  j["source"] = plan.source;
+  j["seeds"] = plan.seeds;
+  j["success"] = {{"min_walked_share", plan.min_walked_share}, {"max_cross_track_m", plan.max_cross_track}};
+  j["parameters"] = nlohmann::json::array();
+  for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p.name)}, {"values", p.values}});
+  j["runs"] = nlohmann::json::array();
+  for (const auto& r : plan.runs) {
+    j["runs"].push_back({{"cell", r.cell}, {"values", r.values}, {"seed", r.seed}, {"scenario", r.scenario.string()},
+                         {"folder", r.folder.string()}});
+  }
+  writeOrCheck(out / "plan.json", j.dump(2) + "\n", "campaign plan", resume, file, out);
+}
+
 }  // namespace
 
 bool runFinished(const CampaignRun& run) { return io::inspectFolder(run.folder).state == io::FolderState::Complete; }
@@ -149,95 +250,13 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
       for (const char* p : kParameters) allowed += std::string(allowed.empty() ? "" : ", ") + p;
       grid.fail(key, "is not a campaign parameter (allowed: " + allowed + ")");
     }
-    CampaignParameter param{key, {}};
-    if (key == "scenario") {
-      param.values = base_files;
-    } else if (key == "speed") {
-      for (double v : grid.numbers(key, {0.01, 5.0}, "m/s", "forward speeds of the walking command"))
-        param.values.push_back(numberText(v));
-      for (const experiment::Scenario& base : bases) {
-        bool walks = false;
-        for (const auto& p : base.command) walks = walks || p.twist.vx != 0.0;
-        if (!walks) grid.fail(key, base.source + ": the command never walks forward, so there is no speed to vary");
-      }
-    } else if (key == "rock_height") {
-      for (double v : grid.numbers(key, config::nonNegative(0.5), "m", "tallest rocks")) param.values.push_back(numberText(v));
-      for (const experiment::Scenario& base : bases) {
-        if (base.terrain.type != "rough" && base.terrain.type != "course")
-          grid.fail(key, base.source + ": its terrain is '" + base.terrain.type + "', which has no rocks (rough or course has)");
-      }
-    } else if (key == "payload") {
-      for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
-    } else if (key == "step_frequency") {
-      for (double v : grid.numbers(key, {0.05, 10.0}, "Hz", "step frequencies")) param.values.push_back(numberText(v));
-    } else {
-      param.values = readValues(grid, key, dir);
-    }
-    plan.parameters.push_back(param);
+    plan.parameters.push_back(readParameter(grid, key, bases, base_files, dir));
   }
   grid.finish();
   root.finish();
 
-  // Every combination, the first parameter slowest.
-  std::size_t count = 1;
-  for (const auto& p : plan.parameters) count *= p.values.size();
-  if (count * static_cast<std::size_t>(plan.seeds) > kMaxRuns) {
-    throw config::ConfigError(file, 0, "grid", std::to_string(count) + " cells × " + std::to_string(plan.seeds) +
-                                                   " seeds is more than the " + std::to_string(kMaxRuns) +
-                                                   " runs a campaign may have");
-  }
-  if (!resume) fs::create_directories(out / "scenarios");
-  for (std::size_t c = 0; c < count; ++c) {
-    std::vector<std::string> values;
-    std::size_t rest = c;
-    for (std::size_t i = plan.parameters.size(); i-- > 0;) {
-      const auto& vals = plan.parameters[i].values;
-      values.insert(values.begin(), vals[rest % vals.size()]);
-      rest /= vals.size();
-    }
-    std::size_t which = 0;  // the cell's base scenario
-    for (std::size_t i = 0; i < plan.parameters.size(); ++i)
-      if (plan.parameters[i].name == "scenario")
-        which = static_cast<std::size_t>(std::find(base_files.begin(), base_files.end(), values[i]) - base_files.begin());
-    experiment::Scenario cell = bases[which];
-    if (distance >= 0.0) cell.distance = distance;
-    if (duration > 0.0) cell.duration = duration;
-    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell);
-    const std::string name = cellName(plan.parameters, values);
-    // A cell the scenario loader refuses (a gait not in the table, a step
-    // frequency outside the controller's range) is the campaign file's error.
-    try {
-      (void)experiment::loadScenarioSetup(cell);
-    } catch (const config::ConfigError& e) {
-      throw config::ConfigError(file, config::lineOfKey(file, "grid"), "grid",
-                                "cell " + name + " is not a valid scenario: " + e.what());
-    }
-    plan.cells.push_back(values);
-    for (int seed = 1; seed <= plan.seeds; ++seed) {
-      experiment::Scenario s = cell;
-      s.seed = static_cast<std::uint64_t>(seed);
-      s.name = plan.name;
-      const std::string run = name + "_seed" + std::to_string(seed);
-      const fs::path scenario = out / "scenarios" / (run + ".yaml");
-      writeOrCheck(scenario, experiment::scenarioYaml(s), "campaign scenario", resume, file, out);
-      plan.runs.push_back({name, values, seed, fs::absolute(scenario),
-                           fs::absolute(out / "runs" / name / ("seed" + std::to_string(seed)))});
-    }
-  }
-
-  nlohmann::json j;
-  j["name"] = plan.name;
-  j["source"] = plan.source;
-  j["seeds"] = plan.seeds;
-  j["success"] = {{"min_walked_share", plan.min_walked_share}, {"max_cross_track_m", plan.max_cross_track}};
-  j["parameters"] = nlohmann::json::array();
-  for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p.name)}, {"values", p.values}});
-  j["runs"] = nlohmann::json::array();
-  for (const auto& r : plan.runs) {
-    j["runs"].push_back({{"cell", r.cell}, {"values", r.values}, {"seed", r.seed}, {"scenario", r.scenario.string()},
-                         {"folder", r.folder.string()}});
-  }
-  writeOrCheck(out / "plan.json", j.dump(2) + "\n", "campaign plan", resume, file, out);
+  planCells(plan, bases, base_files, {distance, duration}, file, out, resume);
+  writePlanJson(plan, file, out, resume);
   return plan;
 }
 

@@ -41,6 +41,68 @@ int badInput(const std::string& message) {
   return kExitBadInput;
 }
 
+// The gait's CSV: one row per leg and tick (long), or per tick with columns
+// per leg (--wide: the signal as its number, 0 stance, 1 liftoff, 2
+// midswing, 3 touchdown; for PlotJuggler and the like).
+class GaitCsv {
+ public:
+  GaitCsv(std::ostream& out, bool wide) : out_(out), wide_(wide) {
+    if (wide_) {
+      out_ << "t";
+      for (const auto leg : model::kLegNames)
+        for (const char* c : {"signal", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"}) out_ << ',' << leg << '_' << c;
+      out_ << "\n";
+    } else {
+      out_ << "t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az\n";
+    }
+  }
+
+  void write(double t, const locomotion::LocomotionOutput& lo) {
+    if (wide_) {
+      std::snprintf(line_, sizeof line_, "%.6f", t);
+      out_ << line_;
+      for (const auto& leg : lo.legs) {
+        const auto& p = leg.tip.position;
+        const auto& v = leg.tip.velocity;
+        const auto& a = leg.tip.acceleration;
+        std::snprintf(line_, sizeof line_, ",%d,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f",
+                      static_cast<int>(leg.signal), p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), a.x(), a.y(), a.z());
+        out_ << line_;
+      }
+      out_ << "\n";
+      return;
+    }
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const auto& leg = lo.legs[static_cast<std::size_t>(i)];
+      const auto& p = leg.tip.position;
+      const auto& v = leg.tip.velocity;
+      const auto& a = leg.tip.acceleration;
+      std::snprintf(line_, sizeof line_, "%.6f,%s,%s,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", t,
+                    std::string(model::kLegNames[static_cast<std::size_t>(i)]).c_str(),
+                    std::string(gait::toString(leg.signal)).c_str(), p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), a.x(),
+                    a.y(), a.z());
+      out_ << line_;
+    }
+  }
+
+ private:
+  std::ostream& out_;
+  bool wide_;
+  char line_[320];
+};
+
+// What was walked, and what limited it.
+void printGaitSummary(const GaitOptions& o, double f, long ticks, const locomotion::CommandLimit& lim) {
+  std::printf("gait %s at %.3f Hz, %d cycles, %ld ticks at %.0f Hz -> %s\n", o.gait.c_str(), f, o.cycles, ticks + 1,
+              kControlRate, o.csv.c_str());
+  std::printf("twist requested (vx %.3f m/s, vy %.3f m/s, wz %.3f rad/s)\n", lim.requested.vx, lim.requested.vy,
+              lim.requested.wz);
+  if (lim.clamped()) {
+    std::printf("twist clamped by %s to (vx %.3f m/s, vy %.3f m/s, wz %.3f rad/s), scale %.3f\n",
+                locomotion::toString(lim.limiter), lim.limited.vx, lim.limited.vy, lim.limited.wz, lim.scale);
+  }
+}
+
 int run(const GaitOptions& o) {
   const Configuration loaded = loadConfiguration(o.files);
   const model::RobotModel& robot = loaded.robot;
@@ -75,52 +137,15 @@ int run(const GaitOptions& o) {
   } catch (const io::OutputError& e) {
     return exitFor("gait", e);
   }
-  auto& out = csv->stream();
-  if (o.wide) {
-    out << "t";
-    for (const auto leg : model::kLegNames)
-      for (const char* c : {"signal", "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"}) out << ',' << leg << '_' << c;
-    out << "\n";
-  } else {
-    out << "t,leg,signal,x,y,z,vx,vy,vz,ax,ay,az\n";
-  }
-  char line[320];
-  auto writeRows = [&](double t, const locomotion::LocomotionOutput& lo) {
-    if (o.wide) {  // the signal as its number: 0 stance, 1 liftoff, 2 midswing, 3 touchdown
-      std::snprintf(line, sizeof line, "%.6f", t);
-      out << line;
-      for (const auto& leg : lo.legs) {
-        const auto& p = leg.tip.position;
-        const auto& v = leg.tip.velocity;
-        const auto& a = leg.tip.acceleration;
-        std::snprintf(line, sizeof line, ",%d,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f", static_cast<int>(leg.signal),
-                      p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), a.x(), a.y(), a.z());
-        out << line;
-      }
-      out << "\n";
-      return;
-    }
-    for (int i = 0; i < model::kNumLegs; ++i) {
-      const auto& leg = lo.legs[static_cast<std::size_t>(i)];
-      const auto& p = leg.tip.position;
-      const auto& v = leg.tip.velocity;
-      const auto& a = leg.tip.acceleration;
-      std::snprintf(line, sizeof line, "%.6f,%s,%s,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f\n", t,
-                    std::string(model::kLegNames[static_cast<std::size_t>(i)]).c_str(),
-                    std::string(gait::toString(leg.signal)).c_str(), p.x(), p.y(), p.z(), v.x(),
-                    v.y(), v.z(), a.x(), a.y(), a.z());
-      out << line;
-    }
-  };
-
+  GaitCsv rows(csv->stream(), o.wide);
   const double dt = 1.0 / kControlRate;
   const long ticks = std::lround(o.cycles / f * kControlRate);
   locomotion::LocomotionOutput lo;
   locomotion::tick(model, data, 0.0, lo);  // the standing start, t = 0
-  writeRows(0.0, lo);
+  rows.write(0.0, lo);
   for (long k = 1; k <= ticks; ++k) {
     locomotion::tick(model, data, dt, lo);
-    writeRows(static_cast<double>(k) * dt, lo);
+    rows.write(static_cast<double>(k) * dt, lo);
   }
   try {
     csv->commit();
@@ -128,16 +153,7 @@ int run(const GaitOptions& o) {
     return exitFor("gait", e);
   }
 
-  const auto& lim = lo.limit;
-  std::printf("gait %s at %.3f Hz, %d cycles, %ld ticks at %.0f Hz -> %s\n", o.gait.c_str(), f,
-              o.cycles, ticks + 1, kControlRate, o.csv.c_str());
-  std::printf("twist requested (vx %.3f m/s, vy %.3f m/s, wz %.3f rad/s)\n", lim.requested.vx,
-              lim.requested.vy, lim.requested.wz);
-  if (lim.clamped()) {
-    std::printf("twist clamped by %s to (vx %.3f m/s, vy %.3f m/s, wz %.3f rad/s), scale %.3f\n",
-                locomotion::toString(lim.limiter), lim.limited.vx, lim.limited.vy, lim.limited.wz,
-                lim.scale);
-  }
+  printGaitSummary(o, f, ticks, lo.limit);
 
   if (!o.plot.empty()) {
     const std::string script = defaultConfigPath("tools/plot_gait.py");

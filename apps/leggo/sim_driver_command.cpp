@@ -84,6 +84,39 @@ void printDriverSummary(const DriverRecord& r, const runtime::PeriodicLoop& loop
   std::printf("\n");
 }
 
+// The last command received (a copy: the link's is lent until the next take).
+struct CommandInHand {
+  hardware::CommandMessage newest;
+  bool have = false;
+};
+
+// Waits up to half a period for the command answering state `sent` (0: none
+// was sent), taking every command that arrives meanwhile. Whether it came.
+bool awaitAnswer(hardware::DriverLink& link, std::uint64_t sent, std::int64_t period_ns, double sim_time,
+                 CommandInHand& in_hand, hardware::DriveWatchdog& watchdog, DriverRecord& record) {
+  const std::int64_t sent_ns = hardware::monotonicNanoseconds();
+  const std::int64_t deadline = sent_ns + period_ns / 2;
+  bool answered = false;
+  for (std::int64_t now = sent_ns; !answered && now < deadline; now = hardware::monotonicNanoseconds()) {
+    const hardware::CommandMessage* c = link.waitCommand(1e-9 * static_cast<double>(deadline - now));
+    if (c == nullptr) continue;
+    const std::int64_t at = hardware::monotonicNanoseconds();
+    if (!in_hand.have) {
+      std::printf("leggo sim-driver: controller connected at %.2f s\n", sim_time);
+      std::fflush(stdout);
+    }
+    in_hand.newest = *c;
+    in_hand.have = true;
+    watchdog.commanded(at);
+    if (sent != 0 && c->answers == sent) {
+      answered = true;
+      if (record.round_trip_us.size() < record.round_trip_us.capacity())
+        record.round_trip_us.push_back(1e-3 * static_cast<double>(at - sent_ns));
+    }
+  }
+  return answered;
+}
+
 int simDriver(const SimDriverOptions& o) {
   std::signal(SIGPIPE, SIG_IGN);  // a closed reader must not kill the plant's loop
   experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
@@ -115,8 +148,7 @@ int simDriver(const SimDriverOptions& o) {
   record.round_trip_us.reserve(expected);
   // A bus cycle that overran runs at once: a skipped period would read as a silent driver.
   runtime::PeriodicLoop loop(period, expected, runtime::OverrunPolicy::RunLate);
-  hardware::CommandMessage newest;  // the last command received (a copy: the link's is lent until the next take)
-  bool have_command = false;
+  CommandInHand in_hand;
   plant::JointCommand command;
   std::signal(SIGINT, onDriverSignal);
   std::signal(SIGTERM, onDriverSignal);
@@ -128,26 +160,7 @@ int simDriver(const SimDriverOptions& o) {
       m->stamp_ns = 0;  // stamped as it is published
       sent = link->publishState();
     }
-    const std::int64_t sent_ns = hardware::monotonicNanoseconds();
-    const std::int64_t deadline = sent_ns + period_ns / 2;
-    bool answered = false;
-    for (std::int64_t now = sent_ns; !answered && now < deadline; now = hardware::monotonicNanoseconds()) {
-      const hardware::CommandMessage* c = link->waitCommand(1e-9 * static_cast<double>(deadline - now));
-      if (c == nullptr) continue;
-      const std::int64_t at = hardware::monotonicNanoseconds();
-      if (!have_command) {
-        std::printf("leggo sim-driver: controller connected at %.2f s\n", sensed.time);
-        std::fflush(stdout);
-      }
-      newest = *c;
-      have_command = true;
-      watchdog.commanded(at);
-      if (sent != 0 && c->answers == sent) {
-        answered = true;
-        if (record.round_trip_us.size() < record.round_trip_us.capacity())
-          record.round_trip_us.push_back(1e-3 * static_cast<double>(at - sent_ns));
-      }
-    }
+    const bool answered = awaitAnswer(*link, sent, period_ns, sensed.time, in_hand, watchdog, record);
     ++record.periods;
     const std::uint64_t trips_before = watchdog.trips();
     const bool silent = watchdog.mustDamp(hardware::monotonicNanoseconds());
@@ -156,7 +169,7 @@ int simDriver(const SimDriverOptions& o) {
     } else if (!silent) {
       ++record.late;  // a controller that is there but did not answer this state in time
     }
-    const bool damp = silent || (have_command && newest.mode == hardware::CommandMode::Damp);
+    const bool damp = silent || (in_hand.have && in_hand.newest.mode == hardware::CommandMode::Damp);
     if (watchdog.trips() != trips_before) {
       std::printf("leggo sim-driver: controller silent at %.2f s: drives damping, %.3f ms after the last command "
                   "(the check before: %.3f ms)\n",
@@ -167,7 +180,7 @@ int simDriver(const SimDriverOptions& o) {
       ++record.damped_periods;
       watchdog.damp(sensed.qd.data(), command.tau.data(), plant::kNumJoints);
     } else {
-      hardware::fromWire(newest, command);
+      hardware::fromWire(in_hand.newest, command);
     }
     sim->step(command);
     loop.wait();

@@ -60,6 +60,38 @@ class RawTerminal {
   termios saved_{};
 };
 
+// What the robot sent, at the end: its last odometry and diagnostics, and
+// what rviz would get (the URDF and the frames).
+void printWhatCame(runtime::DdsBridge& bridge, const ros::Odometry& odom) {
+  ros::DiagnosticArray health;
+  std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
+  if (bridge.latestDiagnostics(health)) {
+    int ok = 0;
+    for (const ros::DiagnosticStatus& d : health.status) ok += d.level == ros::DiagnosticStatus::kOk;
+    std::printf("leggo teleop: diagnostics %d of %zu ok", ok, health.status.size());
+    for (const ros::DiagnosticStatus& d : health.status)
+      if (d.level != ros::DiagnosticStatus::kOk) std::printf("; %s: %s", d.name.c_str(), d.message.c_str());
+    std::printf("\n");
+  } else {
+    std::printf("leggo teleop: no diagnostics received\n");
+  }
+  // What rviz would get: the URDF and the frames.
+  std::string urdf;
+  ros::TFMessage dynamic, fixed;
+  if (bridge.robotDescription(urdf)) {
+    std::printf("leggo teleop: robot_description %zu bytes of URDF\n", urdf.size());
+  } else {
+    std::printf("leggo teleop: no robot_description received\n");
+  }
+  if (bridge.latestTransforms(dynamic, fixed) && !dynamic.transforms.empty()) {
+    const ros::TransformStamped& t = dynamic.transforms.front();
+    std::printf("leggo teleop: tf %s -> %s at x %.3f m y %.3f m; tf_static %zu frames\n", t.header.frame_id.c_str(),
+                t.child_frame_id.c_str(), t.translation.x, t.translation.y, fixed.transforms.size());
+  } else {
+    std::printf("leggo teleop: no tf and tf_static received\n");
+  }
+}
+
 int teleop(const TeleopOptions& o) {
   auto bridge = std::make_unique<runtime::DdsBridge>(runtime::BridgeRole::Operator, runtime::DdsOptions{o.domain, o.localhost});
   const bool scripted = o.vx || o.vy || o.wz || isatty(STDIN_FILENO) == 0;
@@ -118,32 +150,7 @@ int teleop(const TeleopOptions& o) {
     std::fprintf(stderr, "leggo teleop: no odometry received: no robot answered on DDS domain %d\n", o.domain);
     return kExitNoRobot;
   }
-  std::printf("leggo teleop: last odometry x %.3f m y %.3f m\n", odom.position.x, odom.position.y);
-  if (bridge->latestDiagnostics(health)) {
-    int ok = 0;
-    for (const ros::DiagnosticStatus& d : health.status) ok += d.level == ros::DiagnosticStatus::kOk;
-    std::printf("leggo teleop: diagnostics %d of %zu ok", ok, health.status.size());
-    for (const ros::DiagnosticStatus& d : health.status)
-      if (d.level != ros::DiagnosticStatus::kOk) std::printf("; %s: %s", d.name.c_str(), d.message.c_str());
-    std::printf("\n");
-  } else {
-    std::printf("leggo teleop: no diagnostics received\n");
-  }
-  // What rviz would get: the URDF and the frames.
-  std::string urdf;
-  ros::TFMessage dynamic, fixed;
-  if (bridge->robotDescription(urdf)) {
-    std::printf("leggo teleop: robot_description %zu bytes of URDF\n", urdf.size());
-  } else {
-    std::printf("leggo teleop: no robot_description received\n");
-  }
-  if (bridge->latestTransforms(dynamic, fixed) && !dynamic.transforms.empty()) {
-    const ros::TransformStamped& t = dynamic.transforms.front();
-    std::printf("leggo teleop: tf %s -> %s at x %.3f m y %.3f m; tf_static %zu frames\n", t.header.frame_id.c_str(),
-                t.child_frame_id.c_str(), t.translation.x, t.translation.y, fixed.transforms.size());
-  } else {
-    std::printf("leggo teleop: no tf and tf_static received\n");
-  }
+  printWhatCame(*bridge, odom);
   return kExitOk;
 }
 

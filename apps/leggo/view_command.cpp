@@ -185,22 +185,80 @@ struct Gl {
   }
 };
 
+// The last frame's pixels (bottom row first, as OpenGL reads them) as a PNG.
+bool writeScreenshot(GLFWwindow* window, const std::vector<unsigned char>& rgb, const std::string& file) {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window, &w, &h);
+  std::vector<unsigned char> flipped(rgb.size());
+  const std::size_t row = static_cast<std::size_t>(3 * w);
+  for (int y = 0; y < h; ++y)
+    std::copy_n(rgb.data() + static_cast<std::size_t>(h - 1 - y) * row, row, flipped.data() + static_cast<std::size_t>(y) * row);
+  if (lodepng::encode(file, flipped, static_cast<unsigned>(w), static_cast<unsigned>(h), LCT_RGB) != 0) {
+    std::cerr << "leggo view: cannot write " << file << "\n";
+    return false;
+  }
+  return true;
+}
+
+// The window, 1280 x 720, or nullptr (said why).
+GLFWwindow* openWindow() {
+  if (glfwInit() != GLFW_TRUE) {
+    std::cerr << "leggo view: cannot open a window (no display? try xvfb-run)\n";
+    return nullptr;
+  }
+  GLFWwindow* window = glfwCreateWindow(1280, 720, "leggo view — h: help", nullptr, nullptr);
+  if (window == nullptr) {
+    glfwTerminate();
+    std::cerr << "leggo view: cannot create an OpenGL window\n";
+  }
+  return window;
+}
+
+// For scripts (and the tests, which send keys): where it ended.
+void printViewSummary(const SimulatedRobot& live, const ViewControls& c, double largest_push) {
+  const sim::GroundTruth end = live.simulated().truth();
+  std::printf("leggo view: %.2f s simulated, state %s, body at x %.2f m y %.2f m, command vx %.2f vy %.2f wz %.2f "
+              "(limits %.2f m/s, %.2f rad/s)%s, speed x%.3g, camera %s, largest push %.0f N\n",
+              live.simulated().time(), runtime::toString(live.machine().state()), end.position.x(),
+              end.position.y(), c.twist.vx, c.twist.vy, c.twist.wz, c.max_linear, c.max_yaw, c.paused ? ", paused" : "",
+              c.speed, toString(c.camera), largest_push);
+}
+
+// One frame: the scene, the overlay, the HUD and the help; its pixels into
+// `rgb` when a screenshot is wanted.
+void drawFrame(GLFWwindow* window, Gl& gl, SimulatedRobot& live, const ViewOverlay& overlay, const ViewWindow& v,
+               std::vector<unsigned char>* rgb) {
+  const ViewControls& c = v.controls;
+  sim::Simulator& sim = live.simulated();
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(window, &w, &h);
+  const mjrRect viewport = {0, 0, w, h};
+  gl.option.flags[mjVIS_CONTACTPOINT] = c.contacts;
+  gl.option.flags[mjVIS_CONTACTFORCE] = c.contacts;
+  mjv_updateScene(sim.model(), sim.data(), &gl.option, nullptr, &gl.camera, mjCAT_ALL, &gl.scene);
+  overlay.draw(live, c, v.push, gl.scene);
+  mjr_render(viewport, &gl.scene, &gl.context);
+  std::string names, values;
+  hud(live, v, names, values);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names.c_str(), values.c_str(), &gl.context);
+  if (c.help) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, viewport, kHelpNames, kHelpValues, &gl.context);
+  } else {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, viewport, "h: help", nullptr, &gl.context);
+  }
+  if (rgb != nullptr) {
+    rgb->resize(static_cast<std::size_t>(3 * w * h));
+    mjr_readPixels(rgb->data(), nullptr, viewport, &gl.context);
+  }
+}
+
 int view(const ViewOptions& o) {
   experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   applyMode(o.mode, scenario);
   auto live = std::make_unique<SimulatedRobot>(scenario);
 
-  if (glfwInit() != GLFW_TRUE) {
-    std::cerr << "leggo view: cannot open a window (no display? try xvfb-run)\n";
-    return 1;
-  }
-  const int width = 1280, height = 720;
-  GLFWwindow* window = glfwCreateWindow(width, height, "leggo view — h: help", nullptr, nullptr);
-  if (window == nullptr) {
-    glfwTerminate();
-    std::cerr << "leggo view: cannot create an OpenGL window\n";
-    return 1;
-  }
+  GLFWwindow* window = openWindow();
+  if (window == nullptr) return 1;
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
   ViewWindow v;
@@ -259,50 +317,13 @@ int view(const ViewOptions& o) {
       live->tick(c.twist);
       overlay->record(sim);
     }
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(window, &w, &h);
-    const mjrRect viewport = {0, 0, w, h};
-    gl.option.flags[mjVIS_CONTACTPOINT] = c.contacts;
-    gl.option.flags[mjVIS_CONTACTFORCE] = c.contacts;
-    mjv_updateScene(sim.model(), sim.data(), &gl.option, nullptr, &gl.camera, mjCAT_ALL, &gl.scene);
-    overlay->draw(*live, c, v.push, gl.scene);
-    mjr_render(viewport, &gl.scene, &gl.context);
-    std::string names, values;
-    hud(*live, v, names, values);
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names.c_str(), values.c_str(), &gl.context);
-    if (c.help) {
-      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, viewport, kHelpNames, kHelpValues, &gl.context);
-    } else {
-      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMRIGHT, viewport, "h: help", nullptr, &gl.context);
-    }
-    if (!o.screenshot.empty()) {
-      rgb.resize(static_cast<std::size_t>(3 * w * h));
-      mjr_readPixels(rgb.data(), nullptr, viewport, &gl.context);
-    }
+    drawFrame(window, gl, *live, *overlay, v, o.screenshot.empty() ? nullptr : &rgb);
     glfwSwapBuffers(window);
     glfwPollEvents();
   }
-  // For scripts (and the tests, which send keys): where it ended.
-  const ViewControls& c = v.controls;
-  const sim::GroundTruth end = live->simulated().truth();
-  std::printf("leggo view: %.2f s simulated, state %s, body at x %.2f m y %.2f m, command vx %.2f vy %.2f wz %.2f "
-              "(limits %.2f m/s, %.2f rad/s)%s, speed x%.3g, camera %s, largest push %.0f N\n",
-              live->simulated().time(), runtime::toString(live->machine().state()), end.position.x(),
-              end.position.y(), c.twist.vx, c.twist.vy, c.twist.wz, c.max_linear, c.max_yaw, c.paused ? ", paused" : "",
-              c.speed, toString(c.camera), largest_push);
+  printViewSummary(*live, v.controls, largest_push);
   int status = kExitOk;
-  if (!o.screenshot.empty() && !rgb.empty()) {
-    int w = 0, h = 0;
-    glfwGetFramebufferSize(window, &w, &h);
-    std::vector<unsigned char> flipped(rgb.size());
-    const std::size_t row = static_cast<std::size_t>(3 * w);
-    for (int y = 0; y < h; ++y)
-      std::copy_n(rgb.data() + static_cast<std::size_t>(h - 1 - y) * row, row, flipped.data() + static_cast<std::size_t>(y) * row);
-    if (lodepng::encode(o.screenshot, flipped, static_cast<unsigned>(w), static_cast<unsigned>(h), LCT_RGB) != 0) {
-      std::cerr << "leggo view: cannot write " << o.screenshot << "\n";
-      status = 1;
-    }
-  }
+  if (!o.screenshot.empty() && !rgb.empty() && !writeScreenshot(window, rgb, o.screenshot)) status = 1;
   gl.free();
   glfwDestroyWindow(window);
   glfwTerminate();

@@ -36,7 +36,7 @@ Controller::Controller(const model::RobotModel& robot, const ControllerParams& p
     five_leg_gait_[static_cast<std::size_t>(i)] = loco_model_.gaitIndex(gait::fiveLegGaitName(i));
 }
 
-void Controller::react() {
+void Controller::parkNewlyFailedLeg() {
   if (parked_ >= 0 || health_data_.failed_legs == 0 || !params_.health.react ||
       params_.mode != ControllerMode::ClosedLoop) {
     return;
@@ -61,7 +61,7 @@ void Controller::react() {
 // The parked leg's foot goes from where it was to its park over park_time
 // on a minimum-jerk blend, and is held there; it is never in stance, so the
 // stance forces and the contact prior leave it out.
-void Controller::park() {
+void Controller::commandParkedLeg() {
   if (parked_ < 0) return;
   const auto k = static_cast<std::size_t>(parked_);
   park_elapsed_ += period();
@@ -111,7 +111,7 @@ plant::JointVector Controller::standingPosture() const {
   return q;
 }
 
-void Controller::sense(const plant::PlantState& state) {
+void Controller::updateContactsAndEstimate(const plant::PlantState& state) {
   measureLegs(robot_, state.q, measured_);
   detectContacts(contact_model_, contact_data_, state, measured_, phase_);
   if (params_.estimator.filter == EstimatorFilter::InvariantEkf) {
@@ -121,10 +121,10 @@ void Controller::sense(const plant::PlantState& state) {
   }
 }
 
-void Controller::observe(const plant::PlantState& state) {
+void Controller::estimateOnly(const plant::PlantState& state) {
   phase_.fill(gait::Signal::Stance);
-  observed_ = true;
-  sense(state);
+  estimate_only_ = true;
+  updateContactsAndEstimate(state);
 }
 
 void Controller::tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out) {
@@ -137,13 +137,13 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   // Last tick's contacts (the detector runs on this tick's measurement below).
   for (int i = 0; i < model::kNumLegs; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    // The engine plans in its own frame, before the body shift (park()).
+    // The engine plans in its own frame, before the body shift (commandParkedLeg()).
     locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip + shift_now_);
   }
   locomotion::setVertical(loco_data_, estimate().orientation.inverse() * Eigen::Vector3d::UnitZ());
-  react();
+  parkNewlyFailedLeg();
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
-  park();
+  commandParkedLeg();
   // The commanded body acceleration (the twist ramp's rate) for the stance forces.
   const Eigen::Vector3d acceleration(loco_.applied_rate.vx, loco_.applied_rate.vy, 0.0);
 
@@ -155,14 +155,14 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
         !loco_data_.standing && loco_data_.generator.leg(static_cast<int>(i)).signal == gait::Signal::Stance;
     phase_[i] = clock_stance && static_cast<int>(i) != parked_ ? gait::Signal::Stance : loco_.legs[i].signal;
   }
-  sense(state);
-  if (observed_) {
+  updateContactsAndEstimate(state);
+  if (estimate_only_) {
     // Something else commanded the joints until now (standing up, or the
     // start): the monitor starts from what the drives measure.
     primeLegHealth(health_data_, state);
     sent_ = state.tau;
     asked_rate_.setZero();
-    observed_ = false;
+    estimate_only_ = false;
   }
   updateLegHealth(health_model_, health_data_, state, sent_, asked_rate_);
 

@@ -20,6 +20,7 @@ add_library(leggo_experiment
   metrics.cpp
   scenario_runner.cpp
   run_recorder.cpp
+  run_observers.cpp
   fall_detector.cpp
   video_recorder.cpp)
 target_include_directories(leggo_experiment PUBLIC ${PROJECT_SOURCE_DIR}/include)

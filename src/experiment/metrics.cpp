@@ -64,100 +64,104 @@ nlohmann::json toJson(const Metrics& m) {
             {"lateral_velocity_rmse_mps", m.estimation.lateral_velocity_rmse}}}};
 }
 
-const std::vector<MetricDoc>& metricDocs() {
-  static const std::vector<MetricDoc> docs = {
-      {"scenario", "", "the scenario's name"},
-      {"seed", "", "the seed the run drew its plant, sensor noise and terrain with"},
-      {"controller_mode", "", "paper or closed_loop"},
-      {"state_estimator_filter", "", "linear_kf or invariant_ekf"},
-      {"complete", "", "false when a signal stopped the run before its end"},
-      {"fell", "", "the robot fell (the run ended there)"},
-      {"fall", "", "how and when it fell (when it fell)"},
-      {"sim_time_s", "s", "simulated time"},
-      {"wall_time_s", "s", "wall-clock time of the whole run"},
-      {"real_time_factor", "", "simulated over wall-clock time of the closed loop"},
-      {"outside_step_share", "", "share of the closed loop's wall time outside mj_step"},
-      {"distance_m", "m", "straight line from the body's start to its end (xy)"},
-      {"commanded_speed_mps", "m/s", "mean commanded linear speed while walking"},
-      {"mean_speed_mps", "m/s", "distance over walking time"},
-      {"lateral_velocity_rms_mps", "m/s", "RMS of the body-frame lateral velocity while walking"},
-      {"body_height_p2p_m", "m", "median over whole gait cycles of the body's peak-to-peak height"},
-      {"tip_tracking_rms_m", "m", "RMS over legs and ticks of commanded minus actual tip position"},
-      {"joint_torque_peak_nm", "N·m", "per joint type (coxa, femur, tibia): largest applied torque"},
-      {"joint_torque_rms_nm", "N·m", "per joint type: RMS applied torque"},
-      {"thermal_load_peak", "", "per joint type: largest SEA thermal state (1 = the continuous rating's)"},
-      {"sea_force_peak_n", "N", "per joint type: largest SEA spring force"},
-      {"sea_deflection_peak_m", "m", "per joint type: largest SEA spring deflection"},
-      {"gait_cycles", "", "gait cycles walked"},
-      {"heading_change_deg", "deg", "body yaw at the end minus at the start of walking (unwrapped)"},
-      {"yaw_rate_rms_error_radps", "rad/s", "RMS of world yaw rate minus commanded yaw rate while walking"},
-      {"path_length_m", "m", "length of the body's xy path while walking"},
-      {"cross_track_rms_m", "m", "RMS distance from the path the commanded twist traces (10 Hz samples)"},
-      {"cross_track_max_m", "m", "largest distance from that path"},
-      {"walked_commanded_ratio", "", "path length over the commanded path's length"},
-      {"limited_speed_mps", "m/s", "mean speed of the command after the limiter, while walking"},
-      {"limited_share", "", "share of walking time the command was limited"},
-      {"limited_by", "", "share of walking time the command was limited, per limiter (workspace, joint_speed, invalid)"},
-      {"body_roll_rms_deg", "deg", "RMS body roll while walking"},
-      {"body_pitch_rms_deg", "deg", "RMS body pitch while walking"},
-      {"cost_of_transport", "", "mechanical: the integral of the sum of |torque x joint speed|, over m g path"},
-      {"contact_detection.precision", "", "of the detector's contact against MuJoCo's, per tick"},
-      {"contact_detection.recall", "", "likewise"},
-      {"contact_detection.f1", "", "likewise"},
-      {"contact_detection.touchdowns", "", "true touchdowns scored"},
-      {"contact_detection.missed_touchdowns", "", "true touchdowns the detector did not find in time"},
-      {"contact_detection.liftoffs", "", "true liftoffs scored"},
-      {"contact_detection.missed_liftoffs", "", "true liftoffs the detector did not find in time"},
-      {"contact_detection.impacts", "", "contacts too short to count (bounces, scuffs)"},
-      {"contact_detection.touchdown_delay_ms.median", "ms", "detector's touchdown after the true one"},
-      {"contact_detection.touchdown_delay_ms.p95", "ms", "likewise, 95th percentile"},
-      {"contact_detection.liftoff_delay_ms.median", "ms", "detector's liftoff after the true one"},
-      {"contact_detection.liftoff_delay_ms.p95", "ms", "likewise, 95th percentile"},
-      {"state_estimation.distance_m", "m", "path length the estimate is scored over"},
-      {"state_estimation.translation_drift_percent", "%", "final position error over the distance"},
-      {"state_estimation.vertical_drift_m", "m", "final height error"},
-      {"state_estimation.yaw_drift_deg_per_m", "deg/m", "final heading error over the distance"},
-      {"state_estimation.velocity_rmse_mps", "m/s", "RMS velocity error"},
-      {"state_estimation.lateral_velocity_rmse_mps", "m/s", "RMS body-frame lateral velocity error"},
-      {"plant.profile", "", "the plant profile's name"},
-      {"plant.source", "", "its file"},
-      {"plant.body_mass_scale", "", "the body's mass as drawn, over the description's"},
-      {"plant.com_offset_m", "m", "the centre of mass's offset as drawn [x, y, z]"},
-      {"plant.body_inertia_scale", "", "the body's inertia as drawn, over the description's"},
-      {"plant.link_mass_scale", "", "each link's mass as drawn, over the description's (18)"},
-      {"plant.link_inertia_scale", "", "each link's inertia as drawn (18)"},
-      {"plant.spring_scale", "", "each SEA spring's stiffness as drawn (18)"},
-      {"plant.joint_friction_scale", "", "each joint's friction as drawn (18)"},
-      {"plant.ground_friction", "", "the foot-ground friction coefficient the run used"},
-      {"mujoco_warnings.count", "", "warnings MuJoCo gave"},
-      {"mujoco_warnings.first", "", "the first of them"},
-      {"faults", "", "one entry per injected fault, below (empty without faults)"},
-      {"faults[].type", "", "the injected fault's type"},
-      {"faults[].t", "s", "when it struck"},
-      {"faults[].leg", "", "its leg (when on a joint)"},
-      {"faults[].joint", "", "its joint (when on a joint)"},
-      {"faults[].detected", "", "the leg-health monitor found it"},
-      {"faults[].detection_delay_s", "s", "after the fault (when detected)"},
-      {"faults[].detected_as", "", "the detector that found it (when detected on a joint)"},
-      {"faults[].detected_joint", "", "the joint it named (when detected on a joint)"},
-      {"faults[].distance_after_m", "m", "walked along the line after it (when on a joint)"},
-      {"faults[].speed_after_mps", "m/s", "speed along the line after it (when on a joint)"},
-      {"faults[].speed_retained", "", "over the speed before it (when it walked before)"},
-      {"faults[].heading_deviation_cm_per_m", "cm/m", "sideways from the line per metre after it (when it walked on)"},
-      {"faults[].support_margin_median_before_m", "m", "centre of mass inside the feet, the 3 s before (when walked)"},
-      {"faults[].support_margin_median_after_m", "m", "likewise from 1 s after (when walked)"},
-      {"faults[].support_margin_p05_after_m", "m", "its 5th percentile (when walked)"},
-      {"faults[].fell", "", "the robot fell in the run"},
-      {"false_alarms", "", "legs declared failed that no fault explains, below (empty when none)"},
-      {"false_alarms[].leg", "", "a leg declared failed that no fault explains (when any)"},
-      {"false_alarms[].joint", "", "the joint named (when any)"},
-      {"false_alarms[].reason", "", "the detector (when any)"},
-      {"false_alarms[].t", "s", "when (when any)"},
-      {"video", "", "a video was asked for and written (when --video)"},
-      {"video_error", "", "why there is no video (when it failed)"},
-  };
-  return docs;
-}
+namespace {
+
+// metricDocs()'s table: a key per line, in the order metrics.json has them.
+const std::vector<MetricDoc> kMetricDocs = {
+    {"scenario", "", "the scenario's name"},
+    {"seed", "", "the seed the run drew its plant, sensor noise and terrain with"},
+    {"controller_mode", "", "paper or closed_loop"},
+    {"state_estimator_filter", "", "linear_kf or invariant_ekf"},
+    {"complete", "", "false when a signal stopped the run before its end"},
+    {"fell", "", "the robot fell (the run ended there)"},
+    {"fall", "", "how and when it fell (when it fell)"},
+    {"sim_time_s", "s", "simulated time"},
+    {"wall_time_s", "s", "wall-clock time of the whole run"},
+    {"real_time_factor", "", "simulated over wall-clock time of the closed loop"},
+    {"outside_step_share", "", "share of the closed loop's wall time outside mj_step"},
+    {"distance_m", "m", "straight line from the body's start to its end (xy)"},
+    {"commanded_speed_mps", "m/s", "mean commanded linear speed while walking"},
+    {"mean_speed_mps", "m/s", "distance over walking time"},
+    {"lateral_velocity_rms_mps", "m/s", "RMS of the body-frame lateral velocity while walking"},
+    {"body_height_p2p_m", "m", "median over whole gait cycles of the body's peak-to-peak height"},
+    {"tip_tracking_rms_m", "m", "RMS over legs and ticks of commanded minus actual tip position"},
+    {"joint_torque_peak_nm", "N·m", "per joint type (coxa, femur, tibia): largest applied torque"},
+    {"joint_torque_rms_nm", "N·m", "per joint type: RMS applied torque"},
+    {"thermal_load_peak", "", "per joint type: largest SEA thermal state (1 = the continuous rating's)"},
+    {"sea_force_peak_n", "N", "per joint type: largest SEA spring force"},
+    {"sea_deflection_peak_m", "m", "per joint type: largest SEA spring deflection"},
+    {"gait_cycles", "", "gait cycles walked"},
+    {"heading_change_deg", "deg", "body yaw at the end minus at the start of walking (unwrapped)"},
+    {"yaw_rate_rms_error_radps", "rad/s", "RMS of world yaw rate minus commanded yaw rate while walking"},
+    {"path_length_m", "m", "length of the body's xy path while walking"},
+    {"cross_track_rms_m", "m", "RMS distance from the path the commanded twist traces (10 Hz samples)"},
+    {"cross_track_max_m", "m", "largest distance from that path"},
+    {"walked_commanded_ratio", "", "path length over the commanded path's length"},
+    {"limited_speed_mps", "m/s", "mean speed of the command after the limiter, while walking"},
+    {"limited_share", "", "share of walking time the command was limited"},
+    {"limited_by", "", "share of walking time the command was limited, per limiter (workspace, joint_speed, invalid)"},
+    {"body_roll_rms_deg", "deg", "RMS body roll while walking"},
+    {"body_pitch_rms_deg", "deg", "RMS body pitch while walking"},
+    {"cost_of_transport", "", "mechanical: the integral of the sum of |torque x joint speed|, over m g path"},
+    {"contact_detection.precision", "", "of the detector's contact against MuJoCo's, per tick"},
+    {"contact_detection.recall", "", "likewise"},
+    {"contact_detection.f1", "", "likewise"},
+    {"contact_detection.touchdowns", "", "true touchdowns scored"},
+    {"contact_detection.missed_touchdowns", "", "true touchdowns the detector did not find in time"},
+    {"contact_detection.liftoffs", "", "true liftoffs scored"},
+    {"contact_detection.missed_liftoffs", "", "true liftoffs the detector did not find in time"},
+    {"contact_detection.impacts", "", "contacts too short to count (bounces, scuffs)"},
+    {"contact_detection.touchdown_delay_ms.median", "ms", "detector's touchdown after the true one"},
+    {"contact_detection.touchdown_delay_ms.p95", "ms", "likewise, 95th percentile"},
+    {"contact_detection.liftoff_delay_ms.median", "ms", "detector's liftoff after the true one"},
+    {"contact_detection.liftoff_delay_ms.p95", "ms", "likewise, 95th percentile"},
+    {"state_estimation.distance_m", "m", "path length the estimate is scored over"},
+    {"state_estimation.translation_drift_percent", "%", "final position error over the distance"},
+    {"state_estimation.vertical_drift_m", "m", "final height error"},
+    {"state_estimation.yaw_drift_deg_per_m", "deg/m", "final heading error over the distance"},
+    {"state_estimation.velocity_rmse_mps", "m/s", "RMS velocity error"},
+    {"state_estimation.lateral_velocity_rmse_mps", "m/s", "RMS body-frame lateral velocity error"},
+    {"plant.profile", "", "the plant profile's name"},
+    {"plant.source", "", "its file"},
+    {"plant.body_mass_scale", "", "the body's mass as drawn, over the description's"},
+    {"plant.com_offset_m", "m", "the centre of mass's offset as drawn [x, y, z]"},
+    {"plant.body_inertia_scale", "", "the body's inertia as drawn, over the description's"},
+    {"plant.link_mass_scale", "", "each link's mass as drawn, over the description's (18)"},
+    {"plant.link_inertia_scale", "", "each link's inertia as drawn (18)"},
+    {"plant.spring_scale", "", "each SEA spring's stiffness as drawn (18)"},
+    {"plant.joint_friction_scale", "", "each joint's friction as drawn (18)"},
+    {"plant.ground_friction", "", "the foot-ground friction coefficient the run used"},
+    {"mujoco_warnings.count", "", "warnings MuJoCo gave"},
+    {"mujoco_warnings.first", "", "the first of them"},
+    {"faults", "", "one entry per injected fault, below (empty without faults)"},
+    {"faults[].type", "", "the injected fault's type"},
+    {"faults[].t", "s", "when it struck"},
+    {"faults[].leg", "", "its leg (when on a joint)"},
+    {"faults[].joint", "", "its joint (when on a joint)"},
+    {"faults[].detected", "", "the leg-health monitor found it"},
+    {"faults[].detection_delay_s", "s", "after the fault (when detected)"},
+    {"faults[].detected_as", "", "the detector that found it (when detected on a joint)"},
+    {"faults[].detected_joint", "", "the joint it named (when detected on a joint)"},
+    {"faults[].distance_after_m", "m", "walked along the line after it (when on a joint)"},
+    {"faults[].speed_after_mps", "m/s", "speed along the line after it (when on a joint)"},
+    {"faults[].speed_retained", "", "over the speed before it (when it walked before)"},
+    {"faults[].heading_deviation_cm_per_m", "cm/m", "sideways from the line per metre after it (when it walked on)"},
+    {"faults[].support_margin_median_before_m", "m", "centre of mass inside the feet, the 3 s before (when walked)"},
+    {"faults[].support_margin_median_after_m", "m", "likewise from 1 s after (when walked)"},
+    {"faults[].support_margin_p05_after_m", "m", "its 5th percentile (when walked)"},
+    {"faults[].fell", "", "the robot fell in the run"},
+    {"false_alarms", "", "legs declared failed that no fault explains, below (empty when none)"},
+    {"false_alarms[].leg", "", "a leg declared failed that no fault explains (when any)"},
+    {"false_alarms[].joint", "", "the joint named (when any)"},
+    {"false_alarms[].reason", "", "the detector (when any)"},
+    {"false_alarms[].t", "s", "when (when any)"},
+    {"video", "", "a video was asked for and written (when --video)"},
+    {"video_error", "", "why there is no video (when it failed)"},
+};
+
+}  // namespace
+
+const std::vector<MetricDoc>& metricDocs() { return kMetricDocs; }
 
 namespace {
 
@@ -204,7 +208,15 @@ void MetricsAccumulator::add(const RunRow& r) {
   if (!walking_) return;
   const double dt = r.t - prev_t_;
   prev_t_ = r.t;
-  // Heading, unwrapped, and how well the yaw rate follows the command.
+  addPath(r, xy, dt, cmd_speed, yaw_raw);
+  addEffort(r, dt, cmd_speed);
+  addCycle(r);
+}
+
+// Heading (unwrapped) and yaw-rate tracking; the path walked and the one the
+// commanded twist traces, sampled for the cross-track error.
+void MetricsAccumulator::addPath(const RunRow& r, const Eigen::Vector2d& xy, double dt, double cmd_speed,
+                                 double yaw_raw) {
   double dyaw = yaw_raw - last_yaw_raw_;
   dyaw -= 2.0 * model::kPi * std::round(dyaw / (2.0 * model::kPi));
   yaw_ += dyaw;
@@ -225,6 +237,11 @@ void MetricsAccumulator::add(const RunRow& r) {
     body_samples_.push_back(xy);
     next_sample_ += kSamplePeriod;
   }
+}
+
+// The limiter, the body's roll and pitch, the joints' work and torques, the
+// speeds asked and allowed, the tips' tracking.
+void MetricsAccumulator::addEffort(const RunRow& r, double dt, double cmd_speed) {
   limiter_ticks_[static_cast<std::size_t>(std::clamp(r.limiter, 0, 3))] += 1;
   // Roll and pitch of the body (ZYX), and the joints' mechanical work.
   const Eigen::Quaterniond& q = r.body_orientation;
@@ -249,6 +266,10 @@ void MetricsAccumulator::add(const RunRow& r) {
     sum_tau2_[k] += r.tau[j] * r.tau[j];
   }
   tau_samples_ += 6;
+}
+
+// Body height's peak-to-peak per gait cycle.
+void MetricsAccumulator::addCycle(const RunRow& r) {
   // Gait cycles of 1/f from the start of walking, f the gait clock's (the
   // closed loop raises it for a fast command), else the scenario's.
   const double cycle = 1.0 / (r.step_frequency > 0.0 ? r.step_frequency : frequency_);

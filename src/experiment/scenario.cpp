@@ -276,6 +276,99 @@ Eigen::Vector3d Scenario::pushAt(double t) const {
 
 namespace {
 
+// `terrain`: its type and parameters, a course's segments, its features.
+sim::TerrainSpec readScenarioTerrain(Section& root) {
+  Section t = root.section("terrain", "the ground");
+  sim::TerrainSpec terrain = readTerrain(t);
+  if (terrain.type == "course") {
+    for (const auto& seg : t.list("segments", "course segments, in order")) {
+      Section one = seg;
+      sim::TerrainSegment ts;
+      const std::string surface = one.text("surface", "rock, dirt, grass or flat");
+      ts.surface = surfaceNamed(one, "surface", surface);
+      ts.length = one.number("length", {0.1, 500.0}, "m", "segment length");
+      one.finish();
+      terrain.segments.push_back(ts);
+    }
+    double total = 0;
+    for (const auto& seg : terrain.segments) total += seg.length;
+    terrain.length = total;
+  }
+  if (t.has("features")) terrain.features = readFeatures(t, terrain);
+  t.finish();
+  return terrain;
+}
+
+// `command`: the twist profile, points at increasing times.
+std::vector<CommandPoint> readCommand(Section& root) {
+  std::vector<CommandPoint> command;
+  for (const auto& item : root.list("command", "twist command profile: [{t, vx, vy, wz}]")) {
+    Section c = item;
+    CommandPoint p;
+    p.t = c.number("t", nonNegative(1e5), "s", "time the command starts");
+    p.twist.vx = c.numberOr("vx", 0.0, {-10.0, 10.0}, "m/s", "forward velocity");
+    p.twist.vy = c.numberOr("vy", 0.0, {-10.0, 10.0}, "m/s", "leftward velocity");
+    p.twist.wz = c.numberOr("wz", 0.0, {-10.0, 10.0}, "rad/s", "yaw rate");
+    if (!command.empty() && p.t < command.back().t + kShortestInterval) {
+      c.fail("t", "command times must increase, each at least 1 ms after the one before");
+    }
+    c.finish();
+    command.push_back(p);
+  }
+  if (command.empty()) root.fail("command", "needs at least one point");
+  return command;
+}
+
+// `payload`: a mass (known, at the centre of mass), or a mapping of mass, position, known.
+Payload readPayload(Section& root) {
+  Payload payload;
+  if (root.isMapping("payload")) {
+    Section pl = root.section("payload", "a mass fixed to the body");
+    payload.mass = pl.number("mass", nonNegative(100.0), "kg", "payload mass");
+    if (pl.has("position")) {
+      payload.position = pl.vector3("position", {-1.0, 1.0}, "m", "payload position in the body frame");
+    }
+    payload.known = pl.has("known") ? pl.boolean("known", "whether the controller is told its mass") : true;
+    pl.finish();
+  } else {
+    payload.mass = root.numberOr("payload", 0.0, nonNegative(100.0), "kg", "payload on the body (known, at the CoM)");
+  }
+  return payload;
+}
+
+// `pushes`: external forces on the body, each for a while.
+std::vector<Push> readPushes(Section& root) {
+  std::vector<Push> pushes;
+  if (root.has("pushes")) {
+    for (const auto& item : root.list("pushes", "external forces on the body: [{t, duration, force}]")) {
+      Section ps = item;
+      Push p;
+      p.t = ps.number("t", nonNegative(1e5), "s", "when the push starts");
+      p.duration = ps.number("duration", {kShortestInterval, 100.0}, "s", "how long it lasts");
+      p.force = ps.vector3("force", {-5000.0, 5000.0}, "N", "force on the body's centre of mass, world frame");
+      ps.finish();
+      pushes.push_back(p);
+    }
+  }
+  return pushes;
+}
+
+// `noise`: the sensors' noise standard deviations and biases.
+sim::NoiseSpec readNoise(Section& root) {
+  sim::NoiseSpec noise;
+  Section n = root.section("noise", "sensor noise standard deviations");
+  noise.joint_position = n.numberOr("joint_position", 0.0, nonNegative(1.0), "rad", "encoder noise");
+  noise.joint_velocity = n.numberOr("joint_velocity", 0.0, nonNegative(10.0), "rad/s", "joint velocity noise");
+  noise.joint_torque = n.numberOr("joint_torque", 0.0, nonNegative(100.0), "N·m", "SEA torque noise");
+  noise.imu_orientation = n.numberOr("imu_orientation", 0.0, nonNegative(1.0), "rad", "IMU attitude noise");
+  noise.imu_gyro = n.numberOr("imu_gyro", 0.0, nonNegative(10.0), "rad/s", "gyro noise");
+  noise.imu_accel = n.numberOr("imu_accel", 0.0, nonNegative(100.0), "m/s²", "accelerometer noise");
+  noise.imu_gyro_bias = n.numberOr("imu_gyro_bias", 0.0, nonNegative(1.0), "rad/s", "gyro bias (drawn once)");
+  noise.imu_accel_bias = n.numberOr("imu_accel_bias", 0.0, nonNegative(10.0), "m/s²", "accelerometer bias");
+  n.finish();
+  return noise;
+}
+
 Scenario buildScenario(Section root, const std::string& path) {
   Scenario s;
   s.source = path;
@@ -293,67 +386,15 @@ Scenario buildScenario(Section root, const std::string& path) {
                                               "linear_kf or invariant_ekf, overriding the controller file's");
   s.gaits = resolve(root, "gaits", "gait table file", path);
   s.plant = root.has("plant") ? resolve(root, "plant", "plant profile file", path) : sim::defaultPlantProfilePath();
-  {
-    Section t = root.section("terrain", "the ground");
-    s.terrain = readTerrain(t);
-    if (s.terrain.type == "course") {
-      for (const auto& seg : t.list("segments", "course segments, in order")) {
-        Section one = seg;
-        sim::TerrainSegment ts;
-        const std::string surface = one.text("surface", "rock, dirt, grass or flat");
-        ts.surface = surfaceNamed(one, "surface", surface);
-        ts.length = one.number("length", {0.1, 500.0}, "m", "segment length");
-        one.finish();
-        s.terrain.segments.push_back(ts);
-      }
-      double total = 0;
-      for (const auto& seg : s.terrain.segments) total += seg.length;
-      s.terrain.length = total;
-    }
-    if (t.has("features")) s.terrain.features = readFeatures(t, s.terrain);
-    t.finish();
-  }
+  s.terrain = readScenarioTerrain(root);
   s.gait = root.text("gait", "gait name from the gait table");
   s.step_frequency = root.number("step_frequency", {0.05, 10.0}, "Hz", "step frequency");
-  for (const auto& item : root.list("command", "twist command profile: [{t, vx, vy, wz}]")) {
-    Section c = item;
-    CommandPoint p;
-    p.t = c.number("t", nonNegative(1e5), "s", "time the command starts");
-    p.twist.vx = c.numberOr("vx", 0.0, {-10.0, 10.0}, "m/s", "forward velocity");
-    p.twist.vy = c.numberOr("vy", 0.0, {-10.0, 10.0}, "m/s", "leftward velocity");
-    p.twist.wz = c.numberOr("wz", 0.0, {-10.0, 10.0}, "rad/s", "yaw rate");
-    if (!s.command.empty() && p.t < s.command.back().t + kShortestInterval) {
-      c.fail("t", "command times must increase, each at least 1 ms after the one before");
-    }
-    c.finish();
-    s.command.push_back(p);
-  }
-  if (s.command.empty()) root.fail("command", "needs at least one point");
+  s.command = readCommand(root);
   s.duration = root.number("duration", {kShortestInterval, 1e5}, "s", "longest simulated time");
   s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m", "stop when walked this far (0: never)");
   if (root.has("seed")) s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, kMaxSeed, "", "random seed"));
-  if (root.isMapping("payload")) {
-    Section pl = root.section("payload", "a mass fixed to the body");
-    s.payload.mass = pl.number("mass", nonNegative(100.0), "kg", "payload mass");
-    if (pl.has("position")) {
-      s.payload.position = pl.vector3("position", {-1.0, 1.0}, "m", "payload position in the body frame");
-    }
-    s.payload.known = pl.has("known") ? pl.boolean("known", "whether the controller is told its mass") : true;
-    pl.finish();
-  } else {
-    s.payload.mass = root.numberOr("payload", 0.0, nonNegative(100.0), "kg", "payload on the body (known, at the CoM)");
-  }
-  if (root.has("pushes")) {
-    for (const auto& item : root.list("pushes", "external forces on the body: [{t, duration, force}]")) {
-      Section ps = item;
-      Push p;
-      p.t = ps.number("t", nonNegative(1e5), "s", "when the push starts");
-      p.duration = ps.number("duration", {kShortestInterval, 100.0}, "s", "how long it lasts");
-      p.force = ps.vector3("force", {-5000.0, 5000.0}, "N", "force on the body's centre of mass, world frame");
-      ps.finish();
-      s.pushes.push_back(p);
-    }
-  }
+  s.payload = readPayload(root);
+  s.pushes = readPushes(root);
   if (root.has("faults")) {
     for (const auto& item : root.list("faults", "injected faults: [{t, type, leg, joint, ...}] (README)")) {
       sim::Fault f = readFault(item, s.duration);
@@ -361,18 +402,7 @@ Scenario buildScenario(Section root, const std::string& path) {
       s.faults.push_back(f);
     }
   }
-  if (root.has("noise")) {
-    Section n = root.section("noise", "sensor noise standard deviations");
-    s.noise.joint_position = n.numberOr("joint_position", 0.0, nonNegative(1.0), "rad", "encoder noise");
-    s.noise.joint_velocity = n.numberOr("joint_velocity", 0.0, nonNegative(10.0), "rad/s", "joint velocity noise");
-    s.noise.joint_torque = n.numberOr("joint_torque", 0.0, nonNegative(100.0), "N·m", "SEA torque noise");
-    s.noise.imu_orientation = n.numberOr("imu_orientation", 0.0, nonNegative(1.0), "rad", "IMU attitude noise");
-    s.noise.imu_gyro = n.numberOr("imu_gyro", 0.0, nonNegative(10.0), "rad/s", "gyro noise");
-    s.noise.imu_accel = n.numberOr("imu_accel", 0.0, nonNegative(100.0), "m/s²", "accelerometer noise");
-    s.noise.imu_gyro_bias = n.numberOr("imu_gyro_bias", 0.0, nonNegative(1.0), "rad/s", "gyro bias (drawn once)");
-    s.noise.imu_accel_bias = n.numberOr("imu_accel_bias", 0.0, nonNegative(10.0), "m/s²", "accelerometer bias");
-    n.finish();
-  }
+  if (root.has("noise")) s.noise = readNoise(root);
   if (root.has("fall")) {
     Section f = root.section("fall", "when the robot counts as fallen");
     s.fall_height = f.numberOr("height", s.fall_height, {0.01, 2.0}, "m", "body height above ground");
@@ -422,21 +452,41 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   return setup;
 }
 
-std::string scenarioYaml(const Scenario& s) {
-  YAML::Emitter y;
-  y.SetDoublePrecision(15);
-  y << YAML::Comment("resolved by leggo from " + s.source);
-  y << YAML::BeginMap;
-  y << YAML::Key << "name" << YAML::Value << s.name;
-  if (!s.description.empty()) y << YAML::Key << "description" << YAML::Value << s.description;
-  y << YAML::Key << "robot" << YAML::Value << s.robot;
-  y << YAML::Key << "controller" << YAML::Value << s.controller;
-  if (s.mode) y << YAML::Key << "mode" << YAML::Value << control::toString(*s.mode);
-  if (s.estimator) y << YAML::Key << "estimator" << YAML::Value << control::toString(*s.estimator);
-  y << YAML::Key << "gaits" << YAML::Value << s.gaits;
-  y << YAML::Key << "plant" << YAML::Value << s.plant;
+namespace {
+
+// The terrain's features, one flow mapping each.
+void emitFeatures(YAML::Emitter& y, const std::vector<sim::TerrainFeature>& features) {
+  y << YAML::Key << "features" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : features) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
+    switch (f.kind) {
+      case sim::FeatureKind::Ramp:
+        y << YAML::Value << "ramp" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "length"
+          << YAML::Value << f.length << YAML::Key << "angle" << YAML::Value << model::degrees(f.angle);
+        break;
+      case sim::FeatureKind::Step:
+        y << YAML::Value << "step" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "height"
+          << YAML::Value << f.height;
+        break;
+      case sim::FeatureKind::Stairs:
+        y << YAML::Value << "stairs" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "rise"
+          << YAML::Value << f.rise << YAML::Key << "run" << YAML::Value << f.run << YAML::Key << "count"
+          << YAML::Value << f.count;
+        break;
+      case sim::FeatureKind::Box:
+        y << YAML::Value << "box" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "y" << YAML::Value
+          << f.y << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << f.size.x() << f.size.y()
+          << f.size.z() << YAML::EndSeq;
+        break;
+    }
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+}
+
+// `terrain`, every parameter written (the resolved values, defaults included).
+void emitTerrain(YAML::Emitter& y, const sim::TerrainSpec& t) {
   y << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap;
-  const auto& t = s.terrain;
   y << YAML::Key << "type" << YAML::Value << t.type << YAML::Key << "friction" << YAML::Value << t.friction
     << YAML::Key << "rock_height" << YAML::Value << t.rock_height << YAML::Key << "rock_density" << YAML::Value
     << t.rock_density << YAML::Key << "dirt_height" << YAML::Value << t.dirt_height << YAML::Key << "grass_softness"
@@ -450,35 +500,45 @@ std::string scenarioYaml(const Scenario& s) {
         << "length" << YAML::Value << seg.length << YAML::EndMap;
     y << YAML::EndSeq;
   }
-  if (!t.features.empty()) {
-    y << YAML::Key << "features" << YAML::Value << YAML::BeginSeq;
-    for (const auto& f : t.features) {
-      y << YAML::Flow << YAML::BeginMap << YAML::Key << "type";
-      switch (f.kind) {
-        case sim::FeatureKind::Ramp:
-          y << YAML::Value << "ramp" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "length"
-            << YAML::Value << f.length << YAML::Key << "angle" << YAML::Value << model::degrees(f.angle);
-          break;
-        case sim::FeatureKind::Step:
-          y << YAML::Value << "step" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "height"
-            << YAML::Value << f.height;
-          break;
-        case sim::FeatureKind::Stairs:
-          y << YAML::Value << "stairs" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "rise"
-            << YAML::Value << f.rise << YAML::Key << "run" << YAML::Value << f.run << YAML::Key << "count"
-            << YAML::Value << f.count;
-          break;
-        case sim::FeatureKind::Box:
-          y << YAML::Value << "box" << YAML::Key << "at" << YAML::Value << f.at << YAML::Key << "y" << YAML::Value
-            << f.y << YAML::Key << "size" << YAML::Value << YAML::Flow << YAML::BeginSeq << f.size.x() << f.size.y()
-            << f.size.z() << YAML::EndSeq;
-          break;
-      }
-      y << YAML::EndMap;
-    }
-    y << YAML::EndSeq;
-  }
+  if (!t.features.empty()) emitFeatures(y, t.features);
   y << YAML::EndMap;
+}
+
+// The faults, one flow mapping each, with the keys their type has.
+void emitFaults(YAML::Emitter& y, const sim::Faults& faults) {
+  y << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : faults) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << f.t << YAML::Key << "type"
+      << YAML::Value << std::string(toString(f.type));
+    if (std::isfinite(f.duration)) y << YAML::Key << "duration" << YAML::Value << f.duration;
+    if (sim::onJoint(f.type)) {
+      y << YAML::Key << "leg" << YAML::Value << std::string(model::kLegNames[static_cast<std::size_t>(f.leg)])
+        << YAML::Key << "joint" << YAML::Value << std::string(model::kJointNames[static_cast<std::size_t>(f.joint)]);
+    }
+    if (f.type == sim::FaultType::Weak) y << YAML::Key << "fraction" << YAML::Value << f.fraction;
+    if (f.type == sim::FaultType::EncoderNoise) y << YAML::Key << "noise" << YAML::Value << f.noise;
+    if (f.type == sim::FaultType::TorqueBias) y << YAML::Key << "bias" << YAML::Value << f.bias;
+    y << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+}
+
+}  // namespace
+
+std::string scenarioYaml(const Scenario& s) {
+  YAML::Emitter y;
+  y.SetDoublePrecision(15);
+  y << YAML::Comment("resolved by leggo from " + s.source);
+  y << YAML::BeginMap;
+  y << YAML::Key << "name" << YAML::Value << s.name;
+  if (!s.description.empty()) y << YAML::Key << "description" << YAML::Value << s.description;
+  y << YAML::Key << "robot" << YAML::Value << s.robot;
+  y << YAML::Key << "controller" << YAML::Value << s.controller;
+  if (s.mode) y << YAML::Key << "mode" << YAML::Value << control::toString(*s.mode);
+  if (s.estimator) y << YAML::Key << "estimator" << YAML::Value << control::toString(*s.estimator);
+  y << YAML::Key << "gaits" << YAML::Value << s.gaits;
+  y << YAML::Key << "plant" << YAML::Value << s.plant;
+  emitTerrain(y, s.terrain);
   y << YAML::Key << "gait" << YAML::Value << s.gait << YAML::Key << "step_frequency" << YAML::Value << s.step_frequency;
   y << YAML::Key << "command" << YAML::Value << YAML::BeginSeq;
   for (const auto& p : s.command)
@@ -500,23 +560,7 @@ std::string scenarioYaml(const Scenario& s) {
         << p.force.x() << p.force.y() << p.force.z() << YAML::EndSeq << YAML::EndMap;
     y << YAML::EndSeq;
   }
-  if (!s.faults.empty()) {
-    y << YAML::Key << "faults" << YAML::Value << YAML::BeginSeq;
-    for (const auto& f : s.faults) {
-      y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << f.t << YAML::Key << "type"
-        << YAML::Value << std::string(toString(f.type));
-      if (std::isfinite(f.duration)) y << YAML::Key << "duration" << YAML::Value << f.duration;
-      if (sim::onJoint(f.type)) {
-        y << YAML::Key << "leg" << YAML::Value << std::string(model::kLegNames[static_cast<std::size_t>(f.leg)])
-          << YAML::Key << "joint" << YAML::Value << std::string(model::kJointNames[static_cast<std::size_t>(f.joint)]);
-      }
-      if (f.type == sim::FaultType::Weak) y << YAML::Key << "fraction" << YAML::Value << f.fraction;
-      if (f.type == sim::FaultType::EncoderNoise) y << YAML::Key << "noise" << YAML::Value << f.noise;
-      if (f.type == sim::FaultType::TorqueBias) y << YAML::Key << "bias" << YAML::Value << f.bias;
-      y << YAML::EndMap;
-    }
-    y << YAML::EndSeq;
-  }
+  if (!s.faults.empty()) emitFaults(y, s.faults);
   const auto& n = s.noise;
   y << YAML::Key << "noise" << YAML::Value << YAML::BeginMap << YAML::Key << "joint_position" << YAML::Value
     << n.joint_position << YAML::Key << "joint_velocity" << YAML::Value << n.joint_velocity << YAML::Key

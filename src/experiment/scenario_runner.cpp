@@ -1,21 +1,21 @@
 #include "leggo/experiment/scenario_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
 #include "leggo/experiment/fall_detector.hpp"
-#include "leggo/experiment/hdf5_log.hpp"
 #include "leggo/experiment/fault_report.hpp"
 #include "leggo/sim/mujoco_warnings.hpp"
-#include "leggo/experiment/run_log.hpp"
 #include "leggo/experiment/run_recorder.hpp"
 #include "leggo/sim/simulator.hpp"
-#include "leggo/experiment/video_recorder.hpp"
+#include "leggo/experiment/run_observers.hpp"
 
 namespace leggo::experiment {
 namespace {
@@ -39,178 +39,79 @@ nlohmann::json plantJson(const sim::PlantProfile& profile, const sim::Simulator&
   return j;
 }
 
-// "RL failed at 15.23 s (tibia, torque_tracking)" for each leg newly failed;
-// the IMU's loss or return.
-std::string healthNotice(const control::LegHealthData& h, int failed_before, bool imu_before) {
-  std::string line;
-  if (h.failed_legs != failed_before) {
-    for (int i = 0; i < model::kNumLegs; ++i) {
-      const control::LegHealth& leg = h.legs[static_cast<std::size_t>(i)];
-      if (!leg.failed) continue;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s%s failed at %.2f s (%s, %s)", line.empty() ? "" : "; ",
-                    std::string(model::kLegNames[static_cast<std::size_t>(i)]).c_str(), leg.since,
-                    std::string(model::kJointNames[static_cast<std::size_t>(leg.joint)]).c_str(),
-                    std::string(control::toString(leg.reason)).c_str());
-      line += buf;
-    }
+// The run's controller and plant, built from the scenario.
+struct RunPlant {
+  RunPlant(const Scenario& scenario, const RunOptions& options)
+      : setup(loadScenarioSetup(scenario)),
+        controller(setup.robot, setup.params, setup.gaits, scenario.gait),
+        sim_options(seeded(setup.sim, options.seed.value_or(scenario.seed))),
+        sim(setup.robot, scenario.terrain, sim_options) {
+    sim.reset(controller.standingPosture());
+    sim.setFaults(scenario.faults);
   }
-  if (h.imu_ok != imu_before) {
-    char buf[80];
-    std::snprintf(buf, sizeof buf, "%sIMU %s at %.2f s", line.empty() ? "" : "; ", h.imu_ok ? "back" : "lost", h.imu_since);
-    line += buf;
-  }
-  return "leg health: " + line;
-}
-
-void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOptions& options,
-             std::chrono::steady_clock::time_point wall_start, RunResult& result) {
-  const ScenarioSetup setup = loadScenarioSetup(scenario);
-  sim::resetMujocoWarnings();
-  const model::RobotModel& robot = setup.robot;
-  control::Controller controller(robot, setup.params, setup.gaits, scenario.gait);
-  sim::SimOptions sim_options = setup.sim;
-  sim_options.seed = options.seed.value_or(scenario.seed);
-  sim::Simulator sim(robot, scenario.terrain, sim_options);
-  sim.reset(controller.standingPosture());
-  sim.setFaults(scenario.faults);
-
-  const fs::path staged = folder.staging();
-  std::unique_ptr<CsvLogWriter> csv;
-  if (options.log_csv) {
-    csv = std::make_unique<CsvLogWriter>((staged / "log.csv").string());
-    if (!csv->ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv->error());
-  }
-  std::unique_ptr<Hdf5LogWriter> h5;
-  if (options.log_hdf5) {
-    h5 = std::make_unique<Hdf5LogWriter>((staged / "log.h5").string());
-    if (!h5->ok()) throw io::OutputError("cannot write log.h5: " + h5->error());
-  }
-  const auto logsOk = [&] { return (!csv || csv->ok()) && (!h5 || h5->ok()); };
-
-  std::unique_ptr<VideoRecorder> video;
-  if (options.video) {
-    try {
-      video = std::make_unique<VideoRecorder>(sim.model(), (staged / "video.mp4").string());
-    } catch (const VideoError& e) {
-      result.video_error = e.what();
-    }
+  static sim::SimOptions seeded(sim::SimOptions o, std::uint64_t seed) {
+    o.seed = seed;
+    return o;
   }
 
-  RunRecorder recorder(scenario.step_frequency, robot.totalMass() + scenario.payload.mass);
+  const ScenarioSetup setup;
+  control::Controller controller;
+  const sim::SimOptions sim_options;
+  sim::Simulator sim;
+};
+
+// The loop: command, control, push, step, record, observe; until the
+// duration, the distance, a fall, a stop request or a log that cannot be
+// kept. Returns its wall time, s.
+double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p, RunRecorder& recorder,
+                const std::vector<RunObserver*>& observers, RunResult& result) {
   const FallDetector falls(scenario.fall_height, scenario.fall_tilt);
-  locomotion::Limiter last_limiter = locomotion::Limiter::None;
-  double last_scale = 1.0;
-  double last_target = scenario.step_frequency;
   plant::JointCommand command;
-  const double period = controller.period();
-  const long max_ticks = std::lround(scenario.duration / period);
+  const long max_ticks = std::lround(scenario.duration / p.controller.period());
   const auto loop_start = std::chrono::steady_clock::now();
-  auto last_progress = loop_start;
-  const Eigen::Vector2d start_xy = sim.truth().position.head<2>();
-  FaultReport faults(scenario.faults);
-  int failed_legs = 0;
-  bool imu_ok = true;
-
+  const Eigen::Vector2d start_xy = p.sim.truth().position.head<2>();
+  const auto all_ok = [&] {
+    return std::all_of(observers.begin(), observers.end(), [](const RunObserver* o) { return o->ok(); });
+  };
   for (long k = 0; k < max_ticks; ++k) {
     if (options.stop != nullptr && options.stop->load()) {
       result.interrupted = true;
       break;
     }
-    if (!logsOk()) break;  // a full disk: no point simulating what cannot be kept
-    const double t = sim.time();
+    if (!all_ok()) break;  // a full disk: no point simulating what cannot be kept
+    const double t = p.sim.time();
     const trajectory::Twist twist = scenario.commandAt(t);
-    const plant::PlantState& sensed = sim.sense();
-    controller.tick(sensed, twist, command);
-    sim.setBodyForce(scenario.pushAt(t));
-    sim.step(command);
-    const sim::GroundTruth truth = sim.truth();
-    faults.observe(sim.time(), truth);
-    const RunRow& row = recorder.record(twist, sensed, command, controller, sim, truth);
-    if (csv) csv->write(row);
-    if (h5) h5->write(row);
-    if (video) video->capture(sim.model(), sim.data());
-
-    // Say when the command starts or stops being limited, and by what (as
-    // `leggo gait` does); a scale that drifts by under 1 % is no news.
-    const locomotion::CommandLimit& limit = controller.locomotionOutput().limit;
-    if (limit.limiter != last_limiter || std::abs(limit.scale - last_scale) > 0.01) {
-      if (options.notice && (limit.clamped() || last_limiter != locomotion::Limiter::None)) {
-        options.notice(limitNotice(limit, row.t));
-      }
-      last_limiter = limit.limiter;
-      last_scale = limit.scale;
-    }
-    // And when the leg-health monitor declares a leg failed or the IMU lost.
-    const control::LegHealthData& health = controller.health();
-    if (health.failed_legs != failed_legs || health.imu_ok != imu_ok) {
-      if (options.notice) options.notice(healthNotice(health, failed_legs, imu_ok));
-      failed_legs = health.failed_legs;
-      imu_ok = health.imu_ok;
-    }
-    // Likewise when the closed loop raises the step frequency for the command.
-    const locomotion::LocomotionData& loco = controller.locomotionData();
-    if (std::abs(loco.step_target - last_target) > 0.02) {
-      if (options.notice) options.notice(frequencyNotice(loco.frequency, loco.step_target, row.t));
-      last_target = loco.step_target;
-    }
-
+    const plant::PlantState& sensed = p.sim.sense();
+    p.controller.tick(sensed, twist, command);
+    p.sim.setBodyForce(scenario.pushAt(t));
+    p.sim.step(command);
+    const sim::GroundTruth truth = p.sim.truth();
+    const RunRow& row = recorder.record(twist, sensed, command, p.controller, p.sim, truth);
+    const TickView view{row, truth, p.controller, p.sim};
+    for (RunObserver* o : observers) o->observe(view);
     const double travelled = (truth.position.head<2>() - start_xy).norm();
-    if (auto fall = falls.check(row.t, truth, sim.groundHeight(truth.position.x(), truth.position.y()), travelled)) {
+    if (auto fall = falls.check(row.t, truth, p.sim.groundHeight(truth.position.x(), truth.position.y()), travelled)) {
       result.fell = true;
       result.fall_message = *fall;
       break;
     }
     if (scenario.distance > 0.0 && travelled >= scenario.distance) break;
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
+}
 
-    if (options.progress) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_progress > std::chrono::milliseconds(250)) {
-        last_progress = now;
-        const double wall = std::chrono::duration<double>(now - loop_start).count();
-        options.progress(row.t, truth.position.x(), wall > 0 ? row.t / wall : 0.0);
-      }
-    }
-  }
-
-  const double loop_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
-  if (csv && !csv->close()) {
-    throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv->error() +
-                          "; nothing was published, " + folder.target().string() + " is unchanged");
-  }
-  if (h5 && !h5->close()) {
-    throw io::OutputError("cannot write log.h5: " + h5->error() + "; nothing was published, " +
-                          folder.target().string() + " is unchanged");
-  }
-  if (video) {
-    result.video_frames = video->frames();
-    if (!video->finish()) {
-      result.video_error = "ffmpeg failed to encode the video";
-      std::error_code ec;
-      fs::remove(staged / "video.mp4", ec);  // a cut video is no result
-    }
-    video.reset();
-  }
-  Metrics m = recorder.finish();
-  m.fell = result.fell;
-  m.sim_time_s = sim.time();
-  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  m.real_time_factor = loop_wall > 0 ? sim.time() / loop_wall : 0.0;
-  // Of the closed loop's wall time, the share outside mj_step: controller,
-  // actuators, sensors and logging (model building and start-up excluded).
-  m.outside_step_share = loop_wall > 0 ? std::max(0.0, 1.0 - sim.stepWallSeconds() / loop_wall) : 0.0;
-  m.complete = !result.interrupted;
-  result.metrics = m;
-
-  nlohmann::json json = toJson(m);
+// metrics.json's record of the run beside its metrics: scenario, seed,
+// controller, plant, fall, faults, MuJoCo's warnings, the video.
+nlohmann::json runJson(const Scenario& scenario, const RunOptions& options, const RunPlant& p,
+                       const FaultReport& faults, const RunResult& result) {
+  nlohmann::json json = toJson(result.metrics);
   json["scenario"] = scenario.name;
-  json["seed"] = sim_options.seed;
-  json["controller_mode"] = control::toString(setup.params.mode);
-  json["state_estimator_filter"] = control::toString(setup.params.estimator.filter);
-  result.mode = setup.params.mode;
-  json["plant"] = plantJson(sim_options.plant, sim);
+  json["seed"] = p.sim_options.seed;
+  json["controller_mode"] = control::toString(p.setup.params.mode);
+  json["state_estimator_filter"] = control::toString(p.setup.params.estimator.filter);
+  json["plant"] = plantJson(p.sim_options.plant, p.sim);
   if (result.fell) json["fall"] = result.fall_message;
-  const nlohmann::json fault_json = faults.finish(controller.health(), result.fell);
+  const nlohmann::json fault_json = faults.finish(p.controller.health(), result.fell);
   json["faults"] = fault_json["faults"];
   json["false_alarms"] = fault_json["false_alarms"];
   const sim::MujocoWarnings warnings = sim::mujocoWarnings();
@@ -219,19 +120,59 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     json["video"] = result.video_error.empty();
     if (!result.video_error.empty()) json["video_error"] = result.video_error;
   }
+  return json;
+}
+
+// scenario.yaml, log_columns.json and, last, metrics.json into the staging folder.
+void writeRunFiles(const fs::path& staged, const Scenario& scenario, const RunLogs& logs, const nlohmann::json& json) {
   io::writeNewFile(staged / "scenario.yaml", scenarioYaml(scenario));
   // log.csv's columns with their units, for tools that plot it.
   nlohmann::json columns = nlohmann::json::array();
   for (const LogColumn& c : logColumns()) columns.push_back({{"name", c.name}, {"unit", c.unit}, {"meaning", c.meaning}});
   nlohmann::json files = nlohmann::json::array();
-  if (csv) files.push_back("log.csv");
-  if (h5) files.push_back("log.h5");
+  if (logs.csv()) files.push_back("log.csv");
+  if (logs.hdf5()) files.push_back("log.h5");
   io::writeNewFile(staged / "log_columns.json",
-                   nlohmann::json{{"file", options.log_csv ? "log.csv" : "log.h5"}, {"files", files}, {"columns", columns}}
+                   nlohmann::json{{"file", logs.csv() ? "log.csv" : "log.h5"}, {"files", files}, {"columns", columns}}
                            .dump(1) +
                        "\n");
   // Last, so that a folder with a metrics.json saying complete has all its files.
   io::writeNewFile(staged / "metrics.json", json.dump(2) + "\n");
+}
+
+void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOptions& options,
+             std::chrono::steady_clock::time_point wall_start, RunResult& result) {
+  sim::resetMujocoWarnings();
+  RunPlant p(scenario, options);
+  const fs::path staged = folder.staging();
+  RunLogs logs(staged, options.log_csv, options.log_hdf5);
+  std::optional<RunVideo> video;
+  if (options.video) video.emplace(p.sim, staged, result.video_error);
+  FaultReport faults(scenario.faults);
+  RunFaults fault_watch(faults);
+  RunNotices notices(options.notice, scenario.step_frequency);
+  RunRecorder recorder(scenario.step_frequency, p.setup.robot.totalMass() + scenario.payload.mass);
+  RunProgress progress(options.progress);
+  std::vector<RunObserver*> observers = {&fault_watch, &logs};
+  if (video) observers.push_back(&*video);
+  observers.push_back(&notices);
+  observers.push_back(&progress);
+
+  const double loop_wall = simulate(scenario, options, p, recorder, observers, result);
+  logs.close(folder.target());
+  if (video) result.video_frames = video->finish(result.video_error);
+  Metrics m = recorder.finish();
+  m.fell = result.fell;
+  m.sim_time_s = p.sim.time();
+  m.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  m.real_time_factor = loop_wall > 0 ? p.sim.time() / loop_wall : 0.0;
+  // Of the closed loop's wall time, the share outside mj_step: controller,
+  // actuators, sensors and logging (model building and start-up excluded).
+  m.outside_step_share = loop_wall > 0 ? std::max(0.0, 1.0 - p.sim.stepWallSeconds() / loop_wall) : 0.0;
+  m.complete = !result.interrupted;
+  result.metrics = m;
+  result.mode = p.setup.params.mode;
+  writeRunFiles(staged, scenario, logs, runJson(scenario, options, p, faults, result));
 }
 
 }  // namespace

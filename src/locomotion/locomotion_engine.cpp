@@ -188,16 +188,100 @@ void twistWithinTick(const LocomotionData& d, double fraction, double dt, Twist&
   at(d.previous.wz, d.previous_rate.wz, d.applied_rate.wz, twist.wz, rate.wz);
 }
 
+/// A stance foot at p: moving with the ground under the applied twist.
+TipState stanceTip(const LocomotionData& d, const Eigen::Vector3d& p) {
+  TipState s;
+  s.position = p;
+  s.velocity = stanceVelocity(d.applied, p);
+  s.acceleration = stanceAcceleration(d.applied, d.applied_rate, p, s.velocity);
+  return s;
+}
+
+/// The stance flowed on by one tick.
+TipState stanceStep(const LocomotionData& d, const LegData& leg, double dt) {
+  return stanceTip(d, flowStance(d.applied, leg.tip.position, dt));
+}
+
+/// The ground where the foot now is (measured): the next foothold's height,
+/// along the vertical (the nominal foothold's z is its height below a level
+/// body). Not clamped here: on a slope the body poses to, a foot's ground can
+/// be further than reach_depth from the body's level and still be on the
+/// plane (the plane's fit needs it as found); offPlane() bounds what the foot
+/// is asked to reach.
+void recordGround(const LocomotionModel& m, const LocomotionData& d, LegData& leg, int i) {
+  const double h = d.measured_tip[static_cast<std::size_t>(i)].dot(d.up);
+  leg.ground = h - m.nominalFoothold(i).z();
+}
+
+/// A standing foot moves to its posture height at posture_speed (the body
+/// rises or sinks over it).
+TipState posed(const LocomotionModel& m, const LocomotionData& d, int i, TipState s, double dt) {
+  if (!m.params().adapt_terrain) return s;
+  const double step = m.params().terrain.posture_speed * dt;
+  const double dz = std::clamp(postureHeight(m, d, i) - s.position.z(), -step, step);
+  s.position.z() += dz;
+  s.velocity.z() = dt > 0.0 ? dz / dt : 0.0;
+  return s;
+}
+
+/// Stance up to the instant of liftoff, then a swing planned from there,
+/// starting with the stance's velocity and acceleration at that instant:
+/// while the twist ramps, those of the twist then, not at the tick's end
+/// (which gave the swing a velocity step of one tick's ramp).
+void liftOff(const LocomotionModel& m, const LocomotionData& d, LegData& leg, int i, const gait::LegTiming& t,
+             double dt) {
+  leg.early = false;
+  leg.landing = false;
+  leg.reaching = false;
+  TipState start;
+  start.position = flowStance(d.applied, leg.tip.position, t.event_fraction * dt);
+  Twist twist, rate;
+  twistWithinTick(d, t.event_fraction, dt, twist, rate);
+  start.velocity = stanceVelocity(twist, start.position);
+  start.acceleration = stanceAcceleration(twist, rate, start.position, start.velocity);
+  const double s_event = std::max(0.0, t.swing_progress - t.swing_rate * dt * (1.0 - t.event_fraction));
+  leg.target = touchdownTarget(m, d, i, t, nullptr);
+  leg.target.liftoff_point = start.position;
+  leg.plan.plan(start, s_event, t.swing_rate, t.split, leg.target);
+  leg.swinging = true;
+  leg.tip = leg.plan.evaluate(t.swing_progress);
+}
+
+/// Down at reach_speed, moving with the stance feet, to reach_depth below the planned foothold.
+void reachDown(const TerrainParams& terrain, const LocomotionData& d, LegData& leg, double dt) {
+  TipState s = stanceStep(d, leg, dt);
+  const double floor = leg.target.touchdown.position.z() - terrain.reach_depth;
+  if (s.position.z() > floor) {
+    s.position.z() = std::max(floor, s.position.z() - terrain.reach_speed * dt);
+    s.velocity.z() = -terrain.reach_speed;
+  }
+  leg.tip = s;
+}
+
+/// A swing under way whose target may have moved. Once the touchdown curve
+/// has begun the foothold stays put: moving it with little time left would
+/// take unbounded accelerations, whereas the change of landing velocity over
+/// the same time is bounded by the ramp's jerk.
+void followSwing(const LocomotionModel& m, const LocomotionData& d, LegData& leg, int i, const gait::LegTiming& t) {
+  const bool descending = t.signal == gait::Signal::Touchdown || leg.plan.descending();
+  trajectory::SwingTarget target = touchdownTarget(m, d, i, t, descending ? &leg.target.touchdown.position : nullptr);
+  target.liftoff_point = leg.target.liftoff_point;
+  const double moved = (target.touchdown.position - leg.target.touchdown.position).norm() +
+                       (target.touchdown.velocity - leg.target.touchdown.velocity).norm() +
+                       (target.touchdown.acceleration - leg.target.touchdown.acceleration).norm();
+  const double rate_change = std::abs(t.swing_rate - leg.plan.rate());
+  if (moved > 1e-12 || rate_change > 1e-9 * t.swing_rate) {
+    // Replan from the tip's current position, velocity and acceleration.
+    const TipState now = leg.plan.evaluate(t.swing_progress);
+    leg.target = target;
+    leg.plan.plan(now, t.swing_progress, t.swing_rate, t.split, target);
+  }
+  leg.tip = leg.plan.evaluate(t.swing_progress);
+}
+
 void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   LegData& leg = d.legs[static_cast<std::size_t>(i)];
   const gait::LegTiming& t = d.generator.leg(i);
-  auto stanceTip = [&](const Eigen::Vector3d& p) {
-    TipState s;
-    s.position = p;
-    s.velocity = stanceVelocity(d.applied, p);
-    s.acceleration = stanceAcceleration(d.applied, d.applied_rate, p, s.velocity);
-    return s;
-  };
   const bool adapt = m.params().adapt_terrain;
   const TerrainParams& terrain = m.params().terrain;
   // A contact counts once it has lasted: the swing's own accelerations
@@ -205,115 +289,51 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   // threshold for a few milliseconds.
   leg.contact_time = d.contact[static_cast<std::size_t>(i)] ? leg.contact_time + dt : 0.0;
   const bool down = adapt && leg.contact_time >= terrain.contact_dwell;
-  // The ground where the foot now is (measured): the next foothold's
-  // height, along the vertical (the nominal foothold's z is its height below
-  // a level body).
-  auto found = [&]() {
-    // Not clamped here: on a slope the body poses to, a foot's ground can be
-    // further than reach_depth from the body's level and still be on the
-    // plane (the plane's fit needs it as found); offPlane() bounds what the
-    // foot is asked to reach.
-    const double h = d.measured_tip[static_cast<std::size_t>(i)].dot(d.up);
-    leg.ground = h - m.nominalFoothold(i).z();
-  };
-  // A standing foot moves to its posture height at posture_speed (the body
-  // rises or sinks over it).
-  auto posed = [&](TipState s) {
-    if (!adapt) return s;
-    const double step = terrain.posture_speed * dt;
-    const double dz = std::clamp(postureHeight(m, d, i) - s.position.z(), -step, step);
-    s.position.z() += dz;
-    s.velocity.z() = dt > 0.0 ? dz / dt : 0.0;
-    return s;
-  };
 
   if (t.lifted_off) {
-    leg.early = false;
-    leg.landing = false;
-    leg.reaching = false;
-    // Stance up to the instant of liftoff, then a swing planned from there,
-    // starting with the stance's velocity and acceleration at that instant:
-    // while the twist ramps, those of the twist then, not at the tick's end
-    // (which gave the swing a velocity step of one tick's ramp).
-    TipState start;
-    start.position = flowStance(d.applied, leg.tip.position, t.event_fraction * dt);
-    Twist twist, rate;
-    twistWithinTick(d, t.event_fraction, dt, twist, rate);
-    start.velocity = stanceVelocity(twist, start.position);
-    start.acceleration = stanceAcceleration(twist, rate, start.position, start.velocity);
-    const double s_event = std::max(0.0, t.swing_progress - t.swing_rate * dt * (1.0 - t.event_fraction));
-    leg.target = touchdownTarget(m, d, i, t, nullptr);
-    leg.target.liftoff_point = start.position;
-    leg.plan.plan(start, s_event, t.swing_rate, t.split, leg.target);
-    leg.swinging = true;
-    leg.tip = leg.plan.evaluate(t.swing_progress);
+    liftOff(m, d, leg, i, t, dt);
   } else if (t.touched_down && leg.early) {
     // The clock catches up with a foot already down.
     leg.early = false;
-    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
+    leg.tip = posed(m, d, i, stanceStep(d, leg, dt), dt);
   } else if (t.touched_down) {
     // Swing to its end, then stance for the rest of the tick (adapting to
     // terrain, landing until its contact is confirmed).
     const Eigen::Vector3d landed = leg.plan.evaluate(1.0).position;
     leg.swinging = false;
-    leg.tip = stanceTip(flowStance(d.applied, landed, (1.0 - t.event_fraction) * dt));
-    if (down) found();
+    leg.tip = stanceTip(d, flowStance(d.applied, landed, (1.0 - t.event_fraction) * dt));
+    if (down) recordGround(m, d, leg, i);
     leg.landing = adapt && !down;
     leg.landing_time = 0.0;
   } else if ((leg.landing || leg.reaching) && down) {
     // The ground, where the foot now is.
     leg.landing = false;
     leg.reaching = false;
-    found();
-    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
+    recordGround(m, d, leg, i);
+    leg.tip = posed(m, d, i, stanceStep(d, leg, dt), dt);
   } else if (leg.landing) {
     // In stance meanwhile (the contact detector takes a few milliseconds to
     // confirm what is there); reaching on down once it is late.
     leg.landing_time += dt;
     leg.reaching = leg.landing_time >= terrain.late_after;
     leg.landing = !leg.reaching;
-    leg.tip = stanceTip(flowStance(d.applied, leg.tip.position, dt));
+    leg.tip = stanceStep(d, leg, dt);
   } else if (leg.reaching) {
-    // Down at reach_speed, moving with the stance feet, to reach_depth below the planned foothold.
-    TipState s = stanceTip(flowStance(d.applied, leg.tip.position, dt));
-    const double floor = leg.target.touchdown.position.z() - terrain.reach_depth;
-    if (s.position.z() > floor) {
-      s.position.z() = std::max(floor, s.position.z() - terrain.reach_speed * dt);
-      s.velocity.z() = -terrain.reach_speed;
-    }
-    leg.tip = s;
+    reachDown(terrain, d, leg, dt);
   } else if (leg.swinging && down && t.signal == gait::Signal::Touchdown) {
     // Down early, on the way down: stance from where it met the ground.
     leg.swinging = false;
     leg.early = true;
-    found();
-    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
+    recordGround(m, d, leg, i);
+    leg.tip = posed(m, d, i, stanceStep(d, leg, dt), dt);
   } else if (leg.swinging && d.steady && t.swing_rate == leg.plan.rate()) {
     // Walking steadily (command reached, no start-up scale, same timing): the
     // target cannot have moved since the plan was made.
     leg.tip = leg.plan.evaluate(t.swing_progress);
   } else if (leg.swinging) {
-    // Once the touchdown curve has begun the foothold stays put: moving it
-    // with little time left would take unbounded accelerations, whereas the
-    // change of landing velocity over the same time is bounded by the ramp's
-    // jerk.
-    const bool descending = t.signal == gait::Signal::Touchdown || leg.plan.descending();
-    trajectory::SwingTarget target =
-        touchdownTarget(m, d, i, t, descending ? &leg.target.touchdown.position : nullptr);
-    target.liftoff_point = leg.target.liftoff_point;
-    const double moved = (target.touchdown.position - leg.target.touchdown.position).norm() +
-                         (target.touchdown.velocity - leg.target.touchdown.velocity).norm() +
-                         (target.touchdown.acceleration - leg.target.touchdown.acceleration).norm();
-    const double rate_change = std::abs(t.swing_rate - leg.plan.rate());
-    if (moved > 1e-12 || rate_change > 1e-9 * t.swing_rate) {
-      // Replan from the tip's current position, velocity and acceleration.
-      const TipState now = leg.plan.evaluate(t.swing_progress);
-      leg.target = target;
-      leg.plan.plan(now, t.swing_progress, t.swing_rate, t.split, target);
-    }
-    leg.tip = leg.plan.evaluate(t.swing_progress);
+    followSwing(m, d, leg, i, t);
   } else {
-    leg.tip = posed(stanceTip(flowStance(d.applied, leg.tip.position, dt)));
+    leg.tip = posed(m, d, i, stanceStep(d, leg, dt), dt);
   }
 }
 

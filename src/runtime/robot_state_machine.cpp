@@ -99,7 +99,7 @@ void RobotStateMachine::crouch(const plant::PlantState& s, double height, double
     qd_[static_cast<std::size_t>(i)] = s.qd.segment<3>(3 * i);
   }
   // The controller's own tip controller, ticked directly: the locomotion
-  // clock stays out of the transition. observe() has measured the legs this tick.
+  // clock stays out of the transition. estimateOnly() has measured the legs this tick.
   control::TipController& tip = controller_.tipController();
   tip.tick(commands_, controller_.measuredLegs(), qd_, Eigen::Vector3d::Zero(), load_share);
   for (int i = 0; i < model::kNumLegs; ++i) out.tau.segment<3>(3 * i) = tip.leg(i).tau;
@@ -110,7 +110,7 @@ void RobotStateMachine::tick(const plant::PlantState& s, const trajectory::Twist
   const double dt = controller_.period();
   // The odometry runs whoever commands the joints.
   if (state_ != RobotState::Standing && state_ != RobotState::Walking && state_ != RobotState::Degraded) {
-    controller_.observe(s);
+    controller_.estimateOnly(s);
   }
   switch (state_) {
     case RobotState::Idle:

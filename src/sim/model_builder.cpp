@@ -85,32 +85,12 @@ void applyPlant(const PlantProfile& plant, ModelOptions& options) {
   options.ground_timeconst = plant.ground_time_constant;
 }
 
-std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
-                      const ModelOptions& opt) {
-  if (!(opt.timestep > 0.0) || !(opt.ground_timeconst > 0.0)) {
-    throw std::invalid_argument("buildMjcf: ModelOptions without a physics step or ground time constant "
-                                "(set them from a plant profile with applyPlant)");
-  }
-  std::ostringstream x;
-  x << std::setprecision(opt.standalone ? 12 : 17);  // an export for people to read; the simulator's exact
-  x << "<mujoco model='" << robot.name << "'>"
-    << "<compiler angle='radian' autolimits='true'/>"
-    << "<option timestep='" << opt.timestep << "' gravity='0 0 " << -model::kGravity << "' integrator='Euler'/>"
-    << "<size njmax='4000' nconmax='800'/>"
-    << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
-    << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction
-    << " 0.005 0.0001'/></default>"
-    << "<asset><texture name='grid' type='2d' builtin='checker' rgb1='.55 .55 .5' rgb2='.45 .45 .42' width='512' height='512'/>"
-    << "<material name='ground' texture='grid' texrepeat='8 8' reflectance='0'/>";
-  if (field.rows > 0) {
-    x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
-      << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
-  }
-  // Checkered like the ground, a shade warmer, so that slopes and risers read in a video.
-  x << "<material name='feature' texture='grid' texrepeat='2 2' texuniform='true' rgba='1 .92 .8 1'/>";
-  x << "</asset><worldbody>"
-    << "<light name='sun' pos='0 0 6' dir='0 0.3 -1' directional='true' castshadow='false'/>";
-  // Ground: a plane everywhere (under the heightfield too, as a floor).
+namespace {
+
+// The ground: a plane everywhere (under the heightfield too, as a floor),
+// the features, the heightfield, a course's grass, a tunnel's walls. Returns
+// the lowest ground level, m.
+double groundMjcf(std::ostream& x, const TerrainSpec& terrain, const Heightfield& field) {
   x << "<geom name='floor' type='plane' size='0 0 1' material='ground' contype='1' conaffinity='1'";
   if (terrain.type == "grass") {
     x << " solref='" << terrain.grass_softness << " 1' solimp='0.7 0.95 " << terrain.grass_depth << "'";
@@ -147,9 +127,14 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     }
   }
 
-  // The robot, standing with its feet on the ground.
+  return lowest;
+}
+
+// The robot's body (with the payload, the IMU site, the follow camera) and its legs.
+void robotMjcf(std::ostream& x, const model::RobotModel& robot, const ModelOptions& opt) {
   const bool payload_at_com = opt.payload_position.isZero();
   const double mass = robot.body.mass + (payload_at_com ? opt.payload : 0.0);
+  // Standing with its feet on the ground.
   x << "<body name='body' pos='0 0 " << robot.stance_height << "'><freejoint name='root'/>"
     << "<inertial pos='";
   vec(x, robot.body.com) << "' mass='" << mass << "' diaginertia='";
@@ -169,6 +154,53 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   vec(x, robot.body.com) << "'/>";
   x << "<camera name='follow' mode='trackcom' pos='-2.2 -2.6 1.6' xyaxes='0.76 -0.65 0 0.3 0.35 0.89'/>";
   for (int i = 0; i < model::kNumLegs; ++i) legMjcf(x, robot, i, opt);
+}
+
+// `stand`: every foot at its nominal foothold, the lowest on the ground.
+void standingKeyframe(std::ostream& x, const model::RobotModel& robot, double lowest) {
+  double lowest_tip = 1e9;  // m, body frame
+  std::ostringstream joints;
+  joints << std::setprecision(17);
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    const auto& leg = robot.legs[static_cast<std::size_t>(i)];
+    const model::IkResult ik = model::inverseKinematics(leg, leg.nominal_foothold);
+    joints << ' ' << ik.q[0] << ' ' << ik.q[1] << ' ' << ik.q[2];
+    lowest_tip = std::min(lowest_tip, model::tipPosition(leg, ik.q).z());
+  }
+  // 0.1 mm into the ground, as the simulator starts: every foot in contact from the first step.
+  x << "<keyframe><key name='stand' qpos='0 0 " << lowest + robot.foot_radius - lowest_tip - 1e-4 << " 1 0 0 0" << joints.str()
+    << "'/></keyframe>";
+}
+
+}  // namespace
+
+std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain, const Heightfield& field,
+                      const ModelOptions& opt) {
+  if (!(opt.timestep > 0.0) || !(opt.ground_timeconst > 0.0)) {
+    throw std::invalid_argument("buildMjcf: ModelOptions without a physics step or ground time constant "
+                                "(set them from a plant profile with applyPlant)");
+  }
+  std::ostringstream x;
+  x << std::setprecision(opt.standalone ? 12 : 17);  // an export for people to read; the simulator's exact
+  x << "<mujoco model='" << robot.name << "'>"
+    << "<compiler angle='radian' autolimits='true'/>"
+    << "<option timestep='" << opt.timestep << "' gravity='0 0 " << -model::kGravity << "' integrator='Euler'/>"
+    << "<size njmax='4000' nconmax='800'/>"
+    << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
+    << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction
+    << " 0.005 0.0001'/></default>"
+    << "<asset><texture name='grid' type='2d' builtin='checker' rgb1='.55 .55 .5' rgb2='.45 .45 .42' width='512' height='512'/>"
+    << "<material name='ground' texture='grid' texrepeat='8 8' reflectance='0'/>";
+  if (field.rows > 0) {
+    x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
+      << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
+  }
+  // Checkered like the ground, a shade warmer, so that slopes and risers read in a video.
+  x << "<material name='feature' texture='grid' texrepeat='2 2' texuniform='true' rgba='1 .92 .8 1'/>";
+  x << "</asset><worldbody>"
+    << "<light name='sun' pos='0 0 6' dir='0 0.3 -1' directional='true' castshadow='false'/>";
+  const double lowest = groundMjcf(x, terrain, field);
+  robotMjcf(x, robot, opt);
   x << "</body></worldbody>";
   // A leg's coxa and tibia never touch; keep MuJoCo from testing it.
   x << "<contact>";
@@ -194,19 +226,7 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
       }
     }
     x << "</actuator>";
-    // Standing: every foot at its nominal foothold, the lowest on the ground.
-    double lowest_tip = 1e9;  // m, body frame
-    std::ostringstream joints;
-    joints << std::setprecision(17);
-    for (int i = 0; i < model::kNumLegs; ++i) {
-      const auto& leg = robot.legs[static_cast<std::size_t>(i)];
-      const model::IkResult ik = model::inverseKinematics(leg, leg.nominal_foothold);
-      joints << ' ' << ik.q[0] << ' ' << ik.q[1] << ' ' << ik.q[2];
-      lowest_tip = std::min(lowest_tip, model::tipPosition(leg, ik.q).z());
-    }
-    // 0.1 mm into the ground, as the simulator starts: every foot in contact from the first step.
-    x << "<keyframe><key name='stand' qpos='0 0 " << lowest + robot.foot_radius - lowest_tip - 1e-4 << " 1 0 0 0" << joints.str()
-      << "'/></keyframe>";
+    standingKeyframe(x, robot, lowest);
   }
   x << "</mujoco>";
   return opt.standalone ? indentXml(x.str()) : x.str();

@@ -42,10 +42,62 @@ double Heightfield::at(double x, double y) const {
   return base_z + (1 - fv) * ((1 - fu) * h(r, c) + fu * h(r, c + 1)) + fv * ((1 - fu) * h(r + 1, c) + fu * h(r + 1, c + 1));
 }
 
+namespace {
+
+constexpr double kResolution = 0.04;  // m between samples: a foot is 5 cm across
+
+double columnX(const Heightfield& hf, int c) { return hf.x0 - hf.half_x + 2 * hf.half_x * c / (hf.cols - 1); }
+double rowY(const Heightfield& hf, int r) { return hf.y0 - hf.half_y + 2 * hf.half_y * r / (hf.rows - 1); }
+
+// Rocks: rounded bumps of random size and height, seeded, on rock surfaces.
+void addRocks(const TerrainSpec& t, double x_start, double x_end, float firm, std::mt19937_64& rng, Heightfield& hf) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto xOf = [&](int c) { return columnX(hf, c); };
+  auto yOf = [&](int r) { return rowY(hf, r); };
+  const double area = (x_end - x_start) * t.width;
+  const int rocks = static_cast<int>(t.rock_density * area);
+  for (int k = 0; k < rocks; ++k) {
+    const double cx = x_start + unit(rng) * (x_end - x_start);
+    const double cy = hf.y0 - hf.half_y + unit(rng) * 2 * hf.half_y;
+    const double radius = 0.05 + 0.2 * unit(rng);
+    const double peak = t.rock_height * (0.3 + 0.7 * unit(rng));
+    if (surfaceAt(t, cx) != SurfaceType::Rock) continue;
+    const int c0 = std::max(0, static_cast<int>((cx - radius - (hf.x0 - hf.half_x)) / kResolution));
+    const int c1 = std::min(hf.cols - 1, static_cast<int>((cx + radius - (hf.x0 - hf.half_x)) / kResolution) + 1);
+    const int r0 = std::max(0, static_cast<int>((cy - radius - (hf.y0 - hf.half_y)) / kResolution));
+    const int r1 = std::min(hf.rows - 1, static_cast<int>((cy + radius - (hf.y0 - hf.half_y)) / kResolution) + 1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const double d = std::hypot(xOf(c) - cx, yOf(r) - cy) / radius;
+        if (d >= 1.0 || surfaceAt(t, xOf(c)) != SurfaceType::Rock) continue;
+        const float z = firm + static_cast<float>(peak * std::sqrt(1.0 - d * d));  // a half-ellipsoid
+        auto& h = hf.height[static_cast<std::size_t>(r * hf.cols + c)];
+        h = std::max(h, z);
+      }
+    }
+  }
+}
+
+// Ramps, steps and stairs raise or lower everything above (rocks ride on
+// the slope); the field's base moves down to the lowest level so that every
+// sample stays at or above it, as MuJoCo needs.
+void addFeatures(const TerrainSpec& t, Heightfield& hf) {
+  auto xOf = [&](int c) { return columnX(hf, c); };
+  const auto profile = groundProfile(t.features, t.profileBegin(), t.profileEnd());
+  double lowest = 0.0;
+  for (const auto& p : profile) lowest = std::min({lowest, p.z0, p.z1});
+  for (int c = 0; c < hf.cols; ++c) {
+    const float level = static_cast<float>(profileLevel(profile, xOf(c)) - lowest);
+    for (int r = 0; r < hf.rows; ++r) hf.height[static_cast<std::size_t>(r * hf.cols + c)] += level;
+  }
+  hf.base_z += lowest;
+}
+
+}  // namespace
+
 Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
   Heightfield hf;
   if (t.type == "flat" || t.type == "grass") return hf;
-  constexpr double kResolution = 0.04;  // m between samples: a foot is 5 cm across
   const double x_start = -1.0, x_end = t.start_pad + t.length + 2.0;
   hf.half_x = 0.5 * (x_end - x_start);
   hf.half_y = 0.5 * t.width;
@@ -60,8 +112,8 @@ Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  auto xOf = [&](int c) { return hf.x0 - hf.half_x + 2 * hf.half_x * c / (hf.cols - 1); };
-  auto yOf = [&](int r) { return hf.y0 - hf.half_y + 2 * hf.half_y * r / (hf.rows - 1); };
+  auto xOf = [&](int c) { return columnX(hf, c); };
+  auto yOf = [&](int r) { return rowY(hf, r); };
 
   // Dirt: a gentle random undulation (sum of a few sine waves).
   std::array<double, 8> kx{}, ky{}, ph{};
@@ -85,42 +137,8 @@ Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
     }
   }
 
-  // Rocks: rounded bumps of random size and height, seeded, on rock surfaces.
-  const double area = (x_end - x_start) * t.width;
-  const int rocks = static_cast<int>(t.rock_density * area);
-  for (int k = 0; k < rocks; ++k) {
-    const double cx = x_start + unit(rng) * (x_end - x_start);
-    const double cy = hf.y0 - hf.half_y + unit(rng) * 2 * hf.half_y;
-    const double radius = 0.05 + 0.2 * unit(rng);
-    const double peak = t.rock_height * (0.3 + 0.7 * unit(rng));
-    if (surfaceAt(t, cx) != SurfaceType::Rock) continue;
-    const int c0 = std::max(0, static_cast<int>((cx - radius - (hf.x0 - hf.half_x)) / kResolution));
-    const int c1 = std::min(hf.cols - 1, static_cast<int>((cx + radius - (hf.x0 - hf.half_x)) / kResolution) + 1);
-    const int r0 = std::max(0, static_cast<int>((cy - radius - (hf.y0 - hf.half_y)) / kResolution));
-    const int r1 = std::min(hf.rows - 1, static_cast<int>((cy + radius - (hf.y0 - hf.half_y)) / kResolution) + 1);
-    for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) {
-        const double d = std::hypot(xOf(c) - cx, yOf(r) - cy) / radius;
-        if (d >= 1.0 || surfaceAt(t, xOf(c)) != SurfaceType::Rock) continue;
-        const float z = firm + static_cast<float>(peak * std::sqrt(1.0 - d * d));  // a half-ellipsoid
-        auto& h = hf.height[static_cast<std::size_t>(r * hf.cols + c)];
-        h = std::max(h, z);
-      }
-    }
-  }
-  // Ramps, steps and stairs raise or lower everything above (rocks ride on
-  // the slope); the field's base moves down to the lowest level so that every
-  // sample stays at or above it, as MuJoCo needs.
-  if (!t.features.empty()) {
-    const auto profile = groundProfile(t.features, t.profileBegin(), t.profileEnd());
-    double lowest = 0.0;
-    for (const auto& p : profile) lowest = std::min({lowest, p.z0, p.z1});
-    for (int c = 0; c < hf.cols; ++c) {
-      const float level = static_cast<float>(profileLevel(profile, xOf(c)) - lowest);
-      for (int r = 0; r < hf.rows; ++r) hf.height[static_cast<std::size_t>(r * hf.cols + c)] += level;
-    }
-    hf.base_z += lowest;
-  }
+  addRocks(t, x_start, x_end, firm, rng, hf);
+  if (!t.features.empty()) addFeatures(t, hf);
   for (float h : hf.height) hf.max_height = std::max(hf.max_height, static_cast<double>(h));
   return hf;
 }

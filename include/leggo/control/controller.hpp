@@ -40,7 +40,7 @@ class Controller {
   /// The contact detector and the state estimator alone, for a tick in
   /// which something else commands the joints (standing up, sitting, a safe
   /// stop): the odometry keeps running. Every foot's gait phase is stance.
-  void observe(const plant::PlantState& state);
+  void estimateOnly(const plant::PlantState& state);
 
   double period() const { return 1.0 / params_.control_rate; }
   const locomotion::LocomotionModel& locomotionModel() const { return loco_model_; }
@@ -60,7 +60,7 @@ class Controller {
     return params_.estimator.filter == EstimatorFilter::InvariantEkf ? ekf_data_.body : estimator_data_.body;
   }
   TipController& tipController() { return tip_; }
-  /// The legs' kinematics at the joints last measured (by tick() or observe()).
+  /// The legs' kinematics at the joints last measured (by tick() or estimateOnly()).
   const MeasuredLegs& measuredLegs() const { return measured_; }
   const ControllerParams& params() const { return params_; }
 
@@ -84,7 +84,7 @@ class Controller {
   LegHealthData health_data_;
   plant::JointVector sent_ = plant::JointVector::Zero();        // last tick's command, what the drives act on
   plant::JointVector asked_rate_ = plant::JointVector::Zero();  // joint rates the commanded feet ask for
-  bool observed_ = true;  // the last call was observe(): the joints' commands came from elsewhere
+  bool estimate_only_ = true;  // the last call was estimateOnly(): the joints' commands came from elsewhere
   // The reaction to a failed leg: which leg is parked (−1 none), where its
   // foot was when it began and where it goes, how long ago, and each leg's
   // five-leg gait.
@@ -95,14 +95,14 @@ class Controller {
   Eigen::Vector3d body_shift_ = Eigen::Vector3d::Zero();    ///< m, body frame: where the body goes over the five feet
   Eigen::Vector3d shift_now_ = Eigen::Vector3d::Zero();     ///< m, how far it has gone (the feet moved back by it)
   std::array<int, model::kNumLegs> five_leg_gait_{};
-  void react();  // park a newly failed leg, switch to its five-leg gait
-  void park();   // this tick's command for the parked leg
+  void parkNewlyFailedLeg();  // and switch to its five-leg gait
+  void commandParkedLeg();    // this tick's command for it
   std::array<gait::Signal, model::kNumLegs> phase_{};
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   MeasuredLegs measured_;  // this tick's, shared by the detector, the estimator and the tip controller
   std::array<model::JointVector, model::kNumLegs> qd_;
-  void sense(const plant::PlantState& state);  // contacts, then the state estimate
+  void updateContactsAndEstimate(const plant::PlantState& state);
   BodyWrench bodyFeedback() const;             // none in paper mode
 };
 

@@ -78,6 +78,9 @@ class MetricsAccumulator {
   Metrics finish() const;  ///< the run-level fields (wall time, fell, ...) are the caller's
 
  private:
+  void addPath(const RunRow& r, const Eigen::Vector2d& xy, double dt, double cmd_speed, double yaw_raw);
+  void addEffort(const RunRow& r, double dt, double cmd_speed);
+  void addCycle(const RunRow& r);
   double frequency_;
   double mass_;
   bool started_ = false, walking_ = false;

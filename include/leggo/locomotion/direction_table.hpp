@@ -28,8 +28,6 @@ class DirectionTable {
   /// The conservative value for direction u (any non-zero length).
   double lookup(const Eigen::Vector3d& u) const;
 
-  int cellsAround() const { return around_; }
-  int cellsUp() const { return up_; }
 
  private:
   int around_ = 0, up_ = 0;

@@ -30,7 +30,6 @@ class ActuatorLinkage {
 
   double momentArm(double q) const;  ///< m
   double length(double q) const;     ///< m, L(q); dL/dq = momentArm(q)
-  double lever() const { return b_; }
 
  private:
   double a_ = 1.0, b_ = 0.0, phi0_ = 0.0;

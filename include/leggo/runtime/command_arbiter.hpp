@@ -36,7 +36,6 @@ class CommandArbiter {
   bool offer(const WriterId& writer, double now);
 
   const ArbiterCounters& counters() const { return counters_; }
-  bool hasOwner() const { return has_owner_; }
   const WriterId& owner() const { return owner_; }
 
  private:

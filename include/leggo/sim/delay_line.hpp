@@ -12,7 +12,6 @@ template <typename T, int kMaxDelay>
 class DelayLine {
  public:
   explicit DelayLine(int delay = 0) : delay_(delay) {}
-  int delay() const { return delay_; }
 
   /// Forget the past: the next push fills it.
   void reset() { empty_ = true; }

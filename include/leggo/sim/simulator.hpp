@@ -87,7 +87,6 @@ class Simulator {
 
   GroundTruth truth() const;
   double time() const { return data_->time; }
-  int substeps() const { return substeps_; }
   const std::array<SeaActuator, plant::kNumJoints>& actuators() const { return sea_; }
   const plant::JointVector& appliedTorque() const { return applied_; }
   /// What the seed drew for this plant (model error), and the ground's μ.

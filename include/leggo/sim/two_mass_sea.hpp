@@ -47,7 +47,6 @@ class TwoMassSea {
   double deflection() const { return deflection_; }     ///< m, xₘ − L
   double nutVelocity() const { return v_; }             ///< m/s
   double kp() const { return kp_; }
-  double kd() const { return kd_; }  ///< s
 
  private:
   TwoMassSeaParams p_;

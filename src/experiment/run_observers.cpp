@@ -1,0 +1,123 @@
+#include "leggo/experiment/run_observers.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <system_error>
+
+#include "leggo/experiment/run_recorder.hpp"
+#include "leggo/io/output_file.hpp"
+
+namespace leggo::experiment {
+
+namespace fs = std::filesystem;
+
+RunLogs::RunLogs(const fs::path& staged, bool csv, bool hdf5) : staged_(staged) {
+  if (csv) {
+    csv_ = std::make_unique<CsvLogWriter>((staged / "log.csv").string());
+    if (!csv_->ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv_->error());
+  }
+  if (hdf5) {
+    h5_ = std::make_unique<Hdf5LogWriter>((staged / "log.h5").string());
+    if (!h5_->ok()) throw io::OutputError("cannot write log.h5: " + h5_->error());
+  }
+}
+
+void RunLogs::observe(const TickView& tick) {
+  if (csv_) csv_->write(tick.row);
+  if (h5_) h5_->write(tick.row);
+}
+
+bool RunLogs::ok() const { return (!csv_ || csv_->ok()) && (!h5_ || h5_->ok()); }
+
+void RunLogs::close(const fs::path& target) {
+  if (csv_ && !csv_->close()) {
+    throw io::OutputError("cannot write " + (staged_ / "log.csv").string() + ": " + csv_->error() +
+                          "; nothing was published, " + target.string() + " is unchanged");
+  }
+  if (h5_ && !h5_->close()) {
+    throw io::OutputError("cannot write log.h5: " + h5_->error() + "; nothing was published, " + target.string() +
+                          " is unchanged");
+  }
+}
+
+RunVideo::RunVideo(const sim::Simulator& sim, const fs::path& staged, std::string& error)
+    : file_(staged / "video.mp4") {
+  try {
+    video_ = std::make_unique<VideoRecorder>(sim.model(), file_.string());
+  } catch (const VideoError& e) {
+    error = e.what();
+  }
+}
+
+void RunVideo::observe(const TickView& tick) {
+  if (video_) video_->capture(tick.sim.model(), tick.sim.data());
+}
+
+int RunVideo::finish(std::string& error) {
+  if (!video_) return 0;
+  const int frames = video_->frames();
+  if (!video_->finish()) {
+    error = "ffmpeg failed to encode the video";
+    std::error_code ec;
+    fs::remove(file_, ec);  // a cut video is no result
+  }
+  video_.reset();
+  return frames;
+}
+
+void RunNotices::observe(const TickView& tick) {
+  const control::Controller& controller = tick.controller;
+  const double t = tick.row.t;
+  // A scale that drifts by under 1 % is no news.
+  const locomotion::CommandLimit& limit = controller.locomotionOutput().limit;
+  if (limit.limiter != last_limiter_ || std::abs(limit.scale - last_scale_) > 0.01) {
+    if (notice_ && (limit.clamped() || last_limiter_ != locomotion::Limiter::None)) notice_(limitNotice(limit, t));
+    last_limiter_ = limit.limiter;
+    last_scale_ = limit.scale;
+  }
+  const control::LegHealthData& health = controller.health();
+  if (health.failed_legs != failed_legs_ || health.imu_ok != imu_ok_) {
+    if (notice_) notice_(healthNotice(health, failed_legs_, imu_ok_));
+    failed_legs_ = health.failed_legs;
+    imu_ok_ = health.imu_ok;
+  }
+  const locomotion::LocomotionData& loco = controller.locomotionData();
+  if (std::abs(loco.step_target - last_target_) > 0.02) {
+    if (notice_) notice_(frequencyNotice(loco.frequency, loco.step_target, t));
+    last_target_ = loco.step_target;
+  }
+}
+
+void RunProgress::observe(const TickView& tick) {
+  if (!progress_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last_ <= std::chrono::milliseconds(250)) return;
+  last_ = now;
+  const double wall = std::chrono::duration<double>(now - start_).count();
+  progress_(tick.row.t, tick.truth.position.x(), wall > 0 ? tick.row.t / wall : 0.0);
+}
+
+std::string healthNotice(const control::LegHealthData& h, int failed_before, bool imu_before) {
+  std::string line;
+  if (h.failed_legs != failed_before) {
+    for (int i = 0; i < model::kNumLegs; ++i) {
+      const control::LegHealth& leg = h.legs[static_cast<std::size_t>(i)];
+      if (!leg.failed) continue;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s%s failed at %.2f s (%s, %s)", line.empty() ? "" : "; ",
+                    std::string(model::kLegNames[static_cast<std::size_t>(i)]).c_str(), leg.since,
+                    std::string(model::kJointNames[static_cast<std::size_t>(leg.joint)]).c_str(),
+                    std::string(control::toString(leg.reason)).c_str());
+      line += buf;
+    }
+  }
+  if (h.imu_ok != imu_before) {
+    char buf[80];
+    std::snprintf(buf, sizeof buf, "%sIMU %s at %.2f s", line.empty() ? "" : "; ", h.imu_ok ? "back" : "lost",
+                  h.imu_since);
+    line += buf;
+  }
+  return "leg health: " + line;
+}
+
+}  // namespace leggo::experiment
