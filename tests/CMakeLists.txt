@@ -180,6 +180,11 @@ add_test(NAME reference.covers_every_key COMMAND /usr/bin/python3 ${CMAKE_CURREN
 add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_describe_metrics.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 # The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
+# Every results page (docs/results) names, above each table, the command that
+# measured it (one that exists), the commit, seeds, machine and date.
+add_test(NAME results.pages_name_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_results.py
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
+set_tests_properties(results.pages_name_commands PROPERTIES PASS_REGULAR_EXPRESSION "0 problems")
 # No function in src/, include/, apps/ or examples/ over 80 lines.
 add_test(NAME architecture.function_length COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_function_length.py
   ${PROJECT_SOURCE_DIR})

@@ -134,7 +134,7 @@ CampaignParameter readParameter(config::Section& grid, const std::string& key,
 }
 
 // The cells (every combination, the first parameter slowest) and their runs,
-// seeds 1..N each; each run's scenario written (or, resuming, checked).
+// seeds first_seed.. each; each run's scenario written (or, resuming, checked).
 void planCells(CampaignPlan& plan, const std::vector<experiment::Scenario>& bases,
                const std::vector<std::string>& base_files, std::pair<double, double> distance_duration,
                const std::string& file, const fs::path& out, bool resume) {
@@ -173,7 +173,7 @@ void planCells(CampaignPlan& plan, const std::vector<experiment::Scenario>& base
                                 "cell " + name + " is not a valid scenario: " + e.what());
     }
     plan.cells.push_back(values);
-    for (int seed = 1; seed <= plan.seeds; ++seed) {
+    for (int seed = plan.first_seed; seed < plan.first_seed + plan.seeds; ++seed) {
       experiment::Scenario s = cell;
       s.seed = static_cast<std::uint64_t>(seed);
       s.name = plan.name;
@@ -192,6 +192,7 @@ void writePlanJson(const CampaignPlan& plan, const std::string& file, const fs::
   j["name"] = plan.name;
   j["source"] = plan.source;
   j["seeds"] = plan.seeds;
+  j["first_seed"] = plan.first_seed;
   j["success"] = {{"min_walked_share", plan.min_walked_share}, {"max_cross_track_m", plan.max_cross_track}};
   j["parameters"] = nlohmann::json::array();
   for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p.name)}, {"values", p.values}});
@@ -219,7 +220,11 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
   std::vector<std::string> base_files;
   if (root.has("scenario"))
     base_files.push_back((dir / root.text("scenario", "base scenario, relative to the campaign file")).lexically_normal().string());
-  plan.seeds = static_cast<int>(root.integer("seeds", 1, 1000, "", "seeds 1..N of every cell"));
+  plan.seeds = static_cast<int>(root.integer("seeds", 1, 1000, "", "how many seeds every cell runs"));
+  // Development seeds are 1-999, evaluation seeds 1001 and up (CONTRIBUTING.md):
+  // a campaign that measures what was tuned elsewhere starts at 1001.
+  if (root.has("first_seed"))
+    plan.first_seed = static_cast<int>(root.integer("first_seed", 1, 1000000, "", "the first seed of every cell"));
   // Absent: each scenario's own.
   const double distance = root.numberOr("distance", -1.0, config::nonNegative(1e4), "m",
                                         "stop when walked this far (default: the scenario's)");

@@ -1,0 +1,154 @@
+#!/usr/bin/python3
+"""Writes one results page of docs/results/ from the runs that measure it.
+
+Usage: publish.py SPEC.yaml [--leggo LEGGO] [--from CAMPAIGN_DIR] [--jobs N] [--out FILE.md]
+
+SPEC names a campaign file and the metrics (keys of each run's
+metrics.json) to tabulate. publish.py runs `leggo campaign CAMPAIGN --out DIR`
+(or, with --from, reads a folder such a command wrote) and writes
+docs/results/NAME.md (NAME: the spec's file name): per cell the median of
+each metric over the seeds with its smallest and largest value, and above
+the table its provenance — the command that ran it, the commit, the seeds,
+the machine and the date. The page is written beside its target and renamed
+into place; nothing is written when a run did not finish.
+
+The numbers on the page are the runs' own: nothing is typed. The test
+results.pages_name_commands checks that every table names a command that
+exists.
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import shlex
+import statistics
+import subprocess
+import sys
+import tempfile
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def fail(message):
+    print(f"publish.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def metric(metrics, key):
+    value = metrics
+    for part in key.split("."):
+        if not isinstance(value, dict) or part not in value:
+            return None
+        value = value[part]
+    return value if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+
+
+def commit():
+    def git(*args):
+        return subprocess.run(["git", "-C", ROOT, *args], capture_output=True, text=True).stdout.strip()
+    head = git("rev-parse", "--short=12", "HEAD") or "unknown"
+    dirty = git("status", "--porcelain", "--untracked-files=no")
+    return head + (" with uncommitted changes" if dirty else "")
+
+
+def machine():
+    model = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next((line.split(":", 1)[1].strip() for line in f if line.startswith("model name")), "")
+    except OSError:
+        pass
+    return f"{model or platform.processor() or 'unknown CPU'}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+
+
+def shown(name, value):
+    return os.path.splitext(os.path.basename(value))[0] if name in ("scenario", "plant") else value
+
+
+def number(v):
+    return "—" if v is None else (f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}")
+
+
+def table(plan, folder, metrics):
+    """Markdown rows: per cell, each metric's median [min, max] over its finished runs."""
+    names = [p["name"] for p in plan["parameters"]]
+    head = names + ["runs", "fell"] + [f"{m['label']}" + (f" ({m['unit']})" if m.get("unit") else "") for m in metrics]
+    rows = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    cells = {}
+    for run in plan["runs"]:
+        cells.setdefault(run["cell"], (run["values"], []))[1].append(run)
+    for cell, (values, runs) in cells.items():
+        loaded = []
+        for run in runs:
+            path = os.path.join(run["folder"], "metrics.json")
+            try:
+                with open(path) as f:
+                    m = json.load(f)
+            except (OSError, ValueError):
+                fail(f"{path}: no result (the run did not finish); nothing was written")
+            if not m.get("complete", False):
+                fail(f"{path}: the run was interrupted; nothing was written")
+            loaded.append(m)
+        row = [shown(n, v) for n, v in zip(names, values)]
+        row += [str(len(loaded)), str(sum(1 for m in loaded if m.get("fell")))]
+        for spec in metrics:
+            vals = [v for v in (metric(m, spec["key"]) for m in loaded) if v is not None]
+            row.append("—" if not vals else
+                       f"{number(statistics.median(vals))} [{number(min(vals))}, {number(max(vals))}]")
+        rows.append("| " + " | ".join(row) + " |")
+    return rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("spec")
+    ap.add_argument("--leggo", default=os.path.join(ROOT, "build", "apps", "leggo", "leggo"))
+    ap.add_argument("--from", dest="source", help="a campaign folder already run (its plan.json and runs)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", help="the page (default: docs/results/NAME.md)")
+    a = ap.parse_args()
+    with open(a.spec) as f:
+        spec = yaml.safe_load(f)
+    for key in ("title", "campaign", "metrics"):
+        if key not in spec:
+            fail(f"{a.spec}: no '{key}'")
+    name = os.path.splitext(os.path.basename(a.spec))[0]
+    out = a.out or os.path.join(ROOT, "docs", "results", name + ".md")
+    campaign = os.path.relpath(os.path.join(ROOT, spec["campaign"]), ROOT)
+    folder = a.source or tempfile.mkdtemp(prefix=f"leggo-results-{name}-")
+    command = ["leggo", "campaign", campaign, "--out", "DIR", "--jobs", str(a.jobs)]
+    if not a.source:
+        run = subprocess.run([a.leggo, "campaign", os.path.join(ROOT, campaign), "--out", folder,
+                              "--jobs", str(a.jobs)], cwd=ROOT)
+        if run.returncode != 0:
+            fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
+    with open(os.path.join(folder, "plan.json")) as f:
+        plan = json.load(f)
+    seeds = sorted({r["seed"] for r in plan["runs"]})
+    lines = [f"# {spec['title']}", "",
+             "Generated by `tools/results/publish.py " + os.path.relpath(os.path.abspath(a.spec), ROOT) +
+             "`; do not edit: run it again. Part of the [results](README.md).", ""]
+    if spec.get("about"):
+        lines += [spec["about"], ""]
+    lines += ["## Per cell", "",
+              f"- command: `{shlex.join(command)}`",
+              f"- commit: {commit()}",
+              f"- seeds: {seeds[0]}–{seeds[-1]} ({'evaluation' if seeds[0] > 1000 else 'development'} seeds)"
+              if len(seeds) > 1 else f"- seeds: {seeds[0]}",
+              f"- machine: {machine()}",
+              f"- date: {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+              "- each cell: the median over the seeds [smallest, largest]", ""]
+    lines += table(plan, folder, spec["metrics"]) + [""]
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out), prefix="." + os.path.basename(out) + ".")
+    with os.fdopen(fd, "w") as f:
+        f.write("\n".join(lines))
+    os.replace(tmp, out)
+    print(f"publish.py: {out} ({len(plan['runs'])} runs of {campaign})")
+
+
+if __name__ == "__main__":
+    main()
