@@ -30,7 +30,7 @@ def command_problems(leggo, root, command):
         return [f"`leggo {words[1]}` is no subcommand (--help exited {p.returncode})"]
     problems = [f"`leggo {words[1]}` has no option {o}" for o in re.findall(r"(?<!\S)--[a-z][a-z-]*", command)
                 if not re.search(re.escape(o) + r"\b", p.stdout)]
-    problems += [f"no file {f} in the repository" for f in re.findall(r"(?<!\S)((?:[\w.-]+/)+[\w.-]+\.yaml)\b", command)
+    problems += [f"no file {f} in the repository" for f in re.findall(r"(?<!\S)([\w./-]+\.yaml)(?!\S)", command)
                  if not os.path.exists(os.path.join(root, f))]
     return problems
 
