@@ -3,13 +3,15 @@
 
 Usage: publish.py SPEC.yaml [--leggo LEGGO] [--from CAMPAIGN_DIR] [--jobs N] [--out FILE.md]
 
-SPEC names a campaign file and the metrics (keys of each run's
-metrics.json) to tabulate. publish.py runs `leggo campaign CAMPAIGN --out DIR`
-(or, with --from, reads a folder such a command wrote) and writes
-docs/results/NAME.md (NAME: the spec's file name): per cell the median of
-each metric over the seeds with its smallest and largest value, and above
-the table its provenance — the command that ran it, the commit, the seeds,
-the machine and the date. The page is written beside its target and renamed
+SPEC names either a campaign file and the metrics (keys of each run's
+metrics.json) to tabulate, or a script of tools/ that writes a Markdown
+table into its --out folder (`script`, `table`, `seeds`; e.g. the leg-failure
+matrix). publish.py runs `leggo campaign CAMPAIGN --out DIR` or the script
+(or, with --from, reads a folder one wrote) and writes docs/results/NAME.md
+(NAME: the spec's file name): for a campaign, per cell the median of each
+metric over the seeds with its smallest and largest value; for a script,
+its table; above it the provenance — the command that ran it, the commit,
+the seeds, the machine and the date. The page is written beside its target and renamed
 into place; nothing is written when a run did not finish.
 
 The numbers on the page are the runs' own: nothing is typed. The test
@@ -102,23 +104,22 @@ def table(plan, folder, metrics):
     return rows
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("spec")
-    ap.add_argument("--leggo", default=os.path.join(ROOT, "build", "apps", "leggo", "leggo"))
-    ap.add_argument("--from", dest="source", help="a campaign folder already run (its plan.json and runs)")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--out", help="the page (default: docs/results/NAME.md)")
-    a = ap.parse_args()
-    with open(a.spec) as f:
-        spec = yaml.safe_load(f)
-    for key in ("title", "campaign", "metrics"):
-        if key not in spec:
-            fail(f"{a.spec}: no '{key}'")
-    name = os.path.splitext(os.path.basename(a.spec))[0]
-    out = a.out or os.path.join(ROOT, "docs", "results", name + ".md")
+def provenance(command, seeds, note):
+    return [f"- command: `{command}`",
+            f"- commit: {commit()}",
+            f"- seeds: {seeds}",
+            f"- machine: {machine()}",
+            f"- date: {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+            f"- {note}", ""]
+
+
+def seed_text(seeds):
+    kind = "evaluation" if seeds[0] > 1000 else "development"
+    return f"{seeds[0]}–{seeds[-1]} ({kind} seeds)" if len(seeds) > 1 else f"{seeds[0]} ({kind} seed)"
+
+
+def campaign_section(spec, a, folder):
     campaign = os.path.relpath(os.path.join(ROOT, spec["campaign"]), ROOT)
-    folder = a.source or tempfile.mkdtemp(prefix=f"leggo-results-{name}-")
     command = ["leggo", "campaign", campaign, "--out", "DIR", "--jobs", str(a.jobs)]
     if not a.source:
         run = subprocess.run([a.leggo, "campaign", os.path.join(ROOT, campaign), "--out", folder,
@@ -128,26 +129,53 @@ def main():
     with open(os.path.join(folder, "plan.json")) as f:
         plan = json.load(f)
     seeds = sorted({r["seed"] for r in plan["runs"]})
+    return (provenance(shlex.join(command), seed_text(seeds), "each cell: the median over the seeds [smallest, largest]")
+            + table(plan, folder, spec["metrics"]), f"{len(plan['runs'])} runs of {campaign}")
+
+
+def script_section(spec, a, folder):
+    words = shlex.split(spec["script"])
+    command = words + ["--out", "DIR", "--jobs", str(a.jobs)]
+    if not a.source:
+        run = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, words[0]), *words[1:], "--out", folder,
+                              "--jobs", str(a.jobs), "--leggo", a.leggo], cwd=ROOT)
+        if run.returncode not in spec.get("exit_ok", [0]):
+            fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
+    with open(os.path.join(folder, spec["table"])) as f:
+        text = f.read().strip().splitlines()
+    return provenance(shlex.join(command), spec["seeds"], spec.get("note", "as the script writes it")) + text, spec["script"]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("spec")
+    ap.add_argument("--leggo", default=os.path.join(ROOT, "build", "apps", "leggo", "leggo"))
+    ap.add_argument("--from", dest="source", help="a folder the spec's command already wrote")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", help="the page (default: docs/results/NAME.md)")
+    a = ap.parse_args()
+    with open(a.spec) as f:
+        spec = yaml.safe_load(f)
+    needed = ("title", "script", "table", "seeds") if "script" in spec else ("title", "campaign", "metrics")
+    for key in needed:
+        if key not in spec:
+            fail(f"{a.spec}: no '{key}'")
+    name = os.path.splitext(os.path.basename(a.spec))[0]
+    out = a.out or os.path.join(ROOT, "docs", "results", name + ".md")
+    folder = a.source or tempfile.mkdtemp(prefix=f"leggo-results-{name}-")
+    section, what = (script_section if "script" in spec else campaign_section)(spec, a, folder)
     lines = [f"# {spec['title']}", "",
              "Generated by `tools/results/publish.py " + os.path.relpath(os.path.abspath(a.spec), ROOT) +
              "`; do not edit: run it again. Part of the [results](README.md).", ""]
     if spec.get("about"):
         lines += [spec["about"], ""]
-    lines += ["## Per cell", "",
-              f"- command: `{shlex.join(command)}`",
-              f"- commit: {commit()}",
-              f"- seeds: {seeds[0]}–{seeds[-1]} ({'evaluation' if seeds[0] > 1000 else 'development'} seeds)"
-              if len(seeds) > 1 else f"- seeds: {seeds[0]}",
-              f"- machine: {machine()}",
-              f"- date: {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
-              "- each cell: the median over the seeds [smallest, largest]", ""]
-    lines += table(plan, folder, spec["metrics"]) + [""]
+    lines += [f"## {spec.get('section', 'Per cell')}", ""] + section + [""]
     os.makedirs(os.path.dirname(out), exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=os.path.dirname(out), prefix="." + os.path.basename(out) + ".")
     with os.fdopen(fd, "w") as f:
         f.write("\n".join(lines))
     os.replace(tmp, out)
-    print(f"publish.py: {out} ({len(plan['runs'])} runs of {campaign})")
+    print(f"publish.py: {out} ({what})")
 
 
 if __name__ == "__main__":
