@@ -74,6 +74,8 @@ foreach(t test_hostile_numbers test_sim_model test_sea_actuator test_two_mass_se
   target_link_libraries(${t} PRIVATE leggo_experiment)
 endforeach()
 target_link_libraries(test_runtime PRIVATE leggo_runtime)
+leggo_test(test_serve_loop runtime/test_serve_loop.cpp)
+target_link_libraries(test_serve_loop PRIVATE leggo_runtime)
 leggo_test(test_run_folder io/test_run_folder.cpp)
 target_link_libraries(test_run_folder PRIVATE leggo_io)
 leggo_test(test_ros_messages runtime/test_ros_messages.cpp)

@@ -39,6 +39,7 @@ double ServeLoop::sinceActivation() const {
 
 TickReport ServeLoop::update() {
   TickReport report;
+  if (plant_ == nullptr) return report;  // not active: nothing to tick
   const plant::PlantState* sensed = plant_->next();  // waits for the tick
   const double now = sinceActivation();
   const long k = tick_++;

@@ -64,6 +64,8 @@ class ServeLoop {
   void configure(config::RobotSetup setup, const ServeSettings& settings);
   /// Brings up the DDS interface on `plant`, which must outlive the loop's activity.
   void activate(ServePlant& plant);
+  /// One tick; a report of nothing done while not active. The controller's
+  /// tick in it allocates nothing; the DDS messages published may.
   TickReport update();
   ServeSummary deactivate();
 
