@@ -187,6 +187,13 @@ add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CUR
 add_test(NAME results.pages_name_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_results.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 set_tests_properties(results.pages_name_commands PROPERTIES PASS_REGULAR_EXPRESSION "0 problems")
+# Typed numbers in README, guides and design notes that no results page,
+# reference or configuration backs: no document may hold more than its
+# baseline (tests/cli/typed_numbers_baseline.json; a ratchet while the design
+# notes are rewritten to link results).
+add_test(NAME docs.typed_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_typed_numbers.py
+  ${PROJECT_SOURCE_DIR})
+set_tests_properties(docs.typed_numbers PROPERTIES PASS_REGULAR_EXPRESSION "0 documents over their baseline")
 # No function in src/, include/, apps/ or examples/ over 80 lines.
 add_test(NAME architecture.function_length COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_function_length.py
   ${PROJECT_SOURCE_DIR})
