@@ -19,7 +19,8 @@ namespace fs = std::filesystem;
 
 // The parameters a campaign may vary: how each is read and applied.
 constexpr int kMaxRuns = 10000;  // a bound on the plan, whatever the numbers
-const char* const kParameters[] = {"scenario", "speed", "rock_height", "payload", "step_frequency", "gait", "controller", "plant"};
+const char* const kParameters[] = {"scenario", "speed",      "rock_height", "payload", "step_frequency",
+                                   "gait",     "controller", "estimator",   "plant"};
 
 bool isNumeric(const std::string& name) {
   return name == "speed" || name == "rock_height" || name == "payload" || name == "step_frequency";
@@ -39,6 +40,13 @@ std::vector<std::string> readValues(config::Section& grid, const std::string& na
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!control::controllerModeNamed(v[i]))
         grid.fail(name, "item " + std::to_string(i) + " must be paper or closed_loop, not '" + v[i] + "'");
+    return v;
+  }
+  if (name == "estimator") {
+    std::vector<std::string> v = grid.texts(name, "state estimators: linear_kf or invariant_ekf");
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!control::estimatorFilterNamed(v[i]))
+        grid.fail(name, "item " + std::to_string(i) + " must be linear_kf or invariant_ekf, not '" + v[i] + "'");
     return v;
   }
   if (name == "plant") {
@@ -68,6 +76,8 @@ void apply(const std::string& name, const std::string& value, experiment::Scenar
     s.gait = value;
   } else if (name == "controller") {
     s.mode = control::controllerModeNamed(value);
+  } else if (name == "estimator") {
+    s.estimator = control::estimatorFilterNamed(value);
   } else if (name == "plant") {
     s.plant = value;
   }

@@ -119,6 +119,25 @@ grep -q "scenario=flat_tripod,controller=closed_loop" two.txt && grep -q "scenar
   || fail "two-scenario campaign: not one cell per scenario ($(tail -6 two.txt))"
 grep -q "2 of 2 finished runs succeeded" two.txt || fail "two-scenario campaign: ($(tail -6 two.txt))"
 
+# Evaluation seeds and the estimator as a parameter: first_seed 1001 runs
+# seed 1001 (into seed1001), each cell with its filter in its scenario.
+cat > eval.yaml <<YAML
+name: eval
+scenario: $src/scenarios/flat_tripod.yaml
+seeds: 1
+first_seed: 1001
+distance: 0.3   # m
+duration: 5.0   # s
+grid:
+  estimator: [linear_kf, invariant_ekf]
+YAML
+timeout 900 "$leggo" campaign eval.yaml --out eval --jobs 2 > eval.txt 2>&1 || fail "evaluation-seed campaign: exit $? ($(tail -3 eval.txt))"
+for f in linear_kf invariant_ekf; do
+  [ -s "eval/runs/estimator=$f/seed1001/metrics.json" ] || fail "no run of estimator=$f on seed 1001: $(ls eval/runs/*)"
+  grep -q "^estimator: $f" "eval/scenarios/estimator=${f}_seed1001.yaml" || fail "the $f cell's scenario does not name its filter"
+  grep -q '"state_estimator_filter": "'$f'"' "eval/runs/estimator=$f/seed1001/metrics.json" || fail "the $f cell did not run $f"
+done
+
 # Bad input.
 sed 's/^  speed: .*/  sped: [0.3]/' tiny.yaml > bad1.yaml
 expect 2 "bad1.yaml:[0-9]+: key 'grid.sped'.*not a campaign parameter" "an unknown parameter" "$leggo" campaign bad1.yaml --out b
@@ -128,6 +147,10 @@ sed 's/^  speed: .*/  rock_height: [0.05]/' tiny.yaml > bad3.yaml
 expect 2 "key 'grid.rock_height'.*no rocks" "rocks on flat ground" "$leggo" campaign bad3.yaml --out b
 sed 's/^  controller: .*/  controller: [paper, open]/' tiny.yaml > bad4.yaml
 expect 2 "key 'grid.controller'.*paper or closed_loop" "an unknown controller mode" "$leggo" campaign bad4.yaml --out b
+sed 's/^  estimator: .*/  estimator: [linear_kf, kalman]/' eval.yaml > bad_estimator.yaml
+expect 2 "key 'grid.estimator'.*linear_kf or invariant_ekf" "an unknown estimator" "$leggo" campaign bad_estimator.yaml --out b
+sed 's/^first_seed: 1001/first_seed: 0/' eval.yaml > bad_first_seed.yaml
+expect 2 "bad_first_seed.yaml:[0-9]+: key 'first_seed'" "a first seed below 1" "$leggo" campaign bad_first_seed.yaml --out b
 sed 's/^  speed: .*/  step_frequency: [9.0]/' tiny.yaml > bad5.yaml
 expect 2 "bad5.yaml.*key 'grid'.*step_frequency=9" "a frequency the controller refuses" "$leggo" campaign bad5.yaml --out b
 sed 's/^grid:/grid:\n  scenario: [a.yaml]/' tiny.yaml > bad6.yaml

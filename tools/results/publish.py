@@ -11,8 +11,10 @@ matrix). publish.py runs `leggo campaign CAMPAIGN --out DIR` or the script
 (NAME: the spec's file name): for a campaign, per cell the median of each
 metric over the seeds with its smallest and largest value; for a script,
 its table; above it the provenance — the command that ran it, the commit,
-the seeds, the machine and the date. The page is written beside its target and renamed
-into place; nothing is written when a run did not finish.
+the seeds, the machine and the date. The commit, machine and date are taken as the command starts
+(and kept in the folder, publish_provenance.json, for --from); a tree with
+uncommitted changes says so. The page is written beside its target and
+renamed into place; nothing is written when a run did not finish.
 
 The numbers on the page are the runs' own: nothing is typed. The test
 results.pages_name_commands checks that every table names a command that
@@ -104,12 +106,34 @@ def table(plan, folder, metrics):
     return rows
 
 
-def provenance(command, seeds, note):
+PROVENANCE = "publish_provenance.json"  # in the folder: what ran, recorded as it started
+
+
+def started_now():
+    """The commit, machine and date as the command starts (a tree changed while
+    it runs must not be credited with its numbers)."""
+    return {"commit": commit(), "machine": machine(),
+            "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")}
+
+
+def record(folder, started):
+    """Kept in the folder once the command has filled it, for a later --from."""
+    with open(os.path.join(folder, PROVENANCE), "w") as f:
+        json.dump(started, f)
+
+
+def provenance(folder, command, seeds, note):
+    path = os.path.join(folder, PROVENANCE)
+    try:
+        with open(path) as f:
+            started = json.load(f)
+    except (OSError, ValueError):
+        fail(f"{path}: missing — the folder was not run by publish.py, so what ran is not known")
     return [f"- command: `{command}`",
-            f"- commit: {commit()}",
+            f"- commit: {started['commit']}",
             f"- seeds: {seeds}",
-            f"- machine: {machine()}",
-            f"- date: {datetime.datetime.now(datetime.timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+            f"- machine: {started['machine']}",
+            f"- date: {started['date']}",
             f"- {note}", ""]
 
 
@@ -122,14 +146,17 @@ def campaign_section(spec, a, folder):
     campaign = os.path.relpath(os.path.join(ROOT, spec["campaign"]), ROOT)
     command = ["leggo", "campaign", campaign, "--out", "DIR", "--jobs", str(a.jobs)]
     if not a.source:
+        started = started_now()
         run = subprocess.run([a.leggo, "campaign", os.path.join(ROOT, campaign), "--out", folder,
                               "--jobs", str(a.jobs)], cwd=ROOT)
         if run.returncode != 0:
             fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
+        record(folder, started)
     with open(os.path.join(folder, "plan.json")) as f:
         plan = json.load(f)
     seeds = sorted({r["seed"] for r in plan["runs"]})
-    return (provenance(shlex.join(command), seed_text(seeds), "each cell: the median over the seeds [smallest, largest]")
+    return (provenance(folder, shlex.join(command), seed_text(seeds),
+                       "each cell: the median over the seeds [smallest, largest]")
             + table(plan, folder, spec["metrics"]), f"{len(plan['runs'])} runs of {campaign}")
 
 
@@ -137,13 +164,16 @@ def script_section(spec, a, folder):
     words = shlex.split(spec["script"])
     command = words + ["--out", "DIR", "--jobs", str(a.jobs)]
     if not a.source:
+        started = started_now()
         run = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, words[0]), *words[1:], "--out", folder,
                               "--jobs", str(a.jobs), "--leggo", a.leggo], cwd=ROOT)
         if run.returncode not in spec.get("exit_ok", [0]):
             fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
+        record(folder, started)
     with open(os.path.join(folder, spec["table"])) as f:
         text = f.read().strip().splitlines()
-    return provenance(shlex.join(command), spec["seeds"], spec.get("note", "as the script writes it")) + text, spec["script"]
+    return (provenance(folder, shlex.join(command), spec["seeds"], spec.get("note", "as the script writes it")) + text,
+            spec["script"])
 
 
 def main():
