@@ -54,8 +54,11 @@ def commit():
     def git(*args):
         return subprocess.run(["git", "-C", ROOT, *args], capture_output=True, text=True).stdout.strip()
     head = git("rev-parse", "--short=12", "HEAD") or "unknown"
-    dirty = git("status", "--porcelain", "--untracked-files=no")
-    return head + (" with uncommitted changes" if dirty else "")
+    changed = [line.split(maxsplit=1)[1] for line in git("status", "--porcelain", "--untracked-files=no").splitlines()]
+    if not changed:
+        return head
+    what = "documents only" if all(p.endswith(".md") for p in changed) else ", ".join(changed[:5])
+    return f"{head} with uncommitted changes ({len(changed)} files: {what})"
 
 
 def machine():
