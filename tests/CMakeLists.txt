@@ -23,7 +23,7 @@ function(leggo_test name)
   target_compile_definitions(${name} PRIVATE
     LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LEGGO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-  if(LEGGO_SANITIZE AND name STREQUAL "test_dds_bridge")
+  if(LEGGO_SANITIZE AND name MATCHES "^test_(dds_bridge|serve_loop)$")  # the tests that bring up DDS
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

@@ -149,15 +149,18 @@ int serve(const ServeOptions& o) {
 Runner addServeCommand(CLI::App& app) {
   auto o = std::make_shared<ServeOptions>();
   CLI::App* cmd = app.add_subcommand("serve", "Bruce's controller in real time behind the DDS interface, on the simulator or a driver");
-  cmd->add_option("--sim", o->scenario,
-                  "scenario YAML: its robot, controller, gait and (--plant sim) terrain and plant; required with "
-                  "--plant sim");
-  cmd->add_option("--robot", o->robot, "without --sim: the robot description")->capture_default_str();
+  CLI::Option* sim = cmd->add_option("--sim", o->scenario,
+                                     "scenario YAML: its robot, controller, gait and (--plant sim) terrain and "
+                                     "plant; required with --plant sim");
+  // The robot's own files, for a plant that is not a scenario's: a scenario names its own.
+  cmd->add_option("--robot", o->robot, "without --sim: the robot description")->capture_default_str()->excludes(sim);
   cmd->add_option("--controller", o->controller, "without --sim: the controller file (its runtime section too)")
-      ->capture_default_str();
-  cmd->add_option("--gaits", o->gaits, "without --sim: the gait table")->capture_default_str();
+      ->capture_default_str()
+      ->excludes(sim);
+  cmd->add_option("--gaits", o->gaits, "without --sim: the gait table")->capture_default_str()->excludes(sim);
   cmd->add_option("--gait", o->gait, "without --sim: the gait it walks (at the controller file's step frequency)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(sim);
   cmd->add_option("--plant", o->plant, "sim: the scenario's simulator in this process; shm: a driver process over "
                                        "iceoryx shared memory (leggo sim-driver, or a robot's)")
       ->check(CLI::IsMember({"sim", "shm"}))
