@@ -117,7 +117,7 @@ int serve(const ServeOptions& o) {
     const int timeout = o.driver_timeout > 0 ? o.driver_timeout : loop.robot().runtimeSettings().driver_timeout_periods;
     plant = std::make_unique<runtime::ShmPlant>(o.link, period, timeout, o.driver_wait, expected_ticks);
   } else {
-    plant = std::make_unique<SimulatedPlant>(seatedSimulator(*scenario, *sim_setup, loop.robot()), period,
+    plant = std::make_unique<SimulatedPlant>(seatedSimulator(*scenario, *sim_setup), period,
                                              expected_ticks);
   }
   loop.activate(*plant);

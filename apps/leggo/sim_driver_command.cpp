@@ -26,6 +26,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "simulated_robot.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/diagnostics/percentile.hpp"
 #include "leggo/hardware/drive_watchdog.hpp"
@@ -33,7 +34,6 @@
 #include "leggo/hardware/shm_link.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
 #include "leggo/runtime/realtime.hpp"
-#include "leggo/runtime/robot_state_machine.hpp"
 #include "leggo/experiment/scenario.hpp"
 #include "leggo/sim/simulator.hpp"
 
@@ -122,10 +122,7 @@ int simDriver(const SimDriverOptions& o) {
   experiment::Scenario scenario = experiment::loadScenario(inputFile(o.scenario));
   if (o.seed) scenario.seed = *o.seed;
   const experiment::ScenarioSetup setup = experiment::loadScenarioSetup(scenario);
-  auto sim = std::make_unique<sim::Simulator>(setup.robot, scenario.terrain, setup.sim);
-  // Seated, where `leggo serve`'s state machine starts (it stands the robot up).
-  sim->reset(runtime::sittingPosture(setup.robot, setup.runtime.machine.sit_height));
-  sim->setFaults(scenario.faults);
+  auto sim = seatedSimulator(scenario, setup);  // where `leggo serve`'s state machine starts
   hardware::joinSharedMemory("leggo-sim-driver");  // a LinkError (no RouDi, a taken link) is exit 4, in main
   auto link = std::make_unique<hardware::DriverLink>(o.link);
   const runtime::RealTimeStatus rt = runtime::enableRealTime();

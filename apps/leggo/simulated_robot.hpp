@@ -1,9 +1,9 @@
 #pragma once
-// A scenario's robot on its simulator, in this process, for the interactive
-// subcommands (view, serve --plant sim): the runtime's LiveRobot (controller
-// behind the state machine) and the scenario's sim::Simulator, seated, with
-// the scenario's faults at their times. SimulatedPlant is the same simulator
-// as the serve loop's plant, paced by the loop's own 800 Hz deadlines.
+// A scenario's simulator as the subcommands that run it in real time use it
+// (view, serve --plant sim, sim-driver): seated where the state machine
+// starts, the scenario's faults at their times. SimulatedRobot is the
+// viewer's LiveRobot on it; SimulatedPlant is the serve loop's plant on it,
+// paced by the loop's own 800 Hz deadlines.
 
 #include <cstdio>
 #include <memory>
@@ -11,22 +11,25 @@
 #include "leggo/experiment/scenario.hpp"
 #include "leggo/runtime/live_robot.hpp"
 #include "leggo/runtime/periodic_loop.hpp"
+#include "leggo/runtime/robot_state_machine.hpp"
 #include "leggo/runtime/serve_plant.hpp"
 #include "leggo/sim/simulator.hpp"
 
 namespace leggo::app {
 
-/// The simulator of a scenario, set up for a LiveRobot: seated, faults armed.
+/// The simulator of a scenario, seated where the state machine starts (it
+/// stands the robot up), the scenario's faults armed.
 inline std::unique_ptr<sim::Simulator> seatedSimulator(const experiment::Scenario& scenario,
-                                                       const experiment::ScenarioSetup& setup,
-                                                       const runtime::LiveRobot& live) {
+                                                       const experiment::ScenarioSetup& setup) {
   auto s = std::make_unique<sim::Simulator>(setup.robot, scenario.terrain, setup.sim);
-  s->reset(live.machine().sittingPosture());
+  s->reset(runtime::sittingPosture(setup.robot, setup.runtime.machine.sit_height));
   s->setFaults(scenario.faults);  // at the scenario's times: simulated time from the start, standing up included
   return s;
 }
 
-class SimulatedRobot {
+/// The viewer's robot: a LiveRobot (its HUD and overlay read the controller
+/// and the state machine) with the scenario's simulator as its plant.
+class SimulatedRobot : public runtime::LiveRobot {
  public:
   /// Throws config::ConfigError for a scenario that does not load.
   explicit SimulatedRobot(const experiment::Scenario& scenario)
@@ -35,25 +38,16 @@ class SimulatedRobot {
   /// Sense, control, step. Returns what the sensors read.
   const plant::PlantState& tick(const trajectory::Twist& twist) {
     const plant::PlantState& sensed = sim_->sense();
-    sim_->step(live_.control(sensed, twist));
+    sim_->step(control(sensed, twist));
     return sensed;
   }
   sim::Simulator& simulated() { return *sim_; }  ///< the viewer renders from its (mutable) MuJoCo data
   const sim::Simulator& simulated() const { return *sim_; }
-  // The LiveRobot's, for the viewer's HUD and overlay.
-  const runtime::RobotStateMachine& machine() const { return live_.machine(); }
-  const control::BodyEstimate& estimate() const { return live_.estimate(); }
-  const control::Controller& controller() const { return live_.controller(); }
-  double period() const { return live_.period(); }
-  control::ControllerMode mode() const { return live_.mode(); }
-  const config::RuntimeSettings& runtimeSettings() const { return live_.runtimeSettings(); }
-  const model::RobotModel& robot() const { return live_.robot(); }
 
  private:
   SimulatedRobot(const experiment::Scenario& scenario, const experiment::ScenarioSetup& setup)
-      : live_(setup), sim_(seatedSimulator(scenario, setup, live_)) {}
+      : LiveRobot(setup), sim_(seatedSimulator(scenario, setup)) {}
 
-  runtime::LiveRobot live_;
   std::unique_ptr<sim::Simulator> sim_;
 };
 
