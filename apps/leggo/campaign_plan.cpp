@@ -33,22 +33,20 @@ std::string numberText(double v) {
   return buf;
 }
 
+// A grid parameter's names, each one `named` knows (`allowed` says which).
+template <class Named>
+std::vector<std::string> namedValues(config::Section& grid, const std::string& name, const std::string& allowed,
+                                     Named named) {
+  std::vector<std::string> v = grid.texts(name, allowed);
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!named(v[i])) grid.fail(name, "item " + std::to_string(i) + " must be " + allowed + ", not '" + v[i] + "'");
+  return v;
+}
+
 std::vector<std::string> readValues(config::Section& grid, const std::string& name, const fs::path& dir) {
   // The numeric parameters are read by the caller, with their units and ranges.
-  if (name == "controller") {
-    std::vector<std::string> v = grid.texts(name, "controller modes: paper or closed_loop");
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!control::controllerModeNamed(v[i]))
-        grid.fail(name, "item " + std::to_string(i) + " must be paper or closed_loop, not '" + v[i] + "'");
-    return v;
-  }
-  if (name == "estimator") {
-    std::vector<std::string> v = grid.texts(name, "state estimators: linear_kf or invariant_ekf");
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!control::estimatorFilterNamed(v[i]))
-        grid.fail(name, "item " + std::to_string(i) + " must be linear_kf or invariant_ekf, not '" + v[i] + "'");
-    return v;
-  }
+  if (name == "controller") return namedValues(grid, name, "paper or closed_loop", control::controllerModeNamed);
+  if (name == "estimator") return namedValues(grid, name, "linear_kf or invariant_ekf", control::estimatorFilterNamed);
   if (name == "plant") {
     std::vector<std::string> v = grid.texts(name, "plant profile files, relative to the campaign file");
     for (std::string& p : v) {

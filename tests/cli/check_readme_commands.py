@@ -44,6 +44,24 @@ def help_text(leggo, words, cache={}):
     return cache[key]
 
 
+def command_problems(leggo, root, cmd):
+    """What is wrong with a `leggo ...` command line as written, without
+    running it: (problems, whether its subcommand exists). The subcommand
+    must answer --help, every option it names must be in that help, and
+    every .yaml or .py file it names must be in the repository."""
+    words = cmd.split()[1:]
+    sub = words[:2] if words[0] == "bench" and len(words) > 1 and re.fullmatch(r"[a-z]+", words[1]) else words[:1]
+    rc, text = help_text(leggo, sub)
+    if rc != 0:
+        return [f"`leggo {' '.join(sub)} --help` exited {rc}"], False
+    problems = [f"`leggo {' '.join(sub)}` has no option {option}" for option in re.findall(r"--[a-z][a-z-]*", cmd)
+                if option != "--help" and not re.search(re.escape(option) + r"\b", text)]
+    problems += [f"no file {path} in the repository"
+                 for path in re.findall(r"(?<![\w~/.])((?:[\w.-]+/)*[\w.-]+\.(?:yaml|py))\b", cmd)
+                 if not (root and os.path.exists(os.path.join(root, path)))]
+    return problems, True
+
+
 def short_variant(words, work, root):
     """(argv, wanted exit codes, what the output must say) for a synopsis, or
     (None, why) when it is not run here."""
@@ -120,17 +138,10 @@ def main():
         if not words or not re.fullmatch(r"[a-z]+(-[a-z]+)*", words[0]):
             problems.append(f"'{cmd}': no subcommand")
             continue
-        sub = words[:2] if words[0] == "bench" and len(words) > 1 and re.fullmatch(r"[a-z]+", words[1]) else words[:1]
-        rc, text = help_text(leggo, sub)
-        if rc != 0:
-            problems.append(f"'{cmd}': `leggo {' '.join(sub)} --help` exited {rc}")
+        found, exists = command_problems(leggo, root, cmd)
+        problems += [f"'{cmd}': {p}" for p in found]
+        if not exists:
             continue
-        for option in re.findall(r"--[a-z][a-z-]*", cmd):
-            if option != "--help" and not re.search(re.escape(option) + r"\b", text):
-                problems.append(f"'{cmd}': `leggo {' '.join(sub)}` has no option {option}")
-        for path in re.findall(r"(?<![\w~/.])((?:[\w.-]+/)+[\w.-]+\.(?:yaml|py))\b", cmd):
-            if not (root and os.path.exists(os.path.join(root, path))):
-                problems.append(f"'{cmd}': no file {path} in the repository")
         checked += 1
         if not runnable:
             continue

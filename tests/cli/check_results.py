@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Every results page (docs/results/*.md but its index) says where its
 numbers come from: each table follows a provenance list with the command that
-measured it (a `leggo` command whose subcommand and options exist and whose
-files are in the repository, or a script of tools/), the commit, the seeds,
+measured it (a `leggo` command checked as the README's are, by
+check_readme_commands.command_problems, or a script of tools/), the commit, the seeds,
 the machine and the date; and the page says which generator wrote it. A
 table with no such list above it, or a command that does not exist, fails.
 
@@ -10,13 +10,15 @@ Usage: check_results.py LEGGO REPO_ROOT
 """
 import os
 import re
-import subprocess
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from check_readme_commands import command_problems  # noqa: E402  the same checks as the README's commands
 
 FIELDS = ("command", "commit", "seeds", "machine", "date")
 
 
-def command_problems(leggo, root, command):
+def problems_of(leggo, root, command):
     words = command.split()
     if not words:
         return ["an empty command"]
@@ -25,14 +27,7 @@ def command_problems(leggo, root, command):
         return [] if os.path.isfile(os.path.join(root, script)) else [f"no script {script} in the repository"]
     if len(words) < 2:
         return ["`leggo` without a subcommand"]
-    p = subprocess.run([leggo, words[1], "--help"], capture_output=True, text=True, timeout=60)
-    if p.returncode != 0:
-        return [f"`leggo {words[1]}` is no subcommand (--help exited {p.returncode})"]
-    problems = [f"`leggo {words[1]}` has no option {o}" for o in re.findall(r"(?<!\S)--[a-z][a-z-]*", command)
-                if not re.search(re.escape(o) + r"\b", p.stdout)]
-    problems += [f"no file {f} in the repository" for f in re.findall(r"(?<!\S)([\w./-]+\.yaml)(?!\S)", command)
-                 if not os.path.exists(os.path.join(root, f))]
-    return problems
+    return command_problems(leggo, root, command)[0]
 
 
 def main():
@@ -65,7 +60,7 @@ def main():
             if not m:
                 problems.append(f"{page}:{n}: the command is not written as `code`")
                 continue
-            problems += [f"{page}:{n}: {p}" for p in command_problems(leggo, root, m.group(1))]
+            problems += [f"{page}:{n}: {p}" for p in problems_of(leggo, root, m.group(1))]
     for p in problems:
         print("FAIL:", p)
     print(f"{len(pages)} results pages, {tables} tables checked, {len(problems)} problems")
