@@ -163,7 +163,7 @@ def main():
         shown = " ".join(a.replace(work, "$WORK").replace(root, "$REPO") for a in argv)
         if p.returncode not in wanted or (says and says not in out):
             problems.append(f"'{cmd}': `{shown}` exited {p.returncode} (wanted {wanted}): {out[-300:]}")
-        elif sub[0] == "sim-driver" and p.returncode == 4 and "RouDi is not running" not in out:
+        elif words[0] == "sim-driver" and p.returncode == 4 and "RouDi is not running" not in out:
             problems.append(f"'{cmd}': `{shown}` exited 4 without saying RouDi is missing: {out[-300:]}")
         else:
             print(f"ran: `{shown}`: exit {p.returncode}")
