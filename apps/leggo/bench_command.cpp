@@ -200,7 +200,7 @@ int runSim(const SimBenchOptions& o) {
   for (const auto& path : scenarios) {
     experiment::Scenario scenario = experiment::loadScenario(inputFile(path));
     if (!o.plant.empty()) scenario.plant = o.plant;
-    const std::string plant = sim::loadPlantProfile(scenario.plant).name;  // a bad profile is bad input, before any run
+    const std::string plant = sim::loadPlantProfile(scenario.plant, scenario.plant_overrides).name;  // a bad profile is bad input, before any run
     std::vector<double> rtf, outside;
     bool fell = false;
     for (int r = 0; r < o.repeats; ++r) {

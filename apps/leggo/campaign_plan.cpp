@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -22,8 +23,20 @@ constexpr int kMaxRuns = 10000;  // a bound on the plan, whatever the numbers
 const char* const kParameters[] = {"scenario", "speed",      "rock_height", "payload", "step_frequency",
                                    "gait",     "controller", "estimator",   "plant"};
 
-bool isNumeric(const std::string& name) {
-  return name == "speed" || name == "rock_height" || name == "payload" || name == "step_frequency";
+// `controller.KEY` and `plant.KEY`: a key of the controller file or the
+// plant profile, set over the file's in every cell (config/overrides.hpp).
+bool isOverride(const std::string& name) { return name.rfind("controller.", 0) == 0 || name.rfind("plant.", 0) == 0; }
+
+bool isNumeric(const CampaignParameter& p) {
+  if (isOverride(p.name)) {
+    for (const std::string& v : p.values) {
+      char* end = nullptr;
+      (void)std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0') return false;
+    }
+    return true;
+  }
+  return p.name == "speed" || p.name == "rock_height" || p.name == "payload" || p.name == "step_frequency";
 }
 
 // Values as text, the way the folder names and the summary show them.
@@ -60,8 +73,15 @@ std::vector<std::string> readValues(config::Section& grid, const std::string& na
   return grid.texts(name, "gait names from the gait table");  // gait
 }
 
-void apply(const std::string& name, const std::string& value, experiment::Scenario& s) {
-  if (name == "speed") {
+void apply(const std::string& name, const std::string& value, experiment::Scenario& s, const std::string& file) {
+  if (isOverride(name)) {
+    const bool controller = name.rfind("controller.", 0) == 0;
+    const config::Override o{name.substr(name.find('.') + 1), value, file, config::lineOfKey(file, "grid." + name),
+                             "grid." + name};
+    config::Overrides& list = controller ? s.controller_overrides : s.plant_overrides;
+    std::erase_if(list, [&](const config::Override& had) { return had.key == o.key; });  // the grid's wins
+    list.push_back(o);
+  } else if (name == "speed") {
     for (auto& p : s.command)
       if (p.twist.vx != 0.0) p.twist.vx = std::stod(value);
   } else if (name == "rock_height") {
@@ -135,6 +155,15 @@ CampaignParameter readParameter(config::Section& grid, const std::string& key,
     for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
   } else if (key == "step_frequency") {
     for (double v : grid.numbers(key, {0.05, 10.0}, "Hz", "step frequencies")) param.values.push_back(numberText(v));
+  } else if (isOverride(key)) {
+    param.values = grid.values(key, std::string(key.rfind("controller.", 0) == 0 ? "controller" : "plant profile") +
+                                        " values, set over the file's in every cell");
+    for (const std::string& v : param.values) {
+      // Each value names the cell's folder.
+      const bool plain = v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.+-") ==
+                         std::string::npos;
+      if (!plain || v == "." || v == "..") grid.fail(key, "'" + v + "': a campaign varies numbers and plain words (each names a cell's folder)");
+    }
   } else {
     param.values = readValues(grid, key, dir);
   }
@@ -170,7 +199,7 @@ void planCells(CampaignPlan& plan, const std::vector<experiment::Scenario>& base
     experiment::Scenario cell = bases[which];
     if (distance >= 0.0) cell.distance = distance;
     if (duration > 0.0) cell.duration = duration;
-    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell);
+    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell, file);
     const std::string name = cellName(plan.parameters, values);
     // A cell the scenario loader refuses (a gait not in the table, a step
     // frequency outside the controller's range) is the campaign file's error.
@@ -203,7 +232,7 @@ void writePlanJson(const CampaignPlan& plan, const std::string& file, const fs::
   j["first_seed"] = plan.first_seed;
   j["success"] = {{"min_walked_share", plan.min_walked_share}, {"max_cross_track_m", plan.max_cross_track}};
   j["parameters"] = nlohmann::json::array();
-  for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p.name)}, {"values", p.values}});
+  for (const auto& p : plan.parameters) j["parameters"].push_back({{"name", p.name}, {"numeric", isNumeric(p)}, {"values", p.values}});
   j["runs"] = nlohmann::json::array();
   for (const auto& r : plan.runs) {
     j["runs"].push_back({{"cell", r.cell}, {"values", r.values}, {"seed", r.seed}, {"scenario", r.scenario.string()},
@@ -258,10 +287,11 @@ CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool res
   for (const std::string& key : grid.keys()) {
     bool known = false;
     for (const char* p : kParameters) known = known || key == p;
-    if (!known) {
+    if (!known && !isOverride(key)) {
       std::string allowed;
       for (const char* p : kParameters) allowed += std::string(allowed.empty() ? "" : ", ") + p;
-      grid.fail(key, "is not a campaign parameter (allowed: " + allowed + ")");
+      grid.fail(key, "is not a campaign parameter (allowed: " + allowed +
+                         ", and controller.KEY or plant.KEY for a key of the controller file or plant profile)");
     }
     plan.parameters.push_back(readParameter(grid, key, bases, base_files, dir));
   }

@@ -62,7 +62,7 @@ struct ServeOptions {
 // command line (the shipped Bruce's by default).
 config::RobotSetup robotSetup(const ServeOptions& o) {
   config::RobotFiles files{inputFile(o.robot), inputFile(o.controller), inputFile(o.gaits), o.gait, 0.0,
-                           std::nullopt, std::nullopt, ""};
+                           std::nullopt, std::nullopt, "", {}};
   if (!o.mode.empty()) files.mode = control::controllerModeNamed(o.mode);
   return config::loadRobotSetup(files);
 }

@@ -155,7 +155,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
                              " sweep points; at most " + std::to_string(kMaxSweepPoints) + " are allowed");
     }
     sweep.finish();
-    const config::ControllerConfig controller = config::loadController(base.controller);
+    const config::ControllerConfig controller = config::loadController(base.controller, base.controller_overrides);
     const double duty = 0.5;  // the tripod's: f = v · duty / stride
     // Above the frequency the top speed needs, a longer stride instead.
     const double f_max = cap.valid ? std::min(controller.locomotion.max_frequency, cap.speed.step_frequency)

@@ -6,6 +6,8 @@ robot: ../robots/bruce.yaml                # beside this file, then leggo's data
 controller: ../controller.yaml
 gaits: ../gaits.yaml
 plant: ../plants/realistic.yaml
+controller_overrides: {locomotion.swing_height: 0.12}   # m; any key of the controller file
+plant_overrides: {joint_friction.coulomb: 1.5}       # N·m; any key of the plant profile
 mode: closed_loop
 estimator: linear_kf
 terrain:

@@ -1,6 +1,7 @@
 # Validated YAML parameter files -> core model types. Depends on the core.
 add_library(leggo_config consistency.cpp
   config_error.cpp
+  overrides.cpp
   yaml_section.cpp
   robot_loader.cpp
   gait_loader.cpp

@@ -244,7 +244,14 @@ control::ControllerMode readControllerMode(Section& section, const std::string& 
   return *mode;
 }
 
-ControllerConfig loadController(const std::string& path) { return build(Section::parseFile(path)); }
+ControllerConfig loadController(const std::string& path, const Overrides& overrides) {
+  try {
+    return build(Section::parseFile(path, overrides));
+  } catch (const ConfigError& e) {
+    rethrowAtOverride(e, path, overrides);
+    throw;
+  }
+}
 
 ControllerConfig loadControllerFromString(const std::string& text, const std::string& name) {
   return build(Section::parseString(text, name));

@@ -14,7 +14,7 @@ RobotSetup loadRobotSetup(const RobotFiles& files) {
   RobotSetup setup;
   setup.robot = loadRobot(files.robot);
   setup.gaits = loadGaits(files.gaits);
-  const ControllerConfig controller = loadController(files.controller);
+  const ControllerConfig controller = loadController(files.controller, files.controller_overrides);
   setup.params = controller;
   if (files.mode) setup.params.mode = *files.mode;
   if (files.estimator) setup.params.estimator.filter = *files.estimator;

@@ -222,6 +222,14 @@ Section Section::parseFile(const std::string& path) {
   return parseString(text, path);
 }
 
+Section Section::parseFile(const std::string& path, const Overrides& overrides) {
+  Section parsed = parseFile(path);
+  if (overrides.empty()) return parsed;
+  YAML::Node root = YAML::Clone(parsed.node_);
+  applyOverrides(root, path, overrides);
+  return Section(parsed.file_, root, "", parsed.line_);
+}
+
 std::string Section::path(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
@@ -412,6 +420,62 @@ std::vector<std::string> Section::texts(std::string_view key, std::string_view d
     }
     out.push_back(item.Scalar());
   }
+  return out;
+}
+
+namespace {
+int markLine(const YAML::Node& node) { return node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+
+// The leaves of an overrides mapping, each named by its dotted path.
+void collectOverrides(const YAML::Node& map, const std::string& prefix, const std::string& section, const std::string& file,
+                      Overrides& out) {
+  for (const auto& entry : map) {
+    const std::string key = prefix + (prefix.empty() ? "" : ".") + entry.first.Scalar();
+    const int line = markLine(entry.first);
+    if (entry.second.IsMap()) {
+      if (entry.second.size() == 0) throw ConfigError(file, line, section + "." + key, "expected a value or keys under it, got an empty mapping");
+      collectOverrides(entry.second, key, section, file, out);
+      continue;
+    }
+    if (!entry.second.IsScalar() && !entry.second.IsSequence())
+      throw ConfigError(file, line, section + "." + key, "expected a value (a number, a word or a list), got nothing");
+    for (const auto& item : entry.second) {
+      if (!item.IsScalar() && !item.IsSequence())
+        throw ConfigError(file, line, section + "." + key, "a list of values may hold numbers, words and lists, not mappings");
+    }
+    for (const Override& had : out)
+      if (had.key == key) throw ConfigError(file, line, section + "." + key, "set twice (line " + std::to_string(had.line) + " sets it too)");
+    out.push_back({key, flowText(entry.second), file, line, section + "." + key});
+  }
+}
+}  // namespace
+
+std::vector<std::string> Section::values(std::string_view key, std::string_view description) {
+  record(key, "list of values", "at least one", "", description);
+  const YAML::Node value = require(key, description);
+  if (!value.IsSequence() || value.size() == 0) {
+    fail(key, "expected a non-empty list (" + std::string(description) + "), got " + scalarText(value));
+  }
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const YAML::Node item = value[i];
+    if (!item.IsScalar() && !item.IsSequence()) {
+      throw ConfigError(*file_, lineOf(item), path(key) + "[" + std::to_string(i) + "]",
+                        "expected " + std::string(description) + " (a number, a word or a list), got " + scalarText(item));
+    }
+    out.push_back(flowText(item));
+  }
+  return out;
+}
+
+Overrides Section::overrides(std::string_view key, std::string_view description) {
+  record(key, "mapping of keys to values", "the other file's keys", "", description);
+  const YAML::Node value = require(key, description);
+  if (!value.IsMap() || value.size() == 0) {
+    fail(key, "expected a non-empty mapping (" + std::string(description) + "), got " + scalarText(value));
+  }
+  Overrides out;
+  collectOverrides(value, "", path(key), *file_, out);
   return out;
 }
 

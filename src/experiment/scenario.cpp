@@ -386,6 +386,10 @@ Scenario buildScenario(Section root, const std::string& path) {
                                               "linear_kf or invariant_ekf, overriding the controller file's");
   s.gaits = resolve(root, "gaits", "gait table file", path);
   s.plant = root.has("plant") ? resolve(root, "plant", "plant profile file", path) : sim::defaultPlantProfilePath();
+  if (root.has("controller_overrides"))
+    s.controller_overrides = root.overrides("controller_overrides", "controller keys set over the controller file's");
+  if (root.has("plant_overrides"))
+    s.plant_overrides = root.overrides("plant_overrides", "plant profile keys set over the profile's");
   s.terrain = readScenarioTerrain(root);
   s.gait = root.text("gait", "gait name from the gait table");
   s.step_frequency = root.number("step_frequency", {0.05, 10.0}, "Hz", "step frequency");
@@ -425,8 +429,8 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
   ScenarioSetup setup;
   static_cast<config::RobotSetup&>(setup) = config::loadRobotSetup(
       {scenario.robot, scenario.controller, scenario.gaits, scenario.gait, scenario.step_frequency, scenario.mode,
-       scenario.estimator, scenario.source});
-  setup.sim.plant = sim::loadPlantProfile(scenario.plant);
+       scenario.estimator, scenario.source, scenario.controller_overrides});
+  setup.sim.plant = sim::loadPlantProfile(scenario.plant, scenario.plant_overrides);
   // The simulator runs a whole number of physics steps per control tick.
   const double steps = setup.sim.plant.physics_rate / setup.params.control_rate;
   if (std::abs(steps - std::round(steps)) > 1e-9 || std::round(steps) < 1.0) {
@@ -523,6 +527,16 @@ void emitFaults(YAML::Emitter& y, const sim::Faults& faults) {
   y << YAML::EndSeq;
 }
 
+void emitOverrides(YAML::Emitter& y, const char* key, const config::Overrides& overrides) {
+  if (overrides.empty()) return;
+  y << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  for (const auto& o : overrides) {
+    y << YAML::Key << o.key << YAML::Value;
+    config::emitValue(y, YAML::Load(o.value));
+  }
+  y << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string scenarioYaml(const Scenario& s) {
@@ -538,6 +552,8 @@ std::string scenarioYaml(const Scenario& s) {
   if (s.estimator) y << YAML::Key << "estimator" << YAML::Value << control::toString(*s.estimator);
   y << YAML::Key << "gaits" << YAML::Value << s.gaits;
   y << YAML::Key << "plant" << YAML::Value << s.plant;
+  emitOverrides(y, "controller_overrides", s.controller_overrides);
+  emitOverrides(y, "plant_overrides", s.plant_overrides);
   emitTerrain(y, s.terrain);
   y << YAML::Key << "gait" << YAML::Value << s.gait << YAML::Key << "step_frequency" << YAML::Value << s.step_frequency;
   y << YAML::Key << "command" << YAML::Value << YAML::BeginSeq;

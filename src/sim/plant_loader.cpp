@@ -117,7 +117,14 @@ PlantProfile build(Section root, const std::string& source) {
 
 }  // namespace
 
-PlantProfile loadPlantProfile(const std::string& path) { return build(Section::parseFile(path), path); }
+PlantProfile loadPlantProfile(const std::string& path, const config::Overrides& overrides) {
+  try {
+    return build(Section::parseFile(path, overrides), path);
+  } catch (const config::ConfigError& e) {
+    config::rethrowAtOverride(e, path, overrides);
+    throw;
+  }
+}
 
 PlantProfile loadPlantProfileFromString(const std::string& text, const std::string& name) {
   return build(Section::parseString(text, name), name);

@@ -138,6 +138,42 @@ for f in linear_kf invariant_ekf; do
   grep -q '"state_estimator_filter": "'$f'"' "eval/runs/estimator=$f/seed1001/metrics.json" || fail "the $f cell did not run $f"
 done
 
+# A controller key and a plant key as parameters (controller.KEY,
+# plant.KEY): each cell's scenario sets them over the files, and the
+# commanded foot's travel in z (FL_cmd_z in the log, not the controller's
+# own parameter) grows by at least the swing heights' difference (0.08 m;
+# measured 0.106: the swing also meets its foothold still moving down).
+cat > keys.yaml <<YAML
+name: keys
+scenario: $src/scenarios/flat_tripod.yaml
+seeds: 1
+distance: 0.3   # m
+duration: 4.0   # s
+grid:
+  controller.locomotion.swing_height: [0.06, 0.14]
+  plant.joint_friction.coulomb: [2]
+YAML
+timeout 900 "$leggo" campaign keys.yaml --out keys --jobs 2 > keys.txt 2>&1 || fail "key campaign: exit $? ($(tail -3 keys.txt))"
+for h in 0.06 0.14; do
+  cell="controller.locomotion.swing_height=$h,plant.joint_friction.coulomb=2"
+  grep -q "^  locomotion.swing_height: $h" "keys/runs/$cell/seed1/scenario.yaml" || fail "the run of $cell does not carry its swing height"
+  grep -q "^  joint_friction.coulomb: 2" "keys/runs/$cell/seed1/scenario.yaml" || fail "the run of $cell does not carry its friction"
+done
+/usr/bin/python3 - keys/runs <<'PY' || fail "the swing heights did not reach the walk"
+import csv, sys
+def lift(h):
+    rows = list(csv.DictReader(open(f"{sys.argv[1]}/controller.locomotion.swing_height={h},plant.joint_friction.coulomb=2/seed1/log.csv")))
+    z = [float(r["FL_cmd_z"]) for r in rows]
+    return max(z) - min(z)
+low, high = lift("0.06"), lift("0.14")
+print(f"FL commanded lift: {low:.3f} m and {high:.3f} m")
+sys.exit(0 if 0.08 <= high - low <= 0.15 else 1)
+PY
+sed 's/^  controller.locomotion.swing_height: .*/  controller.locomotion.swing_height: [0.06, 5]/' keys.yaml > bad_key_value.yaml
+expect 2 "bad_key_value.yaml.*key 'grid.controller.locomotion.swing_height'.*overriding" "a swing height out of range" "$leggo" campaign bad_key_value.yaml --out b
+sed 's/^  plant.joint_friction.coulomb: .*/  plant.joint_frction.coulomb: [2]/' keys.yaml > bad_key.yaml
+expect 2 "bad_key.yaml.*key 'grid.plant.joint_frction.coulomb'.*no section 'joint_frction'" "a plant key not in the profile" "$leggo" campaign bad_key.yaml --out b
+
 # Bad input.
 sed 's/^  speed: .*/  sped: [0.3]/' tiny.yaml > bad1.yaml
 expect 2 "bad1.yaml:[0-9]+: key 'grid.sped'.*not a campaign parameter" "an unknown parameter" "$leggo" campaign bad1.yaml --out b

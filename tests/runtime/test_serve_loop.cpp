@@ -19,7 +19,7 @@ namespace {
 
 config::RobotFiles shippedFiles() {
   return {test::sourcePath("config/robots/bruce.yaml"), test::sourcePath("config/controller.yaml"),
-          test::sourcePath("config/gaits.yaml"), "tripod", 0.0, std::nullopt, std::nullopt, ""};
+          test::sourcePath("config/gaits.yaml"), "tripod", 0.0, std::nullopt, std::nullopt, "", {}};
 }
 
 // A plant that answers `answering` ticks, is silent for `silent`, then answers again.

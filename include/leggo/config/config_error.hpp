@@ -14,11 +14,14 @@ class ConfigError : public std::runtime_error {
   const std::string& file() const { return file_; }
   int line() const { return line_; }  ///< 1-based; 0 when the fault has no line (missing file)
   const std::string& key() const { return key_; }
+  /// What is wrong, without the file, line and key.
+  const std::string& message() const { return message_; }
 
  private:
   std::string file_;
   int line_;
   std::string key_;
+  std::string message_;
 };
 
 }  // namespace leggo::config

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "leggo/config/config_error.hpp"
+#include "leggo/config/overrides.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/config/runtime_params.hpp"
 
@@ -31,7 +32,9 @@ control::ControllerMode readControllerMode(Section& section, const std::string& 
 /// `key` of `section`: linear_kf or invariant_ekf (else a ConfigError naming the two).
 control::EstimatorFilter readEstimatorFilter(Section& section, const std::string& key, const std::string& description);
 
-ControllerConfig loadController(const std::string& path);
+/// With `overrides` (a scenario's controller_overrides) set over the file's
+/// values; an error at an overridden key names the override's file and line.
+ControllerConfig loadController(const std::string& path, const Overrides& overrides = {});
 ControllerConfig loadControllerFromString(const std::string& text, const std::string& name);
 
 }  // namespace leggo::config

@@ -27,6 +27,7 @@ struct RobotFiles {
   /// Who chose `gait` and `step_frequency`, for error messages (a scenario
   /// file; empty: the controller file).
   std::string source;
+  Overrides controller_overrides;  ///< set over the controller file's values (a scenario's)
 };
 
 struct RobotSetup {

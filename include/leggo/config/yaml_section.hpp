@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "leggo/config/config_error.hpp"
+#include "leggo/config/overrides.hpp"
 
 namespace leggo::config {
 
@@ -79,6 +80,8 @@ class Section {
   /// exactly one YAML document whose root is a mapping.
   static Section parseFile(const std::string& path);
   static Section parseString(const std::string& text, const std::string& name);
+  /// parseFile with values set over the file's (overrides.hpp).
+  static Section parseFile(const std::string& path, const Overrides& overrides);
 
   /// A number within `range`, written as a plain decimal YAML number: a
   /// quoted one ("800"), hex or octal (0x10, 010) and a denormal (1e-320) are
@@ -103,6 +106,14 @@ class Section {
                               std::string_view description);
   /// A non-empty list of words (names, file paths).
   std::vector<std::string> texts(std::string_view key, std::string_view description);
+  /// A non-empty list of values of any kind but mappings, each as YAML flow
+  /// text that reads back as written (overrides.hpp: flowText).
+  std::vector<std::string> values(std::string_view key, std::string_view description);
+  /// A mapping of values to set over another file's (overrides.hpp):
+  /// nested sections or dotted keys, each value a scalar or a list of
+  /// them, named by its dotted path. Which keys exist is the other file's
+  /// loader's to check.
+  Overrides overrides(std::string_view key, std::string_view description);
   bool has(std::string_view key) const;
   /// Present and a mapping (for keys with a short and a long form).
   bool isMapping(std::string_view key) const;

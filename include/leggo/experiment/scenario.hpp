@@ -55,6 +55,10 @@ struct Scenario {
   std::optional<control::EstimatorFilter> estimator;
   std::string gaits;
   std::string plant;          ///< plant profile (absent in the file: config/plants/realistic.yaml)
+  /// Values set over the controller file's and the plant profile's
+  /// (`controller_overrides`, `plant_overrides`): one gain or one plant
+  /// parameter changed without a copy of the file.
+  config::Overrides controller_overrides, plant_overrides;
   sim::TerrainSpec terrain;
   std::string gait = "tripod";
   double step_frequency = 0.0;         ///< Hz (required in the file)
