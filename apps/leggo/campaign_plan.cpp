@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 // The parameters a campaign may vary: how each is read and applied.
 constexpr int kMaxRuns = 10000;  // a bound on the plan, whatever the numbers
 const char* const kParameters[] = {"scenario", "speed",      "rock_height", "payload", "step_frequency",
-                                   "gait",     "controller", "estimator",   "plant"};
+                                   "gait",     "controller", "estimator",   "plant",   "variant"};
 
 // `controller.KEY` and `plant.KEY`: a key of the controller file or the
 // plant profile, set over the file's in every cell (config/overrides.hpp).
@@ -73,14 +73,22 @@ std::vector<std::string> readValues(config::Section& grid, const std::string& na
   return grid.texts(name, "gait names from the gait table");  // gait
 }
 
-void apply(const std::string& name, const std::string& value, experiment::Scenario& s, const std::string& file) {
+// A controller.KEY or plant.KEY value set over the scenario's (the grid's wins).
+void setOver(experiment::Scenario& s, config::Override o) {
+  const bool controller = o.key.rfind("controller.", 0) == 0;
+  o.key = o.key.substr(o.key.find('.') + 1);
+  config::Overrides& list = controller ? s.controller_overrides : s.plant_overrides;
+  std::erase_if(list, [&](const config::Override& had) { return had.key == o.key; });
+  list.push_back(std::move(o));
+}
+
+void apply(const CampaignParameter& param, const std::string& value, experiment::Scenario& s, const std::string& file) {
+  const std::string& name = param.name;
   if (isOverride(name)) {
-    const bool controller = name.rfind("controller.", 0) == 0;
-    const config::Override o{name.substr(name.find('.') + 1), value, file, config::lineOfKey(file, "grid." + name),
-                             "grid." + name};
-    config::Overrides& list = controller ? s.controller_overrides : s.plant_overrides;
-    std::erase_if(list, [&](const config::Override& had) { return had.key == o.key; });  // the grid's wins
-    list.push_back(o);
+    setOver(s, {name, value, file, config::lineOfKey(file, "grid"), "grid." + name});
+  } else if (name == "variant") {
+    const auto at = std::find(param.values.begin(), param.values.end(), value) - param.values.begin();
+    for (const config::Override& o : param.variants[static_cast<std::size_t>(at)]) setOver(s, o);
   } else if (name == "speed") {
     for (auto& p : s.command)
       if (p.twist.vx != 0.0) p.twist.vx = std::stod(value);
@@ -134,7 +142,7 @@ void writeOrCheck(const fs::path& path, const std::string& text, const char* wha
 CampaignParameter readParameter(config::Section& grid, const std::string& key,
                                 const std::vector<experiment::Scenario>& bases,
                                 const std::vector<std::string>& base_files, const fs::path& dir) {
-  CampaignParameter param{key, {}};
+  CampaignParameter param{key, {}, {}};
   if (key == "scenario") {
     param.values = base_files;
   } else if (key == "speed") {
@@ -155,6 +163,19 @@ CampaignParameter readParameter(config::Section& grid, const std::string& key,
     for (double v : grid.numbers(key, config::nonNegative(100.0), "kg", "payload masses")) param.values.push_back(numberText(v));
   } else if (key == "step_frequency") {
     for (double v : grid.numbers(key, {0.05, 10.0}, "Hz", "step frequencies")) param.values.push_back(numberText(v));
+  } else if (key == "variant") {
+    // Named sets of controller.KEY and plant.KEY values, one cell each: a
+    // one-at-a-time study that a product of parameters cannot express.
+    config::Section variants = grid.section(key, "named sets of controller.KEY and plant.KEY values");
+    for (const std::string& name : variants.keys()) {
+      if (!io::isPlainName(name)) variants.fail(name, "'" + name + "' is not a plain name (it names a cell's folder)");
+      config::Overrides set = variants.overrides(name, "controller.KEY and plant.KEY values ({}: the files as they are)", true);
+      for (const config::Override& o : set)
+        if (!isOverride(o.key)) throw config::ConfigError(o.file, o.line, o.origin, "a variant sets controller.KEY or plant.KEY");
+      param.values.push_back(name);
+      param.variants.push_back(std::move(set));
+    }
+    variants.finish();
   } else if (isOverride(key)) {
     param.values = grid.values(key, std::string(key.rfind("controller.", 0) == 0 ? "controller" : "plant profile") +
                                         " values, set over the file's in every cell");
@@ -199,7 +220,7 @@ void planCells(CampaignPlan& plan, const std::vector<experiment::Scenario>& base
     experiment::Scenario cell = bases[which];
     if (distance >= 0.0) cell.distance = distance;
     if (duration > 0.0) cell.duration = duration;
-    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i].name, values[i], cell, file);
+    for (std::size_t i = 0; i < values.size(); ++i) apply(plan.parameters[i], values[i], cell, file);
     const std::string name = cellName(plan.parameters, values);
     // A cell the scenario loader refuses (a gait not in the table, a step
     // frequency outside the controller's range) is the campaign file's error.

@@ -9,14 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "leggo/config/overrides.hpp"
 #include "leggo/experiment/scenario.hpp"
 
 namespace leggo::app {
 
 /// What a campaign may vary, with its unit (for files and reports).
 struct CampaignParameter {
-  std::string name;                 ///< speed, rock_height, payload, step_frequency, gait, controller, plant
-  std::vector<std::string> values;  ///< as written in the file
+  std::string name;                 ///< speed, rock_height, payload, step_frequency, gait, controller, plant,
+                                    ///< controller.KEY, plant.KEY or variant
+  std::vector<std::string> values;  ///< as written in the file (a variant: its name)
+  /// `variant` only: per value, the controller.KEY and plant.KEY values it sets.
+  std::vector<config::Overrides> variants;
 };
 
 struct CampaignRun {

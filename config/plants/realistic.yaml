@@ -13,7 +13,7 @@ actuator:
   # critical against the reflected mass.
   spring_damping: 500       # N·s/m
   # source: m = J_rotor (2 pi N / lead)^2 spans 60-360 kg for plausible rotors
-  # and 2-3 mm leads; 300 kg is the UT/Apptronik figure (README sweep: 60-360).
+  # and 2-3 mm leads; 300 kg is the UT/Apptronik figure (docs/results/plant_sensitivity.md).
   reflected_mass: 300       # kg
   # source: the published SEA force-loop form Kp = (w^2 m - k)/k,
   # Kd = 2 zeta w m / k, poles placed at 20-30 Hz (IHMC's public SEA model;

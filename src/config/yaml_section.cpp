@@ -468,10 +468,10 @@ std::vector<std::string> Section::values(std::string_view key, std::string_view 
   return out;
 }
 
-Overrides Section::overrides(std::string_view key, std::string_view description) {
+Overrides Section::overrides(std::string_view key, std::string_view description, bool allow_empty) {
   record(key, "mapping of keys to values", "the other file's keys", "", description);
   const YAML::Node value = require(key, description);
-  if (!value.IsMap() || value.size() == 0) {
+  if (!value.IsMap() || (value.size() == 0 && !allow_empty)) {
     fail(key, "expected a non-empty mapping (" + std::string(description) + "), got " + scalarText(value));
   }
   Overrides out;

@@ -174,6 +174,25 @@ expect 2 "bad_key_value.yaml.*key 'grid.controller.locomotion.swing_height'.*ove
 sed 's/^  plant.joint_friction.coulomb: .*/  plant.joint_frction.coulomb: [2]/' keys.yaml > bad_key.yaml
 expect 2 "bad_key.yaml.*key 'grid.plant.joint_frction.coulomb'.*no section 'joint_frction'" "a plant key not in the profile" "$leggo" campaign bad_key.yaml --out b
 
+# Named variants, one cell each (a one-at-a-time study): `{}` is the files
+# as they are.
+cat > variants.yaml <<YAML
+name: variants
+scenario: $src/scenarios/flat_tripod.yaml
+seeds: 1
+distance: 0.3   # m
+duration: 4.0   # s
+grid:
+  variant:
+    shipped: {}
+    stiff_spring: {plant.actuator.spring_stiffness: 300000}
+YAML
+timeout 900 "$leggo" campaign variants.yaml --out variants --jobs 2 > variants.txt 2>&1 || fail "variant campaign: exit $? ($(tail -3 variants.txt))"
+grep -q "^  actuator.spring_stiffness: 300000" variants/runs/variant=stiff_spring/seed1/scenario.yaml || fail "the stiff_spring run does not carry its spring"
+grep -q "overrides" variants/runs/variant=shipped/seed1/scenario.yaml && fail "the shipped variant sets something"
+sed 's/stiff_spring: {plant/stiff_spring: {plnt/' variants.yaml > bad_variant.yaml
+expect 2 "bad_variant.yaml:[0-9]+: key 'grid.variant.stiff_spring.plnt.actuator.spring_stiffness'.*controller.KEY or plant.KEY" "a variant key of neither file" "$leggo" campaign bad_variant.yaml --out b
+
 # Bad input.
 sed 's/^  speed: .*/  sped: [0.3]/' tiny.yaml > bad1.yaml
 expect 2 "bad1.yaml:[0-9]+: key 'grid.sped'.*not a campaign parameter" "an unknown parameter" "$leggo" campaign bad1.yaml --out b

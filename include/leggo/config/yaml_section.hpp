@@ -113,7 +113,8 @@ class Section {
   /// nested sections or dotted keys, each value a scalar or a list of
   /// them, named by its dotted path. Which keys exist is the other file's
   /// loader's to check.
-  Overrides overrides(std::string_view key, std::string_view description);
+  /// `allow_empty`: `{}` is no overrides, not an error.
+  Overrides overrides(std::string_view key, std::string_view description, bool allow_empty = false);
   bool has(std::string_view key) const;
   /// Present and a mapping (for keys with a short and a long form).
   bool isMapping(std::string_view key) const;
