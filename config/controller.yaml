@@ -36,7 +36,7 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
 
 tip_controller:
   impedance:                 # task frame = body frame axes x, y, z
-    kp: [1000, 1000, 1000]   # N/m; assumed: 40 % under the series spring's passivity bound (design note)
+    kp: [1000, 1000, 1000]   # N/m; assumed: under the series spring's bound at every joint (test_gain_bound; design note)
     kv: [20, 20, 20]         # N·s/m; assumed: damping on 2.5 ms-late filtered velocity (design note)
   inverse_dynamics: true     # paper: feed-forward ID torques
   stance_forces: true        # paper: stance force solver feed-forward

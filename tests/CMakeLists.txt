@@ -61,6 +61,7 @@ leggo_test(test_sim_model sim/test_sim_model.cpp)
 leggo_test(test_sea_actuator sim/test_sea_actuator.cpp)
 leggo_test(test_two_mass_sea sim/test_two_mass_sea.cpp)
 leggo_test(test_plant_profile sim/test_plant_profile.cpp)
+leggo_test(test_gain_bound sim/test_gain_bound.cpp)
 leggo_test(test_terrain_features sim/test_terrain_features.cpp)
 leggo_test(test_scenario_run experiment/test_scenario_run.cpp)
 leggo_test(test_scenario_overrides experiment/test_scenario_overrides.cpp)
@@ -71,7 +72,7 @@ leggo_test(test_estimation_score experiment/test_estimation_score.cpp)
 leggo_test(test_fault_injection sim/test_fault_injection.cpp)
 leggo_test(test_support_margin experiment/test_support_margin.cpp)
 leggo_test(test_runtime runtime/test_runtime.cpp)
-foreach(t test_hostile_numbers test_sim_model test_sea_actuator test_two_mass_sea test_plant_profile test_terrain_features test_scenario_run test_scenario_overrides test_metrics test_sim_inverse_dynamics test_contact_score test_estimation_score test_fault_injection test_support_margin test_runtime)
+foreach(t test_hostile_numbers test_sim_model test_sea_actuator test_two_mass_sea test_plant_profile test_gain_bound test_terrain_features test_scenario_run test_scenario_overrides test_metrics test_sim_inverse_dynamics test_contact_score test_estimation_score test_fault_injection test_support_margin test_runtime)
   target_link_libraries(${t} PRIVATE leggo_experiment)
 endforeach()
 target_link_libraries(test_runtime PRIVATE leggo_runtime)
@@ -188,13 +189,10 @@ add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CUR
 add_test(NAME results.pages_name_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_results.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 set_tests_properties(results.pages_name_commands PROPERTIES PASS_REGULAR_EXPRESSION "0 problems")
-# Typed numbers in README, guides and design notes that no results page,
-# reference or configuration backs: no document may hold more than its
-# baseline (tests/cli/typed_numbers_baseline.json; a ratchet while the design
-# notes are rewritten to link results).
+# No number in README, guides and design notes that no results page,
+# reference, configuration or named test backs.
 add_test(NAME docs.typed_numbers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_typed_numbers.py
   ${PROJECT_SOURCE_DIR})
-set_tests_properties(docs.typed_numbers PROPERTIES PASS_REGULAR_EXPRESSION "0 documents over their baseline")
 # No function in src/, include/, apps/ or examples/ over 80 lines.
 add_test(NAME architecture.function_length COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_function_length.py
   ${PROJECT_SOURCE_DIR})

@@ -2,10 +2,12 @@
 # speed against the height of the rocks, the paper's controller against the
 # closed loop, 20 seeds per cell (each seed also draws the realistic plant's
 # masses, springs, friction and the rocks). `leggo campaign` runs it; the
-# summary is a heat map of the share of runs that succeeded.
+# summary is a heat map of the share of runs that succeeded;
+# `tools/results/publish.py tools/results/speed_rocks.yaml` tabulates it.
 name: speed_rocks
 scenario: ../rocks_10cm.yaml   # rough ground, tripod at 1.0 Hz
 seeds: 20
+first_seed: 1001               # evaluation seeds (CONTRIBUTING.md): docs/results/speed_rocks.md
 distance: 10.0                 # m, each run's target
 duration: 60.0                 # s at most: 10 m at 0.3 m/s takes 35 s
 success:                       # besides walking the 10 m without a fall

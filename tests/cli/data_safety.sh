@@ -75,15 +75,16 @@ for sig in TERM HUP INT; do
 done
 
 # Signals that used to end a run silently (SIGQUIT, SIGUSR1: D.partial
-# left, no message) stop it like the others.
-for sig in QUIT USR1; do
+# left, no message) stop it like the others, and SIGUSR2: 128 + the
+# signal's number.
+for sig in QUIT USR1 USR2; do
   rm -rf Q Q.partial
   "$leggo" run long.yaml --out Q >out.txt 2>err.txt &
   pid=$!
   for _ in $(seq 600); do [ -s Q.partial/log.csv ] && break; sleep 0.1; done
   kill -s "$sig" "$pid"
   wait "$pid"; rc=$?
-  case $sig in QUIT) want=131 ;; USR1) want=138 ;; esac
+  case $sig in QUIT) want=131 ;; USR1) want=138 ;; USR2) want=140 ;; esac
   [ "$rc" -eq "$want" ] || fail "SIG$sig: exit $rc, wanted $want ($(cat err.txt))"
   grep -q "interrupted by" err.txt || fail "SIG$sig ended the run without saying so: $(cat err.txt)"
   grep -q '"complete": false' Q/metrics.json || fail "SIG$sig: the run was not published marked complete: false"

@@ -46,6 +46,9 @@ timeout 600 "$leggo" run "$src/tests/data/scenarios/tunnel_short.yaml" --out vid
   fail "the tunnel video run failed: $(tail -3 run.txt)"
 ffmpeg -loglevel error -y -ss 2.5 -i video_run/video.mp4 -frames:v 1 frame.png || fail "no frame from the video"
 check frame.png --robot 0.02 || fail "the video in the tunnel"
+# The size docs/guide/paper-evaluation.md gives.
+size=$(ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 video_run/video.mp4)
+[ "$size" = "800,450" ] || fail "the video is $size pixels, not 800,450"
 
 section "done"
 if [ "$failures" -eq 0 ]; then

@@ -4,7 +4,8 @@
 Usage: publish.py SPEC.yaml [--leggo LEGGO] [--from CAMPAIGN_DIR] [--jobs N] [--out FILE.md]
 
 SPEC names either a campaign file and the metrics (keys of each run's
-metrics.json) to tabulate, or a script of tools/ that writes a Markdown
+metrics.json) to tabulate (with `success: true`, also each cell's runs that
+succeeded by the campaign's criteria, from its summary), or a script of tools/ that writes a Markdown
 table into its --out folder (`script`, `table`, `seeds`; e.g. the leg-failure
 matrix). publish.py runs `leggo campaign CAMPAIGN --out DIR` or the script
 (or, with --from, reads a folder one wrote) and writes docs/results/NAME.md
@@ -79,10 +80,24 @@ def number(v):
     return "—" if v is None else (f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}")
 
 
-def table(plan, folder, metrics):
-    """Markdown rows: per cell, each metric's median [min, max] over its finished runs."""
+def successes(folder):
+    """Per cell, the campaign summary's successes and their 95 % Wilson interval (summary.json)."""
+    try:
+        with open(os.path.join(folder, "summary.json")) as f:
+            summary = json.load(f)
+    except (OSError, ValueError):
+        fail(f"{folder}/summary.json: no campaign summary; nothing was written")
+    return {c["cell"]: f"{c['successes']} of {c['finished']} [{number(c['ci95'][0])}, {number(c['ci95'][1])}]"
+            for c in summary["cells"]}
+
+
+def table(plan, folder, metrics, with_success=False):
+    """Markdown rows: per cell, each metric's median [min, max] over its finished runs
+    (with_success: and the runs that succeeded by the campaign's own criteria)."""
     names = [p["name"] for p in plan["parameters"]]
-    head = names + ["runs", "fell"] + [f"{m['label']}" + (f" ({m['unit']})" if m.get("unit") else "") for m in metrics]
+    succeeded = successes(folder) if with_success else {}
+    head = names + ["runs", "fell"] + (["succeeded [95 % interval]"] if with_success else []) \
+        + [f"{m['label']}" + (f" ({m['unit']})" if m.get("unit") else "") for m in metrics]
     rows = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     cells = {}
     for run in plan["runs"]:
@@ -101,6 +116,8 @@ def table(plan, folder, metrics):
             loaded.append(m)
         row = [shown(n, v) for n, v in zip(names, values)]
         row += [str(len(loaded)), str(sum(1 for m in loaded if m.get("fell")))]
+        if with_success:
+            row.append(succeeded.get(cell, "—"))
         for spec in metrics:
             vals = [v for v in (metric(m, spec["key"]) for m in loaded) if v is not None]
             row.append("—" if not vals else
@@ -160,7 +177,7 @@ def campaign_section(spec, a, folder):
     seeds = sorted({r["seed"] for r in plan["runs"]})
     return (provenance(folder, shlex.join(command), seed_text(seeds),
                        "each cell: the median over the seeds [smallest, largest]")
-            + table(plan, folder, spec["metrics"]), f"{len(plan['runs'])} runs of {campaign}")
+            + table(plan, folder, spec["metrics"], spec.get("success", False)), f"{len(plan['runs'])} runs of {campaign}")
 
 
 def script_section(spec, a, folder):

@@ -1,0 +1,16 @@
+# Numbers the prose of README.md, docs/guide and docs/design may carry that
+# no results page holds, because something fails when they stop being
+# true: `by` names the test (or the compile-time check) that holds the
+# number, and check_typed_numbers.py verifies that the file exists and has
+# the number in it. Measured figures do not belong here: they go on a
+# results page (docs/results).
+- {number: "128", by: tests/cli/data_safety.sh, what: "a stopped run exits 128 + the signal's number"}
+- {number: "129", by: tests/cli/data_safety.sh, what: "exit status after SIGHUP"}
+- {number: "130", by: tests/cli/data_safety.sh, what: "exit status after SIGINT"}
+- {number: "131", by: tests/cli/data_safety.sh, what: "exit status after SIGQUIT"}
+- {number: "138", by: tests/cli/data_safety.sh, what: "exit status after SIGUSR1"}
+- {number: "140", by: tests/cli/data_safety.sh, what: "exit status after SIGUSR2"}
+- {number: "143", by: tests/cli/data_safety.sh, what: "exit status after SIGTERM"}
+- {number: "552", by: include/leggo/hardware/wire_format.hpp, what: "the state message's size in bytes (static_assert)"}
+- {number: "176", by: include/leggo/hardware/wire_format.hpp, what: "the command message's size in bytes (static_assert)"}
+- {number: "450", by: tests/cli/view_screenshot.sh, what: "the video's height in pixels (ffprobe)"}

@@ -1,0 +1,14 @@
+# What docs/results/tick_cost.md is: the control tick's cost on the machine that ran it.
+title: What a control tick costs
+about: >-
+  The closed loop's whole six-leg tick (Locomotion Engine, Tip Controller,
+  contact detector, state estimator, body feedback, leg health) on a
+  kinematic plant walking the tripod at 0.5 m/s, and the pieces it is made
+  of. The budget at 800 Hz is 1250 µs. Timings depend on the machine and
+  its load (see the machine line); the allocation count does not: a tick
+  allocates nothing.
+script: tools/results/tick_cost.py
+table: table.md
+seeds: none (no simulation)
+section: Timings
+note: "Release build; medians over the ticks or Google Benchmark's iterations"
