@@ -109,10 +109,10 @@ int run(const RunCliOptions& o) {
   if (terminal) std::fprintf(stderr, "\n");
   for (const auto& note : result.notes) std::fprintf(stderr, "leggo run: %s\n", note.c_str());
   const auto& m = result.metrics;
-  std::printf("%s (%s controller): %.2f m in %.1f s (mean %.3f m/s, commanded %.3f m/s), %.1fx real time, "
-              "%.0f %% outside mj_step\n",
-              scenario.name.c_str(), control::toString(result.mode), m.distance_m, m.sim_time_s, m.mean_speed_mps, m.commanded_speed_mps,
-              m.real_time_factor, 100.0 * m.outside_step_share);
+  std::printf("%s (%s controller): %.2f m along the commanded path (%.2f m straight) in %.1f s (mean %.3f m/s, "
+              "commanded %.3f m/s), %.1fx real time, %.0f %% outside mj_step\n",
+              scenario.name.c_str(), control::toString(result.mode), m.progress_m, m.distance_m, m.sim_time_s,
+              m.mean_speed_mps, m.commanded_speed_mps, m.real_time_factor, 100.0 * m.outside_step_share);
   std::printf("run folder: %s\n", result.out_dir.c_str());
   if (o.video) {
     if (result.video_error.empty()) {
@@ -135,6 +135,10 @@ int run(const RunCliOptions& o) {
   if (result.fell) {
     std::fprintf(stderr, "leggo run: %s\n", result.fall_message.c_str());
     return kExitFell;
+  }
+  if (result.stalled) {
+    std::fprintf(stderr, "leggo run: %s\n", result.stall_message.c_str());
+    return kExitStalled;
   }
   return kExitOk;
 }

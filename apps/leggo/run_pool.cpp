@@ -123,10 +123,11 @@ PoolResult runPool(const std::vector<PooledRun>& runs, int jobs) {
   auto report = [&](std::size_t i) {
     ++done;
     const int s = result.status[i];
-    const char* what = result.signal != 0 && s != 0 && s != kExitFell ? "interrupted"
-                       : s == 0                                        ? "ok"
-                       : s == kExitFell                                ? "fell"
-                                                                       : "FAILED";
+    const char* what = result.signal != 0 && !ranToItsEnd(s) ? "interrupted"
+                       : s == 0                                 ? "ok"
+                       : s == kExitFell                         ? "fell"
+                       : s == kExitStalled                      ? "stalled"
+                                                                : "FAILED";
     std::printf("  [%zu/%zu] %-40s %s\n", done, runs.size(), runs[i].label.c_str(), what);
     std::fflush(stdout);
   };

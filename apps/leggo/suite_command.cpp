@@ -212,7 +212,7 @@ int runSuite(const SuiteOptions& o) {
   if (pool.signal != 0) {
     // A report over part of a suite would give verdicts on what ran first.
     std::size_t finished = 0;
-    for (const int s : status) finished += s == 0 || s == kExitFell ? 1 : 0;
+    for (const int s : status) finished += ranToItsEnd(s) ? 1U : 0U;
     std::fprintf(stderr, "leggo suite: interrupted by %s: %zu of %zu runs finished, no report written (each run's "
                  "folder is kept; leggo report FOLDER... reports on any of them)\n",
                  strsignal(pool.signal), finished, runs.size());
@@ -224,7 +224,7 @@ int runSuite(const SuiteOptions& o) {
     const fs::path folder = runs[i].folder(out);
     std::error_code ec;
     if (fs::exists(folder / "metrics.json", ec)) folders.push_back(folder.string());
-    failed = failed || (status[i] != 0 && status[i] != kExitFell);
+    failed = failed || !ranToItsEnd(status[i]);
   }
   const int report = makeReport(folders, out.string());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -18,6 +18,7 @@ add_library(leggo_experiment
   scenario.cpp
   run_log.cpp
   metrics.cpp
+  path_progress.cpp
   scenario_runner.cpp
   run_recorder.cpp
   run_observers.cpp

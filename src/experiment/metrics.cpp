@@ -35,6 +35,9 @@ nlohmann::json toJson(const Metrics& m) {
           {"path_length_m", m.path_length_m},
           {"cross_track_rms_m", m.cross_track_rms_m},
           {"cross_track_max_m", m.cross_track_max_m},
+          {"progress_m", m.progress_m},
+          {"commanded_path_m", m.commanded_path_m},
+          {"progress_ratio", m.progress_ratio},
           {"walked_commanded_ratio", m.walked_commanded_ratio},
           {"limited_speed_mps", m.limited_speed_mps},
           {"limited_share", m.limited_share},
@@ -75,6 +78,10 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"complete", "", "false when a signal stopped the run before its end"},
     {"fell", "", "the robot fell (the run ended there)"},
     {"fall", "", "how and when it fell (when it fell)"},
+    {"stalled", "", "no progress along the commanded path for the scenario's stall_after while asked to move (the run ended there)"},
+    {"stall", "", "when it stalled and how far it had come (when it stalled)"},
+    {"target_reached", "", "progress reached the scenario's distance (with no distance: it ran its duration without falling or stalling)"},
+    {"time_to_target_s", "s", "when it reached the target (null when it did not)"},
     {"sim_time_s", "s", "simulated time"},
     {"wall_time_s", "s", "wall-clock time of the whole run"},
     {"real_time_factor", "", "simulated over wall-clock time of the closed loop"},
@@ -96,6 +103,9 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"path_length_m", "m", "length of the body's xy path while walking"},
     {"cross_track_rms_m", "m", "RMS distance from the path the commanded twist traces (10 Hz samples)"},
     {"cross_track_max_m", "m", "largest distance from that path"},
+    {"progress_m", "m", "how far along the commanded path the body is at the end (the arc length of the path's point nearest to it)"},
+    {"commanded_path_m", "m", "length of the path the commanded twist traces"},
+    {"progress_ratio", "", "progress_m over commanded_path_m: walking sideways when asked forward, and jitter, add nothing"},
     {"walked_commanded_ratio", "", "path length over the commanded path's length"},
     {"limited_speed_mps", "m/s", "mean speed of the command after the limiter, while walking"},
     {"limited_share", "", "share of walking time the command was limited"},
@@ -192,10 +202,12 @@ void MetricsAccumulator::add(const RunRow& r) {
     start_xy_ = xy;
     started_ = true;
   }
+  const double row_dt = r.t - last_t_;
   last_xy_ = xy;
   last_t_ = r.t;
   const double cmd_speed = std::hypot(r.command.vx, r.command.vy);
   const double yaw_raw = model::headingOf(r.body_orientation);
+  progress_.add(row_dt, r.command, xy, yaw_raw);
   if (!walking_ && (cmd_speed > 0.0 || r.command.wz != 0.0)) {
     walking_ = true;
     walk_start_ = r.t;
@@ -322,6 +334,9 @@ Metrics MetricsAccumulator::finish() const {
     m.yaw_rate_rms_error_radps = std::sqrt(sum_yaw_rate_err2_ / n);
     m.path_length_m = path_;
     m.walked_commanded_ratio = ref_path_ > 0.0 ? path_ / ref_path_ : 0.0;
+    m.progress_m = progress_.progress();
+    m.commanded_path_m = progress_.commanded();
+    m.progress_ratio = progress_.ratio();
     m.limited_share = 1.0 - static_cast<double>(limiter_ticks_[0]) / n;
     static constexpr const char* kNames[4] = {"none", "workspace", "joint_speed", "invalid"};
     for (std::size_t k = 1; k < 4; ++k) {

@@ -1,5 +1,6 @@
 #include "leggo/experiment/run_observers.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <system_error>
@@ -71,10 +72,11 @@ void RunNotices::observe(const TickView& tick) {
   // A scale that drifts by under 1 % is no news.
   const locomotion::CommandLimit& limit = controller.locomotionOutput().limit;
   if (limit.limiter != last_limiter_ || std::abs(limit.scale - last_scale_) > 0.01) {
-    if (notice_ && (limit.clamped() || last_limiter_ != locomotion::Limiter::None)) notice_(limitNotice(limit, t));
+    if (limit.clamped() || last_limiter_ != locomotion::Limiter::None) limitChanged(limit, t);
     last_limiter_ = limit.limiter;
     last_scale_ = limit.scale;
   }
+  if (unsaid_ > 0 && t - last_said_ >= kLimitSummary) summarise(t);
   const control::LegHealthData& health = controller.health();
   if (health.failed_legs != failed_legs_ || health.imu_ok != imu_ok_) {
     if (notice_) notice_(healthNotice(health, failed_legs_, imu_ok_));
@@ -86,6 +88,36 @@ void RunNotices::observe(const TickView& tick) {
     if (notice_) notice_(frequencyNotice(loco.frequency, loco.step_target, t));
     last_target_ = loco.step_target;
   }
+}
+
+void RunNotices::limitChanged(const locomotion::CommandLimit& limit, double t) {
+  if (t - last_said_ >= kLimitSummary) {
+    if (notice_) notice_(limitNotice(limit, t));
+    last_said_ = t;
+    return;
+  }
+  ++unsaid_;
+  unsaid_low_ = std::min(unsaid_low_, limit.scale);
+  unsaid_high_ = std::max(unsaid_high_, limit.scale);
+  latest_ = limit;
+}
+
+void RunNotices::summarise(double t) {
+  if (notice_) {
+    char head[160];
+    std::snprintf(head, sizeof head, "t = %.3f s: the limit changed %d more times since t = %.3f s (scale %.3f to %.3f); now ",
+                  t, unsaid_, last_said_, unsaid_low_, unsaid_high_);
+    const std::string now = limitNotice(latest_, t);
+    notice_(head + now.substr(now.find(": ") + 2));  // its own "t = …: " left out
+  }
+  last_said_ = t;
+  unsaid_ = 0;
+  unsaid_low_ = 1.0;
+  unsaid_high_ = 0.0;
+}
+
+void RunNotices::finish(double t) {
+  if (unsaid_ > 0) summarise(t);
 }
 
 void RunProgress::observe(const TickView& tick) {

@@ -395,7 +395,11 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.step_frequency = root.number("step_frequency", {0.05, 10.0}, "Hz", "step frequency");
   s.command = readCommand(root);
   s.duration = root.number("duration", {kShortestInterval, 1e5}, "s", "longest simulated time");
-  s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m", "stop when walked this far (0: never)");
+  s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m",
+                             "stop when this far along the commanded path (0: never)");
+  s.stall_after = root.numberOr("stall_after", s.stall_after, {0.1, 1e5}, "s",
+                                "end the run as stalled when it has made no progress along the commanded path for "
+                                "this long while asked to move");
   if (root.has("seed")) s.seed = static_cast<std::uint64_t>(root.integer("seed", 0, kMaxSeed, "", "random seed"));
   s.payload = readPayload(root);
   s.pushes = readPushes(root);
@@ -563,6 +567,7 @@ std::string scenarioYaml(const Scenario& s) {
       << YAML::EndMap;
   y << YAML::EndSeq;
   y << YAML::Key << "duration" << YAML::Value << s.duration << YAML::Key << "distance" << YAML::Value << s.distance;
+  y << YAML::Key << "stall_after" << YAML::Value << s.stall_after;
   y << YAML::Key << "seed" << YAML::Value << s.seed;
   y << YAML::Key << "payload" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mass" << YAML::Value
     << s.payload.mass << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << s.payload.position.x()

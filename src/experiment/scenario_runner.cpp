@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -12,6 +13,8 @@
 #include "leggo/io/run_folder.hpp"
 #include "leggo/experiment/fall_detector.hpp"
 #include "leggo/experiment/fault_report.hpp"
+#include "leggo/experiment/path_progress.hpp"
+#include "leggo/model/heading.hpp"
 #include "leggo/sim/mujoco_warnings.hpp"
 #include "leggo/experiment/run_recorder.hpp"
 #include "leggo/sim/simulator.hpp"
@@ -70,6 +73,7 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
   const long max_ticks = std::lround(scenario.duration / p.controller.period());
   const auto loop_start = std::chrono::steady_clock::now();
   const Eigen::Vector2d start_xy = p.sim.truth().position.head<2>();
+  PathProgress progress(scenario.stall_after);
   const auto all_ok = [&] {
     return std::all_of(observers.begin(), observers.end(), [](const RunObserver* o) { return o->ok(); });
   };
@@ -95,7 +99,26 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
       result.fall_message = *fall;
       break;
     }
-    if (scenario.distance > 0.0 && travelled >= scenario.distance) break;
+    progress.add(p.controller.period(), twist, truth.position.head<2>(), model::headingOf(truth.orientation));
+    if (scenario.distance > 0.0 && progress.progress() >= scenario.distance) {
+      result.target_reached = true;
+      result.time_to_target = row.t;
+      break;
+    }
+    if (progress.stalled()) {
+      result.stalled = true;
+      char msg[200];
+      std::snprintf(msg, sizeof msg, "stalled at %.2f s: %.2f m along the commanded path of %.2f m so far, no progress "
+                    "for the last %.1f s it was asked to move (stall_after)", row.t, progress.progress(),
+                    progress.commanded(), progress.movingSinceProgress());
+      result.stall_message = msg;
+      break;
+    }
+  }
+  // A run without a distance reaches its target by running its duration.
+  if (scenario.distance <= 0.0 && !result.fell && !result.stalled && !result.interrupted && all_ok()) {
+    result.target_reached = true;
+    result.time_to_target = p.sim.time();
   }
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
 }
@@ -111,6 +134,10 @@ nlohmann::json runJson(const Scenario& scenario, const RunOptions& options, cons
   json["state_estimator_filter"] = control::toString(p.setup.params.estimator.filter);
   json["plant"] = plantJson(p.sim_options.plant, p.sim);
   if (result.fell) json["fall"] = result.fall_message;
+  json["stalled"] = result.stalled;
+  if (result.stalled) json["stall"] = result.stall_message;
+  json["target_reached"] = result.target_reached;
+  json["time_to_target_s"] = result.time_to_target >= 0.0 ? nlohmann::json(result.time_to_target) : nlohmann::json();
   const nlohmann::json fault_json = faults.finish(p.controller.health(), result.fell);
   json["faults"] = fault_json["faults"];
   json["false_alarms"] = fault_json["false_alarms"];
@@ -159,6 +186,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   observers.push_back(&progress);
 
   const double loop_wall = simulate(scenario, options, p, recorder, observers, result);
+  notices.finish(p.sim.time());
   logs.close(folder.target());
   if (video) result.video_frames = video->finish(result.video_error);
   Metrics m = recorder.finish();

@@ -2,7 +2,7 @@
 """`leggo describe` lists every key its loaders read, checked against the
 loaders' source, not against describe's own output: every string-literal key
 passed to a Section getter (number, numberOr, integer, text, boolean,
-vector3, section, list, numbers, texts) in a loader's file must appear in
+vector3, section, list, numbers, texts, values, overrides) in a loader's file must appear in
 `leggo describe KIND --json` as the last part of some key; and every key
 describe lists must be read by some getter call of that file (or of the
 helper it calls). A key added to a loader and to no example file fails here.
@@ -23,7 +23,7 @@ SOURCES = {
     "plant": ["src/sim/plant_loader.cpp"],
     "scenario": ["src/experiment/scenario.cpp", "src/config/controller_loader.cpp"],
 }
-GETTER = re.compile(r"\.(?:number|numberOr|integer|text|boolean|vector3|section|list|numbers|texts)\(\s*\"([a-z_0-9]+)\""
+GETTER = re.compile(r"\.(?:number|numberOr|integer|text|boolean|vector3|section|list|numbers|texts|values|overrides)\(\s*\"([a-z_0-9]+)\""
                     r"|\b(?:resolve|readEstimatorFilter)\(\s*\w+\s*,\s*\"([a-z_0-9]+)\"")
 # A key read through a helper that names it inside (readControllerMode reads "mode").
 HELPER_KEYS = {"controller": {"mode"}, "scenario": {"mode"}}

@@ -8,7 +8,10 @@ Usage: check_metrics_from_log.py RUN_FOLDER [RUN_FOLDER ...]
 
 Checked: distance, mean speed, lateral velocity RMS (body frame), body height
 peak-to-peak (median over whole gait cycles, the first left out), joint
-torque peak and RMS per joint type. Exit 1 with every disagreement named.
+torque peak and RMS per joint type, and progress along the commanded path
+(the commanded twist integrated from the pose walking started in, the arc
+length of its nearest point to the body at the end, searched over the whole
+path). Exit 1 with every disagreement named.
 """
 import csv
 import json
@@ -71,13 +74,46 @@ def recompute(folder):
         lo, hi = min(lo, z), max(hi, z)
     whole = cycles[1:] if len(cycles) > 1 else cycles
     p2p = statistics.median(whole) if whole else 0.0
+    progress, commanded = progress_along_command(rows, walking[0])
     peak, rms = {}, {}
     for joint in JOINTS:
         taus = [num(r, f"{leg}_{joint}_tau") for r in walk for leg in LEGS]
         peak[joint] = max(abs(t) for t in taus)
         rms[joint] = math.sqrt(statistics.fmean(t * t for t in taus))
     return {"distance_m": distance, "mean_speed_mps": mean_speed, "lateral_velocity_rms_mps": lateral_rms,
-            "body_height_p2p_m": p2p, "joint_torque_peak_nm": peak, "joint_torque_rms_nm": rms}
+            "body_height_p2p_m": p2p, "joint_torque_peak_nm": peak, "joint_torque_rms_nm": rms,
+            "progress_m": progress, "commanded_path_m": commanded}
+
+
+def heading(row):
+    w, x, y, z = (float(row[k]) for k in ("body_qw", "body_qx", "body_qy", "body_qz"))
+    return math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
+def progress_along_command(rows, start):
+    """(progress, commanded path length): the path the commanded twist traces
+    from the body's pose on the first walking row, kept at every row, and the
+    arc length of its point nearest the body's final position."""
+    x, y, yaw = float(rows[start]["body_x"]), float(rows[start]["body_y"]), heading(rows[start])
+    path, arc = [(x, y)], [0.0]
+    for prev, r in zip(rows[start:], rows[start + 1:]):
+        dt = float(r["t"]) - float(prev["t"])
+        vx, vy, wz = float(r["cmd_vx"]), float(r["cmd_vy"]), float(r["cmd_wz"])
+        x += dt * (math.cos(yaw) * vx - math.sin(yaw) * vy)
+        y += dt * (math.sin(yaw) * vx + math.cos(yaw) * vy)
+        yaw += dt * wz
+        arc.append(arc[-1] + dt * math.hypot(vx, vy))
+        path.append((x, y))
+    bx, by = float(rows[-1]["body_x"]), float(rows[-1]["body_y"])
+    best, along = math.inf, 0.0
+    for (ax, ay), (cx, cy), s0, s1 in zip(path, path[1:], arc, arc[1:]):
+        dx, dy = cx - ax, cy - ay
+        length2 = dx * dx + dy * dy
+        u = min(1.0, max(0.0, ((bx - ax) * dx + (by - ay) * dy) / length2)) if length2 > 0 else 0.0
+        d = math.hypot(ax + u * dx - bx, ay + u * dy - by)
+        if d < best:
+            best, along = d, s0 + u * (s1 - s0)
+    return along, arc[-1]
 
 
 def close(a, b, rel, absolute):
@@ -91,7 +127,7 @@ def main():
         ours = recompute(folder)
         # The log keeps six decimals: the tolerances are what that rounding allows.
         for key, absolute in (("distance_m", 1e-5), ("mean_speed_mps", 1e-5), ("lateral_velocity_rms_mps", 1e-5),
-                              ("body_height_p2p_m", 2e-6)):
+                              ("body_height_p2p_m", 2e-6), ("progress_m", 2e-3), ("commanded_path_m", 1e-3)):
             checked += 1
             if not close(ours[key], metrics[key], 1e-4, absolute):
                 problems.append(f"{folder}: {key} from log.csv {ours[key]:.6g}, metrics.json {metrics[key]:.6g}")

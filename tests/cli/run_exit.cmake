@@ -1,6 +1,7 @@
-# `leggo run`: exit 3 and a "fell" run folder when the robot falls; exit 2 and
-# no run folder for a malformed scenario.
-file(REMOVE_RECURSE ${WORK}/fall_run ${WORK}/bad_run)
+# `leggo run`: exit 3 and a "fell" run folder when the robot falls; exit 6
+# and target_reached: false when it stalls; exit 2 and no run folder for a
+# malformed scenario (a stall_after of 0 or NaN among them).
+file(REMOVE_RECURSE ${WORK}/fall_run ${WORK}/bad_run ${WORK}/stall_run)
 execute_process(COMMAND ${LEGGO} run ${DATA}/scenarios/fall_at_once.yaml --out ${WORK}/fall_run
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 3)
@@ -13,6 +14,29 @@ file(READ ${WORK}/fall_run/metrics.json metrics)
 if(NOT metrics MATCHES "\"fell\": true")
   message(FATAL_ERROR "metrics.json does not record the fall: ${metrics}")
 endif()
+execute_process(COMMAND ${LEGGO} run ${DATA}/scenarios/stall_at_wall.yaml --out ${WORK}/stall_run
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 6)
+  message(FATAL_ERROR "a stalled run should exit 6, got ${rc}: ${out} ${err}")
+endif()
+if(NOT err MATCHES "stalled at [0-9.]+ s: [0-9.]+ m along the commanded path")
+  message(FATAL_ERROR "the message does not say when and where it stalled: ${err}")
+endif()
+file(READ ${WORK}/stall_run/metrics.json metrics)
+if(NOT metrics MATCHES "\"stalled\": true" OR NOT metrics MATCHES "\"target_reached\": false"
+   OR NOT metrics MATCHES "\"time_to_target_s\": null")
+  message(FATAL_ERROR "metrics.json does not record the stall: ${metrics}")
+endif()
+foreach(bad "0" ".nan" "-1")
+  file(READ ${DATA}/scenarios/stall_at_wall.yaml text)
+  string(REPLACE "stall_after: 4.0" "stall_after: ${bad}" text "${text}")
+  string(REPLACE "../../../" "${DATA}/../../" text "${text}")  # the copy lives elsewhere
+  file(WRITE ${WORK}/bad_stall.yaml "${text}")
+  execute_process(COMMAND ${LEGGO} run ${WORK}/bad_stall.yaml --out ${WORK}/bad_run RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "bad_stall.yaml:[0-9]+: key 'stall_after'")
+    message(FATAL_ERROR "stall_after: ${bad} should exit 2 at its key, got ${rc}: ${err}")
+  endif()
+endforeach()
 execute_process(COMMAND ${LEGGO} run ${DATA}/bad_scenarios/bad_terrain.yaml --out ${WORK}/bad_run
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)

@@ -89,7 +89,12 @@ def outcome(run, success):
         target = (yaml.safe_load(f) or {}).get("distance") or 0.0
     if m["fell"]:
         return False, f"fell after {m['distance_m']:.1f} m", m
-    if target and m["distance_m"] < 0.99 * target:
+    if m.get("stalled"):
+        return False, f"stalled: {m.get('progress_m', 0.0):.1f} m along the commanded path", m
+    # Progress along the commanded path (runs before it was measured: the straight-line distance).
+    if target and "target_reached" in m and not m["target_reached"]:
+        return False, f"stopped short: {m['progress_m']:.1f} of {target:g} m along the commanded path in the time allowed", m
+    if target and "target_reached" not in m and m["distance_m"] < 0.99 * target:
         return False, f"stopped short: {m['distance_m']:.1f} of {target:g} m in the time allowed", m
     share = walked_share(m)
     if success.get("min_walked_share") and share is not None and share < success["min_walked_share"]:

@@ -352,11 +352,15 @@ def target_distance(run):
 
 
 def reached_target(run):
-    """The run's own target: its scenario's distance walked (within 1 %), no fall,
-    not interrupted. A run with no distance target counts when it did not fall."""
+    """The run's own target: its scenario's distance along the commanded path
+    (metrics.json's target_reached; older runs: the straight-line distance
+    within 1 %), no fall, no stall, not interrupted. A run with no distance
+    target counts when it ran its duration."""
     m = run.metrics
-    if m["fell"] or not m["complete"]:
+    if m["fell"] or not m["complete"] or m.get("stalled"):
         return False
+    if "target_reached" in m:  # progress along the commanded path
+        return bool(m["target_reached"])
     d = target_distance(run)
     return d is None or d <= 0 or m["distance_m"] >= 0.99 * d
 

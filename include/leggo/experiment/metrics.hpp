@@ -19,6 +19,10 @@
 //   cross_track_rms_m / _max_m distance of the body from the path the commanded twist
 //                              traces from the pose walking started in (sampled at 10 Hz)
 //   walked_commanded_ratio     path length over the commanded twist's path length
+//   progress_m                 how far along the commanded path the body is at the end
+//                              (path_progress.hpp: the arc length of its nearest point)
+//   commanded_path_m           the commanded path's length
+//   progress_ratio             progress_m over commanded_path_m (jitter and detours add nothing)
 //   limited_speed_mps          mean speed of the command after the limiter, while walking
 //   limited_share              share of walking time the command was limited, and by what
 //   body_roll_rms_deg / body_pitch_rms_deg   while walking
@@ -26,6 +30,7 @@
 //   sea_force_peak_n / sea_deflection_peak_m  per joint type, along the actuator
 
 #include <array>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -33,6 +38,7 @@
 
 #include "leggo/experiment/contact_score.hpp"
 #include "leggo/experiment/estimation_score.hpp"
+#include "leggo/experiment/path_progress.hpp"
 #include "leggo/experiment/run_log.hpp"
 
 namespace leggo::experiment {
@@ -47,6 +53,7 @@ struct Metrics {
   int gait_cycles = 0;
   double heading_change_deg = 0, yaw_rate_rms_error_radps = 0, path_length_m = 0;
   double cross_track_rms_m = 0, cross_track_max_m = 0, walked_commanded_ratio = 0, limited_share = 0;
+  double progress_m = 0, commanded_path_m = 0, progress_ratio = 0;
   std::map<std::string, double> limited_by;  ///< limiter name → share of walking time
   double body_roll_rms_deg = 0, body_pitch_rms_deg = 0, cost_of_transport = 0;
   std::array<double, 3> sea_force_peak_n{}, sea_deflection_peak_m{};
@@ -91,6 +98,7 @@ class MetricsAccumulator {
   double path_ = 0.0, ref_path_ = 0.0, ref_yaw_ = 0.0, next_sample_ = 0.0;
   Eigen::Vector2d ref_xy_ = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> ref_samples_, body_samples_;
+  PathProgress progress_{std::numeric_limits<double>::infinity()};  // never stalls: the runner decides that
   std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)
   double sum_roll2_ = 0.0, sum_pitch2_ = 0.0, work_ = 0.0;
   std::array<double, 3> force_peak_{}, deflection_peak_{};

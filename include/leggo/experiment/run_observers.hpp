@@ -71,17 +71,28 @@ class RunVideo final : public RunObserver {
 
 /// One line when the command starts or stops being limited (and by what), a
 /// leg fails or the IMU is lost or back, or the closed loop raises the step
-/// frequency — as `leggo gait` says them.
+/// frequency — as `leggo gait` says them. A limit that keeps changing (the
+/// closed loop's command moves every tick) is said once, then summarised
+/// every kLimitSummary seconds of simulated time and at the end.
 class RunNotices final : public RunObserver {
  public:
+  static constexpr double kLimitSummary = 10.0;  ///< s of simulated time
   RunNotices(std::function<void(const std::string&)> notice, double step_frequency)
       : notice_(std::move(notice)), last_target_(step_frequency) {}
   void observe(const TickView& tick) override;
+  /// The summary of limit changes not yet said, if any.
+  void finish(double t);
 
  private:
+  void limitChanged(const locomotion::CommandLimit& limit, double t);
+  void summarise(double t);
   std::function<void(const std::string&)> notice_;
   locomotion::Limiter last_limiter_ = locomotion::Limiter::None;
   double last_scale_ = 1.0;
+  double last_said_ = -1e9;  // s, when a limit notice or summary was last said
+  int unsaid_ = 0;           // limit changes since then
+  double unsaid_low_ = 1.0, unsaid_high_ = 0.0;  // their scales' range
+  locomotion::CommandLimit latest_{};
   double last_target_;
   int failed_legs_ = 0;
   bool imu_ok_ = true;

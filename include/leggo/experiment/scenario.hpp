@@ -64,7 +64,10 @@ struct Scenario {
   double step_frequency = 0.0;         ///< Hz (required in the file)
   std::vector<CommandPoint> command;   ///< sorted by t, first at t = 0
   double duration = 0.0;               ///< s, the longest the run may take (required in the file)
-  double distance = 0.0;               ///< m, stop when walked this far (0: run for the duration)
+  double distance = 0.0;               ///< m, stop when this far along the commanded path (0: run for the duration)
+  /// s: a run whose progress along the commanded path has not grown for
+  /// this long while the command asked it to move has stalled, and ends.
+  double stall_after = 10.0;
   std::uint64_t seed = 1;
   sim::NoiseSpec noise;
   Payload payload;

@@ -39,6 +39,12 @@ struct RunResult {
   bool fell = false;
   std::string fall_message;  ///< when and how
   bool interrupted = false;
+  bool stalled = false;       ///< no progress along the commanded path for the scenario's stall_after
+  std::string stall_message;  ///< when, and how far it had come
+  /// Progress reached the scenario's distance (a run with no distance: it
+  /// ran its duration without falling or stalling); and when.
+  bool target_reached = false;
+  double time_to_target = -1.0;  ///< s; < 0: not reached
   std::string target;              ///< the run folder asked for, normalised (no trailing slash)
   std::string out_dir;             ///< where the run is: the target, or <target>.partial (see RunFolder)
   std::vector<std::string> notes;  ///< what preparing the folder repaired or removed

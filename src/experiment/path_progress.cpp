@@ -1,0 +1,68 @@
+#include "leggo/experiment/path_progress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace leggo::experiment {
+namespace {
+// Segments searched either side of the last nearest one: the body lags or
+// leads the commanded path by metres at most, never jumps along it.
+constexpr std::size_t kWindow = 250;  // 5 m at kSpacing
+}  // namespace
+
+void PathProgress::add(double dt, const trajectory::Twist& command, const Eigen::Vector2d& xy, double yaw) {
+  if (!started_) {
+    if (command.isZero()) return;
+    started_ = true;
+    ref_xy_ = xy;
+    ref_yaw_ = yaw;
+    points_ = {xy, xy};
+    arc_ = {0.0, 0.0};
+    return;  // the command starts moving the path from the next tick
+  }
+  extendPath(dt, command);
+  findNearest(xy);
+  const bool asked_to_move = std::hypot(command.vx, command.vy) > 0.0;
+  if (progress_ > best_ + kStallStep) {
+    best_ = progress_;
+    moving_since_best_ = 0.0;
+  } else if (asked_to_move) {
+    moving_since_best_ += dt;
+  }
+  if (moving_since_best_ > stall_after_) stalled_ = true;
+}
+
+// The commanded twist integrated one tick; a new point every kSpacing of arc.
+void PathProgress::extendPath(double dt, const trajectory::Twist& command) {
+  const double c = std::cos(ref_yaw_), s = std::sin(ref_yaw_);
+  ref_xy_ += dt * Eigen::Vector2d(c * command.vx - s * command.vy, s * command.vx + c * command.vy);
+  ref_yaw_ += dt * command.wz;
+  commanded_ += dt * std::hypot(command.vx, command.vy);
+  points_.back() = ref_xy_;
+  arc_.back() = commanded_;
+  if (commanded_ - arc_[arc_.size() - 2] >= kSpacing) {
+    points_.push_back(ref_xy_);
+    arc_.push_back(commanded_);
+  }
+}
+
+void PathProgress::findNearest(const Eigen::Vector2d& xy) {
+  const std::size_t segments = points_.size() - 1;
+  const std::size_t lo = nearest_ > kWindow ? nearest_ - kWindow : 0;
+  const std::size_t hi = std::min(segments, nearest_ + kWindow + 1);
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (std::size_t k = lo; k < hi; ++k) {
+    const Eigen::Vector2d ab = points_[k + 1] - points_[k];
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((xy - points_[k]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d2 = (points_[k] + u * ab - xy).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      nearest_ = k;
+      progress_ = arc_[k] + u * (arc_[k + 1] - arc_[k]);
+    }
+  }
+}
+
+}  // namespace leggo::experiment
