@@ -46,7 +46,7 @@ def main():
         j = run([a.leggo, "bench", "tick", "--json", *extra])
         with open(os.path.join(a.out, f"tick{'_turning' if extra else ''}.json"), "w") as f:
             json.dump(j, f, indent=1)
-        rows.append(f"| {label} (`leggo bench tick {' '.join(extra)}`) | {shown(j, 'median_us')} | "
+        rows.append(f"| {label} (`{' '.join(['leggo', 'bench', 'tick', *extra])}`) | {shown(j, 'median_us')} | "
                     f"{shown(j, 'p99_us')} | {shown(j, 'p999_us')} | {shown(j, 'max_us')} | "
                     f"{j['allocations_per_tick']:g} | {'yes' if j['sched_fifo'] else 'no'} |")
         if extra:
@@ -61,7 +61,7 @@ def main():
             json.dump(j, f, indent=1)
         scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
         for b in j["benchmarks"]:
-            rows.append(f"| {b['name']} | {b['real_time'] * scale[b['time_unit']]:.3g} | `build/bench/{program}` |")
+            rows.append(f"| `{b['name']}` | {b['real_time'] * scale[b['time_unit']]:.3g} | `build/bench/{program}` |")
     with open(os.path.join(a.out, "table.md"), "w") as f:
         f.write("\n".join(rows) + "\n")
     return 0
