@@ -187,6 +187,12 @@ add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CUR
 # The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
 # Every results page (docs/results) names, above each table, the command that
 # measured it (one that exists), the commit, seeds, machine and date.
+# tools/fault_phases.py: bad arguments, and a two-phase sweep of one case.
+add_test(NAME cli.fault_phases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_phases.sh $<TARGET_FILE:leggo>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+# The report's verdict rules on synthetic samples whose answer is known.
+add_test(NAME report.verdict_rules COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_verdicts.py
+  ${PROJECT_SOURCE_DIR})
 add_test(NAME results.pages_name_commands COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_results.py
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR})
 set_tests_properties(results.pages_name_commands PROPERTIES PASS_REGULAR_EXPRESSION "0 problems")

@@ -85,6 +85,7 @@ std::vector<Variant> readVariants(config::Section& root, const fs::path& dir) {
 // The runs a suite manifest asks for, each scenario resolved and written
 // into the suite's folder (seeds and sweep speeds applied).
 constexpr int kMaxSweepPoints = 100;
+constexpr long long kMaxSuiteSeed = 1000000;
 
 // What a suite item may change of the scenario it names, so that a suite
 // references the shipped scenarios instead of copying them: a name (its own
@@ -124,14 +125,19 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     experiment::Scenario base = experiment::loadScenario(file);
     applyOverrides(item, base);
     const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
+    // Development seeds are 1-999, evaluation seeds 1001 and up (CONTRIBUTING.md).
+    const long long first = item.has("first_seed")
+                                ? item.integer("first_seed", 0, kMaxSuiteSeed, "", "the first seed (a single run: its seed)")
+                                : 1;
     if (item.has("seeds")) {
-      const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds 1..N");
+      const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds first_seed..first_seed+N-1");
       for (int k = 1; k <= static_cast<int>(count); ++k) {
         experiment::Scenario s = base;
-        s.seed = static_cast<std::uint64_t>(k);
-        emit(s, base.name + "_seed" + std::to_string(k), video && k == 1, k);
+        s.seed = static_cast<std::uint64_t>(first + k - 1);
+        emit(s, base.name + "_seed" + std::to_string(s.seed), video && k == 1, k);
       }
     } else {
+      if (item.has("first_seed")) base.seed = static_cast<std::uint64_t>(first);
       emit(base, base.name, video);
     }
     item.finish();
@@ -148,6 +154,8 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
     const double to = sweep.numberOr("to", cap.speed.top_speed, {0.01, 10.0}, "m/s",
                                      "last speed (default: the kinematic top speed)");
     const double step = sweep.number("step", {0.01, 10.0}, "m/s", "speed step");
+    const auto sweep_seed = static_cast<std::uint64_t>(
+        sweep.has("seed") ? sweep.integer("seed", 0, kMaxSuiteSeed, "", "the seed of every sweep point") : 1);
     if (to < from) sweep.fail("to", "the last speed must not be below the first");
     // A bound on the loop, whatever the numbers: at most kMaxSweepPoints runs.
     if ((to - from) / step + 1.0 > kMaxSweepPoints) {
@@ -168,7 +176,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
       for (auto& p : s.command)
         if (p.twist.vx != 0.0) p.twist.vx = v;
       s.step_frequency = std::clamp(v * duty / stride, controller.locomotion.min_frequency, f_max);
-      s.seed = 1;
+      s.seed = sweep_seed;
       char name[32];
       std::snprintf(name, sizeof name, "sweep_v%.2f", v);
       emit(s, name, false);

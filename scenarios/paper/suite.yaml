@@ -13,13 +13,15 @@ variants:
   - {name: closed_loop, mode: closed_loop}
   - {name: ideal, mode: paper, plant: ../../config/plants/ideal.yaml, video: false, seeds: 1}
 runs:
-  - {scenario: ../flat_tripod.yaml, seeds: 5, video: true}   # 20 m at 0.5 m/s, five repeats (seeds 1-5); video of the first
-  - {scenario: amble_sim.yaml}                               # the simulation test, amble 0.25 m/s
-  - {scenario: ../qualification_course.yaml}                 # 25 m of rock, dirt, grass at 0.3 m/s
-  - {scenario: ../tunnel_amble.yaml, distance: 15.0}         # m: 15 m into the mine, as far as Bruce went (paper, "Field Experiments")
+  # Evaluation seeds (1001 and up, CONTRIBUTING.md): none was tuned on. Ten
+  # of each repeated experiment: the report's verdicts take ten.
+  - {scenario: ../flat_tripod.yaml, seeds: 10, first_seed: 1001, video: true}   # 20 m at 0.5 m/s; video of the first
+  - {scenario: amble_sim.yaml, first_seed: 1001}             # the simulation test, amble 0.25 m/s
+  - {scenario: ../qualification_course.yaml, first_seed: 1001}   # 25 m of rock, dirt, grass at 0.3 m/s
+  - {scenario: ../tunnel_amble.yaml, distance: 15.0, first_seed: 1001}   # m: 15 m into the mine, as far as Bruce went (paper, "Field Experiments")
   # Lateral velocity at 0.75 Hz against 1.0 Hz: the step frequency the paper
   # found to excite a lateral resonance (paper, "Analysis", Fig. 13).
-  - {scenario: ../flat_tripod.yaml, name: flat_tripod_0.75hz, step_frequency: 0.75, seeds: 5,
+  - {scenario: ../flat_tripod.yaml, name: flat_tripod_0.75hz, step_frequency: 0.75, seeds: 10, first_seed: 1001,
      description: "Tripod gait, 0.75 Hz, 0.5 m/s commanded, 20 m on flat ground"}   # Hz
 # The highest commanded speed walked stably for 20 m: the flat tripod run at
 # each speed from 0.5 m/s to the robot's kinematic top speed (`leggo model`),
@@ -31,3 +33,4 @@ sweep:
   from: 0.5                # m/s
   step: 0.1                # m/s
   stride: 0.25             # m
+  seed: 1001               # an evaluation seed

@@ -19,6 +19,7 @@ nlohmann::json toJson(const Metrics& m) {
           {"mean_speed_mps", m.mean_speed_mps},
           {"lateral_velocity_rms_mps", m.lateral_velocity_rms_mps},
           {"body_height_p2p_m", m.body_height_p2p_m},
+          {"body_height_p2p_detrended_m", m.body_height_p2p_detrended_m},
           {"tip_tracking_rms_m", m.tip_tracking_rms_m},
           {"joint_torque_peak_nm", perJoint(m.joint_torque_peak_nm)},
           {"joint_torque_rms_nm", perJoint(m.joint_torque_rms_nm)},
@@ -73,6 +74,7 @@ namespace {
 const std::vector<MetricDoc> kMetricDocs = {
     {"scenario", "", "the scenario's name"},
     {"seed", "", "the seed the run drew its plant, sensor noise and terrain with"},
+    {"seed_set", "", "development (seeds up to 999: tune on these) or evaluation (1001 and up: measure on these)"},
     {"controller_mode", "", "paper or closed_loop"},
     {"state_estimator_filter", "", "linear_kf or invariant_ekf"},
     {"complete", "", "false when a signal stopped the run before its end"},
@@ -91,6 +93,7 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"mean_speed_mps", "m/s", "distance over walking time"},
     {"lateral_velocity_rms_mps", "m/s", "RMS of the body-frame lateral velocity while walking"},
     {"body_height_p2p_m", "m", "median over whole gait cycles of the body's peak-to-peak height"},
+    {"body_height_p2p_detrended_m", "m", "likewise, about the chord from each cycle's first sample to its last: without a slope's climb"},
     {"tip_tracking_rms_m", "m", "RMS over legs and ticks of commanded minus actual tip position"},
     {"joint_torque_peak_nm", "N·m", "per joint type (coxa, femur, tibia): largest applied torque"},
     {"joint_torque_rms_nm", "N·m", "per joint type: RMS applied torque"},
@@ -192,6 +195,33 @@ double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
   return (a + u * ab - p).norm();
 }
 
+// Peak to peak of z about the chord from the cycle's first sample to its
+// last: a cycle's height swing without the climb of a slope walked through
+// it. (A gait cycle's swing is periodic, so the chord is the climb; a
+// least-squares line would tilt with the swing's phase.)
+double detrendedPeakToPeak(const std::vector<std::pair<double, double>>& samples) {
+  if (samples.size() < 2) return 0.0;
+  const auto [t0, z0] = samples.front();
+  const auto [t1, z1] = samples.back();
+  const double slope = t1 > t0 ? (z1 - z0) / (t1 - t0) : 0.0;
+  double lo = 1e18, hi = -1e18;
+  for (const auto& [t, z] : samples) {
+    const double residual = z - z0 - slope * (t - t0);
+    lo = std::min(lo, residual);
+    hi = std::max(hi, residual);
+  }
+  return hi - lo;
+}
+
+// The median of the whole cycles' values, the first (the twist ramp) left out when there are others.
+double medianOfCycles(const std::vector<double>& per_cycle) {
+  std::vector<double> cycles(per_cycle.size() > 1 ? per_cycle.begin() + 1 : per_cycle.begin(), per_cycle.end());
+  if (cycles.empty()) return 0.0;
+  std::sort(cycles.begin(), cycles.end());
+  const std::size_t mid = cycles.size() / 2;
+  return cycles.size() % 2 ? cycles[mid] : 0.5 * (cycles[mid - 1] + cycles[mid]);
+}
+
 }  // namespace
 
 void MetricsAccumulator::add(const RunRow& r) {
@@ -290,12 +320,15 @@ void MetricsAccumulator::addCycle(const RunRow& r) {
   constexpr double kTimeSlack = 1e-6;  // s, far below a 1.25 ms tick
   if (r.t - cycle_start_ >= cycle - kTimeSlack) {
     cycle_p2p_.push_back(cycle_max_ - cycle_min_);
+    cycle_detrended_p2p_.push_back(detrendedPeakToPeak(cycle_samples_));
+    cycle_samples_.clear();
     cycle_start_ += cycle;
     cycle_min_ = 1e9;
     cycle_max_ = -1e9;
   }
   cycle_min_ = std::min(cycle_min_, r.body_position.z());
   cycle_max_ = std::max(cycle_max_, r.body_position.z());
+  cycle_samples_.emplace_back(r.t, r.body_position.z());
 }
 
 void MetricsAccumulator::addActuators(const std::array<double, 18>& force, const std::array<double, 18>& deflection) {
@@ -369,14 +402,10 @@ Metrics MetricsAccumulator::finish() const {
     }
     if (!body_samples_.empty()) m.cross_track_rms_m = std::sqrt(sum2 / static_cast<double>(body_samples_.size()));
   }
-  // The first cycle holds the start (the twist ramp): leave it out when there are others.
-  std::vector<double> cycles(cycle_p2p_.size() > 1 ? cycle_p2p_.begin() + 1 : cycle_p2p_.begin(), cycle_p2p_.end());
-  m.gait_cycles = static_cast<int>(cycles.size());
-  if (!cycles.empty()) {
-    std::sort(cycles.begin(), cycles.end());
-    const std::size_t mid = cycles.size() / 2;
-    m.body_height_p2p_m = cycles.size() % 2 ? cycles[mid] : 0.5 * (cycles[mid - 1] + cycles[mid]);
-  }
+  // The first cycle holds the start (the twist ramp): left out when there are others.
+  m.gait_cycles = static_cast<int>(cycle_p2p_.size() > 1 ? cycle_p2p_.size() - 1 : cycle_p2p_.size());
+  m.body_height_p2p_m = medianOfCycles(cycle_p2p_);
+  m.body_height_p2p_detrended_m = medianOfCycles(cycle_detrended_p2p_);
   m.contact = contact_.finish();
   m.estimation = estimation_.finish();
   return m;

@@ -130,6 +130,8 @@ nlohmann::json runJson(const Scenario& scenario, const RunOptions& options, cons
   nlohmann::json json = toJson(result.metrics);
   json["scenario"] = scenario.name;
   json["seed"] = p.sim_options.seed;
+  // CONTRIBUTING.md: tune on development seeds, measure acceptance on evaluation seeds.
+  json["seed_set"] = p.sim_options.seed >= 1001 ? "evaluation" : p.sim_options.seed <= 999 ? "development" : "neither";
   json["controller_mode"] = control::toString(p.setup.params.mode);
   json["state_estimator_filter"] = control::toString(p.setup.params.estimator.filter);
   json["plant"] = plantJson(p.sim_options.plant, p.sim);

@@ -7,7 +7,8 @@ shows up as a disagreement.
 Usage: check_metrics_from_log.py RUN_FOLDER [RUN_FOLDER ...]
 
 Checked: distance, mean speed, lateral velocity RMS (body frame), body height
-peak-to-peak (median over whole gait cycles, the first left out), joint
+peak-to-peak (median over whole gait cycles, the first left out) and the
+same about the chord from each cycle's first sample to its last (detrended), joint
 torque peak and RMS per joint type, and progress along the commanded path
 (the commanded twist integrated from the pose walking started in, the arc
 length of its nearest point to the body at the end, searched over the whole
@@ -63,17 +64,20 @@ def recompute(folder):
     lateral_rms = math.sqrt(statistics.fmean(v * v for v in lateral))
     # Gait cycles of 1/f from the start of walking, f the gait clock's when logged.
     default_f = scenario_frequency(folder)
-    cycles, start, lo, hi = [], t0, math.inf, -math.inf
+    cycles, detrended, samples, start = [], [], [], t0
     for r in walk:
         f = num(r, "step_frequency") if "step_frequency" in r and num(r, "step_frequency") > 0 else default_f
         if num(r, "t") - start >= 1.0 / f - 1e-6:  # s: a boundary on a tick counts, however t was rounded
-            cycles.append(hi - lo)
+            zs = [z for _, z in samples]
+            cycles.append(max(zs) - min(zs))
+            detrended.append(about_line(samples))
             start += 1.0 / f
-            lo, hi = math.inf, -math.inf
-        z = num(r, "body_z")
-        lo, hi = min(lo, z), max(hi, z)
+            samples = []
+        samples.append((num(r, "t"), num(r, "body_z")))
     whole = cycles[1:] if len(cycles) > 1 else cycles
     p2p = statistics.median(whole) if whole else 0.0
+    whole = detrended[1:] if len(detrended) > 1 else detrended
+    p2p_detrended = statistics.median(whole) if whole else 0.0
     progress, commanded = progress_along_command(rows, walking[0])
     peak, rms = {}, {}
     for joint in JOINTS:
@@ -81,8 +85,18 @@ def recompute(folder):
         peak[joint] = max(abs(t) for t in taus)
         rms[joint] = math.sqrt(statistics.fmean(t * t for t in taus))
     return {"distance_m": distance, "mean_speed_mps": mean_speed, "lateral_velocity_rms_mps": lateral_rms,
-            "body_height_p2p_m": p2p, "joint_torque_peak_nm": peak, "joint_torque_rms_nm": rms,
+            "body_height_p2p_m": p2p, "body_height_p2p_detrended_m": p2p_detrended, "joint_torque_peak_nm": peak, "joint_torque_rms_nm": rms,
             "progress_m": progress, "commanded_path_m": commanded}
+
+
+def about_line(samples):
+    """Peak to peak of z about the chord from the first (t, z) to the last."""
+    if len(samples) < 2:
+        return 0.0
+    (t0, z0), (t1, z1) = samples[0], samples[-1]
+    slope = (z1 - z0) / (t1 - t0) if t1 > t0 else 0.0
+    residuals = [z - z0 - slope * (t - t0) for t, z in samples]
+    return max(residuals) - min(residuals)
 
 
 def heading(row):
@@ -127,7 +141,8 @@ def main():
         ours = recompute(folder)
         # The log keeps six decimals: the tolerances are what that rounding allows.
         for key, absolute in (("distance_m", 1e-5), ("mean_speed_mps", 1e-5), ("lateral_velocity_rms_mps", 1e-5),
-                              ("body_height_p2p_m", 2e-6), ("progress_m", 2e-3), ("commanded_path_m", 1e-3)):
+                              ("body_height_p2p_m", 2e-6), ("body_height_p2p_detrended_m", 5e-6),
+                              ("progress_m", 2e-3), ("commanded_path_m", 1e-3)):
             checked += 1
             if not close(ours[key], metrics[key], 1e-4, absolute):
                 problems.append(f"{folder}: {key} from log.csv {ours[key]:.6g}, metrics.json {metrics[key]:.6g}")

@@ -138,6 +138,34 @@ TEST(Metrics, GaitCyclesFollowTheClocksStepFrequency) {
   EXPECT_GE(m.gait_cycles, 14);
 }
 
+// Up a slope: the body climbs 5 cm per cycle while it bobs ±1 cm. The
+// raw peak-to-peak counts the climb; the detrended one is the bob's 2 cm
+// (a whole period's chord is the climb, up to the last tick's sampling). Progress along the commanded path: the body walks 0.4 of
+// the 0.5 m/s asked, 1 cm sideways of the line.
+TEST(Metrics, OnASlopeTheDetrendedHeightLeavesTheClimbOutAndProgressIsAlongThePath) {
+  constexpr double dt = 1.0 / 800, f = 1.0, bob = 0.01, climb = 0.05;
+  MetricsAccumulator acc(f, 50.5);
+  RunRow row;
+  row.body_orientation = Eigen::Quaterniond::Identity();
+  for (int k = 0; k <= 8000; ++k) {
+    const double t = k * dt;
+    const bool walking = t >= 1.0;
+    row.t = t;
+    row.command = walking ? trajectory::Twist{0.5, 0.0, 0.0} : trajectory::Twist{};
+    const double x = walking ? 0.4 * (t - 1.0) : 0.0;
+    const double z = 0.39 + (walking ? climb * (t - 1.0) : 0.0) + bob * std::sin(2 * std::numbers::pi * f * t);
+    row.body_position = Eigen::Vector3d(x, walking ? 0.01 : 0.0, z);
+    acc.add(row);
+  }
+  const Metrics m = acc.finish();
+  EXPECT_GT(m.body_height_p2p_m, 2 * bob + 0.5 * climb);  // the climb counted
+  EXPECT_NEAR(m.body_height_p2p_detrended_m, 2 * bob, 2e-4);
+  EXPECT_LT(std::abs(m.body_height_p2p_detrended_m - 2 * bob), m.body_height_p2p_m - 2 * bob);
+  EXPECT_NEAR(m.commanded_path_m, 4.5, 1e-3);  // 9 s at 0.5 m/s
+  EXPECT_NEAR(m.progress_m, 3.6, 2e-3);        // 9 s at 0.4 m/s
+  EXPECT_NEAR(m.progress_ratio, 0.8, 1e-3);
+}
+
 TEST(Metrics, StandingStillWalksNothing) {
   MetricsAccumulator acc(1.0, 50.5);
   RunRow row;

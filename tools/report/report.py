@@ -21,6 +21,9 @@ import sys
 import matplotlib
 import yaml
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import verdicts  # noqa: E402  the two questions' rules
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -405,86 +408,78 @@ def find_joints(node):
     return None
 
 
-# --- The table: one rule for every row ---------------------------------------
+# --- The two tables: does the simulation reproduce the hardware, does the ----
+# --- closed loop improve on the paper's controller (tools/report/verdicts.py) -
 
 class Row:
-    """One figure of the paper. `value` gives one number per run (or, with
-    `pooled`, one number from all runs); `paper` is the paper's range
-    [lo, hi] (None: open); `better` the range a controller that beats the
-    paper lands in (None: the paper's claim has no better side)."""
+    """One figure of the paper, for question 1. `value` gives one number per
+    run (`ratio`: the row computes its own interval; `single`: one number
+    from all runs, no interval); `paper` is the paper's range [lo, hi] (None:
+    open), or with `count` the paper's (successes, trials); `differs` says
+    where our measurement is not the paper's."""
 
-    def __init__(self, what, group, paper_text, paper, value, unit="", better=None, digits=3,
-                 pooled=False, count=False):
+    def __init__(self, what, group, paper_text, paper, value, unit="", digits=3, kind="mean", differs=""):
         self.what, self.group, self.paper_text, self.paper = what, group, paper_text, paper
-        self.value, self.unit, self.better, self.digits = value, unit, better, digits
-        self.pooled, self.count = pooled, count
+        self.value, self.unit, self.digits, self.kind, self.differs = value, unit, digits, kind, differs
 
 
-def inside(x, rng):
-    lo, hi = rng
-    return (lo is None or x >= lo) and (hi is None or x <= hi)
+def interval_text(lo, hi, digits):
+    return f"[{lo:.{digits}f}, {hi:.{digits}f}]"
 
 
-def difference(x, rng):
-    """Ours minus the nearest end of the paper's range; 0 inside it."""
-    lo, hi = rng
-    if lo is not None and x < lo:
-        return x - lo
-    if hi is not None and x > hi:
-        return x - hi
-    return 0.0
+def paper_range(row):
+    """The range question 1 compares against: a count's Wilson interval, else the paper's [lo, hi]."""
+    if row.kind == "count":
+        return verdicts.wilson_interval(*row.paper)
+    return row.paper
 
 
-def verdict(x, row, variant):
-    if row.paper is None:
-        return "no figure to compare"
-    side = "above" if difference(x, row.paper) > 0 else "below"
-    if not is_paper_controller(variant) and row.better is not None and inside(x, row.better):
-        return "better than the paper"
-    if inside(x, row.paper):
-        return "reproduced"
-    return f"not reproduced ({side})"
-
-
-class Cell:
-    def __init__(self, text, mean=None, n=0):
-        self.text, self.mean, self.n = text, mean, n
-
-
-def cell_for(row, runs, variant):
+def cell_for(row, runs, judged):
+    """{text, mean, n, lo, hi, verdict} of one column of question 1's table
+    (`judged`: the paper's controller on the realistic plant gets a verdict,
+    a baseline only its value)."""
     if not runs:
         return None
-    if row.pooled:
+    if row.kind == "single":
         x = row.value(runs)
         if x is None:
             return None
-        n = len(runs)
-        text = f"{x:.{row.digits}f}"
-    elif row.count:
+        return {"text": f"{x:.{row.digits}f} (one sweep)", "mean": x, "n": len(runs), "lo": None, "hi": None,
+                "verdict": "not decided: one sweep, no interval" if judged and row.paper else ""}
+    if row.kind == "ratio":
+        x, (lo, hi), n = row.value(runs)
+        if x is None:
+            return None
+    elif row.kind == "count":
         values = [row.value(r) for r in runs]
-        x = statistics.fmean(values)
-        n = len(values)
-        text = f"{sum(values):.0f} of {n}"
+        n, k = len(values), int(sum(values))
+        x = k / n
+        lo, hi = verdicts.wilson_interval(k, n)
     else:
         values = [row.value(r) for r in runs]
-        x = statistics.fmean(values)
-        n = len(values)
-        std = statistics.stdev(values) if n > 1 else 0.0
-        text = f"{x:.{row.digits}f} ± {std:.{row.digits}f} (N {n})" if n > 1 else f"{x:.{row.digits}f} (N 1)"
-    v = verdict(x, row, variant)
-    diff = "" if row.paper is None else f"{difference(x, row.paper):+.{row.digits}f}"
-    return {"text": text, "mean": x, "n": n, "difference": diff, "verdict": v}
+        n, x = len(values), statistics.fmean(values)
+        lo, hi = verdicts.bootstrap_interval(values)
+    if row.kind == "count":
+        text = f"{k} of {n}, rate interval {interval_text(lo, hi, 2)}"
+    else:
+        text = f"{x:.{row.digits}f}, 95 % interval {interval_text(lo, hi, row.digits)} (N {n})"
+    verdict = ""
+    if judged and row.paper is not None:
+        verdict = (f"not decided: {n} run(s), a verdict takes {verdicts.MIN_SAMPLES}" if n < verdicts.MIN_SAMPLES
+                   else verdicts.reproduces((lo, hi), paper_range(row)))
+    return {"text": text, "mean": x, "n": n, "lo": lo, "hi": hi, "verdict": verdict}
 
 
 def lateral_ratio(groups, variant):
     def fn(_runs):
-        at_1 = groups.get((variant, "flat"), [])
-        at_075 = groups.get((variant, "flat_075"), [])
-        if not at_1 or not at_075:
-            return None
-        a = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in at_1)
-        b = statistics.fmean(r.metrics["lateral_velocity_rms_mps"] for r in at_075)
-        return b / a if a > 0 else None
+        at_1 = [r.metrics["lateral_velocity_rms_mps"] for r in groups.get((variant, "flat"), [])]
+        at_075 = [r.metrics["lateral_velocity_rms_mps"] for r in groups.get((variant, "flat_075"), [])]
+        if not at_1 or not at_075 or statistics.fmean(at_1) <= 0:
+            return None, (None, None), 0
+        x = statistics.fmean(at_075) / statistics.fmean(at_1)
+        if len(at_1) < 2 or len(at_075) < 2:
+            return x, (x, x), min(len(at_1), len(at_075))
+        return x, verdicts.bootstrap_ratio_interval(at_075, at_1), min(len(at_1), len(at_075))
     return fn
 
 
@@ -504,71 +499,139 @@ def hz(f):
     return f"{float(f):.1f}" if float(f) == round(float(f), 1) else f"{float(f):g}"
 
 
-def table(groups, variants, ratings):
-    """[(row, {variant: cell or None})] for every figure of the paper's evaluation."""
+TRUTH = "ours: MuJoCo's truth; the paper's: the robot's own estimate (SLAM payload, kinematics)"
+
+
+def reproduction_rows(groups, ratings):
+    """Question 1's rows: every figure of the paper's evaluation."""
     cmd = first_value(groups, "flat", lambda r: round(r.metrics["commanded_speed_mps"], 3), 0.5)
     dist = first_value(groups, "flat", lambda r: target_distance(r) or 0.0, 20.0)
     freq = first_value(groups, "flat", lambda r: r.scenario.get("step_frequency", 1.0), 1.0)
-    t_cmd = first_value(groups, "tunnel_amble", lambda r: round(r.metrics["commanded_speed_mps"], 3), 0.3)
     t_dist = first_value(groups, "tunnel_amble", lambda r: target_distance(r) or 0.0, 15.0)
     c_dist = first_value(groups, "qualification_course", lambda r: target_distance(r) or 0.0, 25.0)
     rows = [
         Row(f"Tripod {hz(freq)} Hz, {cmd:g} m/s commanded, {dist:g} m flat: runs that walked the distance",
-            "flat", "5 of 5", (1.0, 1.0), lambda r: float(reached_target(r)), count=True),
-        Row("  mean speed [m/s]", "flat", f"below the {cmd:g} m/s command (Fig. 12); better: within 3 % of it",
-            (None, cmd), lambda r: r.metrics["mean_speed_mps"], better=(0.97 * cmd, 1.03 * cmd)),
-        Row("  body height peak-to-peak per gait cycle [m]", "flat", "0.02–0.03; better: below",
-            (0.02, 0.03), lambda r: r.metrics["body_height_p2p_m"], better=(0.0, 0.02), digits=4),
+            "flat", "5 of 5", (5, 5), lambda r: float(reached_target(r)), kind="count"),
+        Row("  mean speed [m/s]", "flat", f"below the {cmd:g} m/s command (Fig. 12): [—, {cmd:g}]",
+            (None, cmd), lambda r: r.metrics["mean_speed_mps"], differs=TRUTH),
+        Row("  body height peak-to-peak per gait cycle [m]", "flat", "[0.02, 0.03]",
+            (0.02, 0.03), lambda r: r.metrics["body_height_p2p_m"], digits=4, differs=TRUTH),
         Row("  lateral velocity RMS [m/s]", "flat", "(Fig. 13, no number given)", None,
-            lambda r: r.metrics["lateral_velocity_rms_mps"], digits=4),
+            lambda r: r.metrics["lateral_velocity_rms_mps"], digits=4, differs=TRUTH),
     ]
     for joint in JOINTS:
         cont, peak = ratings[joint]["continuous"], ratings[joint]["peak"]
         if joint == "femur":
-            text, rng = f"above its continuous rating ({cont:g}), below its peak ({peak:g}) in stance", (cont, peak)
+            text, rng = f"above its continuous rating, below its peak in stance: [{cont:g}, {peak:g}]", (cont, peak)
         else:
-            text, rng = f"below its continuous rating ({cont:g})", (0.0, cont)
+            text, rng = f"below its continuous rating: [0, {cont:g}]", (0.0, cont)
         rows.append(Row(f"  {joint} torque, peak over the run [N·m]", "flat", text, rng,
-                        (lambda j: lambda r: r.metrics["joint_torque_peak_nm"][j])(joint), digits=1))
+                        (lambda j: lambda r: r.metrics["joint_torque_peak_nm"][j])(joint), digits=1,
+                        differs="ours: the simulated SEA's; the paper's: the drives' measured torque"))
     rows += [
         Row("  tip tracking RMS, all legs [m]", "flat", "(Fig. 10c, no number given)", None,
             lambda r: r.metrics["tip_tracking_rms_m"], digits=4),
-        Row(f"Qualification course: runs that walked its {c_dist:g} m", "qualification_course", "completed",
-            (1.0, 1.0), lambda r: float(reached_target(r)), count=True),
-        Row(f"Tunnel, amble: runs that walked {t_dist:g} m", "tunnel_amble", f"{t_dist:g} m, then a tibia linkage failed",
-            (1.0, 1.0), lambda r: float(reached_target(r)), count=True),
-        Row("  mean speed in the tunnel [m/s]", "tunnel_amble", f"0.283 (±5 %); better: above, to the {t_cmd:g} m/s command",
-            (0.283 * 0.95, 0.283 * 1.05), lambda r: r.metrics["mean_speed_mps"], better=(0.283 * 1.05, 1.03 * t_cmd)),
+        Row(f"Qualification course: runs that walked its {c_dist:g} m", "qualification_course", "completed: 1 of 1",
+            (1, 1), lambda r: float(reached_target(r)), kind="count",
+            differs="ours: a synthetic course of rock, dirt and grass; the paper's: the real one"),
+        Row(f"Tunnel, amble: runs that walked {t_dist:g} m", "tunnel_amble", f"{t_dist:g} m, then a tibia linkage failed: 1 of 1",
+            (1, 1), lambda r: float(reached_target(r)), kind="count",
+            differs="ours: a synthetic tunnel; the paper's: the real mine"),
+        Row("  mean speed in the tunnel [m/s]", "tunnel_amble", "0.283 (±5 %): [0.269, 0.297]",
+            (0.283 * 0.95, 0.283 * 1.05), lambda r: r.metrics["mean_speed_mps"],
+            differs="ours: a synthetic tunnel and MuJoCo's truth; the paper's: the real mine, SLAM"),
         Row("Simulation test, amble: mean speed [m/s]", "amble_sim", "(Fig. 10a, no number given)", None,
             lambda r: r.metrics["mean_speed_mps"]),
+        Row("Lateral velocity RMS, 0.75 Hz over 1.0 Hz (ratio of the means over seeds)", "flat_075",
+            "above 1: larger at 0.75 Hz (resonance, Fig. 13): [1, —]", (1.0, None), None, digits=2, kind="ratio",
+            differs="ours: at equal command, which the paper's controller walks slower at 0.75 Hz"),
     ]
-    ratio_rows = Row("Lateral velocity RMS, 0.75 Hz over 1.0 Hz (means over seeds)", "flat_075",
-                     "above 1: larger at 0.75 Hz (resonance, Fig. 13); better: no resonance, at most 1",
-                     (1.0, None), None, better=(None, 1.0), digits=2, pooled=True)
     s_dist = first_value(groups, "sweep", lambda r: target_distance(r) or 0.0, 20.0)
-    sweep_row = Row(f"Highest commanded speed walked for {s_dist:g} m (≥ {WALKED_SHARE:.0%} of it), tripod [m/s]",
-                    "sweep", "0.5; better: above",
-                    (0.5, 0.5), best_stable_speed, better=(0.5 + 1e-9, None), digits=2, pooled=True)
+    rows.append(Row(f"Highest commanded speed walked for {s_dist:g} m (≥ {WALKED_SHARE:.0%} of it), tripod [m/s]",
+                    "sweep", "0.5", (0.5, 0.5), best_stable_speed, digits=2, kind="single"))
+    return rows
+
+
+def reproduction_table(groups, variants, ratings):
+    """[(row, {variant: cell or None})]: the paper's controller judged, the ideal plant as a baseline."""
     out = []
-    for row in rows + [ratio_rows, sweep_row]:
+    for row in reproduction_rows(groups, ratings):
         cells = {}
         for variant in variants:
-            if row is ratio_rows:
+            if not is_paper_controller(variant):
+                continue  # question 2 compares the others with the paper's controller, not with the robot
+            if row.kind == "ratio":
                 row.value = lateral_ratio(groups, variant)
-            cells[variant] = cell_for(row, groups.get((variant, row.group), []), variant)
+            cells[variant] = cell_for(row, groups.get((variant, row.group), []), variant == PAPER_ON_REALISTIC)
         out.append((row, cells))
     return out
 
 
-VERDICT_RULE = (
-    "Each cell: our mean ± standard deviation over the N runs (seeds) of that row's experiment; the "
-    "difference, our mean minus the nearest end of the paper's range (0 inside it), in the row's unit; and a "
-    "verdict. For the paper's controller the question is whether the simulation reproduces the real robot: "
-    "<i>reproduced</i> when our mean lies in the paper's range, else <i>not reproduced</i> (above or below). "
-    "For another controller the question is whether it beats the robot: <i>better than the paper</i> when "
-    "our mean lies in the row's better range (named in the paper column), else <i>reproduced</i> in the "
-    "paper's range, else <i>not reproduced</i>. A run walked its distance when it reached its scenario's distance "
-    "target within 1 %, did not fall and was not interrupted.")
+PAPER_ON_REALISTIC = ("paper", "realistic")
+CLOSED_ON_REALISTIC = ("closed_loop", "realistic")
+
+# Question 2: (label, experiment, metric, higher is better, practical
+# threshold in the metric's unit, digits). The thresholds are assumed: the
+# smallest difference that would change how a user judges the walk.
+COMPARISONS = [
+    ("walked the distance (share of runs)", "flat", lambda r: float(reached_target(r)), True, 0.2, 2),
+    ("mean speed [m/s]", "flat", lambda r: r.metrics["mean_speed_mps"], True, 0.02, 3),  # 4 % of the 0.5 m/s command
+    ("body height peak-to-peak [m]", "flat", lambda r: r.metrics["body_height_p2p_m"], False, 0.002, 4),  # 2 mm
+    ("lateral velocity RMS [m/s]", "flat", lambda r: r.metrics["lateral_velocity_rms_mps"], False, 0.005, 4),
+    ("tip tracking RMS [m]", "flat", lambda r: r.metrics["tip_tracking_rms_m"], False, 0.002, 4),
+    ("cross-track max [m]", "flat", lambda r: r.metrics.get("cross_track_max_m", 0.0), False, 0.05, 3),  # 5 cm
+    ("|heading change| [°]", "flat", lambda r: abs(r.metrics.get("heading_change_deg", 0.0)), False, 1.0, 2),
+    ("cost of transport", "flat", lambda r: r.metrics.get("cost_of_transport", 0.0), False, 0.05, 3),
+    ("lateral velocity RMS at 0.75 Hz [m/s]", "flat_075", lambda r: r.metrics["lateral_velocity_rms_mps"], False, 0.005, 4),
+    ("mean speed in the tunnel [m/s]", "tunnel_amble", lambda r: r.metrics["mean_speed_mps"], True, 0.02, 3),
+    ("course: progress along the commanded path [m]", "qualification_course",
+     lambda r: r.metrics.get("progress_m", r.metrics["distance_m"]), True, 0.5, 2),
+]
+
+
+def paired(groups, key, value):
+    """[(paper's, closed loop's)] per seed both ran."""
+    by_seed = {}
+    for variant, slot in ((PAPER_ON_REALISTIC, 0), (CLOSED_ON_REALISTIC, 1)):
+        for r in groups.get((variant, key), []):
+            by_seed.setdefault(r.metrics.get("seed"), [None, None])[slot] = value(r)
+    return [tuple(v) for _, v in sorted(by_seed.items(), key=lambda kv: str(kv[0])) if None not in v]
+
+
+def improvement_table(groups):
+    """Question 2's rows: {label, paper, closed, diff, lo, hi, n, threshold, better_side, verdict}."""
+    out = []
+    for label, key, value, higher, threshold, digits in COMPARISONS:
+        pairs = paired(groups, key, value)
+        if not pairs:
+            continue
+        diffs = [c - p for p, c in pairs]
+        lo, hi = verdicts.bootstrap_interval(diffs)
+        n = len(pairs)
+        verdict = (f"not decided: {n} pair(s), a verdict takes {verdicts.MIN_SAMPLES}" if n < verdicts.MIN_SAMPLES
+                   else verdicts.improves((lo, hi), threshold, higher))
+        out.append({"label": label, "paper": statistics.fmean(p for p, _ in pairs),
+                    "closed": statistics.fmean(c for _, c in pairs), "diff": statistics.fmean(diffs), "lo": lo,
+                    "hi": hi, "n": len(pairs), "threshold": threshold, "higher": higher, "digits": digits,
+                    "verdict": verdict})
+    return out
+
+
+REPRODUCE_RULE = (
+    "Does the simulation reproduce the hardware? Only the paper's controller on the realistic plant is judged: "
+    "its mean over the runs (seeds) with a 95 % bootstrap interval (a success count: its rate with the 95 % "
+    "Wilson interval, against the Wilson interval of the paper's own count) against the paper's range. "
+    "<i>reproduced</i> when the interval lies inside the range, <i>not reproduced</i> (above or below) when it "
+    "lies wholly outside, <i>inconclusive</i> when it straddles an end of it; fewer than ten runs, or one "
+    "sweep, are not decided. The ideal plant is shown as the baseline, without a verdict. The last column says where our "
+    "measurement is not the paper's. A run walked its distance when its progress along the commanded path "
+    "reached the scenario's distance, without a fall or a stall.")
+IMPROVE_RULE = (
+    "Does the closed loop improve on the paper's controller? The two on the same realistic plant and the same "
+    "seeds: per seed the closed loop's value minus the paper's controller's, their mean with a 95 % bootstrap "
+    "interval. <i>better</i> (or <i>worse</i>) when the whole interval lies past the row's practical threshold on "
+    "that side, <i>no difference</i> when it lies within ±threshold, <i>inconclusive</i> otherwise; fewer "
+    "than ten pairs are not decided. Nothing here compares a simulated controller with the hardware's figures.")
 
 
 def group(runs):
@@ -604,6 +667,20 @@ def main():
     except OSError as e:
         print(f"report: {e.filename}: {e.strerror}", file=sys.stderr)
         sys.exit(1)
+
+
+def seed_sets_text(runs):
+    """Which seeds the runs drew: development (1-999) or evaluation (1001 and up)."""
+    seeds = sorted({int(r.metrics["seed"]) for r in runs if "seed" in r.metrics})
+    dev = [x for x in seeds if x < 1000]
+    ev = [x for x in seeds if x > 1000]
+    parts = []
+    if ev:
+        parts.append(f"evaluation seeds {ev[0]}–{ev[-1]}" if len(ev) > 1 else f"evaluation seed {ev[0]}")
+    if dev:
+        parts.append(f"development seeds {dev[0]}–{dev[-1]} (tuned on: not acceptance figures)" if len(dev) > 1
+                     else f"development seed {dev[0]} (tuned on: not an acceptance figure)")
+    return ", ".join(parts) or "no seeds recorded"
 
 
 def rtf_text(run):
@@ -683,7 +760,8 @@ def report():
             shutil.copyfile(video, os.path.join(args.out, target))
             videos.append((f"{r.name}, {variant_label(variant_of(r))}", target))
 
-    rows = table(groups, variants, ratings)
+    rows = reproduction_table(groups, variants, ratings)
+    comparisons = improvement_table(groups)
     e = html.escape
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>leggo report</title>",
              "<style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
@@ -693,32 +771,54 @@ def report():
              ".v-not{color:#b3261e}.small{font-size:85%;color:#555}td.sub{padding-left:2em}</style></head><body>",
              "<h1>leggo: Bruce in simulation against the paper</h1>",
              f"<p>{len(runs)} run(s) in {len(variants)} configuration(s): "
-             f"{e('; '.join(variant_label(v) for v in variants))} (README, \"Plant profiles\" and \"The closed loop\").</p>",
+             f"{e('; '.join(variant_label(v) for v in variants))}; {e(seed_sets_text(runs))}.</p>",
              "<h2>Verdicts</h2><ul>"]
-    for v in variants:
-        verdicts = [cells[v]["verdict"] for _, cells in rows if cells.get(v) and cells[v]["verdict"] != "no figure to compare"]
-        counts = {k: sum(1 for x in verdicts if x.startswith(k)) for k in ("reproduced", "better", "not reproduced")}
-        parts.append(f"<li>{e(variant_label(v))}: of {len(verdicts)} figures with a paper value, {counts['reproduced']} "
-                     f"reproduced, {counts['better']} better than the paper, {counts['not reproduced']} not reproduced</li>")
-    parts.append("</ul><h2>Metrics beside the paper</h2><table id='metrics'><tr><th>figure</th><th>paper</th>")
-    for v in variants:
+    judged = [c[PAPER_ON_REALISTIC]["verdict"] for _, c in rows if c.get(PAPER_ON_REALISTIC) and c[PAPER_ON_REALISTIC]["verdict"]]
+    if judged:
+        counts = {k: sum(1 for x in judged if x.startswith(k)) for k in ("reproduced", "not reproduced")}
+        parts.append(f"<li>Does the simulation reproduce the hardware? Of {len(judged)} figures of the paper, "
+                     f"{counts['reproduced']} reproduced, {counts['not reproduced']} not reproduced, "
+                     f"{len(judged) - counts['reproduced'] - counts['not reproduced']} not decided by their interval</li>")
+    if comparisons:
+        tally = {k: sum(1 for c in comparisons if c["verdict"] == k) for k in ("better", "worse", "no difference")}
+        parts.append(f"<li>Does the closed loop improve on the paper's controller? Of {len(comparisons)} paired "
+                     f"comparisons, {tally['better']} better, {tally['worse']} worse, {tally['no difference']} no "
+                     f"difference, {len(comparisons) - sum(tally.values())} inconclusive</li>")
+    parts.append("</ul><h2>Does the simulation reproduce the hardware?</h2>"
+                 "<table id='reproduce'><tr><th>figure</th><th>paper</th>")
+    shown = [v for v in variants if is_paper_controller(v)]
+    for v in shown:
         parts.append(f"<th>{e(variant_label(v))}</th>")
-    parts.append("</tr>")
+    parts.append("<th>where the measurements differ</th></tr>")
     for row, cells in rows:
         indent = " class='sub'" if row.what.startswith(" ") else ""  # a row under the experiment above it
         parts.append(f"<tr><td{indent}>{e(row.what.strip())}</td><td>{e(row.paper_text)}</td>")
-        for v in variants:
+        for v in shown:
             c = cells.get(v)
             if c is None:
                 parts.append("<td class='small'>not in these runs (leggo suite paper runs it)</td>")
                 continue
-            cls = ("v-better" if c["verdict"].startswith("better") else "v-not" if c["verdict"].startswith("not")
-                   else "v-reproduced" if c["verdict"] == "reproduced" else "small")
-            diff = f"<br><span class='small'>difference {e(c['difference'])}</span>" if c["difference"] else ""
-            parts.append(f"<td data-mean='{c['mean']!r}' data-n='{c['n']}'>{e(c['text'])}{diff}<br>"
+            cls = ("v-not" if c["verdict"].startswith("not reproduced") else
+                   "v-reproduced" if c["verdict"] == "reproduced" else "small")
+            bounds = "" if c["lo"] is None else f" data-lo='{c['lo']!r}' data-hi='{c['hi']!r}'"
+            parts.append(f"<td data-mean='{c['mean']!r}' data-n='{c['n']}'{bounds}>{e(c['text'])}<br>"
                          f"<span class='{cls}'>{e(c['verdict'])}</span></td>")
-        parts.append("</tr>")
-    parts.append(f"</table><p class='small'>{VERDICT_RULE}</p>")
+        parts.append(f"<td class='small'>{e(row.differs)}</td></tr>")
+    parts.append(f"</table><p class='small'>{REPRODUCE_RULE}</p>")
+    if comparisons:
+        parts.append("<h2>Does the closed loop improve on the paper's controller?</h2><table id='improve'><tr>"
+                     "<th>figure</th><th>paper's controller</th><th>closed loop</th>"
+                     "<th>closed loop − paper's, 95 % interval (pairs)</th><th>practical threshold</th><th>verdict</th></tr>")
+        for c in comparisons:
+            d = c["digits"]
+            cls = "v-better" if c["verdict"] == "better" else "v-not" if c["verdict"] == "worse" else "small"
+            side = "higher is better" if c["higher"] else "lower is better"
+            parts.append(f"<tr><td>{e(c['label'])}</td><td>{c['paper']:.{d}f}</td><td>{c['closed']:.{d}f}</td>"
+                         f"<td data-diff='{c['diff']!r}' data-lo='{c['lo']!r}' data-hi='{c['hi']!r}' data-n='{c['n']}'>"
+                         f"{c['diff']:+.{d}f} {interval_text(c['lo'], c['hi'], d)} ({c['n']})</td>"
+                         f"<td data-threshold='{c['threshold']!r}'>±{c['threshold']:g} ({side})</td>"
+                         f"<td><span class='{cls}'>{e(c['verdict'])}</span></td></tr>")
+        parts.append(f"</table><p class='small'>{IMPROVE_RULE}</p>")
     for v, sweep in sweeps.items():
         parts.append(f"<h3>Speed sweep, {e(variant_label(v))}</h3><table><tr><th>commanded [m/s]</th>"
                      "<th>after the limiter [m/s]</th><th>walked [m/s]</th><th>step frequency [Hz]</th>"

@@ -8,6 +8,8 @@
 //   mean_speed_mps             distance / walking time
 //   lateral_velocity_rms_mps   RMS of the body-frame lateral velocity while walking
 //   body_height_p2p_m          median over whole gait cycles (1/f each) of max − min body z
+//   body_height_p2p_detrended_m  likewise, of z about the chord from the cycle's first
+//                              sample to its last: without the climb of a slope (truth, like the above)
 //   tip_tracking_rms_m         RMS over legs and ticks of |commanded − actual tip|
 //   joint_torque_peak_nm / _rms_nm   per joint type, applied torque over all legs
 //   thermal_load_peak          per joint type, largest SEA thermal state (1 = continuous rating)
@@ -34,6 +36,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "leggo/experiment/contact_score.hpp"
@@ -45,7 +48,7 @@ namespace leggo::experiment {
 
 struct Metrics {
   double distance_m = 0, commanded_speed_mps = 0, limited_speed_mps = 0, mean_speed_mps = 0, lateral_velocity_rms_mps = 0;
-  double body_height_p2p_m = 0, tip_tracking_rms_m = 0;
+  double body_height_p2p_m = 0, body_height_p2p_detrended_m = 0, tip_tracking_rms_m = 0;
   std::array<double, 3> joint_torque_peak_nm{}, joint_torque_rms_nm{}, thermal_load_peak{};
   bool fell = false;
   double sim_time_s = 0, wall_time_s = 0, real_time_factor = 0, outside_step_share = 0;
@@ -110,7 +113,8 @@ class MetricsAccumulator {
   long tau_samples_ = 0;
   // Body height per gait cycle while walking.
   double cycle_start_ = 0.0, cycle_min_ = 1e9, cycle_max_ = -1e9;
-  std::vector<double> cycle_p2p_;
+  std::vector<double> cycle_p2p_, cycle_detrended_p2p_;
+  std::vector<std::pair<double, double>> cycle_samples_;  // (t, body z) of the cycle under way
   ContactScorer contact_;
   EstimationScorer estimation_;
 };

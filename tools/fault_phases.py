@@ -1,0 +1,191 @@
+#!/usr/bin/python3
+"""Faults at every phase of the gait: the leg-failure matrix's cases, each
+struck at several phases of a gait cycle and on several seeds.
+
+Usage: fault_phases.py --out DIR [--leggo PATH] [--jobs N] [--phases 8]
+                       [--seeds 1001,1002,1003] [--legs FL,...] [--types limp,...]
+
+One fault time per case (tools/fault_matrix.py) hides how a detection
+depends on where in its step the leg is when the fault strikes: a weakened
+drive is found only when a stance asks more than it still has. Here each
+case of the flat matrix (the tripod at 1 Hz, 0.3 m/s, 45 s, the realistic
+plant) is struck at `--phases` times spread over one gait cycle from 6 s on,
+on each seed. DIR/phases.md tabulates per case: the runs, the detection
+delay's median, 95th percentile and largest over the detected runs, the
+share of runs that miss the 0.5 s target (undetected, or later) with its
+95 % Wilson interval, the share of detections naming the right joint, the
+reasons named, and the median speed retained. A weakened drive that no
+stance asked for more than it still had (read from the run's log: the
+joint's commanded torque against the weakened share of its peak) cannot be
+detected by design: such runs are counted apart, not as misses. Exit 0; 2 on
+bad arguments (DIR must not exist or be empty).
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+
+import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fault_matrix as matrix  # noqa: E402  the cases, the base scenario and the targets
+
+CYCLE = 1.0  # s: the flat matrix walks the tripod at 1 Hz
+
+
+def wilson(k, n, z=1.959964):
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def femur_peak():
+    with open(os.path.join(matrix.ROOT, "config", "robots", "bruce.yaml")) as f:
+        robot = yaml.safe_load(f)
+    return float(robot["legs"]["joints"]["femur"]["peak_torque"])
+
+
+def asked_beyond(out, leg, joint, fault_t, limit):
+    """Whether the joint's commanded torque exceeded `limit` after the fault (from log.csv)."""
+    column = f"{leg}_{joint}_tau_cmd"
+    with open(os.path.join(out, "log.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            if float(row["t"]) >= fault_t and abs(float(row[column])) > limit:
+                return True
+    return False
+
+
+def run_one(args, t, leg, phase, seed, peak):
+    fault_t = matrix.FAULT_AT + phase * CYCLE / args.phases
+    name = f"{t}_{leg or 'imu'}_p{phase}_s{seed}"
+    s = matrix.base_scenario("flat")
+    s["name"] = name
+    s["seed"] = seed
+    fault = {"t": round(fault_t, 6), "type": t, **matrix.TYPES[t]}
+    if leg:
+        fault["leg"] = leg
+    s["faults"] = [fault]
+    scenario = os.path.join(args.out, "scenarios", name + ".yaml")
+    with open(scenario, "w") as f:
+        yaml.safe_dump(s, f, sort_keys=False)
+    out = os.path.join(args.out, "runs", name)
+    with open(out + ".txt", "w") as log:
+        subprocess.call([args.leggo, "run", scenario, "--out", out], stdout=log, stderr=subprocess.STDOUT)
+    try:
+        with open(os.path.join(out, "metrics.json")) as f:
+            m = json.load(f)
+    except (OSError, ValueError):
+        return (t, leg), {"error": f"no metrics: see {out}.txt"}
+    r = m["faults"][0]
+    result = {"detected": r.get("detected", False), "delay": r.get("detection_delay_s"),
+              "reason": r.get("detected_as"), "joint": r.get("detected_joint"), "retained": r.get("speed_retained"),
+              "fell": m["fell"], "phase": phase, "seed": seed}
+    if t == "weak":
+        limit = matrix.TYPES[t]["fraction"] * peak
+        result["asked_beyond"] = asked_beyond(out, leg, matrix.TYPES[t]["joint"], fault_t, limit)
+    return (t, leg), result
+
+
+def quantile(values, q):
+    v = sorted(values)
+    return v[min(len(v) - 1, max(0, math.ceil(q * len(v)) - 1))]
+
+
+def row(t, leg, results):
+    runs = [r for r in results if "error" not in r]
+    undetectable = [r for r in runs if r.get("asked_beyond") is False and not r["detected"]]
+    judged = [r for r in runs if r not in undetectable]
+    detected = [r for r in judged if r["detected"] and r["delay"] is not None]
+    delays = [r["delay"] for r in detected]
+    missed = sum(1 for r in judged if not (r["detected"] and r["delay"] is not None and r["delay"] <= matrix.TARGETS["delay"]))
+    lo, hi = wilson(missed, len(judged))
+    joint = matrix.TYPES[t].get("joint")
+    right = sum(1 for r in detected if joint is None or r["joint"] == joint)
+    reasons = sorted({r["reason"] for r in detected if r["reason"]})
+    retained = [r["retained"] for r in runs if r["retained"] is not None]
+    cells = [t, leg or "—", str(len(runs)),
+             "—" if not delays else f"{statistics.median(delays):.2f} / {quantile(delays, 0.95):.2f} / {max(delays):.2f}",
+             f"{missed} of {len(judged)} [{lo:.2f}, {hi:.2f}]" if judged else "—",
+             str(len(undetectable)) if t == "weak" else "—",
+             f"{right} of {len(detected)}" if detected and joint else "—",
+             ", ".join(reasons) or "—",
+             f"{statistics.median(retained):.2f}" if retained else "—",
+             str(sum(1 for r in runs if r["fell"]))]
+    return "| " + " | ".join(cells) + " |", {"runs": len(runs), "missed": missed, "judged": len(judged),
+                                              "undetectable": len(undetectable), "delays": delays}
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--out", required=True)
+    p.add_argument("--leggo", default=os.path.join(matrix.ROOT, "build", "apps", "leggo", "leggo"))
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--phases", type=int, default=8)
+    p.add_argument("--seeds", default="1001,1002,1003")
+    p.add_argument("--legs", default=",".join(matrix.LEGS))
+    p.add_argument("--types", default=",".join(matrix.TYPES))
+    args = p.parse_args()
+    args.legs, args.types = args.legs.split(","), args.types.split(",")
+    try:
+        seeds = [int(x) for x in args.seeds.split(",")]
+    except ValueError:
+        seeds = []
+    bad = ([f"leg '{x}' (one of {', '.join(matrix.LEGS)})" for x in args.legs if x not in matrix.LEGS] +
+           [f"type '{x}' (one of {', '.join(matrix.TYPES)})" for x in args.types if x not in matrix.TYPES] +
+           ([] if seeds and all(s >= 1 for s in seeds) else [f"--seeds '{args.seeds}' (whole numbers from 1, comma-separated)"]) +
+           ([] if 1 <= args.phases <= 100 else [f"--phases {args.phases} (1 to 100)"]) +
+           ([] if args.jobs >= 1 else [f"--jobs {args.jobs} (at least 1)"]))
+    if bad:
+        print("fault_phases.py: bad " + "; ".join(bad), file=sys.stderr)
+        sys.exit(2)
+    if not os.access(args.leggo, os.X_OK):
+        print(f"fault_phases.py: no leggo binary at {args.leggo} (build first, or give --leggo)", file=sys.stderr)
+        sys.exit(2)
+    if os.path.exists(args.out) and os.listdir(args.out):
+        print(f"fault_phases.py: {args.out} exists and is not empty: give a new folder", file=sys.stderr)
+        sys.exit(2)
+    for sub in ("scenarios", "runs"):
+        os.makedirs(os.path.join(args.out, sub), exist_ok=True)
+    peak = femur_peak()
+    todo = [(t, leg, k, s) for _, t, leg in matrix.cases(argparse.Namespace(terrains=["flat"], types=args.types, legs=args.legs))
+            for k in range(args.phases) for s in seeds]
+    results = {}
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+        futures = [pool.submit(run_one, args, t, leg, k, s, peak) for t, leg, k, s in todo]
+        for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            key, r = f.result()
+            results.setdefault(key, []).append(r)
+            if n % 20 == 0 or n == len(todo):
+                print(f"[{n}/{len(todo)}] runs done", flush=True)
+    head = ("| fault | leg | runs | delay median / p95 / max (s) | missed 0.5 s [95 % interval] | "
+            "weak, never asked beyond it | right joint | reasons named | speed retained (median) | fell |")
+    lines = [head, "|" + "---|" * (head.count("|") - 1)]
+    summary = {}
+    for t in args.types:
+        for leg in ([None] if t == "imu_dropout" else args.legs):
+            line, s = row(t, leg, results.get((t, leg), []))
+            lines.append(line)
+            summary[f"{t}_{leg or 'imu'}"] = s
+    total_missed = sum(s["missed"] for s in summary.values())
+    total_judged = sum(s["judged"] for s in summary.values())
+    with open(os.path.join(args.out, "phases.md"), "w") as f:
+        f.write("\n".join(lines) + "\n\n")
+        f.write(f"{total_missed} of {total_judged} runs miss the 0.5 s target over {args.phases} phases × "
+                f"{len(seeds)} seeds; weak-drive runs never asked beyond what was left are counted apart.\n")
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump({"phases": args.phases, "seeds": seeds, "cases": summary, "runs": len(todo)}, f, indent=1)
+    print("\n".join(lines))
+    print(f"{total_missed} of {total_judged} runs miss the 0.5 s target; {os.path.join(args.out, 'phases.md')}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
