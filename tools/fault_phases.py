@@ -17,8 +17,10 @@ share of runs that miss the 0.5 s target (undetected, or later) with its
 reasons named, and the median speed retained. A weakened drive that no
 stance asked for more than it still had (read from the run's log: the
 joint's commanded torque against the weakened share of its peak) cannot be
-detected by design: such runs are counted apart, not as misses. Exit 0; 2 on
-bad arguments (DIR must not exist or be empty).
+detected by design: such runs are counted apart, not as misses. Each run's
+log.csv is read and removed (a thousand logs would fill tens of gigabytes;
+`leggo run DIR/scenarios/NAME.yaml` writes one again). Exit 0; 1 when a run
+gave no result; 2 on bad arguments (DIR must not exist or be empty).
 """
 import argparse
 import concurrent.futures
@@ -33,18 +35,11 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
 import fault_matrix as matrix  # noqa: E402  the cases, the base scenario and the targets
+from verdicts import wilson_interval as wilson  # noqa: E402  the report's interval of a rate
 
 CYCLE = 1.0  # s: the flat matrix walks the tripod at 1 Hz
-
-
-def wilson(k, n, z=1.959964):
-    if n == 0:
-        return 0.0, 1.0
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def femur_peak():
@@ -85,12 +80,18 @@ def run_one(args, t, leg, phase, seed, peak):
     except (OSError, ValueError):
         return (t, leg), {"error": f"no metrics: see {out}.txt"}
     r = m["faults"][0]
+    weak_beyond = None
+    if t == "weak":
+        limit = matrix.TYPES[t]["fraction"] * peak
+        weak_beyond = asked_beyond(out, leg, matrix.TYPES[t]["joint"], fault_t, limit)
+    # The log is read: a thousand runs' logs would fill tens of gigabytes.
+    # `leggo run DIR/scenarios/NAME.yaml` writes one again.
+    os.remove(os.path.join(out, "log.csv"))
     result = {"detected": r.get("detected", False), "delay": r.get("detection_delay_s"),
               "reason": r.get("detected_as"), "joint": r.get("detected_joint"), "retained": r.get("speed_retained"),
               "fell": m["fell"], "phase": phase, "seed": seed}
-    if t == "weak":
-        limit = matrix.TYPES[t]["fraction"] * peak
-        result["asked_beyond"] = asked_beyond(out, leg, matrix.TYPES[t]["joint"], fault_t, limit)
+    if weak_beyond is not None:
+        result["asked_beyond"] = weak_beyond
     return (t, leg), result
 
 
@@ -184,6 +185,11 @@ def main():
         json.dump({"phases": args.phases, "seeds": seeds, "cases": summary, "runs": len(todo)}, f, indent=1)
     print("\n".join(lines))
     print(f"{total_missed} of {total_judged} runs miss the 0.5 s target; {os.path.join(args.out, 'phases.md')}")
+    errors = [(key, r["error"]) for key, rs in results.items() for r in rs if "error" in r]
+    if errors:
+        print(f"fault_phases.py: {len(errors)} runs gave no result (the first: {errors[0][1]}); "
+              "the table counts only the others", file=sys.stderr)
+        return 1
     return 0
 
 

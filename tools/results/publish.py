@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Writes one results page of docs/results/ from the runs that measure it.
 
-Usage: publish.py SPEC.yaml [--leggo LEGGO] [--from CAMPAIGN_DIR] [--jobs N] [--out FILE.md]
+Usage: publish.py SPEC.yaml [--leggo LEGGO] [--from CAMPAIGN_DIR] [--jobs N] [--out FILE.md] [--keep]
 
 SPEC names either a campaign file and the metrics (keys of each run's
 metrics.json) to tabulate (with `success: true`, also each cell's runs that
@@ -15,7 +15,9 @@ its table; above it the provenance — the command that ran it, the commit,
 the seeds, the machine and the date. The commit, machine and date are taken as the command starts
 (and kept in the folder, publish_provenance.json, for --from); a tree with
 uncommitted changes says so. The page is written beside its target and
-renamed into place; nothing is written when a run did not finish.
+renamed into place; nothing is written when a run did not finish. The
+temporary folder the runs went into is removed once the page is written
+(`--keep` keeps it); a failed publish keeps it and says where.
 
 The numbers on the page are the runs' own: nothing is typed. The test
 results.pages_name_commands checks that every table names a command that
@@ -27,6 +29,7 @@ import json
 import os
 import platform
 import shlex
+import shutil
 import statistics
 import subprocess
 import sys
@@ -203,6 +206,9 @@ def main():
     ap.add_argument("--from", dest="source", help="a folder the spec's command already wrote")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", help="the page (default: docs/results/NAME.md)")
+    ap.add_argument("--keep", action="store_true",
+                    help="keep the runs' folder (for --from); by default the folder publish.py made is removed "
+                         "once the page is written (a campaign's logs take gigabytes)")
     a = ap.parse_args()
     with open(a.spec) as f:
         spec = yaml.safe_load(f)
@@ -226,6 +232,10 @@ def main():
         f.write("\n".join(lines))
     os.replace(tmp, out)
     print(f"publish.py: {out} ({what})")
+    if a.source is None and not a.keep:
+        shutil.rmtree(folder, ignore_errors=True)  # made by this call, above; --from folders are the user's
+    else:
+        print(f"publish.py: the runs are in {folder} (publish.py SPEC --from {folder} writes the page again)")
 
 
 if __name__ == "__main__":
