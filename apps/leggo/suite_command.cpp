@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -100,6 +101,34 @@ void applyOverrides(config::Section& item, experiment::Scenario& s) {
   s.distance = item.numberOr("distance", s.distance, config::nonNegative(1e4), "m", "stop when walked this far");
 }
 
+// Writes one experiment's runs: (scenario, run name, with video, which of the
+// repeats it is: 1..N, 0 for a single run).
+using EmitRun = std::function<void(const experiment::Scenario&, const std::string&, bool, int)>;
+
+// One item of the suite's `runs`: its scenario, once or once per seed.
+void planItem(config::Section& item, const fs::path& dir, const EmitRun& emit) {
+  const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
+  experiment::Scenario base = experiment::loadScenario(file);
+  applyOverrides(item, base);
+  const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
+  // Development seeds are 1-999, evaluation seeds 1001 and up (CONTRIBUTING.md).
+  const long long first = item.has("first_seed")
+                              ? item.integer("first_seed", 0, kMaxSuiteSeed, "", "the first seed (a single run: its seed)")
+                              : 1;
+  if (item.has("seeds")) {
+    const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds first_seed..first_seed+N-1");
+    for (int k = 1; k <= static_cast<int>(count); ++k) {
+      experiment::Scenario s = base;
+      s.seed = static_cast<std::uint64_t>(first + k - 1);
+      emit(s, base.name + "_seed" + std::to_string(s.seed), video && k == 1, k);
+    }
+  } else {
+    if (item.has("first_seed")) base.seed = static_cast<std::uint64_t>(first);
+    emit(base, base.name, video, 0);
+  }
+  item.finish();
+}
+
 std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out) {
   config::Section root = config::Section::parseFile(manifest);
   root.text("name", "suite name");
@@ -107,7 +136,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
   const std::vector<Variant> variants = readVariants(root, dir);
   std::vector<SuiteRun> runs;
   // `seed_index`: which of a repeated run's seeds this is (1..N), 0 for a single run.
-  auto emit = [&](const experiment::Scenario& base, const std::string& name, bool video, int seed_index = 0) {
+  const EmitRun emit = [&](const experiment::Scenario& base, const std::string& name, bool video, int seed_index) {
     for (const Variant& v : variants) {
       if (v.seeds > 0 && seed_index > v.seeds) continue;
       experiment::Scenario s = base;
@@ -120,28 +149,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
       runs.push_back({name, v.name, file, video && v.video});
     }
   };
-  for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) {
-    const std::string file = (dir / item.text("scenario", "scenario file, relative to the manifest")).string();
-    experiment::Scenario base = experiment::loadScenario(file);
-    applyOverrides(item, base);
-    const bool video = item.has("video") && item.boolean("video", "render a video of this item's first run");
-    // Development seeds are 1-999, evaluation seeds 1001 and up (CONTRIBUTING.md).
-    const long long first = item.has("first_seed")
-                                ? item.integer("first_seed", 0, kMaxSuiteSeed, "", "the first seed (a single run: its seed)")
-                                : 1;
-    if (item.has("seeds")) {
-      const long long count = item.integer("seeds", 1, 100, "", "number of repeats, seeds first_seed..first_seed+N-1");
-      for (int k = 1; k <= static_cast<int>(count); ++k) {
-        experiment::Scenario s = base;
-        s.seed = static_cast<std::uint64_t>(first + k - 1);
-        emit(s, base.name + "_seed" + std::to_string(s.seed), video && k == 1, k);
-      }
-    } else {
-      if (item.has("first_seed")) base.seed = static_cast<std::uint64_t>(first);
-      emit(base, base.name, video);
-    }
-    item.finish();
-  }
+  for (config::Section item : root.list("runs", "the experiments: [{scenario, seeds}]")) planItem(item, dir, emit);
   if (root.has("sweep")) {
     config::Section sweep = root.section("sweep", "the speed sweep");
     const experiment::Scenario base = experiment::loadScenario((dir / sweep.text("scenario", "scenario to sweep")).string());
@@ -179,7 +187,7 @@ std::vector<SuiteRun> planSuite(const std::string& manifest, const fs::path& out
       s.seed = sweep_seed;
       char name[32];
       std::snprintf(name, sizeof name, "sweep_v%.2f", v);
-      emit(s, name, false);
+      emit(s, name, false, 0);
     }
   }
   root.finish();
