@@ -1,9 +1,9 @@
 # docs/results/walking.md: how each controller walks the shipped scenarios,
 # the paper's controller and the closed loop on the same plant, ground and
-# seeds — evaluation seeds 1001-1005. `tools/results/publish.py
+# seeds — evaluation seeds 1001-1010. `tools/results/publish.py
 # tools/results/walking.yaml` runs it and writes the table.
 name: walking
-seeds: 5
+seeds: 10
 first_seed: 1001
 grid:
   scenario: [../../flat_tripod.yaml, ../../fast_walk.yaml, ../../rough_terrain.yaml, ../../rocks_10cm.yaml,
