@@ -245,12 +245,7 @@ control::ControllerMode readControllerMode(Section& section, const std::string& 
 }
 
 ControllerConfig loadController(const std::string& path, const Overrides& overrides) {
-  try {
-    return build(Section::parseFile(path, overrides));
-  } catch (const ConfigError& e) {
-    rethrowAtOverride(e, path, overrides);
-    throw;
-  }
+  return Section::loadOverridden(path, overrides, [](Section s) { return build(std::move(s)); });
 }
 
 ControllerConfig loadControllerFromString(const std::string& text, const std::string& name) {

@@ -242,23 +242,21 @@ void MetricsAccumulator::add(const RunRow& r) {
     walking_ = true;
     walk_start_ = r.t;
     cycle_start_ = r.t;
-    yaw_start_ = yaw_ = ref_yaw_ = last_yaw_raw_ = yaw_raw;
-    ref_xy_ = xy;
+    yaw_start_ = yaw_ = last_yaw_raw_ = yaw_raw;
     next_sample_ = r.t;
     prev_t_ = r.t;
   }
   if (!walking_) return;
   const double dt = r.t - prev_t_;
   prev_t_ = r.t;
-  addPath(r, xy, dt, cmd_speed, yaw_raw);
+  addPath(r, xy, yaw_raw);
   addEffort(r, dt, cmd_speed);
   addCycle(r);
 }
 
 // Heading (unwrapped) and yaw-rate tracking; the path walked and the one the
 // commanded twist traces, sampled for the cross-track error.
-void MetricsAccumulator::addPath(const RunRow& r, const Eigen::Vector2d& xy, double dt, double cmd_speed,
-                                 double yaw_raw) {
+void MetricsAccumulator::addPath(const RunRow& r, const Eigen::Vector2d& xy, double yaw_raw) {
   double dyaw = yaw_raw - last_yaw_raw_;
   dyaw -= 2.0 * model::kPi * std::round(dyaw / (2.0 * model::kPi));
   yaw_ += dyaw;
@@ -267,15 +265,9 @@ void MetricsAccumulator::addPath(const RunRow& r, const Eigen::Vector2d& xy, dou
   sum_yaw_rate_err2_ += (world_yaw_rate - r.command.wz) * (world_yaw_rate - r.command.wz);
   if (walk_ticks_ > 0) path_ += (xy - walk_xy_).norm();
   walk_xy_ = xy;
-  // The path the commanded twist traces (body-frame velocities turned by its own heading).
-  if (walk_ticks_ > 0 && dt > 0.0) {
-    ref_xy_ += dt * Eigen::Vector2d(std::cos(ref_yaw_) * r.command.vx - std::sin(ref_yaw_) * r.command.vy,
-                                    std::sin(ref_yaw_) * r.command.vx + std::cos(ref_yaw_) * r.command.vy);
-    ref_yaw_ += dt * r.command.wz;
-    ref_path_ += dt * cmd_speed;
-  }
+  // The path the commanded twist traces is progress_'s (path_progress.hpp).
   if (r.t >= next_sample_) {
-    ref_samples_.push_back(ref_xy_);
+    ref_samples_.push_back(progress_.reference());
     body_samples_.push_back(xy);
     next_sample_ += kSamplePeriod;
   }
@@ -366,7 +358,7 @@ Metrics MetricsAccumulator::finish() const {
     m.heading_change_deg = model::degrees(yaw_ - yaw_start_);
     m.yaw_rate_rms_error_radps = std::sqrt(sum_yaw_rate_err2_ / n);
     m.path_length_m = path_;
-    m.walked_commanded_ratio = ref_path_ > 0.0 ? path_ / ref_path_ : 0.0;
+    m.walked_commanded_ratio = progress_.commanded() > 0.0 ? path_ / progress_.commanded() : 0.0;
     m.progress_m = progress_.progress();
     m.commanded_path_m = progress_.commanded();
     m.progress_ratio = progress_.ratio();

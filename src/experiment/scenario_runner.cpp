@@ -14,7 +14,6 @@
 #include "leggo/experiment/fall_detector.hpp"
 #include "leggo/experiment/fault_report.hpp"
 #include "leggo/experiment/path_progress.hpp"
-#include "leggo/model/heading.hpp"
 #include "leggo/sim/mujoco_warnings.hpp"
 #include "leggo/experiment/run_recorder.hpp"
 #include "leggo/sim/simulator.hpp"
@@ -73,7 +72,6 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
   const long max_ticks = std::lround(scenario.duration / p.controller.period());
   const auto loop_start = std::chrono::steady_clock::now();
   const Eigen::Vector2d start_xy = p.sim.truth().position.head<2>();
-  PathProgress progress(scenario.stall_after);
   const auto all_ok = [&] {
     return std::all_of(observers.begin(), observers.end(), [](const RunObserver* o) { return o->ok(); });
   };
@@ -99,7 +97,7 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
       result.fall_message = *fall;
       break;
     }
-    progress.add(p.controller.period(), twist, truth.position.head<2>(), model::headingOf(truth.orientation));
+    const PathProgress& progress = recorder.progress();  // fed by record() above
     if (scenario.distance > 0.0 && progress.progress() >= scenario.distance) {
       result.target_reached = true;
       result.time_to_target = row.t;
@@ -180,7 +178,8 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   FaultReport faults(scenario.faults);
   RunFaults fault_watch(faults);
   RunNotices notices(options.notice, scenario.step_frequency);
-  RunRecorder recorder(scenario.step_frequency, p.setup.robot.totalMass() + scenario.payload.mass);
+  RunRecorder recorder(scenario.step_frequency, p.setup.robot.totalMass() + scenario.payload.mass,
+                       scenario.stall_after);
   RunProgress progress(options.progress);
   std::vector<RunObserver*> observers = {&fault_watch, &logs};
   if (video) observers.push_back(&*video);

@@ -118,12 +118,7 @@ PlantProfile build(Section root, const std::string& source) {
 }  // namespace
 
 PlantProfile loadPlantProfile(const std::string& path, const config::Overrides& overrides) {
-  try {
-    return build(Section::parseFile(path, overrides), path);
-  } catch (const config::ConfigError& e) {
-    config::rethrowAtOverride(e, path, overrides);
-    throw;
-  }
+  return Section::loadOverridden(path, overrides, [&](Section s) { return build(std::move(s), path); });
 }
 
 PlantProfile loadPlantProfileFromString(const std::string& text, const std::string& name) {

@@ -82,6 +82,17 @@ class Section {
   static Section parseString(const std::string& text, const std::string& name);
   /// parseFile with values set over the file's (overrides.hpp).
   static Section parseFile(const std::string& path, const Overrides& overrides);
+  /// build(parseFile(path, overrides)); an error `build` finds at an
+  /// overridden key is the override's (rethrowAtOverride).
+  template <class Build>
+  static auto loadOverridden(const std::string& path, const Overrides& overrides, Build build) {
+    try {
+      return build(parseFile(path, overrides));
+    } catch (const ConfigError& e) {
+      rethrowAtOverride(e, path, overrides);
+      throw;
+    }
+  }
 
   /// A number within `range`, written as a plain decimal YAML number: a
   /// quoted one ("800"), hex or octal (0x10, 010) and a denormal (1e-320) are

@@ -79,16 +79,21 @@ const std::vector<MetricDoc>& metricDocs();
 class MetricsAccumulator {
  public:
   /// `mass`: the robot's, kg, for the cost of transport.
-  MetricsAccumulator(double step_frequency, double mass) : frequency_(step_frequency), mass_(mass) {}
+  /// `stall_after`: the scenario's (path_progress.hpp); a log read back needs none.
+  MetricsAccumulator(double step_frequency, double mass,
+                     double stall_after = std::numeric_limits<double>::infinity())
+      : frequency_(step_frequency), mass_(mass), progress_(stall_after) {}
   void add(const RunRow& row);
   /// Record the actuators' thermal state (per joint) as it evolves.
   void addThermal(const std::array<double, 18>& thermal);
   /// Record the actuators' force and spring deflection (per joint).
   void addActuators(const std::array<double, 18>& force, const std::array<double, 18>& deflection);
   Metrics finish() const;  ///< the run-level fields (wall time, fell, ...) are the caller's
+  /// Progress along the commanded path so far (the runner ends a run on it).
+  const PathProgress& progress() const { return progress_; }
 
  private:
-  void addPath(const RunRow& r, const Eigen::Vector2d& xy, double dt, double cmd_speed, double yaw_raw);
+  void addPath(const RunRow& r, const Eigen::Vector2d& xy, double yaw_raw);
   void addEffort(const RunRow& r, double dt, double cmd_speed);
   void addCycle(const RunRow& r);
   double frequency_;
@@ -98,10 +103,9 @@ class MetricsAccumulator {
   double prev_t_ = 0.0;
   Eigen::Vector2d walk_xy_ = Eigen::Vector2d::Zero();
   double yaw_start_ = 0.0, yaw_ = 0.0, last_yaw_raw_ = 0.0, sum_yaw_rate_err2_ = 0.0;
-  double path_ = 0.0, ref_path_ = 0.0, ref_yaw_ = 0.0, next_sample_ = 0.0;
-  Eigen::Vector2d ref_xy_ = Eigen::Vector2d::Zero();
+  double path_ = 0.0, next_sample_ = 0.0;
   std::vector<Eigen::Vector2d> ref_samples_, body_samples_;
-  PathProgress progress_{std::numeric_limits<double>::infinity()};  // never stalls: the runner decides that
+  PathProgress progress_;  // the commanded path, progress along it, and the stall
   std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)
   double sum_roll2_ = 0.0, sum_pitch2_ = 0.0, work_ = 0.0;
   std::array<double, 3> force_peak_{}, deflection_peak_{};

@@ -31,6 +31,8 @@ class PathProgress {
 
   bool started() const { return started_; }
   double commanded() const { return commanded_; }  ///< m, the commanded path's length so far
+  /// Where the commanded path is now (world xy, m; the body's start before it started).
+  const Eigen::Vector2d& reference() const { return ref_xy_; }
   double progress() const { return progress_; }    ///< m, along it to the body's nearest point
   double best() const { return best_; }            ///< m, the most progress so far
   /// Progress over the commanded path (0 before it has length).

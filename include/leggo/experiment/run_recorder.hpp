@@ -15,7 +15,8 @@ namespace leggo::experiment {
 
 class RunRecorder {
  public:
-  RunRecorder(double step_frequency, double mass) : metrics_(step_frequency, mass) {}
+  /// `stall_after`: the scenario's, s (path_progress.hpp).
+  RunRecorder(double step_frequency, double mass, double stall_after) : metrics_(step_frequency, mass, stall_after) {}
 
   /// Fill the row for the tick just simulated and add it to the metrics.
   const RunRow& record(const trajectory::Twist& command, const plant::PlantState& sensed,
@@ -23,6 +24,8 @@ class RunRecorder {
                        const sim::Simulator& sim, const sim::GroundTruth& truth);
 
   Metrics finish() const { return metrics_.finish(); }
+  /// Progress along the commanded path, up to the row recorded last.
+  const PathProgress& progress() const { return metrics_.progress(); }
 
  private:
   RunRow row_;
