@@ -16,6 +16,7 @@ option(LEGGO_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(LEGGO_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LEGGO_FUZZ "Build the libFuzzer targets (clang only; implies the sanitizers on our code)" OFF)
 
+include(GNUInstallDirs)
 include(cmake/LeggoWarnings.cmake)
 include(cmake/LeggoSanitizers.cmake)
 
@@ -39,6 +40,7 @@ add_subdirectory(src/runtime)      # runtime: the serve loop, state machine, DDS
 add_subdirectory(apps/leggo)   # the `leggo` command line
 add_subdirectory(examples/driver)  # a drive driver template for a robot team (docs/guide/hardware-driver.md)
 add_subdirectory(examples/serve_robot)  # the serve loop in a program of its own, without the simulator
+include(cmake/LeggoInstall.cmake)  # the libraries, headers and leggoConfig.cmake (examples/consumer links them)
 
 if(LEGGO_BUILD_TESTS)
   enable_testing()

@@ -70,6 +70,7 @@ leggo_test(test_scenario_overrides experiment/test_scenario_overrides.cpp)
 leggo_test(test_metrics experiment/test_metrics.cpp)
 leggo_test(test_joint_speed_score experiment/test_joint_speed_score.cpp)
 leggo_test(test_did_you_mean experiment/test_did_you_mean.cpp)
+leggo_test(test_progress_estimate experiment/test_progress_estimate.cpp)
 leggo_test(test_path_progress experiment/test_path_progress.cpp)
 leggo_test(test_sim_inverse_dynamics sim/test_sim_inverse_dynamics.cpp)
 leggo_test(test_contact_score experiment/test_contact_score.cpp)
@@ -165,6 +166,19 @@ add_test(NAME cli.install_and_run_from_the_prefix COMMAND ${CMAKE_COMMAND}
   -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_prefix.cmake)
 leggo_test_timeout(cli.install_and_run_from_the_prefix 300)
+# A program of a team's own (examples/consumer) built out of tree against
+# the installed prefix with find_package(leggo), and run.
+add_test(NAME cli.consumer_out_of_tree COMMAND ${CMAKE_COMMAND}
+  -DBUILD=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR} -DSANITIZE=${LEGGO_SANITIZE}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer_out_of_tree.cmake)
+leggo_test_timeout(cli.consumer_out_of_tree 900)
+# The README's tour as written, from a scratch folder, with only an
+# installed prefix on PATH.
+add_test(NAME cli.readme_tour_from_the_prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_tour_from_prefix.sh
+  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.readme_tour_from_the_prefix PROPERTIES PASS_REGULAR_EXPRESSION "readme tour: all checks passed"
+  RESOURCE_LOCK xvfb)
+leggo_test_timeout(cli.readme_tour_from_the_prefix 900)
 add_test(NAME cli.log_hdf5 COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/log_hdf5.cmake)
@@ -191,6 +205,12 @@ add_test(NAME reference.covers_every_metric COMMAND /usr/bin/python3 ${CMAKE_CUR
 # The layers' dependency rule (docs/ARCHITECTURE.md) on the include lines.
 # Every results page (docs/results) names, above each table, the command that
 # measured it (one that exists), the commit, seeds, machine and date.
+# The batch's progress display: ETA half way through a 60-run campaign on a
+# terminal, plain lines off one, none with --quiet.
+add_test(NAME cli.progress_eta COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_progress_eta.py
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.progress_eta PROPERTIES PASS_REGULAR_EXPRESSION "progress: all checks passed")
+leggo_test_timeout(cli.progress_eta 600)
 # tools/fault_phases.py: bad arguments, and a two-phase sweep of one case.
 add_test(NAME cli.fault_phases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_phases.sh $<TARGET_FILE:leggo>
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

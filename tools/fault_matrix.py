@@ -30,6 +30,8 @@ import time
 
 import yaml
 
+import progress  # the batch's progress line, as leggo's (tools/progress.py, beside this)
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 LEGS = ["FL", "ML", "RL", "FR", "MR", "RR"]
 # The joint each type is injected on, and its own keys.
@@ -95,7 +97,7 @@ def run_one(args, terrain, t, leg, seed):
         yaml.safe_dump(s, f, sort_keys=False)
     out = os.path.join(args.out, "runs", name)
     with open(out + ".txt", "w") as log:
-        rc = subprocess.call([args.leggo, "run", scenario, "--out", out], stdout=log, stderr=subprocess.STDOUT)
+        rc = subprocess.call([args.leggo, "run", scenario, "--out", out, "--quiet"], stdout=log, stderr=subprocess.STDOUT)
     metrics = os.path.join(out, "metrics.json")
     if not os.path.exists(metrics):
         return name, terrain, t, leg, {"error": f"leggo run exited {rc} without metrics: see {out}.txt"}
@@ -182,12 +184,13 @@ def main():
     todo = [c + (seed,) for c in cases(args) for seed in args.seeds]
     started = time.monotonic()
     results = []
+    shown = progress.Batch(len(todo))
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         futures = [pool.submit(run_one, args, *c) for c in todo]
         for k, f in enumerate(concurrent.futures.as_completed(futures), 1):
             name, terrain, t, leg, r = f.result()
             results.append((name, terrain, t, leg, r))
-            print(f"[{k}/{len(todo)}] {name}: {cell(r)}", flush=True)
+            shown.say(k, f"{name}: {cell(r)}")
 
     wall = time.monotonic() - started
     by = {}

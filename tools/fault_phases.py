@@ -41,6 +41,7 @@ import yaml
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "report"))
 import fault_matrix as matrix  # noqa: E402  the cases, the base scenario and the targets
+import progress  # noqa: E402  the batch's progress line, as leggo's
 from verdicts import wilson_interval as wilson  # noqa: E402  the report's interval of a rate
 
 CYCLE = 1.0  # s: the flat matrix walks the tripod at 1 Hz
@@ -111,7 +112,7 @@ def run_one(args, t, leg, phase, seed, peak):
         yaml.safe_dump(s, f, sort_keys=False)
     out = os.path.join(args.out, "runs", name)
     with open(out + ".txt", "w") as log:
-        if RUNS.call([args.leggo, "run", scenario, "--out", out], log) is None:
+        if RUNS.call([args.leggo, "run", scenario, "--out", out, "--quiet"], log) is None:
             return (t, leg), {"error": "not run: stopped by a signal"}
     try:
         with open(os.path.join(out, "metrics.json")) as f:
@@ -174,6 +175,7 @@ def main():
     p.add_argument("--seeds", default="1001,1002,1003")
     p.add_argument("--legs", default=",".join(matrix.LEGS))
     p.add_argument("--types", default=",".join(matrix.TYPES))
+    p.add_argument("--quiet", action="store_true", help="no progress lines")
     p.add_argument("--check", action="store_true",
                    help="only check the arguments (exit 0 or 2) and run nothing: what `leggo suite` asks first")
     args = p.parse_args()
@@ -193,25 +195,30 @@ def main():
     if os.path.exists(args.out) and os.listdir(args.out):
         print(f"fault_phases.py: {args.out} exists and is not empty: give a new folder", file=sys.stderr)
         sys.exit(2)
+    todo = [(t, leg, k, s) for _, t, leg in matrix.cases(argparse.Namespace(terrains=["flat"], types=args.types, legs=args.legs))
+            for k in range(args.phases) for s in seeds]
+    cases = len({(t, leg) for t, leg, _, _ in todo})
+    plan = f"{len(todo)} runs: {cases} cases x {args.phases} phases x {len(seeds)} seeds"
     if args.check:
+        print(plan)
         return 0
+    print(f"fault_phases.py: {plan}, {args.jobs} at a time", flush=True)
     for signo in STOP_SIGNALS:
         signal.signal(signo, RUNS.stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, STOP_SIGNALS)  # `leggo suite` starts its children with them blocked
     for sub in ("scenarios", "runs"):
         os.makedirs(os.path.join(args.out, sub), exist_ok=True)
     peak = femur_peak()
-    todo = [(t, leg, k, s) for _, t, leg in matrix.cases(argparse.Namespace(terrains=["flat"], types=args.types, legs=args.legs))
-            for k in range(args.phases) for s in seeds]
     started = time.monotonic()
     results = {}
+    shown = progress.Batch(len(todo), args.quiet)
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         futures = [pool.submit(run_one, args, t, leg, k, s, peak) for t, leg, k, s in todo]
         for n, f in enumerate(concurrent.futures.as_completed(futures), 1):
             key, r = f.result()
             results.setdefault(key, []).append(r)
-            if n % 20 == 0 or n == len(todo):
-                print(f"[{n}/{len(todo)}] runs done", flush=True)
+            if not RUNS.signal:  # the rest, not started, end at once: no pace to show
+                shown.say(n, "runs done", every=20)
     wall = time.monotonic() - started
     if RUNS.signal:
         done = sum(1 for rs in results.values() for r in rs if "error" not in r)

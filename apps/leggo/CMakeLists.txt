@@ -8,6 +8,7 @@ add_executable(leggo
   suite_command.cpp
   suite_fault_phases.cpp
   run_pool.cpp
+  progress_display.cpp
   campaign_plan.cpp
   campaign_command.cpp
   serve_command.cpp

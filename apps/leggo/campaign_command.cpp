@@ -41,6 +41,7 @@ struct CampaignOptions {
   std::string partition;
   bool summarize = false;
   bool resume = false;
+  bool quiet = false;
 };
 
 int summarize(const fs::path& out) {
@@ -91,7 +92,7 @@ int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const std:
       "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + shellQuoted((slurm / "tasks.txt").string()) + ")\n"
       "scenario=${line%%$'\\t'*}\nfolder=${line#*$'\\t'}\n"
       "mkdir -p \"$(dirname \"$folder\")\"\n"
-      "exec " + shellQuoted(leggo) + " run \"$scenario\" --out \"$folder\"\n";
+      "exec " + shellQuoted(leggo) + " run \"$scenario\" --out \"$folder\" --quiet\n";
   io::writeFileAtomically(slurm / "array.sh", array, "Slurm array script");
   const std::string summary =
       "#!/bin/bash\n"
@@ -194,12 +195,12 @@ int runCampaign(CampaignOptions o) {
   std::vector<PooledRun> pooled;
   for (const CampaignRun& r : todo) {
     fs::create_directories(r.folder.parent_path());
-    pooled.push_back({r.cell + " seed " + std::to_string(r.seed), {"run", r.scenario.string(), "--out", r.folder.string()},
-                      r.folder.string() + ".txt"});
+    pooled.push_back({r.cell + " seed " + std::to_string(r.seed),
+                      {"run", r.scenario.string(), "--out", r.folder.string(), "--quiet"}, r.folder.string() + ".txt"});
   }
   // A fall or a failure is a result: the summary counts it. A stop signal
   // leaves the campaign incomplete: summarised as such, and its exit.
-  const PoolResult pool = runPool(pooled, jobs);
+  const PoolResult pool = runPool(pooled, jobs, progressOutput(o.quiet, stdout));
   const int status = summarize(out);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("campaign %s: %.1f s wall time; summary: %s\n", plan.name.c_str(), wall, (out / "campaign.html").string().c_str());
@@ -219,6 +220,7 @@ Runner addCampaignCommand(CLI::App& app) {
   cmd->add_option("file", o->file, "campaign file (scenarios/campaigns/*.yaml)")->required();
   cmd->add_option("--out", o->out, "campaign folder (default runs/campaign_<file name>)");
   cmd->add_option("--jobs", o->jobs, "local runs at a time (default: all cores)")->check(CLI::Range(1, 64));
+  cmd->add_flag("--quiet", o->quiet, "no progress display: only failures, and the summary at the end");
   cmd->add_flag("--slurm", o->slurm, "submit the runs as a Slurm job array (sbatch) and the summary as a job after it");
   cmd->add_flag("--wait", o->wait, "with --slurm: wait for the jobs and the summary");
   cmd->add_option("--partition", o->partition, "with --slurm: the Slurm partition");

@@ -21,8 +21,9 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
-#include "output_errors.hpp"
 #include "mode_option.hpp"
+#include "output_errors.hpp"
+#include "progress_display.hpp"
 #include "run_pool.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
@@ -66,6 +67,7 @@ struct RunCliOptions {
   std::string log = "csv";  // csv, hdf5 or both
   std::string mode;  // empty: the scenario's or controller file's
   std::string estimator;  // alike
+  bool quiet = false;     // no progress display
 };
 
 int run(const RunCliOptions& o) {
@@ -85,30 +87,20 @@ int run(const RunCliOptions& o) {
   options.log_csv = o.log != "hdf5";
   options.log_hdf5 = o.log != "csv";
   options.stop = &g_interrupted;
-  const bool terminal = isatty(fileno(stderr)) != 0;
-  const double expected = scenario.duration;
-  if (terminal) {
-    options.progress = [expected](double t, double x, double rtf) {
-      const int width = 30;
-      const int filled = static_cast<int>(width * std::min(1.0, t / expected));
-      std::fprintf(stderr, "\r[%.*s%*s] t %6.1f / %.0f s  x %6.2f m  %5.1fx real time", filled,
-                   "##############################", width - filled, "", t, expected, x, rtf);
-      std::fflush(stderr);
-    };
-  }
+  // The bar ends where the run will: at its distance along the path, or its duration.
+  auto bar = std::make_shared<RunProgressBar>(scenario.duration, scenario.distance, progressOutput(o.quiet, stderr));
+  options.progress = [bar](double t, double progress_m, double rtf) { bar->update(t, progress_m, rtf); };
   // News (a limited command) on its own line, clear of the progress bar.
-  options.notice = [terminal](const std::string& line) {
-    std::fprintf(stderr, "%sleggo run: %s\n", terminal ? "\r\033[K" : "", line.c_str());
-  };
+  options.notice = [bar](const std::string& line) { bar->say("leggo run: " + line); };
   experiment::RunResult result;
   try {
     result = experiment::runScenario(scenario, options);
   } catch (const std::exception& e) {
-    if (terminal) std::fputc('\n', stderr);  // off the progress bar's line
+    bar->finish();
     return exitFor("run", e);
   }
   handleStopSignals(false);
-  if (terminal) std::fprintf(stderr, "\n");
+  bar->finish();
   for (const auto& note : result.notes) std::fprintf(stderr, "leggo run: %s\n", note.c_str());
   const auto& m = result.metrics;
   std::printf("%s (%s controller): %.2f m along the commanded path (%.2f m straight) in %.1f s (mean %.3f m/s, "
@@ -158,6 +150,7 @@ Runner addRunCommand(CLI::App& app) {
                   "overriding the scenario's")->check(wholeUpTo(experiment::kMaxSeed));
   cmd->add_option("--terrain-seed", o->terrain_seed, "the terrain's rocks and undulation, overriding the scenario's")
       ->check(wholeUpTo(experiment::kMaxSeed));
+  cmd->add_flag("--quiet", o->quiet, "no progress display (the notices and the summary are still printed)");
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
   cmd->add_option("--log", o->log, "the per-tick log: csv (log.csv, which leggo report reads), hdf5 (log.h5: "
                                    "compressed, one dataset per column with its unit) or both")

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,7 +12,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <iostream>
 #include <map>
 #include <thread>
 
@@ -24,7 +24,7 @@ namespace {
 
 std::atomic<int> g_stop_signal{0};
 extern "C" void onPoolSignal(int signo) { g_stop_signal.store(signo); }
-extern "C" void onChildEnded(int) {}  // only to wake sigsuspend
+extern "C" void onChildEnded(int) {}  // only to wake sigsuspend (SIGCHLD, and SIGALRM: the clock)
 
 // While the pool runs: the stop signals set g_stop_signal, SIGCHLD wakes it.
 // All of them stay blocked except inside sigsuspend, so none can arrive
@@ -38,30 +38,46 @@ class PoolSignals {
     sigemptyset(&ours);
     for (int signo : stopSignals()) sigaddset(&ours, signo);
     sigaddset(&ours, SIGCHLD);
+    sigaddset(&ours, SIGALRM);
     sigprocmask(SIG_BLOCK, &ours, &before_);
     struct sigaction sa {};
     sigemptyset(&sa.sa_mask);
     for (int signo : stopSignals()) install(signo, onPoolSignal, sa);
     install(SIGCHLD, onChildEnded, sa);
+    install(SIGALRM, onChildEnded, sa);
     waiting_ = before_;
     for (int signo : stopSignals()) sigdelset(&waiting_, signo);
     sigdelset(&waiting_, SIGCHLD);
+    sigdelset(&waiting_, SIGALRM);
     // A child starts with the stop signals blocked: one passed on before it
     // has its handlers stays pending until `leggo run` installs them and
     // unblocks (it would otherwise die of it, leaving no word and no folder).
     child_ = before_;
     for (int signo : stopSignals()) sigaddset(&child_, signo);
     sigdelset(&child_, SIGCHLD);
+    sigdelset(&child_, SIGALRM);
   }
   ~PoolSignals() {
+    stopClock();
     for (const auto& [signo, old] : saved_) sigaction(signo, &old, nullptr);
     sigprocmask(SIG_SETMASK, &before_, nullptr);
   }
   PoolSignals(const PoolSignals&) = delete;
   PoolSignals& operator=(const PoolSignals&) = delete;
 
-  /// Until a stop signal or a child's end (returns at once if one is pending).
+  /// Until a stop signal, a child's end or the clock (returns at once if one is pending).
   void wait() const { sigsuspend(&waiting_); }
+  /// A SIGALRM every second, to wake wait() for the status line's clock.
+  void startClock() {
+    const itimerval every_second{{1, 0}, {1, 0}};
+    clock_ = setitimer(ITIMER_REAL, &every_second, nullptr) == 0;
+  }
+  void stopClock() {
+    if (!clock_) return;
+    const itimerval off{};
+    setitimer(ITIMER_REAL, &off, nullptr);
+    clock_ = false;
+  }
   /// The mask a child starts with: the parent's from before, the stop signals blocked.
   const sigset_t& childMask() const { return child_; }
 
@@ -73,6 +89,7 @@ class PoolSignals {
     saved_.emplace_back(signo, old);
   }
   sigset_t before_{}, waiting_{}, child_{};
+  bool clock_ = false;
   std::vector<std::pair<int, struct sigaction>> saved_;
 };
 
@@ -91,6 +108,7 @@ int spawnRun(const std::string& leggo, const PooledRun& run, const sigset_t& mas
   sigemptyset(&defaults);
   for (int signo : stopSignals()) sigaddset(&defaults, signo);
   sigaddset(&defaults, SIGCHLD);
+  sigaddset(&defaults, SIGALRM);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setsigmask(&attr, &mask);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
@@ -114,31 +132,31 @@ const std::vector<int>& stopSignals() {
 
 int defaultJobs() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
-PoolResult runPool(const std::vector<PooledRun>& runs, int jobs) {
+PoolResult runPool(const std::vector<PooledRun>& runs, int jobs, ProgressOutput output) {
   const std::string leggo = std::filesystem::read_symlink("/proc/self/exe").string();
-  const PoolSignals signals;
+  PoolSignals signals;
+  BatchProgress progress(runs.size(), output);
+  if (progress.terminal()) signals.startClock();
   std::map<pid_t, std::size_t> running;
   PoolResult result;
   result.status.assign(runs.size(), kNotStarted);
-  std::size_t next = 0, done = 0;
+  std::size_t next = 0;
   int forwarded = 0;  // the signal last passed on to the children
   auto report = [&](std::size_t i) {
-    ++done;
     const int s = result.status[i];
     const char* what = result.signal != 0 && !ranToItsEnd(s) ? "interrupted"
                        : s == 0                                 ? "ok"
                        : s == kExitFell                         ? "fell"
                        : s == kExitStalled                      ? "stalled"
                                                                 : "FAILED";
-    std::printf("  [%zu/%zu] %-40s %s\n", done, runs.size(), runs[i].label.c_str(), what);
-    std::fflush(stdout);
+    progress.ended(runs[i].label, what);
   };
   for (;;) {
     const int signo = g_stop_signal.load();
     if (signo != 0 && signo != forwarded) {
       if (result.signal == 0) {
-        std::fprintf(stderr, "leggo: %s: starting no further run; stopping the %zu running (each keeps its folder, "
-                     "marked complete: false)\n", strsignal(signo), running.size());
+        progress.say("leggo: " + std::string(strsignal(signo)) + ": starting no further run; stopping the " +
+                     std::to_string(running.size()) + " running (each keeps its folder, marked complete: false)");
       }
       result.signal = signo;
       forwarded = signo;
@@ -147,7 +165,7 @@ PoolResult runPool(const std::vector<PooledRun>& runs, int jobs) {
     while (result.signal == 0 && next < runs.size() && static_cast<int>(running.size()) < jobs) {
       pid_t pid = 0;
       if (spawnRun(leggo, runs[next], signals.childMask(), pid) != 0) {
-        std::cerr << "leggo: cannot start " << runs[next].label << "\n";
+        progress.say("leggo: cannot start " + runs[next].label);
         result.status[next] = 1;
         report(next);
       } else {
@@ -169,12 +187,14 @@ PoolResult runPool(const std::vector<PooledRun>& runs, int jobs) {
       reaped = true;
     }
     if (running.empty() && (next == runs.size() || result.signal != 0)) break;
-    if (!reaped) signals.wait();
+    if (!reaped) {
+      signals.wait();
+      progress.refresh();
+    }
   }
-  if (result.signal != 0 && next < runs.size()) {
-    std::printf("  %zu of %zu runs not started\n", runs.size() - next, runs.size());
-    std::fflush(stdout);
-  }
+  signals.stopClock();
+  if (result.signal != 0 && next < runs.size())
+    progress.say("  " + std::to_string(runs.size() - next) + " of " + std::to_string(runs.size()) + " runs not started");
   return result;
 }
 

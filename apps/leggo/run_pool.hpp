@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "progress_display.hpp"
+
 namespace leggo::app {
 
 struct PooledRun {
@@ -29,8 +31,9 @@ struct PoolResult {
 };
 
 /// Runs every one, `jobs` at a time, printing "[k/N] LABEL ok|fell|FAILED"
-/// as each ends (and "interrupted" for those a stop signal ended).
-PoolResult runPool(const std::vector<PooledRun>& runs, int jobs);
+/// as each ends (and "interrupted" for those a stop signal ended), with
+/// the batch's elapsed time, ETA and pace (progress_display.hpp).
+PoolResult runPool(const std::vector<PooledRun>& runs, int jobs, ProgressOutput output);
 
 /// The stop signals runPool forwards, and `leggo run` answers.
 const std::vector<int>& stopSignals();

@@ -175,7 +175,10 @@ Runner addServeCommand(CLI::App& app) {
       ->check(finiteIn(0.1, 3600.0))
       ->capture_default_str();
   cmd->add_option("--duration", o->duration, "seconds to serve (default: until Ctrl-C)")->check(finiteIn(0.0, 1e6));
-  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  cmd->add_option("--domain", o->domain, "DDS domain id (default: ROS_DOMAIN_ID, as ROS 2 reads it; else 0)")
+      ->envname("ROS_DOMAIN_ID")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
   cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1 (default: localhost only)");
   addModeOption(cmd, o->mode);
   return [o]() { return serve(*o); };

@@ -136,7 +136,7 @@ struct SuitePlan {
   std::optional<PooledRun> fault_phases;  // run after `runs`, with the jobs the suite was given
 };
 
-SuitePlan planSuite(const std::string& manifest, const fs::path& out, int jobs) {
+SuitePlan planSuite(const std::string& manifest, const fs::path& out, int jobs, bool full_fault_sweep) {
   config::Section root = config::Section::parseFile(manifest);
   root.text("name", "suite name");
   const fs::path dir = fs::path(manifest).parent_path();
@@ -201,7 +201,7 @@ SuitePlan planSuite(const std::string& manifest, const fs::path& out, int jobs) 
       emit(s, name, false, 0);
     }
   }
-  std::optional<PooledRun> fault_phases = planFaultPhases(root, out, jobs);
+  std::optional<PooledRun> fault_phases = planFaultPhases(root, out, jobs, full_fault_sweep);
   root.finish();
   return {runs, fault_phases};
 }
@@ -210,6 +210,8 @@ struct SuiteOptions {
   std::string name = "paper";
   std::string out;
   int jobs = 0;
+  bool full_fault_sweep = false;
+  bool quiet = false;
 };
 
 int runSuite(const SuiteOptions& o) {
@@ -220,7 +222,7 @@ int runSuite(const SuiteOptions& o) {
   SuitePlan plan;
   try {
     io::claimOutputFolder(out, "--out");
-    plan = planSuite(manifest, out, jobs);
+    plan = planSuite(manifest, out, jobs, o.full_fault_sweep);
     for (const SuiteRun& r : plan.runs) fs::create_directories(out / "runs" / r.variant);
   } catch (const std::exception& e) {  // bad input, or a folder that cannot be written (io::OutputError, fs)
     return exitFor("suite", e);
@@ -228,21 +230,24 @@ int runSuite(const SuiteOptions& o) {
   std::vector<SuiteRun>& runs = plan.runs;
   // The longest runs (with video) first, so that they do not trail at the end.
   std::stable_partition(runs.begin(), runs.end(), [](const SuiteRun& r) { return r.video; });
-  std::printf("suite %s: %zu runs%s, %d at a time -> %s\n", o.name.c_str(), runs.size(),
-              plan.fault_phases ? ", then the fault phases" : "", jobs, out.string().c_str());
+  std::printf("suite %s: %zu runs, %d at a time -> %s\n", o.name.c_str(), runs.size(), jobs, out.string().c_str());
+  if (plan.fault_phases) std::printf("  then the %s\n", plan.fault_phases->label.c_str());
   std::fflush(stdout);
   std::vector<PooledRun> pooled;
   for (const SuiteRun& r : runs) {
-    PooledRun p{r.label(), {"run", r.scenario_file.string(), "--out", r.folder(out).string()}, r.folder(out).string() + ".txt"};
+    PooledRun p{r.label(), {"run", r.scenario_file.string(), "--out", r.folder(out).string(), "--quiet"},
+                r.folder(out).string() + ".txt"};
     if (r.video) p.args.push_back("--video");
     pooled.push_back(p);
   }
-  PoolResult pool = runPool(pooled, jobs);
+  PoolResult pool = runPool(pooled, jobs, progressOutput(o.quiet, stdout));
   bool failed = false;
   const char* faults_stopped = "";
   if (pool.signal == 0 && plan.fault_phases) {
     // One process that runs its own `jobs` at a time and prints its progress.
-    const PoolResult faults = runPool({*plan.fault_phases}, 1);
+    // Its own lines say its progress; the pool's only its outcome.
+    if (o.quiet) plan.fault_phases->args.push_back("--quiet");
+    const PoolResult faults = runPool({*plan.fault_phases}, 1, o.quiet ? ProgressOutput::Quiet : ProgressOutput::Lines);
     pool.signal = faults.signal;
     if (faults.signal != 0) faults_stopped = " (then the fault phases were stopped)";
     failed = faults.status[0] != kExitOk;
@@ -282,6 +287,10 @@ Runner addSuiteCommand(CLI::App& app) {
   cmd->add_option("name", o->name, "suite: scenarios/<name>/suite.yaml")->capture_default_str();
   cmd->add_option("--out", o->out, "suite folder (default runs/suite_<name>)");
   cmd->add_option("--jobs", o->jobs, "runs at a time (default: all cores)")->check(CLI::Range(1, 64));
+  cmd->add_flag("--quiet", o->quiet, "no progress display: only failures, and the report's path at the end");
+  cmd->add_flag("--full-fault-sweep", o->full_fault_sweep,
+                "the fault phases of every fault type on every leg, not the manifest's subset (its wall "
+                "time: docs/results/fault_phases.md)");
   return [o]() { return runSuite(*o); };
 }
 

@@ -37,7 +37,7 @@ int checkedBy(const PooledRun& run, std::string& said) {
 
 fs::path faultPhasesFolder(const fs::path& suite_out) { return suite_out / "fault_phases"; }
 
-std::optional<PooledRun> planFaultPhases(config::Section& root, const fs::path& suite_out, int jobs) {
+std::optional<PooledRun> planFaultPhases(config::Section& root, const fs::path& suite_out, int jobs, bool full) {
   if (!root.has("fault_phases")) return std::nullopt;
   config::Section item = root.section("fault_phases", "leg failures struck at every phase of the gait");
   const std::vector<std::string> legs = item.texts("legs", "the legs the faults strike (FL, ML, RL, FR, MR, RR)");
@@ -49,17 +49,20 @@ std::optional<PooledRun> planFaultPhases(config::Section& root, const fs::path& 
   const long long first = item.integer("first_seed", 1, 1000000, "", "the first seed");
   item.finish();
   PooledRun run;
-  run.label = "fault phases (tools/fault_phases.py)";
+  run.label = full ? "fault phases, the full sweep (tools/fault_phases.py)" : "fault phases (tools/fault_phases.py)";
   run.program = "/usr/bin/python3";
   run.args = {defaultConfigPath("tools/fault_phases.py"), "--out", faultPhasesFolder(suite_out).string(),
-              "--legs", joined(legs), "--phases", std::to_string(phases),
+              "--phases", std::to_string(phases),
               "--seeds", std::to_string(first) + "-" + std::to_string(first + seeds - 1),
               "--jobs", std::to_string(jobs), "--leggo", fs::read_symlink("/proc/self/exe").string()};
-  if (!types.empty()) run.args.insert(run.args.end(), {"--types", joined(types)});
+  // The full sweep leaves legs and types to the script's defaults: all of them.
+  if (!full) run.args.insert(run.args.end(), {"--legs", joined(legs)});
+  if (!types.empty() && !full) run.args.insert(run.args.end(), {"--types", joined(types)});
   std::string said;
   const int status = checkedBy(run, said);
   if (status != 0)
     root.fail("fault_phases", said.empty() ? "tools/fault_phases.py could not be run (" + run.program + ")" : said);
+  if (!said.empty()) run.label += ": " + said;  // the script's plan, e.g. "144 runs: 6 cases x 8 phases x 3 seeds"
   return run;
 }
 

@@ -17,7 +17,9 @@ std::filesystem::path faultPhasesFolder(const std::filesystem::path& suite_out);
 /// The script's command from the manifest's `fault_phases` section (legs,
 /// types, phases, seeds, first_seed), checked by the script itself before
 /// any run starts: what it refuses is a ConfigError at the section. None
-/// when the manifest has no such item.
-std::optional<PooledRun> planFaultPhases(config::Section& root, const std::filesystem::path& suite_out, int jobs);
+/// when the manifest has no such item. `full`: every fault type on every
+/// leg instead of the manifest's legs and types (its phases and seeds kept).
+std::optional<PooledRun> planFaultPhases(config::Section& root, const std::filesystem::path& suite_out, int jobs,
+                                         bool full);
 
 }  // namespace leggo::app

@@ -163,7 +163,10 @@ Runner addTeleopCommand(CLI::App& app) {
   cmd->add_option("--vy", o->vy, "leftward velocity, m/s")->check(finiteIn(-10.0, 10.0));
   cmd->add_option("--wz", o->wz, "yaw rate, rad/s")->check(finiteIn(-10.0, 10.0));
   cmd->add_option("--duration", o->duration, "seconds to run (default: until q)")->check(finiteIn(0.0, 1e6));
-  cmd->add_option("--domain", o->domain, "DDS domain id")->check(CLI::Range(0, 232))->capture_default_str();
+  cmd->add_option("--domain", o->domain, "DDS domain id (default: ROS_DOMAIN_ID, as ROS 2 reads it; else 0)")
+      ->envname("ROS_DOMAIN_ID")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
   cmd->add_flag("!--no-localhost", o->localhost, "allow DDS beyond 127.0.0.1");
   return [o]() { return teleop(*o); };
 }

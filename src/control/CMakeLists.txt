@@ -13,7 +13,7 @@ add_library(leggo_control
   leg_health.cpp
   tip_controller.cpp
   controller.cpp)
-target_include_directories(leggo_control PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(leggo_control PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(leggo_control SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
 target_link_libraries(leggo_control PUBLIC leggo_locomotion leggo_model ${orocos_kdl_LIBRARIES}
   PRIVATE leggo_warnings)

@@ -25,6 +25,6 @@ add_library(leggo_experiment
   run_observers.cpp
   fall_detector.cpp
   video_recorder.cpp)
-target_include_directories(leggo_experiment PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(leggo_experiment PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(leggo_experiment PUBLIC Threads::Threads OpenGL::EGL leggo_sim leggo_io nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HDF5 leggo_warnings)

@@ -126,7 +126,7 @@ void RunProgress::observe(const TickView& tick) {
   if (now - last_ <= std::chrono::milliseconds(250)) return;
   last_ = now;
   const double wall = std::chrono::duration<double>(now - start_).count();
-  progress_(tick.row.t, tick.truth.position.x(), wall > 0 ? tick.row.t / wall : 0.0);
+  progress_(tick.row.t, path_.progress(), wall > 0 ? tick.row.t / wall : 0.0);
 }
 
 std::string healthNotice(const control::LegHealthData& h, int failed_before, bool imu_before) {

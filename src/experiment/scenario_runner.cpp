@@ -186,7 +186,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     options.notice(beyond);
   RunRecorder recorder(scenario.step_frequency, p.setup.robot.totalMass() + scenario.payload.mass,
                        scenario.stall_after, model::JointSpeedEnvelope(p.setup.robot));
-  RunProgress progress(options.progress);
+  RunProgress progress(recorder.progress(), options.progress);
   std::vector<RunObserver*> observers = {&fault_watch, &logs};
   if (video) observers.push_back(&*video);
   observers.push_back(&notices);

@@ -4,7 +4,7 @@
 find_package(iceoryx_posh CONFIG REQUIRED)
 find_package(iceoryx_hoofs CONFIG REQUIRED)
 add_library(leggo_hardware shm_link.cpp plant_wire.cpp)
-target_include_directories(leggo_hardware PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(leggo_hardware PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(leggo_hardware PUBLIC leggo_model PRIVATE leggo_io iceoryx_posh::iceoryx_posh leggo_warnings)
 # iceoryx 2.0's own templates (cxx::expected, unique_ptr), instantiated in
 # this file, trip GCC 12's -Wnull-dereference flow analysis: their code, not

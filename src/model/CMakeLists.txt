@@ -7,5 +7,5 @@ add_library(leggo_model
   leg_kinematics.cpp
   capability.cpp)
 add_library(leggo::model ALIAS leggo_model)
-target_include_directories(leggo_model PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(leggo_model PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(leggo_model PUBLIC Eigen3::Eigen PRIVATE leggo_warnings)

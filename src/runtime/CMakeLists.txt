@@ -12,6 +12,6 @@ add_library(leggo_runtime realtime.cpp command_guard.cpp command_arbiter.cpp per
   serve_publisher.cpp
   serve_loop.cpp
   shm_plant.cpp)
-target_include_directories(leggo_runtime PUBLIC ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(leggo_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(leggo_runtime PUBLIC Threads::Threads leggo_control leggo_locomotion leggo_config leggo_hardware
   PRIVATE fastrtps leggo_warnings)

@@ -129,6 +129,17 @@ grep -lq '"complete": false' suite_faults/fault_phases/runs/*/metrics.json || fa
 [ ! -e suite_faults/report.html ] || fail "a report was written over an interrupted suite"
 [ ! -e suite_faults/fault_phases/summary.json ] || fail "a fault table was written over interrupted fault phases"
 [ "$(ls -d suite_faults/fault_phases/runs/*/ | wc -l)" -lt 8 ] || fail "the fault phases went on after the signal"
+grep -q "then the fault phases (tools/fault_phases.py): 8 runs: 1 cases x 8 phases x 1 seeds" faults.txt ||
+  fail "the suite did not say what its fault phases plan: $(head -3 faults.txt)"
+# --full-fault-sweep: every type on every leg, the manifest's phases and
+# seeds kept (the plan is said before any run; the suite is stopped then).
+"$leggo" suite faults --out suite_full --jobs 1 --full-fault-sweep >full.txt 2>&1 &
+parent=$!
+for _ in $(seq 600); do grep -q "then the fault phases" full.txt && break; sleep 0.1; done
+kill -TERM "$parent"
+wait "$parent"
+grep -q "then the fault phases, the full sweep (tools/fault_phases.py): 344 runs: 43 cases x 8 phases x 1 seeds" full.txt ||
+  fail "--full-fault-sweep did not plan every type on every leg: $(head -3 full.txt)"
 
 section "standard output"
 expect_rc 1 "leggo model > /dev/full" sh -c "\"$leggo\" model > /dev/full"

@@ -14,6 +14,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/experiment/fault_report.hpp"
 #include "leggo/experiment/hdf5_log.hpp"
+#include "leggo/experiment/path_progress.hpp"
 #include "leggo/experiment/run_log.hpp"
 #include "leggo/experiment/video_recorder.hpp"
 #include "leggo/locomotion/command_limit.hpp"
@@ -99,14 +100,16 @@ class RunNotices final : public RunObserver {
 };
 
 /// The progress callback, at most every 250 ms of wall time: (simulated
-/// time s, x m, simulated seconds per wall second).
+/// time s, progress along the commanded path m, simulated seconds per wall
+/// second).
 class RunProgress final : public RunObserver {
  public:
-  explicit RunProgress(std::function<void(double, double, double)> progress)
-      : progress_(std::move(progress)), start_(std::chrono::steady_clock::now()), last_(start_) {}
+  RunProgress(const PathProgress& path, std::function<void(double, double, double)> progress)
+      : path_(path), progress_(std::move(progress)), start_(std::chrono::steady_clock::now()), last_(start_) {}
   void observe(const TickView& tick) override;
 
  private:
+  const PathProgress& path_;
   std::function<void(double, double, double)> progress_;
   std::chrono::steady_clock::time_point start_, last_;
 };

@@ -28,7 +28,8 @@ struct RunOptions {
   bool video = false;                        ///< also render video.mp4 (slows the run)
   bool log_csv = true;                       ///< write log.csv
   bool log_hdf5 = false;                     ///< write log.h5 (hdf5_log.hpp)
-  /// Called about four times a second of wall time: (sim time, body x, real-time factor).
+  /// Called about four times a second of wall time: (sim time s, progress
+  /// along the commanded path m, real-time factor).
   std::function<void(double, double, double)> progress;
   /// Called with a line of news: when the command starts or stops being
   /// limited by the workspace or the joint speeds, and to what.
