@@ -179,6 +179,11 @@ add_test(NAME cli.readme_tour_from_the_prefix COMMAND bash ${CMAKE_CURRENT_SOURC
 set_tests_properties(cli.readme_tour_from_the_prefix PROPERTIES PASS_REGULAR_EXPRESSION "readme tour: all checks passed"
   RESOURCE_LOCK xvfb)
 leggo_test_timeout(cli.readme_tour_from_the_prefix 900)
+# leggo plot: the standard figures of a flat and a fault run, columns, bad input.
+add_test(NAME cli.plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR}
+  ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.plot PROPERTIES PASS_REGULAR_EXPRESSION "plot: all checks passed")
+leggo_test_timeout(cli.plot 900)
 add_test(NAME cli.log_hdf5 COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/log_hdf5.cmake)

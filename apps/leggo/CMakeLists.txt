@@ -5,6 +5,7 @@ add_executable(leggo
   bench_command.cpp
   run_command.cpp
   report_command.cpp
+  plot_command.cpp
   suite_command.cpp
   suite_fault_phases.cpp
   run_pool.cpp

@@ -14,6 +14,7 @@ Runner addGaitCommand(CLI::App& app);
 Runner addBenchCommand(CLI::App& app);
 Runner addRunCommand(CLI::App& app);
 Runner addReportCommand(CLI::App& app);
+Runner addPlotCommand(CLI::App& app);
 Runner addSuiteCommand(CLI::App& app);
 Runner addCampaignCommand(CLI::App& app);
 Runner addServeCommand(CLI::App& app);

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   const leggo::app::Runner bench = leggo::app::addBenchCommand(app);
   const leggo::app::Runner run = leggo::app::addRunCommand(app);
   const leggo::app::Runner report = leggo::app::addReportCommand(app);
+  const leggo::app::Runner plot = leggo::app::addPlotCommand(app);
   const leggo::app::Runner suite = leggo::app::addSuiteCommand(app);
   const leggo::app::Runner campaign = leggo::app::addCampaignCommand(app);
   const leggo::app::Runner serve = leggo::app::addServeCommand(app);
@@ -94,6 +95,7 @@ int main(int argc, char** argv) {
     if (name == "bench") rc = bench();
     if (name == "run") rc = run();
     if (name == "report") rc = report();
+    if (name == "plot") rc = plot();
     if (name == "suite") rc = suite();
     if (name == "campaign") rc = campaign();
     if (name == "serve") rc = serve();

@@ -37,7 +37,7 @@ expect 0 "the command at t = 0.000 s asks for 9.000 m/s; tripod walks at most [0
 rm -rf fast_run
 # A command that does not exist is named, with the nearest one; `help` is one.
 expect 2 "no command 'runn'; did you mean 'run'\\?" "leggo runn" "$leggo" runn s.yaml
-expect 2 "no command 'plot' \\(" "leggo plot (nothing near)" "$leggo" plot
+expect 2 "no command 'plott'; did you mean 'plot'" "leggo plott" "$leggo" plott
 expect 2 "leggo help: no command 'nope'" "leggo help nope" "$leggo" help nope
 "$leggo" help run > help.txt && grep -q "run one simulated experiment" help.txt || fail "leggo help run does not show run's help"
 "$leggo" help > help.txt && grep -q "SUBCOMMAND" help.txt || fail "leggo help does not show the command list"

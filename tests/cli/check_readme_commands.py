@@ -5,7 +5,7 @@ exists, every option it names is one the subcommand takes (from its own
 --help), every input file it names (a .yaml or .py path in the repository)
 exists; and each synopsis of its code blocks is run as written, in its
 shortest form (the optional [...] parts left out) with this repository's
-files for its placeholders (SCENARIO, FILE, DIR, RUN..., NAME, V, OUT) and
+files for its placeholders (SCENARIO, FILE, DIR, RUN, RUN..., NAME, V, OUT) and
 cut short where it would run long (serve, view, teleop get a duration): it
 must exit as the README says (0; teleop with no robot 4; sim-driver without
 iceoryx's RouDi 4). The commands in running text may name an option alone:
@@ -85,6 +85,7 @@ def short_variant(words, work, root):
         "FILE": os.path.join(root, "config/robots/bruce.yaml") if sub == "model" else os.path.join(work, "tiny_campaign.yaml"),
         "DIR": os.path.join(work, f"{sub}_out"),
         "RUN...": os.path.join(work, "runs", "tunnel_short"),
+        "RUN": os.path.join(work, "runs", "tunnel_short"),
         "NAME": "tripod",
         "V": "0.3",
         "OUT": os.path.join(work, "gait.csv"),
