@@ -86,6 +86,24 @@ class SilenceNotices {
   int told_ = 0;
 };
 
+// The limits a cmd_vel meets, said once at start: the clamp of the
+// controller file's runtime section, and what the gait can walk (the
+// command limiter cuts between the two when the clamp is the higher).
+void sayCommandLimits(const runtime::LiveRobot& robot) {
+  const config::RobotSetup& setup = robot.setup();
+  const locomotion::LocomotionModel& model = robot.controller().locomotionModel();
+  const int gait = model.gaitIndex(setup.gait);
+  if (gait < 0) return;
+  const auto top = model.walkableTopSpeed(gait, setup.params.locomotion.step_frequency);
+  const runtime::CommandLimits& clamp = setup.runtime.command;
+  std::printf("leggo serve: cmd_vel is clamped to %.3f m/s and %.3f rad/s (runtime.max_linear_speed, "
+              "runtime.max_yaw_rate); %s walks at most %.3f m/s straight ahead at %.3f Hz within the joints' speed "
+              "envelope and the workspace%s\n",
+              clamp.max_linear, clamp.max_angular, setup.gait.c_str(), top.speed, top.frequency,
+              clamp.max_linear > 1.001 * top.speed ? ", so the command limiter cuts faster twists the clamp lets through"
+                                                   : "");
+}
+
 int serve(const ServeOptions& o) {
   // A reader that has gone (`leggo serve | head`, a closed terminal) must not
   // kill the robot's loop: writes to it fail quietly instead. First thing, so
@@ -127,6 +145,7 @@ int serve(const ServeOptions& o) {
   std::printf("leggo serve: %s on %s, %s controller, DDS domain %d%s; cmd_vel in; odom, joint_states, imu, tf, clock, diagnostics and (latched) tf_static, robot_description out\n",
               robot_name.c_str(), on.c_str(), control::toString(loop.robot().mode()), o.domain,
               o.localhost ? " (localhost only)" : "");
+  sayCommandLimits(loop.robot());
   std::fflush(stdout);
   std::signal(SIGINT, onServeSignal);
   std::signal(SIGTERM, onServeSignal);

@@ -95,14 +95,7 @@ std::string commandBeyondLimitsNotice(const Scenario& scenario, const locomotion
       at = p.t;
     }
   }
-  double top = 0.0, frequency = scenario.step_frequency;
-  if (model.params().adapt_frequency) {
-    const locomotion::LocomotionModel::TopSpeed best = model.topSpeed(gait);
-    top = best.speed;
-    frequency = best.frequency;
-  } else {
-    top = model.straightSpeedLimit(gait, frequency);
-  }
+  const auto [top, frequency] = model.walkableTopSpeed(gait, scenario.step_frequency);
   if (!(fastest > 1.001 * top)) return "";
   std::ostringstream msg;
   msg.precision(3);

@@ -211,6 +211,11 @@ double LocomotionModel::straightSpeedLimit(int gait_index, double frequency) con
   return limitTwist({kSpeedCap, 0.0, 0.0}, gait_index, frequency).limited.vx;
 }
 
+LocomotionModel::TopSpeed LocomotionModel::walkableTopSpeed(int gait_index, double frequency) const {
+  if (params_.adapt_frequency) return topSpeed(gait_index);
+  return {straightSpeedLimit(gait_index, frequency), frequency};
+}
+
 LocomotionModel::TopSpeed LocomotionModel::topSpeed(int gait_index) const {
   TopSpeed best;
   constexpr int kSteps = 8 * kJointTableSize;

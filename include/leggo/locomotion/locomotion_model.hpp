@@ -79,17 +79,21 @@ class LocomotionModel {
   /// The same limits with the workspace boundary found by bisection (to
   /// 0.2 %) of walkable(): the reference the table is checked against.
   CommandLimit searchLimit(const Twist& requested, int gait_index, double frequency) const;
-  /// The fastest straight walk (m/s) the limits allow gait i and the step
-  /// frequency (Hz) it needs: the joints' bound falls with the frequency,
-  /// the workspace's grows with it, and the top speed is where they meet
-  /// (a scan over the frequency range: not for the tick).
   /// m/s: the fastest straight walk the limits allow gait i at `frequency` (constant time).
   double straightSpeedLimit(int gait_index, double frequency) const;
   struct TopSpeed {
     double speed = 0.0;
     double frequency = 0.0;
   };
+  /// The fastest straight walk (m/s) the limits allow gait i and the step
+  /// frequency (Hz) it needs: the joints' bound falls with the frequency,
+  /// the workspace's grows with it, and the top speed is where they meet
+  /// (a scan over the frequency range: not for the tick).
   TopSpeed topSpeed(int gait_index) const;
+  /// What this controller walks straight ahead in gait i: topSpeed() when it
+  /// adapts its step frequency (the closed loop), else the limit at
+  /// `frequency`, the one it keeps (not for the tick).
+  TopSpeed walkableTopSpeed(int gait_index, double frequency) const;
   /// Whether every leg can walk this twist in this gait at this frequency (IK checks).
   bool walkable(const Twist& twist, int gait_index, double frequency) const;
 

@@ -38,6 +38,7 @@ class LiveRobot {
   double period() const { return controller_.period(); }
   control::ControllerMode mode() const { return controller_.params().mode; }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }
+  const config::RobotSetup& setup() const { return setup_; }
   const model::RobotModel& robot() const { return setup_.robot; }
 
  private:
