@@ -25,7 +25,7 @@ tour=$(awk '/^## A ten-line tour/{on=1} on&&/^```sh/{inblock=1; next} inblock&&/
 cd "$work/scratch" || exit 1
 export PATH="$prefix/bin:/usr/bin:/bin" ROS_DOMAIN_ID=97
 command -v leggo | grep -q "^$prefix/bin/leggo$" || fail "leggo on PATH is not the prefix's: $(command -v leggo)"
-serve_pid=
+serve_pid= serve_log=
 n=0
 while IFS= read -r line; do
   [ -n "$line" ] || continue
@@ -40,7 +40,7 @@ while IFS= read -r line; do
       ;;
     *"&")
       bash -c "${line%&}" >"$log" 2>&1 &
-      serve_pid=$!
+      serve_pid=$! serve_log=$log
       sleep 5  # its DDS participant up before teleop's first twist
       ;;
     *)
@@ -53,6 +53,9 @@ done <<<"$tour"
 if [ -n "$serve_pid" ]; then
   wait "$serve_pid"; rc=$?
   [ "$rc" -eq 0 ] || fail "the served robot exited $rc"
+  grep -q "DDS domain 97 " "$serve_log" || fail "serve did not take its domain from ROS_DOMAIN_ID: $(head -1 "$serve_log")"
+  grep -qE "cmd_vel is clamped to [0-9.]+ m/s .* walks at most [0-9.]+ m/s straight ahead" "$serve_log" ||
+    fail "serve did not say the limits a cmd_vel meets: $(head -3 "$serve_log")"
 fi
 for f in runs/flat/metrics.json runs/flat_report/report.html runs/push/video.mp4; do
   [ -s "$f" ] || fail "the tour did not write $f (from $(pwd))"

@@ -759,8 +759,9 @@ def fault_phases_html(summary):
              f"fault struck at {summary['phases']} phases of one {summary['cycle_s']:g} s gait cycle from "
              f"{summary['first_fault_s']:g} s on, on seeds "
              f"{seeds[0]}–{seeds[-1]}; {summary['runs']} runs in {summary['wall_s'] / 60:.1f} min, {summary['jobs']} at "
-             "a time. Not a figure of the paper. The suite runs the legs and types its manifest names; "
-             "<code>tools/results/publish.py tools/results/fault_phases.yaml</code> runs every leg.</p>",
+             "a time. Not a figure of the paper. The suite runs the legs and types its manifest names, "
+             "<code>leggo suite paper --full-fault-sweep</code> every type on every leg (as "
+             "<code>tools/results/publish.py tools/results/fault_phases.yaml</code> does for the results page).</p>",
              "<table id='fault_phases'><tr>" + "".join(f"<th>{e(h)}</th>" for h in t["header"]) + "</tr>"]
     for row in t["rows"]:
         parts.append("<tr>" + "".join(f"<td>{e(c)}</td>" for c in row) + "</tr>")
