@@ -14,6 +14,8 @@
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
 #include "leggo/config/robot_loader.hpp"
+#include "leggo/config/robot_setup.hpp"
+#include "leggo/control/controller.hpp"
 #include "leggo/io/output_file.hpp"
 #include "output_errors.hpp"
 #include "leggo/model/capability.hpp"
@@ -26,6 +28,7 @@ namespace {
 
 struct ModelOptions {
   std::string robot;
+  std::string controller, gaits;  // for the walkable top speed
   bool json = false;
   std::string mjcf, urdf;
 };
@@ -170,7 +173,35 @@ nlohmann::json toJson(const model::RobotModel& robot, const model::Capability& c
   return out;
 }
 
-void printHuman(const model::RobotModel& robot, const model::Capability& cap) {
+// What the command limiter lets each gait walk straight ahead, for the
+// closed loop (which picks its step frequency) and the paper's controller
+// (at the controller file's frequency): the same workspace and joint-speed
+// envelope as the capability above, with the swing's lift and speed_margin.
+struct WalkableSpeed {
+  std::string gait;
+  locomotion::LocomotionModel::TopSpeed closed_loop, paper;
+};
+std::vector<WalkableSpeed> walkableSpeeds(const config::RobotSetup& setup) {
+  std::vector<WalkableSpeed> out;
+  std::vector<control::Controller> controllers;
+  controllers.reserve(2);
+  for (const control::ControllerMode mode : {control::ControllerMode::ClosedLoop, control::ControllerMode::Paper}) {
+    control::ControllerParams params = setup.params;
+    params.mode = mode;
+    controllers.emplace_back(setup.robot, params, setup.gaits, setup.gait);
+  }
+  const double f = setup.params.locomotion.step_frequency;
+  for (const gait::GaitSpec& g : setup.gaits.gaits) {
+    const auto& closed = controllers[0].locomotionModel();
+    const auto& paper = controllers[1].locomotionModel();
+    out.push_back({g.name, closed.walkableTopSpeed(closed.gaitIndex(g.name), f),
+                   paper.walkableTopSpeed(paper.gaitIndex(g.name), f)});
+  }
+  return out;
+}
+
+void printHuman(const model::RobotModel& robot, const model::Capability& cap, const std::vector<WalkableSpeed>& walk,
+                const std::string& controller_file) {
   std::printf("%s (%s)\n", robot.name.c_str(), robot.source.c_str());
   std::printf("  mass %.2f kg = body %.2f kg + 6 legs x %.2f kg (paper: %.2f kg with battery)\n",
               robot.totalMass(), robot.body.mass, robot.legMass(), robot.mass.with_battery);
@@ -220,6 +251,14 @@ void printHuman(const model::RobotModel& robot, const model::Capability& cap) {
               robot.paper.kinematic_top_speed,
               percentDiff(cap.speed.top_speed, robot.paper.kinematic_top_speed),
               robot.paper.design_speed);
+  std::printf("\nWalkable top speed straight ahead: what the command limiter allows (%s)\n"
+              "  gait      closed loop (its best frequency)   paper's controller (at its frequency)\n",
+              controller_file.c_str());
+  for (const WalkableSpeed& w : walk)
+    std::printf("  %-8s  %6.3f m/s at %5.3f Hz              %6.3f m/s at %5.3f Hz\n", w.gait.c_str(),
+                w.closed_loop.speed, w.closed_loop.frequency, w.paper.speed, w.paper.frequency);
+  std::printf("  (the kinematic top speed above counts the stride alone; the limiter adds the swing's lift to the\n"
+              "   joints' speeds and keeps locomotion.speed_margin of the envelope: models-and-gaits guide)\n");
   if (!cap.valid) std::printf("\nwarning: some nominal foothold is unreachable; figures incomplete\n");
 }
 
@@ -230,13 +269,16 @@ Runner addModelCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("model", "workspace and kinematic top speed of the robot");
   cmd->add_option("--robot", opts->robot, "robot description YAML")
       ->default_str("config/robots/bruce.yaml");
+  cmd->add_option("--controller", opts->controller, "controller file, for the walkable top speed")
+      ->default_str("config/controller.yaml");
+  cmd->add_option("--gaits", opts->gaits, "gait table, for the walkable top speed")->default_str("config/gaits.yaml");
   cmd->add_flag("--json", opts->json, "print machine-readable JSON");
   cmd->add_option("--mjcf", opts->mjcf, "write the MuJoCo model (MJCF, flat ground) to this file");
   cmd->add_option("--urdf", opts->urdf, "write a URDF of the robot to this file");
 
   return [opts]() {
     const std::string path =
-        opts->robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : opts->robot;
+        opts->robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : inputFile(opts->robot);
     const model::RobotModel robot = config::loadRobot(path);
     if (!opts->mjcf.empty()) {
       // With the default (realistic) plant's physics and friction, as `leggo run` simulates it.
@@ -256,10 +298,22 @@ Runner addModelCommand(CLI::App& app) {
     // An export prints what it wrote; the capability table is `leggo model` alone (or with --json).
     if ((!opts->mjcf.empty() || !opts->urdf.empty()) && !opts->json) return kExitOk;
     const model::Capability cap = model::analyseCapability(robot);
+    config::RobotFiles files;
+    files.robot = path;
+    files.controller =
+        opts->controller.empty() ? defaultConfigPath("config/controller.yaml") : inputFile(opts->controller);
+    files.gaits = opts->gaits.empty() ? defaultConfigPath("config/gaits.yaml") : inputFile(opts->gaits);
+    const std::vector<WalkableSpeed> walk = walkableSpeeds(config::loadRobotSetup(files));
     if (opts->json) {
-      std::cout << toJson(robot, cap).dump(2) << "\n";
+      nlohmann::json out = toJson(robot, cap);
+      for (const WalkableSpeed& w : walk) {
+        out["walkable_top_speed"][w.gait] = {
+            {"closed_loop", {{"speed_mps", w.closed_loop.speed}, {"frequency_hz", w.closed_loop.frequency}}},
+            {"paper", {{"speed_mps", w.paper.speed}, {"frequency_hz", w.paper.frequency}}}};
+      }
+      std::cout << out.dump(2) << "\n";
     } else {
-      printHuman(robot, cap);
+      printHuman(robot, cap, walk, files.controller);
     }
     return kExitOk;
   };

@@ -17,8 +17,11 @@ runs:
   # of each repeated experiment: the report's verdicts take ten.
   - {scenario: ../flat_tripod.yaml, seeds: 10, first_seed: 1001, video: true}   # 20 m at 0.5 m/s; video of the first
   - {scenario: amble_sim.yaml, first_seed: 1001}             # the simulation test, amble 0.25 m/s
-  - {scenario: ../qualification_course.yaml, first_seed: 1001}   # 25 m of rock, dirt, grass at 0.3 m/s
+  - {scenario: ../qualification_course.yaml, first_seed: 1001, video: true}   # 25 m of rock, dirt, grass at 0.3 m/s; a terrain video
   - {scenario: ../tunnel_amble.yaml, distance: 15.0, first_seed: 1001}   # m: 15 m into the mine, as far as Bruce went (paper, "Field Experiments")
+  # The mine run's end (paper, "Field Experiments"): the rear-left tibia's
+  # linkage breaks about 15 m in; a fault video.
+  - {scenario: ../mine_broken_tibia.yaml, first_seed: 1001, video: true}
   # Lateral velocity at 0.75 Hz against 1.0 Hz: the step frequency the paper
   # found to excite a lateral resonance (paper, "Analysis", Fig. 13).
   - {scenario: ../flat_tripod.yaml, name: flat_tripod_0.75hz, step_frequency: 0.75, seeds: 10, first_seed: 1001,

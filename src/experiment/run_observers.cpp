@@ -50,8 +50,21 @@ RunVideo::RunVideo(const sim::Simulator& sim, const fs::path& staged, std::strin
   }
 }
 
+// The frame's overlay: time, speed walked and commanded, the gait's
+// frequency and what the controller is doing (limited, a leg lost).
 void RunVideo::observe(const TickView& tick) {
-  if (video_) video_->capture(tick.sim.model(), tick.sim.data());
+  if (!video_ || !video_->due(tick.sim.data()->time)) return;
+  const RunRow& r = tick.row;
+  const double walked = std::hypot(tick.truth.linear_velocity.x(), tick.truth.linear_velocity.y());
+  const double asked = std::hypot(r.command.vx, r.command.vy);
+  std::string state = r.step_frequency > 0.0 ? "walking" : "standing";
+  const int parked = tick.controller.parkedLeg();
+  if (parked >= 0) state += " on five legs (" + std::string(model::kLegNames[static_cast<std::size_t>(parked)]) + " failed)";
+  if (r.limiter != 0) state += " - command limited";
+  char values[256];
+  std::snprintf(values, sizeof values, "%.1f s\n%.2f m/s (asked %.2f)\n%.2f Hz\n%s", r.t, walked, asked, r.step_frequency,
+                state.c_str());
+  video_->capture(tick.sim.model(), tick.sim.data(), "time\nspeed\nsteps\nstate", values);
 }
 
 int RunVideo::finish(std::string& error) {

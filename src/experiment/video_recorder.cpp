@@ -91,12 +91,13 @@ VideoRecorder::~VideoRecorder() {
   }
 }
 
-void VideoRecorder::capture(const mjModel* model, mjData* data) {
-  if (ffmpeg_ == nullptr || data->time + 1e-9 < next_) return;
+void VideoRecorder::capture(const mjModel* model, mjData* data, const std::string& names, const std::string& values) {
+  if (!due(data->time)) return;
   next_ += period_;
   const mjrRect viewport = {0, 0, width_, height_};
   mjv_updateScene(model, data, &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
   mjr_render(viewport, &scene_, &context_);
+  if (!names.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, names.c_str(), values.c_str(), &context_);
   mjr_readPixels(rgb_.data(), nullptr, viewport, &context_);
   // OpenGL's rows run bottom to top.
   const std::size_t row = static_cast<std::size_t>(3 * width_);

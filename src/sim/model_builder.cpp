@@ -102,7 +102,7 @@ double groundMjcf(std::ostream& x, const TerrainSpec& terrain, const Heightfield
   if (!terrain.features.empty()) featuresMjcf(x, terrain, profile, lowest, field.rows == 0);
   if (field.rows > 0) {
     x << "<geom name='terrain' type='hfield' hfield='terrain' pos='" << field.x0 << ' ' << field.y0 << ' '
-      << field.base_z << "' material='ground' contype='1' conaffinity='1'/>";
+      << field.base_z << "' material='rock' contype='1' conaffinity='1'/>";
   }
   // Grass segments of a course: soft slabs whose top is the firm ground's level.
   if (terrain.type == "course") {
@@ -189,8 +189,14 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
     << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction
     << " 0.005 0.0001'/></default>"
-    << "<asset><texture name='grid' type='2d' builtin='checker' rgb1='.55 .55 .5' rgb2='.45 .45 .42' width='512' height='512'/>"
-    << "<material name='ground' texture='grid' texrepeat='8 8' reflectance='0'/>";
+    // Visual only (no physics reads them): a checker of 1 m squares with
+    // contrast, so that the ground moves past in a video and its squares
+    // measure the distance; rocks in a stone colour of their own.
+    << "<asset><texture name='grid' type='2d' builtin='checker' rgb1='.68 .66 .6' rgb2='.42 .41 .38' width='512' "
+       "height='512' mark='edge' markrgb='.3 .3 .28'/>"
+    << "<texture name='stone' type='2d' builtin='checker' rgb1='.62 .5 .38' rgb2='.5 .4 .3' width='512' height='512'/>"
+    << "<material name='ground' texture='grid' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>"
+    << "<material name='rock' texture='stone' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>";
   if (field.rows > 0) {
     x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
       << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
@@ -198,7 +204,8 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   // Checkered like the ground, a shade warmer, so that slopes and risers read in a video.
   x << "<material name='feature' texture='grid' texrepeat='2 2' texuniform='true' rgba='1 .92 .8 1'/>";
   x << "</asset><worldbody>"
-    << "<light name='sun' pos='0 0 6' dir='0 0.3 -1' directional='true' castshadow='false'/>";
+    // A sun low enough that a rock's sides are shaded apart from its top.
+    << "<light name='sun' pos='0 0 6' dir='0.45 0.35 -0.8' directional='true' castshadow='false'/>";
   const double lowest = groundMjcf(x, terrain, field);
   robotMjcf(x, robot, opt);
   x << "</body></worldbody>";

@@ -51,6 +51,10 @@ file(SIZE ${WORK}/report_runs/paper_1/video.mp4 size)
 if(size LESS 10000)
   message(FATAL_ERROR "video.mp4 is only ${size} bytes")
 endif()
+# Frames 1.5 s apart (0.75 m at 0.5 m/s, most of a 1 m square): the ground
+# moves past, and each carries the overlay.
+check("video shows motion and its overlay" ${CMAKE_CURRENT_LIST_DIR}/check_video_frames.py
+  ${WORK}/report_runs/paper_1/video.mp4 2.0 3.5)
 execute_process(COMMAND ${LEGGO} report ${folders} --out ${WORK}/report_out
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -25,8 +25,12 @@ class VideoRecorder {
   VideoRecorder(const VideoRecorder&) = delete;
   VideoRecorder& operator=(const VideoRecorder&) = delete;
 
-  /// Render a frame if simulated time has reached the next one.
-  void capture(const mjModel* model, mjData* data);
+  /// Whether simulated time `t` has reached the next frame.
+  bool due(double t) const { return ffmpeg_ != nullptr && t + 1e-9 >= next_; }
+  /// Render a frame if simulated time has reached the next one, with the
+  /// overlay's lines (names on the left column, values on the right) in
+  /// the top-left corner; empty: none.
+  void capture(const mjModel* model, mjData* data, const std::string& names = {}, const std::string& values = {});
   /// Close the encoder; false if it failed.
   bool finish();
   int frames() const { return frames_; }
