@@ -32,6 +32,7 @@ add_subdirectory(src/locomotion)   # core: the Locomotion Engine
 add_subdirectory(src/control)      # core: the Tip Controller and the whole controller
 add_subdirectory(src/diagnostics)  # allocation counting for tests and benchmarks
 add_subdirectory(src/io)           # output files and run folders that never lose data
+add_subdirectory(src/ros)          # ROS 2 message types and their CDR encoding (std only)
 add_subdirectory(src/config)   # validated YAML parameters -> core model types
 add_subdirectory(src/sim)          # sim: the simulated plant (MuJoCo, SEAs, terrains)
 add_subdirectory(src/experiment)   # experiment: scenarios, runs, logs, metrics, video

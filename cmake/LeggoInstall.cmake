@@ -8,7 +8,7 @@
 # layer are not installed as libraries: they are leggo's own (MuJoCo).
 include(CMakePackageConfigHelpers)
 
-set(leggo_installed_layers model gait trajectory locomotion control config io hardware runtime)
+set(leggo_installed_layers model gait trajectory locomotion control config io ros hardware runtime)
 set(leggo_installed_targets)
 foreach(layer IN LISTS leggo_installed_layers)
   set_target_properties(leggo_${layer} PROPERTIES EXPORT_NAME ${layer} VERSION ${PROJECT_VERSION})

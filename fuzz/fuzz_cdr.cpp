@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "leggo/runtime/ros_messages.hpp"
+#include "leggo/ros/ros_messages.hpp"
 
 namespace {
 

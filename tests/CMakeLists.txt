@@ -184,6 +184,11 @@ add_test(NAME cli.plot COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot.sh $<TA
   ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.plot PROPERTIES PASS_REGULAR_EXPRESSION "plot: all checks passed")
 leggo_test_timeout(cli.plot 900)
+# leggo run --log mcap, read back by Foxglove's npm libraries and compared with log.csv.
+add_test(NAME cli.log_mcap COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/log_mcap.sh $<TARGET_FILE:leggo>
+  ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.log_mcap PROPERTIES PASS_REGULAR_EXPRESSION "log mcap: all checks passed")
+leggo_test_timeout(cli.log_mcap 900)
 add_test(NAME cli.log_hdf5 COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/log_hdf5.cmake)

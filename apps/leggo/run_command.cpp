@@ -84,8 +84,10 @@ int run(const RunCliOptions& o) {
   options.plant_seed = o.plant_seed;
   options.terrain_seed = o.terrain_seed;
   options.video = o.video;
-  options.log_csv = o.log != "hdf5";
-  options.log_hdf5 = o.log != "csv";
+  const std::string logs = "," + (o.log == "both" ? std::string("csv,hdf5") : o.log) + ",";
+  options.log_csv = logs.find(",csv,") != std::string::npos;
+  options.log_hdf5 = logs.find(",hdf5,") != std::string::npos;
+  options.log_mcap = logs.find(",mcap,") != std::string::npos;
   options.stop = &g_interrupted;
   // The bar ends where the run will: at its distance along the path, or its duration.
   auto bar = std::make_shared<RunProgressBar>(scenario.duration, scenario.distance, progressOutput(o.quiet, stderr));
@@ -152,9 +154,26 @@ Runner addRunCommand(CLI::App& app) {
       ->check(wholeUpTo(experiment::kMaxSeed));
   cmd->add_flag("--quiet", o->quiet, "no progress display (the notices and the summary are still printed)");
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
-  cmd->add_option("--log", o->log, "the per-tick log: csv (log.csv, which leggo report reads), hdf5 (log.h5: "
-                                   "compressed, one dataset per column with its unit) or both")
-      ->check(CLI::IsMember({"csv", "hdf5", "both"}))
+  cmd->add_option("--log", o->log, "the logs, one or more of csv (log.csv, which leggo report and plot read), "
+                                   "hdf5 (log.h5: compressed, one dataset per column with its unit) and mcap "
+                                   "(log.mcap: ROS 2 messages, for Foxglove and ros2 bag), comma-separated; both: "
+                                   "csv,hdf5")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            if (text == "both") return "";
+            std::string item;
+            for (std::size_t at = 0; at <= text.size(); ++at) {
+              if (at < text.size() && text[at] != ',') {
+                item += text[at];
+                continue;
+              }
+              if (item != "csv" && item != "hdf5" && item != "mcap")
+                return "'" + item + "' is not a log kind (csv, hdf5, mcap, comma-separated; or both)";
+              item.clear();
+            }
+            return "";
+          },
+          "csv|hdf5|mcap[,...]"))
       ->capture_default_str();
   addModeOption(cmd, o->mode);
   addEstimatorOption(cmd, o->estimator);

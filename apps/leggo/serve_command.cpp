@@ -37,7 +37,6 @@
 namespace leggo::app {
 namespace {
 
-namespace ros = runtime::ros;
 
 std::atomic<bool> g_stop{false};
 extern "C" void onServeSignal(int) { g_stop.store(true); }

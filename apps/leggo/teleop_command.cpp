@@ -24,7 +24,6 @@
 namespace leggo::app {
 namespace {
 
-namespace ros = runtime::ros;
 
 struct TeleopOptions {
   std::optional<double> vx, vy, wz;

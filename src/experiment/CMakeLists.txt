@@ -15,6 +15,7 @@ add_library(leggo_experiment
   support_margin.cpp
   estimation_score.cpp
   hdf5_log.cpp
+  mcap_log.cpp
   fault_report.cpp
   scenario.cpp
   run_log.cpp
@@ -26,5 +27,5 @@ add_library(leggo_experiment
   fall_detector.cpp
   video_recorder.cpp)
 target_include_directories(leggo_experiment PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(leggo_experiment PUBLIC Threads::Threads OpenGL::EGL leggo_sim leggo_io nlohmann_json::nlohmann_json
+target_link_libraries(leggo_experiment PUBLIC Threads::Threads OpenGL::EGL leggo_sim leggo_io leggo_ros nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::HDF5 leggo_warnings)

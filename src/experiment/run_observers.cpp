@@ -12,7 +12,9 @@ namespace leggo::experiment {
 
 namespace fs = std::filesystem;
 
-RunLogs::RunLogs(const fs::path& staged, bool csv, bool hdf5) : staged_(staged) {
+RunLogs::RunLogs(const fs::path& staged, bool csv, bool hdf5, bool mcap, const model::RobotModel& robot)
+    : staged_(staged) {
+  if (mcap) mcap_ = std::make_unique<McapLog>(staged / "log.mcap", robot);
   if (csv) {
     csv_ = std::make_unique<CsvLogWriter>((staged / "log.csv").string());
     if (!csv_->ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv_->error());
@@ -26,9 +28,10 @@ RunLogs::RunLogs(const fs::path& staged, bool csv, bool hdf5) : staged_(staged) 
 void RunLogs::observe(const TickView& tick) {
   if (csv_) csv_->write(tick.row);
   if (h5_) h5_->write(tick.row);
+  if (mcap_) mcap_->write(tick.row, tick.controller.health());
 }
 
-bool RunLogs::ok() const { return (!csv_ || csv_->ok()) && (!h5_ || h5_->ok()); }
+bool RunLogs::ok() const { return (!csv_ || csv_->ok()) && (!h5_ || h5_->ok()) && (!mcap_ || mcap_->ok()); }
 
 void RunLogs::close(const fs::path& target) {
   if (csv_ && !csv_->close()) {
@@ -38,6 +41,13 @@ void RunLogs::close(const fs::path& target) {
   if (h5_ && !h5_->close()) {
     throw io::OutputError("cannot write log.h5: " + h5_->error() + "; nothing was published, " + target.string() +
                           " is unchanged");
+  }
+  if (mcap_) {
+    try {
+      mcap_->close();
+    } catch (const io::OutputError& e) {
+      throw io::OutputError(std::string(e.what()) + "; nothing was published, " + target.string() + " is unchanged");
+    }
   }
 }
 

@@ -175,7 +175,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   sim::resetMujocoWarnings();
   RunPlant p(scenario, options);
   const fs::path staged = folder.staging();
-  RunLogs logs(staged, options.log_csv, options.log_hdf5);
+  RunLogs logs(staged, options.log_csv, options.log_hdf5, options.log_mcap, p.setup.robot);
   std::optional<RunVideo> video;
   if (options.video) video.emplace(p.sim, staged, result.video_error);
   FaultReport faults(scenario.faults);

@@ -6,12 +6,11 @@
 find_package(Threads REQUIRED)
 find_package(fastrtps REQUIRED)
 add_library(leggo_runtime realtime.cpp command_guard.cpp command_arbiter.cpp periodic_loop.cpp robot_state_machine.cpp
-  ros_messages.cpp
   health_diagnostics.cpp
   dds_bridge.cpp
   serve_publisher.cpp
   serve_loop.cpp
   shm_plant.cpp)
 target_include_directories(leggo_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(leggo_runtime PUBLIC Threads::Threads leggo_control leggo_locomotion leggo_config leggo_hardware
+target_link_libraries(leggo_runtime PUBLIC Threads::Threads leggo_ros leggo_control leggo_locomotion leggo_config leggo_hardware
   PRIVATE fastrtps leggo_warnings)

@@ -19,6 +19,7 @@ ALLOWED = {
     "plant": set(),
     "diagnostics": set(),
     "io": set(),
+    "ros": set(),
     "gait": {"model"},
     "trajectory": {"model", "gait"},
     "locomotion": {"model", "gait", "trajectory"},
@@ -26,10 +27,10 @@ ALLOWED = {
     "config": {"model", "gait", "trajectory", "locomotion", "plant", "control"},
     "sim": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics"},
     "experiment": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics",
-                   "sim"},
+                   "sim", "ros"},
     "hardware": {"model", "plant", "io"},
     "runtime": {"model", "gait", "trajectory", "locomotion", "plant", "control", "config", "io", "diagnostics",
-                "hardware"},
+                "hardware", "ros"},
 }
 CORE = ["model", "gait", "trajectory", "locomotion", "plant", "control"]
 # Headers the core never includes: simulators, middleware, files, parsers, logging.

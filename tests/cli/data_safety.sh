@@ -32,6 +32,11 @@ grep -q "not a folder" err.txt || fail "no clear message for --out afile: $(cat 
 mkdir victim && echo mine > victim/data.txt
 expect_rc 2 "--out over a foreign folder" "$leggo" run short.yaml --out victim
 [ "$(cat victim/data.txt)" = mine ] || fail "--out deleted a foreign folder"
+expect_rc 2 "--log mcap over a foreign folder" "$leggo" run short.yaml --out victim --log mcap
+[ "$(cat victim/data.txt)" = mine ] && [ ! -e victim/log.mcap ] || fail "--log mcap wrote into a foreign folder"
+mkfifo apipe
+expect_rc 2 "--log mcap, --out a FIFO" "$leggo" run short.yaml --out apipe --log mcap
+[ -p apipe ] || fail "--out apipe --log mcap replaced the FIFO"
 mkdir victim2.partial && echo mine > victim2.partial/x
 expect_rc 2 "foreign D.partial" "$leggo" run short.yaml --out victim2
 [ -f victim2.partial/x ] || fail "a foreign D.partial was deleted"
@@ -166,7 +171,7 @@ if mount -t tmpfs -o size=1m tmpfs full 2>/dev/null; then
   # Each log kind, and a video beside the log: exit 1 (not a signal: HDF5
   # once crashed in its exit handler, 139), a message naming the file, the
   # previous run intact, nothing left behind.
-  for kind in "--log csv" "--log hdf5" "--log both" "--log csv --video"; do
+  for kind in "--log csv" "--log hdf5" "--log both" "--log mcap" "--log csv,hdf5,mcap" "--log csv --video"; do
     # shellcheck disable=SC2086
     expect_rc 1 "a run that fills the disk ($kind)" "$leggo" run fill.yaml --out full/D $kind
     grep -q "No space left on device" err.txt || fail "full disk ($kind): unclear message: $(cat err.txt)"

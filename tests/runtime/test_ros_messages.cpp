@@ -5,9 +5,9 @@
 
 #include <cstring>
 
-#include "leggo/runtime/ros_messages.hpp"
+#include "leggo/ros/ros_messages.hpp"
 
-namespace leggo::runtime::ros {
+namespace leggo::ros {
 namespace {
 
 // Reference bytes, built field by field with the padding spelled out.
@@ -269,4 +269,4 @@ TEST(RosMessages, MalformedSamplesAreRejected) {
 }
 
 }  // namespace
-}  // namespace leggo::runtime::ros
+}  // namespace leggo::ros

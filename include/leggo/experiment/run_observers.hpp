@@ -14,6 +14,7 @@
 #include "leggo/control/controller.hpp"
 #include "leggo/experiment/fault_report.hpp"
 #include "leggo/experiment/hdf5_log.hpp"
+#include "leggo/experiment/mcap_log.hpp"
 #include "leggo/experiment/path_progress.hpp"
 #include "leggo/experiment/run_log.hpp"
 #include "leggo/experiment/video_recorder.hpp"
@@ -38,11 +39,11 @@ class RunObserver {
   virtual bool ok() const { return true; }
 };
 
-/// log.csv and/or log.h5 in the staging folder.
+/// log.csv, log.h5 and/or log.mcap in the staging folder.
 class RunLogs final : public RunObserver {
  public:
   /// Opens the logs asked for; io::OutputError when one cannot be written.
-  RunLogs(const std::filesystem::path& staged, bool csv, bool hdf5);
+  RunLogs(const std::filesystem::path& staged, bool csv, bool hdf5, bool mcap, const model::RobotModel& robot);
   void observe(const TickView& tick) override;
   bool ok() const override;
   /// Closes them; io::OutputError naming `target` as unchanged when a close fails.
@@ -54,6 +55,7 @@ class RunLogs final : public RunObserver {
   std::filesystem::path staged_;
   std::unique_ptr<CsvLogWriter> csv_;
   std::unique_ptr<Hdf5LogWriter> h5_;
+  std::unique_ptr<McapLog> mcap_;
 };
 
 /// video.mp4, where a renderer and ffmpeg are there.

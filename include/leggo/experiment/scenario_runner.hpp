@@ -28,6 +28,7 @@ struct RunOptions {
   bool video = false;                        ///< also render video.mp4 (slows the run)
   bool log_csv = true;                       ///< write log.csv
   bool log_hdf5 = false;                     ///< write log.h5 (hdf5_log.hpp)
+  bool log_mcap = false;                     ///< write log.mcap (mcap_log.hpp)
   /// Called about four times a second of wall time: (sim time s, progress
   /// along the commanded path m, real-time factor).
   std::function<void(double, double, double)> progress;

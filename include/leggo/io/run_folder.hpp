@@ -31,8 +31,8 @@
 namespace leggo::io {
 
 /// Everything a run writes into its folder; the marker comes first.
-inline constexpr std::array<std::string_view, 7> kRunFolderEntries = {
-    ".leggo-run", "log.csv", "log.h5", "log_columns.json", "metrics.json", "scenario.yaml", "video.mp4"};
+inline constexpr std::array<std::string_view, 8> kRunFolderEntries = {
+    ".leggo-run", "log.csv", "log.h5", "log.mcap", "log_columns.json", "metrics.json", "scenario.yaml", "video.mp4"};
 
 /// What a path is, as far as replacing it goes.
 enum class FolderState {

@@ -20,7 +20,7 @@
 #include <string>
 
 #include "leggo/runtime/command_guard.hpp"
-#include "leggo/runtime/ros_messages.hpp"
+#include "leggo/ros/ros_messages.hpp"
 
 namespace leggo::runtime {
 

@@ -14,7 +14,7 @@
 
 #include "leggo/control/leg_health.hpp"
 #include "leggo/runtime/robot_state_machine.hpp"
-#include "leggo/runtime/ros_messages.hpp"
+#include "leggo/ros/ros_messages.hpp"
 
 namespace leggo::runtime {
 

@@ -11,7 +11,7 @@
 #include "leggo/runtime/dds_bridge.hpp"
 #include "leggo/runtime/health_diagnostics.hpp"
 #include "leggo/runtime/live_robot.hpp"
-#include "leggo/runtime/ros_messages.hpp"
+#include "leggo/ros/ros_messages.hpp"
 #include "leggo/runtime/serve_plant.hpp"
 
 namespace leggo::runtime {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace leggo::runtime::ros {
+namespace leggo::ros {
 
 using Bytes = std::vector<std::uint8_t>;
 
@@ -94,6 +94,18 @@ struct DiagnosticArray {
   std::vector<DiagnosticStatus> status;
 };
 
+/// leggo_msgs/FootContacts (leggo's own, documented in docs/guide/
+/// running-scenarios.md, "MCAP"): per foot, the contact detector's verdict
+/// and normal force, and where a simulator has them the true ones.
+struct FootContacts {
+  Header header;
+  std::vector<std::string> name;         ///< the feet: FL, ML, RL, FR, MR, RR
+  std::vector<std::uint8_t> contact;     ///< bool: the detector has the foot down
+  std::vector<double> normal_force;      ///< N, the detector's estimate from the SEA torques
+  std::vector<std::uint8_t> contact_truth;  ///< bool: the simulator's contact (empty on a robot)
+  std::vector<double> normal_force_truth;   ///< N, the simulator's (empty on a robot)
+};
+
 // DDS names, as ROS 2 spells them.
 inline constexpr const char* kTwistType = "geometry_msgs::msg::dds_::Twist_";
 inline constexpr const char* kImuType = "sensor_msgs::msg::dds_::Imu_";
@@ -123,6 +135,13 @@ void encode(const TFMessage& m, Bytes& out);
 void encode(const String& m, Bytes& out);
 void encode(const Clock& m, Bytes& out);
 void encode(const DiagnosticArray& m, Bytes& out);
+void encode(const FootContacts& m, Bytes& out);
+
+/// The ROS 2 message definition of a type ("geometry_msgs/msg/Twist"), as
+/// rosbag2 embeds it in an MCAP schema (encoding "ros2msg"): its own .msg
+/// text, then each type it uses under a line of 80 '=' and "MSG: pkg/Type".
+/// Empty for a type leggo does not write.
+std::string messageDefinition(const std::string& type);
 
 /// False (and `m` untouched) for a sample of the wrong size or encapsulation.
 bool decode(const Bytes& in, Twist& m);
@@ -131,4 +150,4 @@ bool decode(const Bytes& in, TFMessage& m);
 bool decode(const Bytes& in, String& m);
 bool decode(const Bytes& in, DiagnosticArray& m);
 
-}  // namespace leggo::runtime::ros
+}  // namespace leggo::ros

@@ -1,10 +1,10 @@
-#include "leggo/runtime/ros_messages.hpp"
+#include "leggo/ros/ros_messages.hpp"
 
 #include <cmath>
 #include <cstring>
 #include <utility>
 
-namespace leggo::runtime::ros {
+namespace leggo::ros {
 namespace {
 
 constexpr std::size_t kHeader = 4;  // encapsulation: CDR, little-endian
@@ -129,6 +129,21 @@ void encode(const JointState& m, Bytes& out) {
   w.sequence(m.effort);
 }
 
+void encode(const FootContacts& m, Bytes& out) {
+  Writer w(out);
+  w.header(m.header);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(m.name.size()));
+  for (const auto& n : m.name) w.str(n);
+  auto bytes = [&w](const std::vector<std::uint8_t>& v) {
+    w.put<std::uint32_t>(static_cast<std::uint32_t>(v.size()));
+    for (const std::uint8_t b : v) w.put<std::uint8_t>(b);
+  };
+  bytes(m.contact);
+  w.sequence(m.normal_force);
+  bytes(m.contact_truth);
+  w.sequence(m.normal_force_truth);
+}
+
 void encode(const Odometry& m, Bytes& out) {
   Writer w(out);
   w.header(m.header);
@@ -247,4 +262,4 @@ bool decode(const Bytes& in, Odometry& m) {
   return true;
 }
 
-}  // namespace leggo::runtime::ros
+}  // namespace leggo::ros
