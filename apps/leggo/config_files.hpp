@@ -25,7 +25,7 @@ struct Configuration {
 /// Throws config::ConfigError naming file, line and key.
 inline Configuration loadConfiguration(const ConfigFiles& files) {
   auto pick = [](const std::string& given, const char* fallback) {
-    return given.empty() ? defaultConfigPath(fallback) : given;
+    return given.empty() ? defaultConfigPath(fallback) : inputFile(given);  // as given, else the data folder's
   };
   Configuration c;
   c.robot = config::loadRobot(pick(files.robot, "config/robots/bruce.yaml"));

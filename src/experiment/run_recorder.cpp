@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "leggo/config/config_error.hpp"
+
 namespace leggo::experiment {
 
 const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant::PlantState& sensed,
@@ -103,6 +105,34 @@ std::string commandBeyondLimitsNotice(const Scenario& scenario, const locomotion
       << " walks at most " << top << " m/s straight ahead at " << frequency
       << " Hz within the joints' speed envelope and the workspace, so the limiter will cut it";
   return msg.str();
+}
+
+void checkCommandWalkable(const Scenario& scenario, const locomotion::LocomotionModel& model) {
+  const int gait = model.gaitIndex(scenario.gait);
+  if (gait < 0 || model.params().adapt_frequency) return;  // the closed loop picks a frequency it can walk at
+  bool moves = false;
+  for (const auto& p : scenario.command) moves = moves || p.twist.vx != 0.0 || p.twist.vy != 0.0 || p.twist.wz != 0.0;
+  const double f = scenario.step_frequency;
+  if (!moves || model.straightSpeedLimit(gait, f) > 0.0) return;
+  // The highest frequency, below the one asked, at which the gait walks.
+  const double lo = model.params().min_frequency;
+  double best = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const double g = lo + (f - lo) * k / 200.0;
+    if (model.straightSpeedLimit(gait, g) > 0.0) best = g;
+  }
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << scenario.gait << " cannot walk at " << f
+      << " Hz: its swing's lift alone asks the joints for more than their speed envelope, so the command limiter "
+      << "would cut every command to zero; ";
+  if (best > 0.0) {
+    msg << "it walks up to " << best << " Hz";
+  } else {
+    msg << "it walks at no frequency of this controller";
+  }
+  msg << " (or run the closed loop, which picks its own frequency)";
+  throw config::ConfigError(scenario.source, 0, "step_frequency", msg.str());
 }
 
 }  // namespace leggo::experiment

@@ -174,6 +174,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
              std::chrono::steady_clock::time_point wall_start, RunResult& result) {
   sim::resetMujocoWarnings();
   RunPlant p(scenario, options);
+  checkCommandWalkable(scenario, p.controller.locomotionModel());
   const fs::path staged = folder.staging();
   RunLogs logs(staged, options.log_csv, options.log_hdf5, options.log_mcap, p.setup.robot);
   std::optional<RunVideo> video;

@@ -35,6 +35,13 @@ sed 's/vx: 0.3/vx: 9/' s.yaml > fast.yaml
 expect 0 "the command at t = 0.000 s asks for 9.000 m/s; tripod walks at most [0-9.]+ m/s" "vx: 9 in a scenario" \
   "$leggo" run fast.yaml --out fast_run
 rm -rf fast_run
+# A gait asked to walk at a frequency where it cannot at all (the wave's lift
+# alone past the joints' envelope at 1 Hz, the paper's controller keeping
+# it): refused at load, with the frequency it walks up to.
+sed 's/^gait: tripod/gait: wave/' s.yaml > wave.yaml
+expect 2 "key 'step_frequency': wave cannot walk at 1.000 Hz: .* it walks up to [0-9.]+ Hz" \
+  "the wave at 1 Hz, paper's controller" "$leggo" run wave.yaml --mode paper --out wave_run
+[ ! -e wave_run ] || fail "a refused run left a folder"
 # A command that does not exist is named, with the nearest one; `help` is one.
 expect 2 "no command 'runn'; did you mean 'run'\\?" "leggo runn" "$leggo" runn s.yaml
 expect 2 "no command 'plott'; did you mean 'plot'" "leggo plott" "$leggo" plott

@@ -47,5 +47,11 @@ std::string frequencyNotice(double asked, double target, double t);
 /// step frequency, or at the best one where the controller adapts it); ""
 /// when every command is within it.
 std::string commandBeyondLimitsNotice(const Scenario& scenario, const locomotion::LocomotionModel& model);
+/// Throws config::ConfigError (at the scenario's step_frequency) when the
+/// scenario asks to move in a gait that cannot walk at all at the frequency
+/// its controller keeps (the swing's lift alone past the joints' speed
+/// envelope: the limiter would cut every command to zero), saying up to
+/// which frequency the gait walks.
+void checkCommandWalkable(const Scenario& scenario, const locomotion::LocomotionModel& model);
 
 }  // namespace leggo::experiment
