@@ -91,7 +91,8 @@ namespace {
 // the features, the heightfield, a course's grass, a tunnel's walls. Returns
 // the lowest ground level, m.
 double groundMjcf(std::ostream& x, const TerrainSpec& terrain, const Heightfield& field) {
-  x << "<geom name='floor' type='plane' size='0 0 1' material='ground' contype='1' conaffinity='1'";
+  x << "<geom name='floor' type='plane' size='0 0 1' material='" << (terrain.type == "grass" ? "grass" : "ground")
+    << "' contype='1' conaffinity='1'";
   if (terrain.type == "grass") {
     x << " solref='" << terrain.grass_softness << " 1' solimp='0.7 0.95 " << terrain.grass_depth << "'";
   }
@@ -111,7 +112,7 @@ double groundMjcf(std::ostream& x, const TerrainSpec& terrain, const Heightfield
       if (seg.surface == SurfaceType::Grass) {
         x << "<geom type='box' pos='" << start + 0.5 * seg.length << " 0 " << -0.5 * terrain.grass_depth
           << "' size='" << 0.5 * seg.length << ' ' << 0.5 * terrain.width << ' ' << 0.5 * terrain.grass_depth
-          << "' rgba='.3 .55 .25 1' contype='1' conaffinity='1' solref='" << terrain.grass_softness
+          << "' material='grass' contype='1' conaffinity='1' solref='" << terrain.grass_softness
           << " 1' solimp='0.7 0.95 " << terrain.grass_depth << "'/>";
       }
       start += seg.length;
@@ -196,7 +197,9 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
        "height='512' mark='edge' markrgb='.3 .3 .28'/>"
     << "<texture name='stone' type='2d' builtin='checker' rgb1='.62 .5 .38' rgb2='.5 .4 .3' width='512' height='512'/>"
     << "<material name='ground' texture='grid' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>"
-    << "<material name='rock' texture='stone' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>";
+    << "<material name='rock' texture='stone' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>"
+    << "<texture name='turf' type='2d' builtin='checker' rgb1='.33 .6 .28' rgb2='.25 .47 .21' width='512' height='512'/>"
+    << "<material name='grass' texture='turf' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>";
   if (field.rows > 0) {
     x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
       << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";
