@@ -16,7 +16,7 @@ foreach(loader ${loaders})
   math(EXPR index "${index} + 1")
 endforeach()
 leggo_fuzzer(fuzz_cdr fuzz_cdr.cpp)
-target_link_libraries(fuzz_cdr PRIVATE leggo_runtime)
+target_link_libraries(fuzz_cdr PRIVATE leggo_ros)
 
 # One bounded run per target: LEGGO_FUZZ_SECONDS each (default 60).
 set(LEGGO_FUZZ_SECONDS 60 CACHE STRING "seconds per fuzz target in the test run")

@@ -12,7 +12,7 @@
 
 namespace {
 
-using namespace leggo::runtime;
+using namespace leggo;
 
 // Bitwise equality, so that NaN payloads compare equal to themselves.
 template <typename T>
