@@ -24,13 +24,10 @@ struct Configuration {
 
 /// Throws config::ConfigError naming file, line and key.
 inline Configuration loadConfiguration(const ConfigFiles& files) {
-  auto pick = [](const std::string& given, const char* fallback) {
-    return given.empty() ? defaultConfigPath(fallback) : inputFile(given);  // as given, else the data folder's
-  };
   Configuration c;
-  c.robot = config::loadRobot(pick(files.robot, "config/robots/bruce.yaml"));
-  const std::string gaits = pick(files.gaits, "config/gaits.yaml");
-  const std::string controller = pick(files.controller, "config/controller.yaml");
+  c.robot = config::loadRobot(fileOrDefault(files.robot, "config/robots/bruce.yaml"));
+  const std::string gaits = fileOrDefault(files.gaits, "config/gaits.yaml");
+  const std::string controller = fileOrDefault(files.controller, "config/controller.yaml");
   c.gaits = config::loadGaits(gaits);
   c.controller = config::loadController(controller);
   config::checkConsistency(c.robot, c.gaits, gaits, c.controller, controller);

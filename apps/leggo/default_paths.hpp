@@ -38,4 +38,10 @@ inline std::string defaultConfigPath(const std::string& relative) {
   return relative;  // let the loader report it missing, naming the path
 }
 
+/// An optional file argument: the shipped `fallback` when none was given,
+/// else found as inputFile() finds it.
+inline std::string fileOrDefault(const std::string& given, const std::string& fallback) {
+  return given.empty() ? defaultConfigPath(fallback) : inputFile(given);
+}
+
 }  // namespace leggo::app

@@ -191,9 +191,9 @@ std::vector<WalkableSpeed> walkableSpeeds(const config::RobotSetup& setup) {
     controllers.emplace_back(setup.robot, params, setup.gaits, setup.gait);
   }
   const double f = setup.params.locomotion.step_frequency;
+  const auto& closed = controllers[0].locomotionModel();
+  const auto& paper = controllers[1].locomotionModel();
   for (const gait::GaitSpec& g : setup.gaits.gaits) {
-    const auto& closed = controllers[0].locomotionModel();
-    const auto& paper = controllers[1].locomotionModel();
     out.push_back({g.name, closed.walkableTopSpeed(closed.gaitIndex(g.name), f),
                    paper.walkableTopSpeed(paper.gaitIndex(g.name), f)});
   }
@@ -277,8 +277,7 @@ Runner addModelCommand(CLI::App& app) {
   cmd->add_option("--urdf", opts->urdf, "write a URDF of the robot to this file");
 
   return [opts]() {
-    const std::string path =
-        opts->robot.empty() ? defaultConfigPath("config/robots/bruce.yaml") : inputFile(opts->robot);
+    const std::string path = fileOrDefault(opts->robot, "config/robots/bruce.yaml");
     const model::RobotModel robot = config::loadRobot(path);
     if (!opts->mjcf.empty()) {
       // With the default (realistic) plant's physics and friction, as `leggo run` simulates it.
@@ -300,9 +299,8 @@ Runner addModelCommand(CLI::App& app) {
     const model::Capability cap = model::analyseCapability(robot);
     config::RobotFiles files;
     files.robot = path;
-    files.controller =
-        opts->controller.empty() ? defaultConfigPath("config/controller.yaml") : inputFile(opts->controller);
-    files.gaits = opts->gaits.empty() ? defaultConfigPath("config/gaits.yaml") : inputFile(opts->gaits);
+    files.controller = fileOrDefault(opts->controller, "config/controller.yaml");
+    files.gaits = fileOrDefault(opts->gaits, "config/gaits.yaml");
     const std::vector<WalkableSpeed> walk = walkableSpeeds(config::loadRobotSetup(files));
     if (opts->json) {
       nlohmann::json out = toJson(robot, cap);

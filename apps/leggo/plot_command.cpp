@@ -87,8 +87,8 @@ std::uint64_t seedOf(const nlohmann::json& metrics, const char* key, std::uint64
 }
 
 // The ground under the path and a metre around it, on at most 300 × 300 cells.
-nlohmann::json terrainGrid(const experiment::Scenario& scenario, const nlohmann::json& metrics, const Box& box) {
-  experiment::ScenarioSetup setup = experiment::loadScenarioSetup(scenario);
+nlohmann::json terrainGrid(const experiment::Scenario& scenario, experiment::ScenarioSetup setup,
+                           const nlohmann::json& metrics, const Box& box) {
   experiment::setSeeds(setup.sim, scenario, seedOf(metrics, "seed", scenario.seed),
                        seedOf(metrics, "plant_seed", scenario.seed), seedOf(metrics, "terrain_seed", scenario.seed));
   const sim::Simulator sim(setup.robot, scenario.terrain, setup.sim);
@@ -148,8 +148,9 @@ int plot(const PlotOptions& o) {
   const experiment::Scenario scenario = experiment::loadScenario((run / "scenario.yaml").string());
   nlohmann::json context;
   if (o.columns.empty()) {
-    context["terrain"] = terrainGrid(scenario, metrics, pathBox(run / "log.csv"));
-    context["legs"] = jointContext(experiment::loadScenarioSetup(scenario).robot);
+    const experiment::ScenarioSetup setup = experiment::loadScenarioSetup(scenario);
+    context["terrain"] = terrainGrid(scenario, setup, metrics, pathBox(run / "log.csv"));
+    context["legs"] = jointContext(setup.robot);
   }
   io::claimOutputFolder(out, "--out");
   const fs::path context_file = out / ".plot_context.json";

@@ -15,6 +15,11 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// "elapsed 0:45  ETA 0:45": the clock of work `share` done.
+std::string clockFigures(double share, double elapsed) {
+  return "elapsed " + clockText(elapsed) + "  ETA " + clockText(experiment::etaSeconds(share, elapsed));
+}
+
 // "##########----------" for a share 0..1.
 std::string bar(double fraction, int width) {
   const int filled = static_cast<int>(std::floor(width * std::clamp(fraction, 0.0, 1.0)));
@@ -40,14 +45,15 @@ BatchProgress::~BatchProgress() {
   }
 }
 
+double BatchProgress::share() const {
+  return total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
+}
+
 std::string BatchProgress::figures() const {
   const double elapsed = secondsSince(start_);
-  const double share = total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
-  char text[128];
-  std::snprintf(text, sizeof text, "elapsed %s  ETA %s  %.1f runs/min", clockText(elapsed).c_str(),
-                clockText(experiment::etaSeconds(share, elapsed)).c_str(),
-                experiment::perMinute(static_cast<double>(done_), elapsed));
-  return text;
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "  %.1f runs/min", experiment::perMinute(static_cast<double>(done_), elapsed));
+  return clockFigures(share(), elapsed) + rate;
 }
 
 void BatchProgress::clearStatus() {
@@ -55,12 +61,11 @@ void BatchProgress::clearStatus() {
   status_shown_ = false;
 }
 
-void BatchProgress::ended(const std::string& label, const char* outcome) {
+void BatchProgress::ended(const std::string& label, std::string_view outcome) {
   ++done_;
-  const bool failed = std::string(outcome) == "FAILED";
-  if (output_ == ProgressOutput::Quiet && !failed) return;
+  if (output_ == ProgressOutput::Quiet && outcome != "FAILED") return;
   clearStatus();
-  std::printf("  [%zu/%zu] %-40s %s", done_, total_, label.c_str(), outcome);
+  std::printf("  [%zu/%zu] %-40s %.*s", done_, total_, label.c_str(), static_cast<int>(outcome.size()), outcome.data());
   if (output_ == ProgressOutput::Lines) std::printf("   (%s)", figures().c_str());
   std::fputc('\n', stdout);
   refresh();
@@ -76,8 +81,7 @@ void BatchProgress::say(const std::string& line) {
 
 void BatchProgress::refresh() {
   if (output_ != ProgressOutput::Terminal) return;
-  const double share = total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 1.0;
-  std::printf("\r\033[K  [%zu/%zu] %s %3.0f %%  %s", done_, total_, bar(share, 20).c_str(), 100.0 * share,
+  std::printf("\r\033[K  [%zu/%zu] %s %3.0f %%  %s", done_, total_, bar(share(), 20).c_str(), 100.0 * share(),
               figures().c_str());
   std::fflush(stdout);
   status_shown_ = true;
@@ -93,8 +97,8 @@ void RunProgressBar::update(double t, double progress_m, double real_time_factor
   char along[64] = "";
   if (distance_ > 0.0) std::snprintf(along, sizeof along, "  %6.2f / %.1f m", progress_m, distance_);
   char text[256];
-  std::snprintf(text, sizeof text, "t %6.1f / %.0f s%s  %5.1fx real time  elapsed %s  ETA %s", t, duration_, along,
-                real_time_factor, clockText(elapsed).c_str(), clockText(experiment::etaSeconds(share, elapsed)).c_str());
+  std::snprintf(text, sizeof text, "t %6.1f / %.0f s%s  %5.1fx real time  %s", t, duration_, along, real_time_factor,
+                clockFigures(share, elapsed).c_str());
   if (output_ == ProgressOutput::Terminal) {
     std::fprintf(stderr, "\r\033[K[%s] %3.0f %%  %s", bar(share, 30).c_str(), 100.0 * share, text);
     bar_shown_ = true;

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace leggo::app {
 
@@ -25,7 +26,7 @@ class BatchProgress {
   ~BatchProgress();
 
   /// A run ended: "[k/N] LABEL outcome" (Quiet: only a FAILED one).
-  void ended(const std::string& label, const char* outcome);
+  void ended(const std::string& label, std::string_view outcome);
   /// A message on stderr, clear of the status line.
   void say(const std::string& line);
   /// Terminal: redraw the status line (the clock moves on between runs).
@@ -33,6 +34,7 @@ class BatchProgress {
   bool terminal() const { return output_ == ProgressOutput::Terminal; }
 
  private:
+  double share() const;         // of the runs, ended
   std::string figures() const;  // "elapsed 0:45  ETA 0:45  40.0 runs/min"
   void clearStatus();
   std::size_t total_, done_ = 0;

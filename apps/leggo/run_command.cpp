@@ -15,6 +15,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "cli_checks.hpp"
@@ -70,6 +71,21 @@ struct RunCliOptions {
   bool quiet = false;     // no progress display
 };
 
+// `--log`: csv, hdf5, mcap, comma-separated (both: csv,hdf5) into the
+// options' log flags; what is wrong with the text, or "".
+std::string parseLogKinds(const std::string& text, experiment::RunOptions& options) {
+  options.log_csv = options.log_hdf5 = options.log_mcap = false;
+  std::stringstream list(text == "both" ? std::string("csv,hdf5") : text);
+  for (std::string kind; std::getline(list, kind, ',');) {
+    bool* flag = kind == "csv" ? &options.log_csv : kind == "hdf5" ? &options.log_hdf5
+               : kind == "mcap" ? &options.log_mcap : nullptr;
+    if (flag == nullptr) return "'" + kind + "' is not a log kind (csv, hdf5, mcap, comma-separated; or both)";
+    *flag = true;
+  }
+  if (text.empty() || text.back() == ',') return "'' is not a log kind (csv, hdf5, mcap, comma-separated; or both)";
+  return "";
+}
+
 int run(const RunCliOptions& o) {
   // First: a stop signal while the scenario loads (a batch stopped just as
   // it started this run) is answered like one during the run, not by dying.
@@ -84,10 +100,7 @@ int run(const RunCliOptions& o) {
   options.plant_seed = o.plant_seed;
   options.terrain_seed = o.terrain_seed;
   options.video = o.video;
-  const std::string logs = "," + (o.log == "both" ? std::string("csv,hdf5") : o.log) + ",";
-  options.log_csv = logs.find(",csv,") != std::string::npos;
-  options.log_hdf5 = logs.find(",hdf5,") != std::string::npos;
-  options.log_mcap = logs.find(",mcap,") != std::string::npos;
+  parseLogKinds(o.log, options);
   options.stop = &g_interrupted;
   // The bar ends where the run will: at its distance along the path, or its duration.
   auto bar = std::make_shared<RunProgressBar>(scenario.duration, scenario.distance, progressOutput(o.quiet, stderr));
@@ -160,18 +173,8 @@ Runner addRunCommand(CLI::App& app) {
                                    "csv,hdf5")
       ->check(CLI::Validator(
           [](std::string& text) -> std::string {
-            if (text == "both") return "";
-            std::string item;
-            for (std::size_t at = 0; at <= text.size(); ++at) {
-              if (at < text.size() && text[at] != ',') {
-                item += text[at];
-                continue;
-              }
-              if (item != "csv" && item != "hdf5" && item != "mcap")
-                return "'" + item + "' is not a log kind (csv, hdf5, mcap, comma-separated; or both)";
-              item.clear();
-            }
-            return "";
+            experiment::RunOptions ignored;
+            return parseLogKinds(text, ignored);
           },
           "csv|hdf5|mcap[,...]"))
       ->capture_default_str();

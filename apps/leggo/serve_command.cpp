@@ -28,6 +28,7 @@
 #include "mode_option.hpp"
 #include "simulated_robot.hpp"
 #include "leggo/config/robot_setup.hpp"
+#include "leggo/experiment/run_recorder.hpp"
 #include "leggo/experiment/scenario.hpp"
 #include "leggo/hardware/shm_link.hpp"
 #include "leggo/runtime/realtime.hpp"
@@ -96,9 +97,8 @@ void sayCommandLimits(const runtime::LiveRobot& robot) {
   const auto top = model.walkableTopSpeed(gait, setup.params.locomotion.step_frequency);
   const runtime::CommandLimits& clamp = setup.runtime.command;
   std::printf("leggo serve: cmd_vel is clamped to %.3f m/s and %.3f rad/s (runtime.max_linear_speed, "
-              "runtime.max_yaw_rate); %s walks at most %.3f m/s straight ahead at %.3f Hz within the joints' speed "
-              "envelope and the workspace%s\n",
-              clamp.max_linear, clamp.max_angular, setup.gait.c_str(), top.speed, top.frequency,
+              "runtime.max_yaw_rate); %s%s\n",
+              clamp.max_linear, clamp.max_angular, experiment::walkableText(setup.gait, top).c_str(),
               clamp.max_linear > 1.001 * top.speed ? ", so the command limiter cuts faster twists the clamp lets through"
                                                    : "");
 }

@@ -83,4 +83,13 @@ std::string buildUrdf(const model::RobotModel& robot) {
   return x.str();
 }
 
+std::vector<FixedFrame> fixedFrames(const model::RobotModel& robot) {
+  std::vector<FixedFrame> frames = {{"base_link", "imu", robot.body.com}};  // as the imu_fixed joint
+  for (int i = 0; i < model::kNumLegs; ++i) {
+    frames.push_back({jointName(i, 2), std::string(model::kLegNames[static_cast<std::size_t>(i)]) + "_tip",
+                      Eigen::Vector3d(robot.legs[static_cast<std::size_t>(i)].links.tibia, 0, 0)});  // each *_tip_fixed
+  }
+  return frames;
+}
+
 }  // namespace leggo::config

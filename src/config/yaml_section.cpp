@@ -1,7 +1,5 @@
 #include "leggo/config/yaml_section.hpp"
 
-#include "leggo/config/nearest_name.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -11,6 +9,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+
+#include "leggo/config/nearest_name.hpp"
 
 namespace leggo::config {
 namespace {

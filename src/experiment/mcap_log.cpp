@@ -42,18 +42,14 @@ McapLog::McapLog(const std::filesystem::path& path, const model::RobotModel& rob
   diagnostics_ = channel("diagnostic_msgs/msg/DiagnosticArray", "/diagnostics");
   for (int i = 0; i < model::kNumLegs; ++i)
     for (int k = 0; k < 3; ++k) joint_state_.name.push_back(config::urdfJointName(i, k));  // the URDF's names
-  // The fixed frames, as leggo serve publishes them (serve_publisher.cpp).
-  auto add = [&](const std::string& parent, const std::string& child, const Eigen::Vector3d& at) {
+  // The fixed frames, as leggo serve publishes them.
+  for (const config::FixedFrame& f : config::fixedFrames(robot)) {
     ros::TransformStamped t;
-    t.header.frame_id = parent;
-    t.child_frame_id = child;
-    t.translation = vec(at);
+    t.header.frame_id = f.parent;
+    t.child_frame_id = f.child;
+    t.translation = vec(f.offset);
     fixed_frames_.transforms.push_back(t);
-  };
-  add("base_link", "imu", robot.body.com);
-  for (int i = 0; i < model::kNumLegs; ++i)
-    add(config::jointName(i, 2), std::string(model::kLegNames[static_cast<std::size_t>(i)]) + "_tip",
-        Eigen::Vector3d(robot.legs[static_cast<std::size_t>(i)].links.tibia, 0, 0));
+  }
 }
 
 void McapLog::put(std::uint16_t channel, double t) {

@@ -14,7 +14,6 @@ namespace fs = std::filesystem;
 
 RunLogs::RunLogs(const fs::path& staged, bool csv, bool hdf5, bool mcap, const model::RobotModel& robot)
     : staged_(staged) {
-  if (mcap) mcap_ = std::make_unique<McapLog>(staged / "log.mcap", robot);
   if (csv) {
     csv_ = std::make_unique<CsvLogWriter>((staged / "log.csv").string());
     if (!csv_->ok()) throw io::OutputError("cannot write " + (staged / "log.csv").string() + ": " + csv_->error());
@@ -23,6 +22,7 @@ RunLogs::RunLogs(const fs::path& staged, bool csv, bool hdf5, bool mcap, const m
     h5_ = std::make_unique<Hdf5LogWriter>((staged / "log.h5").string());
     if (!h5_->ok()) throw io::OutputError("cannot write log.h5: " + h5_->error());
   }
+  if (mcap) mcap_ = std::make_unique<McapLog>(staged / "log.mcap", robot);
 }
 
 void RunLogs::observe(const TickView& tick) {

@@ -86,6 +86,14 @@ std::string frequencyNotice(double asked, double target, double t) {
   return msg.str();
 }
 
+std::string walkableText(const std::string& gait, const locomotion::LocomotionModel::TopSpeed& top) {
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << std::fixed << gait << " walks at most " << top.speed << " m/s straight ahead at " << top.frequency
+      << " Hz within the joints' speed envelope and the workspace";
+  return msg.str();
+}
+
 std::string commandBeyondLimitsNotice(const Scenario& scenario, const locomotion::LocomotionModel& model) {
   const int gait = model.gaitIndex(scenario.gait);
   if (gait < 0) return "";
@@ -97,13 +105,12 @@ std::string commandBeyondLimitsNotice(const Scenario& scenario, const locomotion
       at = p.t;
     }
   }
-  const auto [top, frequency] = model.walkableTopSpeed(gait, scenario.step_frequency);
-  if (!(fastest > 1.001 * top)) return "";
+  const locomotion::LocomotionModel::TopSpeed top = model.walkableTopSpeed(gait, scenario.step_frequency);
+  if (!(fastest > 1.001 * top.speed)) return "";
   std::ostringstream msg;
   msg.precision(3);
-  msg << std::fixed << "the command at t = " << at << " s asks for " << fastest << " m/s; " << scenario.gait
-      << " walks at most " << top << " m/s straight ahead at " << frequency
-      << " Hz within the joints' speed envelope and the workspace, so the limiter will cut it";
+  msg << std::fixed << "the command at t = " << at << " s asks for " << fastest << " m/s; "
+      << walkableText(scenario.gait, top) << ", so the limiter will cut it";
   return msg.str();
 }
 

@@ -40,11 +40,18 @@ struct Fields {
   }
 };
 
-// <opcode><u64 length><content>
+// <opcode><u64 length><content>, appended to `out`.
+void appendRecord(std::vector<std::uint8_t>& out, std::uint8_t op, const Fields& content) {
+  Fields head;
+  head.num(op).num<std::uint64_t>(content.b.size());
+  out.insert(out.end(), head.b.begin(), head.b.end());
+  out.insert(out.end(), content.b.begin(), content.b.end());
+}
+
 std::vector<std::uint8_t> record(std::uint8_t op, const Fields& content) {
-  Fields r;
-  r.num(op).num<std::uint64_t>(content.b.size()).bytes(content.b);
-  return r.b;
+  std::vector<std::uint8_t> r;
+  appendRecord(r, op, content);
+  return r;
 }
 
 const std::array<std::uint32_t, 256>& crcTable() {
@@ -113,16 +120,15 @@ std::uint16_t McapWriter::addChannel(std::uint16_t schema, const std::string& to
 
 void McapWriter::write(std::uint16_t channel, std::uint64_t log_time, std::uint64_t publish_time,
                        const std::uint8_t* data, std::size_t size) {
-  if (chunk_.empty()) chunk_start_ = log_time, chunk_end_ = log_time;
+  if (chunk_.empty()) chunk_start_ = chunk_end_ = log_time;
+  if (messages_ == 0) first_time_ = last_time_ = log_time;
   chunk_index_[channel].emplace_back(log_time, chunk_.size());
   Fields f;
   f.num(channel).num(sequence_[channel]++).num(log_time).num(publish_time);
   f.b.insert(f.b.end(), data, data + size);
-  const std::vector<std::uint8_t> r = record(kMessage, f);
-  chunk_.insert(chunk_.end(), r.begin(), r.end());
+  appendRecord(chunk_, kMessage, f);
   chunk_start_ = std::min(chunk_start_, log_time);
   chunk_end_ = std::max(chunk_end_, log_time);
-  if (messages_ == 0) first_time_ = log_time;
   first_time_ = std::min(first_time_, log_time);
   last_time_ = std::max(last_time_, log_time);
   ++messages_;

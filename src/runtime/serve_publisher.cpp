@@ -38,18 +38,12 @@ ServePublisher::ServePublisher(DdsBridge& bridge, const model::RobotModel& robot
   joints_.effort.resize(18);
   bridge_.publishRobotDescription(config::buildUrdf(robot));
   ros::TFMessage fixed;
-  auto add = [&](const std::string& parent, const std::string& child, const Eigen::Vector3d& at) {
+  for (const config::FixedFrame& f : config::fixedFrames(robot)) {
     ros::TransformStamped t;
-    t.header.frame_id = parent;
-    t.child_frame_id = child;
-    t.translation = {at.x(), at.y(), at.z()};
+    t.header.frame_id = f.parent;
+    t.child_frame_id = f.child;
+    t.translation = {f.offset.x(), f.offset.y(), f.offset.z()};
     fixed.transforms.push_back(t);
-  };
-  add("base_link", "imu", robot.body.com);  // as the URDF's imu_fixed joint
-  for (int i = 0; i < model::kNumLegs; ++i) {
-    const std::string leg(model::kLegNames[static_cast<std::size_t>(i)]);
-    const double tibia = robot.legs[static_cast<std::size_t>(i)].links.tibia;
-    add(config::jointName(i, 2), leg + "_tip", Eigen::Vector3d(tibia, 0, 0));
   }
   bridge_.publishStatic(fixed);
   odom_tf_.transforms.resize(1);

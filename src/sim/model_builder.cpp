@@ -190,16 +190,19 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
     << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
     << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction
     << " 0.005 0.0001'/></default>"
-    // Visual only (no physics reads them): a checker of 1 m squares with
-    // contrast, so that the ground moves past in a video and its squares
-    // measure the distance; rocks in a stone colour of their own.
-    << "<asset><texture name='grid' type='2d' builtin='checker' rgb1='.68 .66 .6' rgb2='.42 .41 .38' width='512' "
-       "height='512' mark='edge' markrgb='.3 .3 .28'/>"
-    << "<texture name='stone' type='2d' builtin='checker' rgb1='.62 .5 .38' rgb2='.5 .4 .3' width='512' height='512'/>"
-    << "<material name='ground' texture='grid' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>"
-    << "<material name='rock' texture='stone' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>"
-    << "<texture name='turf' type='2d' builtin='checker' rgb1='.33 .6 .28' rgb2='.25 .47 .21' width='512' height='512'/>"
-    << "<material name='grass' texture='turf' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>";
+    << "<asset>";
+  // Visual only (no physics reads them): checkers of 1 m squares (a 2 m
+  // texture of 2 × 2) with contrast, so that the ground moves past in a
+  // video and its squares measure the distance; rocks and grass in colours
+  // of their own.
+  auto checker = [&x](const char* material, const char* texture, const char* colours, const char* extra) {
+    x << "<texture name='" << texture << "' type='2d' builtin='checker' " << colours << " width='512' height='512'"
+      << extra << "/><material name='" << material << "' texture='" << texture
+      << "' texrepeat='0.5 0.5' texuniform='true' reflectance='0'/>";
+  };
+  checker("ground", "grid", "rgb1='.68 .66 .6' rgb2='.42 .41 .38'", " mark='edge' markrgb='.3 .3 .28'");
+  checker("rock", "stone", "rgb1='.62 .5 .38' rgb2='.5 .4 .3'", "");
+  checker("grass", "turf", "rgb1='.33 .6 .28' rgb2='.25 .47 .21'", "");
   if (field.rows > 0) {
     x << "<hfield name='terrain' nrow='" << field.rows << "' ncol='" << field.cols << "' size='" << field.half_x << ' '
       << field.half_y << ' ' << std::max(field.max_height, 1e-3) << " 0.2'/>";

@@ -42,6 +42,10 @@ class RunRecorder {
 std::string limitNotice(const locomotion::CommandLimit& limit, double t);
 /// "t = 1.002 s: step frequency raised from 1.000 Hz to 1.675 Hz for the command" (or "back to").
 std::string frequencyNotice(double asked, double target, double t);
+/// "tripod walks at most 1.071 m/s straight ahead at 1.832 Hz within the
+/// joints' speed envelope and the workspace": what a gait can walk, as the
+/// load-time notice and `leggo serve` say it.
+std::string walkableText(const std::string& gait, const locomotion::LocomotionModel::TopSpeed& top);
 /// Said once when the run loads: the scenario's fastest command against the
 /// fastest the limits let its gait walk straight ahead (at the scenario's
 /// step frequency, or at the best one where the controller adapts it); ""
