@@ -40,6 +40,19 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
   walk_plane_share: 1.0        # of the slope; assumed: the body parallel to its feet's plane
   walk_plane_max_tilt: 0.35    # rad; assumed: 20°, the steepest ramp of the scenarios
   walk_plane_time: 1.5         # s; assumed: a slope lasts metres, a rock one foothold (design note)
+  # The swing's apex from the steps found between the feet's grounds
+  # (docs/design/climbing.md): swing_height on even ground, the step plus
+  # step_clearance above it, at most swing_height_max.
+  step_clearance: 0.05         # m; assumed: half a flat swing's clearance over the highest step found
+  swing_height_max: 0.15       # m; measured: the highest apex every leg reaches over its nominal foothold at the stance height is 0.155-0.16 (the load check)
+  step_memory: 4.0             # s; assumed: a flight of stairs is forgotten over a few strides past its top
+  # The stumble reflex: a swing whose foot falls behind its command along its
+  # way before its touchdown curve is raised and retried from where it is.
+  # measured (development seeds 1-3, stairs_10cm): free swings trail by at
+  # most 4.8 cm, blocked ones by 3.8 cm and more, growing while blocked (docs/design/climbing.md).
+  stumble_lag: 0.045           # m; measured: above the 4.0 cm free swings trail by at 1.0 m/s (fast_walk, seeds 1-2)
+  stumble_dwell: 0.01          # s; assumed: as contact_dwell
+  stumble_raise: 0.05          # m; assumed: one retry takes a flat swing to swing_height_max
 
 tip_controller:
   impedance:                 # task frame = body frame axes x, y, z

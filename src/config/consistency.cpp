@@ -26,6 +26,18 @@ int unreachableLeg(const model::RobotModel& robot, double z_offset, double heigh
   return -1;
 }
 
+/// A swing apex `apex` above the footholds every leg reaches at stance height `height`.
+void checkApexReach(const model::RobotModel& robot, double apex, double height, const std::string& file,
+                    const std::string& key) {
+  if (const int leg = unreachableLeg(robot, apex, height); leg >= 0) {
+    std::ostringstream msg;
+    msg << "a swing apex " << apex << " m above the foothold is out of "
+        << model::kLegNames[static_cast<std::size_t>(leg)] << "'s reach at stance height " << height
+        << " m (robot " << robot.source << ")";
+    failAt(file, key, msg.str());
+  }
+}
+
 }  // namespace
 
 void checkConsistency(const model::RobotModel& robot, const gait::GaitTable& gaits, const std::string& gaits_file,
@@ -38,13 +50,8 @@ void checkConsistency(const model::RobotModel& robot, const gait::GaitTable& gai
         << "'s foot out of its reach inside the joint limits (robot " << robot.source << ")";
     failAt(controller_file, "locomotion.stance_height", msg.str());
   }
-  if (const int leg = unreachableLeg(robot, lp.swing_height, height); leg >= 0) {
-    std::ostringstream msg;
-    msg << "a swing apex " << lp.swing_height << " m above the foothold is out of "
-        << model::kLegNames[static_cast<std::size_t>(leg)] << "'s reach at stance height " << height
-        << " m (robot " << robot.source << ")";
-    failAt(controller_file, "locomotion.swing_height", msg.str());
-  }
+  checkApexReach(robot, lp.swing_height, height, controller_file, "locomotion.swing_height");
+  checkApexReach(robot, lp.terrain.swing_height_max, height, controller_file, "terrain_adaptation.swing_height_max");
   std::array<Eigen::Vector2d, model::kNumLegs> feet;
   for (std::size_t i = 0; i < feet.size(); ++i) feet[i] = robot.legs[i].nominal_foothold.head<2>();
   for (const auto& g : gaits.gaits) {

@@ -2,6 +2,8 @@
 
 #include "leggo/config/yaml_section.hpp"
 
+#include <string>
+
 namespace leggo::config {
 namespace {
 
@@ -34,7 +36,7 @@ locomotion::LocomotionParams readLocomotion(Section s) {
   return p;
 }
 
-locomotion::TerrainParams readTerrain(Section s) {
+locomotion::TerrainParams readTerrain(Section s, double swing_height) {
   locomotion::TerrainParams p;
   p.reach_depth = s.number("reach_depth", {0.0, 0.5}, "m", "how far below its planned foothold a late foot reaches");
   p.reach_speed = s.number("reach_speed", {0.01, 5.0}, "m/s", "how fast a late foot reaches down");
@@ -45,6 +47,14 @@ locomotion::TerrainParams readTerrain(Section s) {
   p.walk_plane_share = s.number("walk_plane_share", {0.0, 1.0}, "", "share of the walk plane's slope the body poses to");
   p.walk_plane_max_tilt = s.number("walk_plane_max_tilt", {0.0, 0.7}, "rad", "the most the body tilts to the walk plane");
   p.walk_plane_time = s.number("walk_plane_time", {0.01, 10.0}, "s", "time constant of the body's posing to a new walk plane");
+  p.step_clearance = s.number("step_clearance", {0.0, 0.5}, "m", "how far a swing's apex clears the highest step found lately");
+  p.swing_height_max = s.number("swing_height_max", {0.005, 1.0}, "m", "the highest swing apex the step adaptation and the stumble reflex ask for");
+  if (p.swing_height_max < swing_height)
+    s.fail("swing_height_max", "must not be below locomotion.swing_height (" + std::to_string(swing_height) + " m)");
+  p.step_memory = s.number("step_memory", {0.01, 60.0}, "s", "time constant a step found is forgotten with on even ground");
+  p.stumble_lag = s.number("stumble_lag", {0.001, 0.5}, "m", "how far a swinging foot behind its command along its way means it is blocked");
+  p.stumble_dwell = s.number("stumble_dwell", {0.0, 0.5}, "s", "how long that force must last to count as a stumble");
+  p.stumble_raise = s.number("stumble_raise", {0.0, 0.5}, "m", "how much a blocked swing's apex is raised by, per stumble");
   s.finish();
   return p;
 }
@@ -214,7 +224,8 @@ ControllerConfig build(Section root) {
   c.mode = readControllerMode(root, "paper (the paper's open-loop controller) or closed_loop");
   c.control_rate = root.number("control_rate", {200.0, 4000.0}, "Hz", "control loop rate");
   c.locomotion = readLocomotion(root.section("locomotion", "Locomotion Engine parameters"));
-  c.locomotion.terrain = readTerrain(root.section("terrain_adaptation", "closed loop: swings that meet the ground early or late"));
+  c.locomotion.terrain = readTerrain(root.section("terrain_adaptation", "closed loop: swings that meet the ground early or late"),
+                                    c.locomotion.swing_height);
   c.tip = readTip(root.section("tip_controller", "Tip Controller parameters"));
   c.contact = readContact(root.section("contact_detector", "touchdown and liftoff from the SEA torques"));
   c.estimator = readEstimator(root.section("state_estimator", "body state from the IMU and the stance legs"));

@@ -11,6 +11,7 @@ find_package(Threads REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 add_library(leggo_experiment
   contact_score.cpp
+  stumble_score.cpp
   joint_speed_score.cpp
   support_margin.cpp
   estimation_score.cpp

@@ -5,14 +5,21 @@
 #include "leggo/model/math.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
 
 namespace leggo::experiment {
 
 nlohmann::json toJson(const Metrics& m) {
   auto perJoint = [](const std::array<double, 3>& v) {
     return nlohmann::json{{"coxa", v[0]}, {"femur", v[1]}, {"tibia", v[2]}};
+  };
+  auto perLeg = [](const std::array<int, model::kNumLegs>& v) {
+    nlohmann::json j = nlohmann::json::object();
+    for (std::size_t i = 0; i < v.size(); ++i) j[std::string(model::kLegNames[i])] = v[i];
+    return j;
   };
   return {{"distance_m", m.distance_m},
           {"commanded_speed_mps", m.commanded_speed_mps},
@@ -26,6 +33,17 @@ nlohmann::json toJson(const Metrics& m) {
           {"joint_torque_rms_nm", perJoint(m.joint_torque_rms_nm)},
           {"thermal_load_peak", perJoint(m.thermal_load_peak)},
           {"gait_cycles", m.gait_cycles},
+          {"stumbles", std::accumulate(m.stumbles.begin(), m.stumbles.end(), 0)},
+          {"stumbles_per_leg", perLeg(m.stumbles)},
+          {"step_found_peak_m", m.step_found_peak_m},
+          {"stumble_detection",
+           {{"swings", m.stumble.swings},
+            {"blocked", m.stumble.blocked},
+            {"found", m.stumble.found},
+            {"grazes", m.stumble.grazes},
+            {"grazes_fired", m.stumble.grazes_fired},
+            {"false_alarms", m.stumble.false_alarms},
+            {"faces_on_descent", m.stumble.faces_on_descent}}},
           {"fell", m.fell},
           {"sim_time_s", m.sim_time_s},
           {"wall_time_s", m.wall_time_s},
@@ -115,6 +133,16 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"sea_force_peak_n", "N", "per joint type: largest SEA spring force"},
     {"sea_deflection_peak_m", "m", "per joint type: largest SEA spring deflection"},
     {"gait_cycles", "", "gait cycles walked"},
+    {"stumbles", "", "swings the closed loop's stumble reflex found blocked, all legs"},
+    {"stumbles_per_leg", "", "the same per leg, by leg name"},
+    {"stumble_detection.swings", "", "swings of all legs (runs of ticks out of stance)"},
+    {"stumble_detection.blocked", "", "swings MuJoCo had pressed on a face of the ground (normal over 45 deg from vertical) for 20 ms or more in liftoff or midswing"},
+    {"stumble_detection.grazes", "", "swings pressed on a face for less than that"},
+    {"stumble_detection.grazes_fired", "", "of those, the ones the stumble reflex fired in"},
+    {"stumble_detection.found", "", "of those, the ones the stumble reflex fired in"},
+    {"stumble_detection.false_alarms", "", "swings the reflex fired in that met no face before their touchdown curve"},
+    {"stumble_detection.faces_on_descent", "", "swings that met a face only in their touchdown curve (the reflex does not act there)"},
+    {"step_found_peak_m", "m", "the highest step between the feet's grounds the closed loop's swings rose for (0: even ground)"},
     {"heading_change_deg", "deg", "body yaw at the end minus at the start of walking (unwrapped)"},
     {"yaw_rate_rms_error_radps", "rad/s", "RMS of world yaw rate minus commanded yaw rate while walking"},
     {"path_length_m", "m", "length of the body's xy path while walking"},
@@ -250,6 +278,9 @@ double medianOfCycles(const std::vector<double>& per_cycle) {
 void MetricsAccumulator::add(const RunRow& r) {
   contact_.add(r);
   estimation_.add(r);
+  for (std::size_t i = 0; i < r.stumble.size(); ++i) stumbles_[i] += r.stumble[i] ? 1 : 0;
+  step_found_peak_ = std::max(step_found_peak_, r.step_found);
+  stumble_.add(r);
   const Eigen::Vector2d xy = r.body_position.head<2>();
   if (!started_) {
     start_xy_ = xy;
@@ -388,6 +419,9 @@ Metrics MetricsAccumulator::finish() const {
   m.sea_force_peak_n = force_peak_;
   m.sea_deflection_peak_m = deflection_peak_;
   m.joint_speed = joint_speed_.finish();
+  m.stumbles = stumbles_;
+  m.step_found_peak_m = step_found_peak_;
+  m.stumble = stumble_.finish();
   if (walk_ticks_ > 0) {
     const double n = static_cast<double>(walk_ticks_);
     m.heading_change_deg = model::degrees(yaw_ - yaw_start_);

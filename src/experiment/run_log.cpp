@@ -60,6 +60,11 @@ std::vector<LogColumn> logColumns() {
   add("slam_valid", "", "1 while the SLAM payload delivers poses (0 without a payload, before its first pose, in a dropout)");
   for (const char* a : {"x", "y", "z"}) add(std::string("slam_") + a, "m", "the SLAM payload's body position as delivered, map frame");
   add("slam_yaw", "rad", "the SLAM payload's heading as delivered");
+  for (auto leg : model::kLegNames) {
+    add(std::string(leg) + "_stumble", "", "1 on the tick the stumble reflex found the swinging foot blocked (closed loop)");
+    add(std::string(leg) + "_face", "", "foot pressed on a face of the ground, its normal over 45 deg from vertical (MuJoCo), 0/1");
+  }
+  add("step_found", "m", "the step between the feet's grounds the closed loop's swings rise for (0: even ground)");
   return c;
 }
 
@@ -253,6 +258,11 @@ void formatRow(const RunRow& r, std::string& line_) {
   line_ += r.slam_valid ? ",1" : ",0";
   for (int a = 0; a < 3; ++a) num(r.slam_position[a]);
   num(r.slam_yaw);
+  for (std::size_t i = 0; i < r.stumble.size(); ++i) {
+    line_ += r.stumble[i] ? ",1" : ",0";
+    line_ += r.face_contact[i] ? ",1" : ",0";
+  }
+  num(r.step_found);
   line_ += '\n';
 }
 
@@ -283,6 +293,8 @@ void rowValues(const RunRow& r, std::vector<double>& v) {
   v.push_back(r.slam_valid ? 1.0 : 0.0);
   for (int a = 0; a < 3; ++a) v.push_back(r.slam_position[a]);
   v.push_back(r.slam_yaw);
+  for (std::size_t i = 0; i < r.stumble.size(); ++i) v.insert(v.end(), {r.stumble[i] ? 1.0 : 0.0, r.face_contact[i] ? 1.0 : 0.0});
+  v.push_back(r.step_found);
 }
 
 }  // namespace leggo::experiment

@@ -24,7 +24,10 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
     row.normal_force[u] = truth.normal_force[u];
     row.contact_est[u] = controller.contacts()[u].contact;
     row.normal_est[u] = controller.contacts()[u].normal;
+    row.stumble[u] = out.legs[u].stumbled;
+    row.face_contact[u] = truth.face_contact[u];
   }
+  row.step_found = out.step_found;
   row.tau_cmd = joint_command.tau;
   row.tau = sim.appliedTorque();
   const mjData* d = sim.data();

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "leggo/locomotion/stumble.hpp"
+#include "leggo/locomotion/swing_adaptation.hpp"
 #include "leggo/locomotion/walk_plane.hpp"
 #include "leggo/trajectory/stance_motion.hpp"
 #include "leggo/model/math.hpp"
@@ -111,14 +113,10 @@ double postureHeight(const LocomotionModel& m, const LocomotionData& d, int leg)
   return m.nominalFoothold(leg).z() + offPlane(m, d, leg) - offPlaneMean(m, d);
 }
 
-/// The walk plane through the grounds the feet last found, the part of its
-/// slope the body poses to (first-order filtered) and that part's height at
-/// each nominal foothold. Level frame: the nominal footholds turned by the
-/// estimated vertical; heights along it. Nothing to do without posing (the
-/// gradient and heights stay zero: a level body).
-void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
-  const TerrainParams& p = m.params().terrain;
-  if (p.walk_plane_share <= 0.0) return;
+/// The grounds the feet last found over their nominal footholds: level
+/// frame (the nominal footholds turned by the estimated vertical), heights
+/// along the vertical.
+std::array<Eigen::Vector3d, model::kNumLegs> groundPoints(const LocomotionModel& m, const LocomotionData& d) {
   const Eigen::Matrix3d level = levelFromBody(d.up);
   std::array<Eigen::Vector3d, model::kNumLegs> points;
   for (int i = 0; i < model::kNumLegs; ++i) {
@@ -126,6 +124,18 @@ void updateWalkPlane(const LocomotionModel& m, LocomotionData& d, double dt) {
     points[k] = level * m.nominalFoothold(i);
     points[k].z() = d.legs[k].ground;
   }
+  return points;
+}
+
+/// The walk plane through the grounds the feet last found, the part of its
+/// slope the body poses to (first-order filtered) and that part's height at
+/// each nominal foothold. Level frame: the nominal footholds turned by the
+/// estimated vertical; heights along it. Nothing to do without posing (the
+/// gradient and heights stay zero: a level body).
+void updateWalkPlane(const LocomotionModel& m, LocomotionData& d,
+                     const std::array<Eigen::Vector3d, model::kNumLegs>& points, double dt) {
+  const TerrainParams& p = m.params().terrain;
+  if (p.walk_plane_share <= 0.0) return;
   WalkPlane plane;
   if (dt > 0.0 && fitWalkPlane(points, plane)) {
     const Eigen::Vector2d target = posedGradient(plane.gradient, p.walk_plane_share, p.walk_plane_max_tilt);
@@ -169,7 +179,10 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
   // along the walk plane's normal), so that ground a little higher than
   // planned is met at the swing's end, not on its slow approach.
   if (m.params().adapt_terrain) target.touchdown.velocity.z() -= m.params().terrain.touchdown_speed;
-  target.swing_height = m.params().swing_height;
+  target.swing_height = m.params().adapt_terrain
+                            ? adaptedApex(m.params().swing_height, m.params().terrain, d.step_found,
+                                          d.legs[static_cast<std::size_t>(leg)].raise)
+                            : m.params().swing_height;
   return target;
 }
 
@@ -233,6 +246,10 @@ void liftOff(const LocomotionModel& m, const LocomotionData& d, LegData& leg, in
   leg.early = false;
   leg.landing = false;
   leg.reaching = false;
+  leg.raise = 0.0;
+  leg.retry_from = 0.0;
+  leg.blocked_time = 0.0;
+  leg.blocked_latched = false;
   TipState start;
   start.position = flowStance(d.applied, leg.tip.position, t.event_fraction * dt);
   Twist twist, rate;
@@ -258,6 +275,16 @@ void reachDown(const TerrainParams& terrain, const LocomotionData& d, LegData& l
   leg.tip = s;
 }
 
+/// The progress and rate the leg's plan runs on: the gait's, or after a
+/// stumble the rest of the swing mapped onto a swing of its own.
+double planProgress(const LegData& leg, const gait::LegTiming& t) {
+  if (leg.retry_from <= 0.0) return t.swing_progress;
+  return std::clamp((t.swing_progress - leg.retry_from) / (1.0 - leg.retry_from), 0.0, 1.0);
+}
+double planRate(const LegData& leg, const gait::LegTiming& t) {
+  return leg.retry_from > 0.0 ? t.swing_rate / (1.0 - leg.retry_from) : t.swing_rate;
+}
+
 /// A swing under way whose target may have moved. Once the touchdown curve
 /// has begun the foothold stays put: moving it with little time left would
 /// take unbounded accelerations, whereas the change of landing velocity over
@@ -269,14 +296,63 @@ void followSwing(const LocomotionModel& m, const LocomotionData& d, LegData& leg
   const double moved = (target.touchdown.position - leg.target.touchdown.position).norm() +
                        (target.touchdown.velocity - leg.target.touchdown.velocity).norm() +
                        (target.touchdown.acceleration - leg.target.touchdown.acceleration).norm();
-  const double rate_change = std::abs(t.swing_rate - leg.plan.rate());
-  if (moved > 1e-12 || rate_change > 1e-9 * t.swing_rate) {
+  const double s = planProgress(leg, t), rate = planRate(leg, t);
+  const double rate_change = std::abs(rate - leg.plan.rate());
+  if (moved > 1e-12 || rate_change > 1e-9 * rate) {
     // Replan from the tip's current position, velocity and acceleration.
-    const TipState now = leg.plan.evaluate(t.swing_progress);
+    const TipState now = leg.plan.evaluate(s);
     leg.target = target;
-    leg.plan.plan(now, t.swing_progress, t.swing_rate, t.split, target);
+    leg.plan.plan(now, s, rate, t.split, target);
   }
-  leg.tip = leg.plan.evaluate(t.swing_progress);
+  leg.tip = leg.plan.evaluate(s);
+}
+
+/// Whether a swing's foot, on its way up or across (not yet descending), has
+/// just been found blocked: held back behind its command for stumble_dwell.
+/// One stumble per swing.
+bool findStumble(const LocomotionModel& m, const LocomotionData& d, LegData& leg, int i, const gait::LegTiming& t,
+                 double dt) {
+  const TerrainParams& terrain = m.params().terrain;
+  // One retry per swing: a retried swing moves faster than the gait's (the
+  // rest of the swing's time for a whole swing), so it trails its command
+  // further and would be taken for blocked again.
+  const bool rising = m.params().adapt_terrain && leg.swinging && !leg.plan.descending() && leg.retry_from <= 0.0 &&
+                      (t.signal == gait::Signal::Liftoff || t.signal == gait::Signal::Midswing);
+  const double lag = rising ? lagAlongSwing(leg.tip.position, d.measured_tip[static_cast<std::size_t>(i)],
+                                             leg.target.liftoff_point, leg.target.touchdown.position)
+                            : 0.0;
+  leg.blocked_time = blockedTime(leg.blocked_time, lag, terrain.stumble_lag, dt);
+  if (leg.blocked_time <= 0.0) leg.blocked_latched = false;
+  if (!rising || leg.blocked_latched || terrain.stumble_raise <= 0.0 || leg.blocked_time < terrain.stumble_dwell)
+    return false;
+  leg.blocked_latched = true;
+  return true;
+}
+
+/// The reflex: the rest of the swing replanned as a swing of its own (up,
+/// across and down in the gait's shares) from where the foot is — the
+/// commanded tip steps back to the measured one, keeping its planned
+/// velocity and acceleration — over an apex raised by stumble_raise, from
+/// the height the swing left the ground at. The height the foot was stopped
+/// at is a step found.
+void raiseBlockedSwing(const LocomotionModel& m, LocomotionData& d, LegData& leg, int i, const gait::LegTiming& t) {
+  const TerrainParams& terrain = m.params().terrain;
+  const auto k = static_cast<std::size_t>(i);
+  ++leg.stumbles;
+  leg.stumbled = true;
+  const double stopped_at = (d.measured_tip[k] - leg.target.touchdown.position).dot(d.up);
+  d.step_found = rememberStep(d.step_found, stopped_at, terrain.step_memory, 0.0);
+  leg.raise += terrain.stumble_raise;
+  TipState now = leg.plan.evaluate(planProgress(leg, t));
+  now.position = d.measured_tip[k];
+  const double liftoff_height = leg.target.liftoff_point.z();
+  leg.target = touchdownTarget(m, d, i, t, nullptr);
+  leg.target.liftoff_point = Eigen::Vector3d(now.position.x(), now.position.y(), liftoff_height);
+  leg.retry_from = t.swing_progress;
+  // Velocity and acceleration per unit of the mapped progress are the same
+  // per second: the plan's rate carries the mapping.
+  leg.plan.plan(now, 0.0, planRate(leg, t), t.split, leg.target);
+  leg.tip = leg.plan.evaluate(0.0);
 }
 
 void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
@@ -289,6 +365,8 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
   // threshold for a few milliseconds.
   leg.contact_time = d.contact[static_cast<std::size_t>(i)] ? leg.contact_time + dt : 0.0;
   const bool down = adapt && leg.contact_time >= terrain.contact_dwell;
+  leg.stumbled = false;
+  const bool stumbled = findStumble(m, d, leg, i, t, dt);
 
   if (t.lifted_off) {
     liftOff(m, d, leg, i, t, dt);
@@ -326,10 +404,12 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     leg.early = true;
     recordGround(m, d, leg, i);
     leg.tip = posed(m, d, i, stanceStep(d, leg, dt), dt);
-  } else if (leg.swinging && d.steady && t.swing_rate == leg.plan.rate()) {
+  } else if (stumbled) {
+    raiseBlockedSwing(m, d, leg, i, t);
+  } else if (leg.swinging && d.steady && planRate(leg, t) == leg.plan.rate()) {
     // Walking steadily (command reached, no start-up scale, same timing): the
     // target cannot have moved since the plan was made.
-    leg.tip = leg.plan.evaluate(t.swing_progress);
+    leg.tip = leg.plan.evaluate(planProgress(leg, t));
   } else if (leg.swinging) {
     followSwing(m, d, leg, i, t);
   } else {
@@ -447,6 +527,11 @@ void writeOutput(const LocomotionData& d, LocomotionOutput& out) {
       }
     }
   }
+  for (std::size_t i = 0; i < out.legs.size(); ++i) {
+    out.legs[i].stumbled = d.legs[i].stumbled;
+    out.legs[i].stumbles = d.legs[i].stumbles;
+  }
+  out.step_found = d.step_found;
   out.applied = d.applied;
   out.applied_rate = d.applied_rate;
   out.limit = d.limit;
@@ -517,7 +602,11 @@ void tick(const LocomotionModel& model, LocomotionData& d, double dt, Locomotion
   d.previous_rate = d.applied_rate;
   predictTwist(d, 0.0, d.applied, d.applied_rate);
 
-  if (model.params().adapt_terrain) updateWalkPlane(model, d, dt);
+  if (model.params().adapt_terrain) {
+    const auto points = groundPoints(model, d);
+    updateWalkPlane(model, d, points, dt);
+    d.step_found = rememberStep(d.step_found, groundStep(points), model.params().terrain.step_memory, dt);
+  }
   if (!d.standing) walk(model, d, dt);
   writeOutput(d, out);
 }

@@ -378,6 +378,10 @@ GroundTruth Simulator::truth() const {
       mj_contactForce(model_, data_, c, force);
       g.contact[static_cast<std::size_t>(i)] = true;
       g.normal_force[static_cast<std::size_t>(i)] += force[0];
+      // con.frame's first row is the contact normal (world).
+      constexpr double kFaceForce = 5.0;  // N: a touch, not a graze (the contact score's truth force)
+      const double cos45 = std::sqrt(0.5);
+      if (force[0] > kFaceForce && std::abs(con.frame[2]) < cos45) g.face_contact[static_cast<std::size_t>(i)] = true;
     }
   }
   return g;

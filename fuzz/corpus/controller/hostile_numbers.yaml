@@ -69,6 +69,12 @@ terrain_adaptation:            # closed_loop only: swings that meet the ground e
   # each rock's plane and held the track worse (cross-track 0.23 m mean,
   # 0.37 worst against 0.17 and 0.30; README, "The closed loop").
   walk_plane_time: 1.5         # s
+  step_clearance: 0.05         # m
+  swing_height_max: 0.15       # m
+  step_memory: 4.0             # s
+  stumble_lag: 0.045           # m
+  stumble_dwell: 0.01          # s
+  stumble_raise: 0.05          # m
 
 tip_controller:
   impedance:                 # task frame = body frame axes x, y, z

@@ -30,6 +30,9 @@
 //   body_roll_rms_deg / body_pitch_rms_deg   while walking
 //   cost_of_transport          mechanical: ∫ Σ|τ·q̇| dt / (m g path length)
 //   sea_force_peak_n / sea_deflection_peak_m  per joint type, along the actuator
+//   stumbles / stumbles_per_leg  blocked swings the closed loop's stumble reflex found
+//   stumble_detection          the reflex scored against MuJoCo's face contacts (stumble_score.hpp)
+//   step_found_peak_m          the highest step between the feet's grounds its swings rose for
 //   joint_speed                per joint type while walking: |q̇| and |q̇| over the envelope
 //                              (joint_speed_score.hpp), p99 and peak, share above it
 
@@ -46,6 +49,7 @@
 #include "leggo/experiment/joint_speed_score.hpp"
 #include "leggo/experiment/path_progress.hpp"
 #include "leggo/experiment/run_log.hpp"
+#include "leggo/experiment/stumble_score.hpp"
 
 namespace leggo::experiment {
 
@@ -68,6 +72,9 @@ struct Metrics {
   ContactScore contact;  ///< the contact detector against MuJoCo's contacts
   EstimationScore estimation;  ///< the state estimator against MuJoCo's body state
   JointSpeedStats joint_speed;  ///< while walking, against the envelope (zero without one)
+  std::array<int, model::kNumLegs> stumbles{};  ///< per leg, blocked swings the stumble reflex found
+  double step_found_peak_m = 0;  ///< the highest step the swings rose for
+  StumbleScore stumble;          ///< the stumble reflex against MuJoCo's face contacts
 };
 
 nlohmann::json toJson(const Metrics& m);
@@ -114,6 +121,9 @@ class MetricsAccumulator {
   double path_ = 0.0, next_sample_ = 0.0;
   std::vector<Eigen::Vector2d> ref_samples_, body_samples_;
   PathProgress progress_;  // the commanded path, progress along it, and the stall
+  std::array<int, model::kNumLegs> stumbles_{};
+  StumbleScorer stumble_;
+  double step_found_peak_ = 0.0;
   std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)
   double sum_roll2_ = 0.0, sum_pitch2_ = 0.0, work_ = 0.0;
   std::array<double, 3> force_peak_{}, deflection_peak_{};

@@ -43,6 +43,9 @@ struct RunRow {
   bool slam_valid = false;
   Eigen::Vector3d slam_position = Eigen::Vector3d::Zero();
   double slam_yaw = 0.0;
+  std::array<bool, model::kNumLegs> face_contact{};  ///< MuJoCo: the foot pressed on a riser or a rock's side
+  std::array<bool, model::kNumLegs> stumble{};  ///< the stumble reflex found the swinging foot blocked this tick
+  double step_found = 0.0;  ///< m, the step the swings rise for (swing_adaptation.hpp)
 };
 
 /// One column of log.csv: its name, unit ("" for none) and meaning. The

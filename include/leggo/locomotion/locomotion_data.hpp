@@ -29,6 +29,16 @@ struct LegData {
   double landing_time = 0.0;  ///< s since the clock's touchdown, while landing
   double ground = 0.0;    ///< m, its last touchdown's height above its nominal foothold (along the vertical)
   double contact_time = 0.0;  ///< s the foot has been told it is down, without a break
+  // The stumble reflex (stumble.hpp; adapt_terrain only).
+  double raise = 0.0;         ///< m this swing's apex was raised by for its stumbles
+  /// Swing progress at the latest stumble (0: none this swing). The rest of
+  /// the swing is then a swing of its own, up, across and down, planned over
+  /// the progress mapped from [retry_from, 1] to [0, 1].
+  double retry_from = 0.0;
+  double blocked_time = 0.0;  ///< s the foot has been pushed back against its swing, without a break
+  bool blocked_latched = false;  ///< a stumble was taken for this push; re-armed once it eases
+  bool stumbled = false;      ///< a stumble was found this tick
+  int stumbles = 0;           ///< since the start
 };
 
 struct LocomotionData {
@@ -57,6 +67,9 @@ struct LocomotionData {
   std::array<LegData, model::kNumLegs> legs;
   std::array<bool, model::kNumLegs> contact{};  ///< each foot's contact as last told (setFoot)
   std::array<Eigen::Vector3d, model::kNumLegs> measured_tip{};  ///< m, body frame, where each foot was measured then
+  /// m, the highest step found lately between the feet's grounds
+  /// (swing_adaptation.hpp; adapt_terrain only): it raises the swing's apex.
+  double step_found = 0.0;
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  ///< the vertical in the body frame, as last told
   /// The part of the walk plane's slope the body poses to (level frame,
   /// filtered; adapt_terrain only; its normal is the body's z it asks for).

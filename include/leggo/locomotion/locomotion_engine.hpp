@@ -27,6 +27,15 @@
 // grounds (walk_plane.hpp): the posed_normal it asks of the body feedback is
 // the plane's normal, and the footholds' heights leave out the slope posed to.
 //
+// Climbing (adapt_terrain): each swing's apex rises above swing_height for
+// the step found between the feet's grounds (swing_adaptation.hpp), and a
+// swing whose foot is pushed back against its way before its touchdown curve
+// (stumble.hpp) is replanned from where the foot is, its apex raised by
+// stumble_raise: the commanded tip steps back to the measured one (the one
+// deliberate jump in a commanded position: it stops pressing into what
+// blocked it) and climbs from there. The height the foot was stopped at is
+// a step found, so the swings after it rise too.
+//
 // Starting and stopping: a standing robot starts its gait clock when a
 // non-zero twist arrives; its first swings leave from rest. Until every leg
 // that started in stance has lifted off, the command is scaled so that none
@@ -53,6 +62,8 @@ struct LegOutput {
   gait::Signal signal = gait::Signal::Stance;
   double progress = 0.0;        ///< through the signal
   double swing_progress = 0.0;  ///< through the swing; 0 in stance
+  bool stumbled = false;        ///< the stumble reflex found this foot blocked this tick
+  int stumbles = 0;             ///< stumbles found on this leg since the start
 };
 
 struct LocomotionOutput {
@@ -65,6 +76,7 @@ struct LocomotionOutput {
   /// Where the body's z should point, level frame (walk_plane.hpp; unit):
   /// straight up, or with walk-plane posing the posed plane's normal.
   Eigen::Vector3d posed_normal = Eigen::Vector3d::UnitZ();
+  double step_found = 0.0;  ///< m, the step the swings' apex is raised for (swing_adaptation.hpp; 0 without adapt_terrain)
 };
 
 void setTwist(LocomotionData& data, const Twist& twist);

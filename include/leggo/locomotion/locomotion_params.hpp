@@ -16,6 +16,14 @@ struct TerrainParams {
   double walk_plane_share = 0.0;     ///< of the walk plane's slope the body poses to (0: level)
   double walk_plane_max_tilt = 0.0;  ///< rad, the most the body tilts to it
   double walk_plane_time = 0.0;      ///< s, time constant the posed slope follows the fitted one with
+  // The swing's apex from the ground found (swing_adaptation.hpp).
+  double step_clearance = 0.0;   ///< m the apex clears the highest step found lately by
+  double swing_height_max = 0.0; ///< m, the highest apex the adaptation and the stumble reflex ask for
+  double step_memory = 0.0;      ///< s, time constant a step found is forgotten with on even ground
+  // The stumble reflex (stumble.hpp).
+  double stumble_lag = 0.0;      ///< m a swinging foot behind its command along its way that means it is blocked
+  double stumble_dwell = 0.0;    ///< s that force must last
+  double stumble_raise = 0.0;    ///< m a blocked swing's apex is raised by, per stumble
 };
 
 struct LocomotionParams {

@@ -68,6 +68,9 @@ struct GroundTruth {
   std::array<Eigen::Vector3d, model::kNumLegs> tip;            ///< foot centres in the body frame
   std::array<bool, model::kNumLegs> contact{};
   std::array<double, model::kNumLegs> normal_force{};          ///< N, foot–ground
+  /// The foot pressed on a face of the ground (a riser, a rock's side): a
+  /// contact of more than kFaceForce whose normal is over 45° from the vertical.
+  std::array<bool, model::kNumLegs> face_contact{};
   Eigen::Vector3d com = Eigen::Vector3d::Zero();               ///< the whole robot's centre of mass, world, m
 };
 
