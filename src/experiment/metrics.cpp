@@ -12,16 +12,31 @@
 
 namespace leggo::experiment {
 
+namespace {
+
+/// The stumble reflex's counts, and how it scored against MuJoCo.
+void addStumbles(const Metrics& m, nlohmann::json& j) {
+  nlohmann::json per_leg = nlohmann::json::object();
+  for (std::size_t i = 0; i < m.stumbles.size(); ++i) per_leg[std::string(model::kLegNames[i])] = m.stumbles[i];
+  j["stumbles"] = std::accumulate(m.stumbles.begin(), m.stumbles.end(), 0);
+  j["stumbles_per_leg"] = per_leg;
+  j["step_found_peak_m"] = m.step_found_peak_m;
+  j["stumble_detection"] = {{"swings", m.stumble.swings},
+                            {"blocked", m.stumble.blocked},
+                            {"found", m.stumble.found},
+                            {"grazes", m.stumble.grazes},
+                            {"grazes_fired", m.stumble.grazes_fired},
+                            {"false_alarms", m.stumble.false_alarms},
+                            {"faces_on_descent", m.stumble.faces_on_descent}};
+}
+
+}  // namespace
+
 nlohmann::json toJson(const Metrics& m) {
   auto perJoint = [](const std::array<double, 3>& v) {
     return nlohmann::json{{"coxa", v[0]}, {"femur", v[1]}, {"tibia", v[2]}};
   };
-  auto perLeg = [](const std::array<int, model::kNumLegs>& v) {
-    nlohmann::json j = nlohmann::json::object();
-    for (std::size_t i = 0; i < v.size(); ++i) j[std::string(model::kLegNames[i])] = v[i];
-    return j;
-  };
-  return {{"distance_m", m.distance_m},
+  nlohmann::json j = {{"distance_m", m.distance_m},
           {"commanded_speed_mps", m.commanded_speed_mps},
           {"mean_speed_mps", m.mean_speed_mps},
           {"lateral_velocity_rms_mps", m.lateral_velocity_rms_mps},
@@ -33,17 +48,6 @@ nlohmann::json toJson(const Metrics& m) {
           {"joint_torque_rms_nm", perJoint(m.joint_torque_rms_nm)},
           {"thermal_load_peak", perJoint(m.thermal_load_peak)},
           {"gait_cycles", m.gait_cycles},
-          {"stumbles", std::accumulate(m.stumbles.begin(), m.stumbles.end(), 0)},
-          {"stumbles_per_leg", perLeg(m.stumbles)},
-          {"step_found_peak_m", m.step_found_peak_m},
-          {"stumble_detection",
-           {{"swings", m.stumble.swings},
-            {"blocked", m.stumble.blocked},
-            {"found", m.stumble.found},
-            {"grazes", m.stumble.grazes},
-            {"grazes_fired", m.stumble.grazes_fired},
-            {"false_alarms", m.stumble.false_alarms},
-            {"faces_on_descent", m.stumble.faces_on_descent}}},
           {"fell", m.fell},
           {"sim_time_s", m.sim_time_s},
           {"wall_time_s", m.wall_time_s},
@@ -93,6 +97,8 @@ nlohmann::json toJson(const Metrics& m) {
             {"lateral_velocity_rmse_mps", m.estimation.lateral_velocity_rmse},
             {"imu_yaw_drift_deg_per_m", m.estimation.imu_yaw_drift_deg_per_m},
             {"imu_tilt_rms_deg", m.estimation.imu_tilt_rms_deg}}}};
+  addStumbles(m, j);
+  return j;
 }
 
 namespace {
@@ -134,7 +140,12 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"sea_deflection_peak_m", "m", "per joint type: largest SEA spring deflection"},
     {"gait_cycles", "", "gait cycles walked"},
     {"stumbles", "", "swings the closed loop's stumble reflex found blocked, all legs"},
-    {"stumbles_per_leg", "", "the same per leg, by leg name"},
+    {"stumbles_per_leg.FL", "", "the same, FL's swings"},
+    {"stumbles_per_leg.ML", "", "the same, ML's swings"},
+    {"stumbles_per_leg.RL", "", "the same, RL's swings"},
+    {"stumbles_per_leg.FR", "", "the same, FR's swings"},
+    {"stumbles_per_leg.MR", "", "the same, MR's swings"},
+    {"stumbles_per_leg.RR", "", "the same, RR's swings"},
     {"stumble_detection.swings", "", "swings of all legs (runs of ticks out of stance)"},
     {"stumble_detection.blocked", "", "swings MuJoCo had pressed on a face of the ground (normal over 45 deg from vertical) for 20 ms or more in liftoff or midswing"},
     {"stumble_detection.grazes", "", "swings pressed on a face for less than that"},

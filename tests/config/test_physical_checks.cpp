@@ -4,6 +4,9 @@
 // are not single YAML documents of a sane size refused before reading;
 // whole numbers that must be whole.
 #include <gtest/gtest.h>
+
+#include <utility>
+#include <vector>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -102,14 +105,17 @@ class ConsistencyFiles : public ::testing::Test {
   void TearDown() override { fs::remove(file_); }
   // The shipped controller with one line replaced, written to a file so the
   // error can name its line.
-  ControllerConfig controllerWith(const std::string& from, const std::string& to) {
+  ControllerConfig controllerWith(const std::string& from, const std::string& to) { return controllerWith({{from, to}}); }
+  ControllerConfig controllerWith(const std::vector<std::pair<std::string, std::string>>& edits) {
     std::ifstream in(test::sourcePath("config/controller.yaml"));
     std::ostringstream read;
     read << in.rdbuf();
     std::string text = read.str();
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    text.replace(at, from.size(), to);
+    for (const auto& [from, to] : edits) {
+      const auto at = text.find(from);
+      EXPECT_NE(at, std::string::npos) << from;
+      if (at != std::string::npos) text.replace(at, from.size(), to);
+    }
     std::ofstream(file_) << text;
     return loadController(file_.string());
   }
@@ -132,7 +138,27 @@ TEST_F(ConsistencyFiles, AnUnreachableStanceHeightIsRejected) {
 }
 
 TEST_F(ConsistencyFiles, AnUnreachableSwingHeightIsRejected) {
-  expectRejected(controllerWith("  swing_height: 0.1 ", "  swing_height: 1.0 "), "locomotion.swing_height");
+  expectRejected(controllerWith({{"  swing_height: 0.1 ", "  swing_height: 1.0 "},
+                                 {"  swing_height_max: 0.15 ", "  swing_height_max: 1.0 "}}),
+                 "locomotion.swing_height");
+}
+
+// The climbing swings' ceiling is checked as the flat swing is: 0.25 m is
+// out of Bruce's reach (leg_kinematics' IK at the stance height says so).
+TEST_F(ConsistencyFiles, AnUnreachableClimbingApexIsRejected) {
+  expectRejected(controllerWith("  swing_height_max: 0.15 ", "  swing_height_max: 0.25 "),
+                 "terrain_adaptation.swing_height_max");
+}
+
+TEST_F(ConsistencyFiles, AClimbingApexBelowTheFlatSwingIsRefusedAtItsKey) {
+  try {
+    controllerWith("  swing_height_max: 0.15 ", "  swing_height_max: 0.05 ");
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "terrain_adaptation.swing_height_max") << e.what();
+    EXPECT_EQ(e.line(), lineOfKey(file_.string(), "terrain_adaptation.swing_height_max")) << e.what();
+    EXPECT_NE(std::string(e.what()).find("locomotion.swing_height"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(ConsistencyFiles, ControlRatesOutsideWhatADriveDoesAreRejected) {
