@@ -116,6 +116,8 @@ model::ActuatorSpec readActuator(Section s) {
   a.mount_distance = s.number("mount_distance", {0.005, 2.0}, "m", "joint axis to the actuator's fixed end");
   a.thermal_time_constant = s.number("thermal_time_constant", {1.0, 1e5}, "s", "winding thermal time constant");
   a.armature = s.number("armature", nonNegative(1.0), "kg·m²", "reflected inertia at each joint");
+  a.force_constant = s.number("force_constant", {0.1, 1e5}, "N/A", "actuator force per unit of motor current");
+  a.winding_resistance = s.number("winding_resistance", nonNegative(100.0), "Ω", "motor winding resistance (copper loss)");
   s.finish();
   return a;
 }

@@ -21,6 +21,8 @@ void addStumbles(const Metrics& m, nlohmann::json& j) {
   j["stumbles"] = std::accumulate(m.stumbles.begin(), m.stumbles.end(), 0);
   j["stumbles_per_leg"] = per_leg;
   j["step_found_peak_m"] = m.step_found_peak_m;
+  j["electrical_power_mean_w"] = m.electrical_power_mean_w;
+  j["electrical_cost_of_transport"] = m.electrical_cost_of_transport;
   j["stumble_detection"] = {{"swings", m.stumble.swings},
                             {"blocked", m.stumble.blocked},
                             {"found", m.stumble.found},
@@ -169,6 +171,8 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"body_roll_rms_deg", "deg", "RMS body roll while walking"},
     {"body_pitch_rms_deg", "deg", "RMS body pitch while walking"},
     {"cost_of_transport", "", "mechanical: the integral of the sum of |torque x joint speed|, over m g path"},
+    {"electrical_power_mean_w", "W", "mean electrical power of all drives while walking: motor work (none regenerated) plus copper loss"},
+    {"electrical_cost_of_transport", "", "electrical: the integral of the drives' electrical power, over m g path"},
     {"joint_speed.p99_radps", "rad/s", "per joint type, 99th percentile of |joint speed| over legs and walking ticks"},
     {"joint_speed.peak_radps", "rad/s", "per joint type, the largest |joint speed| while walking"},
     {"joint_speed.envelope_p99", "", "per joint type, 99th percentile of |joint speed| over the envelope at its angle "
@@ -350,6 +354,7 @@ void MetricsAccumulator::addEffort(const RunRow& r, double dt, double cmd_speed)
   sum_roll2_ += roll * roll;
   sum_pitch2_ += pitch * pitch;
   for (int j = 0; j < plant::kNumJoints; ++j) work_ += std::abs(r.tau[j] * r.qd[j]) * dt;
+  electrical_energy_ += r.electrical_power * dt;
 
   ++walk_ticks_;
   sum_cmd_speed_ += cmd_speed;
@@ -450,6 +455,9 @@ Metrics MetricsAccumulator::finish() const {
     m.body_roll_rms_deg = model::degrees(std::sqrt(sum_roll2_ / n));
     m.body_pitch_rms_deg = model::degrees(std::sqrt(sum_pitch2_ / n));
     m.cost_of_transport = path_ > 0.0 ? work_ / (mass_ * model::kGravity * path_) : 0.0;
+    m.electrical_cost_of_transport = path_ > 0.0 ? electrical_energy_ / (mass_ * model::kGravity * path_) : 0.0;
+    const double walk_time = last_t_ - walk_start_;
+    m.electrical_power_mean_w = walk_time > 0.0 ? electrical_energy_ / walk_time : 0.0;
     // Cross-track: each body sample against the reference polyline near the
     // last match (the body lags or leads the reference; it never jumps).
     double sum2 = 0.0;

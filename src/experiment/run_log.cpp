@@ -65,6 +65,7 @@ std::vector<LogColumn> logColumns() {
     add(std::string(leg) + "_face", "", "foot pressed on a face of the ground, its normal over 45 deg from vertical (MuJoCo), 0/1");
   }
   add("step_found", "m", "the step between the feet's grounds the closed loop's swings rise for (0: even ground)");
+  add("electrical_power", "W", "drawn by all drives: motor work (none regenerated) plus copper loss (plant)");
   return c;
 }
 
@@ -263,6 +264,7 @@ void formatRow(const RunRow& r, std::string& line_) {
     line_ += r.face_contact[i] ? ",1" : ",0";
   }
   num(r.step_found);
+  num(r.electrical_power);
   line_ += '\n';
 }
 
@@ -295,6 +297,7 @@ void rowValues(const RunRow& r, std::vector<double>& v) {
   v.push_back(r.slam_yaw);
   for (std::size_t i = 0; i < r.stumble.size(); ++i) v.insert(v.end(), {r.stumble[i] ? 1.0 : 0.0, r.face_contact[i] ? 1.0 : 0.0});
   v.push_back(r.step_found);
+  v.push_back(r.electrical_power);
 }
 
 }  // namespace leggo::experiment

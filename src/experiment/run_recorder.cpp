@@ -31,6 +31,7 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
   row.tau_cmd = joint_command.tau;
   row.tau = sim.appliedTorque();
   const mjData* d = sim.data();
+  double power = 0.0;
   for (int j = 0; j < plant::kNumJoints; ++j) {
     const auto u = static_cast<std::size_t>(j);
     row.q[j] = d->qpos[7 + j];
@@ -39,7 +40,9 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
     thermal_[u] = sea.thermalLoad();
     sea_force_[u] = sea.springForce();
     sea_deflection_[u] = sea.deflection();
+    power += sea.electricalPower();
   }
+  row.electrical_power = power;
   row.body_position = truth.position;
   row.body_orientation = truth.orientation;
   row.body_velocity = truth.linear_velocity;

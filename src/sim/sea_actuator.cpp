@@ -24,7 +24,7 @@ double SeaActuator::momentArm(double q) const { return linkage_.momentArm(q); }
 double SeaActuator::length(double q) const { return linkage_.length(q); }
 
 void SeaActuator::reset(double q) {
-  applied_ = thermal_ = saturation_ = spring_force_ = 0.0;
+  applied_ = thermal_ = saturation_ = spring_force_ = electrical_power_ = 0.0;
   arm_q_ = 1e9;
   two_mass_.reset(length(q));
 }
@@ -57,9 +57,12 @@ double SeaActuator::step(double command, double q, double qd, double dt) {
   }
   const double arm = arm_;
   double motor_force = 0.0;
+  double positive_work = 0.0, force_squared = 0.0;  // over the step: J, N²·s
   if (p_.model == ActuatorModel::FirstOrder) {
     applied_ = stepFirstOrder(command, arm, qd);
     spring_force_ = motor_force = applied_ / arm;
+    positive_work = std::max(0.0, motor_force * arm * qd) * dt;
+    force_squared = motor_force * motor_force * dt;
   } else {
     // The drive turns the torque command into a force target with its own
     // model of the linkage (exact here), capped at the peak force.
@@ -68,7 +71,11 @@ double SeaActuator::step(double command, double q, double qd, double dt) {
     spring_force_ = two_mass_.step(target, length(q), arm * qd, dt);
     applied_ = spring_force_ * arm;
     motor_force = two_mass_.motorForce();
+    positive_work = two_mass_.positiveWork();
+    force_squared = two_mass_.forceSquaredIntegral();
   }
+  const double kf = p_.force_constant;
+  electrical_power_ = dt > 0.0 && kf > 0.0 ? (positive_work + force_squared * p_.winding_resistance / (kf * kf)) / dt : 0.0;
   // Thermal: dθ/dt = ((F/F_cont)² − θ)/τ, F the actuator force.
   const double load = (motor_force / p_.continuous_force) * (motor_force / p_.continuous_force);
   thermal_ += thermal_alpha_ * (load - thermal_);

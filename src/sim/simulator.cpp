@@ -64,6 +64,8 @@ SeaParams seaParams(const model::RobotModel& robot, int joint) {
   p.bandwidth = robot.actuator.force_bandwidth;
   p.linkage = model::ActuatorLinkage::of(robot, 0, joint);
   p.thermal_time_constant = robot.actuator.thermal_time_constant;
+  p.force_constant = robot.actuator.force_constant;
+  p.winding_resistance = robot.actuator.winding_resistance;
   return p;
 }
 

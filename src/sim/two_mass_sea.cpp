@@ -22,13 +22,14 @@ TwoMassSea::TwoMassSea(const TwoMassSeaParams& p) : p_(p) {
 void TwoMassSea::reset(double length) {
   x_ = length;
   v_ = 0.0;
-  spring_force_ = motor_force_ = deflection_ = 0.0;
+  spring_force_ = motor_force_ = deflection_ = positive_work_ = force_squared_ = 0.0;
 }
 
 double TwoMassSea::step(double target, double length, double length_rate, double dt) {
   const int n = std::max(1, static_cast<int>(std::ceil(dt * p_.drive_rate - 1e-9)));
   const double h = dt / n;
   const double k = p_.spring_stiffness, m = p_.reflected_mass;
+  positive_work_ = force_squared_ = 0.0;
   // The output moves on at its rate while the physics holds it for dt.
   for (int i = 0; i < n; ++i) {
     const double rel_v = v_ - length_rate;
@@ -41,9 +42,12 @@ double TwoMassSea::step(double target, double length, double length_rate, double
     motor = std::clamp(motor, -limit, limit);
     const double friction = p_.coulomb_friction * std::tanh(v_ / kStictionSpeed) + p_.viscous_friction * v_;
     // Semi-implicit Euler: stable for the spring–mass at h·ω ≪ 1.
+    const double v_before = v_;
     v_ += h * (motor - spring - friction) / m;
     x_ += h * v_;
     motor_force_ = motor;
+    positive_work_ += std::max(0.0, motor * 0.5 * (v_before + v_)) * h;
+    force_squared_ += motor * motor * h;
   }
   deflection_ = x_ - (length + dt * length_rate);
   spring_force_ = k * deflection_ + p_.spring_damping * (v_ - length_rate);

@@ -125,5 +125,28 @@ TEST(SeaActuator, ThermalStateReachesOneAtTheContinuousRating) {
   EXPECT_NEAR(sea.thermalLoad(), 4.0, 4e-3);  // losses go with force squared
 }
 
+// The electrical power drawn: a held torque costs only its current's copper
+// loss (F/K_f)² R, with F the actuator force (torque over the arm); a joint
+// turning the way its torque pushes adds the mechanical power τ q̇; one
+// turned against its torque regenerates nothing. First-order actuator (the
+// ideal plant): its motor force is the actuator force.
+TEST(SeaActuator, ElectricalPowerIsTheMotorsWorkPlusItsCopperLoss) {
+  const auto& robot = test::bruce();
+  const auto& joint = robot.legs[0].joints[1];
+  const double q = 0.5 * (joint.min + joint.max), tau = 40.0, dt = 1.0 / 800;
+  for (double qd : {0.0, 2.0, -2.0}) {
+    SCOPED_TRACE(qd);
+    SeaActuator sea(seaParams(robot, 1));
+    sea.reset(q);
+    for (int n = 0; n < 800; ++n) sea.step(tau, q, qd, dt);  // the 30 Hz loop has settled
+    const double force = sea.applied() / sea.momentArm(q);
+    const double copper = std::pow(force / robot.actuator.force_constant, 2) * robot.actuator.winding_resistance;
+    EXPECT_NEAR(sea.applied(), tau, 1e-6);
+    EXPECT_NEAR(sea.electricalPower(), copper + std::max(0.0, tau * qd), 1e-6);
+  }
+  EXPECT_GT(robot.actuator.force_constant, 0.0);
+  EXPECT_GT(robot.actuator.winding_resistance, 0.0);
+}
+
 }  // namespace
 }  // namespace leggo::sim

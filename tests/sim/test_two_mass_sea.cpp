@@ -122,5 +122,31 @@ TEST(TwoMassSea, TheJointFeelsSpringForceTimesArmAndTheSensorReadsIt) {
   EXPECT_NEAR(sea.deflection() * p.two_mass.spring_stiffness, sea.springForce(), 0.5);
 }
 
+// The motor's work and current, against closed forms: once the nut moves
+// with an output that moves at a constant rate, the motor's force is the
+// spring's plus the nut's friction, so its power is (F + F_c + b v) v while
+// it pushes the way the nut goes and nothing (none regenerated) when it is
+// pushed back; ∫Fₘ² dt per second is that force squared.
+TEST(TwoMassSea, TheMotorsWorkAndCurrentAreThoseOfTheForceItHoldsAtTheSpeedItMoves) {
+  TwoMassSeaParams p = frictionless();
+  p.coulomb_friction = 30.0;
+  p.viscous_friction = 200.0;
+  const double force = 500.0, dt = 1.0 / 800;
+  for (double rate : {0.05, -0.05, 0.0}) {
+    SCOPED_TRACE(rate);
+    TwoMassSea sea(p);
+    sea.reset(0.1);
+    double length = 0.1;
+    for (int n = 0; n < 1600; ++n) {  // 2 s: the loop has long settled
+      sea.step(force, length, rate, dt);
+      length += rate * dt;
+    }
+    const double friction = p.coulomb_friction * std::tanh(rate / 1e-3) + p.viscous_friction * rate;
+    const double motor = force + friction;
+    EXPECT_NEAR(sea.positiveWork() / dt, std::max(0.0, motor * rate), 0.01 * std::abs(motor * rate) + 1e-6);
+    EXPECT_NEAR(sea.forceSquaredIntegral() / dt, motor * motor, 0.01 * motor * motor);
+  }
+}
+
 }  // namespace
 }  // namespace leggo::sim

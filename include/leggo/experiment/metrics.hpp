@@ -29,6 +29,8 @@
 //   limited_share              share of walking time the command was limited, and by what
 //   body_roll_rms_deg / body_pitch_rms_deg   while walking
 //   cost_of_transport          mechanical: ∫ Σ|τ·q̇| dt / (m g path length)
+//   electrical_power_mean_w    the drives' electrical power (log column electrical_power) while walking
+//   electrical_cost_of_transport  ∫ electrical power dt / (m g path length)
 //   sea_force_peak_n / sea_deflection_peak_m  per joint type, along the actuator
 //   stumbles / stumbles_per_leg  blocked swings the closed loop's stumble reflex found
 //   stumble_detection          the reflex scored against MuJoCo's face contacts (stumble_score.hpp)
@@ -75,6 +77,7 @@ struct Metrics {
   std::array<int, model::kNumLegs> stumbles{};  ///< per leg, blocked swings the stumble reflex found
   double step_found_peak_m = 0;  ///< the highest step the swings rose for
   StumbleScore stumble;          ///< the stumble reflex against MuJoCo's face contacts
+  double electrical_power_mean_w = 0, electrical_cost_of_transport = 0;
 };
 
 nlohmann::json toJson(const Metrics& m);
@@ -123,6 +126,7 @@ class MetricsAccumulator {
   PathProgress progress_;  // the commanded path, progress along it, and the stall
   std::array<int, model::kNumLegs> stumbles_{};
   StumbleScorer stumble_;
+  double electrical_energy_ = 0.0;  // J while walking
   double step_found_peak_ = 0.0;
   std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)
   double sum_roll2_ = 0.0, sum_pitch2_ = 0.0, work_ = 0.0;

@@ -46,6 +46,7 @@ struct RunRow {
   std::array<bool, model::kNumLegs> face_contact{};  ///< MuJoCo: the foot pressed on a riser or a rock's side
   std::array<bool, model::kNumLegs> stumble{};  ///< the stumble reflex found the swinging foot blocked this tick
   double step_found = 0.0;  ///< m, the step the swings rise for (swing_adaptation.hpp)
+  double electrical_power = 0.0;  ///< W, all drives together (SeaActuator::electricalPower)
 };
 
 /// One column of log.csv: its name, unit ("" for none) and meaning. The

@@ -84,6 +84,8 @@ struct ActuatorSpec {
   double mount_distance = 0.0;    ///< m, joint axis to the actuator's fixed end (linkage side a)
   double thermal_time_constant = 0.0;  ///< s, first-order winding temperature
   double armature = 0.0;          ///< kg·m², reflected inertia at each joint
+  double force_constant = 0.0;    ///< N/A, actuator force per unit of motor current (through the screw)
+  double winding_resistance = 0.0;  ///< Ω, the motor's, that the current's copper loss is dissipated in
 };
 
 /// The paper's overall figures, kept to be compared with what the model implies.

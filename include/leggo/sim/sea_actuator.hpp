@@ -32,6 +32,8 @@ struct SeaParams {
   double bandwidth = 0.0;            ///< Hz
   model::ActuatorLinkage linkage;    ///< the joint's linkage (model/actuator_linkage.hpp)
   double thermal_time_constant = 0.0;  ///< s
+  double force_constant = 0.0;       ///< N/A
+  double winding_resistance = 0.0;   ///< Ω
   ActuatorModel model = ActuatorModel::FirstOrder;
   TwoMassSeaParams two_mass;  ///< when model is TwoMass (its force and speed limits are set from the above)
 };
@@ -56,6 +58,10 @@ class SeaActuator {
   double deflection() const { return two_mass_.deflection(); }  ///< m, spring deflection (two-mass; 0 otherwise)
   double thermalLoad() const { return thermal_; }  ///< 1 = at the continuous rating's steady state
   double saturation() const { return saturation_; }  ///< |command| − available when clipped, else 0
+  /// W drawn from the bus over the last step, on average: the motor's
+  /// positive mechanical work (the nut's friction included, nothing
+  /// regenerated) plus the copper loss (F/K_f)² R of its current.
+  double electricalPower() const { return electrical_power_; }
   /// At rest at joint angle q, no force, the spring relaxed.
   void reset(double q);
 
@@ -76,6 +82,7 @@ class SeaActuator {
   double thermal_ = 0.0;
   double saturation_ = 0.0;
   double spring_force_ = 0.0;
+  double electrical_power_ = 0.0;
 };
 
 }  // namespace leggo::sim

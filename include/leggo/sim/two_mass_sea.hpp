@@ -46,6 +46,10 @@ class TwoMassSea {
   double motorForce() const { return motor_force_; }    ///< N, last motor force (after limits)
   double deflection() const { return deflection_; }     ///< m, xₘ − L
   double nutVelocity() const { return v_; }             ///< m/s
+  /// J, the motor's positive work on the nut over the last step (Σ max(0, Fₘ ẋₘ) h).
+  double positiveWork() const { return positive_work_; }
+  /// N²·s, ∫ Fₘ² dt over the last step (the copper loss is it × R / K_f²).
+  double forceSquaredIntegral() const { return force_squared_; }
   double kp() const { return kp_; }
 
  private:
@@ -53,6 +57,7 @@ class TwoMassSea {
   double kp_ = 0.0, kd_ = 0.0;
   double x_ = 0.0, v_ = 0.0;
   double spring_force_ = 0.0, motor_force_ = 0.0, deflection_ = 0.0;
+  double positive_work_ = 0.0, force_squared_ = 0.0;
 };
 
 }  // namespace leggo::sim

@@ -41,6 +41,11 @@ actuator:                   # Apptronik P170 Orion linear SEA, paper Table II
   mount_distance: 0.25      # m
   thermal_time_constant: 60 # s; assumed: a minute, typical of BLDC windings
   armature: 0.01            # kg·m²; assumed: the spring decouples most of the rotor's inertia
+  # assumed (no P170 Orion motor data is public): a 0.035 N·m/A BLDC on a
+  # 2 mm-lead ball screw of 90 % efficiency, 2π × 0.9 × 0.035 / 0.002 ≈ 100 N/A;
+  # the electrical power model is docs/design/plant.md's "Electrical power".
+  force_constant: 100       # N/A
+  winding_resistance: 0.2   # Ω; assumed: a 100-200 W BLDC's phase-to-phase resistance
 
 body:
   # assumed: a box of the paper's body length L_B and height H_B, as wide as
