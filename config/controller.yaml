@@ -30,6 +30,10 @@ locomotion:
   speed_margin: 0.95         # share; measured: see above
   # stance_height: 0.39      # optional, m; absent: the robot description's stance.height
 
+perception:                    # closed_loop only: the lidar's height scans (plant height_scan) in an elevation map
+  enabled: false               # assumed: off until measured (docs/design/climbing.md); off, the closed loop is blind
+  resolution: 0.04             # m; assumed: a foot's width (foot_radius 0.025), finer than the scan's spacing
+
 terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
   reach_depth: 0.10            # m; assumed: the 10 cm rocks of rough ground, within the leg's reach
   reach_speed: 0.5             # m/s; assumed: about the swing's own descent speed

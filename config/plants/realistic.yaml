@@ -76,6 +76,25 @@ slam:
   dropout_rate: 0.01        # 1/s; assumed: a lost scan match every couple of minutes
   dropout_duration: 0.5     # s; assumed
 
+# The lidar's scan of the ground (the SLAM payload's lidar, paper "Sensor
+# Payload"): a grid of rays onto the ground around the robot, for the
+# closed loop's elevation map (controller perception). Range figures are a
+# Velodyne VLP-16's, the class of lidar such payloads carry.
+height_scan:
+  rate: 10                  # Hz; source: VLP-16 datasheet, 5-20 Hz rotation, 10 Hz its default
+  latency: 0.05             # s; assumed: a scan's transfer and the driver's point-cloud processing
+  rows: 16                  # rays along the body's x; assumed: the ground ahead every 6 cm
+  columns: 24               # rays across; assumed: every 6 cm across the feet's width
+  # The body hides the ground under and beside it from a lidar on its front:
+  # the grid looks ahead, and the map remembers what the feet walk onto.
+  near: 0.6                 # m ahead of the body's origin; assumed: just past the body's front
+  far: 1.5                  # m; assumed: a couple of strides ahead of the front feet
+  half_width: 0.7           # m; assumed: beyond the feet's lateral reach
+  mount: [0.55, 0.0, 0.45]  # m, body frame; assumed: the payload on a bracket at the body's top front edge
+  range_noise: 0.03         # m; source: VLP-16 datasheet, range accuracy ±3 cm typical
+  dropout: 0.05             # share of rays; assumed: dark or glancing returns
+  max_range: 5.0            # m; source: well within the VLP-16's 100 m
+
 encoder:
   bits: 14                  # bits per turn; assumed: a 14-bit absolute joint encoder
   # assumed: drives report velocity as filtered encoder differences; 100 Hz

@@ -217,6 +217,14 @@ RuntimeSettings readRuntime(Section s) {
   return r;
 }
 
+control::PerceptionParams readPerception(Section s) {
+  control::PerceptionParams p;
+  p.enabled = s.boolean("enabled", "closed loop: footholds and swing apexes from the lidar's elevation map");
+  p.resolution = s.number("resolution", {0.005, 0.5}, "m", "the elevation map's cell");
+  s.finish();
+  return p;
+}
+
 ControllerConfig build(Section root) {
   ControllerConfig c;
   // Below 200 Hz the impedance loop cannot track a step (10 Hz gave 0.42 m
@@ -235,6 +243,7 @@ ControllerConfig build(Section root) {
   c.health = readLegHealth(root.section("leg_health", "leg failure detection from joint encoders and SEA torques"),
                            c.control_rate);
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
+  c.perception = readPerception(root.section("perception", "closed loop: the lidar's height scans in an elevation map"));
   root.finish();
   return c;
 }

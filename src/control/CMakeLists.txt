@@ -6,6 +6,8 @@ add_library(leggo_control
   leg_dynamics.cpp
   kdl_leg_dynamics.cpp
   contact_detector.cpp
+  elevation_map.cpp
+  perceived_ground.cpp
   state_estimator.cpp
   invariant_ekf.cpp
   body_feedback.cpp

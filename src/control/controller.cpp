@@ -1,4 +1,5 @@
 #include "leggo/control/controller.hpp"
+#include "leggo/control/perceived_ground.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
@@ -121,6 +122,13 @@ void Controller::updateContactsAndEstimate(const plant::PlantState& state) {
   }
 }
 
+void Controller::setHeightScan(const plant::HeightScan& scan, double now) {
+  if (!perceiving() || scan.stamp < 0.0 || scan.stamp <= map_.stamp) return;
+  const BodyEstimate& body = estimate();
+  const Eigen::Vector3d then = body.position - body.velocity * std::max(0.0, now - scan.stamp);
+  updateElevationMap({params_.perception.resolution}, map_, scan, then, body.orientation);
+}
+
 void Controller::estimateOnly(const plant::PlantState& state) {
   phase_.fill(gait::Signal::Stance);
   estimate_only_ = true;
@@ -141,6 +149,9 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
     locomotion::setFoot(loco_data_, i, contact_data_.legs[k].contact, measured_[k].tip + shift_now_);
   }
   locomotion::setVertical(loco_data_, estimate().orientation.inverse() * Eigen::Vector3d::UnitZ());
+  if (perceiving() && map_.scans > 0)
+    perceiveFootholds({params_.perception.resolution}, map_, estimate(), shift_now_, robot_.foot_radius, loco_model_,
+                      loco_data_);
   parkNewlyFailedLeg();
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   commandParkedLeg();

@@ -457,6 +457,14 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
     throw config::ConfigError(scenario.controller, config::lineOfKey(scenario.controller, "control_rate"),
                               "control_rate", msg.str());
   }
+  // A scan is taken at most once a tick.
+  if (setup.sim.plant.height_scan.rate > setup.params.control_rate) {
+    std::ostringstream msg;
+    msg << setup.sim.plant.height_scan.rate << " Hz is above the control rate (" << setup.params.control_rate
+        << " Hz, " << scenario.controller << "): a scan is taken at most once a control tick";
+    throw config::ConfigError(scenario.plant, config::lineOfKey(scenario.plant, "height_scan.rate"), "height_scan.rate",
+                              msg.str());
+  }
   // One IMU model per run: a plant whose IMU is its datasheet's (or
   // perfect) leaves the scenario's white IMU noise nothing to add to.
   const auto& n = scenario.noise;

@@ -85,6 +85,7 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
     const double t = p.sim.time();
     const trajectory::Twist twist = scenario.commandAt(t);
     const plant::PlantState& sensed = p.sim.sense();
+    if (p.sim.heightScanFresh()) p.controller.setHeightScan(p.sim.heightScan(), sensed.time);
     p.controller.tick(sensed, twist, command);
     p.sim.setBodyForce(scenario.pushAt(t));
     p.sim.step(command);

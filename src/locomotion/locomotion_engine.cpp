@@ -113,6 +113,14 @@ double postureHeight(const LocomotionModel& m, const LocomotionData& d, int leg)
   return m.nominalFoothold(leg).z() + offPlane(m, d, leg) - offPlaneMean(m, d);
 }
 
+/// The same for a foothold on the ground the map shows there (perception).
+double perceivedHeight(const LocomotionModel& m, const LocomotionData& d, int leg) {
+  const auto k = static_cast<std::size_t>(leg);
+  const double reach = m.params().terrain.reach_depth;
+  const double off = std::clamp(d.legs[k].perceived_ground - d.plane_height[k], -reach, reach);
+  return m.nominalFoothold(leg).z() + off - offPlaneMean(m, d);
+}
+
 /// The grounds the feet last found over their nominal footholds: level
 /// frame (the nominal footholds turned by the estimated vertical), heights
 /// along the vertical.
@@ -174,14 +182,17 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
       stanceAcceleration(twist, rate, target.touchdown.position, target.touchdown.velocity);
   // Where this leg last found the ground, if it adapts to terrain (a frozen
   // foothold has it already).
-  if (m.params().adapt_terrain && frozen_position == nullptr) target.touchdown.position.z() = postureHeight(m, d, leg);
+  const LegData& data = d.legs[static_cast<std::size_t>(leg)];
+  if (m.params().adapt_terrain && frozen_position == nullptr)
+    target.touchdown.position.z() = data.perceived ? perceivedHeight(m, d, leg) : postureHeight(m, d, leg);
   // And still moving down as it gets there (body frame: on a posed slope,
   // along the walk plane's normal), so that ground a little higher than
   // planned is met at the swing's end, not on its slow approach.
   if (m.params().adapt_terrain) target.touchdown.velocity.z() -= m.params().terrain.touchdown_speed;
   target.swing_height = m.params().adapt_terrain
-                            ? adaptedApex(m.params().swing_height, m.params().terrain, d.step_found,
-                                          d.legs[static_cast<std::size_t>(leg)].raise)
+                            ? adaptedApex(m.params().swing_height, m.params().terrain,
+                                          data.perceived ? std::max(d.step_found, data.perceived_rise) : d.step_found,
+                                          data.raise)
                             : m.params().swing_height;
   return target;
 }
@@ -295,7 +306,9 @@ void followSwing(const LocomotionModel& m, const LocomotionData& d, LegData& leg
   target.liftoff_point = leg.target.liftoff_point;
   const double moved = (target.touchdown.position - leg.target.touchdown.position).norm() +
                        (target.touchdown.velocity - leg.target.touchdown.velocity).norm() +
-                       (target.touchdown.acceleration - leg.target.touchdown.acceleration).norm();
+                       (target.touchdown.acceleration - leg.target.touchdown.acceleration).norm() +
+                       (leg.perceived_changed ? std::abs(target.swing_height - leg.target.swing_height) : 0.0);
+  leg.perceived_changed = false;
   const double s = planProgress(leg, t), rate = planRate(leg, t);
   const double rate_change = std::abs(rate - leg.plan.rate());
   if (moved > 1e-12 || rate_change > 1e-9 * rate) {
@@ -406,7 +419,7 @@ void updateLeg(const LocomotionModel& m, LocomotionData& d, int i, double dt) {
     leg.tip = posed(m, d, i, stanceStep(d, leg, dt), dt);
   } else if (stumbled) {
     raiseBlockedSwing(m, d, leg, i, t);
-  } else if (leg.swinging && d.steady && planRate(leg, t) == leg.plan.rate()) {
+  } else if (leg.swinging && d.steady && !leg.perceived_changed && planRate(leg, t) == leg.plan.rate()) {
     // Walking steadily (command reached, no start-up scale, same timing): the
     // target cannot have moved since the plan was made.
     leg.tip = leg.plan.evaluate(planProgress(leg, t));
@@ -558,6 +571,22 @@ void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d&
   if (leg < 0 || leg >= model::kNumLegs) return;
   data.contact[static_cast<std::size_t>(leg)] = contact;
   data.measured_tip[static_cast<std::size_t>(leg)] = measured_tip;
+}
+
+void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground, double rise) {
+  if (leg < 0 || leg >= model::kNumLegs) return;
+  LegData& l = data.legs[static_cast<std::size_t>(leg)];
+  known = known && std::isfinite(ground) && std::isfinite(rise);
+  // A few millimetres: well inside the map's own noise, so a swing is not
+  // replanned for every scan's jitter.
+  constexpr double kChange = 0.005;  // m
+  if (known == l.perceived && (!known || (std::abs(ground - l.perceived_ground) < kChange &&
+                                          std::abs(rise - l.perceived_rise) < kChange)))
+    return;
+  l.perceived = known;
+  l.perceived_ground = known ? ground : 0.0;
+  l.perceived_rise = known ? std::max(0.0, rise) : 0.0;
+  l.perceived_changed = true;
 }
 
 void setVertical(LocomotionData& data, const Eigen::Vector3d& up) {

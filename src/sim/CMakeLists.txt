@@ -15,6 +15,7 @@ add_library(leggo_sim
   simulator.cpp
   imu_model.cpp
   slam_pose.cpp
+  height_scanner.cpp
   fault.cpp)
 target_include_directories(leggo_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(leggo_sim PUBLIC leggo_control leggo_config leggo_io leggo_model mujoco::mujoco yaml-cpp PRIVATE leggo_warnings)

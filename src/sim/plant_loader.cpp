@@ -1,6 +1,7 @@
 #include "leggo/sim/plant_loader.hpp"
 
 #include <filesystem>
+#include <string>
 
 #include "leggo/config/yaml_section.hpp"
 #include "leggo/io/data_root.hpp"
@@ -93,6 +94,27 @@ SlamSpec readSlam(Section& s) {
   return q;
 }
 
+HeightScanSpec readHeightScan(Section& s) {
+  HeightScanSpec h;
+  h.rate = s.number("rate", {0.1, 4000.0}, "Hz", "scans per second (at most the control rate)");
+  h.latency = s.number("latency", nonNegative(1.0), "s", "from a scan's time to its delivery");
+  if (h.latency * h.rate > 3.0) s.fail("latency", "holds more than 3 scans in flight at this rate");
+  h.rows = static_cast<int>(s.integer("rows", 1, 64, "rays", "rays along the body's x"));
+  h.columns = static_cast<int>(s.integer("columns", 1, 64, "rays", "rays across it"));
+  if (h.rows * h.columns > plant::HeightScan::kMaxPoints) {
+    s.fail("columns", "rows × columns is more than a scan's " + std::to_string(plant::HeightScan::kMaxPoints) + " points");
+  }
+  h.near = s.number("near", {-5.0, 5.0}, "m", "ahead of the body's origin where the grid starts");
+  h.far = s.number("far", {-5.0, 5.0}, "m", "ahead of it where the grid ends");
+  if (h.far <= h.near) s.fail("far", "must be ahead of near");
+  h.half_width = s.number("half_width", {0.0, 5.0}, "m", "the grid's reach either side of the body's x axis");
+  h.mount = s.vector3("mount", {-2.0, 2.0}, "m", "the lidar's position in the body frame");
+  h.range_noise = s.number("range_noise", nonNegative(1.0), "m", "σ of each hit's range");
+  h.dropout = s.number("dropout", {0.0, 1.0, false, true}, "", "share of rays returning nothing");
+  h.max_range = s.number("max_range", {0.1, 200.0}, "m", "beyond it a ray returns nothing");
+  return h;
+}
+
 ModelErrorSpec readModelError(Section& m) {
   ModelErrorSpec e;
   e.body_mass = m.number("body_mass", nonNegative(0.5), "fraction", "± body mass");
@@ -171,6 +193,11 @@ PlantProfile build(Section root, const std::string& source) {
   if (root.has("slam")) {
     Section s = root.section("slam", "the SLAM payload's pose output (lidar + IMU, an EKF pose filter)");
     p.slam = readSlam(s);
+    s.finish();
+  }
+  if (root.has("height_scan")) {
+    Section s = root.section("height_scan", "the lidar's scan of the ground around the robot (perception)");
+    p.height_scan = readHeightScan(s);
     s.finish();
   }
   if (root.has("model_error")) {

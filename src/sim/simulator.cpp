@@ -99,7 +99,8 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
       actuation_delay_(options.plant.actuation_delay),
       encoders_(makeEncoders(options.plant, options.control_rate)),
       gauss_(options.seed),
-      slam_(options.plant.slam, options.seed) {
+      slam_(options.plant.slam, options.seed),
+      scanner_(options.plant.height_scan, options.seed) {
   terrain_.friction *= draw_.ground_friction_scale;
   field_ = buildHeightfield(terrain, options.terrain_seed);
   profile_ = groundProfile(terrain_.features, terrain_.profileBegin(), terrain_.profileEnd());
@@ -190,6 +191,8 @@ void Simulator::reset(const plant::JointVector& q) {
   ticks_since_imu_ = ticks_per_imu_;  // an IMU sample at once
   heading_drift_ = 0.0;
   slam_.reset();
+  scanner_.reset();
+  scan_fresh_ = false;
   if (imu_) {
     // Powered up at rest: aligned to gravity (MuJoCo's accelerometer right
     // after a reset reads the feet's first contact, not the rest).
@@ -243,6 +246,8 @@ plant::PlantState Simulator::measure() {
     const mjtNum* w = data_->qpos + 3;
     slam_.tick(data_->time, Eigen::Vector3d(data_->qpos[0], data_->qpos[1], data_->qpos[2]),
                model::headingOf(Eigen::Quaterniond(w[0], w[1], w[2], w[3])));
+    scan_fresh_ = scanner_.tick(model_, data_, data_->time, Eigen::Vector3d(data_->qpos[0], data_->qpos[1], data_->qpos[2]),
+                                Eigen::Quaterniond(w[0], w[1], w[2], w[3]));
   }
   if (imu_) {
     // The unit runs on through a dropout; what it delivers meanwhile is lost.

@@ -26,6 +26,14 @@ expect 2 "imu_noise.yaml:[0-9]+: key 'noise.imu_\*'.*models its IMU itself" "noi
 sed 's/^terrain: {type: flat}/terrain: {type: flat, friction: 4.5}/' s.yaml > mu.yaml
 expect 2 "mu.yaml:[0-9]+: key 'terrain.friction'.*cannot be honoured.*ground_friction" "μ 4.5 on the realistic plant" \
   "$leggo" run mu.yaml --out r
+# The lidar's height scan (plant height_scan): a rate above the control
+# rate, a grid of no rays or of more than a scan holds.
+printf 'plant_overrides: {height_scan.rate: 1000, height_scan.latency: 0}\n' | cat s.yaml - > scan_rate.yaml
+expect 2 "key 'height_scan.rate': 1000 Hz is above the control rate" "height_scan.rate 1000 Hz" "$leggo" run scan_rate.yaml --out r
+printf 'plant_overrides: {height_scan.rows: 0}\n' | cat s.yaml - > scan_rows.yaml
+expect 2 "scan_rows.yaml:[0-9]+: key 'plant_overrides.height_scan.rows'" "height_scan.rows 0" "$leggo" run scan_rows.yaml --out r
+printf 'plant_overrides: {height_scan.rows: 64, height_scan.columns: 64}\n' | cat s.yaml - > scan_many.yaml
+expect 2 "key 'plant_overrides.height_scan.columns'.*more than a scan" "a 64 x 64 scan" "$leggo" run scan_many.yaml --out r
 expect 2 "terrain-seed" "--terrain-seed 2^32" "$leggo" run s.yaml --terrain-seed 4294967296 --out r
 sed 's/^duration: 1.5/duration: 1.5\nterrain_seed: x/' s.yaml > seed.yaml
 expect 2 "seed.yaml:11: key 'terrain_seed'" "terrain_seed: x in a scenario" "$leggo" run seed.yaml --out r

@@ -111,6 +111,7 @@ struct ModeAndFilter {
   ControllerMode mode;
   EstimatorFilter filter;
   const char* name;
+  bool perception = false;
 };
 class ControllerModes : public ::testing::TestWithParam<ModeAndFilter> {};
 
@@ -120,7 +121,14 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
   ControllerParams params = test::controllerConfig();
   params.mode = GetParam().mode;
   params.estimator.filter = GetParam().filter;
+  params.perception.enabled = GetParam().perception;
   Controller c(test::bruce(), params, test::gaitTable(), "tripod");
+  // A lidar's scan of level ground ahead, ten a second (perception).
+  plant::HeightScan scan;
+  for (int i = 0; i < 16; ++i)
+    for (int j = 0; j < 24; ++j)
+      scan.points[static_cast<std::size_t>(scan.count++)] =
+          Eigen::Vector3d(0.6 + 0.06 * i, -0.7 + 0.06 * j, -0.39).cast<float>();
   plant::PlantState s;
   s.q = c.standingPosture();
   s.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, model::kGravity);  // standing still, level
@@ -133,6 +141,10 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
     for (int k = 0; k < 8000; ++k) {
       const trajectory::Twist twist = k < 4000 ? trajectory::Twist{0.5, 0, 0} : trajectory::Twist{0.3, 0.05, 0.2};
       s.time += c.period();
+      if (k % 80 == 0) {
+        scan.stamp = s.time;
+        c.setHeightScan(scan, s.time);
+      }
       c.tick(s, twist, cmd);
       // The plant does what was asked: joints at the commanded positions.
       for (int i = 0; i < 6; ++i) {
@@ -153,13 +165,18 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
   EXPECT_TRUE(cmd.tau.allFinite());
   EXPECT_LE(worst_ratio, 1.0);
   EXPECT_GT(worst_ratio, 0.05);
+  if (GetParam().perception) {
+    EXPECT_EQ(c.elevationMap().scans, 100);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Controller, ControllerModes,
                          ::testing::Values(ModeAndFilter{ControllerMode::Paper, EstimatorFilter::LinearKf, "Paper"},
                                            ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::LinearKf, "ClosedLoop"},
                                            ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::InvariantEkf,
-                                                         "ClosedLoopInvariantEkf"}),
+                                                         "ClosedLoopInvariantEkf"},
+                                           ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::LinearKf,
+                                                         "ClosedLoopPerceiving", true}),
                          [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace

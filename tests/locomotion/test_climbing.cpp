@@ -215,5 +215,37 @@ TEST(Climbing, AReflexAllocatesNothing) {
   EXPECT_GT(stumbles, 0);
 }
 
+// Perception: a foothold the map shows higher is planned there before any
+// foot has found it, and a rise on the way raises that swing's apex; what
+// the map does not know leaves the blind plan as it was.
+TEST(Climbing, FootholdsAndApexesFollowTheGroundTheMapShows) {
+  const LocomotionModel& m = adaptingModel();
+  const TerrainParams& t = m.params().terrain;
+  for (const bool known : {true, false}) {
+    SCOPED_TRACE(known);
+    LocomotionData d(m, "tripod");
+    locomotion::setTwist(d, {0.3, 0.0, 0.0});
+    LocomotionOutput o;
+    double dz = 0.0, apex0 = 0.0, apex2 = 0.0;  // FL against RL, of its tripod
+    for (int k = 0; k < static_cast<int>(4.0 / kDt); ++k) {
+      for (int i = 0; i < 6; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        locomotion::setFoot(d, i, o.legs[u].signal == Signal::Stance, o.legs[u].tip.position);
+      }
+      // FL's next foothold 5 cm up, an 8 cm rise on the way beyond that.
+      locomotion::setPerceivedGround(d, 0, known, 0.05, 0.08);
+      locomotion::tick(m, d, kDt, o);
+      if (o.legs[0].signal == Signal::Midswing && o.legs[2].signal == Signal::Midswing) {
+        dz = d.legs[0].target.touchdown.position.z() - d.legs[2].target.touchdown.position.z();
+        apex0 = d.legs[0].target.swing_height;
+        apex2 = d.legs[2].target.swing_height;
+      }
+    }
+    EXPECT_NEAR(dz, known ? 0.05 : 0.0, 0.01);
+    EXPECT_NEAR(apex0, known ? std::min(t.swing_height_max, 0.08 + t.step_clearance) : m.params().swing_height, 1e-9);
+    EXPECT_EQ(apex2, m.params().swing_height);
+  }
+}
+
 }  // namespace
 }  // namespace leggo::locomotion

@@ -1,11 +1,13 @@
 # What docs/results/climbing.md tabulates from the campaign's runs.
-title: Climbing blind, with swings that rise for the steps found and a stumble reflex
+title: Climbing blind and perceptive, with swings that rise for the steps found and a stumble reflex
 about: >-
   The closed loop walks each scenario on the realistic plant, blind (no
   perception), with its swings raised for the step found between the feet's
-  grounds and its stumble reflex as shipped (adaptive), and with neither
+  grounds and its stumble reflex as shipped (adaptive), with neither
   (fixed: the apex always swing_height, no reflex; bit for bit the closed
-  loop before they existed). progress is along the commanded path (a
+  loop before they existed), and with both and the lidar's elevation map
+  (perceptive: footholds planned on the ground the map shows, apexes over
+  the highest ground on the way). progress is along the commanded path (a
   stalled run stops early); blocked is MuJoCo's count of swings pressed on
   a face of the ground for 20 ms or more on their way up or across, found
   the ones of them the reflex fired in, false alarms the swings it fired in

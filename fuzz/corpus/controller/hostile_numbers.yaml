@@ -23,6 +23,10 @@ locomotion:
   speed_margin: 0.8          # assumed: leaves a fifth of the joint speed for the swing's shape
   # stance_height: 0.39      # optional, m; absent: the robot description's stance.height
 
+perception:
+  enabled: false
+  resolution: 0.04             # m
+
 terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
   # assumed: the 10 cm rocks of rough ground; a foot 10 cm lower than planned
   # is still inside the leg's vertical reach at Bruce's stance height.

@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include "leggo/control/contact_detector.hpp"
+#include "leggo/control/elevation_map.hpp"
 #include "leggo/control/controller_params.hpp"
 #include "leggo/control/invariant_ekf.hpp"
 #include "leggo/control/leg_health.hpp"
@@ -38,6 +39,12 @@ class Controller {
              std::string_view gait);
 
   void tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out);
+  /// A scan of the ground from the lidar (perception, closed loop; ignored
+  /// otherwise): into the elevation map, placed where the state estimate
+  /// had the body when the scan was taken (its velocity run back over the
+  /// scan's age; its turn over that time, tens of milliseconds, is left out).
+  void setHeightScan(const plant::HeightScan& scan, double now);
+  const ElevationMapData& elevationMap() const { return map_; }
   /// The contact detector and the state estimator alone, for a tick in
   /// which something else commands the joints (standing up, sitting, a safe
   /// stop): the odometry keeps running. Every foot's gait phase is stance.
@@ -100,6 +107,8 @@ class Controller {
   void parkNewlyFailedLeg();  // and switch to its five-leg gait
   void commandParkedLeg();    // this tick's command for it
   std::array<gait::Signal, model::kNumLegs> phase_{};
+  ElevationMapData map_;  // the ground seen (perception)
+  bool perceiving() const { return params_.mode == ControllerMode::ClosedLoop && params_.perception.enabled; }
   locomotion::LocomotionOutput loco_;
   std::array<LegCommandInput, model::kNumLegs> commands_;
   MeasuredLegs measured_;  // this tick's, shared by the detector, the estimator and the tip controller

@@ -54,6 +54,13 @@ inline std::optional<EstimatorFilter> estimatorFilterNamed(std::string_view name
   return std::nullopt;
 }
 
+/// The lidar's height scans in an elevation map (config/controller.yaml,
+/// `perception`; the closed loop only).
+struct PerceptionParams {
+  bool enabled = false;     ///< off: the scans are ignored and the closed loop is blind
+  double resolution = 0.0;  ///< m, the elevation map's cell
+};
+
 struct ControllerParams {
   ControllerMode mode = ControllerMode::Paper;
   double control_rate = 0.0;  ///< Hz
@@ -64,6 +71,7 @@ struct ControllerParams {
   BodyFeedbackParams body_feedback;  ///< used in ControllerMode::ClosedLoop
   TrackHoldParams track_hold;        ///< likewise
   LegHealthParams health;            ///< leg failure detection (both modes)
+  PerceptionParams perception;       ///< used in ControllerMode::ClosedLoop
 };
 
 }  // namespace leggo::control

@@ -39,6 +39,11 @@ struct LegData {
   bool blocked_latched = false;  ///< a stumble was taken for this push; re-armed once it eases
   bool stumbled = false;      ///< a stumble was found this tick
   int stumbles = 0;           ///< since the start
+  // The ground the elevation map shows (setPerceivedGround; perception only).
+  bool perceived = false;         ///< the map knows this leg's next foothold
+  double perceived_ground = 0.0;  ///< m, there, as `ground` is measured (along the vertical, less the nominal foothold's)
+  double perceived_rise = 0.0;    ///< m, the highest ground on the way there above the higher of its two ends
+  bool perceived_changed = false; ///< since this leg's plan was last made
 };
 
 struct LocomotionData {

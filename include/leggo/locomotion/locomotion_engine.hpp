@@ -85,6 +85,15 @@ void setTwist(LocomotionData& data, const Twist& twist);
 /// where a foot met it, not where it was commanded, which leads it by the
 /// swing's tracking error), for adapt_terrain; ignored without it.
 void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d& measured_tip);
+/// What the elevation map shows of leg `leg`'s next foothold (perception;
+/// adapt_terrain only): its ground, as a touchdown measures it (m along the
+/// vertical, body frame, less the nominal foothold's height), and the
+/// highest ground on the swing's way above the higher of its two ends. A
+/// foothold is then planned at the ground seen rather than the ground last
+/// found, and the apex clears the rise as it clears a step found. `known`
+/// false: the map has nothing there (blind, as before). A change of more
+/// than a few millimetres replans a swing not yet descending.
+void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground, double rise);
 /// The vertical, body frame (a unit vector; the state estimate's), so that a
 /// ground height found at touchdown is along gravity, not the body's z: a
 /// body rolled at one foot's touchdown would otherwise plan that foot's

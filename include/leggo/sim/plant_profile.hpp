@@ -9,6 +9,7 @@
 #include <string>
 
 #include "leggo/sim/imu_model.hpp"
+#include "leggo/sim/height_scanner.hpp"
 #include "leggo/sim/slam_pose.hpp"
 #include "leggo/sim/two_mass_sea.hpp"
 
@@ -41,6 +42,7 @@ struct PlantProfile {
   int actuation_delay = 0;    ///< control ticks between a command and the drives taking it
   ImuSpec imu;                ///< the body's IMU (its rate: imu.rate, Hz)
   SlamSpec slam;              ///< the SLAM payload's pose output (rate 0: none)
+  HeightScanSpec height_scan; ///< the lidar's scan of the ground (rate 0: none)
   int encoder_bits = 0;       ///< absolute encoder resolution per turn; 0: exact angle
   double velocity_filter = 0.0;  ///< Hz, first-order filter on encoder differences; 0: true velocity
   double joint_coulomb = 0.0;    ///< N·m, friction in each joint's linkage

@@ -116,6 +116,10 @@ class Simulator {
   const Heightfield& heightfield() const { return field_; }
   /// The SLAM payload's pose as delivered by now (valid false without a payload).
   const SlamPose& slamPose() const { return slam_.output(); }
+  /// The lidar's latest scan of the ground as delivered (stamp -1 without a
+  /// scanner or before its first), and whether sense() delivered it this tick.
+  const plant::HeightScan& heightScan() const { return scanner_.output(); }
+  bool heightScanFresh() const { return scan_fresh_; }
   /// Ground height under a world (x, y), m.
   double groundHeight(double x, double y) const;
 
@@ -156,6 +160,8 @@ class Simulator {
   GaussianNoise gauss_;
   std::optional<ImuModel> imu_;  // a datasheet IMU (plant profile imu.model); none: white noise or perfect
   SlamPoseStream slam_;          // the payload's poses (never valid when the profile has no slam)
+  HeightScanner scanner_;        // the lidar's ground scans (none when the profile has no height_scan)
+  bool scan_fresh_ = false;
   Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), accel_bias_ = Eigen::Vector3d::Zero();
   double step_wall_ = 0.0;
 };
