@@ -33,6 +33,11 @@ locomotion:
 perception:                    # closed_loop only: the lidar's height scans (plant height_scan) in an elevation map
   enabled: false               # assumed: off until measured (docs/design/climbing.md); off, the closed loop is blind
   resolution: 0.04             # m; assumed: a foot's width (foot_radius 0.025), finer than the scan's spacing
+  # A map height this close to the ground a leg last found is that ground
+  # seen through the scan's noise: the blind plan stands. measured
+  # (development seeds 1-2, flat_tripod): planning on the noisy map there
+  # raised the cost of transport by a tenth and more.
+  min_step: 0.03               # m; assumed: the scan's range noise (plant height_scan.range_noise)
 
 terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
   reach_depth: 0.10            # m; assumed: the 10 cm rocks of rough ground, within the leg's reach

@@ -221,6 +221,8 @@ control::PerceptionParams readPerception(Section s) {
   control::PerceptionParams p;
   p.enabled = s.boolean("enabled", "closed loop: footholds and swing apexes from the lidar's elevation map");
   p.resolution = s.number("resolution", {0.005, 0.5}, "m", "the elevation map's cell");
+  p.min_step = s.number("min_step", nonNegative(0.5), "m",
+                        "a map height within this of the ground a leg last found is taken for that ground");
   s.finish();
   return p;
 }

@@ -5,8 +5,8 @@
 namespace leggo::control {
 
 void perceiveFootholds(const ElevationMapParams& params, const ElevationMapData& map, const BodyEstimate& body,
-                       const Eigen::Vector3d& shift, double foot_radius, const locomotion::LocomotionModel& model,
-                       locomotion::LocomotionData& data) {
+                       const Eigen::Vector3d& shift, double foot_radius, double min_step,
+                       const locomotion::LocomotionModel& model, locomotion::LocomotionData& data) {
   const Eigen::Matrix3d r = body.orientation.normalized().toRotationMatrix();
   for (int i = 0; i < model::kNumLegs; ++i) {
     const locomotion::LegData& leg = data.legs[static_cast<std::size_t>(i)];
@@ -24,7 +24,8 @@ void perceiveFootholds(const ElevationMapParams& params, const ElevationMapData&
     // The foot's centre on that ground, along the vertical from the body's
     // origin, less the nominal foothold's height: as a touchdown measures it.
     const double ground = at + foot_radius - body.position.z() - model.nominalFoothold(i).z();
-    locomotion::setPerceivedGround(data, i, true, ground, peak - std::max(at, start));
+    const bool a_step = std::abs(ground - leg.ground) > min_step;
+    locomotion::setPerceivedGround(data, i, a_step, ground, peak - std::max(at, start));
   }
 }
 

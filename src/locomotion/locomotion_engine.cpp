@@ -579,7 +579,7 @@ void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground
   known = known && std::isfinite(ground) && std::isfinite(rise);
   // A few millimetres: well inside the map's own noise, so a swing is not
   // replanned for every scan's jitter.
-  constexpr double kChange = 0.005;  // m
+  constexpr double kChange = 0.02;  // m
   if (known == l.perceived && (!known || (std::abs(ground - l.perceived_ground) < kChange &&
                                           std::abs(rise - l.perceived_rise) < kChange)))
     return;

@@ -26,6 +26,7 @@ locomotion:
 perception:
   enabled: false
   resolution: 0.04             # m
+  min_step: 0.03               # m
 
 terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
   # assumed: the 10 cm rocks of rough ground; a foot 10 cm lower than planned

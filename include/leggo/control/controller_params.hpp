@@ -59,6 +59,9 @@ inline std::optional<EstimatorFilter> estimatorFilterNamed(std::string_view name
 struct PerceptionParams {
   bool enabled = false;     ///< off: the scans are ignored and the closed loop is blind
   double resolution = 0.0;  ///< m, the elevation map's cell
+  /// m: a map height within this of the ground the leg last found is taken
+  /// for that ground (the map's noise), and the blind plan stands.
+  double min_step = 0.0;
 };
 
 struct ControllerParams {

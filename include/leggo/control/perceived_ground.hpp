@@ -16,8 +16,10 @@ namespace leggo::control {
 /// body shift; the engine's positions less it are the body frame's).
 /// `foot_radius`: m, the map holds the ground's surface, the engine the
 /// foot's centre.
+/// `min_step`: a map height within this of the ground the leg last found
+/// is taken for that ground (the map's noise): the leg plans blind.
 void perceiveFootholds(const ElevationMapParams& params, const ElevationMapData& map, const BodyEstimate& body,
-                       const Eigen::Vector3d& shift, double foot_radius, const locomotion::LocomotionModel& model,
-                       locomotion::LocomotionData& data);
+                       const Eigen::Vector3d& shift, double foot_radius, double min_step,
+                       const locomotion::LocomotionModel& model, locomotion::LocomotionData& data);
 
 }  // namespace leggo::control
