@@ -577,8 +577,10 @@ void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground
   if (leg < 0 || leg >= model::kNumLegs) return;
   LegData& l = data.legs[static_cast<std::size_t>(leg)];
   known = known && std::isfinite(ground) && std::isfinite(rise);
-  // A few millimetres: well inside the map's own noise, so a swing is not
-  // replanned for every scan's jitter.
+  // About the map's own noise (a cell's mean of a few hits at the scan's
+  // range noise), so a swing is not replanned for every scan's jitter: at
+  // 5 mm it was, and the flat walk's cost of transport rose (development
+  // seeds; docs/design/climbing.md).
   constexpr double kChange = 0.02;  // m
   if (known == l.perceived && (!known || (std::abs(ground - l.perceived_ground) < kChange &&
                                           std::abs(rise - l.perceived_rise) < kChange)))

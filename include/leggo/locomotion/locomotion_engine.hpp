@@ -92,7 +92,7 @@ void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d&
 /// foothold is then planned at the ground seen rather than the ground last
 /// found, and the apex clears the rise as it clears a step found. `known`
 /// false: the map has nothing there (blind, as before). A change of more
-/// than a few millimetres replans a swing not yet descending.
+/// than two centimetres replans a swing not yet descending.
 void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground, double rise);
 /// The vertical, body frame (a unit vector; the state estimate's), so that a
 /// ground height found at touchdown is along gravity, not the body's z: a
