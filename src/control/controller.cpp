@@ -1,10 +1,10 @@
 #include "leggo/control/controller.hpp"
-#include "leggo/control/perceived_ground.hpp"
 
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
+#include "leggo/control/perceived_ground.hpp"
 #include "leggo/gait/five_leg_gaits.hpp"
 #include "leggo/model/math.hpp"
 

@@ -1,6 +1,7 @@
 #include "leggo/control/perceived_ground.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace leggo::control {
 
