@@ -45,7 +45,7 @@ bool elevationAt(const ElevationMapParams& params, const ElevationMapData& data,
   if (!(params.resolution > 0.0) || !std::isfinite(x) || !std::isfinite(y)) return false;
   const MapCell* c = known(data, gridOf(x, params.resolution), gridOf(y, params.resolution));
   if (c == nullptr) return false;
-  height = c->height;
+  height = static_cast<double>(c->height);
   return true;
 }
 
