@@ -45,6 +45,10 @@ class Writer {
   void doubles(const std::array<double, N>& a) {
     for (double d : a) put(d);
   }
+  void strings(const std::vector<std::string>& v) {
+    put<std::uint32_t>(static_cast<std::uint32_t>(v.size()));
+    for (const auto& s : v) str(s);
+  }
   void sequence(const std::vector<double>& v) {
     put<std::uint32_t>(static_cast<std::uint32_t>(v.size()));
     for (double d : v) put(d);
@@ -122,8 +126,7 @@ void encode(const Imu& m, Bytes& out) {
 void encode(const JointState& m, Bytes& out) {
   Writer w(out);
   w.header(m.header);
-  w.put<std::uint32_t>(static_cast<std::uint32_t>(m.name.size()));
-  for (const auto& n : m.name) w.str(n);
+  w.strings(m.name);
   w.sequence(m.position);
   w.sequence(m.velocity);
   w.sequence(m.effort);
@@ -132,8 +135,7 @@ void encode(const JointState& m, Bytes& out) {
 void encode(const FootContacts& m, Bytes& out) {
   Writer w(out);
   w.header(m.header);
-  w.put<std::uint32_t>(static_cast<std::uint32_t>(m.name.size()));
-  for (const auto& n : m.name) w.str(n);
+  w.strings(m.name);
   auto bytes = [&w](const std::vector<std::uint8_t>& v) {
     w.put<std::uint32_t>(static_cast<std::uint32_t>(v.size()));
     for (const std::uint8_t b : v) w.put<std::uint8_t>(b);
