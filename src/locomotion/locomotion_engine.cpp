@@ -138,15 +138,15 @@ std::array<Eigen::Vector3d, model::kNumLegs> groundPoints(const LocomotionModel&
 /// The walk plane through the grounds the feet last found, the part of its
 /// slope the body poses to (first-order filtered) and that part's height at
 /// each nominal foothold. Level frame: the nominal footholds turned by the
-/// estimated vertical; heights along it. Nothing to do without posing (the
-/// gradient and heights stay zero: a level body).
+/// estimated vertical; heights along it. `plane`: the fit through them
+/// (null when they span none: the posed slope holds). Nothing to do without
+/// posing (the gradient and heights stay zero: a level body).
 void updateWalkPlane(const LocomotionModel& m, LocomotionData& d,
-                     const std::array<Eigen::Vector3d, model::kNumLegs>& points, double dt) {
+                     const std::array<Eigen::Vector3d, model::kNumLegs>& points, const WalkPlane* plane, double dt) {
   const TerrainParams& p = m.params().terrain;
   if (p.walk_plane_share <= 0.0) return;
-  WalkPlane plane;
-  if (dt > 0.0 && fitWalkPlane(points, plane)) {
-    const Eigen::Vector2d target = posedGradient(plane.gradient, p.walk_plane_share, p.walk_plane_max_tilt);
+  if (dt > 0.0 && plane != nullptr) {
+    const Eigen::Vector2d target = posedGradient(plane->gradient, p.walk_plane_share, p.walk_plane_max_tilt);
     d.posed_gradient += model::lowPassGainOfTimeConstant(p.walk_plane_time, dt) * (target - d.posed_gradient);
   }
   for (int i = 0; i < model::kNumLegs; ++i) {
@@ -182,17 +182,18 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
       stanceAcceleration(twist, rate, target.touchdown.position, target.touchdown.velocity);
   // Where this leg last found the ground, if it adapts to terrain (a frozen
   // foothold has it already).
-  const LegData& data = d.legs[static_cast<std::size_t>(leg)];
+  const LegData& this_leg = d.legs[static_cast<std::size_t>(leg)];
   if (m.params().adapt_terrain && frozen_position == nullptr)
-    target.touchdown.position.z() = data.perceived ? perceivedHeight(m, d, leg) : postureHeight(m, d, leg);
+    target.touchdown.position.z() = this_leg.perceived ? perceivedHeight(m, d, leg) : postureHeight(m, d, leg);
   // And still moving down as it gets there (body frame: on a posed slope,
   // along the walk plane's normal), so that ground a little higher than
   // planned is met at the swing's end, not on its slow approach.
   if (m.params().adapt_terrain) target.touchdown.velocity.z() -= m.params().terrain.touchdown_speed;
   target.swing_height = m.params().adapt_terrain
                             ? adaptedApex(m.params().swing_height, m.params().terrain,
-                                          data.perceived ? std::max(d.step_found, data.perceived_rise) : d.step_found,
-                                          data.raise)
+                                          this_leg.perceived ? std::max(d.step_found, this_leg.perceived_rise)
+                                                             : d.step_found,
+                                          this_leg.raise)
                             : m.params().swing_height;
   return target;
 }
@@ -260,7 +261,6 @@ void liftOff(const LocomotionModel& m, const LocomotionData& d, LegData& leg, in
   leg.raise = 0.0;
   leg.retry_from = 0.0;
   leg.blocked_time = 0.0;
-  leg.blocked_latched = false;
   TipState start;
   start.position = flowStance(d.applied, leg.tip.position, t.event_fraction * dt);
   Twist twist, rate;
@@ -322,7 +322,7 @@ void followSwing(const LocomotionModel& m, const LocomotionData& d, LegData& leg
 
 /// Whether a swing's foot, on its way up or across (not yet descending), has
 /// just been found blocked: held back behind its command for stumble_dwell.
-/// One stumble per swing.
+/// One stumble per swing: a retried swing (retry_from > 0) is not watched.
 bool findStumble(const LocomotionModel& m, const LocomotionData& d, LegData& leg, int i, const gait::LegTiming& t,
                  double dt) {
   const TerrainParams& terrain = m.params().terrain;
@@ -335,11 +335,7 @@ bool findStumble(const LocomotionModel& m, const LocomotionData& d, LegData& leg
                                              leg.target.liftoff_point, leg.target.touchdown.position)
                             : 0.0;
   leg.blocked_time = blockedTime(leg.blocked_time, lag, terrain.stumble_lag, dt);
-  if (leg.blocked_time <= 0.0) leg.blocked_latched = false;
-  if (!rising || leg.blocked_latched || terrain.stumble_raise <= 0.0 || leg.blocked_time < terrain.stumble_dwell)
-    return false;
-  leg.blocked_latched = true;
-  return true;
+  return rising && terrain.stumble_raise > 0.0 && leg.blocked_time >= terrain.stumble_dwell;
 }
 
 /// The reflex: the rest of the swing replanned as a swing of its own (up,
@@ -634,9 +630,13 @@ void tick(const LocomotionModel& model, LocomotionData& d, double dt, Locomotion
   predictTwist(d, 0.0, d.applied, d.applied_rate);
 
   if (model.params().adapt_terrain) {
+    // One fit of the grounds a tick, for the body's posing and the step found.
     const auto points = groundPoints(model, d);
-    updateWalkPlane(model, d, points, dt);
-    d.step_found = rememberStep(d.step_found, groundStep(points), model.params().terrain.step_memory, dt);
+    WalkPlane plane;
+    const bool fitted = fitWalkPlane(points, plane);
+    updateWalkPlane(model, d, points, fitted ? &plane : nullptr, dt);
+    const double step = fitted ? groundSpread(points, plane) : 0.0;
+    d.step_found = rememberStep(d.step_found, step, model.params().terrain.step_memory, dt);
   }
   if (!d.standing) walk(model, d, dt);
   writeOutput(d, out);

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "leggo/locomotion/walk_plane.hpp"
-
 namespace leggo::locomotion {
 
 double groundStep(const std::array<Eigen::Vector3d, model::kNumLegs>& points) {
   WalkPlane plane;
-  if (!fitWalkPlane(points, plane)) return 0.0;
+  return fitWalkPlane(points, plane) ? groundSpread(points, plane) : 0.0;
+}
+
+double groundSpread(const std::array<Eigen::Vector3d, model::kNumLegs>& points, const WalkPlane& plane) {
   double lo = 0.0, hi = 0.0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double off = points[i].z() - plane.offset - plane.gradient.dot(points[i].head<2>());

@@ -36,7 +36,6 @@ struct LegData {
   /// the progress mapped from [retry_from, 1] to [0, 1].
   double retry_from = 0.0;
   double blocked_time = 0.0;  ///< s the foot has been pushed back against its swing, without a break
-  bool blocked_latched = false;  ///< a stumble was taken for this push; re-armed once it eases
   bool stumbled = false;      ///< a stumble was found this tick
   int stumbles = 0;           ///< since the start
   // The ground the elevation map shows (setPerceivedGround; perception only).

@@ -16,6 +16,7 @@
 #include <array>
 
 #include "leggo/locomotion/locomotion_params.hpp"
+#include "leggo/locomotion/walk_plane.hpp"
 #include "leggo/model/robot_model.hpp"
 
 namespace leggo::locomotion {
@@ -24,6 +25,9 @@ namespace leggo::locomotion {
 /// z the ground) about the least-squares plane through them. 0 for points
 /// that span no plane.
 double groundStep(const std::array<Eigen::Vector3d, model::kNumLegs>& points);
+/// The same about a plane already fitted through them (the engine fits one
+/// a tick for the walk plane and the step).
+double groundSpread(const std::array<Eigen::Vector3d, model::kNumLegs>& points, const WalkPlane& plane);
 
 /// The step remembered: a new step higher than the one held replaces it;
 /// otherwise the held one decays towards the new one with time constant
