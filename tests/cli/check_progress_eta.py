@@ -1,10 +1,16 @@
 #!/usr/bin/python3
 """The progress display of a batch (issue 35): a 60-run campaign on a
 terminal (under `script`, which gives it a pseudo-terminal) shows, half way
-through, an ETA within 25 % of the time it then really took to finish; off
-a terminal every run's line carries elapsed, ETA and pace; with --quiet,
-none (on a campaign of 4). The 60 runs are alike (one short scenario, 60 seeds), so the pace so
-far is a fair guess of the pace to come; the 25 % is the issue's bound.
+through, an ETA that is the pace so far applied to the runs left; off a
+terminal every run's line carries elapsed, ETA and pace; with --quiet, none
+(on a campaign of 4).
+
+Why the ETA is checked against the time already taken, on this test's own
+clock, and not against the time the second half then took: the 60 runs are
+alike, so on a steady machine the two agree (within 25 %, the issue's bound,
+when measured alone). But ctest runs this beside other tests whose load
+starts and stops mid-campaign; CI once saw the second half take 26 s after a
+15 s ETA. The time it took is printed, and not asserted.
 
 Usage: check_progress_eta.py LEGGO REPO_ROOT WORK_DIR
 """
@@ -28,6 +34,7 @@ problems = []
 # On a terminal: read what `script` relays, as it comes, with the time it came.
 proc = subprocess.Popen(["script", "-q", "-e", "-c", f"{leggo} campaign sixty.yaml --out tty --jobs 2", "/dev/null"],
                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+started = time.monotonic()
 seen, half_at, eta, end_at = b"", None, None, None
 while True:
     chunk = os.read(proc.stdout.fileno(), 4096)
@@ -48,10 +55,12 @@ if rc != 0:
 elif half_at is None or end_at is None:
     problems.append(f"no status line at 30 of 60 or at 60 of 60 runs: {text[-600:]!r}")
 else:
-    real = end_at - half_at
-    print(f"half way: ETA {eta} s; it took {real:.1f} s more")
-    if abs(eta - real) > 0.25 * real:
-        problems.append(f"the ETA half way ({eta} s) is not within 25 % of the {real:.1f} s it took")
+    taken, real = half_at - started, end_at - half_at
+    print(f"half way: ETA {eta} s after {taken:.1f} s taken; the rest took {real:.1f} s")
+    # Half the runs done, so the pace so far forecasts as long again. The
+    # slack covers whole-second rounding and the start before the first run.
+    if abs(eta - taken) > 2 + 0.1 * taken:
+        problems.append(f"the ETA half way ({eta} s) is not the {taken:.1f} s the first half took")
 
 # Off a terminal: plain lines, each with the figures.
 p = subprocess.run([leggo, "campaign", "four.yaml", "--out", "lines", "--jobs", "2"], capture_output=True, text=True)
