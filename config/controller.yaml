@@ -134,6 +134,15 @@ track_hold:                    # closed_loop only: the heading and the line the 
   max_lateral_speed: 0.1       # m/s; assumed: a fifth of the walking speed
   update_interval: 0.1         # s; assumed: ten small steps a second, inside the ramp's jerk time
 
+path_follower:                 # a scenario's path (or leggo serve's) turned into twists, against the estimate
+  lookahead: 1.0               # m; assumed: two strides of the tripod at 0.5 m/s and 1 Hz
+  max_lateral_acceleration: 0.3  # m/s²; assumed: a thirtieth of g, far inside the support polygon's margin
+  max_yaw_rate: 0.5            # rad/s; assumed: half a tripod's turning rate (track_hold: 0.2 is a fifth)
+  heading_gain: 1.0            # 1/s; assumed: as track_hold's
+  goal_deceleration: 0.25      # m/s²; assumed: a quarter of the twist ramp's acceleration
+  heading_tolerance: 0.05      # rad; assumed: 3 deg, finer than a goal pose from a 2 Hz SLAM needs
+  update_interval: 0.1         # s; assumed: as track_hold's (the ramp replans on every new twist)
+
 leg_health:                    # leg failure detection from the joint encoders and SEA torques (both modes)
   torque_residual: 5.0         # N·m; assumed: above the coxa's and tibia's swing torques (~2 N·m)
   torque_residual_share: 0.3   # of the expected torque; assumed: the two-mass drive's overshoot and rise

@@ -122,6 +122,11 @@ int run(const RunCliOptions& o) {
               "commanded %.3f m/s), %.1fx real time, %.0f %% outside mj_step\n",
               scenario.name.c_str(), control::toString(result.mode), m.progress_m, m.distance_m, m.sim_time_s,
               m.mean_speed_mps, m.commanded_speed_mps, m.real_time_factor, 100.0 * m.outside_step_share);
+  if (m.path.scored) {
+    std::printf("path: %s, %.2f m from its goal after %.1f s of %.2f m; cross-track %.3f m RMS, %.3f m at most\n",
+                m.path.goal_reached ? "goal reached" : "goal NOT reached", m.path.goal_error_m,
+                m.sim_time_s - scenario.path.start, m.path.length_m, m.path.cross_track_rms_m, m.path.cross_track_max_m);
+  }
   std::printf("run folder: %s\n", result.out_dir.c_str());
   if (o.video) {
     if (result.video_error.empty()) {
@@ -147,6 +152,11 @@ int run(const RunCliOptions& o) {
   }
   if (result.stalled) {
     std::fprintf(stderr, "leggo run: %s\n", result.stall_message.c_str());
+    return kExitStalled;
+  }
+  if (m.path.scored && !m.path.goal_reached) {
+    std::fprintf(stderr, "leggo run: the path's goal was not reached (%.2f m from it at the end, goal_tolerance %.2f m)\n",
+                 m.path.goal_error_m, scenario.path.goal_tolerance);
     return kExitStalled;
   }
   return kExitOk;

@@ -138,6 +138,20 @@ control::TrackHoldParams readTrackHold(Section s, double control_rate) {
   return p;
 }
 
+control::PathFollowerParams readPathFollower(Section s, double control_rate) {
+  control::PathFollowerParams p;
+  p.lookahead = s.number("lookahead", {0.05, 20.0}, "m", "how far along the path the carrot runs");
+  p.max_lateral_acceleration =
+      s.number("max_lateral_acceleration", {0.01, 20.0}, "m/s²", "speed squared times the path's curvature");
+  p.max_yaw_rate = s.number("max_yaw_rate", {0.01, 10.0}, "rad/s", "largest yaw rate the follower asks");
+  p.heading_gain = s.number("heading_gain", {0.01, 100.0}, "1/s", "heading error to yaw rate");
+  p.goal_deceleration = s.number("goal_deceleration", {0.01, 20.0}, "m/s²", "slowing before the goal");
+  p.heading_tolerance = s.number("heading_tolerance", {1e-4, 3.2}, "rad", "the goal's heading counts as reached");
+  p.update_interval = s.number("update_interval", {1.0 / control_rate, 10.0}, "s", "time between new twists");
+  s.finish();
+  return p;
+}
+
 control::LegHealthParams readLegHealth(Section s, double control_rate) {
   control::LegHealthParams p;
   p.torque_residual = s.number("torque_residual", {0.01, 500.0}, "N·m", "torque residual allowed at zero torque");
@@ -242,6 +256,8 @@ ControllerConfig build(Section root) {
   c.body_feedback = readBodyFeedback(root.section("body_feedback", "closed loop: body wrench from the state estimate"));
   c.track_hold = readTrackHold(root.section("track_hold", "closed loop: heading and track against the state estimate"),
                                c.control_rate);
+  c.path_follower = readPathFollower(root.section("path_follower", "a path turned into twists, against the state estimate"),
+                                     c.control_rate);
   c.health = readLegHealth(root.section("leg_health", "leg failure detection from joint encoders and SEA torques"),
                            c.control_rate);
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));

@@ -12,6 +12,7 @@ add_library(leggo_control
   invariant_ekf.cpp
   body_feedback.cpp
   track_hold.cpp
+  path_follower.cpp
   leg_health.cpp
   tip_controller.cpp
   controller.cpp)

@@ -129,6 +129,10 @@ void Controller::setHeightScan(const plant::HeightScan& scan, double now) {
   updateElevationMap({params_.perception.resolution}, map_, scan, then, body.orientation);
 }
 
+PathError Controller::setPath(std::span<const Waypoint> points, double speed, double goal_tolerance) {
+  return control::setPath(path_, points, speed, goal_tolerance);
+}
+
 void Controller::estimateOnly(const plant::PlantState& state) {
   phase_.fill(gait::Signal::Stance);
   estimate_only_ = true;
@@ -136,11 +140,15 @@ void Controller::estimateOnly(const plant::PlantState& state) {
 }
 
 void Controller::tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out) {
-  // The closed loop walks the command corrected back to its heading and track.
+  // A path, when one is followed, asks the twist; otherwise the closed loop
+  // walks the command corrected back to its heading and track.
+  const bool following = path_.active;
+  const trajectory::Twist asked = following ? followPath(params_.path_follower, path_, estimate(), period()) : command;
+  if (following) track_ = TrackHoldData{};
   const trajectory::Twist walked =
-      params_.mode == ControllerMode::ClosedLoop
-          ? holdTrack(params_.track_hold, track_, estimate(), command, loco_.limit.scale, period())
-          : command;
+      params_.mode == ControllerMode::ClosedLoop && !following
+          ? holdTrack(params_.track_hold, track_, estimate(), asked, loco_.limit.scale, period())
+          : asked;
   locomotion::setTwist(loco_data_, walked);
   // Last tick's contacts (the detector runs on this tick's measurement below).
   for (int i = 0; i < model::kNumLegs; ++i) {

@@ -19,9 +19,11 @@ add_library(leggo_experiment
   mcap_log.cpp
   fault_report.cpp
   scenario.cpp
+  scenario_path.cpp
   run_log.cpp
   metrics.cpp
   path_progress.cpp
+  path_score.cpp
   scenario_runner.cpp
   run_recorder.cpp
   run_observers.cpp

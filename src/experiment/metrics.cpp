@@ -32,6 +32,18 @@ void addStumbles(const Metrics& m, nlohmann::json& j) {
                             {"faces_on_descent", m.stumble.faces_on_descent}};
 }
 
+/// How the body walked the scenario's path, when it gives one.
+void addPathFollowing(const PathScore& p, nlohmann::json& j) {
+  if (!p.scored) return;
+  j["path_following"] = {{"path_length_m", p.length_m},
+                         {"cross_track_rms_m", p.cross_track_rms_m},
+                         {"cross_track_max_m", p.cross_track_max_m},
+                         {"goal_error_m", p.goal_error_m},
+                         {"goal_reached", p.goal_reached},
+                         {"time_to_goal_s", p.time_to_goal_s},
+                         {"time_ratio", p.time_ratio}};
+}
+
 }  // namespace
 
 nlohmann::json toJson(const Metrics& m) {
@@ -100,6 +112,7 @@ nlohmann::json toJson(const Metrics& m) {
             {"imu_yaw_drift_deg_per_m", m.estimation.imu_yaw_drift_deg_per_m},
             {"imu_tilt_rms_deg", m.estimation.imu_tilt_rms_deg}}}};
   addStumbles(m, j);
+  addPathFollowing(m.path, j);
   return j;
 }
 
@@ -148,6 +161,13 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"stumbles_per_leg.FR", "", "the same, FR's swings"},
     {"stumbles_per_leg.MR", "", "the same, MR's swings"},
     {"stumbles_per_leg.RR", "", "the same, RR's swings"},
+    {"path_following.path_length_m", "m", "the scenario's path (when it gives a path)"},
+    {"path_following.cross_track_rms_m", "m", "MuJoCo's body from the path's polyline, from the path's start (when it gives a path)"},
+    {"path_following.cross_track_max_m", "m", "the largest of those (when it gives a path)"},
+    {"path_following.goal_error_m", "m", "the body from the path's last point at the end (when it gives a path)"},
+    {"path_following.goal_reached", "", "that within the path's goal_tolerance (when it gives a path)"},
+    {"path_following.time_to_goal_s", "s", "from the path's start to the end, 0 unless reached (when it gives a path)"},
+    {"path_following.time_ratio", "", "that over the path's length at its speed, 0 unless reached (when it gives a path)"},
     {"stumble_detection.swings", "", "swings of all legs (runs of ticks out of stance)"},
     {"stumble_detection.blocked", "", "swings MuJoCo had pressed on a face of the ground (normal over 45 deg from vertical) for 20 ms or more in liftoff or midswing"},
     {"stumble_detection.grazes", "", "swings pressed on a face for less than that"},
@@ -297,6 +317,7 @@ void MetricsAccumulator::add(const RunRow& r) {
   step_found_peak_ = std::max(step_found_peak_, r.step_found);
   stumble_.add(r);
   const Eigen::Vector2d xy = r.body_position.head<2>();
+  path_score_.add(r.t, xy);
   if (!started_) {
     start_xy_ = xy;
     started_ = true;
@@ -438,6 +459,7 @@ Metrics MetricsAccumulator::finish() const {
   m.stumbles = stumbles_;
   m.step_found_peak_m = step_found_peak_;
   m.stumble = stumble_.finish();
+  m.path = path_score_.finish();
   if (walk_ticks_ > 0) {
     const double n = static_cast<double>(walk_ticks_);
     m.heading_change_deg = model::degrees(yaw_ - yaw_start_);

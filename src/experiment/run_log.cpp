@@ -16,8 +16,9 @@ std::vector<LogColumn> logColumns() {
   std::vector<LogColumn> c;
   auto add = [&](const std::string& name, const char* unit, const char* meaning) { c.push_back({name, unit, meaning}); };
   add("t", "s", "plant time");
-  for (const char* a : {"vx", "vy"}) add(std::string("cmd_") + a, "m/s", "the scenario's command, body frame");
-  add("cmd_wz", "rad/s", "the scenario's command, yaw rate");
+  for (const char* a : {"vx", "vy"})
+    add(std::string("cmd_") + a, "m/s", "the scenario's command (on a path, the path follower's), body frame");
+  add("cmd_wz", "rad/s", "the scenario's command (on a path, the path follower's), yaw rate");
   for (const char* a : {"vx", "vy"}) add(std::string("twist_") + a, "m/s", "the twist the Locomotion Engine applies (ramped, limited)");
   add("twist_wz", "rad/s", "the applied twist, yaw rate");
   for (auto leg : model::kLegNames) add(std::string(leg) + "_signal", "", "gait signal: 0 stance, 1 liftoff, 2 midswing, 3 touchdown");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <system_error>
 
 #include "leggo/experiment/run_recorder.hpp"
@@ -107,10 +108,33 @@ void RunNotices::observe(const TickView& tick) {
     imu_ok_ = health.imu_ok;
   }
   const locomotion::LocomotionData& loco = controller.locomotionData();
-  if (std::abs(loco.step_target - last_target_) > 0.02) {
+  if (std::abs(loco.step_target - last_target_) > 0.02) frequencyChanged(loco, t);
+  if (frequency_.unsaid > 0 && t - frequency_.said >= kLimitSummary) summariseFrequency(t);
+}
+
+// Said at once, unless one was said within kLimitSummary: a path follower's
+// twist moves every tenth of a second, and the target with it.
+void RunNotices::frequencyChanged(const locomotion::LocomotionData& loco, double t) {
+  last_target_ = loco.step_target;
+  if (t - frequency_.said >= kLimitSummary) {
     if (notice_) notice_(frequencyNotice(loco.frequency, loco.step_target, t));
-    last_target_ = loco.step_target;
+    frequency_.said = t;
+    return;
   }
+  ++frequency_.unsaid;
+  frequency_.low = std::min(frequency_.low, loco.step_target);
+  frequency_.high = std::max(frequency_.high, loco.step_target);
+}
+
+void RunNotices::summariseFrequency(double t) {
+  if (notice_) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "t = %.3f s: the step frequency's target changed %d more times since t = %.3f s (%.3f to %.3f Hz); "
+                  "now %.3f Hz", t, frequency_.unsaid, frequency_.said, frequency_.low, frequency_.high, last_target_);
+    notice_(line);
+  }
+  frequency_ = {t, 0, std::numeric_limits<double>::infinity(), 0.0};
 }
 
 void RunNotices::limitChanged(const locomotion::CommandLimit& limit, double t) {
@@ -141,6 +165,7 @@ void RunNotices::summarise(double t) {
 
 void RunNotices::finish(double t) {
   if (unsaid_ > 0) summarise(t);
+  if (frequency_.unsaid > 0) summariseFrequency(t);
 }
 
 void RunProgress::observe(const TickView& tick) {

@@ -123,7 +123,7 @@ std::string commandBeyondLimitsNotice(const Scenario& scenario, const locomotion
 void checkCommandWalkable(const Scenario& scenario, const locomotion::LocomotionModel& model) {
   const int gait = model.gaitIndex(scenario.gait);
   if (gait < 0 || model.params().adapt_frequency) return;  // the closed loop picks a frequency it can walk at
-  bool moves = false;
+  bool moves = !scenario.path.empty();
   for (const auto& p : scenario.command) moves = moves || p.twist.vx != 0.0 || p.twist.vy != 0.0 || p.twist.wz != 0.0;
   const double f = scenario.step_frequency;
   if (!moves || model.straightSpeedLimit(gait, f) > 0.0) return;

@@ -324,6 +324,17 @@ std::vector<CommandPoint> readCommand(Section& root) {
   return command;
 }
 
+// `command`, or `path` (and the robot stands still until the path's start).
+void readCommandOrPath(Section& root, Scenario& s) {
+  if (!root.has("path")) {
+    s.command = readCommand(root);
+    return;
+  }
+  if (root.has("command")) root.fail("command", "give a command or a path, not both");
+  s.path = readScenarioPath(root);
+  s.command = {CommandPoint{}};
+}
+
 // `payload`: a mass (known, at the centre of mass), or a mapping of mass, position, known.
 Payload readPayload(Section& root) {
   Payload payload;
@@ -398,10 +409,11 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.terrain = readScenarioTerrain(root);
   s.gait = root.text("gait", "gait name from the gait table");
   s.step_frequency = root.number("step_frequency", {0.05, 10.0}, "Hz", "step frequency");
-  s.command = readCommand(root);
+  readCommandOrPath(root, s);
   s.duration = root.number("duration", {kShortestInterval, 1e5}, "s", "longest simulated time");
   s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m",
                              "stop when this far along the commanded path (0: never)");
+  if (!s.path.empty() && s.distance > 0.0) root.fail("distance", "a run on a path ends at its goal: give no distance");
   s.stall_after = root.numberOr("stall_after", s.stall_after, {0.1, 1e5}, "s",
                                 "end the run as stalled when it has made no progress along the commanded path for "
                                 "this long while asked to move");
@@ -612,12 +624,16 @@ std::string scenarioYaml(const Scenario& s) {
   emitOverrides(y, "plant_overrides", s.plant_overrides);
   emitTerrain(y, s.terrain);
   y << YAML::Key << "gait" << YAML::Value << s.gait << YAML::Key << "step_frequency" << YAML::Value << s.step_frequency;
-  y << YAML::Key << "command" << YAML::Value << YAML::BeginSeq;
-  for (const auto& p : s.command)
-    y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << p.t << YAML::Key << "vx" << YAML::Value
-      << p.twist.vx << YAML::Key << "vy" << YAML::Value << p.twist.vy << YAML::Key << "wz" << YAML::Value << p.twist.wz
-      << YAML::EndMap;
-  y << YAML::EndSeq;
+  if (s.path.empty()) {
+    y << YAML::Key << "command" << YAML::Value << YAML::BeginSeq;
+    for (const auto& p : s.command)
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "t" << YAML::Value << p.t << YAML::Key << "vx" << YAML::Value
+        << p.twist.vx << YAML::Key << "vy" << YAML::Value << p.twist.vy << YAML::Key << "wz" << YAML::Value
+        << p.twist.wz << YAML::EndMap;
+    y << YAML::EndSeq;
+  } else {
+    emitScenarioPath(y, s.path);
+  }
   y << YAML::Key << "duration" << YAML::Value << s.duration << YAML::Key << "distance" << YAML::Value << s.distance;
   y << YAML::Key << "stall_after" << YAML::Value << s.stall_after;
   y << YAML::Key << "seed" << YAML::Value << s.seed;

@@ -11,6 +11,7 @@
 
 #include "leggo/control/controller.hpp"
 #include "leggo/io/run_folder.hpp"
+#include "leggo/model/heading.hpp"
 #include "leggo/experiment/fall_detector.hpp"
 #include "leggo/experiment/fault_report.hpp"
 #include "leggo/experiment/path_progress.hpp"
@@ -63,6 +64,22 @@ struct RunPlant {
   sim::Simulator sim;
 };
 
+// Hands the scenario's path to the controller, in its odometry frame: the
+// frames aligned where the robot stands now (the scenario placed it).
+void startPath(const Scenario& scenario, RunPlant& p) {
+  const sim::GroundTruth truth = p.sim.truth();
+  const control::BodyEstimate& e = p.controller.estimate();
+  const Eigen::Vector3d world(truth.position.x(), truth.position.y(), model::headingOf(truth.orientation));
+  const Eigen::Vector3d odom(e.position.x(), e.position.y(), model::headingOf(e.orientation));
+  const auto points = toOdometry(scenario.path.points, world, odom);
+  // The scenario's loader has checked what setPath checks.
+  const control::PathError error = p.controller.setPath(points, scenario.path.speed, scenario.path.goal_tolerance);
+  if (error != control::PathError::None) {
+    throw config::ConfigError(scenario.source, config::lineOfKey(scenario.source, "path"), "path",
+                              control::describe(error));
+  }
+}
+
 // The loop: command, control, push, step, record, observe; until the
 // duration, the distance, a fall, a stop request or a log that cannot be
 // kept. Returns its wall time, s.
@@ -76,6 +93,7 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
   const auto all_ok = [&] {
     return std::all_of(observers.begin(), observers.end(), [](const RunObserver* o) { return o->ok(); });
   };
+  bool path_started = false;
   for (long k = 0; k < max_ticks; ++k) {
     if (options.stop != nullptr && options.stop->load()) {
       result.interrupted = true;
@@ -83,10 +101,15 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
     }
     if (!all_ok()) break;  // a full disk: no point simulating what cannot be kept
     const double t = p.sim.time();
-    const trajectory::Twist twist = scenario.commandAt(t);
+    if (!scenario.path.empty() && !path_started && t >= scenario.path.start && p.controller.estimate().valid) {
+      startPath(scenario, p);
+      path_started = true;
+    }
     const plant::PlantState& sensed = p.sim.sense();
     if (p.sim.heightScanFresh()) p.controller.setHeightScan(p.sim.heightScan(), sensed.time);
-    p.controller.tick(sensed, twist, command);
+    p.controller.tick(sensed, scenario.commandAt(t), command);
+    // What was walked: the command, or the twist the path follower asked.
+    const trajectory::Twist twist = path_started ? p.controller.path().twist : scenario.commandAt(t);
     p.sim.setBodyForce(scenario.pushAt(t));
     p.sim.step(command);
     const sim::GroundTruth truth = p.sim.truth();
@@ -100,6 +123,11 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
       break;
     }
     const PathProgress& progress = recorder.progress();  // fed by record() above
+    if (path_started && p.controller.path().arrived) {  // as the robot's own estimate has it
+      result.target_reached = true;
+      result.time_to_target = row.t;
+      break;
+    }
     if (scenario.distance > 0.0 && progress.progress() >= scenario.distance) {
       result.target_reached = true;
       result.time_to_target = row.t;
@@ -115,8 +143,8 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
       break;
     }
   }
-  // A run without a distance reaches its target by running its duration.
-  if (scenario.distance <= 0.0 && !result.fell && !result.stalled && !result.interrupted && all_ok()) {
+  // A run without a distance or a path reaches its target by running its duration.
+  if (scenario.distance <= 0.0 && scenario.path.empty() && !result.fell && !result.stalled && !result.interrupted && all_ok()) {
     result.target_reached = true;
     result.time_to_target = p.sim.time();
   }
@@ -188,6 +216,7 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
     options.notice(beyond);
   RunRecorder recorder(scenario.step_frequency, p.setup.robot.totalMass() + scenario.payload.mass,
                        scenario.stall_after, model::JointSpeedEnvelope(p.setup.robot));
+  if (!scenario.path.empty()) recorder.setPath(scenario.path);
   RunProgress progress(recorder.progress(), options.progress);
   std::vector<RunObserver*> observers = {&fault_watch, &logs};
   if (video) observers.push_back(&*video);

@@ -50,6 +50,31 @@ sed 's/^gait: tripod/gait: wave/' s.yaml > wave.yaml
 expect 2 "key 'step_frequency': wave cannot walk at 1.000 Hz: .* it walks up to [0-9.]+ Hz" \
   "the wave at 1 Hz, paper's controller" "$leggo" run wave.yaml --mode paper --out wave_run
 [ ! -e wave_run ] || fail "a refused run left a folder"
+
+# Paths (issue 32): refused at load with the file, line and key.
+path_scenario() {  # path_scenario FILE 'POINTS' [EXTRA LINE]
+  grep -v -e '^command:' -e '^  - {t: 0.0, vx: 0.3}' s.yaml > "$1"
+  printf 'path:\n  speed: 0.3\n  points: [%s]\n%s\n' "$2" "${3:-}" >> "$1"
+}
+path_scenario one_point.yaml '{x: 1, y: 0}'
+expect 2 "one_point.yaml:[0-9]+: key 'path.points'.*at least 2 points" "a path of one point" "$leggo" run one_point.yaml --out r
+path_scenario repeated.yaml '{x: 0, y: 0}, {x: 1, y: 0}, {x: 1, y: 0}'
+expect 2 "repeated.yaml:[0-9]+: key 'path.points\[2\].x'.*repeats the point before" "a repeated point" \
+  "$leggo" run repeated.yaml --out r
+path_scenario nan.yaml '{x: 0, y: 0}, {x: .nan, y: 1}'
+expect 2 "nan.yaml:[0-9]+: key 'path.points\[1\].x'" "a NaN in a path" "$leggo" run nan.yaml --out r
+path_scenario heading.yaml '{x: 0, y: 0}, {x: 1, y: 0, heading: 270}'
+expect 2 "heading.yaml:[0-9]+: key 'path.points\[1\].heading'.*\[-180, 180\]" "a heading of 270 deg" \
+  "$leggo" run heading.yaml --out r
+path_scenario both.yaml '{x: 0, y: 0}, {x: 1, y: 0}' 'command: [{t: 0, vx: 0.3}]'
+expect 2 "both.yaml:[0-9]+: key 'command'.*a command or a path, not both" "a command and a path" "$leggo" run both.yaml --out r
+path_scenario distance.yaml '{x: 0, y: 0}, {x: 1, y: 0}' 'distance: 5'
+expect 2 "distance.yaml:[0-9]+: key 'distance'.*ends at its goal" "a distance on a path" "$leggo" run distance.yaml --out r
+[ ! -e r ] || fail "a refused path run left a folder"
+# A goal out of reach in the duration: the run ends, says so, exits 6.
+path_scenario far.yaml '{x: 0, y: 0}, {x: 20, y: 0}'
+expect 6 "the path's goal was not reached \([0-9.]+ m from it" "a goal 20 m off in 1.5 s" "$leggo" run far.yaml --out far_run
+rm -rf far_run
 # A command that does not exist is named, with the nearest one; `help` is one.
 expect 2 "no command 'runn'; did you mean 'run'\\?" "leggo runn" "$leggo" runn s.yaml
 expect 2 "no command 'plott'; did you mean 'plot'" "leggo plott" "$leggo" plott

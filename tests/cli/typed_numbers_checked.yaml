@@ -18,3 +18,5 @@
 - {number: "1.89", by: tests/sim/test_imu_model.cpp, what: "where that peak lies, in correlation times"}
 - {number: "886", by: tests/sim/test_sea_actuator.cpp, what: "the actuator's peak force times its top speed, W (Table III reads swapped against it)"}
 - {number: "24", by: include/leggo/locomotion/locomotion_model.hpp, what: "the joint-speed table's frequencies (kJointTableSize)"}
+- {number: "180", by: tests/cli/bad_input.sh, what: "a path waypoint's heading range, deg (a heading of 270 is refused naming it)"}
+- {number: "4096", by: include/leggo/control/path_follower.hpp, what: "the most points a path holds (PathFollowerData::kCapacity)"}

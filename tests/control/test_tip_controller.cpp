@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "leggo/diagnostics/alloc_counter.hpp"
 #include "config_fixtures.hpp"
@@ -112,6 +113,7 @@ struct ModeAndFilter {
   EstimatorFilter filter;
   const char* name;
   bool perception = false;
+  bool path = false;  ///< a path of 2000 points handed over mid-walk and followed
 };
 class ControllerModes : public ::testing::TestWithParam<ModeAndFilter> {};
 
@@ -134,6 +136,11 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
   s.imu.linear_acceleration = Eigen::Vector3d(0.0, 0.0, model::kGravity);  // standing still, level
   plant::JointCommand cmd;
   c.tick(s, {0.5, 0, 0}, cmd);  // first tick outside the count: nothing lazy left
+  std::vector<Waypoint> path(2000);  // a zigzag ahead, 5 cm a point
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double x = 0.05 * static_cast<double>(i);
+    path[i] = {x, 0.3 * std::sin(x), 0.0, false};
+  }
   const diagnostics::AllocationCounter counter;
   bool threw = false;
   double worst_ratio = 0.0;
@@ -141,6 +148,7 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
     for (int k = 0; k < 8000; ++k) {
       const trajectory::Twist twist = k < 4000 ? trajectory::Twist{0.5, 0, 0} : trajectory::Twist{0.3, 0.05, 0.2};
       s.time += c.period();
+      if (GetParam().path && k == 2000 && c.setPath(path, 0.4, 0.2) != PathError::None) break;
       if (k % 80 == 0) {
         scan.stamp = s.time;
         c.setHeightScan(scan, s.time);
@@ -168,6 +176,10 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
   if (GetParam().perception) {
     EXPECT_EQ(c.elevationMap().scans, 100);
   }
+  if (GetParam().path) {
+    EXPECT_TRUE(c.path().active);
+    EXPECT_GT(c.path().twist.vx, 0.1);  // the follower, not the command, drives the walk
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Controller, ControllerModes,
@@ -176,7 +188,9 @@ INSTANTIATE_TEST_SUITE_P(Controller, ControllerModes,
                                            ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::InvariantEkf,
                                                          "ClosedLoopInvariantEkf"},
                                            ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::LinearKf,
-                                                         "ClosedLoopPerceiving", true}),
+                                                         "ClosedLoopPerceiving", true},
+                                           ModeAndFilter{ControllerMode::ClosedLoop, EstimatorFilter::LinearKf,
+                                                         "ClosedLoopFollowingAPath", false, true}),
                          [](const auto& p) { return std::string(p.param.name); });
 
 }  // namespace

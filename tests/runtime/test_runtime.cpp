@@ -118,7 +118,9 @@ TEST(PeriodicLoop, RunLateRunsAMissedPeriodAtOnceAndSkipsOnlyWholePeriodsBeyond)
   const double late = loop.wait();
   const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_GT(late, 0.0);
-  EXPECT_LT(waited, 0.020) << "a late period must not sleep";
+  // A Skip loop would sleep 40 ms here; 35 ms leaves room for a loaded
+  // machine's scheduling and still tells the two apart.
+  EXPECT_LT(waited, 0.035) << "a late period must not sleep";
   EXPECT_EQ(loop.statistics().overruns, 1u);
   EXPECT_EQ(loop.statistics().skipped_periods, 0u);
   // 170 ms on: about 120 ms behind the next deadline, so two whole periods

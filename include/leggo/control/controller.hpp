@@ -16,6 +16,7 @@
 // control law uses neither. Construction allocates; tick() does
 // not allocate, throw or log.
 
+#include <span>
 #include <string_view>
 
 #include "leggo/control/contact_detector.hpp"
@@ -38,7 +39,18 @@ class Controller {
   Controller(const model::RobotModel& robot, const ControllerParams& params, const gait::GaitTable& gaits,
              std::string_view gait);
 
+  /// One control tick. While a path is being followed (setPath), the path
+  /// follower's twist is walked and `command` is not.
   void tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out);
+  /// Follow `points` (odometry frame) at `speed` m/s to within
+  /// `goal_tolerance` m of the last, instead of the command (path_follower.hpp);
+  /// a refused path (PathError other than None) changes nothing. No
+  /// allocation. The track hold rests while a path is followed: the follower
+  /// closes its own loop on the body's position.
+  PathError setPath(std::span<const Waypoint> points, double speed, double goal_tolerance);
+  void clearPath() { control::clearPath(path_); }
+  /// The path follower: whether it is following, has arrived, where the body is on the path.
+  const PathFollowerData& path() const { return path_; }
   /// A scan of the ground from the lidar (perception, closed loop; ignored
   /// otherwise): into the elevation map, placed where the state estimate
   /// had the body when the scan was taken (its velocity run back over the
@@ -89,6 +101,7 @@ class Controller {
   StateEstimatorData estimator_data_;
   InvariantEkfData ekf_data_;
   TrackHoldData track_;
+  PathFollowerData path_;
   LegHealthModel health_model_;
   LegHealthData health_data_;
   plant::JointVector sent_ = plant::JointVector::Zero();        // last tick's command, what the drives act on

@@ -12,6 +12,7 @@
 #include "leggo/control/leg_health.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/control/state_estimator.hpp"
+#include "leggo/control/path_follower.hpp"
 #include "leggo/control/track_hold.hpp"
 #include "leggo/locomotion/locomotion_params.hpp"
 
@@ -73,6 +74,7 @@ struct ControllerParams {
   StateEstimatorParams estimator;
   BodyFeedbackParams body_feedback;  ///< used in ControllerMode::ClosedLoop
   TrackHoldParams track_hold;        ///< likewise
+  PathFollowerParams path_follower;  ///< a path instead of a twist (both modes)
   LegHealthParams health;            ///< leg failure detection (both modes)
   PerceptionParams perception;       ///< used in ControllerMode::ClosedLoop
 };

@@ -51,6 +51,7 @@
 #include "leggo/experiment/joint_speed_score.hpp"
 #include "leggo/experiment/path_progress.hpp"
 #include "leggo/experiment/run_log.hpp"
+#include "leggo/experiment/path_score.hpp"
 #include "leggo/experiment/stumble_score.hpp"
 
 namespace leggo::experiment {
@@ -78,6 +79,7 @@ struct Metrics {
   double step_found_peak_m = 0;  ///< the highest step the swings rose for
   StumbleScore stumble;          ///< the stumble reflex against MuJoCo's face contacts
   double electrical_power_mean_w = 0, electrical_cost_of_transport = 0;
+  PathScore path;                ///< against the scenario's path (when it gives one)
 };
 
 nlohmann::json toJson(const Metrics& m);
@@ -106,6 +108,8 @@ class MetricsAccumulator {
   void addActuators(const std::array<double, 18>& force, const std::array<double, 18>& deflection);
   /// Score the joints' speeds against `envelope` (without it, joint_speed stays zero).
   void setJointSpeedEnvelope(const model::JointSpeedEnvelope& envelope) { joint_speed_ = JointSpeedScorer(envelope); }
+  /// Score the body against the scenario's path (without it, no path_following).
+  void setPath(const ScenarioPath& path) { path_score_ = PathScorer(path); }
   Metrics finish() const;  ///< the run-level fields (wall time, fell, ...) are the caller's
   /// Progress along the commanded path so far (the runner ends a run on it).
   const PathProgress& progress() const { return progress_; }
@@ -126,6 +130,7 @@ class MetricsAccumulator {
   PathProgress progress_;  // the commanded path, progress along it, and the stall
   std::array<int, model::kNumLegs> stumbles_{};
   StumbleScorer stumble_;
+  PathScorer path_score_;
   double electrical_energy_ = 0.0;  // J while walking
   double step_found_peak_ = 0.0;
   std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)

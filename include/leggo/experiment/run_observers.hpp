@@ -7,6 +7,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -74,9 +75,9 @@ class RunVideo final : public RunObserver {
 
 /// One line when the command starts or stops being limited (and by what), a
 /// leg fails or the IMU is lost or back, or the closed loop raises the step
-/// frequency — as `leggo gait` says them. A limit that keeps changing (the
-/// closed loop's command moves every tick) is said once, then summarised
-/// every kLimitSummary seconds of simulated time and at the end.
+/// frequency — as `leggo gait` says them. A limit or a frequency that keeps
+/// changing (the closed loop's command moves every tick) is said once, then
+/// summarised every kLimitSummary seconds of simulated time and at the end.
 class RunNotices final : public RunObserver {
  public:
   static constexpr double kLimitSummary = 10.0;  ///< s of simulated time
@@ -97,6 +98,13 @@ class RunNotices final : public RunObserver {
   double unsaid_low_ = 1.0, unsaid_high_ = 0.0;  // their scales' range
   locomotion::CommandLimit latest_{};
   double last_target_;
+  void frequencyChanged(const locomotion::LocomotionData& loco, double t);
+  void summariseFrequency(double t);
+  struct Unsaid {
+    double said = -1e9;  // s, when a frequency notice or summary was last said
+    int unsaid = 0;      // target changes since then
+    double low = std::numeric_limits<double>::infinity(), high = 0.0;  // their range, Hz
+  } frequency_;
   int failed_legs_ = 0;
   bool imu_ok_ = true;
 };

@@ -28,6 +28,8 @@ class RunRecorder {
                        const plant::JointCommand& joint_command, const control::Controller& controller,
                        const sim::Simulator& sim, const sim::GroundTruth& truth);
 
+  /// Score the run against the scenario's path (metrics path_following).
+  void setPath(const ScenarioPath& path) { metrics_.setPath(path); }
   Metrics finish() const { return metrics_.finish(); }
   /// Progress along the commanded path, up to the row recorded last.
   const PathProgress& progress() const { return metrics_.progress(); }

@@ -10,6 +10,7 @@
 #include "leggo/config/controller_loader.hpp"
 #include "leggo/config/robot_setup.hpp"
 #include "leggo/control/controller_params.hpp"
+#include "leggo/experiment/scenario_path.hpp"
 #include "leggo/gait/gait_table.hpp"
 #include "leggo/sim/fault.hpp"
 #include "leggo/sim/simulator.hpp"
@@ -62,7 +63,9 @@ struct Scenario {
   sim::TerrainSpec terrain;
   std::string gait = "tripod";
   double step_frequency = 0.0;         ///< Hz (required in the file)
-  std::vector<CommandPoint> command;   ///< sorted by t, first at t = 0
+  std::vector<CommandPoint> command;   ///< sorted by t, first at t = 0 (standing, for a path)
+  /// Waypoints to walk instead of a command (empty: the command is walked).
+  ScenarioPath path;
   double duration = 0.0;               ///< s, the longest the run may take (required in the file)
   double distance = 0.0;               ///< m, stop when this far along the commanded path (0: run for the duration)
   /// s: a run whose progress along the commanded path has not grown for
