@@ -133,7 +133,7 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"fall", "", "how and when it fell (when it fell)"},
     {"stalled", "", "no progress along the commanded path for the scenario's stall_after while asked to move (the run ended there)"},
     {"stall", "", "when it stalled and how far it had come (when it stalled)"},
-    {"target_reached", "", "progress reached the scenario's distance (with no distance: it ran its duration without falling or stalling)"},
+    {"target_reached", "", "progress reached the scenario's distance (with no distance: it ran its duration without falling or stalling; on a path: the robot arrived, by its own estimate, within goal_tolerance of the goal as MuJoCo has it)"},
     {"time_to_target_s", "s", "when it reached the target (null when it did not)"},
     {"sim_time_s", "s", "simulated time"},
     {"wall_time_s", "s", "wall-clock time of the whole run"},

@@ -236,6 +236,11 @@ void runInto(const io::RunFolder& folder, const Scenario& scenario, const RunOpt
   // actuators, sensors and logging (model building and start-up excluded).
   m.outside_step_share = loop_wall > 0 ? std::max(0.0, 1.0 - p.sim.stepWallSeconds() / loop_wall) : 0.0;
   m.complete = !result.interrupted;
+  // On a path the target is the goal as MuJoCo has the body, not as its estimate does.
+  if (!scenario.path.empty() && result.target_reached && !m.path.goal_reached) {
+    result.target_reached = false;
+    result.time_to_target = -1.0;
+  }
   result.metrics = m;
   result.mode = p.setup.params.mode;
   writeRunFiles(staged, scenario, logs, runJson(scenario, options, p, faults, result));

@@ -91,6 +91,9 @@ def outcome(run, success):
         return False, f"fell after {m['distance_m']:.1f} m", m
     if m.get("stalled"):
         return False, f"stalled: {m.get('progress_m', 0.0):.1f} m along the commanded path", m
+    path = m.get("path_following")
+    if path and not path["goal_reached"]:
+        return False, f"goal not reached: {path['goal_error_m']:.2f} m from it at the end", m
     # Progress along the commanded path (runs before it was measured: the straight-line distance).
     if target and "target_reached" in m and not m["target_reached"]:
         return False, f"stopped short: {m['progress_m']:.1f} of {target:g} m along the commanded path in the time allowed", m
