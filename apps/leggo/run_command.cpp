@@ -103,7 +103,8 @@ int run(const RunCliOptions& o) {
   parseLogKinds(o.log, options);
   options.stop = &g_interrupted;
   // The bar ends where the run will: at its distance along the path, or its duration.
-  auto bar = std::make_shared<RunProgressBar>(scenario.duration, scenario.distance, progressOutput(o.quiet, stderr));
+  auto bar = std::make_shared<RunProgressBar>(
+      scenario.duration, scenario.path.empty() ? scenario.distance : scenario.path.length(), progressOutput(o.quiet, stderr));
   options.progress = [bar](double t, double progress_m, double rtf) { bar->update(t, progress_m, rtf); };
   // News (a limited command) on its own line, clear of the progress bar.
   options.notice = [bar](const std::string& line) { bar->say("leggo run: " + line); };

@@ -310,6 +310,13 @@ double medianOfCycles(const std::vector<double>& per_cycle) {
 
 }  // namespace
 
+void MetricsAccumulator::setPath(const ScenarioPath& path) {
+  path_score_ = PathScorer(path);
+  std::vector<Eigen::Vector2d> polyline;
+  for (const auto& w : path.points) polyline.emplace_back(w.x, w.y);
+  progress_.followGiven(polyline);
+}
+
 void MetricsAccumulator::add(const RunRow& r) {
   contact_.add(r);
   estimation_.add(r);

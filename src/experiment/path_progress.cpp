@@ -11,17 +11,37 @@ namespace {
 constexpr std::size_t kWindow = 250;  // 5 m at kSpacing
 }  // namespace
 
+void PathProgress::followGiven(const std::vector<Eigen::Vector2d>& polyline) {
+  given_ = true;
+  points_ = {polyline.front()};
+  arc_ = {0.0};
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const Eigen::Vector2d a = polyline[i - 1], ab = polyline[i] - a;
+    const int n = std::max(1, static_cast<int>(std::ceil(ab.norm() / kSpacing)));
+    for (int k = 1; k <= n; ++k) {
+      points_.push_back(a + (static_cast<double>(k) / n) * ab);
+      arc_.push_back(arc_.back() + ab.norm() / n);
+    }
+  }
+  ref_xy_ = polyline.front();
+}
+
 void PathProgress::add(double dt, const trajectory::Twist& command, const Eigen::Vector2d& xy, double yaw) {
   if (!started_) {
     if (command.isZero()) return;
     started_ = true;
+    if (given_) return;
     ref_xy_ = xy;
     ref_yaw_ = yaw;
     points_ = {xy, xy};
     arc_ = {0.0, 0.0};
     return;  // the command starts moving the path from the next tick
   }
-  extendPath(dt, command);
+  if (given_) {
+    advanceGiven(dt, command);
+  } else {
+    extendPath(dt, command);
+  }
   findNearest(xy);
   const bool asked_to_move = std::hypot(command.vx, command.vy) > 0.0;
   if (progress_ > best_ + kStallStep) {
@@ -45,6 +65,13 @@ void PathProgress::extendPath(double dt, const trajectory::Twist& command) {
     points_.push_back(ref_xy_);
     arc_.push_back(commanded_);
   }
+}
+
+// Along a given path: the command's speed integrated, up to its end.
+void PathProgress::advanceGiven(double dt, const trajectory::Twist& command) {
+  commanded_ = std::min(arc_.back(), commanded_ + dt * std::hypot(command.vx, command.vy));
+  const auto it = std::lower_bound(arc_.begin(), arc_.end(), commanded_);
+  ref_xy_ = points_[static_cast<std::size_t>(std::min<std::ptrdiff_t>(it - arc_.begin(), std::ssize(arc_) - 1))];
 }
 
 void PathProgress::findNearest(const Eigen::Vector2d& xy) {

@@ -89,5 +89,32 @@ TEST(PathProgress, NothingBeforeTheCommandFirstAsks) {
   EXPECT_EQ(p.ratio(), 0.0);
 }
 
+TEST(PathProgress, AGivenPathIsMeasuredAlongItsOwnBends) {
+  // An L: 4 m along x, 3 m along y. The body walks it at 0.5 m/s, asked
+  // sideways in its own frame (the twist's frame no longer matters), then
+  // stops at (4, 1.5) still asked: progress 5.5 m, then a stall.
+  PathProgress p(2.0);
+  p.followGiven({{0.0, 0.0}, {4.0, 0.0}, {4.0, 3.0}});
+  double t = 0.0;
+  const auto along = [](double s) {
+    const double d = 0.5 * s;
+    return d <= 4.0 ? Eigen::Vector2d(d, 0.0) : Eigen::Vector2d(4.0, d - 4.0);
+  };
+  walk(p, t, 11.0, {0.0, 0.5, 0.0}, along);
+  EXPECT_NEAR(p.progress(), 5.5, 1e-3);
+  EXPECT_NEAR(p.commanded(), 5.5, 1e-3);
+  EXPECT_NEAR((p.reference() - Eigen::Vector2d(4.0, 1.5)).norm(), 0.0, PathProgress::kSpacing);
+  EXPECT_FALSE(p.stalled());
+  walk(p, t, 2.5, {0.0, 0.5, 0.0}, [](double) { return Eigen::Vector2d(4.0, 1.5); });
+  EXPECT_TRUE(p.stalled());
+  // What is asked stops at the path's end.
+  PathProgress q(100.0);
+  q.followGiven({{0.0, 0.0}, {1.0, 0.0}});
+  double u = 0.0;
+  walk(q, u, 10.0, {0.5, 0.0, 0.0}, [](double s) { return Eigen::Vector2d(std::min(1.0, 0.5 * s), 0.0); });
+  EXPECT_NEAR(q.commanded(), 1.0, 1e-9);
+  EXPECT_NEAR(q.ratio(), 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace leggo::experiment

@@ -18,10 +18,8 @@
 //              and no longer closing in on it (or within kOnGoal of it), and
 //              within heading_tolerance of its heading when it gives one
 //              (turning in place to it first): the follower stops and says
-//              so. Stopping at the tolerance's edge instead would leave
-//              every error of the estimate beyond it: measured on
-//              path_bends, evaluation seeds 1001-1010, the body ended
-//              0.14-0.27 m from the goal with a tolerance of 0.2 m.
+//              so. Stopping at the tolerance's edge instead leaves any
+//              error of the estimate beyond it (docs/design/paths.md).
 //
 // Pointing the velocity at the carrot closes the loop on the cross-track
 // error without a gain of its own: an offset e turns the velocity by

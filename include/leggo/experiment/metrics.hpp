@@ -109,7 +109,7 @@ class MetricsAccumulator {
   /// Score the joints' speeds against `envelope` (without it, joint_speed stays zero).
   void setJointSpeedEnvelope(const model::JointSpeedEnvelope& envelope) { joint_speed_ = JointSpeedScorer(envelope); }
   /// Score the body against the scenario's path (without it, no path_following).
-  void setPath(const ScenarioPath& path) { path_score_ = PathScorer(path); }
+  void setPath(const ScenarioPath& path);
   Metrics finish() const;  ///< the run-level fields (wall time, fell, ...) are the caller's
   /// Progress along the commanded path so far (the runner ends a run on it).
   const PathProgress& progress() const { return progress_; }

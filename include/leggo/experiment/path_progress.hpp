@@ -5,7 +5,8 @@
 // heading), traces the commanded path; the body's progress is the arc
 // length of the path's point nearest to it. Walking sideways when asked to
 // walk forward is no progress, and jitter adds none (unlike the walked
-// path's length). A run is stalled when its best progress has not grown by
+// path's length). A scenario that gives a path is measured along that path
+// instead (followGiven). A run is stalled when its best progress has not grown by
 // kStallStep while the command asked it to move for `stall_after` seconds.
 
 #include <Eigen/Core>
@@ -24,6 +25,10 @@ class PathProgress {
   static constexpr double kSpacing = 0.02;
 
   explicit PathProgress(double stall_after) : stall_after_(stall_after) {}
+  /// Measure progress along a given path instead (world xy, m; a scenario's
+  /// `path`): the commanded path is that one, and what the command has asked
+  /// of it so far is its speed integrated, up to the path's length.
+  void followGiven(const std::vector<Eigen::Vector2d>& polyline);
 
   /// One tick: the commanded twist in force over the last `dt` seconds, and
   /// the body's position (world xy, m) and heading (rad) now.
@@ -43,10 +48,11 @@ class PathProgress {
 
  private:
   void extendPath(double dt, const trajectory::Twist& command);
+  void advanceGiven(double dt, const trajectory::Twist& command);
   void findNearest(const Eigen::Vector2d& xy);
 
   double stall_after_;
-  bool started_ = false, stalled_ = false;
+  bool started_ = false, stalled_ = false, given_ = false;
   Eigen::Vector2d ref_xy_ = Eigen::Vector2d::Zero();
   double ref_yaw_ = 0.0, commanded_ = 0.0, progress_ = 0.0, best_ = 0.0, moving_since_best_ = 0.0;
   std::vector<Eigen::Vector2d> points_;  // the commanded path, kSpacing apart; the last one moves with it
