@@ -143,6 +143,14 @@ path_follower:                 # a scenario's path (or leggo serve's) turned int
   heading_tolerance: 0.05      # rad; assumed: 3 deg, finer than a goal pose from a 2 Hz SLAM needs
   update_interval: 0.1         # s; assumed: as track_hold's (the ramp replans on every new twist)
 
+localization:                  # pose corrections from outside (a SLAM's), fused into a map -> odom transform (REP 105)
+  enabled: false               # assumed: off unless a SLAM feeds it (the scenario's plant slam, or leggo serve's slam/pose)
+  max_latency: 0.3             # s; assumed: a lidar SLAM's scan matching, delivered within 300 ms
+  max_future: 0.05             # s; assumed: the clock offset between two hosts synchronised by NTP or PTP
+  max_jump: 2.0                # m; assumed: about ten times the drift the odometry builds over a minute (position_drift)
+  position_drift: 0.02         # m/√s; assumed: 0.15 m over a minute, half a percent of 30 m walked at 0.5 m/s
+  yaw_drift: 0.002             # rad/√s; assumed: 0.9 deg over a minute, 0.03 deg/m at 0.5 m/s
+
 leg_health:                    # leg failure detection from the joint encoders and SEA torques (both modes)
   torque_residual: 5.0         # N·m; assumed: above the coxa's and tibia's swing torques (~2 N·m)
   torque_residual_share: 0.3   # of the expected torque; assumed: the two-mass drive's overshoot and rise

@@ -241,6 +241,20 @@ control::PerceptionParams readPerception(Section s) {
   return p;
 }
 
+control::MapLocalizerParams readLocalization(Section s, double control_rate) {
+  control::MapLocalizerParams p;
+  p.enabled = s.boolean("enabled", "pose corrections (a SLAM's) fused into a map -> odom transform");
+  // The odometry history must reach back max_latency at the control rate.
+  const double longest = 0.9 * static_cast<double>(control::MapLocalizerData::kHistory) / control_rate;
+  p.max_latency = s.number("max_latency", {0.0, longest}, "s", "the oldest pose correction taken");
+  p.max_future = s.number("max_future", nonNegative(1.0), "s", "how far ahead of now a correction's stamp may lie");
+  p.max_jump = s.number("max_jump", {0.01, 1000.0}, "m", "farthest a correction may lie from the pose believed");
+  p.position_drift = s.number("position_drift", {1e-6, 10.0}, "m/√s", "the odometry's drift against the map, per axis");
+  p.yaw_drift = s.number("yaw_drift", {1e-7, 1.0}, "rad/√s", "the odometry's heading drift against the map");
+  s.finish();
+  return p;
+}
+
 ControllerConfig build(Section root) {
   ControllerConfig c;
   // Below 200 Hz the impedance loop cannot track a step (10 Hz gave 0.42 m
@@ -262,6 +276,8 @@ ControllerConfig build(Section root) {
                            c.control_rate);
   c.runtime = readRuntime(root.section("runtime", "leggo serve's safety and command limits"));
   c.perception = readPerception(root.section("perception", "closed loop: the lidar's height scans in an elevation map"));
+  c.localization = readLocalization(root.section("localization", "pose corrections from outside (SLAM), REP 105"),
+                                    c.control_rate);
   root.finish();
   return c;
 }

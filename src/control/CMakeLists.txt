@@ -13,6 +13,7 @@ add_library(leggo_control
   body_feedback.cpp
   track_hold.cpp
   path_follower.cpp
+  map_localizer.cpp
   leg_health.cpp
   tip_controller.cpp
   controller.cpp)

@@ -120,6 +120,8 @@ void Controller::updateContactsAndEstimate(const plant::PlantState& state) {
   } else {
     estimateState(estimator_model_, estimator_data_, state, measured_, contact_data_.legs);
   }
+  recordOdometry(params_.localization, localizer_, state.time, estimate());
+  map_estimate_ = inMap(localizer_, estimate());
 }
 
 void Controller::setHeightScan(const plant::HeightScan& scan, double now) {
@@ -127,6 +129,17 @@ void Controller::setHeightScan(const plant::HeightScan& scan, double now) {
   const BodyEstimate& body = estimate();
   const Eigen::Vector3d then = body.position - body.velocity * std::max(0.0, now - scan.stamp);
   updateElevationMap({params_.perception.resolution}, map_, scan, then, body.orientation);
+}
+
+CorrectionResult Controller::correctPose(const PoseCorrection& correction, double now) {
+  const CorrectionResult result = fuseCorrection(params_.localization, localizer_, correction, now);
+  map_estimate_ = inMap(localizer_, estimate());
+  return result;
+}
+
+void Controller::setMapPose(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance) {
+  setMapTransform(localizer_, estimate(), pose, covariance);
+  map_estimate_ = inMap(localizer_, estimate());
 }
 
 PathError Controller::setPath(std::span<const Waypoint> points, double speed, double goal_tolerance) {
@@ -143,11 +156,13 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   // A path, when one is followed, asks the twist; otherwise the closed loop
   // walks the command corrected back to its heading and track.
   const bool following = path_.active;
-  const trajectory::Twist asked = following ? followPath(params_.path_follower, path_, estimate(), period()) : command;
+  // Both steer by the body's pose in the map (the odometry until a map pose is set).
+  const trajectory::Twist asked =
+      following ? followPath(params_.path_follower, path_, map_estimate_, period()) : command;
   if (following) track_ = TrackHoldData{};
   const trajectory::Twist walked =
       params_.mode == ControllerMode::ClosedLoop && !following
-          ? holdTrack(params_.track_hold, track_, estimate(), asked, loco_.limit.scale, period())
+          ? holdTrack(params_.track_hold, track_, map_estimate_, asked, loco_.limit.scale, period())
           : asked;
   locomotion::setTwist(loco_data_, walked);
   // Last tick's contacts (the detector runs on this tick's measurement below).

@@ -57,6 +57,9 @@ std::vector<LogColumn> logColumns() {
   for (const char* a : {"x", "y", "z"}) add(std::string("est_") + a, "m", "state estimate, body position, odometry frame");
   for (const char* a : {"vx", "vy", "vz"}) add(std::string("est_") + a, "m/s", "state estimate, body velocity, odometry frame");
   add("est_yaw", "rad", "state estimate, heading");
+  for (const char* a : {"x", "y"})
+    add(std::string("map_") + a, "m", "the body in the map frame: the estimate through the map to odom transform");
+  add("map_yaw", "rad", "the body's heading in the map frame");
   add("step_frequency", "Hz", "the gait clock's step frequency (0 standing)");
   add("slam_valid", "", "1 while the SLAM payload delivers poses (0 without a payload, before its first pose, in a dropout)");
   for (const char* a : {"x", "y", "z"}) add(std::string("slam_") + a, "m", "the SLAM payload's body position as delivered, map frame");
@@ -256,6 +259,9 @@ void formatRow(const RunRow& r, std::string& line_) {
   for (int a = 0; a < 3; ++a) num(r.est_position[a]);
   for (int a = 0; a < 3; ++a) num(r.est_velocity[a]);
   num(model::headingOf(r.est_orientation));
+  num(r.map_pose.x());
+  num(r.map_pose.y());
+  num(r.map_pose.z());
   num(r.step_frequency);
   line_ += r.slam_valid ? ",1" : ",0";
   for (int a = 0; a < 3; ++a) num(r.slam_position[a]);
@@ -292,6 +298,7 @@ void rowValues(const RunRow& r, std::vector<double>& v) {
   for (int a = 0; a < 3; ++a) v.push_back(r.est_position[a]);
   for (int a = 0; a < 3; ++a) v.push_back(r.est_velocity[a]);
   v.push_back(model::headingOf(r.est_orientation));
+  v.insert(v.end(), {r.map_pose.x(), r.map_pose.y(), r.map_pose.z()});
   v.push_back(r.step_frequency);
   v.push_back(r.slam_valid ? 1.0 : 0.0);
   for (int a = 0; a < 3; ++a) v.push_back(r.slam_position[a]);

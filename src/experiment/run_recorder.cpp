@@ -1,5 +1,7 @@
 #include "leggo/experiment/run_recorder.hpp"
 
+#include "leggo/model/heading.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -54,6 +56,8 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
   row.est_position = estimate.position;
   row.est_velocity = estimate.velocity;
   row.est_orientation = estimate.orientation;
+  const control::BodyEstimate& in_map = controller.mapEstimate();
+  row.map_pose = {in_map.position.x(), in_map.position.y(), model::headingOf(in_map.orientation)};
   row.stance_status = static_cast<int>(controller.tipController().stanceForces().status);
   row.limiter = static_cast<int>(out.limit.limiter);
   row.limit_scale = out.limit.scale;

@@ -469,6 +469,12 @@ ScenarioSetup loadScenarioSetup(const Scenario& scenario) {
     throw config::ConfigError(scenario.controller, config::lineOfKey(scenario.controller, "control_rate"),
                               "control_rate", msg.str());
   }
+  // Pose corrections need a SLAM to come from.
+  if (setup.params.localization.enabled && setup.sim.plant.slam.rate <= 0.0) {
+    throw config::ConfigError(scenario.plant, config::lineOfKey(scenario.plant, "slam.rate"), "slam.rate",
+                              "the controller's localization is enabled (" + scenario.controller +
+                                  ") but this plant has no SLAM payload to correct it");
+  }
   // A scan is taken at most once a tick.
   if (setup.sim.plant.height_scan.rate > setup.params.control_rate) {
     std::ostringstream msg;

@@ -7,7 +7,6 @@
 #include <limits>
 #include <string>
 
-#include "leggo/model/heading.hpp"
 #include "leggo/model/math.hpp"
 
 namespace leggo::experiment {
@@ -62,23 +61,6 @@ void emitScenarioPath(YAML::Emitter& y, const ScenarioPath& path) {
     y << YAML::EndMap;
   }
   y << YAML::EndSeq << YAML::EndMap;
-}
-
-std::vector<control::Waypoint> toOdometry(std::span<const control::Waypoint> world, const Eigen::Vector3d& world_pose,
-                                          const Eigen::Vector3d& odom_pose) {
-  const double turn = model::wrapAngle(odom_pose.z() - world_pose.z());
-  const double c = std::cos(turn), s = std::sin(turn);
-  std::vector<control::Waypoint> out;
-  out.reserve(world.size());
-  for (const auto& w : world) {
-    const double dx = w.x - world_pose.x(), dy = w.y - world_pose.y();
-    control::Waypoint o = w;
-    o.x = odom_pose.x() + c * dx - s * dy;
-    o.y = odom_pose.y() + s * dx + c * dy;
-    if (w.has_heading) o.heading = model::wrapAngle(w.heading + turn);
-    out.push_back(o);
-  }
-  return out;
 }
 
 double crossTrack(std::span<const control::Waypoint> path, const Eigen::Vector2d& xy) {

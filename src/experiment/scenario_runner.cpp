@@ -64,20 +64,42 @@ struct RunPlant {
   sim::Simulator sim;
 };
 
-// Hands the scenario's path to the controller, in its odometry frame: the
-// frames aligned where the robot stands now (the scenario placed it).
+// The body's pose in the world now, as MuJoCo has it: (x, y, yaw).
+Eigen::Vector3d worldPose(const sim::Simulator& sim) {
+  const sim::GroundTruth truth = sim.truth();
+  return {truth.position.x(), truth.position.y(), model::headingOf(truth.orientation)};
+}
+
+// Hands the scenario's path to the controller, in the map frame: the map is
+// the world, the robot placed where the scenario says (its initial pose,
+// known exactly, unless localization has set it already).
 void startPath(const Scenario& scenario, RunPlant& p) {
-  const sim::GroundTruth truth = p.sim.truth();
-  const control::BodyEstimate& e = p.controller.estimate();
-  const Eigen::Vector3d world(truth.position.x(), truth.position.y(), model::headingOf(truth.orientation));
-  const Eigen::Vector3d odom(e.position.x(), e.position.y(), model::headingOf(e.orientation));
-  const auto points = toOdometry(scenario.path.points, world, odom);
+  if (!p.controller.localizer().localized) p.controller.setMapPose(worldPose(p.sim), Eigen::Matrix3d::Zero());
   // The scenario's loader has checked what setPath checks.
-  const control::PathError error = p.controller.setPath(points, scenario.path.speed, scenario.path.goal_tolerance);
+  const control::PathError error =
+      p.controller.setPath(scenario.path.points, scenario.path.speed, scenario.path.goal_tolerance);
   if (error != control::PathError::None) {
     throw config::ConfigError(scenario.source, config::lineOfKey(scenario.source, "path"), "path",
                               control::describe(error));
   }
+}
+
+// The SLAM payload's newest pose, once, as a correction with the covariance
+// its noise gives (at least a millimetre and a milliradian: no SLAM reports
+// a perfect pose, and the fusion refuses one).
+void correctFromSlam(RunPlant& p, double now, double& last_stamp) {
+  const sim::SlamPose& pose = p.sim.slamPose();
+  if (!pose.valid || pose.stamp <= last_stamp) return;
+  last_stamp = pose.stamp;
+  const sim::SlamSpec& spec = p.sim_options.plant.slam;
+  const double sp = std::max(spec.position_noise, 1e-3), sy = std::max(spec.yaw_noise, 1e-3);
+  control::PoseCorrection c;
+  c.stamp = pose.stamp;
+  c.x = pose.position.x();
+  c.y = pose.position.y();
+  c.yaw = pose.yaw;
+  c.covariance = Eigen::Vector3d(sp * sp, sp * sp, sy * sy).asDiagonal();
+  p.controller.correctPose(c, now);
 }
 
 // The loop: command, control, push, step, record, observe; until the
@@ -94,6 +116,8 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
     return std::all_of(observers.begin(), observers.end(), [](const RunObserver* o) { return o->ok(); });
   };
   bool path_started = false;
+  const bool localizing = p.setup.params.localization.enabled;
+  double last_slam_stamp = -1.0;
   for (long k = 0; k < max_ticks; ++k) {
     if (options.stop != nullptr && options.stop->load()) {
       result.interrupted = true;
@@ -107,6 +131,13 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
     }
     const plant::PlantState& sensed = p.sim.sense();
     if (p.sim.heightScanFresh()) p.controller.setHeightScan(p.sim.heightScan(), sensed.time);
+    if (localizing) {
+      // The robot starts where the scenario placed it, in the SLAM's map (the world's at the start).
+      if (!p.controller.localizer().localized && p.controller.estimate().valid) {
+        p.controller.setMapPose(worldPose(p.sim), Eigen::Matrix3d::Zero());
+      }
+      correctFromSlam(p, sensed.time, last_slam_stamp);
+    }
     p.controller.tick(sensed, scenario.commandAt(t), command);
     // What was walked: the command, or the twist the path follower asked.
     const trajectory::Twist twist = path_started ? p.controller.path().twist : scenario.commandAt(t);
@@ -151,6 +182,16 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count();
 }
 
+// What became of the pose corrections, by kind.
+nlohmann::json localizationJson(const control::MapLocalizerData& localizer) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (std::size_t i = 0; i < control::kCorrectionResults; ++i) {
+    const auto result = static_cast<control::CorrectionResult>(i);
+    if (result != control::CorrectionResult::Disabled) counts[std::string(control::toString(result))] = localizer.counts[i];
+  }
+  return {{"corrections", counts}, {"last_innovation_m", localizer.last_innovation}};
+}
+
 // metrics.json's record of the run beside its metrics: scenario, seed,
 // controller, plant, fall, faults, MuJoCo's warnings, the video.
 nlohmann::json runJson(const Scenario& scenario, const RunOptions& options, const RunPlant& p,
@@ -173,6 +214,7 @@ nlohmann::json runJson(const Scenario& scenario, const RunOptions& options, cons
   const nlohmann::json fault_json = faults.finish(p.controller.health(), result.fell);
   json["faults"] = fault_json["faults"];
   json["false_alarms"] = fault_json["false_alarms"];
+  if (p.setup.params.localization.enabled) json["localization"] = localizationJson(p.controller.localizer());
   const sim::MujocoWarnings warnings = sim::mujocoWarnings();
   json["mujoco_warnings"] = {{"count", warnings.count}, {"first", warnings.first}};
   if (options.video) {

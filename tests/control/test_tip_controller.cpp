@@ -113,7 +113,7 @@ struct ModeAndFilter {
   EstimatorFilter filter;
   const char* name;
   bool perception = false;
-  bool path = false;  ///< a path of 2000 points handed over mid-walk and followed
+  bool path = false;  ///< a path of 2000 points handed over mid-walk and followed, with pose corrections
 };
 class ControllerModes : public ::testing::TestWithParam<ModeAndFilter> {};
 
@@ -124,6 +124,7 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
   params.mode = GetParam().mode;
   params.estimator.filter = GetParam().filter;
   params.perception.enabled = GetParam().perception;
+  params.localization.enabled = GetParam().path;
   Controller c(test::bruce(), params, test::gaitTable(), "tripod");
   // A lidar's scan of level ground ahead, ten a second (perception).
   plant::HeightScan scan;
@@ -141,6 +142,8 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
     const double x = 0.05 * static_cast<double>(i);
     path[i] = {x, 0.3 * std::sin(x), 0.0, false};
   }
+  int fused = 0;
+  bool odometry_moved = false;  // by a correction: it never should (REP 105)
   const diagnostics::AllocationCounter counter;
   bool threw = false;
   double worst_ratio = 0.0;
@@ -149,6 +152,16 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
       const trajectory::Twist twist = k < 4000 ? trajectory::Twist{0.5, 0, 0} : trajectory::Twist{0.3, 0.05, 0.2};
       s.time += c.period();
       if (GetParam().path && k == 2000 && c.setPath(path, 0.4, 0.2) != PathError::None) break;
+      if (GetParam().path && k % 400 == 0) {  // a SLAM's pose, 0.2 s late, 3 cm off the odometry
+        const BodyEstimate before = c.estimate();
+        PoseCorrection pose;
+        pose.stamp = s.time - 0.2;
+        pose.x = before.position.x() + 0.03;
+        pose.y = before.position.y();
+        pose.covariance = 1e-4 * Eigen::Matrix3d::Identity();
+        fused += c.correctPose(pose, s.time) == CorrectionResult::Fused ? 1 : 0;
+        odometry_moved = odometry_moved || c.estimate().position != before.position;
+      }
       if (k % 80 == 0) {
         scan.stamp = s.time;
         c.setHeightScan(scan, s.time);
@@ -179,6 +192,9 @@ TEST_P(ControllerModes, TenSecondWalkOnAKinematicPlantAllocatesAndThrowsNothing)
   if (GetParam().path) {
     EXPECT_TRUE(c.path().active);
     EXPECT_GT(c.path().twist.vx, 0.1);  // the follower, not the command, drives the walk
+    EXPECT_GE(fused, 15);
+    EXPECT_FALSE(odometry_moved);
+    EXPECT_NE(c.mapEstimate().position, c.estimate().position);
   }
 }
 

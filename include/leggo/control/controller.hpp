@@ -42,12 +42,24 @@ class Controller {
   /// One control tick. While a path is being followed (setPath), the path
   /// follower's twist is walked and `command` is not.
   void tick(const plant::PlantState& state, const trajectory::Twist& command, plant::JointCommand& out);
-  /// Follow `points` (odometry frame) at `speed` m/s to within
+  /// Follow `points` (map frame: see mapEstimate()) at `speed` m/s to within
   /// `goal_tolerance` m of the last, instead of the command (path_follower.hpp);
   /// a refused path (PathError other than None) changes nothing. No
   /// allocation. The track hold rests while a path is followed: the follower
   /// closes its own loop on the body's position.
   PathError setPath(std::span<const Waypoint> points, double speed, double goal_tolerance);
+  /// A pose of the body in the map from outside (a SLAM's), taken at its
+  /// stamp, fused into the map → odom transform at time `now` or refused
+  /// (map_localizer.hpp; Disabled unless localization.enabled). The
+  /// odometry, estimate(), is never changed by it. No allocation.
+  CorrectionResult correctPose(const PoseCorrection& correction, double now);
+  /// An initial pose: the body is at `pose` (x, y, yaw) in the map now, with `covariance`.
+  void setMapPose(const Eigen::Vector3d& pose, const Eigen::Matrix3d& covariance);
+  /// The body in the map frame: the estimate through the map → odom
+  /// transform (the estimate itself before one is set). The path follower
+  /// and the track hold steer by it; paths are in the map frame.
+  const BodyEstimate& mapEstimate() const { return map_estimate_; }
+  const MapLocalizerData& localizer() const { return localizer_; }
   void clearPath() { control::clearPath(path_); }
   /// The path follower: whether it is following, has arrived, where the body is on the path.
   const PathFollowerData& path() const { return path_; }
@@ -102,6 +114,8 @@ class Controller {
   InvariantEkfData ekf_data_;
   TrackHoldData track_;
   PathFollowerData path_;
+  MapLocalizerData localizer_;
+  BodyEstimate map_estimate_;  // estimate() in the map frame, updated with it
   LegHealthModel health_model_;
   LegHealthData health_data_;
   plant::JointVector sent_ = plant::JointVector::Zero();        // last tick's command, what the drives act on

@@ -12,6 +12,7 @@
 #include "leggo/control/leg_health.hpp"
 #include "leggo/control/stance_force_solver.hpp"
 #include "leggo/control/state_estimator.hpp"
+#include "leggo/control/map_localizer.hpp"
 #include "leggo/control/path_follower.hpp"
 #include "leggo/control/track_hold.hpp"
 #include "leggo/locomotion/locomotion_params.hpp"
@@ -77,6 +78,7 @@ struct ControllerParams {
   PathFollowerParams path_follower;  ///< a path instead of a twist (both modes)
   LegHealthParams health;            ///< leg failure detection (both modes)
   PerceptionParams perception;       ///< used in ControllerMode::ClosedLoop
+  MapLocalizerParams localization;   ///< pose corrections from outside (both modes)
 };
 
 }  // namespace leggo::control

@@ -38,6 +38,7 @@ struct RunRow {
   // The state estimator's body state (controller side, odometry frame).
   Eigen::Vector3d est_position = Eigen::Vector3d::Zero(), est_velocity = Eigen::Vector3d::Zero();
   Eigen::Quaterniond est_orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d map_pose = Eigen::Vector3d::Zero();  ///< the body in the map frame: x, y (m), yaw (rad)
   double step_frequency = 0.0;  ///< Hz, the gait clock's (0 standing)
   // The SLAM payload's pose as delivered (plant profile `slam`; never valid without one).
   bool slam_valid = false;

@@ -33,13 +33,6 @@ ScenarioPath readScenarioPath(config::Section& root);
 /// The same back as YAML (headings in degrees), for the resolved scenario.
 void emitScenarioPath(YAML::Emitter& y, const ScenarioPath& path);
 
-/// The path's points in the odometry frame: the world pose (x, y, heading)
-/// the body had when the estimate stood at `odom` (x, y, heading), the
-/// frames' one-off alignment at the start (the robot is placed where the
-/// scenario says).
-std::vector<control::Waypoint> toOdometry(std::span<const control::Waypoint> world, const Eigen::Vector3d& world_pose,
-                                          const Eigen::Vector3d& odom_pose);
-
 /// The body's distance from the path's polyline, m, signed: positive to the
 /// left of its way. Searches every segment (a metric, not the tick).
 double crossTrack(std::span<const control::Waypoint> path, const Eigen::Vector2d& xy);
