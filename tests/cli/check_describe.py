@@ -21,7 +21,7 @@ SOURCES = {
     "robot": ["src/config/robot_loader.cpp"],
     "gaits": ["src/config/gait_loader.cpp"],
     "plant": ["src/sim/plant_loader.cpp"],
-    "scenario": ["src/experiment/scenario.cpp", "src/config/controller_loader.cpp"],
+    "scenario": ["src/experiment/scenario.cpp", "src/experiment/scenario_path.cpp", "src/config/controller_loader.cpp"],
 }
 GETTER = re.compile(r"\.(?:number|numberOr|integer|text|boolean|vector3|section|list|numbers|texts|values|overrides)\(\s*\"([a-z_0-9]+)\""
                     r"|\b(?:resolve|readEstimatorFilter)\(\s*\w+\s*,\s*\"([a-z_0-9]+)\"")
