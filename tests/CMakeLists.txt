@@ -226,6 +226,11 @@ add_test(NAME cli.progress_eta COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
   $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli.progress_eta PROPERTIES PASS_REGULAR_EXPRESSION "progress: all checks passed")
 leggo_test_timeout(cli.progress_eta 600)
+# A path run with a SLAM fused in, its path metrics recomputed from the log (issue 32).
+add_test(NAME cli.path_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_path_run.py
+  $<TARGET_FILE:leggo> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli.path_run PROPERTIES PASS_REGULAR_EXPRESSION "path run: all checks passed")
+leggo_test_timeout(cli.path_run 300)
 # tools/fault_phases.py: bad arguments, and a two-phase sweep of one case.
 add_test(NAME cli.fault_phases COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fault_phases.sh $<TARGET_FILE:leggo>
   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -67,11 +67,11 @@ def main():
 def unit_of(name):
     """The unit of a column, from the README's description of its kind."""
     rules = [
-        (r"t", "s"), (r"step_frequency", "Hz"), (r"(est|slam)_yaw", "rad"), (r"step_found", "m"), (r"electrical_power", "W"),
+        (r"t", "s"), (r"step_frequency", "Hz"), (r"(est|slam|map)_yaw", "rad"), (r"step_found", "m"), (r"electrical_power", "W"),
         (r"(cmd|twist)_(vx|vy)", "m/s"), (r"(cmd|twist)_wz", "rad/s"),
         (r"[A-Z]{2}_(cmd|tip)_[xyz]", "m"), (r"[A-Z]{2}_\w+_(tau_cmd|tau)", "N·m"),
         (r"[A-Z]{2}_\w+_q", "rad"), (r"[A-Z]{2}_\w+_qd", "rad/s"),
-        (r"(body|est|slam)_[xyz]", "m"), (r"(body|est)_v[xyz]", "m/s"), (r"body_w[xyz]", "rad/s"),
+        (r"(body|est|slam|map)_[xyz]", "m"), (r"(body|est)_v[xyz]", "m/s"), (r"body_w[xyz]", "rad/s"),
         (r"imu_g[xyz]", "rad/s"), (r"imu_a[xyz]", "m/s²"), (r"[A-Z]{2}_(fn|fn_est)", "N"),
     ]
     for pattern, unit in rules:
