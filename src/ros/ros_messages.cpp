@@ -158,6 +158,14 @@ void encode(const Odometry& m, Bytes& out) {
   w.doubles(m.twist_covariance);
 }
 
+void encode(const PoseWithCovarianceStamped& m, Bytes& out) {
+  Writer w(out);
+  w.header(m.header);
+  w.vec3(m.position);
+  w.quat(m.orientation);
+  w.doubles(m.covariance);
+}
+
 void encode(const TFMessage& m, Bytes& out) {
   Writer w(out);
   w.put<std::uint32_t>(static_cast<std::uint32_t>(m.transforms.size()));
@@ -261,6 +269,17 @@ bool decode(const Bytes& in, Odometry& m) {
     return false;
   }
   m = o;
+  return true;
+}
+
+bool decode(const Bytes& in, PoseWithCovarianceStamped& m) {
+  Reader r(in);
+  PoseWithCovarianceStamped p;
+  if (!r.encapsulationOk() || !r.header(p.header) || !r.vec3(p.position) || !r.quat(p.orientation) ||
+      !r.doubles(p.covariance) || !r.atEnd()) {
+    return false;
+  }
+  m = p;
   return true;
 }
 

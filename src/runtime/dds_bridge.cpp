@@ -76,7 +76,9 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   dds::DataWriter* description_writer = nullptr;
   dds::DataWriter* clock_writer = nullptr;
   dds::DataWriter* diagnostics_writer = nullptr;
+  dds::DataWriter* pose_writer = nullptr;   // operator: a SLAM's poses (tests, a stand-in SLAM)
   dds::DataReader* reader = nullptr;
+  dds::DataReader* pose_reader = nullptr;   // robot: rt/slam/pose
   dds::DataReader* tf_reader = nullptr;           // operator: what a ROS tool would see
   dds::DataReader* tf_static_reader = nullptr;
   dds::DataReader* description_reader = nullptr;
@@ -91,6 +93,8 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   ros::TFMessage tf, tf_static;
   ros::String description;
   ros::DiagnosticArray diagnostics;
+  ros::PoseWithCovarianceStamped pose;
+  bool have_pose = false;
   bool have_tf = false, have_tf_static = false, have_description = false, have_diagnostics = false;
   BridgeCounters counts;  // guarded by mutex
   CommandArbiter arbiter{0.5};
@@ -159,6 +163,15 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
       }
       if (r == diagnostics_reader) {
         if (ros::decode(bytes, diagnostics)) have_diagnostics = true;
+        continue;
+      }
+      if (r == pose_reader) {  // decoded here, judged by the controller (map_localizer.hpp)
+        ++counts.slam_received;
+        if (ros::decode(bytes, pose)) {
+          have_pose = true;
+        } else {
+          ++counts.slam_malformed;
+        }
         continue;
       }
       ++counts.received;
@@ -244,8 +257,10 @@ DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::ma
     impl_->clock_writer = impl_->writer(ros::kClockTopic, ros::kClockType, Impl::Profile::Clock);
     impl_->diagnostics_writer = impl_->writer(ros::kDiagnosticsTopic, ros::kDiagnosticArrayType);
     impl_->reader = impl_->readerFor(ros::kCmdVelTopic, ros::kTwistType);
+    impl_->pose_reader = impl_->readerFor(ros::kSlamPoseTopic, ros::kPoseWithCovarianceStampedType);
   } else {
     impl_->cmd_writer = impl_->writer(ros::kCmdVelTopic, ros::kTwistType);
+    impl_->pose_writer = impl_->writer(ros::kSlamPoseTopic, ros::kPoseWithCovarianceStampedType);
     impl_->reader = impl_->readerFor(ros::kOdomTopic, ros::kOdometryType);
     impl_->tf_reader = impl_->readerFor(ros::kTfTopic, ros::kTFMessageType);
     impl_->tf_static_reader = impl_->readerFor(ros::kTfStaticTopic, ros::kTFMessageType, Impl::Profile::Latched);
@@ -302,6 +317,14 @@ void DdsBridge::publish(const ros::DiagnosticArray& m) {
   ros::encode(m, impl_->scratch);
   impl_->send(impl_->diagnostics_writer, impl_->scratch);
 }
+void DdsBridge::publish(const ros::PoseWithCovarianceStamped& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->pose_writer, impl_->scratch);
+}
+void DdsBridge::publishRawPose(const ros::Bytes& bytes) {
+  ros::Bytes copy = bytes;
+  impl_->send(impl_->pose_writer, copy);
+}
 void DdsBridge::publishRawCommand(const ros::Bytes& bytes) {
   ros::Bytes copy = bytes;
   impl_->send(impl_->cmd_writer, copy);
@@ -315,6 +338,14 @@ bool DdsBridge::takeCommand(ros::Twist& out, double* age_s) {
     *age_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - impl_->command_time).count();
   }
   impl_->have_command = false;
+  return true;
+}
+
+bool DdsBridge::takePose(ros::PoseWithCovarianceStamped& out) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (!impl_->have_pose) return false;
+  out = impl_->pose;
+  impl_->have_pose = false;
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "leggo/diagnostics/percentile.hpp"
+#include "leggo/runtime/slam_pose_in.hpp"
 
 namespace leggo::runtime {
 
@@ -66,6 +67,7 @@ TickReport ServeLoop::update() {
     guard_->submit({incoming.linear.x, incoming.linear.y, incoming.angular.z}, now);
     if (command_age_us_.size() < command_age_us_.capacity()) command_age_us_.push_back(1e6 * age);
   }
+  if (bridge_->takePose(pose_in_)) live_->correctPose(poseCorrectionFrom(pose_in_), sensed->time);
   plant_->apply(live_->control(*sensed, guard_->current(now)));
   if (k % state_every_ == 0)
     publisher_->publishState(*live_, *sensed, plant_->truth(truth_) ? &truth_ : nullptr, now);
@@ -106,6 +108,14 @@ void ServeLoop::printSummary(const ServeSummary& s, const ServePlant& plant, con
               u(b.other_writer), u(b.writers), u(b.handovers));
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(s.guard.accepted),
               u(s.guard.clamped), u(s.guard.timeouts));
+  const auto& corrections = live_->controller().localizer().counts;
+  const auto n = [&](control::CorrectionResult r) { return u(static_cast<std::uint64_t>(corrections[static_cast<std::size_t>(r)])); };
+  using control::CorrectionResult;
+  std::printf("  slam/pose: %llu samples received, %llu malformed; %llu fused, %llu ignored (localization off), "
+              "refused: %llu not finite, %llu covariance not positive definite, %llu from the future, %llu too old, "
+              "%llu jumps\n", u(b.slam_received), u(b.slam_malformed), n(CorrectionResult::Fused),
+              n(CorrectionResult::Disabled), n(CorrectionResult::NotFinite), n(CorrectionResult::NotPositiveDefinite),
+              n(CorrectionResult::FromTheFuture), n(CorrectionResult::TooOld), n(CorrectionResult::Jump));
   for (const ros::DiagnosticStatus& d : healthDiagnostics(healthOf(*live_, s.plant_time)).status)
     if (d.level != ros::DiagnosticStatus::kOk) std::printf("  %s: %s\n", d.name.c_str(), d.message.c_str());
   std::printf("  command age when the tick took it (its joint command reflects it that tick): p50 %.0f us, max %.0f us\n",

@@ -1,5 +1,6 @@
 #include "leggo/runtime/serve_publisher.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "leggo/config/robot_urdf.hpp"
@@ -49,6 +50,11 @@ ServePublisher::ServePublisher(DdsBridge& bridge, const model::RobotModel& robot
   odom_tf_.transforms.resize(1);
   odom_tf_.transforms[0].header.frame_id = "odom";
   odom_tf_.transforms[0].child_frame_id = "base_link";
+  // With a map pose: the same, and map → odom after it (REP 105).
+  map_tf_.transforms.resize(2);
+  map_tf_.transforms[0] = odom_tf_.transforms[0];
+  map_tf_.transforms[1].header.frame_id = "map";
+  map_tf_.transforms[1].child_frame_id = "odom";
 }
 
 void ServePublisher::publishState(const LiveRobot& live, const plant::PlantState& sensed, const PlantTruth* truth,
@@ -57,11 +63,20 @@ void ServePublisher::publishState(const LiveRobot& live, const plant::PlantState
   const ros::Time stamp = ros::Time::fromSeconds(sensed.time);
   bridge_.publish(ros::Clock{stamp});  // the stamps below are simulated time
   bridge_.publish(odometry(stamp, e.position, e.orientation, e.velocity, e.angular_velocity));
-  ros::TransformStamped& t = odom_tf_.transforms[0];
+  const control::MapLocalizerData& localizer = live.controller().localizer();
+  ros::TFMessage& tf = localizer.localized ? map_tf_ : odom_tf_;
+  ros::TransformStamped& t = tf.transforms[0];
   t.header.stamp = stamp;
   t.translation = {e.position.x(), e.position.y(), e.position.z()};
   t.rotation = {e.orientation.x(), e.orientation.y(), e.orientation.z(), e.orientation.w()};
-  bridge_.publish(odom_tf_);
+  if (localizer.localized) {
+    ros::TransformStamped& m = tf.transforms[1];
+    const double half = 0.5 * localizer.transform.z();
+    m.header.stamp = stamp;
+    m.translation = {localizer.transform.x(), localizer.transform.y(), 0.0};
+    m.rotation = {0.0, 0.0, std::sin(half), std::cos(half)};
+  }
+  bridge_.publish(tf);
   if (truth != nullptr)
     bridge_.publishGroundTruth(
         odometry(stamp, truth->position, truth->orientation, truth->linear_velocity, truth->angular_velocity));

@@ -3,9 +3,11 @@
 // comments), and hostile samples rejected.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "leggo/ros/ros_messages.hpp"
+#include "leggo/runtime/slam_pose_in.hpp"
 
 namespace leggo::ros {
 namespace {
@@ -137,6 +139,54 @@ TEST(RosMessages, OdometryRoundTripsAndMatchesTheReferenceLayout) {
   EXPECT_EQ(back.child_frame_id, "base_link");
   EXPECT_EQ(back.position.z, 0.39);
   EXPECT_EQ(back.pose_covariance[35], 0.1);
+}
+
+TEST(RosMessages, PoseWithCovarianceStampedMatchesTheReferenceLayoutAndBecomesACorrection) {
+  PoseWithCovarianceStamped m;
+  m.header.stamp = Time::fromSeconds(12.5);
+  m.header.frame_id = "map";
+  m.position = {4.0, -1.5, 0.4};
+  const double yaw = 0.3;
+  m.orientation = {0.0, 0.0, std::sin(yaw / 2), std::cos(yaw / 2)};
+  m.covariance[0] = 0.01;   // x x
+  m.covariance[1] = 0.002;  // x y
+  m.covariance[5] = 0.003;  // x yaw
+  m.covariance[7] = 0.02;   // y y
+  m.covariance[14] = 9.0;   // z z: not the correction's
+  m.covariance[30] = 0.003;  // yaw x
+  m.covariance[35] = 0.001;  // yaw yaw
+  m.covariance[6] = 0.002;   // y x
+  Ref r;
+  r.u32(12);
+  r.u32(500000000);
+  r.u32(4);
+  r.text("map");  // @12..16: the doubles start aligned at @16
+  for (double v : {4.0, -1.5, 0.4, 0.0, 0.0, std::sin(yaw / 2), std::cos(yaw / 2)}) r.f64(v);
+  for (double v : m.covariance) r.f64(v);
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+  PoseWithCovarianceStamped back;
+  ASSERT_TRUE(decode(out, back));
+  EXPECT_EQ(back.header.frame_id, "map");
+  EXPECT_EQ(back.covariance[35], 0.001);
+  out.pop_back();
+  EXPECT_FALSE(decode(out, back));
+  // As the controller takes it: stamp, x, y, heading, the (x, y, yaw) block.
+  const control::PoseCorrection c = runtime::poseCorrectionFrom(m);
+  EXPECT_EQ(c.stamp, 12.5);
+  EXPECT_EQ(c.x, 4.0);
+  EXPECT_EQ(c.y, -1.5);
+  EXPECT_NEAR(c.yaw, yaw, 1e-12);
+  EXPECT_EQ(c.covariance(0, 0), 0.01);
+  EXPECT_EQ(c.covariance(0, 1), 0.002);
+  EXPECT_EQ(c.covariance(0, 2), 0.003);
+  EXPECT_EQ(c.covariance(1, 1), 0.02);
+  EXPECT_EQ(c.covariance(2, 0), 0.003);
+  EXPECT_EQ(c.covariance(2, 2), 0.001);
+  // Not a unit quaternion: a heading that is not a number (refused downstream).
+  m.orientation = {0.0, 0.0, 0.5, 0.5};
+  EXPECT_TRUE(std::isnan(runtime::poseCorrectionFrom(m).yaw));
 }
 
 TEST(RosMessages, TfMessageMatchesTheReferenceAndRoundTrips) {

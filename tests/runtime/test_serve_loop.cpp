@@ -5,6 +5,11 @@
 // the loop on a real driver is cli.hardware_boundary's.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -87,6 +92,98 @@ TEST(ServeLoop, RunsTheRobotFromItsFilesAndStopsItOnceWhenThePlantFallsSilent) {
   EXPECT_NEAR(s.plant_time, 45.0 / 800.0, 1e-12);  // the last state's time
   EXPECT_EQ(s.bridge.received, 0u);                 // nobody sent cmd_vel on this domain
   EXPECT_EQ(s.guard.accepted, 0u);
+}
+
+// A PoseWithCovarianceStamped written out by hand (CDR, little-endian; the
+// header's frame "map", then 7 + 36 doubles from offset 16): the pose as an
+// independent SLAM would put it on the wire, not through ros::encode.
+ros::Bytes slamPoseBytes(double stamp, double x, double y, double yaw, double variance) {
+  ros::Bytes b{0x00, 0x01, 0x00, 0x00};
+  const auto u32 = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) b.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
+  };
+  const auto f64 = [&](double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, 8);
+    for (int i = 0; i < 8; ++i) b.push_back(static_cast<std::uint8_t>(bits >> (8 * i)));
+  };
+  const double whole = std::floor(stamp);
+  u32(static_cast<std::uint32_t>(whole));
+  u32(static_cast<std::uint32_t>(std::llround((stamp - whole) * 1e9)));
+  u32(4);
+  for (char c : std::string("map")) b.push_back(static_cast<std::uint8_t>(c));
+  b.push_back(0);
+  for (double v : {x, y, 0.0, 0.0, 0.0, std::sin(yaw / 2), std::cos(yaw / 2)}) f64(v);
+  for (int i = 0; i < 36; ++i) f64(i % 7 == 0 ? variance : 0.0);  // the diagonal
+  return b;
+}
+
+TEST(ServeLoop, TakesASlamsPosesOverDdsFusingTheGoodAndCountingTheRest) {
+  config::RobotFiles files = shippedFiles();
+  files.controller_overrides = {{"localization.enabled", "true", "test", 0, ""},
+                                {"localization.max_latency", "2.0", "test", 0, ""}};  // s: DDS on a loaded machine
+  const config::RobotSetup setup = config::loadRobotSetup(files);
+  ScriptedPlant plant(setup.robot, setup.runtime.machine.sit_height, 1 << 30, 0);
+  ServeLoop loop;
+  loop.configure(setup, {89, true});
+  loop.activate(plant);
+  DdsOptions options;
+  options.domain = 89;
+  DdsBridge slam(BridgeRole::Operator, options);
+  const auto& counts = loop.robot().controller().localizer().counts;
+  const auto count = [&](control::CorrectionResult r) { return counts[static_cast<std::size_t>(r)]; };
+  const auto total = [&] {
+    long n = 0;
+    for (long c : counts) n += c;
+    return n;
+  };
+  // Each pose published once, stamped on the plant's clock, the loop ticking
+  // at a tick per 10 ms of wall time until the controller has judged it.
+  const auto send = [&](const ros::Bytes& bytes) {
+    const long before = total();
+    slam.publishRawPose(bytes);
+    for (int k = 0; k < 1000 && total() == before; ++k) {
+      loop.update();
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      if (k % 50 == 49) slam.publishRawPose(bytes);  // not matched yet when first sent
+    }
+    return total() > before;
+  };
+  for (int k = 0; k < 80; ++k) loop.update();  // some odometry first
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(send(slamPoseBytes(loop.plantTime(), 1.0, 2.0, 0.5, 1e-4)));
+  EXPECT_EQ(count(control::CorrectionResult::Fused), 1);
+  EXPECT_TRUE(loop.robot().controller().localizer().localized);
+  EXPECT_NEAR(loop.robot().controller().mapEstimate().position.x(), 1.0, 0.01);
+  ASSERT_TRUE(send(slamPoseBytes(loop.plantTime(), nan, 2.0, 0.5, 1e-4)));
+  EXPECT_EQ(count(control::CorrectionResult::NotFinite), 1);
+  ASSERT_TRUE(send(slamPoseBytes(loop.plantTime() + 60.0, 1.0, 2.0, 0.5, 1e-4)));
+  EXPECT_EQ(count(control::CorrectionResult::FromTheFuture), 1);
+  ASSERT_TRUE(send(slamPoseBytes(loop.plantTime(), 11.0, 2.0, 0.5, 1e-4)));  // 10 m away
+  EXPECT_EQ(count(control::CorrectionResult::Jump), 1);
+  ASSERT_TRUE(send(slamPoseBytes(loop.plantTime(), 1.0, 2.0, 0.5, -1e-4)));
+  EXPECT_EQ(count(control::CorrectionResult::NotPositiveDefinite), 1);
+  // Bytes that do not decode never reach the controller; the bridge counts them.
+  slam.publishRawPose({0x00, 0x01, 0x00, 0x00, 0x01});
+  for (int k = 0; k < 50; ++k) {
+    loop.update();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  // The map → odom transform on rt/tf beside odom → base_link.
+  ros::TFMessage dynamic, fixed;
+  bool both = false;
+  for (int k = 0; k < 500 && !both; ++k) {
+    loop.update();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    both = slam.latestTransforms(dynamic, fixed) && dynamic.transforms.size() == 2;
+  }
+  ASSERT_TRUE(both);
+  EXPECT_EQ(dynamic.transforms[1].header.frame_id, "map");
+  EXPECT_EQ(dynamic.transforms[1].child_frame_id, "odom");
+  const ServeSummary summary = loop.deactivate();
+  EXPECT_GE(summary.bridge.slam_received, 6u);
+  EXPECT_GE(summary.bridge.slam_malformed, 1u);
+  EXPECT_EQ(count(control::CorrectionResult::Fused), 1);  // the robot walks on its own estimate
 }
 
 TEST(ServeLoop, AnUpdateBeforeActivationDoesNothing) {

@@ -58,6 +58,15 @@ struct Odometry {
   std::array<double, 36> twist_covariance{};
 };
 
+/// geometry_msgs/PoseWithCovarianceStamped: a pose in `header.frame_id` with
+/// its 6 × 6 covariance, row-major over (x, y, z, rotation about x, y, z).
+struct PoseWithCovarianceStamped {
+  Header header;
+  Vector3 position;
+  Quaternion orientation;
+  std::array<double, 36> covariance{};
+};
+
 /// geometry_msgs/TransformStamped: `child_frame_id`'s pose in `header.frame_id`.
 struct TransformStamped {
   Header header;
@@ -126,6 +135,8 @@ inline constexpr const char* kRobotDescriptionTopic = "rt/robot_description";  /
 inline constexpr const char* kClockTopic = "rt/clock";          ///< simulated time
 inline constexpr const char* kDiagnosticArrayType = "diagnostic_msgs::msg::dds_::DiagnosticArray_";
 inline constexpr const char* kDiagnosticsTopic = "rt/diagnostics";  ///< per-leg health, the IMU, the robot's state
+inline constexpr const char* kPoseWithCovarianceStampedType = "geometry_msgs::msg::dds_::PoseWithCovarianceStamped_";
+inline constexpr const char* kSlamPoseTopic = "rt/slam/pose";  ///< a SLAM's map pose of the body, into the map -> odom transform
 
 void encode(const Twist& m, Bytes& out);
 void encode(const Imu& m, Bytes& out);
@@ -136,6 +147,7 @@ void encode(const String& m, Bytes& out);
 void encode(const Clock& m, Bytes& out);
 void encode(const DiagnosticArray& m, Bytes& out);
 void encode(const FootContacts& m, Bytes& out);
+void encode(const PoseWithCovarianceStamped& m, Bytes& out);
 
 /// The ROS 2 message definition of a type ("geometry_msgs/msg/Twist"), as
 /// rosbag2 embeds it in an MCAP schema (encoding "ros2msg"): its own .msg
@@ -149,5 +161,6 @@ bool decode(const Bytes& in, Odometry& m);
 bool decode(const Bytes& in, TFMessage& m);
 bool decode(const Bytes& in, String& m);
 bool decode(const Bytes& in, DiagnosticArray& m);
+bool decode(const Bytes& in, PoseWithCovarianceStamped& m);
 
 }  // namespace leggo::ros

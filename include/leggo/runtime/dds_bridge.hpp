@@ -3,10 +3,12 @@
 // wire types with no ROS 2 installed: topics rt/cmd_vel (Twist), rt/odom
 // (Odometry: the robot's state estimate), rt/ground_truth/odom (Odometry:
 // the simulator's truth, for scoring it), rt/joint_states (JointState),
-// rt/imu (Imu), rt/tf (odom → base_link from the estimate), rt/tf_static and
+// rt/imu (Imu), rt/tf (odom → base_link from the estimate; and map → odom
+// once the controller has a map pose), rt/tf_static and
 // rt/robot_description (latched: the fixed frames and the URDF), rt/clock
 // (simulated time), rt/diagnostics (DiagnosticArray: per-leg health, the
-// IMU, the robot's state) with ROS 2's type
+// IMU, the robot's state); in, rt/slam/pose (PoseWithCovarianceStamped: a
+// SLAM's pose of the body in its map, for the map → odom transform) with ROS 2's type
 // names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
 // volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
 // the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
@@ -38,9 +40,9 @@ struct DdsOptions {
 };
 
 enum class BridgeRole : unsigned char {
-  Robot,     ///< subscribes cmd_vel; publishes odom, ground_truth/odom, joint_states, imu, tf, tf_static,
+  Robot,     ///< subscribes cmd_vel and slam/pose; publishes odom, ground_truth/odom, joint_states, imu, tf, tf_static,
              ///< robot_description, clock, diagnostics
-  Operator,  ///< publishes cmd_vel; subscribes odom, tf, tf_static, robot_description, diagnostics (teleop, tests)
+  Operator,  ///< publishes cmd_vel and slam/pose; subscribes odom, tf, tf_static, robot_description, diagnostics (teleop, tests)
 };
 
 /// What arrived on the topic the bridge listens to (cmd_vel for the robot,
@@ -54,6 +56,8 @@ struct BridgeCounters {
   std::uint64_t other_writer = 0;  ///< valid, but another writer owns cmd_vel (CommandArbiter)
   std::uint64_t handovers = 0;     ///< cmd_vel ownership moved to another writer
   std::uint64_t writers = 0;       ///< distinct writers of valid cmd_vel samples (up to 16)
+  std::uint64_t slam_received = 0;   ///< rt/slam/pose samples that arrived (robot role)
+  std::uint64_t slam_malformed = 0;  ///< of those, the ones that did not decode
 };
 
 class DdsBridge {
@@ -91,6 +95,12 @@ class DdsBridge {
   bool latestDiagnostics(ros::DiagnosticArray& out);
   /// Publish raw bytes on cmd_vel (operator role): for hostile-sample tests.
   void publishRawCommand(const ros::Bytes& bytes);
+  /// A SLAM's pose on rt/slam/pose (operator role), and raw bytes there.
+  void publish(const ros::PoseWithCovarianceStamped& m);
+  void publishRawPose(const ros::Bytes& bytes);
+  /// The newest rt/slam/pose sample that decoded since the last call (robot
+  /// role); false if none. Whether to trust it is the controller's call.
+  bool takePose(ros::PoseWithCovarianceStamped& out);
 
   BridgeCounters counters() const;
   /// Matched remote endpoints of our readers and writers (for waiting on discovery).

@@ -35,6 +35,10 @@ class LiveRobot {
   RobotStateMachine& machine() { return machine_; }  ///< serve stops it when its plant falls silent
   const control::BodyEstimate& estimate() const { return controller_.estimate(); }
   const control::Controller& controller() const { return controller_; }
+  /// A pose correction (a SLAM's), fused or refused by the controller at time `now` (s, the plant's clock).
+  control::CorrectionResult correctPose(const control::PoseCorrection& c, double now) {
+    return controller_.correctPose(c, now);
+  }
   double period() const { return controller_.period(); }
   control::ControllerMode mode() const { return controller_.params().mode; }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }

@@ -94,6 +94,7 @@ class ServeLoop {
   double last_state_wall_ = 0.0;  // s on the monotonic clock when the plant's last state came
   bool silent_ = false;
   PlantTruth truth_;
+  ros::PoseWithCovarianceStamped pose_in_;  // reused: its frame_id's storage is kept from tick to tick
   std::vector<double> command_age_us_;
 };
 

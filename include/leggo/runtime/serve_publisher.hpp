@@ -37,7 +37,8 @@ class ServePublisher {
  private:
   DdsBridge& bridge_;
   ros::JointState joints_;
-  ros::TFMessage odom_tf_;
+  ros::TFMessage odom_tf_;  // odom → base_link
+  ros::TFMessage map_tf_;   // that, and map → odom once the controller has a map pose
   double last_imu_ = -1.0;
   DiagnosticsSchedule schedule_{1.0};
 };
