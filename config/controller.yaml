@@ -185,3 +185,5 @@ runtime:                     # leggo serve: the robot state machine and the cmd_
   command_timeout: 0.5       # s; assumed: ten missed messages of 20 Hz teleop
   takeover_after: 0.5        # s; assumed: as the timeout: an operator silent that long has let go
   driver_timeout_periods: 2  # periods (serve --plant shm); assumed: tolerates one late frame of an 800 Hz bus
+  path_speed: 0.5            # m/s along rt/goal_pose and rt/plan; assumed: the paper's headline speed
+  goal_tolerance: 0.2        # m; assumed: a body half-width, as the shipped path scenarios

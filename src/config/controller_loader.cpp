@@ -227,6 +227,8 @@ RuntimeSettings readRuntime(Section s) {
   r.takeover_after = s.number("takeover_after", {0.01, 10.0}, "s", "silence before another cmd_vel writer may take over");
   r.driver_timeout_periods = static_cast<int>(
       s.integer("driver_timeout_periods", 1, 100, "periods", "age of a hardware driver's newest state that stops the robot"));
+  r.path_speed = s.number("path_speed", {0.01, 5.0}, "m/s", "speed along a goal or plan that arrives over DDS");
+  r.goal_tolerance = s.number("goal_tolerance", {0.01, 5.0}, "m", "a DDS goal or plan is reached within this");
   s.finish();
   return r;
 }

@@ -166,6 +166,24 @@ void encode(const PoseWithCovarianceStamped& m, Bytes& out) {
   w.doubles(m.covariance);
 }
 
+void encode(const PoseStamped& m, Bytes& out) {
+  Writer w(out);
+  w.header(m.header);
+  w.vec3(m.position);
+  w.quat(m.orientation);
+}
+
+void encode(const Path& m, Bytes& out) {
+  Writer w(out);
+  w.header(m.header);
+  w.put<std::uint32_t>(static_cast<std::uint32_t>(m.poses.size()));
+  for (const PoseStamped& p : m.poses) {
+    w.header(p.header);
+    w.vec3(p.position);
+    w.quat(p.orientation);
+  }
+}
+
 void encode(const TFMessage& m, Bytes& out) {
   Writer w(out);
   w.put<std::uint32_t>(static_cast<std::uint32_t>(m.transforms.size()));
@@ -280,6 +298,33 @@ bool decode(const Bytes& in, PoseWithCovarianceStamped& m) {
     return false;
   }
   m = p;
+  return true;
+}
+
+bool decode(const Bytes& in, PoseStamped& m) {
+  Reader r(in);
+  PoseStamped p;
+  if (!r.encapsulationOk() || !r.header(p.header) || !r.vec3(p.position) || !r.quat(p.orientation) || !r.atEnd()) {
+    return false;
+  }
+  m = p;
+  return true;
+}
+
+bool decode(const Bytes& in, Path& m) {
+  Reader r(in);
+  Path out;
+  std::uint32_t n = 0;
+  if (!r.encapsulationOk() || !r.header(out.header) || !r.get(n)) return false;
+  // Each pose takes at least 4 + 4 + 5 + 56 bytes: a length beyond what the
+  // sample holds is refused before anything is allocated.
+  if (n > in.size() / 69) return false;
+  out.poses.resize(n);
+  for (PoseStamped& p : out.poses) {
+    if (!r.header(p.header) || !r.vec3(p.position) || !r.quat(p.orientation)) return false;
+  }
+  if (!r.atEnd()) return false;
+  m = std::move(out);
   return true;
 }
 

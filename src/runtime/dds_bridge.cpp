@@ -77,8 +77,12 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   dds::DataWriter* clock_writer = nullptr;
   dds::DataWriter* diagnostics_writer = nullptr;
   dds::DataWriter* pose_writer = nullptr;   // operator: a SLAM's poses (tests, a stand-in SLAM)
+  dds::DataWriter* goal_writer = nullptr;   // operator: a goal, a plan (tests, a stand-in planner)
+  dds::DataWriter* plan_writer = nullptr;
   dds::DataReader* reader = nullptr;
   dds::DataReader* pose_reader = nullptr;   // robot: rt/slam/pose
+  dds::DataReader* goal_reader = nullptr;   // robot: rt/goal_pose
+  dds::DataReader* plan_reader = nullptr;   // robot: rt/plan
   dds::DataReader* tf_reader = nullptr;           // operator: what a ROS tool would see
   dds::DataReader* tf_static_reader = nullptr;
   dds::DataReader* description_reader = nullptr;
@@ -95,6 +99,9 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   ros::DiagnosticArray diagnostics;
   ros::PoseWithCovarianceStamped pose;
   bool have_pose = false;
+  ros::PoseStamped goal;
+  ros::Path plan;
+  bool have_goal = false, have_plan = false;
   bool have_tf = false, have_tf_static = false, have_description = false, have_diagnostics = false;
   BridgeCounters counts;  // guarded by mutex
   CommandArbiter arbiter{0.5};
@@ -107,7 +114,10 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
     if (registered.insert(type).second) {
       // The largest message of a type: a JointState of 18 joints is under
       // 1 kB; a String carries the URDF (13 kB for Bruce).
-      const std::uint32_t max_size = std::strcmp(type, ros::kStringType) == 0 ? 262144u : 8192u;
+      // A Path of 4096 poses (the controller's capacity) is about 330 kB.
+      const std::uint32_t max_size = std::strcmp(type, ros::kStringType) == 0 ? 262144u
+                                     : std::strcmp(type, ros::kPathType) == 0 ? 1048576u
+                                                                              : 8192u;
       dds::TypeSupport support(new CdrBytesType(type, max_size));
       support.register_type(participant);
     }
@@ -163,6 +173,17 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
       }
       if (r == diagnostics_reader) {
         if (ros::decode(bytes, diagnostics)) have_diagnostics = true;
+        continue;
+      }
+      if (r == goal_reader || r == plan_reader) {  // decoded here, judged by the path follower
+        ++counts.path_received;
+        const bool ok = r == goal_reader ? ros::decode(bytes, goal) : ros::decode(bytes, plan);
+        if (!ok) {
+          ++counts.path_malformed;
+        } else {
+          (r == goal_reader ? have_goal : have_plan) = true;
+          (r == goal_reader ? have_plan : have_goal) = false;  // the newer of the two counts
+        }
         continue;
       }
       if (r == pose_reader) {  // decoded here, judged by the controller (map_localizer.hpp)
@@ -258,9 +279,13 @@ DdsBridge::DdsBridge(BridgeRole role, const DdsOptions& options) : impl_(std::ma
     impl_->diagnostics_writer = impl_->writer(ros::kDiagnosticsTopic, ros::kDiagnosticArrayType);
     impl_->reader = impl_->readerFor(ros::kCmdVelTopic, ros::kTwistType);
     impl_->pose_reader = impl_->readerFor(ros::kSlamPoseTopic, ros::kPoseWithCovarianceStampedType);
+    impl_->goal_reader = impl_->readerFor(ros::kGoalPoseTopic, ros::kPoseStampedType);
+    impl_->plan_reader = impl_->readerFor(ros::kPlanTopic, ros::kPathType);
   } else {
     impl_->cmd_writer = impl_->writer(ros::kCmdVelTopic, ros::kTwistType);
     impl_->pose_writer = impl_->writer(ros::kSlamPoseTopic, ros::kPoseWithCovarianceStampedType);
+    impl_->goal_writer = impl_->writer(ros::kGoalPoseTopic, ros::kPoseStampedType);
+    impl_->plan_writer = impl_->writer(ros::kPlanTopic, ros::kPathType);
     impl_->reader = impl_->readerFor(ros::kOdomTopic, ros::kOdometryType);
     impl_->tf_reader = impl_->readerFor(ros::kTfTopic, ros::kTFMessageType);
     impl_->tf_static_reader = impl_->readerFor(ros::kTfStaticTopic, ros::kTFMessageType, Impl::Profile::Latched);
@@ -321,6 +346,14 @@ void DdsBridge::publish(const ros::PoseWithCovarianceStamped& m) {
   ros::encode(m, impl_->scratch);
   impl_->send(impl_->pose_writer, impl_->scratch);
 }
+void DdsBridge::publish(const ros::PoseStamped& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->goal_writer, impl_->scratch);
+}
+void DdsBridge::publish(const ros::Path& m) {
+  ros::encode(m, impl_->scratch);
+  impl_->send(impl_->plan_writer, impl_->scratch);
+}
 void DdsBridge::publishRawPose(const ros::Bytes& bytes) {
   ros::Bytes copy = bytes;
   impl_->send(impl_->pose_writer, copy);
@@ -347,6 +380,22 @@ bool DdsBridge::takePose(ros::PoseWithCovarianceStamped& out) {
   out = impl_->pose;
   impl_->have_pose = false;
   return true;
+}
+
+PathRequest DdsBridge::takePathRequest(ros::PoseStamped& goal, ros::Path& plan) {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (impl_->have_plan) {
+    std::swap(plan.poses, impl_->plan.poses);  // no copy, no allocation on the taker's side
+    plan.header = impl_->plan.header;
+    impl_->have_plan = false;
+    return PathRequest::Plan;
+  }
+  if (impl_->have_goal) {
+    goal = impl_->goal;
+    impl_->have_goal = false;
+    return PathRequest::Goal;
+  }
+  return PathRequest::None;
 }
 
 bool DdsBridge::latestOdometry(ros::Odometry& out) {

@@ -20,6 +20,8 @@ void ServeLoop::configure(config::RobotSetup setup, const ServeSettings& setting
   state_every_ = std::max(1L, std::lround(1.0 / (50.0 * live_->period())));  // 50 Hz
   command_age_us_.clear();
   command_age_us_.reserve(100000);
+  waypoints_.reserve(control::PathFollowerData::kCapacity);
+  paths_ = {};
 }
 
 void ServeLoop::activate(ServePlant& plant) {
@@ -64,10 +66,17 @@ TickReport ServeLoop::update() {
   ros::Twist incoming;
   double age = 0.0;
   if (bridge_->takeCommand(incoming, &age)) {
+    // An operator who asks to move takes over from a path being followed.
+    const bool moves = incoming.linear.x != 0.0 || incoming.linear.y != 0.0 || incoming.angular.z != 0.0;
+    if (moves && live_->controller().path().active) {
+      live_->clearPath();
+      ++paths_.cancelled;
+    }
     guard_->submit({incoming.linear.x, incoming.linear.y, incoming.angular.z}, now);
     if (command_age_us_.size() < command_age_us_.capacity()) command_age_us_.push_back(1e6 * age);
   }
   if (bridge_->takePose(pose_in_)) live_->correctPose(poseCorrectionFrom(pose_in_), sensed->time);
+  takePathRequest();
   plant_->apply(live_->control(*sensed, guard_->current(now)));
   if (k % state_every_ == 0)
     publisher_->publishState(*live_, *sensed, plant_->truth(truth_) ? &truth_ : nullptr, now);
@@ -75,11 +84,50 @@ TickReport ServeLoop::update() {
   return report;
 }
 
+namespace {
+
+// A waypoint at a pose, with the heading of its orientation (NaN for one
+// that is not a unit quaternion, which the follower refuses) or none.
+control::Waypoint waypointAt(const ros::PoseStamped& p, bool with_heading) {
+  return {p.position.x, p.position.y, with_heading ? headingOfUnit(p.orientation) : 0.0, with_heading};
+}
+
+}  // namespace
+
+// A goal is walked in a straight line from where the robot is in the map;
+// a plan as given, facing along it, to its last pose's heading.
+void ServeLoop::takePathRequest() {
+  const PathRequest request = bridge_->takePathRequest(goal_in_, plan_in_);
+  if (request == PathRequest::None) return;
+  const std::string& frame = request == PathRequest::Goal ? goal_in_.header.frame_id : plan_in_.header.frame_id;
+  if (!frame.empty() && frame != "map") {
+    ++paths_.wrong_frame;
+    return;
+  }
+  waypoints_.clear();
+  if (request == PathRequest::Goal) {
+    const control::BodyEstimate& here = live_->controller().mapEstimate();
+    waypoints_.push_back({here.position.x(), here.position.y(), 0.0, false});
+    waypoints_.push_back(waypointAt(goal_in_, true));
+  } else {
+    if (plan_in_.poses.size() > waypoints_.capacity()) {  // more than the follower holds
+      ++paths_.refused;
+      return;
+    }
+    for (std::size_t i = 0; i < plan_in_.poses.size(); ++i)
+      waypoints_.push_back(waypointAt(plan_in_.poses[i], i + 1 == plan_in_.poses.size()));
+  }
+  const config::RuntimeSettings& rs = live_->runtimeSettings();
+  const control::PathError error = live_->setPath(waypoints_, rs.path_speed, rs.goal_tolerance);
+  ++(error == control::PathError::None ? paths_.accepted : paths_.refused);
+}
+
 ServeSummary ServeLoop::deactivate() {
   ServeSummary s;
   if (!active()) return s;
   s.bridge = bridge_->counters();
   s.guard = guard_->counters();
+  s.paths = paths_;
   s.plant_time = plant_time_;
   s.command_age_us = command_age_us_;
   publisher_.reset();
@@ -108,6 +156,9 @@ void ServeLoop::printSummary(const ServeSummary& s, const ServePlant& plant, con
               u(b.other_writer), u(b.writers), u(b.handovers));
   std::printf("  command guard: %llu accepted, %llu clamped, %llu watchdog stops\n", u(s.guard.accepted),
               u(s.guard.clamped), u(s.guard.timeouts));
+  std::printf("  goal_pose and plan: %llu samples received, %llu malformed; %llu followed, %llu refused, %llu in a "
+              "frame other than map, %llu cancelled by cmd_vel\n", u(b.path_received), u(b.path_malformed),
+              u(s.paths.accepted), u(s.paths.refused), u(s.paths.wrong_frame), u(s.paths.cancelled));
   const auto& corrections = live_->controller().localizer().counts;
   const auto n = [&](control::CorrectionResult r) { return u(static_cast<std::uint64_t>(corrections[static_cast<std::size_t>(r)])); };
   using control::CorrectionResult;

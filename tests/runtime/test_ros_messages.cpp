@@ -189,6 +189,58 @@ TEST(RosMessages, PoseWithCovarianceStampedMatchesTheReferenceLayoutAndBecomesAC
   EXPECT_TRUE(std::isnan(runtime::poseCorrectionFrom(m).yaw));
 }
 
+TEST(RosMessages, PathAndPoseStampedMatchTheReferenceLayout) {
+  Path m;
+  m.header.stamp = {2, 0};
+  m.header.frame_id = "map";
+  PoseStamped a, b;
+  a.header.frame_id = "map";
+  a.position = {1.0, 0.0, 0.0};
+  b.header = {{2, 5}, "m"};
+  b.position = {2.0, 1.0, 0.0};
+  b.orientation = {0.0, 0.0, 1.0, 0.0};
+  m.poses = {a, b};
+  Ref r;
+  r.u32(2);
+  r.u32(0);
+  r.u32(4);
+  r.text("map");  // @12..16
+  r.u32(2);       // the sequence's length @16
+  r.u32(0);       // a's stamp @20
+  r.u32(0);
+  r.u32(4);
+  r.text("map");  // @32..36
+  r.pad(4);       // to @40 for the doubles
+  for (double v : {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}) r.f64(v);  // @40..96
+  r.u32(2);       // b's stamp @96
+  r.u32(5);
+  r.u32(2);
+  r.text("m");    // @108..110
+  r.pad(2);       // to @112
+  for (double v : {2.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0}) r.f64(v);
+  Bytes out;
+  encode(m, out);
+  EXPECT_EQ(out, r.b);
+  Path back;
+  ASSERT_TRUE(decode(out, back));
+  ASSERT_EQ(back.poses.size(), 2u);
+  EXPECT_EQ(back.poses[1].position.y, 1.0);
+  EXPECT_EQ(back.poses[1].header.frame_id, "m");
+  // A length the sample cannot hold is refused before anything is allocated.
+  Bytes lying = out;
+  lying[20] = 0xff;
+  lying[21] = 0xff;
+  lying[22] = 0xff;
+  EXPECT_FALSE(decode(lying, back));
+  EXPECT_EQ(back.poses.size(), 2u);
+  PoseStamped goal;
+  encode(b, out);
+  ASSERT_TRUE(decode(out, goal));
+  EXPECT_EQ(goal.orientation.z, 1.0);
+  out.push_back(0);
+  EXPECT_FALSE(decode(out, goal));
+}
+
 TEST(RosMessages, TfMessageMatchesTheReferenceAndRoundTrips) {
   TFMessage m;
   TransformStamped t;

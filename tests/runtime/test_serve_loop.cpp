@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <thread>
 #include <string>
@@ -184,6 +185,74 @@ TEST(ServeLoop, TakesASlamsPosesOverDdsFusingTheGoodAndCountingTheRest) {
   EXPECT_GE(summary.bridge.slam_received, 6u);
   EXPECT_GE(summary.bridge.slam_malformed, 1u);
   EXPECT_EQ(count(control::CorrectionResult::Fused), 1);  // the robot walks on its own estimate
+}
+
+TEST(ServeLoop, WalksAPlanOrAGoalFromDdsAndRefusesBadOnes) {
+  const config::RobotSetup setup = config::loadRobotSetup(shippedFiles());
+  ScriptedPlant plant(setup.robot, setup.runtime.machine.sit_height, 1 << 30, 0);
+  ServeLoop loop;
+  loop.configure(setup, {90, true});
+  loop.activate(plant);
+  DdsOptions options;
+  options.domain = 90;
+  DdsBridge planner(BridgeRole::Operator, options);
+  const control::PathFollowerData& path = loop.robot().controller().path();
+  // Sends, then ticks until done, sending again now and then while
+  // discovery has not matched the two participants yet.
+  const auto until = [&](const std::function<void()>& send, const std::function<bool()>& done) {
+    send();
+    for (int k = 0; k < 1000 && !done(); ++k) {
+      loop.update();
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (k % 100 == 99) send();
+    }
+    return done();
+  };
+  ros::Path plan;
+  plan.header.frame_id = "map";
+  for (int i = 0; i < 50; ++i) {
+    ros::PoseStamped p;
+    p.position = {0.2 * i, 0.1 * std::sin(0.2 * i), 0.0};
+    plan.poses.push_back(p);
+  }
+  ASSERT_TRUE(until([&] { planner.publish(plan); }, [&] { return path.active; }));
+  EXPECT_EQ(path.points.size(), 50u);
+  EXPECT_TRUE(path.points.back().has_heading);  // the last pose's, the identity: 0
+  EXPECT_EQ(path.points.back().heading, 0.0);
+  EXPECT_EQ(path.speed, setup.runtime.path_speed);
+  // An operator who asks to move takes over.
+  ros::Twist move;
+  move.linear.x = 0.2;
+  ASSERT_TRUE(until([&] { planner.publish(move); }, [&] { return !path.active; }));
+  // Refused: a NaN, one point, a frame other than map; the summary counts them.
+  ros::Path bad = plan;
+  bad.poses[7].position.y = std::numeric_limits<double>::quiet_NaN();
+  ros::Path one = plan;
+  one.poses.resize(1);
+  ros::Path odom = plan;
+  odom.header.frame_id = "odom";
+  const auto judged = [&] { return loop.paths().refused + loop.paths().wrong_frame; };
+  for (const ros::Path* p : {&bad, &one, &odom}) {
+    const auto before = judged();
+    ASSERT_TRUE(until([&] { planner.publish(*p); }, [&] { return judged() > before; })) << p->header.frame_id;
+    EXPECT_FALSE(path.active);
+  }
+  EXPECT_EQ(loop.paths().refused, 2u);  // the NaN and the single point
+  EXPECT_EQ(loop.paths().wrong_frame, 1u);
+  // A goal: walked from where the robot is in the map.
+  ros::PoseStamped goal;
+  goal.header.frame_id = "map";
+  goal.position = {3.0, 1.0, 0.0};
+  goal.orientation = {0.0, 0.0, std::sin(0.25), std::cos(0.25)};
+  ASSERT_TRUE(until([&] { planner.publish(goal); }, [&] { return path.active; }));
+  ASSERT_EQ(path.points.size(), 2u);
+  EXPECT_EQ(path.points[1].x, 3.0);
+  EXPECT_NEAR(path.points[1].heading, 0.5, 1e-12);
+  EXPECT_NEAR(path.points[0].x, loop.robot().controller().mapEstimate().position.x(), 0.05);
+  const ServeSummary s = loop.deactivate();
+  EXPECT_GE(s.paths.accepted, 2u);
+  EXPECT_EQ(s.paths.cancelled, 1u);
+  EXPECT_GE(s.bridge.path_received, 5u);
 }
 
 TEST(ServeLoop, AnUpdateBeforeActivationDoesNothing) {

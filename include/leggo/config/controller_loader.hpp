@@ -17,6 +17,8 @@ struct RuntimeSettings {
   runtime::CommandLimits command;
   double takeover_after = 0.0;  ///< s of silence before another cmd_vel writer may take over
   int driver_timeout_periods = 0;  ///< control periods a hardware driver's state may age before an e-stop
+  double path_speed = 0.0;      ///< m/s along a goal or plan that arrives over DDS
+  double goal_tolerance = 0.0;  ///< m, arrived within this of its last point
 };
 
 /// The controller file: the controller's parameters and the runtime's limits.

@@ -67,6 +67,18 @@ struct PoseWithCovarianceStamped {
   std::array<double, 36> covariance{};
 };
 
+/// geometry_msgs/PoseStamped: a pose in `header.frame_id`.
+struct PoseStamped {
+  Header header;
+  Vector3 position;
+  Quaternion orientation;
+};
+/// nav_msgs/Path: poses in `header.frame_id`, in order.
+struct Path {
+  Header header;
+  std::vector<PoseStamped> poses;
+};
+
 /// geometry_msgs/TransformStamped: `child_frame_id`'s pose in `header.frame_id`.
 struct TransformStamped {
   Header header;
@@ -136,7 +148,11 @@ inline constexpr const char* kClockTopic = "rt/clock";          ///< simulated t
 inline constexpr const char* kDiagnosticArrayType = "diagnostic_msgs::msg::dds_::DiagnosticArray_";
 inline constexpr const char* kDiagnosticsTopic = "rt/diagnostics";  ///< per-leg health, the IMU, the robot's state
 inline constexpr const char* kPoseWithCovarianceStampedType = "geometry_msgs::msg::dds_::PoseWithCovarianceStamped_";
-inline constexpr const char* kSlamPoseTopic = "rt/slam/pose";  ///< a SLAM's map pose of the body, into the map -> odom transform
+inline constexpr const char* kSlamPoseTopic = "rt/slam/pose";
+inline constexpr const char* kPoseStampedType = "geometry_msgs::msg::dds_::PoseStamped_";
+inline constexpr const char* kPathType = "nav_msgs::msg::dds_::Path_";
+inline constexpr const char* kGoalPoseTopic = "rt/goal_pose";  ///< a goal to walk to (rviz's 2D Goal Pose)
+inline constexpr const char* kPlanTopic = "rt/plan";            ///< a path to walk (a planner's plan)  ///< a SLAM's map pose of the body, into the map -> odom transform
 
 void encode(const Twist& m, Bytes& out);
 void encode(const Imu& m, Bytes& out);
@@ -148,6 +164,8 @@ void encode(const Clock& m, Bytes& out);
 void encode(const DiagnosticArray& m, Bytes& out);
 void encode(const FootContacts& m, Bytes& out);
 void encode(const PoseWithCovarianceStamped& m, Bytes& out);
+void encode(const PoseStamped& m, Bytes& out);
+void encode(const Path& m, Bytes& out);
 
 /// The ROS 2 message definition of a type ("geometry_msgs/msg/Twist"), as
 /// rosbag2 embeds it in an MCAP schema (encoding "ros2msg"): its own .msg
@@ -162,5 +180,7 @@ bool decode(const Bytes& in, TFMessage& m);
 bool decode(const Bytes& in, String& m);
 bool decode(const Bytes& in, DiagnosticArray& m);
 bool decode(const Bytes& in, PoseWithCovarianceStamped& m);
+bool decode(const Bytes& in, PoseStamped& m);
+bool decode(const Bytes& in, Path& m);
 
 }  // namespace leggo::ros

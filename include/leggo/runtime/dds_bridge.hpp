@@ -8,7 +8,8 @@
 // rt/robot_description (latched: the fixed frames and the URDF), rt/clock
 // (simulated time), rt/diagnostics (DiagnosticArray: per-leg health, the
 // IMU, the robot's state); in, rt/slam/pose (PoseWithCovarianceStamped: a
-// SLAM's pose of the body in its map, for the map → odom transform) with ROS 2's type
+// SLAM's pose of the body in its map, for the map → odom transform), and
+// rt/goal_pose (PoseStamped) and rt/plan (Path) to walk, with ROS 2's type
 // names and CDR bytes (ros_messages.hpp), and ROS 2's default QoS (reliable,
 // volatile, keep last 10). Localhost only by default (ROS_LOCALHOST_ONLY=1):
 // the participant uses UDPv4 whitelisted to 127.0.0.1 and finds its peers by
@@ -40,9 +41,9 @@ struct DdsOptions {
 };
 
 enum class BridgeRole : unsigned char {
-  Robot,     ///< subscribes cmd_vel and slam/pose; publishes odom, ground_truth/odom, joint_states, imu, tf, tf_static,
+  Robot,     ///< subscribes cmd_vel, slam/pose, goal_pose and plan; publishes odom, ground_truth/odom, joint_states, imu, tf, tf_static,
              ///< robot_description, clock, diagnostics
-  Operator,  ///< publishes cmd_vel and slam/pose; subscribes odom, tf, tf_static, robot_description, diagnostics (teleop, tests)
+  Operator,  ///< publishes cmd_vel, slam/pose, goal_pose and plan; subscribes odom, tf, tf_static, robot_description, diagnostics (teleop, tests)
 };
 
 /// What arrived on the topic the bridge listens to (cmd_vel for the robot,
@@ -58,7 +59,12 @@ struct BridgeCounters {
   std::uint64_t writers = 0;       ///< distinct writers of valid cmd_vel samples (up to 16)
   std::uint64_t slam_received = 0;   ///< rt/slam/pose samples that arrived (robot role)
   std::uint64_t slam_malformed = 0;  ///< of those, the ones that did not decode
+  std::uint64_t path_received = 0;   ///< rt/goal_pose and rt/plan samples that arrived (robot role)
+  std::uint64_t path_malformed = 0;  ///< of those, the ones that did not decode
 };
+
+/// What takePathRequest() found.
+enum class PathRequest { None, Goal, Plan };
 
 class DdsBridge {
  public:
@@ -101,6 +107,14 @@ class DdsBridge {
   /// The newest rt/slam/pose sample that decoded since the last call (robot
   /// role); false if none. Whether to trust it is the controller's call.
   bool takePose(ros::PoseWithCovarianceStamped& out);
+  /// A goal (rt/goal_pose) or a plan (rt/plan) to walk, operator role.
+  void publish(const ros::PoseStamped& m);
+  void publish(const ros::Path& m);
+  /// The newest goal or plan that decoded since the last call (robot role),
+  /// into `goal` or `plan`: a plan's poses are swapped in, so the taker's
+  /// storage goes back to the listener, and taking allocates nothing once
+  /// both hold a plan's worth.
+  PathRequest takePathRequest(ros::PoseStamped& goal, ros::Path& plan);
 
   BridgeCounters counters() const;
   /// Matched remote endpoints of our readers and writers (for waiting on discovery).

@@ -39,6 +39,11 @@ class LiveRobot {
   control::CorrectionResult correctPose(const control::PoseCorrection& c, double now) {
     return controller_.correctPose(c, now);
   }
+  /// A path to walk (map frame) instead of the twists, and its cancellation.
+  control::PathError setPath(std::span<const control::Waypoint> points, double speed, double goal_tolerance) {
+    return controller_.setPath(points, speed, goal_tolerance);
+  }
+  void clearPath() { controller_.clearPath(); }
   double period() const { return controller_.period(); }
   control::ControllerMode mode() const { return controller_.params().mode; }
   const config::RuntimeSettings& runtimeSettings() const { return setup_.runtime; }

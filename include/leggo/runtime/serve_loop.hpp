@@ -46,8 +46,17 @@ struct TickReport {
 };
 
 /// What serve says at the end: deactivate() keeps it.
+/// What became of the goals and plans that arrived (rt/goal_pose, rt/plan).
+struct PathCounters {
+  std::uint64_t accepted = 0;     ///< handed to the path follower
+  std::uint64_t refused = 0;      ///< the follower refused it (control::PathError: too few or many points, NaN, ...)
+  std::uint64_t wrong_frame = 0;  ///< in a frame other than map (or none)
+  std::uint64_t cancelled = 0;    ///< a path followed, cancelled by a cmd_vel that asked to move
+};
+
 struct ServeSummary {
   BridgeCounters bridge;
+  PathCounters paths;
   CommandCounters guard;
   double plant_time = 0.0;  ///< s, the plant's last
   std::vector<double> command_age_us;
@@ -73,6 +82,8 @@ class ServeLoop {
   bool active() const { return plant_ != nullptr; }
   const LiveRobot& robot() const { return *live_; }
   double plantTime() const { return plant_time_; }
+  /// What became of the goals and plans that arrived so far.
+  const PathCounters& paths() const { return paths_; }
   /// Whether the robot is e-stopped (a silent plant, or its own limits).
   bool stopped() const { return live_ && live_->machine().state() == RobotState::EStop; }
   /// The summary on stdout, its first line headed `program` (the plant's own part included).
@@ -95,6 +106,11 @@ class ServeLoop {
   bool silent_ = false;
   PlantTruth truth_;
   ros::PoseWithCovarianceStamped pose_in_;  // reused: its frame_id's storage is kept from tick to tick
+  ros::PoseStamped goal_in_;                // likewise
+  ros::Path plan_in_;                       // swapped with the bridge's (takePathRequest)
+  std::vector<control::Waypoint> waypoints_;  // reserved to the follower's capacity
+  PathCounters paths_;
+  void takePathRequest();
   std::vector<double> command_age_us_;
 };
 
