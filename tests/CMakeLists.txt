@@ -145,6 +145,12 @@ add_test(NAME cli.bench_tick_json COMMAND leggo bench tick --json --ticks 2000 -
   --controller ${PROJECT_SOURCE_DIR}/config/controller.yaml)
 set_tests_properties(cli.bench_tick_json PROPERTIES
   PASS_REGULAR_EXPRESSION "\"allocations_per_tick\": 0\\.0,[^}]*\"median_us\"[^}]*\"p999_us\"[^}]*\"p99_us\"")
+# The same following a full path with pose corrections fused (issue 32).
+add_test(NAME cli.bench_tick_path_json COMMAND leggo bench tick --json --ticks 2000 --no-realtime --path
+  --robot ${PROJECT_SOURCE_DIR}/config/robots/bruce.yaml --gaits ${PROJECT_SOURCE_DIR}/config/gaits.yaml
+  --controller ${PROJECT_SOURCE_DIR}/config/controller.yaml)
+set_tests_properties(cli.bench_tick_path_json PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"allocations_per_tick\": 0\\.0,[^}]*\"correction_ticks\": [1-9]")
 add_test(NAME cli.run_exit_codes COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DDATA=${CMAKE_CURRENT_SOURCE_DIR}/data
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_exit.cmake)

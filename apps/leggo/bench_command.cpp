@@ -7,6 +7,10 @@
 // changes direction every 100 ms (some of the new commands clamped), and the
 // ticks that receive a new command are reported apart from the steady ones:
 // medians of wall time, and the worst command-change tick's thread CPU time.
+// With --path the controller follows a path of 4096 points (its capacity)
+// instead of the command, its localization on, and a SLAM's pose, 0.2 s
+// late, is fused every second inside the tick that takes it: those ticks are
+// reported apart too, their worst case with them.
 // Build type Release for numbers worth quoting.
 #include <algorithm>
 #include <chrono>
@@ -42,6 +46,7 @@ struct BenchOptions {
   bool json = false;
   bool realtime = true;
   bool turning = false;
+  bool path = false;
   int ticks = 40000;
   ConfigFiles files;
 };
@@ -62,6 +67,29 @@ trajectory::Twist turningCommand(int n) {
   return {speed * std::cos(heading), speed * std::sin(heading), 0.4 * std::sin(2.3 * heading)};
 }
 
+// A SLAM's pose of the body 0.2 s ago, 2 cm off the odometry then.
+control::PoseCorrection slamPose(const control::Controller& controller, double now) {
+  const control::BodyEstimate& e = controller.estimate();
+  control::PoseCorrection c;
+  c.stamp = now - 0.2;
+  c.x = e.position.x() - 0.2 * e.velocity.x() + 0.02;
+  c.y = e.position.y() - 0.2 * e.velocity.y();
+  c.yaw = 0.0;
+  c.covariance = 1e-4 * Eigen::Matrix3d::Identity();
+  return c;
+}
+
+// A zigzag ahead of the body, 2.5 cm a point, as many as the follower holds.
+std::vector<control::Waypoint> benchPath(const control::Controller& controller) {
+  std::vector<control::Waypoint> path(control::PathFollowerData::kCapacity);
+  const double x0 = controller.mapEstimate().position.x(), y0 = controller.mapEstimate().position.y();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const double s = 0.025 * static_cast<double>(i);
+    path[i] = {x0 + s, y0 + 0.5 * std::sin(0.2 * s), 0.0, false};
+  }
+  return path;
+}
+
 double cpuMicros(const timespec& from, const timespec& to) {
   return 1e6 * static_cast<double>(to.tv_sec - from.tv_sec) + 1e-3 * static_cast<double>(to.tv_nsec - from.tv_nsec);
 }
@@ -69,13 +97,14 @@ double cpuMicros(const timespec& from, const timespec& to) {
 struct TickSamples {
   std::vector<double> steady, changed;       // wall time per tick, us: without and with a new command
   std::vector<double> change_cpu;             // thread CPU time of command-change ticks, us
+  std::vector<double> corrected;              // wall time of ticks that fused a pose correction (--path), us
   std::size_t allocations = 0;
   int clamped_changes = 0;
 };
 
 TickSamples timeTicks(control::Controller& controller, plant::PlantState& state, const BenchOptions& o) {
   TickSamples t;
-  for (auto* v : {&t.steady, &t.changed, &t.change_cpu}) v->reserve(static_cast<std::size_t>(o.ticks));
+  for (auto* v : {&t.steady, &t.changed, &t.change_cpu, &t.corrected}) v->reserve(static_cast<std::size_t>(o.ticks));
   plant::JointCommand command;
   const int change_every = static_cast<int>(std::lround(0.1 / controller.period()));  // 100 ms
   trajectory::Twist current{0.5, 0.0, 0.0};
@@ -88,12 +117,14 @@ TickSamples timeTicks(control::Controller& controller, plant::PlantState& state,
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
     const auto t0 = Clock::now();
     state.time += controller.period();
+    const bool correct = o.path && k % 800 == 400;  // once a second at 800 Hz
+    if (correct) controller.correctPose(slamPose(controller, state.time), state.time);
     controller.tick(state, current, command);
     const auto t1 = Clock::now();
     ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
     t.allocations += diagnostics::allocationCount() - before;
     const double us = std::chrono::duration<double, std::micro>(t1 - t0).count();
-    (change ? t.changed : t.steady).push_back(us);
+    (correct ? t.corrected : change ? t.changed : t.steady).push_back(us);
     if (change) {
       t.change_cpu.push_back(cpuMicros(c0, c1));
       if (controller.locomotionOutput().limit.clamped()) ++t.clamped_changes;
@@ -107,6 +138,7 @@ nlohmann::json tickReport(const TickSamples& t, const BenchOptions& o, double co
                           const runtime::RealTimeStatus& rt) {
   std::vector<double> all = t.steady;
   all.insert(all.end(), t.changed.begin(), t.changed.end());
+  all.insert(all.end(), t.corrected.begin(), t.corrected.end());
   nlohmann::json out = {{"median_us", diagnostics::percentile(all, 0.5)},
                         {"p99_us", diagnostics::percentile(all, 0.99)},
                         {"p999_us", diagnostics::percentile(all, 0.999)},
@@ -117,12 +149,18 @@ nlohmann::json tickReport(const TickSamples& t, const BenchOptions& o, double co
                         {"sched_fifo", rt.fifo},
                         {"memory_locked", rt.memory_locked},
                         {"turning", o.turning},
+                        {"path", o.path},
 #ifdef NDEBUG
                         {"build", "release"}
 #else
                         {"build", "debug"}
 #endif
   };
+  if (o.path) {
+    out["correction_ticks"] = t.corrected.size();
+    out["correction_median_us"] = diagnostics::percentile(t.corrected, 0.5);
+    out["correction_max_us"] = diagnostics::percentile(t.corrected, 1.0);
+  }
   if (o.turning) {
     out["steady_median_us"] = diagnostics::percentile(t.steady, 0.5);
     out["change_median_us"] = diagnostics::percentile(t.changed, 0.5);
@@ -137,12 +175,17 @@ nlohmann::json tickReport(const TickSamples& t, const BenchOptions& o, double co
 
 void printTickReport(const nlohmann::json& out, const BenchOptions& o, double control_rate) {
   std::printf("controller tick, six legs, tripod %s on a kinematic plant, %d ticks\n",
-              o.turning ? "with a new direction every 100 ms" : "0.5 m/s", o.ticks);
+              o.path ? "following a path at 0.5 m/s" : o.turning ? "with a new direction every 100 ms" : "0.5 m/s", o.ticks);
   std::printf("  median %.2f us, p99 %.2f us, p99.9 %.2f us, max %.2f us (budget %.0f us at %.0f Hz)\n",
               out["median_us"].get<double>(), out["p99_us"].get<double>(), out["p999_us"].get<double>(),
               out["max_us"].get<double>(), out["budget_us"].get<double>(), control_rate);
   std::printf("  allocations per tick: %g; SCHED_FIFO %s, memory %s\n", out["allocations_per_tick"].get<double>(),
               out["sched_fifo"].get<bool>() ? "yes" : "no", out["memory_locked"].get<bool>() ? "locked" : "not locked");
+  if (o.path) {
+    std::printf("  following a path of %zu points; ticks that fused a pose correction: median %.2f us, worst %.2f us "
+                "(%zu of them)\n", control::PathFollowerData::kCapacity, out["correction_median_us"].get<double>(),
+                out["correction_max_us"].get<double>(), out["correction_ticks"].get<std::size_t>());
+  }
   if (o.turning) {
     std::printf("  command-change ticks: median %.2f us vs steady %.2f us (%+.2f us); their CPU time median %.2f us, "
                 "p99 %.2f us, worst %.2f us; %zu changes, %d clamped\n",
@@ -155,7 +198,9 @@ void printTickReport(const nlohmann::json& out, const BenchOptions& o, double co
 
 int runTick(const BenchOptions& o) {
   const Configuration loaded = loadConfiguration(o.files);
-  control::Controller controller(loaded.robot, loaded.controller, loaded.gaits, "tripod");
+  control::ControllerParams params = loaded.controller;
+  params.localization.enabled = params.localization.enabled || o.path;
+  control::Controller controller(loaded.robot, params, loaded.gaits, "tripod");
   plant::PlantState state;
   state.q = controller.standingPosture();
   plant::JointCommand command;
@@ -163,6 +208,10 @@ int runTick(const BenchOptions& o) {
     state.time += controller.period();
     controller.tick(state, {0.5, 0.0, 0.0}, command);
     followCommand(controller, state);
+  }
+  if (o.path && controller.setPath(benchPath(controller), 0.5, 0.2) != control::PathError::None) {
+    std::cerr << "leggo bench: the benchmark's path was refused\n";
+    return 1;
   }
   // As the control loop would run: locked memory, SCHED_FIFO (when allowed).
   runtime::RealTimeStatus rt;
@@ -239,6 +288,8 @@ Runner addBenchCommand(CLI::App& app) {
   tick->add_flag("--json", o->json, "print machine-readable JSON");
   tick->add_flag("!--no-realtime", o->realtime, "skip SCHED_FIFO and mlockall");
   tick->add_flag("--turning", o->turning, "change the command's direction every 100 ms; report those ticks apart");
+  tick->add_flag("--path", o->path, "follow a path of the follower's full capacity, a SLAM pose fused every second; "
+                 "report the fusing ticks apart");
   tick->add_option("--ticks", o->ticks, "ticks to time")->check(CLI::Range(100, 10000000))->capture_default_str();
   tick->add_option("--robot", o->files.robot, "robot description YAML")->default_str("config/robots/bruce.yaml");
   tick->add_option("--gaits", o->files.gaits, "gait table YAML")->default_str("config/gaits.yaml");
