@@ -11,6 +11,7 @@
 
 #include "leggo/control/map_localizer.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
+#include "planar_estimate.hpp"
 
 namespace leggo::control {
 namespace {
@@ -28,13 +29,7 @@ MapLocalizerParams params() {
   return p;
 }
 
-BodyEstimate odom(double x, double y, double yaw) {
-  BodyEstimate e;
-  e.position = Eigen::Vector3d(x, y, 0.39);
-  e.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
-  e.valid = true;
-  return e;
-}
+BodyEstimate odom(double x, double y, double heading) { return test::planarEstimate(x, y, heading); }
 
 // The odometry's walk: an arc at 0.5 m/s turning at 0.1 rad/s.
 Eigen::Vector3d odomPose(double t) {

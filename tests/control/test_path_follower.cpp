@@ -11,6 +11,7 @@
 
 #include "leggo/control/path_follower.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
+#include "planar_estimate.hpp"
 
 namespace leggo::control {
 namespace {
@@ -30,13 +31,7 @@ PathFollowerParams params() {
   return p;
 }
 
-BodyEstimate at(double x, double y, double heading) {
-  BodyEstimate e;
-  e.position = Eigen::Vector3d(x, y, 0.39);
-  e.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()));
-  e.valid = true;
-  return e;
-}
+BodyEstimate at(double x, double y, double heading) { return test::planarEstimate(x, y, heading); }
 
 PathFollowerData following(std::vector<Waypoint> points, double speed = 0.5, double tolerance = 0.2) {
   PathFollowerData d;

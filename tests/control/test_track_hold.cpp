@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "leggo/control/track_hold.hpp"
+#include "planar_estimate.hpp"
 
 namespace leggo::control {
 namespace {
@@ -24,13 +25,7 @@ TrackHoldParams gains() {
   return p;
 }
 
-BodyEstimate at(double x, double y, double heading) {
-  BodyEstimate e;
-  e.position = Eigen::Vector3d(x, y, 0.39);
-  e.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()));
-  e.valid = true;
-  return e;
-}
+BodyEstimate at(double x, double y, double heading) { return test::planarEstimate(x, y, heading); }
 
 TEST(TrackHold, OnTheTrackNothingIsCorrected) {
   TrackHoldData d;
