@@ -175,7 +175,8 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
     }
   }
   // A run without a distance or a path reaches its target by running its duration.
-  if (scenario.distance <= 0.0 && scenario.path.empty() && !result.fell && !result.stalled && !result.interrupted && all_ok()) {
+  if (scenario.distance <= 0.0 && scenario.path.empty() && !result.fell && !result.stalled && !result.interrupted &&
+      all_ok()) {
     result.target_reached = true;
     result.time_to_target = p.sim.time();
   }
