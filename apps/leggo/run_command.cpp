@@ -158,7 +158,7 @@ int run(const RunCliOptions& o) {
   if (m.path.scored && !m.path.goal_reached) {
     std::fprintf(stderr, "leggo run: the path's goal was not reached (%.2f m from it at the end, goal_tolerance %.2f m)\n",
                  m.path.goal_error_m, scenario.path.goal_tolerance);
-    return kExitStalled;
+    return kExitShortOfGoal;
   }
   return kExitOk;
 }

@@ -148,6 +148,7 @@ PoolResult runPool(const std::vector<PooledRun>& runs, int jobs, ProgressOutput 
                        : s == 0                                 ? "ok"
                        : s == kExitFell                         ? "fell"
                        : s == kExitStalled                      ? "stalled"
+                       : s == kExitShortOfGoal                  ? "short of the goal"
                                                                 : "FAILED";
     progress.ended(runs[i].label, what);
   };

@@ -71,9 +71,9 @@ expect 2 "both.yaml:[0-9]+: key 'command'.*a command or a path, not both" "a com
 path_scenario distance.yaml '{x: 0, y: 0}, {x: 1, y: 0}' 'distance: 5'
 expect 2 "distance.yaml:[0-9]+: key 'distance'.*ends at its goal" "a distance on a path" "$leggo" run distance.yaml --out r
 [ ! -e r ] || fail "a refused path run left a folder"
-# A goal out of reach in the duration: the run ends, says so, exits 6.
+# A goal out of reach in the duration: the run ends, says so, exits 7.
 path_scenario far.yaml '{x: 0, y: 0}, {x: 20, y: 0}'
-expect 6 "the path's goal was not reached \([0-9.]+ m from it" "a goal 20 m off in 1.5 s" "$leggo" run far.yaml --out far_run
+expect 7 "the path's goal was not reached \([0-9.]+ m from it" "a goal 20 m off in 1.5 s" "$leggo" run far.yaml --out far_run
 rm -rf far_run
 # A command that does not exist is named, with the nearest one; `help` is one.
 expect 2 "no command 'runn'; did you mean 'run'\\?" "leggo runn" "$leggo" runn s.yaml

@@ -6,7 +6,7 @@ the path's polyline from the path's start (RMS and largest), the distance
 from the goal at the end and whether that is within the goal tolerance —
 an implementation independent of the C++ one. Also: the corrections were
 fused (metrics localization), the map pose columns are there, and a goal
-out of reach ends the run with exit 6.
+out of reach ends the run with exit 7.
 
 Usage: check_path_run.py LEGGO SOURCE_DIR WORK_DIR
 """
@@ -79,13 +79,13 @@ if "map_x" not in rows[0] or "map_yaw" not in rows[0]:
 print(f"path_bends with SLAM: cross-track {rms:.3f} m RMS, {worst:.3f} m max, goal {goal_error:.3f} m; "
       f"{fused} corrections fused")
 
-# A goal out of reach in the duration: exit 6, said so, the folder marked.
+# A goal out of reach in the duration: exit 7, said so, the folder marked.
 scenario["duration"] = 3.0
 with open(os.path.join(work, "short.yaml"), "w") as f:
     yaml.safe_dump(scenario, f)
 short = subprocess.run([leggo, "run", "short.yaml", "--out", "short", "--quiet"], cwd=work, capture_output=True,
                        text=True)
-if short.returncode != 6 or "the path's goal was not reached" not in short.stderr:
+if short.returncode != 7 or "the path's goal was not reached" not in short.stderr:
     problems.append(f"a goal out of reach: exit {short.returncode}, {short.stderr[-300:]!r}")
 elif json.load(open(os.path.join(work, "short", "metrics.json")))["target_reached"]:
     problems.append("a goal out of reach: target_reached true")
