@@ -125,8 +125,17 @@ def fig_path(w, context, figures):
     image = ax.imshow(z, origin="lower", extent=extent, cmap="terrain", aspect="equal", interpolation="nearest")
     bar = fig.colorbar(image, ax=ax, orientation="horizontal", fraction=0.06, pad=0.18, aspect=50)
     bar.set_label("ground height (m)")
+    path = (w.run.scenario.get("path") or {}).get("points") or []
+    if path:  # what the scenario asked to walk, under the rest
+        ax.plot([p["x"] for p in path], [p["y"] for p in path], color="#ff7f0e", lw=5.0, alpha=0.5,
+                marker="o", ms=7, label="the scenario's path")
     ax.plot(x, y, color="black", lw=1.6, label="body, truth")
     ax.plot(ex, ey, color="#d62728", lw=1.2, ls="--", label="body, estimate (odometry)")
+    if "map_x" in w.run.log_names():
+        mx, my = w("map_x", "map_y")
+        # The map pose, where pose corrections moved it off the odometry.
+        if any(math.hypot(a - c, b - d) > 0.01 for a, b, c, d in zip(mx, my, ex, ey)):
+            ax.plot(mx, my, color="#9467bd", lw=1.2, ls="-.", label="body, estimate in the map")
     slam = [(a, b) for v, a, b in zip(sv, sx, sy) if v > 0.5]
     if slam:
         ax.plot([p[0] for p in slam], [p[1] for p in slam], color="#1f77b4", lw=1.0, ls=":", label="SLAM pose")
@@ -136,7 +145,7 @@ def fig_path(w, context, figures):
     ax.set_ylabel("y (m)")
     ax.set_title(f"{w.run.name}: the path over the terrain")
     legend_beside(ax)
-    figures.save(fig, "path", "the body's path (truth, estimate, SLAM) over the ground's height map")
+    figures.save(fig, "path", "the body's path (truth, estimate, SLAM; the scenario's path, the map pose) over the ground's height map")
 
 
 def fig_joints(w, context, figures):
