@@ -13,8 +13,11 @@
 // contacts (terrain adaptation). It also runs the contact detector on the
 // measured SEA torques and the state estimator (IMU and leg kinematics)
 // every tick, for the closed loop, the odometry and the logs; the paper's
-// control law uses neither. Construction allocates; tick() does
-// not allocate, throw or log.
+// control law uses neither. In either mode, a path (setPath) is walked by
+// the path follower instead of the command, and pose corrections from
+// outside (correctPose) keep a map → odom transform; both steer by the
+// estimate in the map (path_follower.hpp, map_localizer.hpp). Construction
+// allocates; tick() does not allocate, throw or log.
 
 #include <span>
 #include <string_view>
