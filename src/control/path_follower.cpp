@@ -7,6 +7,7 @@
 
 #include "leggo/model/heading.hpp"
 #include "leggo/model/math.hpp"
+#include "leggo/model/polyline.hpp"
 
 namespace leggo::control {
 namespace {
@@ -52,15 +53,13 @@ void findNearest(const PathFollowerParams& p, PathFollowerData& d, const Vec2& x
   double best = std::numeric_limits<double>::infinity();
   const double window = d.along + 2.0 * p.lookahead;
   for (std::size_t i = d.segment; i + 1 < d.points.size() && d.arc[i] <= window; ++i) {
-    const Vec2 a = at(d, i), ab = at(d, i + 1) - a;
-    const double share = std::clamp((xy - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    const Vec2 off = xy - (a + share * ab);
-    if (off.norm() < best) {
-      best = off.norm();
+    const model::SegmentProjection near = model::projectOnSegment(at(d, i), at(d, i + 1), xy);
+    if (near.offset.norm() < best) {
+      best = near.offset.norm();
       d.segment = i;
-      d.along = d.arc[i] + share * (d.arc[i + 1] - d.arc[i]);
-      const Vec2 u = ab.normalized();
-      d.cross_track = u.x() * off.y() - u.y() * off.x();
+      d.along = d.arc[i] + near.share * (d.arc[i + 1] - d.arc[i]);
+      const Vec2 u = (at(d, i + 1) - at(d, i)).normalized();
+      d.cross_track = u.x() * near.offset.y() - u.y() * near.offset.x();
     }
   }
   d.remaining = d.arc.back() - d.along;

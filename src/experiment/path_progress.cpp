@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "leggo/model/polyline.hpp"
+
 namespace leggo::experiment {
 namespace {
 // Segments searched either side of the last nearest one: the body lags or
@@ -80,14 +82,12 @@ void PathProgress::findNearest(const Eigen::Vector2d& xy) {
   const std::size_t hi = std::min(segments, nearest_ + kWindow + 1);
   double best_d2 = std::numeric_limits<double>::infinity();
   for (std::size_t k = lo; k < hi; ++k) {
-    const Eigen::Vector2d ab = points_[k + 1] - points_[k];
-    const double len2 = ab.squaredNorm();
-    const double u = len2 > 0.0 ? std::clamp((xy - points_[k]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    const double d2 = (points_[k] + u * ab - xy).squaredNorm();
+    const model::SegmentProjection near = model::projectOnSegment(points_[k], points_[k + 1], xy);
+    const double d2 = near.offset.squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;
       nearest_ = k;
-      progress_ = arc_[k] + u * (arc_[k + 1] - arc_[k]);
+      progress_ = arc_[k] + near.share * (arc_[k + 1] - arc_[k]);
     }
   }
 }

@@ -2,12 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include "leggo/model/math.hpp"
+#include "leggo/model/polyline.hpp"
 
 namespace leggo::experiment {
 
@@ -66,9 +66,8 @@ void emitScenarioPath(YAML::Emitter& y, const ScenarioPath& path) {
 double crossTrack(std::span<const control::Waypoint> path, const Eigen::Vector2d& xy) {
   double best = std::numeric_limits<double>::infinity(), signed_best = 0.0;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Eigen::Vector2d a(path[i].x, path[i].y), ab = Eigen::Vector2d(path[i + 1].x, path[i + 1].y) - a;
-    const double share = std::clamp((xy - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    const Eigen::Vector2d off = xy - (a + share * ab);
+    const Eigen::Vector2d a(path[i].x, path[i].y), b(path[i + 1].x, path[i + 1].y), ab = b - a;
+    const Eigen::Vector2d off = model::projectOnSegment(a, b, xy).offset;
     if (off.norm() < best) {
       best = off.norm();
       signed_best = (ab.x() * off.y() - ab.y() * off.x()) >= 0.0 ? best : -best;
