@@ -143,7 +143,10 @@ void Controller::setMapPose(const Eigen::Vector3d& pose, const Eigen::Matrix3d& 
 }
 
 PathError Controller::setPath(std::span<const Waypoint> points, double speed, double goal_tolerance) {
-  return control::setPath(path_, points, speed, goal_tolerance);
+  const PathError error = control::setPath(path_, points, speed, goal_tolerance);
+  // The track hold rests while the path is followed, and starts afresh after it.
+  if (error == PathError::None) track_ = TrackHoldData{};
+  return error;
 }
 
 void Controller::estimateOnly(const plant::PlantState& state) {
@@ -159,7 +162,6 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   // Both steer by the body's pose in the map (the odometry until a map pose is set).
   const trajectory::Twist asked =
       following ? followPath(params_.path_follower, path_, map_estimate_, period()) : command;
-  if (following) track_ = TrackHoldData{};
   const trajectory::Twist walked =
       params_.mode == ControllerMode::ClosedLoop && !following
           ? holdTrack(params_.track_hold, track_, map_estimate_, asked, loco_.limit.scale, period())

@@ -62,8 +62,10 @@ void findNearest(const PathFollowerParams& p, PathFollowerData& d, const Vec2& x
       d.cross_track = u.x() * near.offset.y() - u.y() * near.offset.x();
     }
   }
-  d.remaining = d.arc.back() - d.along;
 }
+
+// m of path beyond the body's nearest point.
+double remaining(const PathFollowerData& d) { return d.arc.back() - d.along; }
 
 // The world velocity's speed: the path's, slowed where it turns within the
 // lookahead and before the goal.
@@ -74,7 +76,7 @@ double speedAt(const PathFollowerParams& p, const PathFollowerData& d, std::size
   if (curvature > 0.0) {
     v = std::min({v, std::sqrt(p.max_lateral_acceleration / curvature), p.max_yaw_rate / curvature});
   }
-  return std::min(v, std::sqrt(2.0 * p.goal_deceleration * std::max(d.remaining, goal_distance)));
+  return std::min(v, std::sqrt(2.0 * p.goal_deceleration * std::max(remaining(d), goal_distance)));
 }
 
 double yawRate(const PathFollowerParams& p, PathFollowerData& d, double target, double heading) {
@@ -92,7 +94,7 @@ trajectory::Twist update(const PathFollowerParams& p, PathFollowerData& d, const
   // within the tolerance and no longer closing in (the slowing brings the
   // body onto the point, not to the tolerance's edge), or on the point.
   const bool closing = goal_distance < d.goal_distance - PathFollowerData::kMinSpacing;
-  if (goal_distance <= d.goal_tolerance && d.remaining <= d.goal_tolerance + p.lookahead &&
+  if (goal_distance <= d.goal_tolerance && remaining(d) <= d.goal_tolerance + p.lookahead &&
       (!closing || goal_distance <= PathFollowerData::kOnGoal)) {
     d.at_goal = true;
   }
@@ -162,7 +164,6 @@ PathError setPath(PathFollowerData& d, std::span<const Waypoint> points, double 
   d.arrived = false;
   d.segment = 0;
   d.along = d.cross_track = d.heading_error = 0.0;
-  d.remaining = d.arc.back();
   d.goal_distance = std::numeric_limits<double>::infinity();
   d.at_goal = false;
   d.twist = {};

@@ -84,7 +84,6 @@ struct PathFollowerData {
   double along = 0.0;            ///< m, arc length to the body's nearest point
   double cross_track = 0.0;      ///< m, the body to the left of the path (estimate)
   double heading_error = 0.0;    ///< rad, target heading less the body's
-  double remaining = 0.0;        ///< m, of path beyond the nearest point
   double goal_distance = 0.0;    ///< m, the body from the last point, last update
   bool at_goal = false;          ///< on the goal's position (turning to its heading, if it gives one)
   trajectory::Twist twist;       ///< what the follower asks, held between updates
