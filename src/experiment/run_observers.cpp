@@ -100,7 +100,7 @@ void RunNotices::observe(const TickView& tick) {
     last_limiter_ = limit.limiter;
     last_scale_ = limit.scale;
   }
-  if (unsaid_ > 0 && t - last_said_ >= kLimitSummary) summarise(t);
+  if (limits_.summaryDue(t)) summarise(t);
   const control::LegHealthData& health = controller.health();
   if (health.failed_legs != failed_legs_ || health.imu_ok != imu_ok_) {
     if (notice_) notice_(healthNotice(health, failed_legs_, imu_ok_));
@@ -109,21 +109,18 @@ void RunNotices::observe(const TickView& tick) {
   }
   const locomotion::LocomotionData& loco = controller.locomotionData();
   if (std::abs(loco.step_target - last_target_) > 0.02) frequencyChanged(loco, t);
-  if (frequency_.unsaid > 0 && t - frequency_.said >= kLimitSummary) summariseFrequency(t);
+  if (frequency_.summaryDue(t)) summariseFrequency(t);
 }
 
 // Said at once, unless one was said within kLimitSummary: a path follower's
 // twist moves every tenth of a second, and the target with it.
 void RunNotices::frequencyChanged(const locomotion::LocomotionData& loco, double t) {
   last_target_ = loco.step_target;
-  if (t - frequency_.said >= kLimitSummary) {
+  if (frequency_.sayNow(t)) {
     if (notice_) notice_(frequencyNotice(loco.frequency, loco.step_target, t));
-    frequency_.said = t;
-    return;
+  } else {
+    frequency_.count(loco.step_target);
   }
-  ++frequency_.unsaid;
-  frequency_.low = std::min(frequency_.low, loco.step_target);
-  frequency_.high = std::max(frequency_.high, loco.step_target);
 }
 
 void RunNotices::summariseFrequency(double t) {
@@ -134,18 +131,27 @@ void RunNotices::summariseFrequency(double t) {
                   "now %.3f Hz", t, frequency_.unsaid, frequency_.said, frequency_.low, frequency_.high, last_target_);
     notice_(line);
   }
-  frequency_ = {t, 0, std::numeric_limits<double>::infinity(), 0.0};
+  frequency_.summarised(t);
+}
+
+bool RunNotices::Throttle::sayNow(double t) {
+  if (t - said < kLimitSummary) return false;
+  said = t;
+  return true;
+}
+
+void RunNotices::Throttle::count(double value) {
+  ++unsaid;
+  low = std::min(low, value);
+  high = std::max(high, value);
 }
 
 void RunNotices::limitChanged(const locomotion::CommandLimit& limit, double t) {
-  if (t - last_said_ >= kLimitSummary) {
+  if (limits_.sayNow(t)) {
     if (notice_) notice_(limitNotice(limit, t));
-    last_said_ = t;
     return;
   }
-  ++unsaid_;
-  unsaid_low_ = std::min(unsaid_low_, limit.scale);
-  unsaid_high_ = std::max(unsaid_high_, limit.scale);
+  limits_.count(limit.scale);
   latest_ = limit;
 }
 
@@ -153,18 +159,15 @@ void RunNotices::summarise(double t) {
   if (notice_) {
     char head[160];
     std::snprintf(head, sizeof head, "t = %.3f s: the limit changed %d more times since t = %.3f s (scale %.3f to %.3f); now ",
-                  t, unsaid_, last_said_, unsaid_low_, unsaid_high_);
+                  t, limits_.unsaid, limits_.said, limits_.low, limits_.high);
     const std::string now = limitNotice(latest_, t);
     notice_(head + now.substr(now.find(": ") + 2));  // its own "t = …: " left out
   }
-  last_said_ = t;
-  unsaid_ = 0;
-  unsaid_low_ = 1.0;
-  unsaid_high_ = 0.0;
+  limits_.summarised(t);
 }
 
 void RunNotices::finish(double t) {
-  if (unsaid_ > 0) summarise(t);
+  if (limits_.unsaid > 0) summarise(t);
   if (frequency_.unsaid > 0) summariseFrequency(t);
 }
 

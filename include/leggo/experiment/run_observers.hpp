@@ -93,18 +93,24 @@ class RunNotices final : public RunObserver {
   std::function<void(const std::string&)> notice_;
   locomotion::Limiter last_limiter_ = locomotion::Limiter::None;
   double last_scale_ = 1.0;
-  double last_said_ = -1e9;  // s, when a limit notice or summary was last said
-  int unsaid_ = 0;           // limit changes since then
-  double unsaid_low_ = 1.0, unsaid_high_ = 0.0;  // their scales' range
+  /// One kind of notice: said at once, unless one was said within
+  /// kLimitSummary; then counted, with its value's range, for a summary.
+  struct Throttle {
+    double said = -1e9;  ///< s, when a notice or summary of this kind was last said
+    int unsaid = 0;      ///< changes since then
+    double low = std::numeric_limits<double>::infinity(), high = -std::numeric_limits<double>::infinity();
+    /// True (and the time kept) when a change at t may be said now.
+    bool sayNow(double t);
+    void count(double value);
+    bool summaryDue(double t) const { return unsaid > 0 && t - said >= kLimitSummary; }
+    void summarised(double t) { *this = Throttle{t}; }
+  };
+  Throttle limits_;  // the limiter's scale
   locomotion::CommandLimit latest_{};
   double last_target_;
   void frequencyChanged(const locomotion::LocomotionData& loco, double t);
   void summariseFrequency(double t);
-  struct Unsaid {
-    double said = -1e9;  // s, when a frequency notice or summary was last said
-    int unsaid = 0;      // target changes since then
-    double low = std::numeric_limits<double>::infinity(), high = 0.0;  // their range, Hz
-  } frequency_;
+  Throttle frequency_;  // the step frequency's target, Hz
   int failed_legs_ = 0;
   bool imu_ok_ = true;
 };
