@@ -95,6 +95,20 @@ TEST(ServeLoop, RunsTheRobotFromItsFilesAndStopsItOnceWhenThePlantFallsSilent) {
   EXPECT_EQ(s.guard.accepted, 0u);
 }
 
+// Sends, then ticks `loop` once per `pause` of wall time until `done`,
+// sending again every `resend` ticks while discovery has not matched the
+// participants yet; at most `ticks` ticks. Whether it got done.
+bool tickUntil(ServeLoop& loop, const std::function<void()>& send, const std::function<bool()>& done,
+               std::chrono::milliseconds pause, int resend, int ticks = 1000) {
+  send();
+  for (int k = 0; k < ticks && !done(); ++k) {
+    loop.update();
+    std::this_thread::sleep_for(pause);
+    if (k % resend == resend - 1) send();
+  }
+  return done();
+}
+
 // A PoseWithCovarianceStamped written out by hand (CDR, little-endian; the
 // header's frame "map", then 7 + 36 doubles from offset 16): the pose as an
 // independent SLAM would put it on the wire, not through ros::encode.
@@ -142,13 +156,8 @@ TEST(ServeLoop, TakesASlamsPosesOverDdsFusingTheGoodAndCountingTheRest) {
   // at a tick per 10 ms of wall time until the controller has judged it.
   const auto send = [&](const ros::Bytes& bytes) {
     const long before = total();
-    slam.publishRawPose(bytes);
-    for (int k = 0; k < 1000 && total() == before; ++k) {
-      loop.update();
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      if (k % 50 == 49) slam.publishRawPose(bytes);  // not matched yet when first sent
-    }
-    return total() > before;
+    return tickUntil(loop, [&] { slam.publishRawPose(bytes); }, [&] { return total() > before; },
+                     std::chrono::milliseconds(10), 50);
   };
   for (int k = 0; k < 80; ++k) loop.update();  // some odometry first
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -172,12 +181,9 @@ TEST(ServeLoop, TakesASlamsPosesOverDdsFusingTheGoodAndCountingTheRest) {
   }
   // The map → odom transform on rt/tf beside odom → base_link.
   ros::TFMessage dynamic, fixed;
-  bool both = false;
-  for (int k = 0; k < 500 && !both; ++k) {
-    loop.update();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    both = slam.latestTransforms(dynamic, fixed) && dynamic.transforms.size() == 2;
-  }
+  const bool both = tickUntil(
+      loop, [] {}, [&] { return slam.latestTransforms(dynamic, fixed) && dynamic.transforms.size() == 2; },
+      std::chrono::milliseconds(10), 500, 500);
   ASSERT_TRUE(both);
   EXPECT_EQ(dynamic.transforms[1].header.frame_id, "map");
   EXPECT_EQ(dynamic.transforms[1].child_frame_id, "odom");
@@ -197,16 +203,8 @@ TEST(ServeLoop, WalksAPlanOrAGoalFromDdsAndRefusesBadOnes) {
   options.domain = 90;
   DdsBridge planner(BridgeRole::Operator, options);
   const control::PathFollowerData& path = loop.robot().controller().path();
-  // Sends, then ticks until done, sending again now and then while
-  // discovery has not matched the two participants yet.
   const auto until = [&](const std::function<void()>& send, const std::function<bool()>& done) {
-    send();
-    for (int k = 0; k < 1000 && !done(); ++k) {
-      loop.update();
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      if (k % 100 == 99) send();
-    }
-    return done();
+    return tickUntil(loop, send, done, std::chrono::milliseconds(5), 100);
   };
   ros::Path plan;
   plan.header.frame_id = "map";
