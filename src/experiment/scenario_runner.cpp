@@ -138,9 +138,10 @@ double simulate(const Scenario& scenario, const RunOptions& options, RunPlant& p
       }
       correctFromSlam(p, sensed.time, last_slam_stamp);
     }
-    p.controller.tick(sensed, scenario.commandAt(t), command);
+    const trajectory::Twist commanded = scenario.commandAt(t);
+    p.controller.tick(sensed, commanded, command);
     // What was walked: the command, or the twist the path follower asked.
-    const trajectory::Twist twist = path_started ? p.controller.path().twist : scenario.commandAt(t);
+    const trajectory::Twist twist = path_started ? p.controller.path().twist : commanded;
     p.sim.setBodyForce(scenario.pushAt(t));
     p.sim.step(command);
     const sim::GroundTruth truth = p.sim.truth();
