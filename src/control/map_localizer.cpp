@@ -18,6 +18,11 @@ Eigen::Matrix2d rotation(double angle) {
   return (Eigen::Matrix2d() << c, -s, s, c).finished();
 }
 
+// An odometry position in the map, through T.
+Eigen::Vector2d toMap(const MapLocalizerData& d, const Eigen::Vector2d& odom_xy) {
+  return rotation(d.transform.z()) * odom_xy + d.transform.head<2>();
+}
+
 // The i-th kept sample, 0 the oldest.
 const Sample& kept(const MapLocalizerData& d, std::size_t i) {
   const std::size_t n = MapLocalizerData::kHistory;
@@ -133,8 +138,7 @@ CorrectionResult fuseCorrection(const MapLocalizerParams& p, MapLocalizerData& d
   if (result == CorrectionResult::Fused && !odometryAt(d, c.stamp, odom)) result = CorrectionResult::TooOld;
   if (result == CorrectionResult::Fused && d.localized) {
     // Where the body was believed to be in the map when the pose was taken.
-    const Eigen::Vector2d believed =
-        rotation(d.transform.z()) * Eigen::Vector2d(odom.x, odom.y) + d.transform.head<2>();
+    const Eigen::Vector2d believed = toMap(d, {odom.x, odom.y});
     const double off = (believed - Eigen::Vector2d(c.x, c.y)).norm();
     if (off > p.max_jump) result = CorrectionResult::Jump;
     if (result == CorrectionResult::Fused) d.last_innovation = off;
@@ -155,9 +159,8 @@ CorrectionResult fuseCorrection(const MapLocalizerParams& p, MapLocalizerData& d
 BodyEstimate inMap(const MapLocalizerData& d, const BodyEstimate& e) {
   if (!d.localized) return e;
   BodyEstimate m = e;
-  const Eigen::Matrix2d R = rotation(d.transform.z());
-  m.position.head<2>() = R * e.position.head<2>() + d.transform.head<2>();
-  m.velocity.head<2>() = R * e.velocity.head<2>();
+  m.position.head<2>() = toMap(d, e.position.head<2>());
+  m.velocity.head<2>() = rotation(d.transform.z()) * e.velocity.head<2>();
   m.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(d.transform.z(), Eigen::Vector3d::UnitZ())) * e.orientation;
   return m;
 }
