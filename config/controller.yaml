@@ -104,6 +104,13 @@ state_estimator:               # body position and velocity from the IMU and the
   heading_noise: 1.0e-4        # rad/√s; source: about the datasheet gyro's angle random walk, 8.7e-5 rad/√s
   yaw_bias_prior: 2.0e-4       # rad/s; assumed: what a second of standing still leaves (design note)
   yaw_bias_drift: 1.0e-5       # rad/s/√s; assumed: about twice the datasheet bias instability's random walk (3.9e-5 rad/s over 100 s)
+  # Whether the stance feet may turn the heading and the vertical gyro bias.
+  # false: the gyro carries the heading (its bias measured standing still);
+  # the feet's position and velocity corrections leave it alone. Measured on
+  # development seeds 1-4 of the 200 m soak (docs/design/state-estimation.md):
+  # on flat ground the feet's yaw read turned the estimate at 2-4e-4 rad/s
+  # while walking, more than the datasheet gyro's bias wander.
+  feet_correct_heading: false
   filter: linear_kf            # linear_kf or invariant_ekf (docs/design/state-estimation.md)
   invariant_ekf:
     accel_noise: 0.1           # m/s²/√Hz; assumed: the sensor's noise and the held sample's miss, ×3 (design note)

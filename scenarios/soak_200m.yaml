@@ -16,10 +16,13 @@ terrain:
 gait: tripod
 step_frequency: 1.0
 command:
-  - {t: 0.0}                 # stand for a second
-  - {t: 1.0, vx: 0.5}
+  # Ten seconds standing first, as a long walk starts: the gyro's bias is
+  # measured while the robot stands still, and a second of it leaves the
+  # body's settling sway in the mean (docs/design/state-estimation.md).
+  - {t: 0.0}                 # assumed: 10 s standing
+  - {t: 10.0, vx: 0.5}
 distance: 200.0              # m
-duration: 480.0              # s at most: 200 m at 0.5 m/s is 400 s
+duration: 490.0              # s at most: 10 s standing, then 200 m at 0.5 m/s is 400 s
 seed: 1
 noise:
   joint_position: 1.0e-4     # rad; assumed: a 14-bit absolute encoder

@@ -93,6 +93,8 @@ control::StateEstimatorParams readEstimator(Section s) {
   p.yaw_bias_prior = s.number("yaw_bias_prior", {1e-7, 1.0}, "rad/s",
                               "spread of the vertical gyro bias left after standing still");
   p.yaw_bias_drift = s.number("yaw_bias_drift", nonNegative(1.0), "rad/s/√s", "random walk of the gyro bias");
+  p.feet_correct_heading =
+      s.boolean("feet_correct_heading", "the stance feet may turn the heading and the vertical gyro bias");
   p.filter = readEstimatorFilter(s, "filter", "the filter: linear_kf or invariant_ekf");
   Section e = s.section("invariant_ekf", "the invariant EKF's own noise and priors");
   control::InvariantEkfParams& i = p.invariant;

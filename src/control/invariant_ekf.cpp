@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "leggo/control/foot_consensus.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 #include "leggo/model/math.hpp"
 
@@ -58,12 +59,25 @@ void applyCorrection(InvariantEkfData& d, const Vector& delta) {
 // A 3-row measurement whose H P (3 × N) and innovation ν = H ξ + noise
 // (S its covariance) are at hand: ξ̂ = K ν, and the estimate moves by −ξ̂.
 // False, changing nothing, beyond the gate (a slip or a bounce, not noise).
+// `heading_fixed`: the heading (the world-vertical rotation error) and the
+// gyro's bias about the body's vertical are consider states (Schmidt): the
+// gain's rows for them are zero, which leaves their values and their own
+// 2 × 2 covariance as they were and updates the rest exactly.
 bool correct(InvariantEkfData& d, const Rows& hp, const Eigen::Matrix3d& s, const Eigen::Vector3d& innovation,
-             double gate) {
+             double gate, bool heading_fixed = false) {
   const Eigen::Matrix3d s_inv = s.inverse();
   if (innovation.dot(s_inv * innovation) > gate) return false;
-  const Gain gain = hp.transpose() * s_inv;
+  Gain gain = hp.transpose() * s_inv;
+  constexpr Eigen::Index kYaw = kR + 2, kYawBias = kBg + 2;
+  const double p_yaw = d.P(kYaw, kYaw), p_cross = d.P(kYaw, kYawBias), p_bias = d.P(kYawBias, kYawBias);
   d.P.noalias() -= gain * hp;
+  if (heading_fixed) {
+    gain.row(kYaw).setZero();
+    gain.row(kYawBias).setZero();
+    d.P(kYaw, kYaw) = p_yaw;
+    d.P(kYaw, kYawBias) = d.P(kYawBias, kYaw) = p_cross;
+    d.P(kYawBias, kYawBias) = p_bias;
+  }
   applyCorrection(d, -(gain * innovation));
   return true;
 }
@@ -127,25 +141,46 @@ void holdFoot(const Model& model, InvariantEkfData& d, std::size_t leg, const Ei
 }
 
 // A standing foot's kinematics, r = Rᵀ (d − p): the innovation
-// ν = d − p − R r = ξ_d − ξ_p (H constant, as the filter's invariance gives).
-bool correctWithFoot(const Model& model, InvariantEkfData& d, std::size_t leg, const Eigen::Vector3d& omega,
-                     const model::JointVector& q, const model::JointVector& qd, const Eigen::Vector3d& tip) {
+// ν = d − p − R r = ξ_d − ξ_p (H constant, as the filter's invariance
+// gives); its noise divided by the contact probability (`vote.weight`).
+bool correctWithFoot(const Model& model, InvariantEkfData& d, std::size_t leg, const Eigen::Vector3d& tip,
+                     const Eigen::Vector3d& rolling, const FootVote& vote) {
   const StateEstimatorParams& p = model.params();
   const auto k = foot(leg);
-  // A round foot rolls: its centre moves at ω_foot × (radius · up).
-  const model::LegModel& leg_model = model.robot().legs[leg];
-  const Eigen::Vector3d rolling = (d.attitude * (omega + model::tibiaAngularVelocity(leg_model, q, qd)))
-                                      .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
-  d.feet[leg] += model.dt() * rolling;
+  d.feet[leg] += model.dt() * rolling;  // a round foot rolls: its centre moves, the contact point still
   const Rows hp = d.P.middleRows<3>(k) - d.P.middleRows<3>(kP);
   Eigen::Matrix3d s = hp.middleCols<3>(k) - hp.middleCols<3>(kP);
-  s.diagonal().array() += p.foot_position_noise * p.foot_position_noise;
+  s.diagonal().array() += p.foot_position_noise * p.foot_position_noise / vote.weight;
   const Eigen::Vector3d innovation = d.feet[leg] - d.position - d.attitude * tip;
-  if (!correct(d, hp, s, innovation, p.innovation_gate)) {
+  if (!correct(d, hp, s, innovation, p.innovation_gate, !p.feet_correct_heading)) {
     d.stance_time[leg] = 0.0;  // it slipped: it anchors again from where it is
     return false;
   }
   return true;
+}
+
+// What each standing foot reads this tick, before any correction: its
+// centre's rolling velocity (ω_foot × (radius · up)) and the body velocity
+// it measures, v_roll − R (ω × r_i + J q̇); and whether it agrees with the
+// others (foot_consensus.hpp).
+int readFeet(const Model& model, const InvariantEkfData& d, const plant::PlantState& state, const MeasuredLegs& legs,
+             const LegContacts& contacts, const Eigen::Vector3d& omega,
+             std::array<Eigen::Vector3d, model::kNumLegs>& rolling, FootVotes& votes) {
+  const StateEstimatorParams& p = model.params();
+  for (std::size_t i = 0; i < votes.size(); ++i) {
+    const auto j = static_cast<Eigen::Index>(3 * i);
+    const bool in_contact = contacts[i].probability > 0.5;
+    const double stance = in_contact ? d.stance_time[i] + model.dt() : 0.0;
+    FootVote& v = votes[i];
+    v.candidate = stance > p.settle_time;
+    v.weight = contacts[i].probability;
+    if (!v.candidate) continue;
+    const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);
+    rolling[i] = (d.attitude * (omega + model::tibiaAngularVelocity(model.robot().legs[i], q, qd)))
+                     .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
+    v.velocity = rolling[i] - d.attitude * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
+  }
+  return voteOnVelocity(votes, p.foot_velocity_noise, p.innovation_gate);
 }
 
 // Standing still, a gyro sample reads its bias: ν = b̂_g − ω̃ = ζ_g + noise.
@@ -204,11 +239,13 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
     if (data.stillness.still_time >= 2.0 * p.still_averaging) correctGyroBias(model, data, state.imu.angular_velocity);
   }
   const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
+  std::array<Eigen::Vector3d, model::kNumLegs> rolling;
+  FootVotes votes;
+  const int outvoted = readFeet(model, data, state, legs, contacts, omega, rolling, votes);
   predict(model, data, omega, state.imu.linear_acceleration - data.accel_bias);
   int used = 0, down = 0;
   double depth = 0.0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const auto j = static_cast<Eigen::Index>(3 * i);
     const Eigen::Vector3d& tip = legs[i].tip;
     const bool in_contact = contacts[i].probability > 0.5;
     if (in_contact) {
@@ -218,7 +255,9 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
     data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
     if (data.stance_time[i] <= p.settle_time) {
       holdFoot(model, data, i, tip);
-    } else if (correctWithFoot(model, data, i, omega, state.q.segment<3>(j), state.qd.segment<3>(j), tip)) {
+    } else if (!votes[i].agrees) {
+      data.stance_time[i] = 0.0;  // it slides against the others: it anchors again from where it stops
+    } else if (correctWithFoot(model, data, i, tip, rolling[i], votes[i])) {
       ++used;
     }
   }
@@ -232,6 +271,7 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
   data.body.angular_velocity = state.imu.angular_velocity - data.gyro_bias;
   data.body.stance_legs = used;
   data.body.contact_legs = down;
+  data.body.outvoted_legs = outvoted;
   data.body.height = down > 0 ? model.robot().foot_radius - depth / down : 0.0;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include "leggo/control/foot_consensus.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::control {
@@ -55,13 +56,24 @@ namespace {
 // symmetric (P Hᵀ = (H P)ᵀ).
 // Returns false, changing nothing, for an innovation beyond the gate (its
 // squared Mahalanobis length): a foot slipping or bouncing, not noise.
-bool correct(StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s, const Eigen::Vector3d& innovation,
-             double gate) {
+// Unless the feet may turn the heading, ψ and b are consider states (the
+// Schmidt-Kalman filter): the gain's rows for them are zero, which leaves
+// their values and their own 2 × 2 covariance as they were and updates
+// everything else exactly as the full correction would (with that gain,
+// the Joseph form reduces to this).
+bool correct(const StateEstimatorParams& p, StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s,
+             const Eigen::Vector3d& innovation) {
   const Eigen::Matrix3d s_inv = s.inverse();
-  if (innovation.dot(s_inv * innovation) > gate) return false;
+  if (innovation.dot(s_inv * innovation) > p.innovation_gate) return false;
   const Eigen::Matrix<double, kN, 3> gain = hp.transpose() * s_inv;
+  const Eigen::Vector2d heading = d.x.segment<2>(kPsi);
+  const Eigen::Matrix2d heading_cov = d.P.block<2, 2>(kPsi, kPsi);
   d.x.noalias() += gain * innovation;
   d.P.noalias() -= gain * hp;
+  if (!p.feet_correct_heading) {
+    d.x.segment<2>(kPsi) = heading;
+    d.P.block<2, 2>(kPsi, kPsi) = heading_cov;
+  }
   d.P = 0.5 * (d.P + d.P.transpose()).eval();  // round-off must not break symmetry
   return true;
 }
@@ -121,39 +133,33 @@ struct Linearization {
 // R built on ψ₀ and ω on b₀, the kinematics give R r = Rz(ψ₀ − ψ)(f − p)
 // and R(ω × r + J q̇) turned likewise and off by (b − b₀) ẑ × R r.
 bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::size_t leg,
-                     const Eigen::Matrix3d& r, const Eigen::Vector3d& omega, const Linearization& at,
-                     const model::JointVector& q, const model::JointVector& qd, const Eigen::Vector3d& tip,
-                     const Eigen::Matrix3d& jacobian) {
+                     const Eigen::Matrix3d& r, const Linearization& at, const Eigen::Vector3d& tip,
+                     const Eigen::Vector3d& rolling, const FootVote& vote) {
   const StateEstimatorParams& p = model.params();
-  const model::LegModel& leg_model = model.robot().legs[leg];
   const auto k = foot(leg);
-  // A round foot rolls: its centre moves at ω_foot × (radius · up) with
-  // the contact point still (up stands in for the unknown ground normal).
-  const Eigen::Vector3d rolling = (r * (omega + model::tibiaAngularVelocity(leg_model, q, qd)))
-                                      .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
+  // A round foot rolls: its centre moves, the contact point still.
   data.x.segment<3>(k) += model.dt() * rolling;
   // Position: R r_i = (f_i − p) − (ψ − ψ₀) ẑ × (f_i − p).
   const Eigen::Vector3d reach = data.x.segment<3>(k) - data.x.segment<3>(kP);
   const Eigen::Vector3d h_psi = -turned(reach);
   Rows hp = data.P.middleRows<3>(k) - data.P.middleRows<3>(kP) + h_psi * data.P.row(kPsi);
   Eigen::Matrix3d s = hp.middleCols<3>(k) - hp.middleCols<3>(kP) + hp.col(kPsi) * h_psi.transpose();
-  s.diagonal().array() += p.foot_position_noise * p.foot_position_noise;
+  s.diagonal().array() += p.foot_position_noise * p.foot_position_noise / vote.weight;
   const Eigen::Vector3d predicted = reach + (data.x(kPsi) - at.heading) * h_psi;
-  if (!correct(data, hp, s, r * tip - predicted, p.innovation_gate)) {
+  if (!correct(p, data, hp, s, r * tip - predicted)) {
     // The foot is no longer where it stood (it slipped): it anchors again from where it is.
     data.stance_time[leg] = 0.0;
     return false;
   }
   // Velocity: a foot still but for its rolling, v = v_roll − R (ω × r_i + J q̇).
   // Measured: v − (ψ − ψ₀) ẑ × v − (b − b₀) ẑ × R r_i.
-  const Eigen::Vector3d v_meas = rolling - r * (omega.cross(tip) + jacobian * qd);
   const Eigen::Vector3d v = data.x.segment<3>(kV);
   const Eigen::Vector3d h_vpsi = -turned(v), h_vb = -turned(r * tip);
   hp = data.P.middleRows<3>(kV) + h_vpsi * data.P.row(kPsi) + h_vb * data.P.row(kB);
   s = hp.middleCols<3>(kV) + hp.col(kPsi) * h_vpsi.transpose() + hp.col(kB) * h_vb.transpose();
-  s.diagonal().array() += p.foot_velocity_noise * p.foot_velocity_noise;
+  s.diagonal().array() += p.foot_velocity_noise * p.foot_velocity_noise / vote.weight;
   const Eigen::Vector3d v_predicted = v + (data.x(kPsi) - at.heading) * h_vpsi + (data.x(kB) - at.bias) * h_vb;
-  return correct(data, hp, s, v_meas - v_predicted, p.innovation_gate);
+  return correct(p, data, hp, s, vote.velocity - v_predicted);
 }
 
 // The IMU's attitude turned by the heading taken off it: the still-mean
@@ -194,6 +200,35 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
 
 }  // namespace
 
+namespace {
+
+// What each standing foot reads this tick, before any correction: its
+// centre's rolling velocity (a round foot rolls: ω_foot × (radius · up),
+// up standing in for the unknown ground normal) and the body velocity it
+// measures, v_roll − R (ω × r_i + J q̇); and whether it agrees with the
+// others.
+int readFeet(const StateEstimatorModel& model, const StateEstimatorData& data, const plant::PlantState& state,
+             const MeasuredLegs& legs, const LegContacts& contacts, const Eigen::Matrix3d& r,
+             const Eigen::Vector3d& omega, std::array<Eigen::Vector3d, model::kNumLegs>& rolling, FootVotes& votes) {
+  const StateEstimatorParams& p = model.params();
+  for (std::size_t i = 0; i < votes.size(); ++i) {
+    const auto j = static_cast<Eigen::Index>(3 * i);
+    const bool in_contact = contacts[i].probability > 0.5;
+    const double stance = in_contact ? data.stance_time[i] + model.dt() : 0.0;
+    FootVote& v = votes[i];
+    v.candidate = stance > p.settle_time;
+    v.weight = contacts[i].probability;
+    if (!v.candidate) continue;
+    const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);
+    rolling[i] = (r * (omega + model::tibiaAngularVelocity(model.robot().legs[i], q, qd)))
+                     .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
+    v.velocity = rolling[i] - r * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
+  }
+  return voteOnVelocity(votes, p.foot_velocity_noise, p.innovation_gate);
+}
+
+}  // namespace
+
 void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
                    const MeasuredLegs& legs, const LegContacts& contacts) {
   if (!data.body.valid) resetEstimate(model, data, state, legs);
@@ -201,12 +236,13 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   const Eigen::Matrix3d r = orientation.toRotationMatrix();
   const Linearization at{data.x(kPsi), data.x(kB)};
   const Eigen::Vector3d omega = state.imu.angular_velocity - gyroBias(data, r);
+  std::array<Eigen::Vector3d, model::kNumLegs> rolling;
+  FootVotes votes;
+  const int outvoted = readFeet(model, data, state, legs, contacts, r, omega, rolling, votes);
   predict(model, data, r, state.imu);
   int used = 0, down = 0;
   double depth = 0.0;
   for (std::size_t i = 0; i < contacts.size(); ++i) {
-    const auto j = static_cast<Eigen::Index>(3 * i);
-    const model::JointVector q = state.q.segment<3>(j);
     const Eigen::Vector3d& tip = legs[i].tip;
     const bool in_contact = contacts[i].probability > 0.5;
     if (in_contact) {
@@ -216,7 +252,9 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
     data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
     if (data.stance_time[i] <= model.params().settle_time) {
       holdFoot(model, data, i, r, tip);
-    } else if (correctWithFoot(model, data, i, r, omega, at, q, state.qd.segment<3>(j), tip, legs[i].jacobian)) {
+    } else if (!votes[i].agrees) {
+      data.stance_time[i] = 0.0;  // it slides against the others: it anchors again from where it stops
+    } else if (correctWithFoot(model, data, i, r, at, tip, rolling[i], votes[i])) {
       ++used;
     }
   }
@@ -229,6 +267,7 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   data.body.angular_velocity = state.imu.angular_velocity - data.body.gyro_bias;
   data.body.stance_legs = used;
   data.body.contact_legs = down;
+  data.body.outvoted_legs = outvoted;
   data.body.height = down > 0 ? model.robot().foot_radius - depth / down : 0.0;
 }
 

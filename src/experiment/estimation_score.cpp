@@ -1,5 +1,6 @@
 #include "leggo/experiment/estimation_score.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -30,6 +31,17 @@ void EstimationScorer::add(const RunRow& row) {
   const Eigen::Vector3d up_imu = row.imu_orientation.conjugate() * Eigen::Vector3d::UnitZ();
   const Eigen::Vector3d up_true = row.body_orientation.conjugate() * Eigen::Vector3d::UnitZ();
   sq_tilt_ += std::pow(std::atan2(up_imu.cross(up_true).norm(), up_imu.dot(up_true)), 2);
+  // Heading errors, in degrees (the odometry frame's heading is the world's at the start, but for noise).
+  const double true_heading = model::headingOf(row.body_orientation);
+  const double heading = model::degrees(std::abs(model::wrapAngle(model::headingOf(row.est_orientation) - true_heading)));
+  const double imu = model::degrees(std::abs(model::wrapAngle(model::headingOf(row.imu_orientation) - true_heading)));
+  sq_heading_ += heading * heading;
+  max_heading_ = std::max(max_heading_, heading);
+  max_imu_heading_ = std::max(max_imu_heading_, imu);
+  if (imu <= 1.0) {
+    imu_good_seen_ = true;
+    max_heading_imu_good_ = std::max(max_heading_imu_good_, heading);
+  }
   ++n_;
   true_end_ = row.body_position;
   est_end_ = row.est_position;
@@ -58,6 +70,10 @@ EstimationScore EstimationScorer::finish() const {
       model::wrapAngle(model::headingOf(imu_end_orientation_) - model::headingOf(true_end_orientation_));
   s.imu_yaw_drift_deg_per_m = distance >= 1.0 ? model::degrees(std::abs(imu_yaw_error)) / distance : nan;
   s.imu_tilt_rms_deg = model::degrees(std::sqrt(sq_tilt_ / static_cast<double>(n_)));
+  s.heading_error_rms_deg = std::sqrt(sq_heading_ / static_cast<double>(n_));
+  s.heading_error_max_deg = max_heading_;
+  s.heading_error_max_imu_within_1deg = imu_good_seen_ ? max_heading_imu_good_ : nan;
+  s.imu_heading_error_max_deg = max_imu_heading_;
   return s;
 }
 

@@ -110,7 +110,11 @@ nlohmann::json toJson(const Metrics& m) {
             {"velocity_rmse_mps", m.estimation.velocity_rmse},
             {"lateral_velocity_rmse_mps", m.estimation.lateral_velocity_rmse},
             {"imu_yaw_drift_deg_per_m", m.estimation.imu_yaw_drift_deg_per_m},
-            {"imu_tilt_rms_deg", m.estimation.imu_tilt_rms_deg}}}};
+            {"imu_tilt_rms_deg", m.estimation.imu_tilt_rms_deg},
+            {"heading_error_rms_deg", m.estimation.heading_error_rms_deg},
+            {"heading_error_max_deg", m.estimation.heading_error_max_deg},
+            {"heading_error_max_where_imu_within_1deg", m.estimation.heading_error_max_imu_within_1deg},
+            {"imu_heading_error_max_deg", m.estimation.imu_heading_error_max_deg}}}};
   addStumbles(m, j);
   addPathFollowing(m.path, j);
   return j;
@@ -227,6 +231,11 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"state_estimation.imu_yaw_drift_deg_per_m", "deg/m", "the IMU's own heading error at the end over the distance "
                                                           "(what the estimator should beat)"},
     {"state_estimation.imu_tilt_rms_deg", "deg", "RMS of the IMU's own roll and pitch error"},
+    {"state_estimation.heading_error_rms_deg", "deg", "RMS of the estimate's heading error, every tick"},
+    {"state_estimation.heading_error_max_deg", "deg", "the estimate's largest heading error"},
+    {"state_estimation.heading_error_max_where_imu_within_1deg", "deg",
+     "the estimate's largest heading error over the ticks where the IMU's own is within 1° (null if none)"},
+    {"state_estimation.imu_heading_error_max_deg", "deg", "the IMU's own largest heading error"},
     {"plant.profile", "", "the plant profile's name"},
     {"plant.source", "", "its file"},
     {"plant.body_mass_scale", "", "the body's mass as drawn, over the description's"},

@@ -54,10 +54,14 @@ struct Motion {
   double w = 2.0 * std::numbers::pi * 0.7;
   Eigen::Vector3d p0{0.0, 0.0, 0.0};
   std::array<Eigen::Vector3d, 6> feet;  // world
+  std::array<Eigen::Vector3d, 6> foot_velocity{};  // world: a slipping foot's, which its joints then show
 
   explicit Motion(const model::RobotModel& r) : robot(r) {
     p0.z() = r.stance_height;
-    for (std::size_t i = 0; i < feet.size(); ++i) feet[i] = p0 + r.legs[i].nominal_foothold;
+    for (std::size_t i = 0; i < feet.size(); ++i) {
+      feet[i] = p0 + r.legs[i].nominal_foothold;
+      foot_velocity[i].setZero();
+    }
   }
   Eigen::Vector3d position(double t) const { return p0 + amplitude * (1.0 - std::cos(w * t)); }
   Eigen::Vector3d velocity(double t) const { return amplitude * w * std::sin(w * t); }
@@ -73,8 +77,8 @@ struct Motion {
       const Eigen::Vector3d tip = r.transpose() * (feet[i] - position(t));
       const auto ik = model::inverseKinematics(robot.legs[i], tip);
       ASSERT_EQ(ik.status, model::IkStatus::Ok);
-      // ṙ (body frame) of a still foot: −ω × r − Rᵀ ṗ.
-      const Eigen::Vector3d tip_rate = -omega.cross(tip) - r.transpose() * velocity(t);
+      // ṙ (body frame) of a foot: −ω × r + Rᵀ (ḟ − ṗ), ḟ zero but for a slip.
+      const Eigen::Vector3d tip_rate = -omega.cross(tip) + r.transpose() * (foot_velocity[i] - velocity(t));
       model::JointVector qd;
       ASSERT_EQ(model::jointVelocities(robot.legs[i], ik.q, tip_rate, qd), model::VelocityStatus::Ok);
       s.q.segment<3>(k) = ik.q;
@@ -87,6 +91,13 @@ struct Motion {
     s.imu.stamp = t;
   }
 };
+
+// Slides foot `leg` at `velocity` (world, m/s) for one tick of the test's
+// period, its joints showing it (call before measure()).
+inline void slide(Motion& m, std::size_t leg, const Eigen::Vector3d& velocity) {
+  m.foot_velocity[leg] = velocity;
+  m.feet[leg] += kDt * velocity;
+}
 
 // The body standing still over its feet.
 inline Motion standingStill(const model::RobotModel& robot) {

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "config_fixtures.hpp"
 #include "estimator_motion.hpp"
@@ -152,6 +153,71 @@ TEST(InvariantEkf, ASlippingFootDoesNotDragTheBody) {
   }
   EXPECT_LT((data.body.position - before).norm(), 1e-3);
   EXPECT_EQ(used_after, 6);  // anchored again where it now stands
+}
+
+// As test_state_estimator's: a foot creeping sideways at 2 cm/s while the
+// body sways and turns; the worst heading error.
+double headingErrorWithACreepingFoot(bool feet_correct_heading) {
+  const model::RobotModel robot = pointFooted();
+  StateEstimatorParams params = ekfParams();
+  params.feet_correct_heading = feet_correct_heading;
+  const InvariantEkfModel model(robot, params, kDt);
+  InvariantEkfData data;
+  Motion motion(robot);
+  const Eigen::Vector3d& lever = robot.legs[0].nominal_foothold;
+  const Eigen::Vector3d creep = 0.02 * Eigen::Vector3d(-lever.y(), lever.x(), 0.0).normalized();  // m/s
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  double worst = 0.0;
+  for (int k = 0; k < 4800; ++k) {
+    const double t = k * kDt;
+    test::slide(motion, 0, k >= 800 ? creep : Eigen::Vector3d::Zero());
+    motion.measure(t, state);
+    estimateInvariant(model, data, state, measured(robot, state), contacts);
+    worst = std::max(worst, std::abs(yawOf(data.body.orientation) - motion.yaw(t)));
+  }
+  return worst;
+}
+
+TEST(InvariantEkf, AFootCreepingSidewaysDoesNotTurnTheHeading) {
+  // The filter's attitude is the gyro integrated, exact here: with the
+  // heading a consider state only the gyro moves it, and what is left is
+  // the integration's own lag behind a 0.7 Hz turn (the bound of
+  // FollowsABodyMovingAndTurningOverStillFeet).
+  const double by_the_feet = headingErrorWithACreepingFoot(true);
+  const double by_the_gyro = headingErrorWithACreepingFoot(false);
+  std::printf("heading error with a creeping foot: %.3g rad by the feet, %.3g by the gyro\n", by_the_feet,
+              by_the_gyro);
+  EXPECT_GT(by_the_feet, 1e-3);
+  EXPECT_LT(by_the_gyro, 1e-3);
+  EXPECT_LT(by_the_gyro, 0.1 * by_the_feet);
+}
+
+TEST(InvariantEkf, AFootSlidingAgainstTheOthersIsOutvoted) {
+  const model::RobotModel robot = pointFooted();
+  const InvariantEkfModel model(robot, ekfParams(), kDt);
+  InvariantEkfData data;
+  Motion still = standingStill(robot);
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();
+  int outvoted = 0, used_while_sliding = 0, used_after = 0;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * kDt;
+    const bool sliding = k >= 600 && k < 760;
+    if (k == 600) before = data.body.position;
+    test::slide(still, 0, sliding ? Eigen::Vector3d(0.3, 0.0, 0.0) : Eigen::Vector3d::Zero());
+    still.measure(t, state);
+    estimateInvariant(model, data, state, measured(robot, state), contacts);
+    if (sliding && data.body.outvoted_legs == 1) ++outvoted;
+    if (sliding && data.body.stance_legs > 5) ++used_while_sliding;
+    if (k > 900) used_after = data.body.stance_legs;
+  }
+  // Outvoted whenever it had settled again (it re-anchors each time), never used.
+  EXPECT_GT(outvoted, 5);
+  EXPECT_EQ(used_while_sliding, 0);
+  EXPECT_LT((data.body.position - before).norm(), 1e-3);
+  EXPECT_EQ(used_after, 6);
 }
 
 TEST(InvariantEkf, StartsOnTheGroundUnderTheBodyAsTheLinearFilterDoes) {

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "bruce.hpp"
@@ -105,8 +106,8 @@ TEST(StateEstimator, MeasuresTheGyroBiasStandingStillAndTakesItsHeadingDriftOff)
 
 TEST(StateEstimator, LearnsTheVerticalGyroBiasFromTheFeetWhileMoving) {
   // Never still (the body sways and turns over its feet), so the still mean
-  // never measures the bias: the filter's heading and bias states must
-  // take it from the stance feet, which turn in the body frame as the body
+  // never measures the bias: told the feet may turn the heading, the
+  // filter's heading and bias states must take it from the stance feet, which turn in the body frame as the body
   // turns, whatever the gyro says.
   // The feet here are fixed exactly: told so (no slip random walk), the
   // filter must find all of the bias; with the shipped slip allowance it
@@ -114,6 +115,7 @@ TEST(StateEstimator, LearnsTheVerticalGyroBiasFromTheFeetWhileMoving) {
   const model::RobotModel robot = pointFooted();
   StateEstimatorParams params = test::controllerConfig().estimator;
   params.foot_drift = 1e-5;  // m/√s
+  params.feet_correct_heading = true;  // the shipped file leaves the heading to the gyro
   const StateEstimatorModel model(robot, params, kDt);
   StateEstimatorData data;
   const Motion motion(robot);
@@ -159,6 +161,76 @@ TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {
   }
   EXPECT_LT((data.body.position - before).norm(), 1e-3);
   EXPECT_EQ(used_after, 6);  // anchored again where it now stands
+}
+
+// The body sways and turns over its feet (never still, so no still mean)
+// while the front-left foot creeps sideways to its lever at 2 cm/s from the
+// first second on, its joints showing it: slower than either gate tells
+// from noise. The IMU is exact. Returns the heading's worst error.
+double headingErrorWithACreepingFoot(bool feet_correct_heading) {
+  const model::RobotModel robot = pointFooted();
+  StateEstimatorParams params = test::controllerConfig().estimator;
+  params.feet_correct_heading = feet_correct_heading;
+  const StateEstimatorModel model(robot, params, kDt);
+  StateEstimatorData data;
+  Motion motion(robot);
+  const Eigen::Vector3d& lever = robot.legs[0].nominal_foothold;
+  const Eigen::Vector3d creep = 0.02 * Eigen::Vector3d(-lever.y(), lever.x(), 0.0).normalized();  // m/s
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  double worst = 0.0;
+  for (int k = 0; k < 4800; ++k) {
+    const double t = k * kDt;
+    test::slide(motion, 0, k >= 800 ? creep : Eigen::Vector3d::Zero());
+    motion.measure(t, state);
+    estimateState(model, data, state, measured(robot, state), contacts);
+    const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
+    worst = std::max(worst, std::abs(std::atan2(x.y(), x.x()) - motion.yaw(t)));
+  }
+  return worst;
+}
+
+TEST(StateEstimator, AFootCreepingSidewaysDoesNotTurnTheHeading) {
+  // Let the feet turn the heading and the creep turns it (so this test can
+  // fail); leave it to the gyro (the shipped file) and it stays the IMU's.
+  const double by_the_feet = headingErrorWithACreepingFoot(true);
+  const double by_the_gyro = headingErrorWithACreepingFoot(false);
+  std::printf("heading error with a creeping foot: %.3g rad by the feet, %.3g by the gyro\n", by_the_feet,
+              by_the_gyro);
+  EXPECT_GT(by_the_feet, 1e-3);
+  EXPECT_LT(by_the_gyro, 1e-9);
+}
+
+TEST(StateEstimator, AFootSlidingAgainstTheOthersIsOutvoted) {
+  // The front-left foot slides at 0.3 m/s for 0.2 s, its joints showing
+  // it; the five others read a still body. It must be refused before any
+  // correction whenever it has settled again, and the body must not follow it.
+  const model::RobotModel robot = pointFooted();
+  const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
+  StateEstimatorData data;
+  Motion still = standingStill(robot);
+  plant::PlantState state;
+  const LegContacts contacts = allDown();
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();
+  int outvoted = 0, used_while_sliding = 0, used_after = 0;
+  const diagnostics::AllocationCounter counter;
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * kDt;
+    const bool sliding = k >= 600 && k < 760;
+    if (k == 600) before = data.body.position;
+    test::slide(still, 0, sliding ? Eigen::Vector3d(0.3, 0.0, 0.0) : Eigen::Vector3d::Zero());
+    still.measure(t, state);
+    estimateState(model, data, state, measured(robot, state), contacts);
+    if (sliding && data.body.outvoted_legs == 1) ++outvoted;
+    if (sliding && data.body.stance_legs > 5) ++used_while_sliding;
+    if (k > 900) used_after = data.body.stance_legs;
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  // Outvoted whenever it had settled again (it re-anchors each time), never used.
+  EXPECT_GT(outvoted, 5);
+  EXPECT_EQ(used_while_sliding, 0);
+  EXPECT_LT((data.body.position - before).norm(), 1e-3);
+  EXPECT_EQ(used_after, 6);  // anchored again where it stopped
 }
 
 // The tibia's angular velocity against finite differences of its frame,

@@ -36,6 +36,31 @@ TEST(EstimationScorer, ScoresDriftPerMetreAndVelocityError) {
   EXPECT_NEAR(s.lateral_velocity_rmse, 0.0, 1e-12);
 }
 
+TEST(EstimationScorer, ScoresHeadingErrorsAndWhereTheImuWasRight) {
+  // 101 ticks: the estimate's heading error grows 0 → 2° in 0.02° steps,
+  // the IMU's 0 → 4.5° in 0.045° steps (within 1° up to tick 22, where the
+  // estimate's is 0.44°). RMS of 0.02 k over k = 0..100: 0.02 √(Σk² / 101).
+  EstimationScorer scorer;
+  RunRow row;
+  const auto yaw = [](double deg) {
+    return Eigen::Quaterniond(Eigen::AngleAxisd(deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
+  };
+  double sum_sq = 0.0;
+  for (int k = 0; k <= 100; ++k) {
+    row.t = 0.01 * k;
+    row.body_orientation = yaw(30.0);
+    row.est_orientation = yaw(30.0 - 0.02 * k);
+    row.imu_orientation = yaw(30.0 + 0.045 * k);
+    sum_sq += std::pow(0.02 * k, 2);
+    scorer.add(row);
+  }
+  const EstimationScore s = scorer.finish();
+  EXPECT_NEAR(s.heading_error_max_deg, 2.0, 1e-9);
+  EXPECT_NEAR(s.heading_error_rms_deg, std::sqrt(sum_sq / 101.0), 1e-9);
+  EXPECT_NEAR(s.imu_heading_error_max_deg, 4.5, 1e-9);
+  EXPECT_NEAR(s.heading_error_max_imu_within_1deg, 0.44, 1e-9);
+}
+
 TEST(EstimationScorer, NoPerMetreFiguresUnderAMetre) {
   EstimationScorer scorer;
   RunRow row;
@@ -46,6 +71,7 @@ TEST(EstimationScorer, NoPerMetreFiguresUnderAMetre) {
   const EstimationScore s = scorer.finish();
   EXPECT_TRUE(std::isnan(s.translation_drift_percent));
   EXPECT_TRUE(std::isnan(s.yaw_drift_deg_per_m));
+  EXPECT_NEAR(s.heading_error_max_imu_within_1deg, 0.0, 1e-12);  // the IMU right all along, the estimate too
 }
 
 }  // namespace

@@ -170,6 +170,7 @@ state_estimator:               # body position and velocity from the IMU and the
   yaw_bias_prior: 2.0e-4       # rad/s
   # assumed: a bias instability of ~1e-4 rad/s over minutes.
   yaw_bias_drift: 1.0e-5       # rad/s/√s
+  feet_correct_heading: false
   # Which filter estimates the body: linear_kf (the keys above; roll and
   # pitch the IMU's) or invariant_ekf (below: the attitude its own, from
   # the gyro, gravity and the feet; it shares the keys above but

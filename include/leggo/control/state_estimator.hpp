@@ -83,6 +83,11 @@ struct StateEstimatorParams {
   double heading_noise = 0.0;        ///< rad/√s, random walk of the IMU's heading
   double yaw_bias_prior = 0.0;       ///< rad/s, spread of the vertical gyro bias at the start
   double yaw_bias_drift = 0.0;       ///< rad/s/√s, random walk of the gyro bias
+  /// Whether the stance feet may turn the heading (and the vertical gyro
+  /// bias). False: the heading is a consider state (Schmidt): its
+  /// uncertainty widens the feet's corrections, but only the gyro and the
+  /// still mean move it.
+  bool feet_correct_heading = false;
   InvariantEkfParams invariant;
 };
 
@@ -99,6 +104,7 @@ struct BodyEstimate {
   /// for contact_legs ≥ 1.
   double height = 0.0;
   int contact_legs = 0;  ///< feet the contact detector has down
+  int outvoted_legs = 0;  ///< standing feet refused this tick for reading a velocity the others do not
   bool valid = false;   ///< false until the first tick
 };
 

@@ -8,6 +8,11 @@
 //   vertical drift     the end's height error, m;
 //   yaw drift          the end's heading error over the distance, deg/m;
 //   velocity RMSE      of the world-frame body velocity, m/s, every tick;
+//   heading error      the estimate's against the truth's, every tick: its
+//                      RMS and largest, and the largest over the ticks
+//                      where the IMU's own heading is within 1° of the
+//                      truth's (where an estimator has no excuse: NaN if
+//                      there were none);
 // and, beside them, the IMU's own attitude output (what the controller
 // reads of it): its heading's drift over the distance, which an estimator
 // should beat, and its roll and pitch error's RMS, which walking grows.
@@ -32,6 +37,10 @@ struct EstimationScore {
   double lateral_velocity_rmse = 0.0;      ///< m/s, of the body-frame sideways velocity
   double imu_yaw_drift_deg_per_m = 0.0;    ///< |the IMU's heading error| at the end over the distance
   double imu_tilt_rms_deg = 0.0;           ///< RMS of the IMU's roll and pitch error (the angle between its up and the truth's)
+  double heading_error_rms_deg = 0.0;      ///< of the estimate's heading, every tick
+  double heading_error_max_deg = 0.0;      ///< likewise, the largest
+  double heading_error_max_imu_within_1deg = 0.0;  ///< deg, the largest where the IMU's heading is within 1°
+  double imu_heading_error_max_deg = 0.0;  ///< the IMU's own, the largest
 };
 
 class EstimationScorer {
@@ -43,7 +52,9 @@ class EstimationScorer {
   bool started_ = false;
   Eigen::Vector3d true0_, est0_, last_sample_;
   double last_sample_t_ = 0.0, distance_ = 0.0;
-  double sq_velocity_ = 0.0, sq_lateral_ = 0.0, sq_tilt_ = 0.0;
+  double sq_velocity_ = 0.0, sq_lateral_ = 0.0, sq_tilt_ = 0.0, sq_heading_ = 0.0;
+  double max_heading_ = 0.0, max_heading_imu_good_ = 0.0, max_imu_heading_ = 0.0;
+  bool imu_good_seen_ = false;
   long n_ = 0;
   Eigen::Vector3d true_end_, est_end_;
   Eigen::Quaterniond true_end_orientation_, est_end_orientation_, imu_end_orientation_;

@@ -1,0 +1,68 @@
+#pragma once
+// Which stance feet agree on the body's velocity. Shared by both state
+// estimators (state_estimator.hpp, invariant_ekf.hpp).
+//
+// Each filter gates a foot's correction against its own prediction, one
+// foot after another; a foot that slips within that gate moves the
+// estimate, and the feet corrected after it are then judged against a
+// moved estimate. This test comes first and judges every foot against the
+// others, as they all read this tick: a foot still on the ground measures
+// the body velocity every other one does. With three feet or more, the
+// median of their readings (each axis) stands for them even with one
+// slipping; a foot whose reading lies beyond the gate from it (its squared
+// Mahalanobis length, the median's own spread taken as one foot's) is out
+// this tick. With fewer, nothing is refused here.
+//
+// Core layer: no allocation, header-only.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "leggo/model/robot_model.hpp"
+
+namespace leggo::control {
+
+struct FootVote {
+  bool candidate = false;  ///< in contact, settled: it reads the body velocity this tick
+  double weight = 1.0;     ///< its reading's variance is noise² / weight (the contact probability)
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, world: the body velocity it reads
+  bool agrees = true;                                  ///< output: within the gate of the others
+};
+using FootVotes = std::array<FootVote, model::kNumLegs>;
+
+/// Marks each candidate foot agrees or not; `noise` is one reading's
+/// standard deviation (m/s) at weight 1, `gate` the squared length refused.
+/// Returns the feet refused.
+inline int voteOnVelocity(FootVotes& votes, double noise, double gate) {
+  std::array<double, model::kNumLegs> axis{};
+  int n = 0;
+  for (FootVote& v : votes) {
+    v.agrees = true;
+    if (v.candidate) ++n;
+  }
+  if (n < 3) return 0;
+  Eigen::Vector3d median;
+  for (Eigen::Index a = 0; a < 3; ++a) {
+    std::size_t m = 0;
+    for (const FootVote& v : votes) {
+      if (!v.candidate) continue;
+      // Insertion into the sorted readings so far (six at most).
+      std::size_t k = m++;
+      for (; k > 0 && axis[k - 1] > v.velocity(a); --k) axis[k] = axis[k - 1];
+      axis[k] = v.velocity(a);
+    }
+    const std::size_t half = m / 2;
+    median(a) = m % 2 == 1 ? axis[half] : 0.5 * (axis[half - 1] + axis[half]);
+  }
+  int refused = 0;
+  for (FootVote& v : votes) {
+    if (!v.candidate) continue;
+    // The reading's variance and the median's, taken as one foot's.
+    const double variance = 2.0 * noise * noise / v.weight;
+    v.agrees = (v.velocity - median).squaredNorm() / variance <= gate;
+    if (!v.agrees) ++refused;
+  }
+  return refused;
+}
+
+}  // namespace leggo::control
