@@ -31,7 +31,12 @@
 //              still), each new gyro sample measures b_g (the body cannot
 //              turn).
 // A round foot rolls: its centre moves at ω_foot × (ρ up), as in the linear
-// KF. The heading is unobservable (no magnetometer), and random-walks. Roll
+// KF; the feet's vote and their weighting by contact probability are the
+// linear KF's too. The heading is unobservable (no magnetometer), and
+// random-walks. Unless `feet_correct_heading`, the world-vertical rotation
+// error and the gyro's bias about the body's vertical (near enough the
+// world's for a walking body) are consider states: the feet's corrections
+// leave them to the gyro and the still updates. Roll
 // and pitch are observable through gravity, but a tilt error is told from
 // the velocity's random walk only after about q / σ², q the acceleration
 // noise's density (invariant_ekf.accel_noise): its own key, as the linear

@@ -23,6 +23,14 @@
 //              correction gated on its innovation (a slip or bounce is
 //              refused, not averaged in; a foot whose position is refused
 //              has slipped and anchors again where it now is).
+// Before any correction the settled feet vote (foot_consensus.hpp): a
+// foot whose body-velocity reading the others' median outvotes is refused
+// and anchors again; each foot's noise variances are divided by its contact
+// probability. Whose heading: unless `feet_correct_heading`, ψ and b are
+// consider states (Schmidt-Kalman): they widen the feet's corrections but
+// the feet do not move them, so the heading is the gyro's with the still
+// mean's bias taken off — measured, the feet's read of it turned the
+// estimate faster than the gyro's bias wanders (docs/design/state-estimation.md).
 // The measurement noise is block-diagonal per leg, so the legs' 3-row
 // corrections are applied one after another (exactly the joint update) and
 // only 3 × 3 matrices are ever inverted. Roll and pitch are the IMU's. Its
