@@ -45,7 +45,8 @@ const std::vector<Kind>& kinds() {
       {"plant", "Plant profiles", "`config/plants/*.yaml` (a scenario's `plant`)",
        {"config/plants/realistic.yaml", "config/plants/ideal.yaml"}},
       {"scenario", "Scenario files", "`scenarios/*.yaml` (`leggo run SCENARIO`)",
-       {"config/reference/every_key_scenario.yaml", "scenarios/flat_tripod.yaml", "scenarios/path_bends.yaml"}},
+       {"config/reference/every_key_scenario.yaml", "scenarios/flat_tripod.yaml", "scenarios/path_bends.yaml",
+        "scenarios/mine_tunnel_100m.yaml"}},
   };
   return k;
 }

@@ -21,6 +21,8 @@ void addStumbles(const Metrics& m, nlohmann::json& j) {
   j["stumbles"] = std::accumulate(m.stumbles.begin(), m.stumbles.end(), 0);
   j["stumbles_per_leg"] = per_leg;
   j["step_found_peak_m"] = m.step_found_peak_m;
+  j["wall_contact_s"] = m.wall_contact_s;
+  j["wall_touches"] = m.wall_touches;
   j["electrical_power_mean_w"] = m.electrical_power_mean_w;
   j["electrical_cost_of_transport"] = m.electrical_cost_of_transport;
   j["stumble_detection"] = {{"swings", m.stumble.swings},
@@ -187,6 +189,8 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"stumble_detection.false_alarms", "", "swings the reflex fired in that met no face before their touchdown curve"},
     {"stumble_detection.faces_on_descent", "", "swings that met a face only in their touchdown curve (the reflex does not act there)"},
     {"step_found_peak_m", "m", "the highest step between the feet's grounds the closed loop's swings rose for (0: even ground)"},
+    {"wall_contact_s", "s", "MuJoCo: time any part of the robot touched a tunnel's wall"},
+    {"wall_touches", "", "MuJoCo: separate touches of a tunnel's wall"},
     {"heading_change_deg", "deg", "body yaw at the end minus at the start of walking (unwrapped)"},
     {"yaw_rate_rms_error_radps", "rad/s", "RMS of world yaw rate minus commanded yaw rate while walking"},
     {"path_length_m", "m", "length of the body's xy path while walking"},
@@ -346,6 +350,11 @@ void MetricsAccumulator::add(const RunRow& r) {
     started_ = true;
   }
   const double row_dt = r.t - last_t_;
+  if (r.wall_contact) {
+    wall_contact_ += row_dt;
+    if (!wall_before_) ++wall_touches_;
+  }
+  wall_before_ = r.wall_contact;
   last_xy_ = xy;
   last_t_ = r.t;
   const double cmd_speed = std::hypot(r.command.vx, r.command.vy);
@@ -481,6 +490,8 @@ Metrics MetricsAccumulator::finish() const {
   m.joint_speed = joint_speed_.finish();
   m.stumbles = stumbles_;
   m.step_found_peak_m = step_found_peak_;
+  m.wall_contact_s = wall_contact_;
+  m.wall_touches = wall_touches_;
   m.stumble = stumble_.finish();
   m.path = path_score_.finish();
   if (walk_ticks_ > 0) {

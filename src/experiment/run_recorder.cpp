@@ -30,6 +30,7 @@ const RunRow& RunRecorder::record(const trajectory::Twist& command, const plant:
     row.face_contact[u] = truth.face_contact[u];
   }
   row.step_found = out.step_found;
+  row.wall_contact = truth.wall_contact;
   row.tau_cmd = joint_command.tau;
   row.tau = sim.appliedTorque();
   const mjData* d = sim.data();

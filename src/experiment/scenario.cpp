@@ -300,8 +300,44 @@ sim::TerrainSpec readScenarioTerrain(Section& root) {
     terrain.length = total;
   }
   if (t.has("features")) terrain.features = readFeatures(t, terrain);
+  // A tunnel walked by path has its walls along the path.
+  const bool walls_follow_path = terrain.type == "tunnel" && root.has("path");
+  if (t.has("tunnel_width") && !walls_follow_path)
+    t.fail("tunnel_width", "only for a tunnel walked by path (its walls follow the path; else they are width apart)");
+  if (walls_follow_path) {
+    terrain.tunnel_width =
+        t.number("tunnel_width", {1.0, 20.0}, "m", "between the walls, which follow the path (width: the ground's band)");
+  }
   t.finish();
   return terrain;
+}
+
+// A tunnel walked by path: its walls follow the path, from 2 m behind its
+// first point to 1 m past its last, and must stand on the ground's band
+// (terrain.width about y = 0) and its length.
+void wallsAlongPath(Section& root, Scenario& s) {
+  sim::TerrainSpec& t = s.terrain;
+  if (t.type != "tunnel" || s.path.empty()) return;
+  const auto& pts = s.path.points;
+  const Eigen::Vector2d first(pts[0].x, pts[0].y), second(pts[1].x, pts[1].y);
+  const Eigen::Vector2d last(pts.back().x, pts.back().y), before(pts[pts.size() - 2].x, pts[pts.size() - 2].y);
+  std::vector<Eigen::Vector2d> line;
+  line.reserve(pts.size() + 2);
+  line.push_back(first - 2.0 * (second - first).normalized());
+  for (const auto& w : pts) line.push_back(Eigen::Vector2d(w.x, w.y));
+  line.push_back(last + (last - before).normalized());
+  const double reach = 0.5 * t.tunnel_width + 0.3;  // m: half the tunnel, a wall's thickness and the mitre's margin
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const Eigen::Vector2d& p = line[i];
+    if (std::abs(p.y()) + reach > 0.5 * t.width || p.x() < t.profileBegin() || p.x() > t.profileEnd()) {
+      std::ostringstream msg;
+      msg << "the tunnel's walls along it reach (" << p.x() << ", " << p.y() << ") m ± " << reach
+          << " m, off the terrain's ground (width " << t.width << " m about y = 0, x from " << t.profileBegin()
+          << " to start_pad + length + 10)";
+      root.fail("path", msg.str());
+    }
+  }
+  t.wall_line = std::move(line);
 }
 
 // `command`: the twist profile, points at increasing times.
@@ -410,6 +446,7 @@ Scenario buildScenario(Section root, const std::string& path) {
   s.gait = root.text("gait", "gait name from the gait table");
   s.step_frequency = root.number("step_frequency", {0.05, 10.0}, "Hz", "step frequency");
   readCommandOrPath(root, s);
+  wallsAlongPath(root, s);
   s.duration = root.number("duration", {kShortestInterval, 1e5}, "s", "longest simulated time");
   s.distance = root.numberOr("distance", 0.0, nonNegative(1e4), "m",
                              "stop when this far along the commanded path (0: never)");
@@ -571,6 +608,7 @@ void emitTerrain(YAML::Emitter& y, const sim::TerrainSpec& t) {
     << YAML::Value << t.grass_softness << YAML::Key << "grass_depth" << YAML::Value << t.grass_depth << YAML::Key
     << "length" << YAML::Value << t.length << YAML::Key << "width" << YAML::Value << t.width << YAML::Key
     << "wall_height" << YAML::Value << t.wall_height << YAML::Key << "start_pad" << YAML::Value << t.start_pad;
+  if (t.tunnel_width > 0.0) y << YAML::Key << "tunnel_width" << YAML::Value << t.tunnel_width;
   if (!t.segments.empty()) {
     y << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
     for (const auto& seg : t.segments)

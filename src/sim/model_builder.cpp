@@ -87,6 +87,45 @@ void applyPlant(const PlantProfile& plant, ModelOptions& options) {
 
 namespace {
 
+// A tunnel's walls along its centre line: each side the line offset by half
+// the tunnel's width (mitred at the bends, so the inner faces meet), one box
+// per segment, from below the lowest ground to the wall's height above the
+// highest level along it. The first on the left is named for the follow
+// camera (follow_camera.hpp), every one for the wall-contact truth
+// (simulator.cpp: names that start with tunnel_wall).
+void tunnelWallsAlong(std::ostream& x, const TerrainSpec& terrain, const std::vector<ProfilePiece>& profile,
+                      double lowest) {
+  constexpr double kThickness = 0.2;  // m
+  const auto& line = terrain.wall_line;
+  const std::size_t n = line.size();
+  auto normal = [&](std::size_t i) {  // left normal of segment i → i + 1
+    const Eigen::Vector2d d = (line[i + 1] - line[i]).normalized();
+    return Eigen::Vector2d(-d.y(), d.x());
+  };
+  for (double side : {1.0, -1.0}) {
+    std::vector<Eigen::Vector2d> edge(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector2d a = normal(i == 0 ? 0 : i - 1), b = normal(i + 1 < n ? i : n - 2);
+      const Eigen::Vector2d mitre = (a + b).normalized();
+      edge[i] = line[i] + side * (0.5 * terrain.tunnel_width / mitre.dot(a)) * mitre;
+    }
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const Eigen::Vector2d along = edge[i + 1] - edge[i];
+      const Eigen::Vector2d centre = 0.5 * (edge[i] + edge[i + 1]) + side * 0.5 * kThickness * normal(i);
+      double top = lowest;
+      for (double f = 0.0; f <= 1.0; f += 0.125) top = std::max(top, profileLevel(profile, (edge[i] + f * along).x()));
+      top += terrain.wall_height;
+      const double bottom = lowest - 0.2;
+      std::string name = side > 0 ? "tunnel_wall_left" : "tunnel_wall_right";
+      if (i > 0) name += "_" + std::to_string(i);
+      x << "<geom name='" << name << "' type='box' pos='" << centre.x() << ' ' << centre.y() << ' '
+        << 0.5 * (top + bottom) << "' euler='0 0 " << std::atan2(along.y(), along.x()) << "' size='"
+        << 0.5 * along.norm() << ' ' << 0.5 * kThickness << ' ' << 0.5 * (top - bottom)
+        << "' rgba='.5 .45 .4 1' contype='1' conaffinity='1'/>";
+    }
+  }
+}
+
 // The ground: a plane everywhere (under the heightfield too, as a floor),
 // the features, the heightfield, a course's grass, a tunnel's walls. Returns
 // the lowest ground level, m.
@@ -118,7 +157,9 @@ double groundMjcf(std::ostream& x, const TerrainSpec& terrain, const Heightfield
       start += seg.length;
     }
   }
-  if (terrain.type == "tunnel") {
+  if (terrain.type == "tunnel" && !terrain.wall_line.empty()) {
+    tunnelWallsAlong(x, terrain, profile, lowest);
+  } else if (terrain.type == "tunnel") {
     const double len = terrain.start_pad + terrain.length + 2.0;
     for (double side : {1.0, -1.0}) {
       // Named: the follow camera (follow_camera.hpp) finds the walls by it.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <string_view>
 #include <vector>
 
 #include "leggo/config/config_error.hpp"
@@ -138,6 +139,11 @@ Simulator::Simulator(const model::RobotModel& robot, const TerrainSpec& terrain,
     const std::string leg(model::kLegNames[static_cast<std::size_t>(i)]);
     foot_geom_[static_cast<std::size_t>(i)] = mj_name2id(model_, mjOBJ_GEOM, (leg + "_foot").c_str());
     tip_site_[static_cast<std::size_t>(i)] = mj_name2id(model_, mjOBJ_SITE, (leg + "_tip").c_str());
+  }
+  wall_geom_.assign(static_cast<std::size_t>(model_->ngeom), 0);
+  for (int g = 0; g < model_->ngeom; ++g) {
+    const char* name = mj_id2name(model_, mjOBJ_GEOM, g);
+    if (name != nullptr && std::string_view(name).starts_with("tunnel_wall")) wall_geom_[static_cast<std::size_t>(g)] = 1;
   }
   auto sensor = [&](const char* name) { return model_->sensor_adr[mj_name2id(model_, mjOBJ_SENSOR, name)]; };
   imu_quat_adr_ = sensor("imu_quat");
@@ -376,6 +382,10 @@ GroundTruth Simulator::truth() const {
   }
   for (int c = 0; c < data_->ncon; ++c) {
     const mjContact& con = data_->contact[c];
+    const bool wall1 = wall_geom_[static_cast<std::size_t>(con.geom1)] != 0;
+    const bool wall2 = wall_geom_[static_cast<std::size_t>(con.geom2)] != 0;
+    if ((wall1 && model_->geom_bodyid[con.geom2] != 0) || (wall2 && model_->geom_bodyid[con.geom1] != 0))
+      g.wall_contact = true;
     for (int i = 0; i < model::kNumLegs; ++i) {
       const int foot = foot_geom_[static_cast<std::size_t>(i)];
       if (con.geom1 != foot && con.geom2 != foot) continue;

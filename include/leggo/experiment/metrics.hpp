@@ -35,6 +35,8 @@
 //   stumbles / stumbles_per_leg  blocked swings the closed loop's stumble reflex found
 //   stumble_detection          the reflex scored against MuJoCo's face contacts (stumble_score.hpp)
 //   step_found_peak_m          the highest step between the feet's grounds its swings rose for
+//   wall_contact_s / wall_touches  MuJoCo: time any part of the robot touched a tunnel's wall, and
+//                              how many separate touches
 //   joint_speed                per joint type while walking: |q̇| and |q̇| over the envelope
 //                              (joint_speed_score.hpp), p99 and peak, share above it
 
@@ -77,6 +79,8 @@ struct Metrics {
   JointSpeedStats joint_speed;  ///< while walking, against the envelope (zero without one)
   std::array<int, model::kNumLegs> stumbles{};  ///< per leg, blocked swings the stumble reflex found
   double step_found_peak_m = 0;  ///< the highest step the swings rose for
+  double wall_contact_s = 0;     ///< s any part of the robot touched a tunnel's wall
+  int wall_touches = 0;          ///< separate touches (each from the first tick of contact)
   StumbleScore stumble;          ///< the stumble reflex against MuJoCo's face contacts
   double electrical_power_mean_w = 0, electrical_cost_of_transport = 0;
   PathScore path;                ///< against the scenario's path (when it gives one)
@@ -133,6 +137,9 @@ class MetricsAccumulator {
   PathScorer path_score_;
   double electrical_energy_ = 0.0;  // J while walking
   double step_found_peak_ = 0.0;
+  double wall_contact_ = 0.0;
+  int wall_touches_ = 0;
+  bool wall_before_ = false;
   std::array<long, 4> limiter_ticks_{};  // walking ticks per locomotion::Limiter (0: not limited)
   double sum_roll2_ = 0.0, sum_pitch2_ = 0.0, work_ = 0.0;
   std::array<double, 3> force_peak_{}, deflection_peak_{};

@@ -45,6 +45,7 @@ struct RunRow {
   Eigen::Vector3d slam_position = Eigen::Vector3d::Zero();
   double slam_yaw = 0.0;
   std::array<bool, model::kNumLegs> face_contact{};  ///< MuJoCo: the foot pressed on a riser or a rock's side
+  bool wall_contact = false;  ///< MuJoCo: any part of the robot touches a tunnel's wall (metrics, not logged)
   std::array<bool, model::kNumLegs> stumble{};  ///< the stumble reflex found the swinging foot blocked this tick
   double step_found = 0.0;  ///< m, the step the swings rise for (swing_adaptation.hpp)
   double electrical_power = 0.0;  ///< W, all drives together (SeaActuator::electricalPower)

@@ -71,6 +71,8 @@ struct GroundTruth {
   /// The foot pressed on a face of the ground (a riser, a rock's side): a
   /// contact of more than kFaceForce whose normal is over 45° from the vertical.
   std::array<bool, model::kNumLegs> face_contact{};
+  /// Any part of the robot touches a tunnel's wall.
+  bool wall_contact = false;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();               ///< the whole robot's centre of mass, world, m
 };
 
@@ -137,6 +139,7 @@ class Simulator {
   plant::JointVector applied_ = plant::JointVector::Zero();
   std::array<int, model::kNumLegs> foot_geom_{};
   std::array<int, model::kNumLegs> tip_site_{};
+  std::vector<char> wall_geom_;  // per geom: a tunnel's wall (its name starts with tunnel_wall)
   int body_id_ = -1, imu_quat_adr_ = -1, imu_gyro_adr_ = -1, imu_accel_adr_ = -1;
   plant::PlantState measure();
   // Injected faults, and what each captured when it began (the frozen

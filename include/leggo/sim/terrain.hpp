@@ -2,12 +2,15 @@
 // Terrains, described in scenario files: flat ground, rough ground (seeded
 // rocks and rubble as a heightfield), grass (soft, compliant contact), the
 // 25 m qualification course of rock, dirt and grass segments, and a mine
-// tunnel with an uneven floor and walls. The robot starts at the origin
-// facing +x on a flat pad; terrain runs along +x.
+// tunnel with an uneven floor and walls (straight along x, or following a
+// scenario's path). The robot starts at the origin facing +x on a flat pad;
+// terrain runs along +x.
 
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "leggo/sim/terrain_features.hpp"
 
@@ -32,6 +35,10 @@ struct TerrainSpec {
   double length = 25.0;            ///< m of terrain ahead of the start pad
   double width = 4.0;              ///< m (tunnel: between the walls)
   double wall_height = 1.5;        ///< m, tunnel walls
+  /// Tunnel: the walls' centre line, world xy, when they follow a path (a
+  /// scenario's); `tunnel_width` apart. Empty: along x, `width` apart.
+  std::vector<Eigen::Vector2d> wall_line;
+  double tunnel_width = 0.0;       ///< m between the walls that follow wall_line
   double start_pad = 1.5;          ///< m of flat ground at the start
   std::vector<TerrainSegment> segments;  ///< course: in order along x
   std::vector<TerrainFeature> features;  ///< flat: ramps, steps, stairs, boxes, in order along x
