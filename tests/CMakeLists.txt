@@ -163,6 +163,15 @@ add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -DLEGGO=$<TARGET_FILE:leggo> -DSRC=${PROJECT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
 leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
+# An independent navigation client (Fast-DDS and its own CDR, no leggo code)
+# drives `leggo serve` by plan and SLAM poses.
+find_package(fastrtps REQUIRED)
+add_executable(nav_client cli/nav_client.cpp)
+target_link_libraries(nav_client PRIVATE fastrtps leggo_warnings)
+add_test(NAME cli.serve_follows_a_plan_over_dds COMMAND ${CMAKE_COMMAND}
+  -DLEGGO=$<TARGET_FILE:leggo> -DCLIENT=$<TARGET_FILE:nav_client> -DSRC=${PROJECT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_nav.cmake)
+leggo_test_timeout(cli.serve_follows_a_plan_over_dds 300)
 # Every `leggo` command the README and the guides show: its subcommand, options and input
 # files exist, and its synopses run as written in a short form (a run, its
 # report, a campaign and its summary, gait, model, serve, teleop, view,
