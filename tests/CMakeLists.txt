@@ -51,9 +51,8 @@ leggo_test(test_climbing locomotion/test_climbing.cpp)
 leggo_test(test_stance_force_solver control/test_stance_force_solver.cpp)
 leggo_test(test_contact_detector control/test_contact_detector.cpp)
 leggo_test(test_leg_health control/test_leg_health.cpp)
-leggo_test(test_state_estimator control/test_state_estimator.cpp)
+leggo_test(test_state_estimator control/test_state_estimator.cpp control/test_foot_consensus.cpp)
 leggo_test(test_invariant_ekf control/test_invariant_ekf.cpp)
-leggo_test(test_foot_consensus control/test_foot_consensus.cpp)
 leggo_test(test_body_feedback control/test_body_feedback.cpp)
 leggo_test(test_elevation_map control/test_elevation_map.cpp)
 leggo_test(test_track_hold control/test_track_hold.cpp)
@@ -70,8 +69,7 @@ leggo_test(test_plant_profile sim/test_plant_profile.cpp)
 leggo_test(test_imu_model sim/test_imu_model.cpp)
 leggo_test(test_slam_pose sim/test_slam_pose.cpp)
 leggo_test(test_gain_bound sim/test_gain_bound.cpp)
-leggo_test(test_terrain_features sim/test_terrain_features.cpp)
-leggo_test(test_tunnel_walls sim/test_tunnel_walls.cpp)
+leggo_test(test_terrain_features sim/test_terrain_features.cpp sim/test_tunnel_walls.cpp)
 leggo_test(test_scenario_run experiment/test_scenario_run.cpp)
 leggo_test(test_scenario_overrides experiment/test_scenario_overrides.cpp)
 leggo_test(test_metrics experiment/test_metrics.cpp)
@@ -85,7 +83,7 @@ leggo_test(test_estimation_score experiment/test_estimation_score.cpp)
 leggo_test(test_fault_injection sim/test_fault_injection.cpp)
 leggo_test(test_support_margin experiment/test_support_margin.cpp)
 leggo_test(test_runtime runtime/test_runtime.cpp)
-foreach(t test_hostile_numbers test_imu_model test_slam_pose test_sim_model test_sea_actuator test_height_scan_map test_two_mass_sea test_plant_profile test_gain_bound test_terrain_features test_tunnel_walls test_scenario_run test_scenario_overrides test_metrics test_joint_speed_score test_did_you_mean test_path_progress test_sim_inverse_dynamics test_contact_score test_estimation_score test_fault_injection test_support_margin test_runtime)
+foreach(t test_hostile_numbers test_imu_model test_slam_pose test_sim_model test_sea_actuator test_height_scan_map test_two_mass_sea test_plant_profile test_gain_bound test_terrain_features test_scenario_run test_scenario_overrides test_metrics test_joint_speed_score test_did_you_mean test_path_progress test_sim_inverse_dynamics test_contact_score test_estimation_score test_fault_injection test_support_margin test_runtime)
   target_link_libraries(${t} PRIVATE leggo_experiment)
 endforeach()
 target_link_libraries(test_runtime PRIVATE leggo_runtime)
@@ -164,14 +162,18 @@ add_test(NAME cli.serve_and_teleop_over_dds COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_teleop.cmake)
 leggo_test_timeout(cli.serve_and_teleop_over_dds 300)
 # An independent navigation client (Fast-DDS and its own CDR, no leggo code)
-# drives `leggo serve` by plan and SLAM poses.
-find_package(fastrtps REQUIRED)
-add_executable(nav_client cli/nav_client.cpp)
-target_link_libraries(nav_client PRIVATE fastrtps leggo_warnings)
-add_test(NAME cli.serve_follows_a_plan_over_dds COMMAND ${CMAKE_COMMAND}
-  -DLEGGO=$<TARGET_FILE:leggo> -DCLIENT=$<TARGET_FILE:nav_client> -DSRC=${PROJECT_SOURCE_DIR}
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_nav.cmake)
-leggo_test_timeout(cli.serve_follows_a_plan_over_dds 300)
+# drives `leggo serve` by plan and SLAM poses. Not in the sanitizer build:
+# the serve loop's plan and pose handling and the bridge's decoding run
+# sanitized in test_serve_loop, and CI's 45 minutes are nearly spent.
+if(NOT LEGGO_SANITIZE)
+  find_package(fastrtps REQUIRED)
+  add_executable(nav_client cli/nav_client.cpp)
+  target_link_libraries(nav_client PRIVATE fastrtps leggo_warnings)
+  add_test(NAME cli.serve_follows_a_plan_over_dds COMMAND ${CMAKE_COMMAND}
+    -DLEGGO=$<TARGET_FILE:leggo> -DCLIENT=$<TARGET_FILE:nav_client> -DSRC=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/serve_nav.cmake)
+  leggo_test_timeout(cli.serve_follows_a_plan_over_dds 300)
+endif()
 # Every `leggo` command the README and the guides show: its subcommand, options and input
 # files exist, and its synopses run as written in a short form (a run, its
 # report, a campaign and its summary, gait, model, serve, teleop, view,

@@ -3,7 +3,7 @@
 // Fast-DDS's own API, nothing of leggo's bridge or message code. It stands
 // in for Nav2 and a lidar SLAM (tests/cli/serve_nav.cmake):
 //   - once odometry arrives, it publishes a plan on rt/plan (nav_msgs/Path,
-//     frame map): 3 m straight, then a bend to (5, 1.5) m;
+//     frame map): 2 m straight, then a bend to (3.6, 1.2) m;
 //   - every second, a pose on rt/slam/pose (PoseWithCovarianceStamped):
 //     where the odometry says the robot is, stamped with the odometry's
 //     stamp (the robot's clock), 1 cm of noise; and, in turn, one with a
@@ -152,8 +152,8 @@ Odometry decodeOdometry(const Bytes& b) {
 
 Bytes plan(double stamp) {
   std::vector<std::pair<double, double>> points;
-  for (int i = 0; i <= 15; ++i) points.emplace_back(0.2 * i, 0.0);
-  for (int i = 1; i <= 10; ++i) points.emplace_back(3.0 + 0.2 * i, 0.15 * i);
+  for (int i = 0; i <= 10; ++i) points.emplace_back(0.2 * i, 0.0);
+  for (int i = 1; i <= 8; ++i) points.emplace_back(2.0 + 0.2 * i, 0.15 * i);
   Writer w;
   w.header(stamp, "map");
   w.u32(static_cast<std::uint32_t>(points.size()));
