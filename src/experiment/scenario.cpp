@@ -326,6 +326,17 @@ void wallsAlongPath(Section& root, Scenario& s) {
   line.push_back(first - 2.0 * (second - first).normalized());
   for (const auto& w : pts) line.push_back(Eigen::Vector2d(w.x, w.y));
   line.push_back(last + (last - before).normalized());
+  // A tunnel turns at most 120° at a point: sharper, the walls' mitred
+  // corners reach out twice the tunnel's half-width and more (at 180°, without end).
+  for (std::size_t i = 1; i + 1 < line.size(); ++i) {
+    const Eigen::Vector2d in = (line[i] - line[i - 1]).normalized(), out = (line[i + 1] - line[i]).normalized();
+    if (in.dot(out) < std::cos(model::radians(120.0))) {
+      std::ostringstream msg;
+      msg << "the path turns by more than 120° at (" << line[i].x() << ", " << line[i].y()
+          << ") m: a tunnel's walls cannot follow it there";
+      root.fail("path", msg.str());
+    }
+  }
   const double reach = 0.5 * t.tunnel_width + 0.3;  // m: half the tunnel, a wall's thickness and the mitre's margin
   for (std::size_t i = 0; i < line.size(); ++i) {
     const Eigen::Vector2d& p = line[i];

@@ -103,6 +103,9 @@ TEST(TunnelWalls, ScenarioKeysAreValidated) {
        "terrain.tunnel_width"},  // no path for the walls to follow
       {path + "terrain: {type: flat, length: 10, width: 8, tunnel_width: 2}\n", "terrain.tunnel_width"},
       {path + "terrain: {type: tunnel, length: 10, width: 4, tunnel_width: 2.5}\n", "path"},  // off the band
+      {"path: {speed: 0.3, points: [{x: 0, y: 0}, {x: 5, y: 0}, {x: 1, y: 0.5}]}\n"
+       "terrain: {type: tunnel, length: 10, width: 8, tunnel_width: 2.5}\n",
+       "path"},  // turning back on itself
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.body);
