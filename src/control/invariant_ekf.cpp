@@ -159,30 +159,6 @@ bool correctWithFoot(const Model& model, InvariantEkfData& d, std::size_t leg, c
   return true;
 }
 
-// What each standing foot reads this tick, before any correction: its
-// centre's rolling velocity (ω_foot × (radius · up)) and the body velocity
-// it measures, v_roll − R (ω × r_i + J q̇); and whether it agrees with the
-// others (foot_consensus.hpp).
-int readFeet(const Model& model, const InvariantEkfData& d, const plant::PlantState& state, const MeasuredLegs& legs,
-             const LegContacts& contacts, const Eigen::Vector3d& omega,
-             std::array<Eigen::Vector3d, model::kNumLegs>& rolling, FootVotes& votes) {
-  const StateEstimatorParams& p = model.params();
-  for (std::size_t i = 0; i < votes.size(); ++i) {
-    const auto j = static_cast<Eigen::Index>(3 * i);
-    const bool in_contact = contacts[i].probability > 0.5;
-    const double stance = in_contact ? d.stance_time[i] + model.dt() : 0.0;
-    FootVote& v = votes[i];
-    v.candidate = stance > p.settle_time;
-    v.weight = contacts[i].probability;
-    if (!v.candidate) continue;
-    const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);
-    rolling[i] = (d.attitude * (omega + model::tibiaAngularVelocity(model.robot().legs[i], q, qd)))
-                     .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
-    v.velocity = rolling[i] - d.attitude * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
-  }
-  return voteOnVelocity(votes, p.foot_velocity_noise, p.innovation_gate);
-}
-
 // Standing still, a gyro sample reads its bias: ν = b̂_g − ω̃ = ζ_g + noise.
 void correctGyroBias(const Model& model, InvariantEkfData& d, const Eigen::Vector3d& gyro) {
   const double sigma = model.params().invariant.still_gyro_noise;
@@ -241,7 +217,8 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
   const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
   std::array<Eigen::Vector3d, model::kNumLegs> rolling;
   FootVotes votes;
-  const int outvoted = readFeet(model, data, state, legs, contacts, omega, rolling, votes);
+  const int outvoted = readFeet(model.robot(), data.stance_time, p.settle_time, model.dt(), state, legs, contacts,
+                                data.attitude, omega, p.foot_velocity_noise, p.innovation_gate, rolling, votes);
   predict(model, data, omega, state.imu.linear_acceleration - data.accel_bias);
   int used = 0, down = 0;
   double depth = 0.0;

@@ -200,34 +200,6 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
 
 }  // namespace
 
-namespace {
-
-// What each standing foot reads this tick, before any correction: its
-// centre's rolling velocity (a round foot rolls: ω_foot × (radius · up),
-// up standing in for the unknown ground normal) and the body velocity it
-// measures, v_roll − R (ω × r_i + J q̇); and whether it agrees with the
-// others.
-int readFeet(const StateEstimatorModel& model, const StateEstimatorData& data, const plant::PlantState& state,
-             const MeasuredLegs& legs, const LegContacts& contacts, const Eigen::Matrix3d& r,
-             const Eigen::Vector3d& omega, std::array<Eigen::Vector3d, model::kNumLegs>& rolling, FootVotes& votes) {
-  const StateEstimatorParams& p = model.params();
-  for (std::size_t i = 0; i < votes.size(); ++i) {
-    const auto j = static_cast<Eigen::Index>(3 * i);
-    const bool in_contact = contacts[i].probability > 0.5;
-    const double stance = in_contact ? data.stance_time[i] + model.dt() : 0.0;
-    FootVote& v = votes[i];
-    v.candidate = stance > p.settle_time;
-    v.weight = contacts[i].probability;
-    if (!v.candidate) continue;
-    const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);
-    rolling[i] = (r * (omega + model::tibiaAngularVelocity(model.robot().legs[i], q, qd)))
-                     .cross(Eigen::Vector3d(0.0, 0.0, model.robot().foot_radius));
-    v.velocity = rolling[i] - r * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
-  }
-  return voteOnVelocity(votes, p.foot_velocity_noise, p.innovation_gate);
-}
-
-}  // namespace
 
 void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
                    const MeasuredLegs& legs, const LegContacts& contacts) {
@@ -238,7 +210,9 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   const Eigen::Vector3d omega = state.imu.angular_velocity - gyroBias(data, r);
   std::array<Eigen::Vector3d, model::kNumLegs> rolling;
   FootVotes votes;
-  const int outvoted = readFeet(model, data, state, legs, contacts, r, omega, rolling, votes);
+  const StateEstimatorParams& p = model.params();
+  const int outvoted = readFeet(model.robot(), data.stance_time, p.settle_time, model.dt(), state, legs, contacts, r,
+                                omega, p.foot_velocity_noise, p.innovation_gate, rolling, votes);
   predict(model, data, r, state.imu);
   int used = 0, down = 0;
   double depth = 0.0;

@@ -18,7 +18,11 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "leggo/control/contact_detector.hpp"
+#include "leggo/control/measured_legs.hpp"
+#include "leggo/model/leg_kinematics.hpp"
 #include "leggo/model/robot_model.hpp"
+#include "leggo/plant/plant_state.hpp"
 
 namespace leggo::control {
 
@@ -63,6 +67,34 @@ inline int voteOnVelocity(FootVotes& votes, double noise, double gate) {
     if (!v.agrees) ++refused;
   }
   return refused;
+}
+
+/// What each foot reads this tick, before any correction, as both filters
+/// take it: a foot in contact (the detector's probability above one half)
+/// for longer than `settle_time` (`stance_time` is the filter's, not yet
+/// advanced this tick) is a candidate weighted by that probability; its
+/// centre's rolling velocity ω_foot × (radius · up) (up standing in for the
+/// unknown ground normal) into `rolling`, and the body velocity it reads,
+/// v_roll − R (ω × r + J q̇), with R the filter's attitude and ω its
+/// bias-corrected rate. Then the vote; returns the feet refused.
+inline int readFeet(const model::RobotModel& robot, const std::array<double, model::kNumLegs>& stance_time,
+                    double settle_time, double dt, const plant::PlantState& state, const MeasuredLegs& legs,
+                    const LegContacts& contacts, const Eigen::Matrix3d& r, const Eigen::Vector3d& omega,
+                    double noise, double gate, std::array<Eigen::Vector3d, model::kNumLegs>& rolling,
+                    FootVotes& votes) {
+  for (std::size_t i = 0; i < votes.size(); ++i) {
+    const auto j = static_cast<Eigen::Index>(3 * i);
+    const bool in_contact = contacts[i].probability > 0.5;
+    FootVote& v = votes[i];
+    v.candidate = in_contact && stance_time[i] + dt > settle_time;
+    v.weight = contacts[i].probability;
+    if (!v.candidate) continue;
+    const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);
+    rolling[i] = (r * (omega + model::tibiaAngularVelocity(robot.legs[i], q, qd)))
+                     .cross(Eigen::Vector3d(0.0, 0.0, robot.foot_radius));
+    v.velocity = rolling[i] - r * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
+  }
+  return voteOnVelocity(votes, noise, gate);
 }
 
 }  // namespace leggo::control
