@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "leggo/control/foot_consensus.hpp"
-#include "leggo/model/leg_kinematics.hpp"
 #include "leggo/model/math.hpp"
 
 namespace leggo::control {
@@ -144,10 +143,10 @@ void holdFoot(const Model& model, InvariantEkfData& d, std::size_t leg, const Ei
 // ν = d − p − R r = ξ_d − ξ_p (H constant, as the filter's invariance
 // gives); its noise divided by the contact probability (`vote.weight`).
 bool correctWithFoot(const Model& model, InvariantEkfData& d, std::size_t leg, const Eigen::Vector3d& tip,
-                     const Eigen::Vector3d& rolling, const FootVote& vote) {
+                     const FootVote& vote) {
   const StateEstimatorParams& p = model.params();
   const auto k = foot(leg);
-  d.feet[leg] += model.dt() * rolling;  // a round foot rolls: its centre moves, the contact point still
+  d.feet[leg] += model.dt() * vote.rolling;  // a round foot rolls: its centre moves, the contact point still
   const Rows hp = d.P.middleRows<3>(k) - d.P.middleRows<3>(kP);
   Eigen::Matrix3d s = hp.middleCols<3>(k) - hp.middleCols<3>(kP);
   s.diagonal().array() += p.foot_position_noise * p.foot_position_noise / vote.weight;
@@ -215,10 +214,9 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
     if (data.stillness.still_time >= 2.0 * p.still_averaging) correctGyroBias(model, data, state.imu.angular_velocity);
   }
   const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
-  std::array<Eigen::Vector3d, model::kNumLegs> rolling;
   FootVotes votes;
   const int outvoted = readFeet(model.robot(), data.stance_time, p.settle_time, model.dt(), state, legs, contacts,
-                                data.attitude, omega, p.foot_velocity_noise, p.innovation_gate, rolling, votes);
+                                data.attitude, omega, p.foot_velocity_noise, p.innovation_gate, votes);
   predict(model, data, omega, state.imu.linear_acceleration - data.accel_bias);
   int used = 0, down = 0;
   double depth = 0.0;
@@ -230,11 +228,11 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
       ++down;
     }
     data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
-    if (data.stance_time[i] <= p.settle_time) {
-      holdFoot(model, data, i, tip);
+    if (!votes[i].candidate) {
+      holdFoot(model, data, i, tip);  // in the air, or still settling
     } else if (!votes[i].agrees) {
       data.stance_time[i] = 0.0;  // it slides against the others: it anchors again from where it stops
-    } else if (correctWithFoot(model, data, i, tip, rolling[i], votes[i])) {
+    } else if (correctWithFoot(model, data, i, tip, votes[i])) {
       ++used;
     }
   }

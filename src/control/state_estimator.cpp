@@ -3,7 +3,6 @@
 #include <Eigen/LU>
 
 #include "leggo/control/foot_consensus.hpp"
-#include "leggo/model/leg_kinematics.hpp"
 
 namespace leggo::control {
 
@@ -134,11 +133,11 @@ struct Linearization {
 // and R(ω × r + J q̇) turned likewise and off by (b − b₀) ẑ × R r.
 bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::size_t leg,
                      const Eigen::Matrix3d& r, const Linearization& at, const Eigen::Vector3d& tip,
-                     const Eigen::Vector3d& rolling, const FootVote& vote) {
+                     const FootVote& vote) {
   const StateEstimatorParams& p = model.params();
   const auto k = foot(leg);
   // A round foot rolls: its centre moves, the contact point still.
-  data.x.segment<3>(k) += model.dt() * rolling;
+  data.x.segment<3>(k) += model.dt() * vote.rolling;
   // Position: R r_i = (f_i − p) − (ψ − ψ₀) ẑ × (f_i − p).
   const Eigen::Vector3d reach = data.x.segment<3>(k) - data.x.segment<3>(kP);
   const Eigen::Vector3d h_psi = -turned(reach);
@@ -200,7 +199,6 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
 
 }  // namespace
 
-
 void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, const plant::PlantState& state,
                    const MeasuredLegs& legs, const LegContacts& contacts) {
   if (!data.body.valid) resetEstimate(model, data, state, legs);
@@ -208,11 +206,10 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   const Eigen::Matrix3d r = orientation.toRotationMatrix();
   const Linearization at{data.x(kPsi), data.x(kB)};
   const Eigen::Vector3d omega = state.imu.angular_velocity - gyroBias(data, r);
-  std::array<Eigen::Vector3d, model::kNumLegs> rolling;
   FootVotes votes;
   const StateEstimatorParams& p = model.params();
   const int outvoted = readFeet(model.robot(), data.stance_time, p.settle_time, model.dt(), state, legs, contacts, r,
-                                omega, p.foot_velocity_noise, p.innovation_gate, rolling, votes);
+                                omega, p.foot_velocity_noise, p.innovation_gate, votes);
   predict(model, data, r, state.imu);
   int used = 0, down = 0;
   double depth = 0.0;
@@ -224,11 +221,11 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
       ++down;
     }
     data.stance_time[i] = in_contact ? data.stance_time[i] + model.dt() : 0.0;
-    if (data.stance_time[i] <= model.params().settle_time) {
-      holdFoot(model, data, i, r, tip);
+    if (!votes[i].candidate) {
+      holdFoot(model, data, i, r, tip);  // in the air, or still settling
     } else if (!votes[i].agrees) {
       data.stance_time[i] = 0.0;  // it slides against the others: it anchors again from where it stops
-    } else if (correctWithFoot(model, data, i, r, at, tip, rolling[i], votes[i])) {
+    } else if (correctWithFoot(model, data, i, r, at, tip, votes[i])) {
       ++used;
     }
   }

@@ -30,6 +30,7 @@ struct FootVote {
   bool candidate = false;  ///< in contact, settled: it reads the body velocity this tick
   double weight = 1.0;     ///< its reading's variance is noise² / weight (the contact probability)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, world: the body velocity it reads
+  Eigen::Vector3d rolling = Eigen::Vector3d::Zero();   ///< m/s, world: its centre's, as a round foot rolls
   bool agrees = true;                                  ///< output: within the gate of the others
 };
 using FootVotes = std::array<FootVote, model::kNumLegs>;
@@ -74,14 +75,13 @@ inline int voteOnVelocity(FootVotes& votes, double noise, double gate) {
 /// for longer than `settle_time` (`stance_time` is the filter's, not yet
 /// advanced this tick) is a candidate weighted by that probability; its
 /// centre's rolling velocity ω_foot × (radius · up) (up standing in for the
-/// unknown ground normal) into `rolling`, and the body velocity it reads,
+/// unknown ground normal), and the body velocity it reads,
 /// v_roll − R (ω × r + J q̇), with R the filter's attitude and ω its
 /// bias-corrected rate. Then the vote; returns the feet refused.
 inline int readFeet(const model::RobotModel& robot, const std::array<double, model::kNumLegs>& stance_time,
                     double settle_time, double dt, const plant::PlantState& state, const MeasuredLegs& legs,
                     const LegContacts& contacts, const Eigen::Matrix3d& r, const Eigen::Vector3d& omega,
-                    double noise, double gate, std::array<Eigen::Vector3d, model::kNumLegs>& rolling,
-                    FootVotes& votes) {
+                    double noise, double gate, FootVotes& votes) {
   for (std::size_t i = 0; i < votes.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(3 * i);
     const bool in_contact = contacts[i].probability > 0.5;
@@ -90,9 +90,9 @@ inline int readFeet(const model::RobotModel& robot, const std::array<double, mod
     v.weight = contacts[i].probability;
     if (!v.candidate) continue;
     const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);
-    rolling[i] = (r * (omega + model::tibiaAngularVelocity(robot.legs[i], q, qd)))
-                     .cross(Eigen::Vector3d(0.0, 0.0, robot.foot_radius));
-    v.velocity = rolling[i] - r * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
+    v.rolling = (r * (omega + model::tibiaAngularVelocity(robot.legs[i], q, qd)))
+                    .cross(Eigen::Vector3d(0.0, 0.0, robot.foot_radius));
+    v.velocity = v.rolling - r * (omega.cross(legs[i].tip) + legs[i].jacobian * qd);
   }
   return voteOnVelocity(votes, noise, gate);
 }
