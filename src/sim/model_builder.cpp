@@ -87,16 +87,20 @@ void applyPlant(const PlantProfile& plant, ModelOptions& options) {
 
 namespace {
 
-// A tunnel's walls along its centre line: each side the line offset by half
+// A tunnel's walls along its centre line (the path's, or straight along x
+// over the whole terrain, `width` apart): each side the line offset by half
 // the tunnel's width (mitred at the bends, so the inner faces meet), one box
 // per segment, from below the lowest ground to the wall's height above the
 // highest level along it. The first on the left is named for the follow
 // camera (follow_camera.hpp), every one for the wall-contact truth
 // (simulator.cpp: names that start with tunnel_wall).
-void tunnelWallsAlong(std::ostream& x, const TerrainSpec& terrain, const std::vector<ProfilePiece>& profile,
-                      double lowest) {
+void tunnelWalls(std::ostream& x, const TerrainSpec& terrain, const std::vector<ProfilePiece>& profile,
+                 double lowest) {
   constexpr double kThickness = 0.2;  // m
-  const auto& line = terrain.wall_line;
+  const bool along_x = terrain.wall_line.empty();
+  const std::vector<Eigen::Vector2d> straight = {{-1.0, 0.0}, {terrain.start_pad + terrain.length + 1.0, 0.0}};
+  const auto& line = along_x ? straight : terrain.wall_line;
+  const double width = along_x ? terrain.width : terrain.tunnel_width;
   const std::size_t n = line.size();
   auto normal = [&](std::size_t i) {  // left normal of segment i → i + 1
     const Eigen::Vector2d d = (line[i + 1] - line[i]).normalized();
@@ -107,7 +111,7 @@ void tunnelWallsAlong(std::ostream& x, const TerrainSpec& terrain, const std::ve
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector2d a = normal(i == 0 ? 0 : i - 1), b = normal(i + 1 < n ? i : n - 2);
       const Eigen::Vector2d mitre = (a + b).normalized();
-      edge[i] = line[i] + side * (0.5 * terrain.tunnel_width / mitre.dot(a)) * mitre;
+      edge[i] = line[i] + side * (0.5 * width / mitre.dot(a)) * mitre;
     }
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const Eigen::Vector2d along = edge[i + 1] - edge[i];
@@ -157,17 +161,7 @@ double groundMjcf(std::ostream& x, const TerrainSpec& terrain, const Heightfield
       start += seg.length;
     }
   }
-  if (terrain.type == "tunnel" && !terrain.wall_line.empty()) {
-    tunnelWallsAlong(x, terrain, profile, lowest);
-  } else if (terrain.type == "tunnel") {
-    const double len = terrain.start_pad + terrain.length + 2.0;
-    for (double side : {1.0, -1.0}) {
-      // Named: the follow camera (follow_camera.hpp) finds the walls by it.
-      x << "<geom name='" << (side > 0 ? "tunnel_wall_left" : "tunnel_wall_right") << "' type='box' pos='" << 0.5 * len - 1.0 << ' ' << side * (0.5 * terrain.width + 0.1) << ' '
-        << 0.5 * terrain.wall_height << "' size='" << 0.5 * len << " 0.1 " << 0.5 * terrain.wall_height
-        << "' rgba='.5 .45 .4 1' contype='1' conaffinity='1'/>";
-    }
-  }
+  if (terrain.type == "tunnel") tunnelWalls(x, terrain, profile, lowest);
 
   return lowest;
 }
