@@ -6,12 +6,14 @@
 // motion's exact acceleration and rate.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 
 #include "bruce.hpp"
 #include "leggo/control/contact_detector.hpp"
+#include "leggo/control/state_estimator.hpp"
 #include "leggo/control/measured_legs.hpp"
 #include "leggo/model/leg_kinematics.hpp"
 #include "leggo/plant/plant_state.hpp"
@@ -105,6 +107,61 @@ inline Motion standingStill(const model::RobotModel& robot) {
   m.amplitude.setZero();
   m.yaw_amplitude = 0.0;
   return m;
+}
+
+// Slipping feet, for either filter: `tick(state)` runs the filter on the
+// plant state and returns its BodyEstimate.
+
+// The body sways and turns over its feet (never still, so no still mean)
+// while the front-left foot creeps sideways to its lever at 2 cm/s from the
+// first second on, its joints showing it: slower than either gate tells
+// from noise. The IMU is exact. Returns the heading's worst error.
+template <class Tick>
+double worstHeadingWithACreepingFoot(const model::RobotModel& robot, Tick tick) {
+  Motion motion(robot);
+  const Eigen::Vector3d& lever = robot.legs[0].nominal_foothold;
+  const Eigen::Vector3d creep = 0.02 * Eigen::Vector3d(-lever.y(), lever.x(), 0.0).normalized();  // m/s
+  plant::PlantState state;
+  double worst = 0.0;
+  for (int k = 0; k < 4800; ++k) {
+    const double t = k * kDt;
+    slide(motion, 0, k >= 800 ? creep : Eigen::Vector3d::Zero());
+    motion.measure(t, state);
+    const Eigen::Vector3d x = tick(state).orientation * Eigen::Vector3d::UnitX();
+    worst = std::max(worst, std::abs(std::atan2(x.y(), x.x()) - motion.yaw(t)));
+  }
+  return worst;
+}
+
+struct SlideOutcome {
+  int outvoted = 0;            ///< ticks of the slide with exactly one foot outvoted
+  int used_while_sliding = 0;  ///< ticks of the slide on which all six feet corrected the estimate
+  int used_after = 0;          ///< feet correcting it at the end
+  double moved = 0.0;          ///< m the body's estimate moved from the slide's start to the end
+};
+
+// The body stands still while the front-left foot slides at 0.3 m/s for
+// 0.2 s (from 0.75 s), its joints showing it; the five others read a still body.
+template <class Tick>
+SlideOutcome slideOneFoot(const model::RobotModel& robot, Tick tick) {
+  Motion still = standingStill(robot);
+  plant::PlantState state;
+  SlideOutcome out;
+  Eigen::Vector3d before = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 1200; ++k) {
+    const double t = k * kDt;
+    const bool sliding = k >= 600 && k < 760;
+    if (k == 600) before = last;
+    slide(still, 0, sliding ? Eigen::Vector3d(0.3, 0.0, 0.0) : Eigen::Vector3d::Zero());
+    still.measure(t, state);
+    const control::BodyEstimate& body = tick(state);
+    last = body.position;
+    if (sliding && body.outvoted_legs == 1) ++out.outvoted;
+    if (sliding && body.stance_legs > 5) ++out.used_while_sliding;
+    if (k > 900) out.used_after = body.stance_legs;
+  }
+  out.moved = (last - before).norm();
+  return out;
 }
 
 }  // namespace leggo::test

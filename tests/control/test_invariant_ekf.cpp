@@ -155,28 +155,18 @@ TEST(InvariantEkf, ASlippingFootDoesNotDragTheBody) {
   EXPECT_EQ(used_after, 6);  // anchored again where it now stands
 }
 
-// As test_state_estimator's: a foot creeping sideways at 2 cm/s while the
-// body sways and turns; the worst heading error.
+// The creep of estimator_motion.hpp, with the feet allowed to turn the heading or not.
 double headingErrorWithACreepingFoot(bool feet_correct_heading) {
   const model::RobotModel robot = pointFooted();
   StateEstimatorParams params = ekfParams();
   params.feet_correct_heading = feet_correct_heading;
   const InvariantEkfModel model(robot, params, kDt);
   InvariantEkfData data;
-  Motion motion(robot);
-  const Eigen::Vector3d& lever = robot.legs[0].nominal_foothold;
-  const Eigen::Vector3d creep = 0.02 * Eigen::Vector3d(-lever.y(), lever.x(), 0.0).normalized();  // m/s
-  plant::PlantState state;
   const LegContacts contacts = allDown();
-  double worst = 0.0;
-  for (int k = 0; k < 4800; ++k) {
-    const double t = k * kDt;
-    test::slide(motion, 0, k >= 800 ? creep : Eigen::Vector3d::Zero());
-    motion.measure(t, state);
-    estimateInvariant(model, data, state, measured(robot, state), contacts);
-    worst = std::max(worst, std::abs(yawOf(data.body.orientation) - motion.yaw(t)));
-  }
-  return worst;
+  return test::worstHeadingWithACreepingFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
+    estimateInvariant(model, data, s, measured(robot, s), contacts);
+    return data.body;
+  });
 }
 
 TEST(InvariantEkf, AFootCreepingSidewaysDoesNotTurnTheHeading) {
@@ -197,27 +187,15 @@ TEST(InvariantEkf, AFootSlidingAgainstTheOthersIsOutvoted) {
   const model::RobotModel robot = pointFooted();
   const InvariantEkfModel model(robot, ekfParams(), kDt);
   InvariantEkfData data;
-  Motion still = standingStill(robot);
-  plant::PlantState state;
   const LegContacts contacts = allDown();
-  Eigen::Vector3d before = Eigen::Vector3d::Zero();
-  int outvoted = 0, used_while_sliding = 0, used_after = 0;
-  for (int k = 0; k < 1200; ++k) {
-    const double t = k * kDt;
-    const bool sliding = k >= 600 && k < 760;
-    if (k == 600) before = data.body.position;
-    test::slide(still, 0, sliding ? Eigen::Vector3d(0.3, 0.0, 0.0) : Eigen::Vector3d::Zero());
-    still.measure(t, state);
-    estimateInvariant(model, data, state, measured(robot, state), contacts);
-    if (sliding && data.body.outvoted_legs == 1) ++outvoted;
-    if (sliding && data.body.stance_legs > 5) ++used_while_sliding;
-    if (k > 900) used_after = data.body.stance_legs;
-  }
-  // Outvoted whenever it had settled again (it re-anchors each time), never used.
-  EXPECT_GT(outvoted, 5);
-  EXPECT_EQ(used_while_sliding, 0);
-  EXPECT_LT((data.body.position - before).norm(), 1e-3);
-  EXPECT_EQ(used_after, 6);
+  const test::SlideOutcome out = test::slideOneFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
+    estimateInvariant(model, data, s, measured(robot, s), contacts);
+    return data.body;
+  });
+  EXPECT_GT(out.outvoted, 5);
+  EXPECT_EQ(out.used_while_sliding, 0);
+  EXPECT_LT(out.moved, 1e-3);
+  EXPECT_EQ(out.used_after, 6);
 }
 
 TEST(InvariantEkf, StartsOnTheGroundUnderTheBodyAsTheLinearFilterDoes) {

@@ -163,31 +163,18 @@ TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {
   EXPECT_EQ(used_after, 6);  // anchored again where it now stands
 }
 
-// The body sways and turns over its feet (never still, so no still mean)
-// while the front-left foot creeps sideways to its lever at 2 cm/s from the
-// first second on, its joints showing it: slower than either gate tells
-// from noise. The IMU is exact. Returns the heading's worst error.
+// The creep of estimator_motion.hpp, with the feet allowed to turn the heading or not.
 double headingErrorWithACreepingFoot(bool feet_correct_heading) {
   const model::RobotModel robot = pointFooted();
   StateEstimatorParams params = test::controllerConfig().estimator;
   params.feet_correct_heading = feet_correct_heading;
   const StateEstimatorModel model(robot, params, kDt);
   StateEstimatorData data;
-  Motion motion(robot);
-  const Eigen::Vector3d& lever = robot.legs[0].nominal_foothold;
-  const Eigen::Vector3d creep = 0.02 * Eigen::Vector3d(-lever.y(), lever.x(), 0.0).normalized();  // m/s
-  plant::PlantState state;
   const LegContacts contacts = allDown();
-  double worst = 0.0;
-  for (int k = 0; k < 4800; ++k) {
-    const double t = k * kDt;
-    test::slide(motion, 0, k >= 800 ? creep : Eigen::Vector3d::Zero());
-    motion.measure(t, state);
-    estimateState(model, data, state, measured(robot, state), contacts);
-    const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
-    worst = std::max(worst, std::abs(std::atan2(x.y(), x.x()) - motion.yaw(t)));
-  }
-  return worst;
+  return test::worstHeadingWithACreepingFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
+    estimateState(model, data, s, measured(robot, s), contacts);
+    return data.body;
+  });
 }
 
 TEST(StateEstimator, AFootCreepingSidewaysDoesNotTurnTheHeading) {
@@ -202,35 +189,23 @@ TEST(StateEstimator, AFootCreepingSidewaysDoesNotTurnTheHeading) {
 }
 
 TEST(StateEstimator, AFootSlidingAgainstTheOthersIsOutvoted) {
-  // The front-left foot slides at 0.3 m/s for 0.2 s, its joints showing
-  // it; the five others read a still body. It must be refused before any
-  // correction whenever it has settled again, and the body must not follow it.
+  // It must be refused before any correction whenever it has settled
+  // again, and the body must not follow it.
   const model::RobotModel robot = pointFooted();
   const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
   StateEstimatorData data;
-  Motion still = standingStill(robot);
-  plant::PlantState state;
   const LegContacts contacts = allDown();
-  Eigen::Vector3d before = Eigen::Vector3d::Zero();
-  int outvoted = 0, used_while_sliding = 0, used_after = 0;
   const diagnostics::AllocationCounter counter;
-  for (int k = 0; k < 1200; ++k) {
-    const double t = k * kDt;
-    const bool sliding = k >= 600 && k < 760;
-    if (k == 600) before = data.body.position;
-    test::slide(still, 0, sliding ? Eigen::Vector3d(0.3, 0.0, 0.0) : Eigen::Vector3d::Zero());
-    still.measure(t, state);
-    estimateState(model, data, state, measured(robot, state), contacts);
-    if (sliding && data.body.outvoted_legs == 1) ++outvoted;
-    if (sliding && data.body.stance_legs > 5) ++used_while_sliding;
-    if (k > 900) used_after = data.body.stance_legs;
-  }
+  const test::SlideOutcome out = test::slideOneFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
+    estimateState(model, data, s, measured(robot, s), contacts);
+    return data.body;
+  });
   EXPECT_EQ(counter.count(), 0u);
   // Outvoted whenever it had settled again (it re-anchors each time), never used.
-  EXPECT_GT(outvoted, 5);
-  EXPECT_EQ(used_while_sliding, 0);
-  EXPECT_LT((data.body.position - before).norm(), 1e-3);
-  EXPECT_EQ(used_after, 6);  // anchored again where it stopped
+  EXPECT_GT(out.outvoted, 5);
+  EXPECT_EQ(out.used_while_sliding, 0);
+  EXPECT_LT(out.moved, 1e-3);
+  EXPECT_EQ(out.used_after, 6);  // anchored again where it stopped
 }
 
 // The tibia's angular velocity against finite differences of its frame,
