@@ -38,10 +38,7 @@ void EstimationScorer::add(const RunRow& row) {
   sq_heading_ += heading * heading;
   max_heading_ = std::max(max_heading_, heading);
   max_imu_heading_ = std::max(max_imu_heading_, imu);
-  if (imu <= 1.0) {
-    imu_good_seen_ = true;
-    max_heading_imu_good_ = std::max(max_heading_imu_good_, heading);
-  }
+  if (imu <= 1.0) max_heading_imu_good_ = std::fmax(max_heading_imu_good_, heading);  // fmax passes NaN over
   ++n_;
   true_end_ = row.body_position;
   est_end_ = row.est_position;
@@ -72,7 +69,7 @@ EstimationScore EstimationScorer::finish() const {
   s.imu_tilt_rms_deg = model::degrees(std::sqrt(sq_tilt_ / static_cast<double>(n_)));
   s.heading_error_rms_deg = std::sqrt(sq_heading_ / static_cast<double>(n_));
   s.heading_error_max_deg = max_heading_;
-  s.heading_error_max_imu_within_1deg = imu_good_seen_ ? max_heading_imu_good_ : nan;
+  s.heading_error_max_imu_within_1deg = max_heading_imu_good_;
   s.imu_heading_error_max_deg = max_imu_heading_;
   return s;
 }

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <limits>
 
 #include "leggo/experiment/run_log.hpp"
 
@@ -53,8 +54,8 @@ class EstimationScorer {
   Eigen::Vector3d true0_, est0_, last_sample_;
   double last_sample_t_ = 0.0, distance_ = 0.0;
   double sq_velocity_ = 0.0, sq_lateral_ = 0.0, sq_tilt_ = 0.0, sq_heading_ = 0.0;
-  double max_heading_ = 0.0, max_heading_imu_good_ = 0.0, max_imu_heading_ = 0.0;
-  bool imu_good_seen_ = false;
+  double max_heading_ = 0.0, max_imu_heading_ = 0.0;
+  double max_heading_imu_good_ = std::numeric_limits<double>::quiet_NaN();  // NaN until the IMU was within 1°
   long n_ = 0;
   Eigen::Vector3d true_end_, est_end_;
   Eigen::Quaterniond true_end_orientation_, est_end_orientation_, imu_end_orientation_;
