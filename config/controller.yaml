@@ -155,8 +155,12 @@ localization:                  # pose corrections from outside (a SLAM's), fused
   max_latency: 0.3             # s; assumed: a lidar SLAM's scan matching, delivered within 300 ms
   max_future: 0.05             # s; assumed: the clock offset between two hosts synchronised by NTP or PTP
   max_jump: 2.0                # m; assumed: about ten times the drift the odometry builds over a minute (position_drift)
-  position_drift: 0.02         # m/√s; assumed: 0.15 m over a minute, half a percent of 30 m walked at 0.5 m/s
-  yaw_drift: 0.002             # rad/√s; assumed: 0.9 deg over a minute, 0.03 deg/m at 0.5 m/s
+  # The odometry's drift against the map grows with the motion, not the time
+  # (docs/design/paths.md, "Drift"): standing, only the gyro's bias wanders.
+  position_drift: 0.03         # m/√m walked; assumed: 0.16 m over 30 m, half a percent
+  yaw_drift: 0.003             # rad/√m walked; assumed: 0.9 deg over 30 m, 0.03 deg/m
+  turn_drift: 0.01             # rad/√rad turned; assumed: 0.8 deg over a 120 deg bend (feet slip as they turn)
+  gyro_drift: 4.0e-5           # rad/√s; assumed: the datasheet gyro's bias instability (8 deg/h) as a heading random walk
 
 leg_health:                    # leg failure detection from the joint encoders and SEA torques (both modes)
   torque_residual: 5.0         # N·m; assumed: above the coxa's and tibia's swing torques (~2 N·m)

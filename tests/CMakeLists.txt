@@ -25,6 +25,11 @@ function(leggo_test name)
     LEGGO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
   if(LEGGO_SANITIZE AND name MATCHES "^test_(dds_bridge|serve_loop)$")  # the tests that bring up DDS
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT_MODIFICATION "${leggo_fastdds_env}")
+  elseif(LEGGO_SANITIZE AND name MATCHES "^test_(locomotion_engine|locomotion_model|climbing)$")
+    # Their cases share one Locomotion Model (a static), whose tables take
+    # about 10 s to build under the sanitizers: one process for all of them
+    # builds it once instead of once per case (CI's 45 minutes).
+    add_test(NAME ${name} COMMAND ${name})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()

@@ -253,8 +253,11 @@ control::MapLocalizerParams readLocalization(Section s, double control_rate) {
   p.max_latency = s.number("max_latency", {0.0, longest}, "s", "the oldest pose correction taken");
   p.max_future = s.number("max_future", nonNegative(1.0), "s", "how far ahead of now a correction's stamp may lie");
   p.max_jump = s.number("max_jump", {0.01, 1000.0}, "m", "farthest a correction may lie from the pose believed");
-  p.position_drift = s.number("position_drift", {1e-6, 10.0}, "m/√s", "the odometry's drift against the map, per axis");
-  p.yaw_drift = s.number("yaw_drift", {1e-7, 1.0}, "rad/√s", "the odometry's heading drift against the map");
+  p.position_drift = s.number("position_drift", {1e-6, 10.0}, "m/√m", "the odometry's drift per metre walked, per axis");
+  p.yaw_drift = s.number("yaw_drift", {1e-7, 1.0}, "rad/√m", "the odometry's heading drift per metre walked");
+  p.turn_drift = s.number("turn_drift", nonNegative(1.0), "rad/√rad", "the odometry's heading drift per radian turned");
+  // Above zero: standing for ever must not make the transform certain.
+  p.gyro_drift = s.number("gyro_drift", {1e-9, 0.1}, "rad/√s", "the odometry's heading drift with time, standing");
   s.finish();
   return p;
 }

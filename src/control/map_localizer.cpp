@@ -83,6 +83,19 @@ Eigen::Matrix3d transformCovariance(const Sample& odom, const PoseCorrection& c,
   return J * c.covariance * J.transpose();
 }
 
+// P grown by the odometry's motion since it last grew, once that is a step
+// walked or turned (a standing estimate's jitter never is).
+void growByMotion(const MapLocalizerParams& p, MapLocalizerData& d, const Sample& now) {
+  const double walked = std::hypot(now.x - d.counted_to.x, now.y - d.counted_to.y);
+  const double turned = std::abs(model::wrapAngle(now.yaw - d.counted_to.yaw));
+  if (walked < MapLocalizerData::kWalkStep && turned < MapLocalizerData::kTurnStep) return;
+  const double position = p.position_drift * p.position_drift * walked;
+  d.P(0, 0) += position;
+  d.P(1, 1) += position;
+  d.P(2, 2) += p.yaw_drift * p.yaw_drift * walked + p.turn_drift * p.turn_drift * turned;
+  d.counted_to = now;
+}
+
 // The Kalman update of T with the transform z the correction gives.
 void update(MapLocalizerData& d, const Sample& odom, const PoseCorrection& c, const Eigen::Vector3d& z) {
   const Eigen::Matrix3d R = transformCovariance(odom, c, z);
@@ -116,20 +129,23 @@ void setMapTransform(MapLocalizerData& d, const BodyEstimate& e, const Eigen::Ve
   const Sample odom{0.0, e.position.x(), e.position.y(), model::headingOf(e.orientation)};
   d.transform = transformBetween(odom, map_pose);
   d.P = covariance;
+  d.counted_to = odom;
   d.localized = true;
 }
 
 void recordOdometry(const MapLocalizerParams& p, MapLocalizerData& d, double t, const BodyEstimate& e) {
   if (!e.valid) return;
+  const Sample now{t, e.position.x(), e.position.y(), model::headingOf(e.orientation)};
   if (d.count > 0 && d.localized) {
     const double dt = std::max(0.0, t - kept(d, d.count - 1).t);
-    const Eigen::Vector3d q(p.position_drift * p.position_drift, p.position_drift * p.position_drift,
-                            p.yaw_drift * p.yaw_drift);
-    d.P += (q * dt).asDiagonal();
+    d.P(2, 2) += p.gyro_drift * p.gyro_drift * dt;
+    growByMotion(p, d, now);
+  } else {
+    d.counted_to = now;  // nothing to grow yet: motion counts from the first transform
   }
   d.newest = d.count == 0 ? 0 : (d.newest + 1) % MapLocalizerData::kHistory;
   d.count = std::min(d.count + 1, MapLocalizerData::kHistory);
-  d.history[d.newest] = {t, e.position.x(), e.position.y(), model::headingOf(e.orientation)};
+  d.history[d.newest] = now;
 }
 
 CorrectionResult fuseCorrection(const MapLocalizerParams& p, MapLocalizerData& d, const PoseCorrection& c, double now) {

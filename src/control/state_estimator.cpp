@@ -183,9 +183,17 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
                   p.still_averaging, model.dt());
   if (imu.stamp != data.last_imu_stamp) {
     data.last_imu_stamp = imu.stamp;
-    if (data.stillness.still_time >= 2.0 * p.still_averaging) {
+    const bool still = data.stillness.still_time >= 2.0 * p.still_averaging;
+    if (!still && data.still_samples > 0) data.first_stand = false;
+    if (still) {
       ++data.still_samples;
-      data.gyro_bias += (imu.angular_velocity - data.gyro_bias) / static_cast<double>(data.still_samples);
+      const Eigen::Vector3d step = (imu.angular_velocity - data.gyro_bias) / static_cast<double>(data.still_samples);
+      data.gyro_bias += step;
+      // The first stand's mean is the bias the IMU's heading has carried
+      // since the start, settling included (before the mean existed, or while
+      // it held fewer samples): the change is taken off all of that time, not
+      // from now on only. Later stands follow a bias that may have wandered.
+      if (data.first_stand) data.heading_correction -= (imu.orientation * step).z() * data.bias_integrated;
       // The mean is the whole bias: the filter's b starts again from it.
       data.x(kB) = 0.0;
       data.P.row(kB).setZero();
@@ -194,6 +202,7 @@ Eigen::Quaterniond correctedAttitude(const StateEstimatorModel& model, StateEsti
     }
   }
   data.heading_correction -= (imu.orientation * data.gyro_bias).z() * model.dt();
+  data.bias_integrated += model.dt();
   return attitude(data, imu);
 }
 

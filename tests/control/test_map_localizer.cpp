@@ -3,11 +3,14 @@
 // walks and turns (the transform recovered exactly, the latency costing
 // nothing); the transform's covariance against finite differences of the
 // frames' own algebra, written out here; two corrections weighed equally;
-// every refusal counted with nothing changed; and no allocation.
+// every refusal counted with nothing changed; the drift grown by the motion
+// (against the closed form) and, standing, the SLAM's headings averaged (their
+// mean, computed here); and no allocation.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "leggo/control/map_localizer.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
@@ -24,8 +27,10 @@ MapLocalizerParams params() {
   p.max_latency = 0.3;
   p.max_future = 0.05;
   p.max_jump = 2.0;
-  p.position_drift = 0.02;
-  p.yaw_drift = 0.002;
+  p.position_drift = 0.03;
+  p.yaw_drift = 0.003;
+  p.turn_drift = 0.01;
+  p.gyro_drift = 4e-5;
   return p;
 }
 
@@ -136,6 +141,61 @@ TEST(MapLocalizer, TwoEquallySureCorrectionsAreWeighedEqually) {
   const double prior_share = 1e-4 / (2.0 + 1e-4);
   EXPECT_NEAR(d.transform.x(), (1.0 - prior_share) * 1.01, 1e-9);
   EXPECT_NEAR(d.transform.y(), 0.0, 1e-12);
+}
+
+TEST(MapLocalizer, TheDriftGrowsWithTheDistanceWalkedAndTheAngleTurnedNotTheTime) {
+  MapLocalizerData d;
+  recordOdometry(params(), d, 0.0, odom(0.0, 0.0, 0.0));
+  setMapTransform(d, odom(0.0, 0.0, 0.0), {0.0, 0.0, 0.0}, Eigen::Matrix3d::Zero());
+  // 100 s standing, the estimate jittering by a millimetre and a milliradian
+  // from tick to tick: only the gyro's term grows, q_gyro² · 100 s.
+  int k = 1;
+  for (; k <= 80000; ++k) {
+    const double jitter = (k % 2 == 0 ? 1.0 : -1.0) * 1e-3;
+    recordOdometry(params(), d, k * kDt, odom(jitter, -jitter, jitter));
+  }
+  const MapLocalizerParams p = params();
+  EXPECT_EQ(d.P(0, 0), 0.0);
+  EXPECT_NEAR(d.P(2, 2), p.gyro_drift * p.gyro_drift * 100.0, 1e-12);
+  // Then 10 m straight at 0.5 m/s, and a quarter turn on the spot in 5 s.
+  const double t0 = k * kDt;
+  for (int n = 1; n <= 16000; ++n) recordOdometry(params(), d, t0 + n * kDt, odom(0.5 * n * kDt, 0.0, 0.0));
+  const double t1 = t0 + 16000 * kDt;
+  for (int n = 1; n <= 4000; ++n) {
+    recordOdometry(params(), d, t1 + n * kDt, odom(10.0, 0.0, 0.5 * std::numbers::pi * n / 4000.0));
+  }
+  const double walked = 10.0, turned = 0.5 * std::numbers::pi, standing = 100.0, moving = 25.0;
+  // Counted in steps of a centimetre or a hundredth of a radian: within one
+  // step of the closed form.
+  EXPECT_NEAR(d.P(0, 0), p.position_drift * p.position_drift * walked, p.position_drift * p.position_drift * 0.01);
+  EXPECT_NEAR(d.P(1, 1), d.P(0, 0), 1e-15);
+  const double yaw = p.yaw_drift * p.yaw_drift * walked + p.turn_drift * p.turn_drift * turned +
+                     p.gyro_drift * p.gyro_drift * (standing + moving);
+  EXPECT_NEAR(d.P(2, 2), yaw, p.turn_drift * p.turn_drift * 0.01 + p.yaw_drift * p.yaw_drift * 0.01);
+}
+
+TEST(MapLocalizer, StandingItAveragesTheHeadingsItIsGiven) {
+  // Ten poses a second apart from a SLAM whose heading jitters, the robot
+  // standing: the transform's heading is their mean (computed here), to the
+  // share the gyro's drift over those ten seconds takes from the first ones.
+  MapLocalizerData d;
+  const double yaws[10] = {0.0021, -0.0013, 0.0008, 0.0030, -0.0025, 0.0004, 0.0011, -0.0007, 0.0019, -0.0002};
+  double mean = 0.0;
+  for (double y : yaws) mean += y / 10.0;
+  const double sigma = 0.002;
+  for (int k = 0; k <= 8000; ++k) {
+    const double t = k * kDt;
+    recordOdometry(params(), d, t, odom(0.0, 0.0, 0.0));
+    if (k % 800 == 0 && k < 8000) {
+      PoseCorrection c = seen(t, {0.0, 0.0, yaws[k / 800]});
+      c.covariance(2, 2) = sigma * sigma;
+      ASSERT_EQ(fuseCorrection(params(), d, c, t), CorrectionResult::Fused);
+    }
+  }
+  // The gyro's drift over 10 s (1.6e-8 rad²) against a reading's 4e-6: the
+  // weights differ from equal by under half a percent.
+  EXPECT_NEAR(d.transform.z(), mean, 2e-5);
+  EXPECT_NEAR(d.P(2, 2), sigma * sigma / 10.0 + params().gyro_drift * params().gyro_drift * 1.0, 0.02 * sigma * sigma / 10.0);
 }
 
 TEST(MapLocalizer, RefusesAndCountsWhatItCannotTrustAndKeepsTheTransform) {

@@ -97,11 +97,13 @@ TEST(StateEstimator, MeasuresTheGyroBiasStandingStillAndTakesItsHeadingDriftOff)
   EXPECT_LT((data.gyro_bias - bias).norm(), 1e-12);
   EXPECT_LT(data.body.angular_velocity.norm(), 1e-12);
   // Heading: the bias was unknown until the feet settled and the averaged
-  // joint speeds had been still for twice their averaging time — at most
-  // the drift of that time remains (the feet, fixed, took some of it off).
+  // joint speeds had been still for twice their averaging time (0.22 s, a
+  // drift of 1.1e-4 rad), but in the stand the filter started in, the mean
+  // is taken off all the time since the start: what remains is a tick's.
   const Eigen::Vector3d x = data.body.orientation * Eigen::Vector3d::UnitX();
-  const double unknown_for = params.settle_time + 2.0 * params.still_averaging + 2.0 * kDt;
-  EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), bias.z() * unknown_for + 1e-9);
+  const double unknown_for = params.settle_time + 2.0 * params.still_averaging;
+  EXPECT_GT(bias.z() * unknown_for, 100.0 * bias.z() * kDt);
+  EXPECT_LT(std::abs(std::atan2(x.y(), x.x())), bias.z() * kDt);
 }
 
 TEST(StateEstimator, LearnsTheVerticalGyroBiasFromTheFeetWhileMoving) {

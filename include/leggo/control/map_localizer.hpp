@@ -15,8 +15,15 @@
 //               θ_z = ψ_map − ψ_odom,  t_z = p_map − R(θ_z) p_odom;
 //             its covariance J Σ Jᵀ, with Σ the correction's (x, y, yaw) and
 //             J = ∂z/∂(x, y, ψ)_map (a yaw error swings t_z by R′(θ_z) p_odom).
-//   predict   T random-walks between corrections:
-//             P += diag(q_p², q_p², q_ψ²) dt, the odometry's drift.
+//   predict   T random-walks between corrections as the odometry drifts:
+//             with the motion it measures, P += diag(q_p² s, q_p² s,
+//             q_ψ² s + q_turn² |Δψ|) for s metres walked and |Δψ| turned
+//             (counted in steps of a centimetre or a hundredth of a radian,
+//             so that a standing estimate's jitter adds nothing), and with
+//             time, P_ψψ += q_gyro² dt (the gyro's bias wanders even while
+//             the robot stands). Odometry drifts with the distance walked,
+//             not the time: a robot standing still gains no error, and its
+//             transform averages every correction it is given then.
 //   correct   a Kalman update of T with z (3 × 3), the yaw innovation wrapped.
 //   refuse    and count: a value that is not finite; a covariance that is not
 //             symmetric positive definite; a stamp ahead of now by more than
@@ -46,8 +53,10 @@ struct MapLocalizerParams {
   double max_latency = 0.0;     ///< s, the oldest correction taken
   double max_future = 0.0;      ///< s a correction's stamp may lie ahead of now (clock offset)
   double max_jump = 0.0;        ///< m, farthest a correction may lie from the pose believed
-  double position_drift = 0.0;  ///< m/√s, the odometry's drift against the map, per axis
-  double yaw_drift = 0.0;       ///< rad/√s, its heading's
+  double position_drift = 0.0;  ///< m/√m walked, the odometry's drift against the map, per axis
+  double yaw_drift = 0.0;       ///< rad/√m walked, its heading's
+  double turn_drift = 0.0;      ///< rad/√rad turned, its heading's
+  double gyro_drift = 0.0;      ///< rad/√s, its heading's with time (the gyro's bias wandering)
 };
 
 /// A pose of the body in the map, as a SLAM reports it.
@@ -68,6 +77,9 @@ struct MapLocalizerData {
   /// Ticks of odometry kept: 5 s at 800 Hz (the load check keeps
   /// max_latency within it at the control rate).
   static constexpr std::size_t kHistory = 4096;
+  /// The odometry's motion is counted into P in steps of this much walked
+  /// (m) or turned (rad): more than a standing estimate's jitter.
+  static constexpr double kWalkStep = 0.01, kTurnStep = 0.01;
   MapLocalizerData() : history(kHistory) {}
 
   struct Sample {
@@ -77,6 +89,7 @@ struct MapLocalizerData {
   std::size_t newest = 0, count = 0;
   Eigen::Vector3d transform = Eigen::Vector3d::Zero();  ///< (tx, ty, θ): map ← odom, m, m, rad
   Eigen::Matrix3d P = Eigen::Matrix3d::Zero();          ///< its covariance
+  Sample counted_to;  ///< the odometry pose up to which its motion has grown P
   bool localized = false;  ///< a transform is set (setMapTransform or a first correction)
   std::array<long, kCorrectionResults> counts{};  ///< corrections, by what became of them
   double last_innovation = 0.0;  ///< m, the last fused correction from where the body was believed to be in the map
@@ -88,7 +101,8 @@ void setMapTransform(MapLocalizerData& data, const BodyEstimate& estimate, const
                      const Eigen::Matrix3d& covariance);
 
 /// Each tick, with the estimate just made at time `t` (s): into the history,
-/// and T's covariance grown by the drift since the last.
+/// and T's covariance grown by the drift since the last (the time's, and the
+/// motion's once it makes a step).
 void recordOdometry(const MapLocalizerParams& params, MapLocalizerData& data, double t, const BodyEstimate& estimate);
 
 /// A correction, at time `now` (s): fused, or refused and counted.

@@ -144,6 +144,10 @@ struct StateEstimatorData {
   long still_samples = 0;       ///< IMU samples in that mean
   double last_imu_stamp = -1.0;  ///< s, of the newest IMU sample used
   double heading_correction = 0.0;  ///< rad, the IMU heading's integrated still-mean bias, taken off (and ψ)
+  double bias_integrated = 0.0;  ///< s the IMU's heading has integrated its bias since the filter started
+  /// Still in the stand the filter started in: its mean is the bias the
+  /// heading has integrated from the start, and improves all of that integral.
+  bool first_stand = true;
   BodyEstimate body;
 };
 
