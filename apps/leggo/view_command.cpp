@@ -214,6 +214,13 @@ GLFWwindow* openWindow() {
   return window;
 }
 
+// The window's title names the robot's state, for the user and for scripts
+// that wait for it to stand before they drive it (tests/cli/view_session.sh).
+void showState(GLFWwindow* window, runtime::RobotState state) {
+  const std::string title = std::string("leggo view — ") + runtime::toString(state) + " — h: help";
+  glfwSetWindowTitle(window, title.c_str());
+}
+
 // For scripts (and the tests, which send keys): where it ended.
 void printViewSummary(const SimulatedRobot& live, const ViewControls& c, double largest_push) {
   const sim::GroundTruth end = live.simulated().truth();
@@ -283,6 +290,8 @@ int view(const ViewOptions& o) {
   double last_wall = 0.0, target = 0.0;  // simulated time to reach
   double largest_push = 0.0;             // N, for the summary
   std::vector<unsigned char> rgb;
+  runtime::RobotState shown = live->machine().state();
+  showState(window, shown);
   while (glfwWindowShouldClose(window) == 0 && !v.controls.quit) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (o.seconds > 0 && wall >= o.seconds) break;
@@ -317,6 +326,7 @@ int view(const ViewOptions& o) {
       live->tick(c.twist);
       overlay->record(sim);
     }
+    if (live->machine().state() != shown) showState(window, shown = live->machine().state());
     drawFrame(window, gl, *live, *overlay, v, o.screenshot.empty() ? nullptr : &rgb);
     glfwSwapBuffers(window);
     glfwPollEvents();

@@ -23,7 +23,13 @@ if [ -z "$w" ]; then
   wait $view
   exit 1
 fi
-sleep 4  # standing up: 3 s
+# Standing up takes 3 s simulated, several times that of wall time under the
+# sanitizers on a loaded machine: wait until the window's title says the
+# robot stands (at most a minute), then drive it.
+for _ in $(seq 1 600); do
+  case $(xdotool getwindowname "$w" 2>/dev/null) in *" standing "* | *" walking "*) break ;; esac
+  sleep 0.1
+done
 case $action in
   drive)
     xdotool key --window "$w" --repeat 30 --delay 10 Up
