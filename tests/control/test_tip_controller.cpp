@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <random>
 #include <vector>
 
@@ -115,6 +116,9 @@ struct ModeAndFilter {
   bool perception = false;
   bool path = false;  ///< a path of 2000 points handed over mid-walk and followed, with pose corrections
 };
+// What gtest (and so ctest's list) prints for a case's parameter: its name,
+// not the struct's raw bytes.
+void PrintTo(const ModeAndFilter& m, std::ostream* os) { *os << m.name; }
 class ControllerModes : public ::testing::TestWithParam<ModeAndFilter> {};
 
 // Both modes, and the closed loop with either state estimator: the contact
