@@ -154,7 +154,7 @@ localization:                  # pose corrections from outside (a SLAM's), fused
   enabled: false               # assumed: off unless a SLAM feeds it (the scenario's plant slam, or leggo serve's slam/pose)
   max_latency: 0.3             # s; assumed: a lidar SLAM's scan matching, delivered within 300 ms
   max_future: 0.05             # s; assumed: the clock offset between two hosts synchronised by NTP or PTP
-  max_jump: 2.0                # m; assumed: about ten times the drift the odometry builds over a minute (position_drift)
+  max_jump: 2.0                # m; assumed: about ten times the drift the odometry builds over 30 m walked (position_drift)
   # The odometry's drift against the map grows with the motion, not the time
   # (docs/design/paths.md, "Drift"): standing, only the gyro's bias wanders.
   position_drift: 0.03         # m/√m walked; assumed: 0.16 m over 30 m, half a percent
