@@ -39,12 +39,32 @@ void EstimationScorer::add(const RunRow& row) {
   max_heading_ = std::max(max_heading_, heading);
   max_imu_heading_ = std::max(max_imu_heading_, imu);
   if (imu <= 1.0) max_heading_imu_good_ = std::fmax(max_heading_imu_good_, heading);  // fmax passes NaN over
+  addGyroFloor(row);
   ++n_;
   true_end_ = row.body_position;
   est_end_ = row.est_position;
   true_end_orientation_ = row.body_orientation;
   est_end_orientation_ = row.est_orientation;
   imu_end_orientation_ = row.imu_orientation;
+}
+
+void EstimationScorer::addGyroFloor(const RunRow& row) {
+  const Eigen::Vector3d gyro_error = row.imu_gyro - row.body_rate;  // both in the body frame
+  if (!walking_ && row.command.isZero()) {
+    stand_gyro_error_sum_ += gyro_error;
+    ++stand_n_;
+  } else if (!walking_) {
+    walking_ = true;
+    if (stand_n_ > 0) stand_bias_ = stand_gyro_error_sum_ / static_cast<double>(stand_n_);
+  } else {
+    // The rate error about the true vertical, the stand's bias taken off.
+    const double dt = row.t - last_t_;
+    floor_heading_ += (row.body_orientation * (gyro_error - stand_bias_)).z() * dt;
+    floor_lateral_ += row.body_velocity.head<2>().norm() * std::sin(floor_heading_) * dt;
+    max_floor_heading_ = std::max(max_floor_heading_, std::abs(floor_heading_));
+    max_floor_lateral_ = std::max(max_floor_lateral_, std::abs(floor_lateral_));
+  }
+  last_t_ = row.t;
 }
 
 EstimationScore EstimationScorer::finish() const {
@@ -71,6 +91,9 @@ EstimationScore EstimationScorer::finish() const {
   s.heading_error_max_deg = max_heading_;
   s.heading_error_max_imu_within_1deg = max_heading_imu_good_;
   s.imu_heading_error_max_deg = max_imu_heading_;
+  const bool stood_first = stand_n_ > 0;
+  s.gyro_floor_heading_error_max_deg = stood_first ? model::degrees(max_floor_heading_) : nan;
+  s.gyro_floor_lateral_drift_max_m = stood_first ? max_floor_lateral_ : nan;
   return s;
 }
 

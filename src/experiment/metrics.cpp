@@ -116,7 +116,9 @@ nlohmann::json toJson(const Metrics& m) {
             {"heading_error_rms_deg", m.estimation.heading_error_rms_deg},
             {"heading_error_max_deg", m.estimation.heading_error_max_deg},
             {"heading_error_max_where_imu_within_1deg", m.estimation.heading_error_max_imu_within_1deg},
-            {"imu_heading_error_max_deg", m.estimation.imu_heading_error_max_deg}}}};
+            {"imu_heading_error_max_deg", m.estimation.imu_heading_error_max_deg},
+            {"gyro_floor_heading_error_max_deg", m.estimation.gyro_floor_heading_error_max_deg},
+            {"gyro_floor_lateral_drift_max_m", m.estimation.gyro_floor_lateral_drift_max_m}}}};
   addStumbles(m, j);
   addPathFollowing(m.path, j);
   return j;
@@ -240,6 +242,11 @@ const std::vector<MetricDoc> kMetricDocs = {
     {"state_estimation.heading_error_max_where_imu_within_1deg", "deg",
      "the estimate's largest heading error over the ticks where the IMU's own is within 1° (null if none)"},
     {"state_estimation.imu_heading_error_max_deg", "deg", "the IMU's own largest heading error"},
+    {"state_estimation.gyro_floor_heading_error_max_deg", "deg",
+     "the largest heading error of the gyro alone, its bias taken as the first stand showed it (null if the run "
+     "never stood first)"},
+    {"state_estimation.gyro_floor_lateral_drift_max_m", "m",
+     "the largest sideways error that heading leaves in an otherwise exact odometry (null likewise)"},
     {"plant.profile", "", "the plant profile's name"},
     {"plant.source", "", "its file"},
     {"plant.body_mass_scale", "", "the body's mass as drawn, over the description's"},

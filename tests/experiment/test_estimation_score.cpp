@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "leggo/experiment/estimation_score.hpp"
+#include "leggo/model/math.hpp"
 
 namespace leggo::experiment {
 namespace {
@@ -72,6 +73,49 @@ TEST(EstimationScorer, NoPerMetreFiguresUnderAMetre) {
   EXPECT_TRUE(std::isnan(s.translation_drift_percent));
   EXPECT_TRUE(std::isnan(s.yaw_drift_deg_per_m));
   EXPECT_NEAR(s.heading_error_max_imu_within_1deg, 0.0, 1e-12);  // the IMU right all along, the estimate too
+}
+
+// The gyro's floor on a hand-made run: 2 s standing while the body sways
+// (MuJoCo's rate nonzero, the gyro reading it plus a bias b0 and an
+// alternating error that averages out), then 10 s walking at 1 m/s with the
+// bias stepped by c about the body's y axis, the body rolled 30°: the true
+// vertical sees c·sin 30°, so the floor's heading error is c/2·τ after τ s
+// and its sideways error ∫ sin(c/2·τ) dτ = (1 − cos(c/2·T)) / (c/2).
+TEST(EstimationScorer, GyroFloorIntegratesTheBiasTheStandDidNotSee) {
+  EstimationScorer scorer;
+  RunRow row;
+  const Eigen::Vector3d b0(3e-4, -2e-4, 7e-4);
+  const double c = 2e-3, dt = 0.01;
+  const Eigen::Quaterniond rolled(Eigen::AngleAxisd(std::numbers::pi / 6.0, Eigen::Vector3d::UnitX()));
+  for (int k = 0; k <= 1200; ++k) {
+    row.t = dt * k;
+    const bool walking = k > 200;
+    row.command = walking ? trajectory::Twist{1.0, 0.0, 0.0} : trajectory::Twist{};
+    row.body_orientation = rolled;
+    row.body_velocity = walking ? Eigen::Vector3d(1.0, 0.0, 0.0) : Eigen::Vector3d::Zero();
+    row.body_rate = walking ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.05 * std::sin(row.t), 0.0, 0.02);
+    const double alternating = (k % 2 == 0 ? 1.0 : -1.0) * 1e-3;
+    row.imu_gyro = row.body_rate + b0 + (walking ? Eigen::Vector3d(0.0, c, 0.0) : Eigen::Vector3d(alternating, 0, 0));
+    scorer.add(row);
+  }
+  const EstimationScore s = scorer.finish();
+  // The stand's 201 rows hold one more +1e-3 than −1e-3: a mean of 1e-3/201 about x, which the roll keeps off z.
+  const double rate = c / 2.0, walk = dt * (1200 - 201);  // integrated from the row after the first command
+  EXPECT_NEAR(s.gyro_floor_heading_error_max_deg, model::degrees(rate * walk), 1e-9);
+  EXPECT_NEAR(s.gyro_floor_lateral_drift_max_m, (1.0 - std::cos(rate * walk)) / rate, 2e-4);
+}
+
+TEST(EstimationScorer, NoGyroFloorForARunThatNeverStood) {
+  EstimationScorer scorer;
+  RunRow row;
+  row.command = trajectory::Twist{0.5, 0.0, 0.0};
+  for (int k = 0; k < 100; ++k) {
+    row.t = 0.01 * k;
+    scorer.add(row);
+  }
+  const EstimationScore s = scorer.finish();
+  EXPECT_TRUE(std::isnan(s.gyro_floor_heading_error_max_deg));
+  EXPECT_TRUE(std::isnan(s.gyro_floor_lateral_drift_max_m));
 }
 
 }  // namespace

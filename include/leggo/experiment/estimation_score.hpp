@@ -16,6 +16,15 @@
 // and, beside them, the IMU's own attitude output (what the controller
 // reads of it): its heading's drift over the distance, which an estimator
 // should beat, and its roll and pitch error's RMS, which walking grows.
+// Beside those, the gyro's floor: the heading an estimator would have that
+// took the gyro's bias as the first stand showed it (the mean of the gyro's
+// error over the rows before the first command, MuJoCo's rate taken off, so
+// that the body's sway does not count) and from the first command on
+// integrated the gyro about the true vertical with nothing else to correct
+// it; and the sideways error that heading leaves in an odometry otherwise
+// exact (the true horizontal speed times the sine of that error,
+// integrated). No estimator without an absolute heading does better on
+// average; NaN for a run that never stood before it moved.
 // The distance travelled is the truth's horizontal path, sampled every
 // 0.1 s so that the body's bobbing within a step does not count. A run that
 // travelled less than a metre has no per-metre figures (they are NaN).
@@ -42,6 +51,8 @@ struct EstimationScore {
   double heading_error_max_deg = 0.0;      ///< likewise, the largest
   double heading_error_max_imu_within_1deg = 0.0;  ///< deg, the largest where the IMU's heading is within 1°
   double imu_heading_error_max_deg = 0.0;  ///< the IMU's own, the largest
+  double gyro_floor_heading_error_max_deg = 0.0;  ///< the gyro's floor (above), its largest heading error
+  double gyro_floor_lateral_drift_max_m = 0.0;    ///< m, the sideways error it leaves, the largest
 };
 
 class EstimationScorer {
@@ -57,6 +68,14 @@ class EstimationScorer {
   double max_heading_ = 0.0, max_imu_heading_ = 0.0;
   double max_heading_imu_good_ = std::numeric_limits<double>::quiet_NaN();  // NaN until the IMU was within 1°
   long n_ = 0;
+  // The gyro's floor: its error's sum over the first stand, then the
+  // heading and sideways error integrated from the first command on.
+  void addGyroFloor(const RunRow& row);
+  Eigen::Vector3d stand_gyro_error_sum_ = Eigen::Vector3d::Zero(), stand_bias_ = Eigen::Vector3d::Zero();
+  long stand_n_ = 0;
+  bool walking_ = false;
+  double last_t_ = 0.0, floor_heading_ = 0.0, floor_lateral_ = 0.0;
+  double max_floor_heading_ = 0.0, max_floor_lateral_ = 0.0;
   Eigen::Vector3d true_end_, est_end_;
   Eigen::Quaterniond true_end_orientation_, est_end_orientation_, imu_end_orientation_;
 };
