@@ -321,7 +321,9 @@ bool runFinished(const CampaignRun& run) { return io::inspectFolder(run.folder).
 
 CampaignPlan planCampaign(const std::string& file, const fs::path& out, bool resume) {
   config::Section root = config::Section::parseFile(file);
-  const fs::path dir = fs::path(file).parent_path();
+  // Absolute, so that the files it plans read alike however the campaign
+  // file was named (a resume from another folder, or by its full path).
+  const fs::path dir = fs::absolute(file).parent_path();
   CampaignPlan plan;
   plan.source = fs::absolute(file).lexically_normal().string();
   plan.name = root.text("name", "campaign name (a plain folder name)");

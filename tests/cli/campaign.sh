@@ -12,10 +12,11 @@ source "$here/cli_lib.sh"
 source "$here/slurm_cluster.sh"
 trap slurm_stop EXIT
 
-# 2 speeds × 2 controllers × 2 seeds, a metre each on flat ground.
+# 2 speeds × 2 controllers × 2 seeds, a metre each on flat ground. The
+# scenario is named relative to the campaign file (resumed below by its full path).
 cat > tiny.yaml <<YAML
 name: tiny
-scenario: $src/scenarios/flat_tripod.yaml
+scenario: $(realpath --relative-to="$work" "$src/scenarios/flat_tripod.yaml")
 seeds: 2
 distance: 1.0   # m
 duration: 8.0   # s
@@ -49,8 +50,10 @@ pgrep -f "run $work/stopped/scenarios" >/dev/null && fail "a run of the stopped 
 grep -q "interrupted by Terminated" stopped/runs/*/seed*.txt || fail "the running run did not get the SIGTERM"
 expect 5 "incomplete: [0-9]+ of 8 runs not finished" "--summarize on an interrupted campaign" \
   "$leggo" campaign tiny.yaml --out stopped --summarize
-timeout 900 "$leggo" campaign tiny.yaml --out stopped --resume --jobs 2 > resumed.txt 2>&1 || fail "--resume: exit $? ($(tail -5 resumed.txt))"
-grep -qE "resuming stopped: [1-7] of 8 runs finished, [1-7] to run" resumed.txt || fail "--resume: $(head -3 resumed.txt)"
+# Resumed by full paths where it was started by relative ones: the same plan.
+timeout 900 "$leggo" campaign "$work/tiny.yaml" --out "$work/stopped" --resume --jobs 2 > resumed.txt 2>&1 ||
+  fail "--resume: exit $? ($(tail -5 resumed.txt))"
+grep -qE "resuming $work/stopped: [1-7] of 8 runs finished, [1-7] to run" resumed.txt || fail "--resume: $(head -3 resumed.txt)"
 grep -q "8 of 8 finished runs succeeded" resumed.txt || fail "--resume did not finish the campaign: $(tail -10 resumed.txt)"
 same_summary() {  # same_summary A B: the same cells, runs and successes
   /usr/bin/python3 - "$1" "$2" <<'PY'
