@@ -12,7 +12,11 @@ about: >-
   velocity the others outvote. Heading errors are the estimate's against
   MuJoCo's body, every tick; "where the IMU is within 1°" takes only the
   ticks where the IMU's own heading is within 1° of the truth (blank where
-  it never is). cross-track is the body against the commanded line. Per
+  it never is). The gyro's floor is the heading of an estimator that took
+  the gyro's bias as the first stand showed it and then had nothing but
+  the gyro ([metrics reference](../reference/metrics.md),
+  state_estimation): without slipping feet to fear, what the feet would
+  have to beat. cross-track is the body against the commanded line. Per
   cell: the median over the seeds, and the smallest and largest value.
   Evaluation seeds.
 campaign: scenarios/campaigns/results/slipping_feet.yaml
@@ -22,6 +26,7 @@ metrics:
   - {key: state_estimation.heading_error_max_deg, label: heading error max, unit: °}
   - {key: state_estimation.heading_error_max_where_imu_within_1deg, label: "heading error max where the IMU is within 1°", unit: °}
   - {key: state_estimation.imu_heading_error_max_deg, label: IMU heading error max, unit: °}
+  - {key: state_estimation.gyro_floor_heading_error_max_deg, label: "gyro's floor: heading error max", unit: °}
   - {key: state_estimation.yaw_drift_deg_per_m, label: yaw drift, unit: °/m}
   - {key: state_estimation.translation_drift_percent, label: translation drift, unit: "% of distance"}
   - {key: cross_track_max_m, label: cross-track max, unit: m}
