@@ -21,6 +21,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "log_kinds.hpp"
 #include "output_errors.hpp"
 #include "leggo/config/config_error.hpp"
 #include "leggo/io/output_file.hpp"
@@ -42,6 +43,7 @@ struct CampaignOptions {
   bool summarize = false;
   bool resume = false;
   bool quiet = false;
+  std::string log = "csv";  // each run's, log_kinds.hpp
 };
 
 int summarize(const fs::path& out) {
@@ -92,7 +94,7 @@ int submitToSlurm(const CampaignOptions& o, const CampaignPlan& plan, const std:
       "line=$(sed -n \"$((SLURM_ARRAY_TASK_ID + 1))p\" " + shellQuoted((slurm / "tasks.txt").string()) + ")\n"
       "scenario=${line%%$'\\t'*}\nfolder=${line#*$'\\t'}\n"
       "mkdir -p \"$(dirname \"$folder\")\"\n"
-      "exec " + shellQuoted(leggo) + " run \"$scenario\" --out \"$folder\" --quiet\n";
+      "exec " + shellQuoted(leggo) + " run \"$scenario\" --out \"$folder\" --quiet --log " + shellQuoted(o.log) + "\n";
   io::writeFileAtomically(slurm / "array.sh", array, "Slurm array script");
   const std::string summary =
       "#!/bin/bash\n"
@@ -196,7 +198,7 @@ int runCampaign(CampaignOptions o) {
   for (const CampaignRun& r : todo) {
     fs::create_directories(r.folder.parent_path());
     pooled.push_back({r.cell + " seed " + std::to_string(r.seed),
-                      {"run", r.scenario.string(), "--out", r.folder.string(), "--quiet"}, r.folder.string() + ".txt"});
+                      {"run", r.scenario.string(), "--out", r.folder.string(), "--quiet", "--log", o.log}, r.folder.string() + ".txt"});
   }
   // A fall or a failure is a result: the summary counts it. A stop signal
   // leaves the campaign incomplete: summarised as such, and its exit.
@@ -221,6 +223,7 @@ Runner addCampaignCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "campaign folder (default runs/campaign_<file name>)");
   cmd->add_option("--jobs", o->jobs, "local runs at a time (default: all cores)")->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "no progress display: only failures, and the summary at the end");
+  addLogOption(cmd, o->log);  // handed to each run (none: metrics only, for a campaign of long runs)
   cmd->add_flag("--slurm", o->slurm, "submit the runs as a Slurm job array (sbatch) and the summary as a job after it");
   cmd->add_flag("--wait", o->wait, "with --slurm: wait for the jobs and the summary");
   cmd->add_option("--partition", o->partition, "with --slurm: the Slurm partition");

@@ -22,6 +22,7 @@
 #include "commands.hpp"
 #include "default_paths.hpp"
 #include "exit_codes.hpp"
+#include "log_kinds.hpp"
 #include "mode_option.hpp"
 #include "output_errors.hpp"
 #include "progress_display.hpp"
@@ -65,26 +66,11 @@ struct RunCliOptions {
   std::string out;
   std::optional<std::uint64_t> seed, plant_seed, terrain_seed;
   bool video = false;
-  std::string log = "csv";  // csv, hdf5 or both
+  std::string log = "csv";  // log_kinds.hpp
   std::string mode;  // empty: the scenario's or controller file's
   std::string estimator;  // alike
   bool quiet = false;     // no progress display
 };
-
-// `--log`: csv, hdf5, mcap, comma-separated (both: csv,hdf5) into the
-// options' log flags; what is wrong with the text, or "".
-std::string parseLogKinds(const std::string& text, experiment::RunOptions& options) {
-  options.log_csv = options.log_hdf5 = options.log_mcap = false;
-  std::stringstream list(text == "both" ? std::string("csv,hdf5") : text);
-  for (std::string kind; std::getline(list, kind, ',');) {
-    bool* flag = kind == "csv" ? &options.log_csv : kind == "hdf5" ? &options.log_hdf5
-               : kind == "mcap" ? &options.log_mcap : nullptr;
-    if (flag == nullptr) return "'" + kind + "' is not a log kind (csv, hdf5, mcap, comma-separated; or both)";
-    *flag = true;
-  }
-  if (text.empty() || text.back() == ',') return "'' is not a log kind (csv, hdf5, mcap, comma-separated; or both)";
-  return "";
-}
 
 int run(const RunCliOptions& o) {
   // First: a stop signal while the scenario loads (a batch stopped just as
@@ -178,17 +164,7 @@ Runner addRunCommand(CLI::App& app) {
       ->check(wholeUpTo(experiment::kMaxSeed));
   cmd->add_flag("--quiet", o->quiet, "no progress display (the notices and the summary are still printed)");
   cmd->add_flag("--video", o->video, "also render video.mp4 (headless, EGL + ffmpeg)");
-  cmd->add_option("--log", o->log, "the logs, one or more of csv (log.csv, which leggo report and plot read), "
-                                   "hdf5 (log.h5: compressed, one dataset per column with its unit) and mcap "
-                                   "(log.mcap: ROS 2 messages, for Foxglove and ros2 bag), comma-separated; both: "
-                                   "csv,hdf5")
-      ->check(CLI::Validator(
-          [](std::string& text) -> std::string {
-            experiment::RunOptions ignored;
-            return parseLogKinds(text, ignored);
-          },
-          "csv|hdf5|mcap[,...]"))
-      ->capture_default_str();
+  addLogOption(cmd, o->log);
   addModeOption(cmd, o->mode);
   addEstimatorOption(cmd, o->estimator);
   return [o]() { return run(*o); };

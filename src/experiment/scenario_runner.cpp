@@ -235,10 +235,12 @@ void writeRunFiles(const fs::path& staged, const Scenario& scenario, const RunLo
   nlohmann::json files = nlohmann::json::array();
   if (logs.csv()) files.push_back("log.csv");
   if (logs.hdf5()) files.push_back("log.h5");
-  io::writeNewFile(staged / "log_columns.json",
-                   nlohmann::json{{"file", logs.csv() ? "log.csv" : "log.h5"}, {"files", files}, {"columns", columns}}
-                           .dump(1) +
-                       "\n");
+  if (!files.empty()) {  // none with --log none (or mcap alone, which names its own fields)
+    io::writeNewFile(staged / "log_columns.json",
+                     nlohmann::json{{"file", logs.csv() ? "log.csv" : "log.h5"}, {"files", files}, {"columns", columns}}
+                             .dump(1) +
+                         "\n");
+  }
   // Last, so that a folder with a metrics.json saying complete has all its files.
   io::writeNewFile(staged / "metrics.json", json.dump(2) + "\n");
 }

@@ -75,11 +75,17 @@ if slurm_start "$work/cluster"; then
   timeout 900 "$leggo" campaign tiny.yaml --out stopped_for_slurm --resume --slurm --wait > slurm_resume.txt 2>&1 ||
     fail "--resume on Slurm: exit $? ($(tail -5 slurm_resume.txt))"
   same_summary local stopped_for_slurm || fail "the campaign resumed on Slurm differs from the uninterrupted one"
-  timeout 900 "$leggo" campaign tiny.yaml --out slurm --slurm --wait > slurm.txt 2>&1 || fail "Slurm campaign: exit $? ($(tail -5 slurm.txt))"
+  # Without logs on Slurm (--log none, handed to each run), with them locally.
+  timeout 900 "$leggo" campaign tiny.yaml --out slurm --slurm --wait --log none > slurm.txt 2>&1 ||
+    fail "Slurm campaign: exit $? ($(tail -5 slurm.txt))"
   cat slurm.txt
   grep -q "submitted to Slurm as array job" slurm.txt || fail "Slurm campaign: no array job"
   slurm_stop
-  # Run by run, the same metrics (the wall-clock ones aside), and the same summary.
+  ls slurm/runs/*/seed*/log.csv slurm/runs/*/seed*/log_columns.json >/dev/null 2>&1 &&
+    fail "--log none: a Slurm run wrote a log"
+  ls local/runs/*/seed*/log.csv >/dev/null 2>&1 || fail "the local campaign's runs wrote no log.csv"
+  # Run by run, the same metrics (the wall-clock ones aside), and the same
+  # summary: logging or not changes nothing a run measures.
   /usr/bin/python3 - local slurm <<'PY' || fail "local and Slurm campaigns differ"
 import json, sys
 local, slurm = sys.argv[1], sys.argv[2]

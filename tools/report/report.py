@@ -782,7 +782,8 @@ def report():
             if not os.path.exists(os.path.join(folder, name)):
                 raise ReportError(f"{folder} is not a run folder (no {name})")
         if not any(os.path.exists(os.path.join(folder, log)) for log in ("log.csv", "log.h5")):
-            raise ReportError(f"{folder} is not a run folder (no log.csv or log.h5)")
+            raise ReportError(f"{folder} has no log.csv or log.h5 to plot (run it again with --log csv or --log hdf5; "
+                              "--log none keeps metrics.json only)")
     faults = read_fault_phases(args.fault_phases) if args.fault_phases else None
     os.makedirs(args.out, exist_ok=True)
     runs = [Run(f) for f in args.runs]

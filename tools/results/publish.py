@@ -178,11 +178,12 @@ def seed_text(seeds):
 
 def campaign_section(spec, a, folder):
     campaign = os.path.relpath(os.path.join(ROOT, spec["campaign"]), ROOT)
-    command = ["leggo", "campaign", campaign, "--out", "DIR", "--jobs", str(a.jobs)]
+    # The page reads each run's metrics.json only: no logs (a soak's log.csv alone is half a gigabyte).
+    command = ["leggo", "campaign", campaign, "--out", "DIR", "--jobs", str(a.jobs), "--log", "none"]
     if not a.source:
         started = started_now()
         run = subprocess.run([a.leggo, "campaign", os.path.join(ROOT, campaign), "--out", folder,
-                              "--jobs", str(a.jobs)], cwd=ROOT)
+                              "--jobs", str(a.jobs), "--log", "none"], cwd=ROOT)
         if run.returncode != 0:
             fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
         record(folder, started, a.jobs)
