@@ -245,6 +245,7 @@ expect 2 "bad5.yaml.*key 'grid'.*step_frequency=9" "a frequency the controller r
 sed 's/^grid:/grid:\n  scenario: [a.yaml]/' tiny.yaml > bad6.yaml
 expect 2 "bad6.yaml:[0-9]+: key 'grid.scenario'.*not both" "scenarios at the top and in the grid" "$leggo" campaign bad6.yaml --out b
 expect 2 "--wait goes with --slurm" "--wait alone" "$leggo" campaign tiny.yaml --wait --out b
+expect 2 "'bad' is not a log kind" "--log with a kind no run writes" "$leggo" campaign tiny.yaml --log bad --out b
 expect 2 "not a partition name" "a partition with a quote" "$leggo" campaign tiny.yaml --slurm --partition "a'b" --out b
 [ ! -e b/runs ] || fail "a refused campaign started runs"
 
