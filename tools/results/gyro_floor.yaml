@@ -15,6 +15,7 @@ about: >-
   [distance.md](distance.md); a campaign there is ten of these draws.
 script: tools/results/gyro_floor.py --bound 2
 table: table.md
+jobs: 1                # it runs one process
 seeds: "none: Monte Carlo draws of the gyro's error (generator seed 1)"
 section: Draws
 note: "no robot simulated; the gyro's error model only"

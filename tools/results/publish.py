@@ -6,8 +6,8 @@ Usage: publish.py SPEC.yaml [--leggo LEGGO] [--from CAMPAIGN_DIR] [--jobs N] [--
 SPEC names either a campaign file and the metrics (keys of each run's
 metrics.json) to tabulate (with `success: true`, also each cell's runs that
 succeeded by the campaign's criteria, from its summary), or a script of tools/ that writes a Markdown
-table into its --out folder (`script`, `table`, `seeds`; e.g. the leg-failure
-matrix). publish.py runs `leggo campaign CAMPAIGN --out DIR` or the script
+table into its --out folder (`script`, `table`, `seeds`, and `jobs: 1` for a
+script that runs one thing at a time; e.g. the leg-failure matrix). publish.py runs `leggo campaign CAMPAIGN --out DIR` or the script
 (or, with --from, reads a folder one wrote) and writes docs/results/NAME.md
 (NAME: the spec's file name): for a campaign, per cell the median of each
 metric over the seeds with its smallest and largest value; for a script,
@@ -154,7 +154,8 @@ def record(folder, started, jobs):
 def wall_text(started):
     if "wall_s" not in started:
         return []  # a folder recorded before wall times were
-    return [f"- wall time: {started['wall_s'] / 60:.1f} min, {started['jobs']} runs at a time"]
+    at = "one at a time" if started["jobs"] == 1 else f"{started['jobs']} runs at a time"
+    return [f"- wall time: {started['wall_s'] / 60:.1f} min, {at}"]
 
 
 def provenance(folder, command, seeds, note):
@@ -197,14 +198,15 @@ def campaign_section(spec, a, folder):
 
 def script_section(spec, a, folder):
     words = shlex.split(spec["script"])
-    command = words + ["--out", "DIR", "--jobs", str(a.jobs)]
+    jobs = spec.get("jobs", a.jobs)  # a script that runs one thing at a time says so (jobs: 1)
+    command = words + ["--out", "DIR", "--jobs", str(jobs)]
     if not a.source:
         started = started_now()
         run = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, words[0]), *words[1:], "--out", folder,
-                              "--jobs", str(a.jobs), "--leggo", a.leggo], cwd=ROOT)
+                              "--jobs", str(jobs), "--leggo", a.leggo], cwd=ROOT)
         if run.returncode not in spec.get("exit_ok", [0]):
             fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
-        record(folder, started, a.jobs)
+        record(folder, started, jobs)
     with open(os.path.join(folder, spec["table"])) as f:
         text = f.read().strip().splitlines()
     return (provenance(folder, shlex.join(command), spec["seeds"], spec.get("note", "as the script writes it")) + text,

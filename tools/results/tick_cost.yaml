@@ -9,6 +9,7 @@ about: >-
   allocates nothing.
 script: tools/results/tick_cost.py
 table: table.md
+jobs: 1                # benchmarks run one at a time
 seeds: none (no simulation)
 section: Timings
 note: "Release build; medians over the ticks or Google Benchmark's iterations"
