@@ -237,7 +237,7 @@ void writeRunFiles(const fs::path& staged, const Scenario& scenario, const RunLo
   if (logs.hdf5()) files.push_back("log.h5");
   if (!files.empty()) {  // none with --log none (or mcap alone, which names its own fields)
     io::writeNewFile(staged / "log_columns.json",
-                     nlohmann::json{{"file", logs.csv() ? "log.csv" : "log.h5"}, {"files", files}, {"columns", columns}}
+                     nlohmann::json{{"file", files.front()}, {"files", files}, {"columns", columns}}
                              .dump(1) +
                          "\n");
   }

@@ -180,11 +180,11 @@ def seed_text(seeds):
 def campaign_section(spec, a, folder):
     campaign = os.path.relpath(os.path.join(ROOT, spec["campaign"]), ROOT)
     # The page reads each run's metrics.json only: no logs (a soak's log.csv alone is half a gigabyte).
-    command = ["leggo", "campaign", campaign, "--out", "DIR", "--jobs", str(a.jobs), "--log", "none"]
+    flags = ["--jobs", str(a.jobs), "--log", "none"]
+    command = ["leggo", "campaign", campaign, "--out", "DIR", *flags]
     if not a.source:
         started = started_now()
-        run = subprocess.run([a.leggo, "campaign", os.path.join(ROOT, campaign), "--out", folder,
-                              "--jobs", str(a.jobs), "--log", "none"], cwd=ROOT)
+        run = subprocess.run([a.leggo, "campaign", os.path.join(ROOT, campaign), "--out", folder, *flags], cwd=ROOT)
         if run.returncode != 0:
             fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
         record(folder, started, a.jobs)
@@ -199,11 +199,12 @@ def campaign_section(spec, a, folder):
 def script_section(spec, a, folder):
     words = shlex.split(spec["script"])
     jobs = spec.get("jobs", a.jobs)  # a script that runs one thing at a time says so (jobs: 1)
-    command = words + ["--out", "DIR", "--jobs", str(jobs)]
+    flags = ["--jobs", str(jobs)]
+    command = words + ["--out", "DIR", *flags]
     if not a.source:
         started = started_now()
-        run = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, words[0]), *words[1:], "--out", folder,
-                              "--jobs", str(jobs), "--leggo", a.leggo], cwd=ROOT)
+        run = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, words[0]), *words[1:], "--out", folder, *flags,
+                              "--leggo", a.leggo], cwd=ROOT)
         if run.returncode not in spec.get("exit_ok", [0]):
             fail(f"`{shlex.join(command)}` exited {run.returncode} (its folder: {folder}); nothing was written")
         record(folder, started, jobs)
