@@ -85,8 +85,8 @@ expect 2 "finite" "--frequency nan" "$leggo" gait --vx 0.3 --frequency nan --csv
 expect 2 "finite" "gait --vx inf" "$leggo" gait --vx inf --csv g.csv
 expect 2 "finite" "teleop --vx nan" "$leggo" teleop --vx nan --duration 1
 expect 2 "finite" "teleop --duration nan" "$leggo" teleop --vx 0.1 --duration nan
-# No robot on the domain (82: no test serves on it): commands into the void fail.
-expect 4 "no robot answered" "teleop without a robot" "$leggo" teleop --vx 0.1 --duration 1 --domain 82
+# No robot on the domain (85: no test serves on it): commands into the void fail.
+expect 4 "no robot answered" "teleop without a robot" "$leggo" teleop --vx 0.1 --duration 1 --domain 85
 expect 2 "finite" "serve --duration nan" "$leggo" serve --sim s.yaml --duration nan
 expect 2 "not a regular file" "--robot /dev/zero" "$leggo" model --robot /dev/zero
 mkfifo fifo

@@ -180,11 +180,19 @@ TEST(ServeLoop, TakesASlamsPosesOverDdsFusingTheGoodAndCountingTheRest) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   // The map → odom transform on rt/tf beside odom → base_link.
+  // Up to 15 s of wall time: under the sanitizers, beside another test, a
+  // late joiner's latched tf_static can wait for the writer's heartbeats.
   ros::TFMessage dynamic, fixed;
+  bool heard = false;
   const bool both = tickUntil(
-      loop, [] {}, [&] { return slam.latestTransforms(dynamic, fixed) && dynamic.transforms.size() == 2; },
-      std::chrono::milliseconds(10), 500, 500);
-  ASSERT_TRUE(both);
+      loop, [] {},
+      [&] {
+        heard = slam.latestTransforms(dynamic, fixed);
+        return heard && dynamic.transforms.size() == 2;
+      },
+      std::chrono::milliseconds(10), 500, 1500);
+  ASSERT_TRUE(both) << (heard ? "rt/tf carried " + std::to_string(dynamic.transforms.size()) + " transforms, not 2"
+                              : std::string("rt/tf or the latched rt/tf_static never reached the operator"));
   EXPECT_EQ(dynamic.transforms[1].header.frame_id, "map");
   EXPECT_EQ(dynamic.transforms[1].child_frame_id, "odom");
   const ServeSummary summary = loop.deactivate();
@@ -255,7 +263,7 @@ TEST(ServeLoop, WalksAPlanOrAGoalFromDdsAndRefusesBadOnes) {
 
 TEST(ServeLoop, AnUpdateBeforeActivationDoesNothing) {
   ServeLoop loop;
-  loop.configure(config::loadRobotSetup(shippedFiles()), {88, true});
+  loop.configure(config::loadRobotSetup(shippedFiles()), {91, true});  // its own domain: ctest runs tests side by side
   const TickReport r = loop.update();
   EXPECT_FALSE(r.controlled);
   EXPECT_FALSE(r.estopped);
