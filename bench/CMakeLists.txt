@@ -8,3 +8,6 @@ add_executable(bench_locomotion bench_locomotion.cpp)
 target_link_libraries(bench_locomotion PRIVATE leggo_config leggo_locomotion benchmark::benchmark
   leggo_warnings)
 target_compile_definitions(bench_locomotion PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_dense_qp bench_dense_qp.cpp)
+target_link_libraries(bench_dense_qp PRIVATE leggo_control benchmark::benchmark leggo_warnings)

@@ -3,6 +3,7 @@
 find_package(orocos_kdl REQUIRED)
 add_library(leggo_control
   stance_force_solver.cpp
+  dense_qp.cpp
   leg_dynamics.cpp
   kdl_leg_dynamics.cpp
   contact_detector.cpp
