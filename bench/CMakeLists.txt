@@ -11,3 +11,7 @@ target_compile_definitions(bench_locomotion PRIVATE LEGGO_SOURCE_DIR="${PROJECT_
 
 add_executable(bench_dense_qp bench_dense_qp.cpp)
 target_link_libraries(bench_dense_qp PRIVATE leggo_control benchmark::benchmark leggo_warnings)
+
+add_executable(bench_centroidal_mpc bench_centroidal_mpc.cpp)
+target_link_libraries(bench_centroidal_mpc PRIVATE leggo_config leggo_control benchmark::benchmark leggo_warnings)
+target_compile_definitions(bench_centroidal_mpc PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

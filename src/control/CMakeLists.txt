@@ -4,6 +4,7 @@ find_package(orocos_kdl REQUIRED)
 add_library(leggo_control
   stance_force_solver.cpp
   dense_qp.cpp
+  centroidal_mpc.cpp
   leg_dynamics.cpp
   kdl_leg_dynamics.cpp
   contact_detector.cpp
