@@ -1,10 +1,12 @@
 # Core: the Tip Controller and the whole controller. Eigen and orocos-KDL
 # (inverse dynamics); no files, no logging.
 find_package(orocos_kdl REQUIRED)
+find_package(Threads REQUIRED)  # the MPC's worker thread (mpc_worker.cpp)
 add_library(leggo_control
   stance_force_solver.cpp
   dense_qp.cpp
   centroidal_mpc.cpp
+  mpc_worker.cpp
   leg_dynamics.cpp
   kdl_leg_dynamics.cpp
   contact_detector.cpp
@@ -21,5 +23,5 @@ add_library(leggo_control
   controller.cpp)
 target_include_directories(leggo_control PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(leggo_control SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(leggo_control PUBLIC leggo_locomotion leggo_model ${orocos_kdl_LIBRARIES}
+target_link_libraries(leggo_control PUBLIC leggo_locomotion leggo_model ${orocos_kdl_LIBRARIES} Threads::Threads
   PRIVATE leggo_warnings)
