@@ -9,8 +9,9 @@ value changed at a time: the swing height (the swing's lift), the share of
 the envelope a step may use (speed_margin) and the share of the workspace
 (stride_margin). Then the 20 m flat walk at 1.4 m/s
 (scenarios/fast_walk.yaml, its command raised) on the realistic plant with
-the shipped swing height and with a lower one, seed by seed: whether the
-speed the limiter would allow is walked.
+the shipped controller, a lower swing, and the lower swing without the
+stumble reflex, seed by seed: whether the speed the limiter would allow is
+walked, and within the joints' envelope.
 
 Usage: top_speed.py --out DIR [--seeds 1,2] [--jobs N] [--leggo LEGGO]
 """
@@ -33,8 +34,14 @@ MODEL_VARIANTS = [
     ("speed_margin 1.0", "locomotion", "speed_margin", 1.0),
     ("stride_margin 1.0", "locomotion", "stride_margin", 1.0),
 ]
-RUN_SWING = 0.05  # m, the lower swing height walked at 1.4 m/s beside the shipped one
 RUN_SPEED = 1.4   # m/s, the paper's kinematic top speed
+# (label, controller overrides) walked at RUN_SPEED: the shipped controller,
+# a lower swing, and the lower swing without the stumble reflex.
+RUN_VARIANTS = [
+    ("shipped", {}),
+    ("swing 0.05 m", {"locomotion.swing_height": 0.05}),
+    ("swing 0.05 m, no stumble reflex", {"locomotion.swing_height": 0.05, "terrain_adaptation.stumble_raise": 0.0}),
+]
 
 
 def run(command):
@@ -68,15 +75,15 @@ def model_rows(a):
     return rows
 
 
-def scenario_variant(out, swing):
+def scenario_variant(out, index):
     with open(os.path.join(ROOT, "scenarios", "fast_walk.yaml")) as f:
         s = yaml.safe_load(f)
     for key in ("robot", "controller", "gaits", "plant"):
         s[key] = os.path.normpath(os.path.join(ROOT, "scenarios", s[key]))
     s["command"] = [dict(c, vx=RUN_SPEED) if "vx" in c else c for c in s["command"]]
-    if swing is not None:
-        s["controller_overrides"] = {"locomotion.swing_height": swing}
-    path = os.path.join(out, f"fast_walk_{RUN_SPEED}_{swing or 'shipped'}.yaml")
+    if RUN_VARIANTS[index][1]:
+        s["controller_overrides"] = RUN_VARIANTS[index][1]
+    path = os.path.join(out, f"fast_walk_{RUN_SPEED}_variant{index}.yaml")
     with open(path, "w") as f:
         yaml.safe_dump(s, f)
     return path
@@ -91,18 +98,21 @@ def walk(a, scenario, seed, name):
 
 def run_rows(a):
     seeds = [int(s) for s in a.seeds.split(",")]
-    cases = [(swing, seed) for swing in (None, RUN_SWING) for seed in seeds]
-    scenarios = {swing: scenario_variant(a.out, swing) for swing in (None, RUN_SWING)}
+    cases = [(index, seed) for index in range(len(RUN_VARIANTS)) for seed in seeds]
+    scenarios = [scenario_variant(a.out, index) for index in range(len(RUN_VARIANTS))]
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-        metrics = list(pool.map(lambda c: walk(a, scenarios[c[0]], c[1], f"run_{c[0] or 'shipped'}_{c[1]}"), cases))
-    rows = ["", f"| swing height | seed | walked speed (m/s), {RUN_SPEED} m/s commanded | fell | stumbles | "
-            "of them with nothing to stumble on (false alarms) | swings | share of time limited by joint speed | "
-            "largest step found (m) |", "|---|---|---|---|---|---|---|---|---|"]
-    for (swing, seed), m in zip(cases, metrics):
+        metrics = list(pool.map(lambda c: walk(a, scenarios[c[0]], c[1], f"run_variant{c[0]}_{c[1]}"), cases))
+    rows = ["", f"| controller | seed | walked speed (m/s), {RUN_SPEED} m/s commanded | fell | stumbles | "
+            "of them with nothing to stumble on (false alarms) | share of time limited by joint speed | "
+            "largest step found (m) | coxa p99 / envelope | femur p99 / envelope | tibia p99 / envelope |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for (index, seed), m in zip(cases, metrics):
         s = m["stumble_detection"]
-        rows.append(f"| {'shipped' if swing is None else f'{swing} m'} | {seed} | {m['mean_speed_mps']:.3f} | "
-                    f"{'yes' if m['fell'] else 'no'} | {m['stumbles']} | {s['false_alarms']} | {s['swings']} | "
-                    f"{m['limited_by'].get('joint_speed', 0.0):.2f} | {m['step_found_peak_m']:.3f} |")
+        p99 = m["joint_speed"]["envelope_p99"]
+        rows.append(f"| {RUN_VARIANTS[index][0]} | {seed} | {m['mean_speed_mps']:.3f} | "
+                    f"{'yes' if m['fell'] else 'no'} | {m['stumbles']} | {s['false_alarms']} | "
+                    f"{m['limited_by'].get('joint_speed', 0.0):.2f} | {m['step_found_peak_m']:.3f} | "
+                    f"{p99['coxa']:.2f} | {p99['femur']:.2f} | {p99['tibia']:.2f} |")
     return rows
 
 

@@ -16,7 +16,10 @@ about: >-
   command rises and turns forward, and the stumble reflex takes that for a
   blocked foot: its raised retries and the steps it believes found make the
   limiter cap the walk far lower. The shipped swing meets the same false
-  stumbles, fewer. Development seeds: a diagnosis, not an acceptance figure
+  stumbles, fewer. Without the reflex the lower swing walks near the
+  commanded speed, but its coxa passes the envelope: the foot held at
+  liftoff catches up on its command in midswing, faster than the swing
+  asks. Development seeds: a diagnosis, not an acceptance figure
   (docs/design/locomotion-engine.md, "Top speed").
 script: tools/results/top_speed.py --seeds 1,2
 table: table.md
