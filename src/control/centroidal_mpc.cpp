@@ -60,6 +60,7 @@ const char* CentroidalMpcModel::problem() const {
 
 CentroidalMpcData::CentroidalMpcData(const CentroidalMpcModel& model) {
   if (const char* why = model.problem()) throw std::invalid_argument(std::string("centroidal MPC: ") + why);
+  steps = model.steps;
   const int rows = kN * model.steps;
   const int unknowns = 3 * model::kNumLegs * model.steps;
   const int constraints = kRowsPerForce * model::kNumLegs * model.steps;
@@ -159,6 +160,12 @@ void pyramids(const CentroidalMpcModel& model, CentroidalMpcData& d, int unknown
 const CentroidalMpcResult& solveCentroidalMpc(const CentroidalMpcModel& model, const CentroidalMpcInput& in,
                                               CentroidalMpcData& d) {
   CentroidalMpcResult& result = d.result;
+  for (Eigen::Vector3d& f : result.force) f.setZero();
+  result.unknowns = result.active = 0;
+  if (model.steps > d.steps || model.steps < 1) {  // not the model this workspace was sized for
+    result.status = QpStatus::TooLarge;
+    return result;
+  }
   int unknowns = 0;
   for (int k = 0; k < model.steps; ++k) {
     d.first[static_cast<std::size_t>(k)] = unknowns;
@@ -166,8 +173,6 @@ const CentroidalMpcResult& solveCentroidalMpc(const CentroidalMpcModel& model, c
   }
   d.first[static_cast<std::size_t>(model.steps)] = unknowns;
   result.unknowns = unknowns;
-  result.active = 0;
-  for (Eigen::Vector3d& f : result.force) f.setZero();
   predict(model, in, d);
   const int rows = kN * model.steps;
   d.predicted.head(rows) = d.free.head(rows);

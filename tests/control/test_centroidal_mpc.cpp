@@ -277,6 +277,9 @@ TEST(CentroidalMpc, ASolveAllocatesNothingAndABadModelIsNamed) {
   const QpStatus status = solveCentroidalMpc(m, in, d).status;
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(status, QpStatus::Solved);
+  CentroidalMpcModel longer = bruceModel(10, 0.02);  // a workspace for 10 steps asked for 16
+  CentroidalMpcData short_horizon(longer);
+  EXPECT_EQ(solveCentroidalMpc(m, in, short_horizon).status, QpStatus::TooLarge);
   CentroidalMpcModel bad = m;
   bad.steps = 17;
   EXPECT_THROW(CentroidalMpcData{bad}, std::invalid_argument);

@@ -28,6 +28,11 @@
 // were it shared alike by every foot at every step it is in contact, and
 // the friction pyramids make a dense QP for DenseQp.
 //
+// The moment arms are taken about the reference, so a reference should start
+// where the body is: a body moving away from it is predicted with a moment
+// error of its offset times the weight (the tests start a rotation-check
+// body still for that reason).
+//
 // The workspace (CentroidalMpcData) is sized for the horizon and six feet in
 // contact at every step; a solve allocates nothing. The world frame is the
 // estimator's; the ground under each foot is taken as level (its pyramid
@@ -90,6 +95,7 @@ struct CentroidalMpcResult {
 struct CentroidalMpcData {
   explicit CentroidalMpcData(const CentroidalMpcModel& model);  // throws std::invalid_argument
 
+  int steps = 0;  ///< the horizon it was sized for: a model with more is refused (TooLarge)
   CentroidalMpcResult result;
   Eigen::MatrixXd prediction;  ///< 12·steps × unknowns: the states' response to the forces
   Eigen::VectorXd free;        ///< 12·steps: the states with no force (gravity alone)
