@@ -19,8 +19,7 @@
 //           contact, M_i = I_w⁻¹ [r_i − p_ref]× (its moment per newton),
 //     d   = (0, dt²/2 g, 0, dt g).
 // (Euler's step, without the dt² terms, predicts a body in flight higher
-// than it is by g dt²/2 a step; closed on a running gait it let the body
-// sink.)
+// than it is by g dt²/2 a step, and its attitude a step late.)
 // Condensed over the horizon (the states are eliminated, the forces of the
 // feet in contact at each step are the unknowns), the cost
 //     Σ_k (s_k − s_ref,k)ᵀ Q (s_k − s_ref,k) + (u_k − u_share)ᵀ W (u_k − u_share),
