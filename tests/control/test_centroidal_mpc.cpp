@@ -28,8 +28,8 @@ CentroidalMpcModel bruceModel(int steps, double dt) {
   m.dt = dt;
   // Height and attitude held hardest, horizontal position loosely (as in
   // Di Carlo et al.); the force weight chosen on this rigid body: with 1e-5
-  // the running tripod below drifts 0.55 m sideways in 4 s, rolling, and
-  // falls; with 1e-6 it drifts 0.12 m and holds its height and attitude.
+  // the running tripod below drifts 0.55 m sideways in 4 s, rising 9 cm and
+  // rolling; with 1e-6 it drifts 0.12 m and holds its height and attitude.
   m.state_weight = {25.0, 25.0, 10.0, 1.0, 1.0, 50.0, 1.0, 1.0, 0.3, 2.0, 2.0, 1.0};
   m.force_weight = 1e-6;
   m.friction = kFriction;
