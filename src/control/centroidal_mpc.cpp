@@ -58,6 +58,23 @@ const char* CentroidalMpcModel::problem() const {
   return nullptr;
 }
 
+namespace {
+
+// Each force in its pyramid |f_x|, |f_y| ≤ μ f_z, with min ≤ f_z ≤ max: the
+// same rows for every force, block diagonal, so a solve with fewer forces
+// takes the top-left corner. Built once, for every force the workspace holds.
+void buildPyramids(const CentroidalMpcModel& model, CentroidalMpcData& d, int forces) {
+  const double mu = model.friction;
+  for (int f = 0; f < forces; ++f) {
+    auto block = d.pyramids.block<kRowsPerForce, 3>(kRowsPerForce * f, 3 * f);
+    block << -1.0, 0.0, mu, 1.0, 0.0, mu, 0.0, -1.0, mu, 0.0, 1.0, mu, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0;
+    d.bounds.segment<kRowsPerForce>(kRowsPerForce * f) << 0.0, 0.0, 0.0, 0.0, model.normal_force_min,
+        -model.normal_force_max;
+  }
+}
+
+}  // namespace
+
 CentroidalMpcData::CentroidalMpcData(const CentroidalMpcModel& model) {
   if (const char* why = model.problem()) throw std::invalid_argument(std::string("centroidal MPC: ") + why);
   steps = model.steps;
@@ -75,6 +92,7 @@ CentroidalMpcData::CentroidalMpcData(const CentroidalMpcModel& model) {
   for (int r = 0; r < rows; ++r) stacked_weight(r) = model.state_weight[static_cast<std::size_t>(r % kN)];
   gradient.setZero(unknowns);
   bounds.setZero(constraints);
+  buildPyramids(model, *this, model::kNumLegs * model.steps);
   inertia_inverse = model.inertia.inverse();
   qp = std::make_unique<DenseQp>(unknowns, constraints);
 }
@@ -142,19 +160,6 @@ void cost(const CentroidalMpcModel& model, const CentroidalMpcInput& in, Centroi
   for (int c = 2; c < unknowns; c += 3) d.gradient(c) -= 2.0 * model.force_weight * share;
 }
 
-// Each force in its pyramid |f_x|, |f_y| ≤ μ f_z, with min ≤ f_z ≤ max.
-void pyramids(const CentroidalMpcModel& model, CentroidalMpcData& d, int unknowns) {
-  const int forces = unknowns / 3, rows = kRowsPerForce * forces;
-  const double mu = model.friction;
-  d.pyramids.topLeftCorner(rows, unknowns).setZero();
-  for (int f = 0; f < forces; ++f) {
-    auto block = d.pyramids.block<kRowsPerForce, 3>(kRowsPerForce * f, 3 * f);
-    block << -1.0, 0.0, mu, 1.0, 0.0, mu, 0.0, -1.0, mu, 0.0, 1.0, mu, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0;
-    d.bounds.segment<kRowsPerForce>(kRowsPerForce * f) << 0.0, 0.0, 0.0, 0.0, model.normal_force_min,
-        -model.normal_force_max;
-  }
-}
-
 }  // namespace
 
 const CentroidalMpcResult& solveCentroidalMpc(const CentroidalMpcModel& model, const CentroidalMpcInput& in,
@@ -181,7 +186,6 @@ const CentroidalMpcResult& solveCentroidalMpc(const CentroidalMpcModel& model, c
     return result;
   }
   cost(model, in, d, unknowns);
-  pyramids(model, d, unknowns);
   const int constraints = kRowsPerForce * unknowns / 3;
   const QpResult r = d.qp->solve(d.hessian.topLeftCorner(unknowns, unknowns), d.gradient.head(unknowns), d.none,
                                  d.nothing, d.pyramids.topLeftCorner(constraints, unknowns),
@@ -189,15 +193,21 @@ const CentroidalMpcResult& solveCentroidalMpc(const CentroidalMpcModel& model, c
   result.status = r.status;
   result.active = r.active;
   if (r.status != QpStatus::Solved) return result;  // no forces: the caller keeps its own
-  const auto plan = d.qp->solution();
-  d.predicted.head(rows).noalias() += d.prediction.topLeftCorner(rows, unknowns) * plan;
-  int column = 0;
-  for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    if (!in.contact[0][static_cast<std::size_t>(leg)]) continue;
-    result.force[static_cast<std::size_t>(leg)] = plan.segment<3>(column);
-    column += 3;
-  }
+  d.predicted.head(rows).noalias() += d.prediction.topLeftCorner(rows, unknowns) * d.qp->solution();
+  plannedForces(in, d, 0, result.force);
   return result;
+}
+
+void plannedForces(const CentroidalMpcInput& in, const CentroidalMpcData& d, int step,
+                   std::array<Eigen::Vector3d, model::kNumLegs>& force) {
+  const auto k = static_cast<std::size_t>(step);
+  const bool solved = d.result.status == QpStatus::Solved && d.result.unknowns > 0;
+  int column = d.first[k];
+  for (std::size_t leg = 0; leg < force.size(); ++leg) {
+    const bool planned = solved && in.contact[k][leg];
+    force[leg] = planned ? Eigen::Vector3d(d.qp->solution().segment<3>(column)) : Eigen::Vector3d::Zero();
+    if (planned) column += 3;
+  }
 }
 
 }  // namespace leggo::control

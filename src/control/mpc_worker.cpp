@@ -14,7 +14,7 @@ MpcWorker::~MpcWorker() {
 }
 
 long MpcWorker::post() {
-  const long number = ++posted_count_;
+  const long number = posted_.load(std::memory_order_relaxed) + 1;  // only this thread posts
   requests_.writeSlot().number = number;
   requests_.publish();
   posted_.store(number, std::memory_order_release);
@@ -41,16 +41,7 @@ void MpcWorker::run() {
     plan.request = r.number;
     plan.status = result.status;
     plan.unknowns = result.unknowns;
-    const auto solution = data_.qp->solution();
-    for (int k = 0; k < model_.steps; ++k) {
-      int column = data_.first[static_cast<std::size_t>(k)];
-      for (int leg = 0; leg < model::kNumLegs; ++leg) {
-        Eigen::Vector3d& f = plan.force[static_cast<std::size_t>(k)][static_cast<std::size_t>(leg)];
-        const bool planned = result.status == QpStatus::Solved && r.input.contact[static_cast<std::size_t>(k)][static_cast<std::size_t>(leg)];
-        f = planned ? Eigen::Vector3d(solution.segment<3>(column)) : Eigen::Vector3d::Zero();
-        if (r.input.contact[static_cast<std::size_t>(k)][static_cast<std::size_t>(leg)]) column += 3;
-      }
-    }
+    for (int k = 0; k < model_.steps; ++k) plannedForces(r.input, data_, k, plan.force[static_cast<std::size_t>(k)]);
     plans_.publish();
     solved_.fetch_add(1, std::memory_order_acq_rel);
     answered_.store(r.number, std::memory_order_release);

@@ -90,7 +90,9 @@ struct CentroidalMpcResult {
   int active = 0;    ///< friction and force bounds met with equality
 };
 
-/// The workspace: the condensed prediction, the QP and its solver.
+/// The workspace: the condensed prediction, the QP and its solver. Built
+/// for one model, whose friction pyramids and force bounds it holds from
+/// then on; solve with that model.
 struct CentroidalMpcData {
   explicit CentroidalMpcData(const CentroidalMpcModel& model);  // throws std::invalid_argument
 
@@ -112,5 +114,11 @@ struct CentroidalMpcData {
 /// Allocates nothing.
 const CentroidalMpcResult& solveCentroidalMpc(const CentroidalMpcModel& model, const CentroidalMpcInput& in,
                                               CentroidalMpcData& data);
+
+/// The forces the last solve of `in` planned for one step of the horizon,
+/// per leg (world frame, N): zero for a foot not in contact then, and for
+/// every foot when that solve did not succeed.
+void plannedForces(const CentroidalMpcInput& in, const CentroidalMpcData& data, int step,
+                   std::array<Eigen::Vector3d, model::kNumLegs>& force);
 
 }  // namespace leggo::control

@@ -69,9 +69,6 @@ class DenseQp {
   /// (any sign), then inequalities (≥ 0; 0 for one that is inactive).
   Eigen::Ref<const Eigen::VectorXd> multipliers() const { return lambda_.head(me_ + mi_); }
 
-  int maxVariables() const { return max_n_; }
-  int maxConstraints() const { return max_m_; }
-
  private:
   bool factorise(const Eigen::Ref<const Eigen::MatrixXd>& H);
   bool addEqualities(const Eigen::Ref<const Eigen::MatrixXd>& E, const Eigen::Ref<const Eigen::VectorXd>& e);

@@ -63,8 +63,7 @@ class MpcWorker {
   CentroidalMpcData data_;
   TripleBuffer<Request> requests_;
   TripleBuffer<MpcPlan> plans_;
-  long posted_count_ = 0;                 // tick side only
-  std::atomic<long> posted_{0};           // the newest request's number
+  std::atomic<long> posted_{0};           // the newest request's number (written by the tick alone)
   std::atomic<long> answered_{0};         // the newest request whose plan is published
   std::atomic<long> solved_{0};
   std::atomic<bool> stop_{false};
