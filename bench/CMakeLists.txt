@@ -15,3 +15,4 @@ target_link_libraries(bench_dense_qp PRIVATE leggo_control benchmark::benchmark 
 add_executable(bench_centroidal_mpc bench_centroidal_mpc.cpp)
 target_link_libraries(bench_centroidal_mpc PRIVATE leggo_config leggo_control benchmark::benchmark leggo_warnings)
 target_compile_definitions(bench_centroidal_mpc PRIVATE LEGGO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(bench_centroidal_mpc PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # the tests' MPC set-up

@@ -12,18 +12,13 @@
 #include <cmath>
 #include <vector>
 
-#include "leggo/config/robot_loader.hpp"
-#include "leggo/control/centroidal_mpc.hpp"
+#include "mpc_fixtures.hpp"
 
 namespace {
 
 namespace control = leggo::control;
 
-const leggo::model::RobotModel& bruce() {
-  static const leggo::model::RobotModel robot =
-      leggo::config::loadRobot(std::string(LEGGO_SOURCE_DIR) + "/config/robots/bruce.yaml");
-  return robot;
-}
+using leggo::test::bruce;
 
 struct Case {
   control::CentroidalMpcModel model;
@@ -34,15 +29,7 @@ struct Case {
 // stance foot under its hip where the body will be half a stance later.
 Case tripod(double frequency, double duty, double speed, double dt) {
   Case c;
-  control::CentroidalMpcModel& m = c.model;
-  m.mass = bruce().totalMass();
-  m.inertia = bruce().body.inertia.asDiagonal();
-  m.steps = 16;
-  m.dt = dt;
-  m.state_weight = {25.0, 25.0, 10.0, 1.0, 1.0, 50.0, 1.0, 1.0, 0.3, 2.0, 2.0, 1.0};  // as the tests'
-  m.force_weight = 1e-6;
-  m.friction = 0.8;
-  m.normal_force_max = 600.0;
+  c.model = leggo::test::bruceMpcModel(16, dt);  // as the tests set it up
   control::CentroidalMpcInput& in = c.input;
   const double height = bruce().stance_height;
   in.now.position = {0.0, 0.0, height};

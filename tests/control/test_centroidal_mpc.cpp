@@ -10,33 +10,14 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "bruce.hpp"
-#include "leggo/control/centroidal_mpc.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
+#include "mpc_fixtures.hpp"
 
 namespace leggo::control {
 namespace {
 
-constexpr double kFriction = 0.8;  // the controller file's tip_controller.solver.friction
-
-CentroidalMpcModel bruceModel(int steps, double dt) {
-  const model::RobotModel& robot = test::bruce();
-  CentroidalMpcModel m;
-  m.mass = robot.totalMass();
-  m.inertia = robot.body.inertia.asDiagonal();
-  m.steps = steps;
-  m.dt = dt;
-  // Height and attitude held hardest, horizontal position loosely (as in
-  // Di Carlo et al.); the force weight chosen on this rigid body: with 1e-5
-  // the running tripod below drifts 0.55 m sideways in 4 s, rising 9 cm and
-  // rolling; with 1e-6 it drifts 0.12 m and holds its height and attitude.
-  m.state_weight = {25.0, 25.0, 10.0, 1.0, 1.0, 50.0, 1.0, 1.0, 0.3, 2.0, 2.0, 1.0};
-  m.force_weight = 1e-6;
-  m.friction = kFriction;
-  m.normal_force_min = 0.0;
-  m.normal_force_max = 600.0;
-  return m;
-}
+using test::bruceMpcModel;
+using test::kMpcFriction;
 
 // A rigid body under gravity and foot forces, integrated in small steps.
 struct RigidBody {
@@ -93,7 +74,7 @@ CentroidalMpcInput standing(const CentroidalMpcModel& m, const MpcState& now) {
 }
 
 TEST(CentroidalMpc, PredictsWhatARigidBodyDoesUnderItsPlan) {
-  const CentroidalMpcModel m = bruceModel(10, 0.02);
+  const CentroidalMpcModel m = bruceMpcModel(10, 0.02);
   CentroidalMpcData d(m);
   RigidBody body = bruceBody(m);
   body.R = (Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(-0.04, Eigen::Vector3d::UnitY()) *
@@ -135,7 +116,7 @@ TEST(CentroidalMpc, PredictsWhatARigidBodyDoesUnderItsPlan) {
 // The CoM 5 cm ahead of the feet's centre: an equal share would pitch the
 // body nose down, so the front feet must take more.
 TEST(CentroidalMpc, HoldsAStandingBodyWithTheWeightSharedAndNoMoment) {
-  const CentroidalMpcModel m = bruceModel(10, 0.02);
+  const CentroidalMpcModel m = bruceMpcModel(10, 0.02);
   CentroidalMpcData d(m);
   RigidBody body = bruceBody(m);
   body.p.x() = 0.05;
@@ -188,7 +169,7 @@ struct WalkResult {
 // motion (Raibert's rule); the last second's mean speed, worst height error
 // and tilt.
 WalkResult walk(const Gait& gait, double speed, int steps, double dt, double seconds) {
-  const CentroidalMpcModel m = bruceModel(steps, dt);
+  const CentroidalMpcModel m = bruceMpcModel(steps, dt);
   CentroidalMpcData d(m);
   RigidBody body = bruceBody(m);
   const double height = test::bruce().stance_height, stance_time = gait.duty / gait.frequency;
@@ -227,7 +208,7 @@ WalkResult walk(const Gait& gait, double speed, int steps, double dt, double sec
     const CentroidalMpcResult& r = solveCentroidalMpc(m, in, d);
     if (r.status != QpStatus::Solved) ADD_FAILURE() << "t = " << t << ": " << toString(r.status);
     for (const Eigen::Vector3d& f : r.force)
-      if (std::hypot(f.x(), f.y()) > std::sqrt(2.0) * kFriction * f.z() + 1e-6 || f.z() > 600.0 + 1e-6)
+      if (std::hypot(f.x(), f.y()) > std::sqrt(2.0) * kMpcFriction * f.z() + 1e-6 || f.z() > test::kMpcNormalForceMax + 1e-6)
         out.pyramids_held = false;
     double pushed = 0.0;
     for (const Eigen::Vector3d& f : r.force) pushed += f.z();
@@ -248,27 +229,32 @@ WalkResult walk(const Gait& gait, double speed, int steps, double dt, double sec
   return out;
 }
 
-TEST(CentroidalMpc, WalksATripodAtTheCommandedSpeed) {
-  const WalkResult w = walk({1.77, 0.5}, 0.5, 16, 0.03, 4.0);
-  EXPECT_NEAR(w.speed, 0.5, 0.05);
-  EXPECT_LT(w.height_error, 0.02);
-  EXPECT_LT(w.tilt, 0.05);
-  EXPECT_LT(w.sideways, 0.05);
+// The last second's speed within `speed_tolerance` of `speed`, its worst
+// height error, tilt and sideways offset below theirs, every force in its pyramid.
+struct WalkBounds {
+  double speed, speed_tolerance, height_error, tilt, sideways;
+};
+
+void expectWalked(const WalkResult& w, const WalkBounds& b) {
+  EXPECT_NEAR(w.speed, b.speed, b.speed_tolerance);
+  EXPECT_LT(w.height_error, b.height_error);
+  EXPECT_LT(w.tilt, b.tilt);
+  EXPECT_LT(w.sideways, b.sideways);
   EXPECT_TRUE(w.pyramids_held);
+}
+
+TEST(CentroidalMpc, WalksATripodAtTheCommandedSpeed) {
+  expectWalked(walk({1.77, 0.5}, 0.5, 16, 0.03, 4.0), {0.5, 0.05, 0.02, 0.05, 0.05});
 }
 
 TEST(CentroidalMpc, RunsATripodThroughItsFlightPhases) {
   const WalkResult w = walk({2.5, 0.4}, 1.8, 16, 0.02, 4.0);
   EXPECT_GT(w.flight_steps, 20);  // two flights of 40 ms per cycle
-  EXPECT_NEAR(w.speed, 1.8, 0.1);
-  EXPECT_LT(w.height_error, 0.03);
-  EXPECT_LT(w.tilt, 0.08);
-  EXPECT_LT(w.sideways, 0.2);
-  EXPECT_TRUE(w.pyramids_held);
+  expectWalked(w, {1.8, 0.1, 0.03, 0.08, 0.2});
 }
 
 TEST(CentroidalMpc, ASolveAllocatesNothingAndABadModelIsNamed) {
-  const CentroidalMpcModel m = bruceModel(16, 0.02);
+  const CentroidalMpcModel m = bruceMpcModel(16, 0.02);
   CentroidalMpcData d(m);
   CentroidalMpcInput in = standing(m, bruceBody(m).state());
   in.now.velocity = {0.3, -0.2, 0.0};
@@ -277,7 +263,7 @@ TEST(CentroidalMpc, ASolveAllocatesNothingAndABadModelIsNamed) {
   const QpStatus status = solveCentroidalMpc(m, in, d).status;
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_EQ(status, QpStatus::Solved);
-  CentroidalMpcModel longer = bruceModel(10, 0.02);  // a workspace for 10 steps asked for 16
+  CentroidalMpcModel longer = bruceMpcModel(10, 0.02);  // a workspace for 10 steps asked for 16
   CentroidalMpcData short_horizon(longer);
   EXPECT_EQ(solveCentroidalMpc(m, in, short_horizon).status, QpStatus::TooLarge);
   CentroidalMpcModel bad = m;

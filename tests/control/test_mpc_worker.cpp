@@ -6,9 +6,9 @@
 
 #include <thread>
 
-#include "bruce.hpp"
 #include "leggo/control/mpc_worker.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
+#include "mpc_fixtures.hpp"
 
 namespace leggo::control {
 namespace {
@@ -46,18 +46,7 @@ TEST(TripleBuffer, HandsOverWholeValuesTheNewestLast) {
   EXPECT_EQ(buffer.readSlot().number, kValues);
 }
 
-CentroidalMpcModel model() {
-  CentroidalMpcModel m;
-  m.mass = test::bruce().totalMass();
-  m.inertia = test::bruce().body.inertia.asDiagonal();
-  m.steps = 10;
-  m.dt = 0.03;
-  m.state_weight = {25.0, 25.0, 10.0, 1.0, 1.0, 50.0, 1.0, 1.0, 0.3, 2.0, 2.0, 1.0};
-  m.force_weight = 1e-6;
-  m.friction = 0.8;
-  m.normal_force_max = 600.0;
-  return m;
-}
+CentroidalMpcModel model() { return test::bruceMpcModel(10, 0.03); }
 
 // A tripod standing on FL, RL, MR for the first half of the horizon and on
 // the others for the second, the body moving at `vx`.
