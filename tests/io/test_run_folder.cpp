@@ -243,16 +243,26 @@ TEST_F(RunFolderTest, TheLockIsHeldUntilTheRunIsPublishedAndThenRemoved) {
 // A holder killed with -9 leaves its lock file (the kernel drops the lock
 // itself): the next run takes it over and says so.
 TEST_F(RunFolderTest, ALockLeftByAKilledRunIsTakenOverAndSaidSo) {
+  // The child says on a pipe when its RunFolder is whole (lock held, staging
+  // folder made): killed any earlier, it would leave no staging folder, and
+  // on a loaded machine the lock's PID line alone came too early (CI, stop 47).
+  int ready[2];
+  ASSERT_EQ(::pipe(ready), 0);
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
+    ::close(ready[0]);
     RunFolder held((dir_ / "D").string());
+    const char byte = 1;
+    if (::write(ready[1], &byte, 1) != 1) std::_Exit(1);
     ::pause();
     std::_Exit(0);
   }
-  // Until the child holds it, a RunFolder here may still get the lock: wait for the child's PID in the file.
+  ::close(ready[1]);
+  char byte = 0;
+  ASSERT_EQ(::read(ready[0], &byte, 1), 1) << "the child could not open its run folder";
+  ::close(ready[0]);
   const fs::path lock = FolderLock::lockPath(dir_ / "D");
-  for (int i = 0; i < 2000 && read(lock).find("pid " + std::to_string(child)) == std::string::npos; ++i) ::usleep(5000);
   try {
     RunFolder refused((dir_ / "D").string());
     ADD_FAILURE() << "the child's lock did not hold";
