@@ -101,6 +101,9 @@ state_estimator:               # body position and velocity from the IMU and the
   # most 0.085 deg/m (0.061 with these). The pair that did best on medians,
   # heading_noise 3.0e-5, trusts the gyro below its own datasheet noise
   # (8.7e-5 rad/√s, config/plants/realistic.yaml): not taken.
+  # These three size the heading's uncertainty where the feet may turn it
+  # (feet_correct_heading: true); with the shipped false the linear KF's feet
+  # leave the heading out and none of them changes its estimate.
   heading_noise: 1.0e-4        # rad/√s; source: about the datasheet gyro's angle random walk, 8.7e-5 rad/√s
   yaw_bias_prior: 2.0e-4       # rad/s; assumed: what a second of standing still leaves (design note)
   yaw_bias_drift: 1.0e-5       # rad/s/√s; assumed: about twice the datasheet bias instability's random walk (3.9e-5 rad/s over 100 s)

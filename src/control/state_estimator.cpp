@@ -18,6 +18,15 @@ constexpr Eigen::Index kB = StateEstimatorModel::kYawBias;
 /// ẑ × v: how a world vector turns with the heading.
 Eigen::Vector3d turned(const Eigen::Vector3d& v) { return {-v.y(), v.x(), 0.0}; }
 
+/// How a heading error enters the feet's corrections: fully where the feet
+/// may turn the heading, not at all where the gyro carries it. Held as a
+/// consider state instead, its covariance still tied the feet's corrections
+/// to the heading, and what the feet read of it (which drifts, the reason
+/// they may not turn it) went into the position and velocity as sideways
+/// motion: 0.4-0.9 % of the distance on the 200 m soak (development seeds
+/// 1-8, docs/design/state-estimation.md, "Whose heading").
+double headingCoupling(const StateEstimatorParams& p) { return p.feet_correct_heading ? 1.0 : 0.0; }
+
 using Rows = Eigen::Matrix<double, 3, kN>;
 
 }  // namespace
@@ -55,30 +64,23 @@ namespace {
 // symmetric (P Hᵀ = (H P)ᵀ).
 // Returns false, changing nothing, for an innovation beyond the gate (its
 // squared Mahalanobis length): a foot slipping or bouncing, not noise.
-// Unless the feet may turn the heading, ψ and b are consider states (the
-// Schmidt-Kalman filter): the gain's rows for them are zero, which leaves
-// their values and their own 2 × 2 covariance as they were and updates
-// everything else exactly as the full correction would (with that gain,
-// the Joseph form reduces to this).
+// Unless the feet may turn the heading, nothing ties a correction to ψ and
+// b (headingCoupling: their rows of H P are zero), so they stay as the gyro
+// and the still mean left them.
 bool correct(const StateEstimatorParams& p, StateEstimatorData& d, const Rows& hp, const Eigen::Matrix3d& s,
              const Eigen::Vector3d& innovation) {
   const Eigen::Matrix3d s_inv = s.inverse();
   if (innovation.dot(s_inv * innovation) > p.innovation_gate) return false;
   const Eigen::Matrix<double, kN, 3> gain = hp.transpose() * s_inv;
-  const Eigen::Vector2d heading = d.x.segment<2>(kPsi);
-  const Eigen::Matrix2d heading_cov = d.P.block<2, 2>(kPsi, kPsi);
   d.x.noalias() += gain * innovation;
   d.P.noalias() -= gain * hp;
-  if (!p.feet_correct_heading) {
-    d.x.segment<2>(kPsi) = heading;
-    d.P.block<2, 2>(kPsi, kPsi) = heading_cov;
-  }
   d.P = 0.5 * (d.P + d.P.transpose()).eval();  // round-off must not break symmetry
   return true;
 }
 
 // p += v dt + ½ a dt², v += a dt, ψ −= b dt; F = I but for F(p, v) = dt I,
-// F(v, ψ) = dt ẑ × (R f_imu) (a heading error turns the specific force) and
+// F(v, ψ) = dt ẑ × (R f_imu) (a heading error turns the specific force;
+// only where the feet may turn the heading, headingCoupling) and
 // F(ψ, b) = −dt. Each row of F P takes rows of P not yet changed, and so
 // does each column of (F P) Fᵀ, so both are done in place.
 void predict(const StateEstimatorModel& model, StateEstimatorData& data, const Eigen::Matrix3d& r,
@@ -87,7 +89,7 @@ void predict(const StateEstimatorModel& model, StateEstimatorData& data, const E
   const double dt = model.dt();
   const Eigen::Vector3d specific = r * imu.linear_acceleration;
   const Eigen::Vector3d a = specific - Eigen::Vector3d(0.0, 0.0, model::kGravity);
-  const Eigen::Vector3d turn = dt * turned(specific);
+  const Eigen::Vector3d turn = headingCoupling(p) * dt * turned(specific);
   data.x.segment<3>(kP) += dt * data.x.segment<3>(kV) + 0.5 * dt * dt * a;
   data.x.segment<3>(kV) += dt * a;
   data.x(kPsi) -= dt * data.x(kB);
@@ -114,7 +116,7 @@ void holdFoot(const StateEstimatorModel& model, StateEstimatorData& data, std::s
   const double sigma = model.params().foot_position_noise;
   const auto k = foot(leg);
   const Eigen::Vector3d reach = r * tip;
-  const Eigen::Vector3d with_heading = turned(reach);  // ∂f/∂ψ
+  const Eigen::Vector3d with_heading = headingCoupling(model.params()) * turned(reach);  // ∂f/∂ψ
   data.x.segment<3>(k) = data.x.segment<3>(kP) + reach;
   data.P.middleRows<3>(k) = data.P.middleRows<3>(kP) + with_heading * data.P.row(kPsi);
   data.P.middleCols<3>(k) = data.P.middleCols<3>(kP) + data.P.col(kPsi) * with_heading.transpose();
@@ -140,7 +142,8 @@ bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data,
   data.x.segment<3>(k) += model.dt() * vote.rolling;
   // Position: R r_i = (f_i − p) − (ψ − ψ₀) ẑ × (f_i − p).
   const Eigen::Vector3d reach = data.x.segment<3>(k) - data.x.segment<3>(kP);
-  const Eigen::Vector3d h_psi = -turned(reach);
+  const double coupling = headingCoupling(p);
+  const Eigen::Vector3d h_psi = -coupling * turned(reach);
   Rows hp = data.P.middleRows<3>(k) - data.P.middleRows<3>(kP) + h_psi * data.P.row(kPsi);
   Eigen::Matrix3d s = hp.middleCols<3>(k) - hp.middleCols<3>(kP) + hp.col(kPsi) * h_psi.transpose();
   s.diagonal().array() += p.foot_position_noise * p.foot_position_noise / vote.weight;
@@ -153,7 +156,7 @@ bool correctWithFoot(const StateEstimatorModel& model, StateEstimatorData& data,
   // Velocity: a foot still but for its rolling, v = v_roll − R (ω × r_i + J q̇).
   // Measured: v − (ψ − ψ₀) ẑ × v − (b − b₀) ẑ × R r_i.
   const Eigen::Vector3d v = data.x.segment<3>(kV);
-  const Eigen::Vector3d h_vpsi = -turned(v), h_vb = -turned(r * tip);
+  const Eigen::Vector3d h_vpsi = -coupling * turned(v), h_vb = -coupling * turned(r * tip);
   hp = data.P.middleRows<3>(kV) + h_vpsi * data.P.row(kPsi) + h_vb * data.P.row(kB);
   s = hp.middleCols<3>(kV) + hp.col(kPsi) * h_vpsi.transpose() + hp.col(kB) * h_vb.transpose();
   s.diagonal().array() += p.foot_velocity_noise * p.foot_velocity_noise / vote.weight;

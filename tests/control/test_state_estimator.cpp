@@ -190,6 +190,37 @@ TEST(StateEstimator, AFootCreepingSidewaysDoesNotTurnTheHeading) {
   EXPECT_LT(by_the_gyro, 1e-9);
 }
 
+// The body's position at the end of the creep above, with the heading's
+// uncertainty (its noise, bias prior and bias drift) scaled by `scale`.
+Eigen::Vector3d positionWithACreepingFoot(double scale) {
+  const model::RobotModel robot = pointFooted();
+  StateEstimatorParams params = test::controllerConfig().estimator;
+  params.heading_noise *= scale;
+  params.yaw_bias_prior *= scale;
+  params.yaw_bias_drift *= scale;
+  const StateEstimatorModel model(robot, params, kDt);
+  StateEstimatorData data;
+  const LegContacts contacts = allDown();
+  test::worstHeadingWithACreepingFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
+    estimateState(model, data, s, measured(robot, s), contacts);
+    return data.body;
+  });
+  return data.body.position;
+}
+
+TEST(StateEstimator, WithTheGyrosHeadingItsUncertaintyMovesNoPosition) {
+  // The gyro carries the heading (the shipped file), so how uncertain that
+  // heading is must not change where the feet put the body. Held as a
+  // consider state, its covariance tied the feet's corrections to it, and
+  // the creeping foot's read of a turn went into the position sideways:
+  // 0.4-0.9 % of the distance on the 200 m soak, growing with the heading's
+  // variance.
+  const Eigen::Vector3d shipped = positionWithACreepingFoot(1.0);
+  const Eigen::Vector3d hundredfold = positionWithACreepingFoot(100.0);
+  std::printf("position moved by the heading's uncertainty: %.3g m\n", (hundredfold - shipped).norm());
+  EXPECT_LT((hundredfold - shipped).norm(), 1e-12);
+}
+
 TEST(StateEstimator, AFootSlidingAgainstTheOthersIsOutvoted) {
   // It must be refused before any correction whenever it has settled
   // again, and the body must not follow it.

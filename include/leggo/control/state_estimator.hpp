@@ -26,11 +26,12 @@
 // Before any correction the settled feet vote (foot_consensus.hpp): a
 // foot whose body-velocity reading the others' median outvotes is refused
 // and anchors again; each foot's noise variances are divided by its contact
-// probability. Whose heading: unless `feet_correct_heading`, ψ and b are
-// consider states (Schmidt-Kalman): they widen the feet's corrections but
-// the feet do not move them, so the heading is the gyro's with the still
-// mean's bias taken off — measured, the feet's read of it turned the
-// estimate faster than the gyro's bias wanders (docs/design/state-estimation.md).
+// probability. Whose heading: unless `feet_correct_heading`, the feet's
+// corrections leave ψ and b out (their Jacobians are zero), so the heading
+// is the gyro's with the still mean's bias taken off — measured, the feet's
+// read of it turned the estimate faster than the gyro's bias wanders, and
+// kept as consider states they still carried that read into the position
+// sideways (docs/design/state-estimation.md).
 // The measurement noise is block-diagonal per leg, so the legs' 3-row
 // corrections are applied one after another (exactly the joint update) and
 // only 3 × 3 matrices are ever inverted. Roll and pitch are the IMU's. Its
@@ -92,9 +93,9 @@ struct StateEstimatorParams {
   double yaw_bias_prior = 0.0;       ///< rad/s, spread of the vertical gyro bias at the start
   double yaw_bias_drift = 0.0;       ///< rad/s/√s, random walk of the gyro bias
   /// Whether the stance feet may turn the heading (and the vertical gyro
-  /// bias). False: the heading is a consider state (Schmidt): its
-  /// uncertainty widens the feet's corrections, but only the gyro and the
-  /// still mean move it.
+  /// bias). False: the heading is the gyro's (the still mean's bias taken
+  /// off), and the feet's corrections neither move it nor depend on it, so
+  /// heading_noise, yaw_bias_prior and yaw_bias_drift then size nothing.
   bool feet_correct_heading = false;
   InvariantEkfParams invariant;
 };
