@@ -23,8 +23,8 @@ Eigen::Vector3d turned(const Eigen::Vector3d& v) { return {-v.y(), v.x(), 0.0}; 
 /// consider state instead, its covariance still tied the feet's corrections
 /// to the heading, and what the feet read of it (which drifts, the reason
 /// they may not turn it) went into the position and velocity as sideways
-/// motion: 0.4-0.9 % of the distance on the 200 m soak (development seeds
-/// 1-8, docs/design/state-estimation.md, "Whose heading").
+/// motion, up to nearly 1 % of the distance walked (development seeds,
+/// docs/design/state-estimation.md, "Whose heading").
 double headingCoupling(const StateEstimatorParams& p) { return p.feet_correct_heading ? 1.0 : 0.0; }
 
 using Rows = Eigen::Matrix<double, 3, kN>;

@@ -212,9 +212,9 @@ TEST(StateEstimator, WithTheGyrosHeadingItsUncertaintyMovesNoPosition) {
   // The gyro carries the heading (the shipped file), so how uncertain that
   // heading is must not change where the feet put the body. Held as a
   // consider state, its covariance tied the feet's corrections to it, and
-  // the creeping foot's read of a turn went into the position sideways:
-  // 0.4-0.9 % of the distance on the 200 m soak, growing with the heading's
-  // variance.
+  // the creeping foot's read of a turn went into the position sideways (on
+  // the soak, up to nearly 1 % of the distance, growing with the heading's
+  // variance).
   const Eigen::Vector3d shipped = positionWithACreepingFoot(1.0);
   const Eigen::Vector3d hundredfold = positionWithACreepingFoot(100.0);
   std::printf("position moved by the heading's uncertainty: %.3g m\n", (hundredfold - shipped).norm());
