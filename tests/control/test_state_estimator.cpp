@@ -165,47 +165,43 @@ TEST(StateEstimator, ASlippingFootDoesNotDragTheBody) {
   EXPECT_EQ(used_after, 6);  // anchored again where it now stands
 }
 
-// The creep of estimator_motion.hpp, with the feet allowed to turn the heading or not.
-double headingErrorWithACreepingFoot(bool feet_correct_heading) {
+// The creep of estimator_motion.hpp through the linear KF with `params`:
+// the heading's worst error and where the body ends.
+struct CreepOutcome {
+  double worst_heading = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+};
+
+CreepOutcome creepingFoot(const StateEstimatorParams& params) {
   const model::RobotModel robot = pointFooted();
-  StateEstimatorParams params = test::controllerConfig().estimator;
-  params.feet_correct_heading = feet_correct_heading;
   const StateEstimatorModel model(robot, params, kDt);
   StateEstimatorData data;
   const LegContacts contacts = allDown();
-  return test::worstHeadingWithACreepingFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
+  CreepOutcome out;
+  out.worst_heading = test::worstHeadingWithACreepingFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
     estimateState(model, data, s, measured(robot, s), contacts);
     return data.body;
   });
+  out.position = data.body.position;
+  return out;
+}
+
+// The shipped file's estimator, with the feet allowed to turn the heading or not.
+StateEstimatorParams feetTurnTheHeading(bool feet_correct_heading) {
+  StateEstimatorParams params = test::controllerConfig().estimator;
+  params.feet_correct_heading = feet_correct_heading;
+  return params;
 }
 
 TEST(StateEstimator, AFootCreepingSidewaysDoesNotTurnTheHeading) {
   // Let the feet turn the heading and the creep turns it (so this test can
   // fail); leave it to the gyro (the shipped file) and it stays the IMU's.
-  const double by_the_feet = headingErrorWithACreepingFoot(true);
-  const double by_the_gyro = headingErrorWithACreepingFoot(false);
+  const double by_the_feet = creepingFoot(feetTurnTheHeading(true)).worst_heading;
+  const double by_the_gyro = creepingFoot(feetTurnTheHeading(false)).worst_heading;
   std::printf("heading error with a creeping foot: %.3g rad by the feet, %.3g by the gyro\n", by_the_feet,
               by_the_gyro);
   EXPECT_GT(by_the_feet, 1e-3);
   EXPECT_LT(by_the_gyro, 1e-9);
-}
-
-// The body's position at the end of the creep above, with the heading's
-// uncertainty (its noise, bias prior and bias drift) scaled by `scale`.
-Eigen::Vector3d positionWithACreepingFoot(double scale) {
-  const model::RobotModel robot = pointFooted();
-  StateEstimatorParams params = test::controllerConfig().estimator;
-  params.heading_noise *= scale;
-  params.yaw_bias_prior *= scale;
-  params.yaw_bias_drift *= scale;
-  const StateEstimatorModel model(robot, params, kDt);
-  StateEstimatorData data;
-  const LegContacts contacts = allDown();
-  test::worstHeadingWithACreepingFoot(robot, [&](const plant::PlantState& s) -> const BodyEstimate& {
-    estimateState(model, data, s, measured(robot, s), contacts);
-    return data.body;
-  });
-  return data.body.position;
 }
 
 TEST(StateEstimator, WithTheGyrosHeadingItsUncertaintyMovesNoPosition) {
@@ -215,10 +211,14 @@ TEST(StateEstimator, WithTheGyrosHeadingItsUncertaintyMovesNoPosition) {
   // the creeping foot's read of a turn went into the position sideways (on
   // the soak, up to nearly 1 % of the distance, growing with the heading's
   // variance).
-  const Eigen::Vector3d shipped = positionWithACreepingFoot(1.0);
-  const Eigen::Vector3d hundredfold = positionWithACreepingFoot(100.0);
-  std::printf("position moved by the heading's uncertainty: %.3g m\n", (hundredfold - shipped).norm());
-  EXPECT_LT((hundredfold - shipped).norm(), 1e-12);
+  const StateEstimatorParams shipped = test::controllerConfig().estimator;
+  StateEstimatorParams hundredfold = shipped;  // the heading's noise, bias prior and bias drift
+  hundredfold.heading_noise *= 100.0;
+  hundredfold.yaw_bias_prior *= 100.0;
+  hundredfold.yaw_bias_drift *= 100.0;
+  const Eigen::Vector3d moved = creepingFoot(hundredfold).position - creepingFoot(shipped).position;
+  std::printf("position moved by the heading's uncertainty: %.3g m\n", moved.norm());
+  EXPECT_LT(moved.norm(), 1e-12);
 }
 
 TEST(StateEstimator, AFootSlidingAgainstTheOthersIsOutvoted) {
