@@ -38,6 +38,12 @@ perception:                    # closed_loop only: the lidar's height scans (pla
   # (development seeds 1-2, flat_tripod): planning on the noisy map there
   # raised the cost of transport by a tenth and more.
   min_step: 0.03               # m; assumed: the scan's range noise (plant height_scan.range_noise)
+  # Footholds off edges: one with ground edge_margin from its centre (along
+  # the swing's way and across it) more than edge_step from its own is moved
+  # along the way, short of it first, by up to edge_shift_max.
+  edge_margin: 0.06            # m; assumed: the foot's radius (0.025) and a cell and a bit for the map's placement
+  edge_step: 0.06              # m; assumed: twice the scan's range noise, under the 8 cm step of the scenarios
+  edge_shift_max: 0.08         # m; assumed: half the stride at the climbing speed (0.3 m/s, 1 Hz)
 
 terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
   reach_depth: 0.10            # m; assumed: the 10 cm rocks of rough ground, within the leg's reach
@@ -92,6 +98,7 @@ state_estimator:               # body position and velocity from the IMU and the
   foot_velocity_noise: 0.05    # m/s; assumed: filtered encoder differences at the foot's lever
   settle_time: 0.02            # s; assumed: a foot's load rises and it sinks in after touchdown
   innovation_gate: 16.3        # source: the chi-square 99.9 % point for 3 degrees of freedom
+  slip_ratio: 0.5              # horizontal / vertical force; measured: flat walking p99 0.36, feet sliding behind a caught foot median 0.31-0.44, p90 0.60-0.66 (docs/design/state-estimation.md)
   still_joint_speed: 0.02      # rad/s; assumed: above a settling body's joints, far above a gyro bias's turn
   still_averaging: 0.1         # s; assumed: a tenth of a second smooths the 14-bit velocity steps
   # heading_noise and yaw_bias_drift were checked for the datasheet IMU on

@@ -85,6 +85,8 @@ control::StateEstimatorParams readEstimator(Section s) {
   p.settle_time = s.number("settle_time", nonNegative(1.0), "s", "after touchdown before a foot anchors the estimate");
   p.innovation_gate = s.number("innovation_gate", {1.0, 1e6}, "",
                                "squared Mahalanobis length beyond which a correction is refused");
+  p.slip_ratio = s.number("slip_ratio", {0.05, 10.0}, "",
+                          "a standing foot whose ground force leans further from the vertical corrects nothing");
   p.still_joint_speed = s.number("still_joint_speed", {1e-4, 10.0}, "rad/s",
                                  "every joint slower and every foot down: the body is still (gyro bias measured)");
   p.still_averaging = s.number("still_averaging", {0.01, 10.0}, "s", "time constant of the joint speeds' average");
@@ -241,6 +243,11 @@ control::PerceptionParams readPerception(Section s) {
   p.resolution = s.number("resolution", {0.005, 0.5}, "m", "the elevation map's cell");
   p.min_step = s.number("min_step", nonNegative(0.5), "m",
                         "a map height within this of the ground a leg last found is taken for that ground");
+  p.edge_margin = s.number("edge_margin", nonNegative(0.3), "m",
+                           "ground this far from a foothold's centre that makes an edge of it");
+  p.edge_step = s.number("edge_step", {0.005, 0.5}, "m", "a height change around a foothold that makes an edge");
+  p.edge_shift_max = s.number("edge_shift_max", nonNegative(0.3), "m",
+                              "the farthest a foothold is moved along the swing's way to stand off an edge");
   s.finish();
   return p;
 }

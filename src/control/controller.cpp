@@ -175,8 +175,7 @@ void Controller::tick(const plant::PlantState& state, const trajectory::Twist& c
   }
   locomotion::setVertical(loco_data_, estimate().orientation.inverse() * Eigen::Vector3d::UnitZ());
   if (perceiving() && map_.scans > 0)
-    perceiveFootholds({params_.perception.resolution}, map_, estimate(), shift_now_, robot_.foot_radius,
-                      params_.perception.min_step, loco_model_, loco_data_);
+    perceiveFootholds(params_.perception, map_, estimate(), shift_now_, robot_.foot_radius, loco_model_, loco_data_);
   parkNewlyFailedLeg();
   locomotion::tick(loco_model_, loco_data_, period(), loco_);
   commandParkedLeg();

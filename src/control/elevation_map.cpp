@@ -70,4 +70,19 @@ bool highestAlong(const ElevationMapParams& params, const ElevationMapData& data
   return any;
 }
 
+bool flatAround(const ElevationMapParams& params, const ElevationMapData& data, const Eigen::Vector2d& at,
+                const Eigen::Vector2d& way, double margin, double step) {
+  double centre = 0.0;
+  if (!elevationAt(params, data, at.x(), at.y(), centre)) return false;
+  const Eigen::Vector2d across(-way.y(), way.x());
+  const std::array<Eigen::Vector2d, 6> around = {way * margin,   -way * margin,          across * margin,
+                                                 -across * margin, way * (0.5 * margin), -way * (0.5 * margin)};
+  for (const Eigen::Vector2d& offset : around) {
+    double h = 0.0;
+    const Eigen::Vector2d p = at + offset;
+    if (elevationAt(params, data, p.x(), p.y(), h) && std::abs(h - centre) > step) return false;
+  }
+  return true;
+}
+
 }  // namespace leggo::control

@@ -216,7 +216,8 @@ void estimateInvariant(const InvariantEkfModel& model, InvariantEkfData& data, c
   const Eigen::Vector3d omega = state.imu.angular_velocity - data.gyro_bias;
   FootVotes votes;
   const int outvoted = readFeet(model.robot(), data.stance_time, p.settle_time, model.dt(), state, legs, contacts,
-                                data.attitude, omega, p.foot_velocity_noise, p.innovation_gate, votes);
+                                data.attitude, omega, p.foot_velocity_noise, p.innovation_gate, p.slip_ratio,
+                                votes);
   predict(model, data, omega, state.imu.linear_acceleration - data.accel_bias);
   int used = 0, down = 0;
   double depth = 0.0;

@@ -221,7 +221,7 @@ void estimateState(const StateEstimatorModel& model, StateEstimatorData& data, c
   FootVotes votes;
   const StateEstimatorParams& p = model.params();
   const int outvoted = readFeet(model.robot(), data.stance_time, p.settle_time, model.dt(), state, legs, contacts, r,
-                                omega, p.foot_velocity_noise, p.innovation_gate, votes);
+                                omega, p.foot_velocity_noise, p.innovation_gate, p.slip_ratio, votes);
   predict(model, data, r, state.imu);
   int used = 0, down = 0;
   double depth = 0.0;

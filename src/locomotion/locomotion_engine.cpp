@@ -174,15 +174,18 @@ trajectory::SwingTarget touchdownTarget(const LocomotionModel& m, const Locomoti
   predictTwist(d, time_left + 0.25 * timing.stance_duration, quarter, unused);
   trajectory::SwingTarget target;
   const Eigen::Vector3d& nominal = m.nominalFoothold(leg);
+  const LegData& this_leg = d.legs[static_cast<std::size_t>(leg)];
   target.touchdown.position = frozen_position != nullptr
                                   ? *frozen_position
                                   : flowStance(quarter, nominal, -0.5 * timing.stance_duration);
+  // Off an edge the elevation map shows there (perception; zero otherwise).
+  if (m.params().adapt_terrain && frozen_position == nullptr)
+    target.touchdown.position.head<2>() += this_leg.perceived_shift;
   target.touchdown.velocity = stanceVelocity(twist, target.touchdown.position);
   target.touchdown.acceleration =
       stanceAcceleration(twist, rate, target.touchdown.position, target.touchdown.velocity);
   // Where this leg last found the ground, if it adapts to terrain (a frozen
   // foothold has it already).
-  const LegData& this_leg = d.legs[static_cast<std::size_t>(leg)];
   if (m.params().adapt_terrain && frozen_position == nullptr)
     target.touchdown.position.z() = this_leg.perceived ? perceivedHeight(m, d, leg) : postureHeight(m, d, leg);
   // And still moving down as it gets there (body frame: on a posed slope,
@@ -269,6 +272,7 @@ void liftOff(const LocomotionModel& m, const LocomotionData& d, LegData& leg, in
   start.acceleration = stanceAcceleration(twist, rate, start.position, start.velocity);
   const double s_event = std::max(0.0, t.swing_progress - t.swing_rate * dt * (1.0 - t.event_fraction));
   leg.target = touchdownTarget(m, d, i, t, nullptr);
+  leg.planned_shift = leg.perceived_shift;
   leg.target.liftoff_point = start.position;
   leg.plan.plan(start, s_event, t.swing_rate, t.split, leg.target);
   leg.swinging = true;
@@ -315,6 +319,7 @@ void followSwing(const LocomotionModel& m, const LocomotionData& d, LegData& leg
     // Replan from the tip's current position, velocity and acceleration.
     const TipState now = leg.plan.evaluate(s);
     leg.target = target;
+    if (!descending) leg.planned_shift = leg.perceived_shift;
     leg.plan.plan(now, s, rate, t.split, target);
   }
   leg.tip = leg.plan.evaluate(s);
@@ -356,6 +361,7 @@ void raiseBlockedSwing(const LocomotionModel& m, LocomotionData& d, LegData& leg
   now.position = d.measured_tip[k];
   const double liftoff_height = leg.target.liftoff_point.z();
   leg.target = touchdownTarget(m, d, i, t, nullptr);
+  leg.planned_shift = leg.perceived_shift;
   leg.target.liftoff_point = Eigen::Vector3d(now.position.x(), now.position.y(), liftoff_height);
   leg.retry_from = t.swing_progress;
   // Velocity and acceleration per unit of the mapped progress are the same
@@ -569,21 +575,32 @@ void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d&
   data.measured_tip[static_cast<std::size_t>(leg)] = measured_tip;
 }
 
+// How much what the map shows must change to replan a swing: about the map's
+// own noise (a cell's mean of a few hits at the scan's range noise), so a
+// swing is not replanned for every scan's jitter: at 5 mm it was, and the
+// flat walk's cost of transport rose (development seeds;
+// docs/design/climbing.md).
+constexpr double kPerceivedChange = 0.02;  // m
+
 void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground, double rise) {
   if (leg < 0 || leg >= model::kNumLegs) return;
   LegData& l = data.legs[static_cast<std::size_t>(leg)];
   known = known && std::isfinite(ground) && std::isfinite(rise);
-  // About the map's own noise (a cell's mean of a few hits at the scan's
-  // range noise), so a swing is not replanned for every scan's jitter: at
-  // 5 mm it was, and the flat walk's cost of transport rose (development
-  // seeds; docs/design/climbing.md).
-  constexpr double kChange = 0.02;  // m
-  if (known == l.perceived && (!known || (std::abs(ground - l.perceived_ground) < kChange &&
-                                          std::abs(rise - l.perceived_rise) < kChange)))
+  if (known == l.perceived && (!known || (std::abs(ground - l.perceived_ground) < kPerceivedChange &&
+                                          std::abs(rise - l.perceived_rise) < kPerceivedChange)))
     return;
   l.perceived = known;
   l.perceived_ground = known ? ground : 0.0;
   l.perceived_rise = known ? std::max(0.0, rise) : 0.0;
+  l.perceived_changed = true;
+}
+
+void setPerceivedShift(LocomotionData& data, int leg, const Eigen::Vector2d& shift) {
+  if (leg < 0 || leg >= model::kNumLegs || !shift.allFinite()) return;
+  LegData& l = data.legs[static_cast<std::size_t>(leg)];
+  const bool to_zero = shift.isZero() && !l.perceived_shift.isZero();
+  if (!to_zero && (shift - l.perceived_shift).norm() < kPerceivedChange) return;
+  l.perceived_shift = shift;
   l.perceived_changed = true;
 }
 

@@ -1,13 +1,15 @@
 // The elevation map on synthetic scans: heights placed with the body's
 // pose (checked against the pose applied here by hand), the mean of a
 // cell's hits, unknown where nothing was scanned, a cell taken over when
-// the map scrolls past it, the highest height along a line, no allocation.
+// the map scrolls past it, the highest height along a line, the edges
+// around a foothold and the nearest foothold off them, no allocation.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
 #include "leggo/control/elevation_map.hpp"
+#include "leggo/control/perceived_ground.hpp"
 #include "leggo/diagnostics/alloc_counter.hpp"
 
 namespace leggo::control {
@@ -96,6 +98,56 @@ TEST(ElevationMap, TheHighestHeightAlongALineFindsTheStepItCrosses) {
   EXPECT_FALSE(highestAlong(kParams, map, {-0.6, 0.0}, {-0.2, 0.0}, h));
 }
 
+// The step of stepScan as the map holds it: its cells' centres are on the
+// scan's points, so the edge lies at x = 0.48, between the cells centred at
+// 0.46 and 0.50.
+ElevationMapData mappedStep() {
+  ElevationMapData map;
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  const Eigen::Vector3d origin(0.0, 0.0, 0.4);
+  updateElevationMap(kParams, map, stepScan(origin, level), origin, level);
+  return map;
+}
+
+TEST(ElevationMap, AFootholdIsOnAnEdgeWhenGroundWithinTheMarginDiffers) {
+  const ElevationMapData map = mappedStep();
+  const Eigen::Vector2d x = Eigen::Vector2d::UnitX(), y = Eigen::Vector2d::UnitY();
+  EXPECT_TRUE(flatAround(kParams, map, {0.30, 0.0}, x, 0.06, 0.06));   // the lower ground, 0.18 short of the edge
+  EXPECT_FALSE(flatAround(kParams, map, {0.44, 0.0}, x, 0.06, 0.06));  // the riser 0.04 ahead
+  EXPECT_TRUE(flatAround(kParams, map, {0.62, 0.0}, x, 0.06, 0.06));   // on the upper ground
+  EXPECT_FALSE(flatAround(kParams, map, {0.52, 0.0}, x, 0.06, 0.06));  // its nose 0.04 behind
+  EXPECT_FALSE(flatAround(kParams, map, {0.44, 0.0}, y, 0.06, 0.06));  // across the way too
+  EXPECT_TRUE(flatAround(kParams, map, {0.44, 0.0}, x, 0.06, 0.2));    // a step under edge_step is no edge
+  EXPECT_FALSE(flatAround(kParams, map, {-0.3, 0.0}, x, 0.06, 0.06));  // unknown ground
+}
+
+PerceptionParams edgeSearch(double shift_max) {
+  PerceptionParams p;
+  p.resolution = kParams.resolution;
+  p.edge_margin = 0.06;
+  p.edge_step = 0.06;
+  p.edge_shift_max = shift_max;
+  return p;
+}
+
+TEST(PerceivedGround, AFootholdOnAnEdgeMovesToTheNearestFlatGroundOnItsOwnLevel) {
+  const ElevationMapData map = mappedStep();
+  const Eigen::Vector2d way = Eigen::Vector2d::UnitX();
+  // Short of the riser: back on the lower ground (0.42 still sees the riser
+  // at 0.48; 0.50 is flat enough but on the upper ground), by two cells.
+  const Eigen::Vector2d short_of_it = footholdOffEdges(edgeSearch(0.08), map, {0.46, 0.0}, way);
+  EXPECT_NEAR(short_of_it.x(), 0.38, 1e-9);
+  EXPECT_NEAR(short_of_it.y(), 0.0, 1e-9);
+  // On the nose: on along the upper ground, one cell.
+  EXPECT_NEAR(footholdOffEdges(edgeSearch(0.08), map, {0.50, 0.0}, way).x(), 0.54, 1e-9);
+  // Flat already, or nothing flat within reach: where it was.
+  EXPECT_NEAR(footholdOffEdges(edgeSearch(0.08), map, {0.30, 0.0}, way).x(), 0.30, 1e-12);
+  EXPECT_NEAR(footholdOffEdges(edgeSearch(0.04), map, {0.46, 0.0}, way).x(), 0.46, 1e-12);
+  EXPECT_NEAR(footholdOffEdges(edgeSearch(0.0), map, {0.46, 0.0}, way).x(), 0.46, 1e-12);
+  // Each foothold found is flat, as flatAround judges it.
+  EXPECT_TRUE(flatAround(kParams, map, short_of_it, way, 0.06, 0.06));
+}
+
 TEST(ElevationMap, UpdatesAndQueriesAllocateNothing) {
   ElevationMapData map;
   const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
@@ -105,6 +157,7 @@ TEST(ElevationMap, UpdatesAndQueriesAllocateNothing) {
   for (int k = 0; k < 100; ++k) {
     updateElevationMap(kParams, map, scan, Eigen::Vector3d(0.01 * k, 0, 0.4), level);
     if (highestAlong(kParams, map, {0.0, 0.0}, {0.6, 0.0}, h)) sum += h;
+    sum += footholdOffEdges(edgeSearch(0.08), map, {0.46 + 0.01 * k, 0.0}, Eigen::Vector2d::UnitX()).x();
   }
   EXPECT_EQ(counter.count(), 0u);
   EXPECT_GT(sum, 0.0);

@@ -253,6 +253,45 @@ Eigen::Matrix3d tibiaFrame(const model::LegModel& leg, const model::JointVector&
   return f;
 }
 
+// The body held still (a front foot caught on a riser) while the four feet
+// behind slide back together at 0.1 m/s for a second, their joints showing
+// it: four of six agree, so the vote cannot refuse them. `lean`: the
+// horizontal share of those feet's ground force (their vertical 100 N; the
+// front feet's force stays vertical). Returns how far the estimate moved.
+double movedWhileTheFeetBehindSlide(double lean) {
+  const model::RobotModel robot = pointFooted();
+  const StateEstimatorModel model(robot, test::controllerConfig().estimator, kDt);
+  StateEstimatorData data;
+  Motion still = standingStill(robot);
+  plant::PlantState state;
+  LegContacts contacts = allDown();
+  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    const bool behind = i != 0 && i != 3;  // all but FL and FR
+    contacts[i].force = Eigen::Vector3d(behind ? -lean * 100.0 : 0.0, 0.0, 100.0);  // N, body frame (level)
+  }
+  Eigen::Vector3d before = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 1600; ++k) {
+    if (k == 800) before = data.body.position;
+    for (std::size_t i : {1u, 2u, 4u, 5u}) slide(still, i, Eigen::Vector3d(k >= 800 ? -0.1 : 0.0, 0.0, 0.0));
+    still.measure(k * kDt, state);
+    estimateState(model, data, state, measured(robot, state), contacts);
+  }
+  return (data.body.position - before).norm();
+}
+
+TEST(StateEstimator, FeetPushingHarderSidewaysThanTheSlipRatioDoNotCarryTheBody) {
+  // Standing straight down, the sliding feet outvote the two still ones and
+  // carry the estimate along (so this test can fail); pushing back as
+  // sliding feet do, beyond the shipped slip_ratio, they read nothing.
+  const double slip_ratio = test::controllerConfig().estimator.slip_ratio;
+  const double upright = movedWhileTheFeetBehindSlide(0.0);
+  const double leaning = movedWhileTheFeetBehindSlide(1.2 * slip_ratio);
+  std::printf("estimate moved while four feet slid 0.1 m: %.3g m standing upright, %.3g m leaning\n", upright,
+              leaning);
+  EXPECT_GT(upright, 0.05);
+  EXPECT_LT(leaning, 0.005);
+}
+
 TEST(LegKinematics, TibiaAngularVelocityMatchesFiniteDifferencesOfItsFrame) {
   const auto& robot = test::bruce();
   for (std::size_t i = 0; i < 6; ++i) {

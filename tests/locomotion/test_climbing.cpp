@@ -247,5 +247,43 @@ TEST(Climbing, FootholdsAndApexesFollowTheGroundTheMapShows) {
   }
 }
 
+// Perception: a foothold the map moves off an edge lands where it was moved
+// to, relative to the same leg's foothold on the same walk without the
+// shift (the other tripod's legs stay as they were), and a swing already in
+// its touchdown curve keeps the foothold it was planned to.
+TEST(Climbing, AFootholdMovedOffAnEdgeIsPlannedThereUntilItsSwingDescends) {
+  const LocomotionModel& m = adaptingModel();
+  // FL's touchdown target at the end of each midswing and at each
+  // touchdown; `from_descent` sets the shift only while a swing descends.
+  auto walkWith = [&](const Eigen::Vector2d& shift, bool from_descent) {
+    LocomotionData d(m, "tripod");
+    locomotion::setTwist(d, {0.3, 0.0, 0.0});
+    LocomotionOutput o;
+    Eigen::Vector3d midswing = Eigen::Vector3d::Zero(), touchdown = Eigen::Vector3d::Zero(),
+                    other = Eigen::Vector3d::Zero();
+    for (int k = 0; k < static_cast<int>(4.0 / kDt); ++k) {
+      for (int i = 0; i < 6; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        locomotion::setFoot(d, i, o.legs[u].signal == Signal::Stance, o.legs[u].tip.position);
+      }
+      const bool descending = o.legs[0].signal == Signal::Touchdown;
+      locomotion::setPerceivedShift(d, 0, !from_descent || descending ? shift : Eigen::Vector2d::Zero());
+      locomotion::tick(m, d, kDt, o);
+      if (o.legs[0].signal == Signal::Midswing) midswing = d.legs[0].target.touchdown.position;
+      if (o.legs[0].signal == Signal::Touchdown) touchdown = d.legs[0].target.touchdown.position;
+      if (o.legs[1].signal == Signal::Midswing) other = d.legs[1].target.touchdown.position;
+    }
+    return std::array<Eigen::Vector3d, 3>{midswing, touchdown, other};
+  };
+  const Eigen::Vector2d back(-0.06, 0.03);
+  const auto plain = walkWith(Eigen::Vector2d::Zero(), false);
+  const auto moved = walkWith(back, false);
+  const auto late = walkWith(back, true);
+  EXPECT_LT((moved[0].head<2>() - plain[0].head<2>() - back).norm(), 1e-9);
+  EXPECT_LT((moved[1].head<2>() - plain[1].head<2>() - back).norm(), 1e-9);
+  EXPECT_LT((moved[2] - plain[2]).norm(), 1e-9);  // ML, of the other tripod
+  EXPECT_LT((late[1] - plain[1]).norm(), 1e-9);   // set in the touchdown curve: too late for it
+}
+
 }  // namespace
 }  // namespace leggo::locomotion

@@ -27,6 +27,9 @@ perception:
   enabled: false
   resolution: 0.04             # m
   min_step: 0.03               # m
+  edge_margin: 0.06            # m
+  edge_step: 0.06              # m
+  edge_shift_max: 0.08         # m
 
 terrain_adaptation:            # closed_loop only: swings that meet the ground early or late
   # assumed: the 10 cm rocks of rough ground; a foot 10 cm lower than planned
@@ -151,6 +154,7 @@ state_estimator:               # body position and velocity from the IMU and the
   # source: the chi-square 99.9 % point for 3 degrees of freedom; beyond it
   # an innovation is a slip or a bounce, not noise.
   innovation_gate: 16.3
+  slip_ratio: 0.5
   # assumed: a 14-bit encoder's velocity jumps by 0.3 rad/s a count, so the
   # joint speeds are averaged over a tenth of a second first; a body settling
   # after standing up moves its joints at about 0.01 rad/s (measured, flat

@@ -14,6 +14,7 @@
 #include "leggo/control/state_estimator.hpp"
 #include "leggo/control/map_localizer.hpp"
 #include "leggo/control/path_follower.hpp"
+#include "leggo/control/perceived_ground.hpp"
 #include "leggo/control/track_hold.hpp"
 #include "leggo/locomotion/locomotion_params.hpp"
 
@@ -55,16 +56,6 @@ inline std::optional<EstimatorFilter> estimatorFilterNamed(std::string_view name
   if (name == toString(EstimatorFilter::InvariantEkf)) return EstimatorFilter::InvariantEkf;
   return std::nullopt;
 }
-
-/// The lidar's height scans in an elevation map (config/controller.yaml,
-/// `perception`; the closed loop only).
-struct PerceptionParams {
-  bool enabled = false;     ///< off: the scans are ignored and the closed loop is blind
-  double resolution = 0.0;  ///< m, the elevation map's cell
-  /// m: a map height within this of the ground the leg last found is taken
-  /// for that ground (the map's noise), and the blind plan stands.
-  double min_step = 0.0;
-};
 
 struct ControllerParams {
   ControllerMode mode = ControllerMode::Paper;

@@ -53,4 +53,12 @@ bool elevationAt(const ElevationMapParams& params, const ElevationMapData& data,
 bool highestAlong(const ElevationMapParams& params, const ElevationMapData& data, const Eigen::Vector2d& a,
                   const Eigen::Vector2d& b, double& height);
 
+/// Whether the ground around `at` (odometry x, y) is known and has no edge:
+/// its height known, and every known height at `margin` from it along
+/// `way` (a unit vector) and across it, and halfway along it, within `step`
+/// of its own. Halfway too, along the way: a riser just short of the margin's
+/// reach would otherwise be missed between the cells.
+bool flatAround(const ElevationMapParams& params, const ElevationMapData& data, const Eigen::Vector2d& at,
+                const Eigen::Vector2d& way, double margin, double step);
+
 }  // namespace leggo::control

@@ -77,16 +77,24 @@ inline int voteOnVelocity(FootVotes& votes, double noise, double gate) {
 /// centre's rolling velocity ω_foot × (radius · up) (up standing in for the
 /// unknown ground normal), and the body velocity it reads,
 /// v_roll − R (ω × r + J q̇), with R the filter's attitude and ω its
-/// bias-corrected rate. Then the vote; returns the feet refused.
+/// bias-corrected rate. A foot whose estimated ground force leans from the
+/// vertical by more than `slip_ratio` (its horizontal part over its
+/// vertical, world frame) is no candidate: it pushes sideways harder than a
+/// standing foot does and may be sliding, as the feet behind a front foot
+/// caught on a riser slide back while the body cannot follow
+/// (docs/design/state-estimation.md); it anchors again where it stands once
+/// it leans less. Then the vote; returns the feet refused.
 inline int readFeet(const model::RobotModel& robot, const std::array<double, model::kNumLegs>& stance_time,
                     double settle_time, double dt, const plant::PlantState& state, const MeasuredLegs& legs,
                     const LegContacts& contacts, const Eigen::Matrix3d& r, const Eigen::Vector3d& omega,
-                    double noise, double gate, FootVotes& votes) {
+                    double noise, double gate, double slip_ratio, FootVotes& votes) {
   for (std::size_t i = 0; i < votes.size(); ++i) {
     const auto j = static_cast<Eigen::Index>(3 * i);
     const bool in_contact = contacts[i].probability > 0.5;
     FootVote& v = votes[i];
-    v.candidate = in_contact && stance_time[i] + dt > settle_time;
+    const Eigen::Vector3d force = r * contacts[i].force;
+    const bool leaning = !(force.head<2>().norm() <= slip_ratio * force.z());
+    v.candidate = in_contact && stance_time[i] + dt > settle_time && !leaning;
     v.weight = contacts[i].probability;
     if (!v.candidate) continue;
     const model::JointVector q = state.q.segment<3>(j), qd = state.qd.segment<3>(j);

@@ -87,6 +87,7 @@ struct StateEstimatorParams {
   double foot_velocity_noise = 0.0;  ///< m/s, of the body velocity one still foot gives
   double settle_time = 0.0;          ///< s after touchdown before a foot anchors the estimate
   double innovation_gate = 0.0;      ///< squared Mahalanobis length beyond which a correction is refused
+  double slip_ratio = 0.0;           ///< a foot's ground force leaning further (horizontal / vertical) reads nothing
   double still_joint_speed = 0.0;    ///< rad/s: every joint slower (averaged), every foot down: the body is still
   double still_averaging = 0.0;      ///< s, time constant of the joint speeds' average for that test
   double heading_noise = 0.0;        ///< rad/√s, random walk of the IMU's heading

@@ -43,6 +43,10 @@ struct LegData {
   double perceived_ground = 0.0;  ///< m, there, as `ground` is measured (along the vertical, less the nominal foothold's)
   double perceived_rise = 0.0;    ///< m, the highest ground on the way there above the higher of its two ends
   bool perceived_changed = false; ///< since this leg's plan was last made
+  /// m, engine frame: where the map moves this leg's foothold, off an edge
+  /// (setPerceivedShift), and the shift the current target was planned with.
+  Eigen::Vector2d perceived_shift = Eigen::Vector2d::Zero();
+  Eigen::Vector2d planned_shift = Eigen::Vector2d::Zero();
 };
 
 struct LocomotionData {

@@ -94,6 +94,12 @@ void setFoot(LocomotionData& data, int leg, bool contact, const Eigen::Vector3d&
 /// false: the map has nothing there (blind, as before). A change of more
 /// than two centimetres replans a swing not yet descending.
 void setPerceivedGround(LocomotionData& data, int leg, bool known, double ground, double rise);
+/// How far the elevation map moves leg `leg`'s next foothold from where the
+/// gait puts it (m, engine frame x and y; perception, adapt_terrain only): off
+/// an edge it would stand on. Zero: the gait's foothold. Like the ground
+/// seen, a change of more than two centimetres replans a swing not yet
+/// descending; a descending swing keeps the foothold it was planned to.
+void setPerceivedShift(LocomotionData& data, int leg, const Eigen::Vector2d& shift);
 /// The vertical, body frame (a unit vector; the state estimate's), so that a
 /// ground height found at touchdown is along gravity, not the body's z: a
 /// body rolled at one foot's touchdown would otherwise plan that foot's
