@@ -22,8 +22,9 @@ Eigen::Vector2d footholdOffEdges(const PerceptionParams& params, const Elevation
       const int step = (k + 1) / 2 * (k % 2 == 1 ? -1 : 1);
       const Eigen::Vector2d candidate = at + way * (step * params.resolution);
       double h = 0.0;
-      if (pass == 0 && (!elevationAt(grid, map, candidate.x(), candidate.y(), h) || std::abs(h - own) > params.edge_step))
-        continue;
+      const bool own_level =
+          elevationAt(grid, map, candidate.x(), candidate.y(), h) && std::abs(h - own) <= params.edge_step;
+      if (pass == 0 && !own_level) continue;
       if (flatAround(grid, map, candidate, way, params.edge_margin, params.edge_step)) return candidate;
     }
   }
