@@ -12,19 +12,19 @@ Eigen::Vector2d footholdOffEdges(const PerceptionParams& params, const Elevation
   double own = 0.0;
   const bool own_known = elevationAt(grid, map, at.x(), at.y(), own);
   // Candidates a cell apart, nearest first, the one short of the foothold
-  // before the one past it; first on the ground the foothold itself is on
-  // (a foot set back from a stair's nose, or on from a riser's foot, stays
-  // on its tread and its swing as planned), then on any. Bounded: the
-  // farthest is edge_shift_max.
+  // before the one past it; first those on the ground the foothold itself
+  // is on (a foot set back from a stair's nose, or on from a riser's foot,
+  // stays on its tread and its swing as planned), then the others (each
+  // candidate is tested once). Bounded: the farthest is edge_shift_max.
   const int most = static_cast<int>(std::floor(params.edge_shift_max / params.resolution + 1e-9));
   for (int pass = own_known ? 0 : 1; pass < 2; ++pass) {
     for (int k = 0; k <= 2 * most; ++k) {
       const int step = (k + 1) / 2 * (k % 2 == 1 ? -1 : 1);
       const Eigen::Vector2d candidate = at + way * (step * params.resolution);
       double h = 0.0;
-      const bool own_level =
-          elevationAt(grid, map, candidate.x(), candidate.y(), h) && std::abs(h - own) <= params.edge_step;
-      if (pass == 0 && !own_level) continue;
+      const bool own_level = own_known && elevationAt(grid, map, candidate.x(), candidate.y(), h) &&
+                             std::abs(h - own) <= params.edge_step;
+      if (own_level != (pass == 0)) continue;
       if (flatAround(grid, map, candidate, way, params.edge_margin, params.edge_step)) return candidate;
     }
   }
@@ -36,6 +36,7 @@ void perceiveFootholds(const PerceptionParams& params, const ElevationMapData& m
                        locomotion::LocomotionData& data) {
   const ElevationMapParams grid{params.resolution};
   const Eigen::Matrix3d r = body.orientation.normalized().toRotationMatrix();
+  const Eigen::Vector3d ground_velocity(body.velocity.x(), body.velocity.y(), 0.0);
   for (int i = 0; i < model::kNumLegs; ++i) {
     const locomotion::LegData& leg = data.legs[static_cast<std::size_t>(i)];
     // The swing's ends are in the body's frame where the body is at liftoff
@@ -46,7 +47,6 @@ void perceiveFootholds(const PerceptionParams& params, const ElevationMapData& m
     const bool timed = leg.swinging && timing.swing_rate > 0.0;
     const double since = timed ? timing.swing_progress / timing.swing_rate : 0.0;
     const double until = timed ? (1.0 - timing.swing_progress) / timing.swing_rate : 0.0;
-    const Eigen::Vector3d ground_velocity(body.velocity.x(), body.velocity.y(), 0.0);
     // Odometry frame: the gait's foothold (the target less the shift it
     // was planned with), and where the swing left the ground.
     Eigen::Vector3d gait_foothold = leg.target.touchdown.position - shift;
