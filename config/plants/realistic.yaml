@@ -112,6 +112,12 @@ physics:
   # assumed: firm ground in MuJoCo's soft contact; at least two physics steps
   # (MuJoCo's rule for a stable contact), a few milliseconds for hard ground.
   ground_time_constant: 0.004  # s
+  # MuJoCo's soft friction lets a foot creep under a steady sideways load
+  # that rubber on concrete holds well below its friction limit. measured
+  # (side_slope_10deg, development seed 2, perfect IMU): the six stance feet
+  # crept downhill 21 mm per stance together at MuJoCo's default 1, 8 at 3,
+  # 2.7 at 10, 0.7 at 30; the walk left its line 0.68, 0.38, 0.23, 0.20 m.
+  ground_impratio: 10          # friction-to-normal impedance ratio; measured: see above
 
 
 drive_watchdog:             # leggo sim-driver: what the drives do when the controller falls silent

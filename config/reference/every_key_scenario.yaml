@@ -15,6 +15,7 @@ terrain:
   friction: 0.8                            # assumed: rubber on rock
   rock_height: 0.05                        # m
   rock_density: 3.0                        # 1/m²
+  rock_shape: round                        # round bumps; block: square, rock_height tall
   dirt_height: 0.03                        # m
   grass_softness: 0.05                     # s
   grass_depth: 0.05                        # m

@@ -99,6 +99,19 @@ sim::TerrainSpec readTerrain(Section& s) {
   t.width = s.numberOr("width", t.width, {1.5, 100.0}, "m", "terrain width (tunnel: between the walls)");
   t.wall_height = s.numberOr("wall_height", t.wall_height, {0.05, 10.0}, "m", "tunnel wall height");
   t.start_pad = s.numberOr("start_pad", t.start_pad, {1.0, 100.0}, "m", "flat ground at the start");
+  if (s.has("rock_shape")) {
+    const std::string shape = s.text("rock_shape", "round (bumps up to rock_height) or block (square, rock_height tall)");
+    if (shape == "block") {
+      t.rock_shape = sim::RockShape::Block;
+    } else if (shape != "round") {
+      s.fail("rock_shape", "unknown rock shape '" + shape + "' (round, block)");
+    }
+  }
+  t.side_slope = model::radians(s.numberOr("side_slope", 0.0, {-20.0, 20.0}, "deg",
+                                           "ground tilted about x beyond the start pad, positive rising to +y"));
+  if (t.side_slope != 0.0 && t.type != "flat" && t.type != "rough") {
+    s.fail("side_slope", "a side slope tilts flat or rough ground only, not terrain type " + t.type);
+  }
   return t;
 }
 
@@ -155,6 +168,8 @@ std::vector<sim::TerrainFeature> readFeatures(Section& t, const sim::TerrainSpec
                : feature.kind == sim::FeatureKind::Ramp   ? feature.length * std::tan(feature.angle)
                                                      : feature.rise * feature.count;
       if (std::abs(level) > 3.0) f.fail("type", "takes the ground more than 3 m from the start's level");
+    } else if (terrain.side_slope != 0.0) {
+      f.fail("type", "a box stands on the level along x, which a side slope tilts: leave out side_slope or the box");
     } else if (feature.at - 0.5 * feature.size.x() < terrain.start_pad) {
       f.fail("at", "a box must stand beyond the start pad");
     }
@@ -618,7 +633,9 @@ void emitTerrain(YAML::Emitter& y, const sim::TerrainSpec& t) {
     << t.rock_density << YAML::Key << "dirt_height" << YAML::Value << t.dirt_height << YAML::Key << "grass_softness"
     << YAML::Value << t.grass_softness << YAML::Key << "grass_depth" << YAML::Value << t.grass_depth << YAML::Key
     << "length" << YAML::Value << t.length << YAML::Key << "width" << YAML::Value << t.width << YAML::Key
-    << "wall_height" << YAML::Value << t.wall_height << YAML::Key << "start_pad" << YAML::Value << t.start_pad;
+    << "wall_height" << YAML::Value << t.wall_height << YAML::Key << "start_pad" << YAML::Value << t.start_pad
+    << YAML::Key << "rock_shape" << YAML::Value << toString(t.rock_shape) << YAML::Key << "side_slope" << YAML::Value
+    << model::degrees(t.side_slope);
   if (t.tunnel_width > 0.0) y << YAML::Key << "tunnel_width" << YAML::Value << t.tunnel_width;
   if (!t.segments.empty()) {
     y << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;

@@ -181,6 +181,8 @@ PlantProfile build(Section root, const std::string& source) {
     if (p.ground_time_constant < 2.0 / p.physics_rate) {
       ph.fail("ground_time_constant", "must be at least two physics steps (2 / rate) for MuJoCo's contact to be stable");
     }
+    p.ground_impratio = ph.numberOr("ground_impratio", 1.0, {1.0, 1000.0}, "",
+                                    "MuJoCo's friction-to-normal contact impedance ratio (1: MuJoCo's default)");
     ph.finish();
   }
   {

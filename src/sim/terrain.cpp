@@ -19,6 +19,16 @@ const char* toString(SurfaceType s) {
   return "unknown";
 }
 
+const char* toString(RockShape s) {
+  switch (s) {
+    case RockShape::Round: return "round";
+    case RockShape::Block: return "block";
+  }
+  return "unknown";
+}
+
+double sideSlopeShare(const TerrainSpec& t, double x) { return std::clamp((x - t.start_pad) / kSideSlopeOnset, 0.0, 1.0); }
+
 SurfaceType surfaceAt(const TerrainSpec& t, double x) {
   if (x < t.start_pad) return SurfaceType::Flat;
   if (t.type == "rough" || t.type == "tunnel") return x < t.start_pad + t.length ? SurfaceType::Rock : SurfaceType::Flat;
@@ -49,33 +59,65 @@ constexpr double kResolution = 0.04;  // m between samples: a foot is 5 cm acros
 double columnX(const Heightfield& hf, int c) { return hf.x0 - hf.half_x + 2 * hf.half_x * c / (hf.cols - 1); }
 double rowY(const Heightfield& hf, int r) { return hf.y0 - hf.half_y + 2 * hf.half_y * r / (hf.rows - 1); }
 
-// Rocks: rounded bumps of random size and height, seeded, on rock surfaces.
+// Whether (dx, dy) from a rock's centre is on it, and its height there over
+// the firm ground: a half-ellipsoid of `radius` and `peak`, or a square block
+// of half-side `radius` turned by `yaw`, `peak` tall.
+double rockHeightAt(RockShape shape, double dx, double dy, double radius, double peak, double yaw) {
+  if (shape == RockShape::Block) {
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const bool on = std::abs(c * dx + s * dy) <= radius && std::abs(-s * dx + c * dy) <= radius;
+    return on ? peak : -1.0;
+  }
+  const double d = std::hypot(dx, dy) / radius;
+  return d < 1.0 ? peak * std::sqrt(1.0 - d * d) : -1.0;
+}
+
+// Rocks: rounded bumps or blocks of random size, seeded, on rock surfaces.
+// A round rock's height is drawn too; a block is as tall as the tallest rock.
 void addRocks(const TerrainSpec& t, double x_start, double x_end, float firm, std::mt19937_64& rng, Heightfield& hf) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto xOf = [&](int c) { return columnX(hf, c); };
   auto yOf = [&](int r) { return rowY(hf, r); };
   const double area = (x_end - x_start) * t.width;
   const int rocks = static_cast<int>(t.rock_density * area);
+  const bool blocks = t.rock_shape == RockShape::Block;
   for (int k = 0; k < rocks; ++k) {
     const double cx = x_start + unit(rng) * (x_end - x_start);
     const double cy = hf.y0 - hf.half_y + unit(rng) * 2 * hf.half_y;
     const double radius = 0.05 + 0.2 * unit(rng);
-    const double peak = t.rock_height * (0.3 + 0.7 * unit(rng));
+    const double drawn = t.rock_height * (0.3 + 0.7 * unit(rng));
+    const double peak = blocks ? t.rock_height : drawn;
+    const double yaw = blocks ? 0.5 * model::kPi * unit(rng) : 0.0;  // a square repeats every quarter turn
     if (surfaceAt(t, cx) != SurfaceType::Rock) continue;
-    const int c0 = std::max(0, static_cast<int>((cx - radius - (hf.x0 - hf.half_x)) / kResolution));
-    const int c1 = std::min(hf.cols - 1, static_cast<int>((cx + radius - (hf.x0 - hf.half_x)) / kResolution) + 1);
-    const int r0 = std::max(0, static_cast<int>((cy - radius - (hf.y0 - hf.half_y)) / kResolution));
-    const int r1 = std::min(hf.rows - 1, static_cast<int>((cy + radius - (hf.y0 - hf.half_y)) / kResolution) + 1);
+    const double reach = blocks ? std::sqrt(2.0) * radius : radius;  // a block's corner
+    const int c0 = std::max(0, static_cast<int>((cx - reach - (hf.x0 - hf.half_x)) / kResolution));
+    const int c1 = std::min(hf.cols - 1, static_cast<int>((cx + reach - (hf.x0 - hf.half_x)) / kResolution) + 1);
+    const int r0 = std::max(0, static_cast<int>((cy - reach - (hf.y0 - hf.half_y)) / kResolution));
+    const int r1 = std::min(hf.rows - 1, static_cast<int>((cy + reach - (hf.y0 - hf.half_y)) / kResolution) + 1);
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
-        const double d = std::hypot(xOf(c) - cx, yOf(r) - cy) / radius;
-        if (d >= 1.0 || surfaceAt(t, xOf(c)) != SurfaceType::Rock) continue;
-        const float z = firm + static_cast<float>(peak * std::sqrt(1.0 - d * d));  // a half-ellipsoid
+        const double above = rockHeightAt(t.rock_shape, xOf(c) - cx, yOf(r) - cy, radius, peak, yaw);
+        if (above < 0.0 || surfaceAt(t, xOf(c)) != SurfaceType::Rock) continue;
         auto& h = hf.height[static_cast<std::size_t>(r * hf.cols + c)];
-        h = std::max(h, z);
+        h = std::max(h, firm + static_cast<float>(above));
       }
     }
   }
+}
+
+// A side slope tilts every sample about the x axis, by its share of the
+// tilt at its x; the base moves down to the lowest sample, as for features.
+void addSideSlope(const TerrainSpec& t, Heightfield& hf) {
+  float lowest = 0.0f;
+  for (int r = 0; r < hf.rows; ++r) {
+    for (int c = 0; c < hf.cols; ++c) {
+      auto& h = hf.height[static_cast<std::size_t>(r * hf.cols + c)];
+      h += static_cast<float>(rowY(hf, r) * std::tan(t.side_slope) * sideSlopeShare(t, columnX(hf, c)));
+      lowest = std::min(lowest, h);
+    }
+  }
+  for (float& h : hf.height) h -= lowest;
+  hf.base_z += static_cast<double>(lowest);
 }
 
 // Ramps, steps and stairs raise or lower everything above (rocks ride on
@@ -97,7 +139,7 @@ void addFeatures(const TerrainSpec& t, Heightfield& hf) {
 
 Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
   Heightfield hf;
-  if (t.type == "flat" || t.type == "grass") return hf;
+  if ((t.type == "flat" && t.side_slope == 0.0) || t.type == "grass") return hf;
   const double x_start = -1.0, x_end = t.start_pad + t.length + 2.0;
   hf.half_x = 0.5 * (x_end - x_start);
   hf.half_y = 0.5 * t.width;
@@ -139,6 +181,7 @@ Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed) {
 
   addRocks(t, x_start, x_end, firm, rng, hf);
   if (!t.features.empty()) addFeatures(t, hf);
+  if (t.side_slope != 0.0) addSideSlope(t, hf);
   for (float h : hf.height) hf.max_height = std::max(hf.max_height, static_cast<double>(h));
   return hf;
 }

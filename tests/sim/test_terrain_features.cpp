@@ -1,9 +1,10 @@
-// Ramps, steps, stairs and boxes: the ground the simulator reports
+// Ramps, steps, stairs, boxes, a side slope and a field of blocks: the ground the simulator reports
 // (groundHeight, used for the start pose and falls) against the surfaces
 // MuJoCo collides with, found by casting rays straight down at them; and the
 // scenario keys' validation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -124,6 +125,78 @@ TEST(TerrainFeatures, RampsAndStepsOnRockGroundAreWhereMuJoCosRaysHitIt) {
   EXPECT_LT(sum_error / hits, 1.5e-3);
 }
 
+// A side slope: the ground beyond the start pad tilted about x, the tilt
+// growing over the onset. Held against the closed form, computed here, at
+// MuJoCo's rays, and the simulator's groundHeight against both.
+TEST(TerrainFeatures, ASideSlopeIsTiltedAboutXWhereMuJoCosRaysHitIt) {
+  TerrainSpec t;
+  t.type = "flat";
+  t.length = 8.0;
+  t.width = 4.0;
+  t.side_slope = 10 * kDeg;
+  Simulator sim(test::bruce(), t, test::simOptions());
+  mj_forward(sim.model(), sim.data());
+  const int robot_body = mj_name2id(sim.model(), mjOBJ_BODY, "body");
+  int hits = 0;
+  for (double x = -0.5; x < 9.0; x += 0.173) {
+    for (double y : {-1.7, -0.9, -0.35, 0.35, 0.9, 1.7}) {
+      // On the pad flat; then a ramp of the tilt over the onset's metre.
+      const double share = std::clamp((x - t.start_pad) / 1.0, 0.0, 1.0);
+      const double expected = y * std::tan(10 * kDeg) * share;
+      const mjtNum from[3] = {x, y, 5.0}, down[3] = {0.0, 0.0, -1.0};
+      int geom = -1;
+      const mjtNum dist = mj_ray(sim.model(), sim.data(), from, down, nullptr, 1, robot_body, &geom);
+      ASSERT_GE(dist, 0.0) << x << " " << y;
+      // Within a 4 cm cell a plane is exact for both MuJoCo's triangles and
+      // the bilinear sampler; the onset's twist bends it by well under 1 mm.
+      EXPECT_NEAR(5.0 - dist, expected, 1e-3) << "x " << x << " y " << y;
+      EXPECT_NEAR(sim.groundHeight(x, y), expected, 1e-3) << "x " << x << " y " << y;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 300);
+}
+
+// A field of blocks: flat-topped, every one the tallest rock's height, so a
+// ray away from their edges lands on the floor or on a top; both are found.
+TEST(TerrainFeatures, BlocksAreFlatToppedAndAllAsTallAsTheTallestRock) {
+  TerrainSpec t;
+  t.type = "rough";
+  t.length = 10.0;
+  t.rock_shape = RockShape::Block;
+  t.rock_height = 0.15;
+  t.rock_density = 1.0;
+  t.dirt_height = 0.0;
+  Simulator sim(test::bruce(), t, test::simOptions());
+  mj_forward(sim.model(), sim.data());
+  int floor = 0, top = 0;
+  for (double x = t.start_pad + 0.2; x < t.start_pad + t.length; x += 0.0311) {
+    for (double y = -1.5; y <= 1.5; y += 0.1) {
+      // A point whose four nearest neighbours 6 cm off agree is clear of an edge.
+      const double here = sim.groundHeight(x, y);
+      bool level = true;
+      for (const auto& d : {Eigen::Vector2d(0.06, 0), Eigen::Vector2d(-0.06, 0), Eigen::Vector2d(0, 0.06),
+                            Eigen::Vector2d(0, -0.06)}) {
+        level &= std::abs(sim.groundHeight(x + d.x(), y + d.y()) - here) < 1e-6;
+      }
+      if (!level) continue;
+      const mjtNum from[3] = {x, y, 5.0}, down[3] = {0.0, 0.0, -1.0};
+      int geom = -1;
+      const mjtNum dist = mj_ray(sim.model(), sim.data(), from, down, nullptr, 1, -1, &geom);
+      ASSERT_GE(dist, 0.0);
+      const double z = 5.0 - dist;
+      if (std::abs(z) < 1e-4) {
+        ++floor;
+      } else {
+        EXPECT_NEAR(z, 0.15, 1e-4) << "x " << x << " y " << y;
+        ++top;
+      }
+    }
+  }
+  EXPECT_GT(floor, 1000);
+  EXPECT_GT(top, 100);
+}
+
 TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
   const std::string head =
       "name: f\nrobot: ../config/robots/bruce.yaml\ncontroller: ../config/controller.yaml\n"
@@ -134,6 +207,9 @@ TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
   const experiment::Scenario ok = load("  type: flat\n  features:\n    - {type: ramp, at: 2, length: 3, angle: 15}\n");
   ASSERT_EQ(ok.terrain.features.size(), 1u);
   EXPECT_NEAR(ok.terrain.features[0].angle, 15 * kDeg, 1e-12);
+  const experiment::Scenario sloped = load("  type: rough\n  side_slope: -8\n  rock_shape: block\n");
+  EXPECT_NEAR(sloped.terrain.side_slope, -8 * kDeg, 1e-12);
+  EXPECT_EQ(sloped.terrain.rock_shape, RockShape::Block);
   struct Bad {
     const char* terrain;
     const char* key;
@@ -150,6 +226,11 @@ TEST(TerrainFeatures, TheRobotStartsOnTheGroundAndFeaturesAreValidated) {
       {"  type: flat\n  features:\n    - {type: hole, at: 3}\n", "terrain.features[0].type"},
       {"  type: flat\n  length: 5\n  features:\n    - {type: stairs, at: 3, rise: 0.1, run: 1, count: 5}\n",
        "terrain.features[0].at"},  // beyond the terrain's end
+      {"  type: grass\n  side_slope: 10\n", "terrain.side_slope"},  // a soft plane, not a field
+      {"  type: flat\n  side_slope: 25\n", "terrain.side_slope"},   // out of range
+      {"  type: flat\n  side_slope: 10\n  features:\n    - {type: box, at: 4, size: [0.3, 0.3, 0.1]}\n",
+       "terrain.features[0].type"},  // a box stands on the level along x, not on the tilt
+      {"  type: rough\n  rock_shape: cube\n", "terrain.rock_shape"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.terrain);

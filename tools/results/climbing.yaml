@@ -6,8 +6,8 @@ about: >-
   grounds and its stumble reflex as shipped (adaptive), with neither
   (fixed: the apex always swing_height, no reflex; bit for bit the closed
   loop before they existed), and with both and the lidar's elevation map
-  (perceptive: footholds planned on the ground the map shows, apexes over
-  the highest ground on the way). progress is along the commanded path (a
+  (perceptive: footholds planned on the ground the map shows and moved off
+  its edges, apexes over the highest ground on the way). progress is along the commanded path (a
   stalled run stops early); blocked is MuJoCo's count of swings pressed on
   a face of the ground for 20 ms or more on their way up or across, found
   the ones of them the reflex fired in, false alarms the swings it fired in

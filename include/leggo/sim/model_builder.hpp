@@ -17,8 +17,9 @@
 namespace leggo::sim {
 
 struct ModelOptions {
-  // The physics step, the linkage friction and the ground's time constant
-  // come from the plant profile (applyPlant); buildMjcf refuses a zero step.
+  // The physics step, the linkage friction, the ground's time constant and
+  // impedance ratio come from the plant profile (applyPlant); buildMjcf
+  // refuses a zero step.
   double timestep = 0.0;           ///< s, physics step
   bool leg_collisions = true;      ///< legs can hit each other
   double payload = 0.0;            ///< kg carried on the body
@@ -26,6 +27,7 @@ struct ModelOptions {
   double joint_damping = 0.0;      ///< N·m·s/rad, linkage viscous friction
   double joint_frictionloss = 0.0; ///< N·m, linkage Coulomb friction
   double ground_timeconst = 0.0;   ///< s, MuJoCo solref time constant of firm ground
+  double impratio = 1.0;           ///< MuJoCo's friction-to-normal contact impedance ratio
   /// For use outside leggo (`leggo model --mjcf`): a torque motor per joint
   /// (the joint's peak torque as its range), joint position and velocity
   /// sensors, a `stand` keyframe with the feet on the ground, and the text
@@ -35,7 +37,7 @@ struct ModelOptions {
 };
 
 /// Set what the plant profile decides: physics step, the linkages' friction,
-/// the ground's contact time constant.
+/// the ground's contact time constant and friction-to-normal impedance ratio.
 void applyPlant(const PlantProfile& plant, ModelOptions& options);
 
 /// MJCF of the robot on the terrain. The heightfield's heights are not in the

@@ -49,6 +49,9 @@ struct PlantProfile {
   double joint_viscous = 0.0;    ///< N·m·s/rad
   double physics_rate = 0.0;     ///< Hz, MuJoCo steps per second (a whole number per control tick)
   double ground_time_constant = 0.0;  ///< s, MuJoCo solref time constant of firm ground
+  /// MuJoCo's `impratio`: how much stiffer the contacts' friction is than
+  /// their normal; at 1 a foot loaded below its friction limit still creeps.
+  double ground_impratio = 1.0;
   ModelErrorSpec model_error;
   // The drives' own watchdog, for `leggo sim-driver` (hardware/drive_watchdog.hpp).
   double drive_command_timeout = 0.0;  ///< s without a command before the drives damp the joints

@@ -19,6 +19,11 @@ namespace leggo::sim {
 enum class SurfaceType : unsigned char { Flat, Rock, Dirt, Grass };
 const char* toString(SurfaceType s);
 
+/// How a rock surface's rocks are shaped: rounded bumps of random height, or
+/// flat-topped square blocks (a box field), each as tall as the tallest rock.
+enum class RockShape : unsigned char { Round, Block };
+const char* toString(RockShape s);
+
 struct TerrainSegment {
   SurfaceType surface = SurfaceType::Flat;
   double length = 1.0;  ///< m along x
@@ -29,6 +34,7 @@ struct TerrainSpec {
   double friction = 0.9;           ///< foot-ground sliding friction
   double rock_height = 0.05;       ///< m, tallest rock (rock surfaces)
   double rock_density = 2.0;       ///< rocks per m²
+  RockShape rock_shape = RockShape::Round;
   double dirt_height = 0.015;      ///< m, amplitude of dirt undulation
   double grass_softness = 0.06;    ///< s, contact time constant of grass (MuJoCo solref)
   double grass_depth = 0.03;       ///< m, how far a foot sinks into grass before firm ground
@@ -40,12 +46,23 @@ struct TerrainSpec {
   std::vector<Eigen::Vector2d> wall_line;
   double tunnel_width = 0.0;       ///< m between the walls that follow wall_line
   double start_pad = 1.5;          ///< m of flat ground at the start
+  /// rad: the ground beyond the start pad tilted about the x axis (positive
+  /// rises towards +y), the tilt growing over `kSideSlopeOnset` from the pad.
+  double side_slope = 0.0;
   std::vector<TerrainSegment> segments;  ///< course: in order along x
   std::vector<TerrainFeature> features;  ///< flat: ramps, steps, stairs, boxes, in order along x
   /// The stretch of x the feature profile covers (beyond: its end levels).
   double profileBegin() const { return -10.0; }
   double profileEnd() const { return start_pad + length + 10.0; }
 };
+
+/// m of x over which a side slope's tilt grows from none to its full angle:
+/// about a body length, so the feet meet a twisted, not a stepped, ground.
+inline constexpr double kSideSlopeOnset = 1.0;
+
+/// The side slope's share of its full tilt at x (0 on the start pad, 1 from
+/// `kSideSlopeOnset` beyond it).
+double sideSlopeShare(const TerrainSpec& t, double x);
 
 /// A heightfield sampled on a regular grid (MuJoCo's layout: row-major,
 /// rows along y, columns along x; heights in metres above `base_z`).
@@ -62,7 +79,8 @@ struct Heightfield {
 /// The surface along x: which segment a point is on (flat outside the terrain).
 SurfaceType surfaceAt(const TerrainSpec& t, double x);
 
-/// The heightfield of a terrain (empty for "flat" and "grass": those are planes).
+/// The heightfield of a terrain (empty for "flat" without a side slope and for
+/// "grass": those are planes).
 Heightfield buildHeightfield(const TerrainSpec& t, std::uint64_t seed);
 
 }  // namespace leggo::sim

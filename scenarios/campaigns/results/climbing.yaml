@@ -10,7 +10,8 @@ first_seed: 1001
 purpose: evaluation   # evaluation seeds only: a development seed here is refused
 grid:
   scenario: [../../stairs_10cm.yaml, ../../stairs_15cm.yaml, ../../stairs_17cm.yaml, ../../steps_8cm.yaml,
-             ../../ramp_25deg.yaml, ../../rocks_20cm.yaml, ../../flat_tripod.yaml]
+             ../../ramp_25deg.yaml, ../../rocks_20cm.yaml, ../../box_field_15cm.yaml, ../../side_slope_10deg.yaml,
+             ../../flat_tripod.yaml]
   variant:
     adaptive: {}                                                # config/controller.yaml
     fixed: {controller.terrain_adaptation.step_clearance: 0, controller.terrain_adaptation.swing_height_max: 0.1,
