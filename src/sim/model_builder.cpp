@@ -221,7 +221,8 @@ std::string buildMjcf(const model::RobotModel& robot, const TerrainSpec& terrain
   x << std::setprecision(opt.standalone ? 12 : 17);  // an export for people to read; the simulator's exact
   x << "<mujoco model='" << robot.name << "'>"
     << "<compiler angle='radian' autolimits='true'/>"
-    << "<option timestep='" << opt.timestep << "' gravity='0 0 " << -model::kGravity << "' integrator='Euler' impratio='" << opt.impratio << "'/>"
+    << "<option timestep='" << opt.timestep << "' gravity='0 0 " << -model::kGravity
+    << "' integrator='Euler' impratio='" << opt.impratio << "'/>"
     << "<size njmax='4000' nconmax='800'/>"
     << "<visual><global offwidth='1280' offheight='720'/><quality shadowsize='0'/></visual>"
     << "<default><geom solref='" << opt.ground_timeconst << " 1' friction='" << terrain.friction

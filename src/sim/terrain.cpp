@@ -27,8 +27,6 @@ const char* toString(RockShape s) {
   return "unknown";
 }
 
-double sideSlopeShare(const TerrainSpec& t, double x) { return std::clamp((x - t.start_pad) / kSideSlopeOnset, 0.0, 1.0); }
-
 SurfaceType surfaceAt(const TerrainSpec& t, double x) {
   if (x < t.start_pad) return SurfaceType::Flat;
   if (t.type == "rough" || t.type == "tunnel") return x < t.start_pad + t.length ? SurfaceType::Rock : SurfaceType::Flat;
@@ -85,7 +83,7 @@ void addRocks(const TerrainSpec& t, double x_start, double x_end, float firm, st
     const double cx = x_start + unit(rng) * (x_end - x_start);
     const double cy = hf.y0 - hf.half_y + unit(rng) * 2 * hf.half_y;
     const double radius = 0.05 + 0.2 * unit(rng);
-    const double drawn = t.rock_height * (0.3 + 0.7 * unit(rng));
+    const double drawn = t.rock_height * (0.3 + 0.7 * unit(rng));  // drawn for blocks too: one sequence per rock
     const double peak = blocks ? t.rock_height : drawn;
     const double yaw = blocks ? 0.5 * model::kPi * unit(rng) : 0.0;  // a square repeats every quarter turn
     if (surfaceAt(t, cx) != SurfaceType::Rock) continue;
@@ -104,6 +102,10 @@ void addRocks(const TerrainSpec& t, double x_start, double x_end, float firm, st
     }
   }
 }
+
+// The side slope's share of its full tilt at x: 0 on the start pad, 1 from
+// kSideSlopeOnset beyond it.
+double sideSlopeShare(const TerrainSpec& t, double x) { return std::clamp((x - t.start_pad) / kSideSlopeOnset, 0.0, 1.0); }
 
 // A side slope tilts every sample about the x axis, by its share of the
 // tilt at its x; the base moves down to the lowest sample, as for features.

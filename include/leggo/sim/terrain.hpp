@@ -60,10 +60,6 @@ struct TerrainSpec {
 /// about a body length, so the feet meet a twisted, not a stepped, ground.
 inline constexpr double kSideSlopeOnset = 1.0;
 
-/// The side slope's share of its full tilt at x (0 on the start pad, 1 from
-/// `kSideSlopeOnset` beyond it).
-double sideSlopeShare(const TerrainSpec& t, double x);
-
 /// A heightfield sampled on a regular grid (MuJoCo's layout: row-major,
 /// rows along y, columns along x; heights in metres above `base_z`).
 struct Heightfield {
