@@ -15,6 +15,7 @@
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -108,6 +109,19 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   CommandLimits command_limits;
   ros::Bytes scratch;
 
+  // Latched samples sent again after a reader joins: Fast-DDS 2.9 now and
+  // then never hands a late-joining reader the sample a transient-local
+  // writer holds (eProsima/Fast-DDS#3822; on a loaded 2-core machine, 3 of
+  // 300 late joins went 12 s without rt/tf_static or rt/robot_description
+  // while rt/tf, written live, arrived; 0 of 200 with the samples sent
+  // again). A live write reaches every matched reader,
+  // so each join is answered by the same sample again, a few times, until
+  // discovery has surely finished on both sides.
+  ros::Bytes static_bytes, description_bytes;
+  std::int32_t latched_joins = 0;  // readers matched so far by the two latched writers
+  std::chrono::steady_clock::time_point joined_at;
+  std::size_t relatches_sent = 0;
+
   std::set<std::string> registered;  // a type is registered once, whatever its topics
 
   dds::Topic* topic(const char* name, const char* type) {
@@ -164,11 +178,13 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
         } else {
           tf_static = m;
           have_tf_static = true;
+          ++counts.latched_received;
         }
         continue;
       }
       if (r == description_reader) {
         if (ros::decode(bytes, description)) have_description = true;
+        ++counts.latched_received;
         continue;
       }
       if (r == diagnostics_reader) {
@@ -327,12 +343,37 @@ void DdsBridge::publish(const ros::TFMessage& m) {
   impl_->send(impl_->tf_writer, impl_->scratch);
 }
 void DdsBridge::publishStatic(const ros::TFMessage& m) {
-  ros::encode(m, impl_->scratch);
-  impl_->send(impl_->tf_static_writer, impl_->scratch);
+  ros::encode(m, impl_->static_bytes);
+  impl_->send(impl_->tf_static_writer, impl_->static_bytes);
 }
 void DdsBridge::publishRobotDescription(const std::string& urdf) {
-  ros::encode(ros::String{urdf}, impl_->scratch);
-  impl_->send(impl_->description_writer, impl_->scratch);
+  ros::encode(ros::String{urdf}, impl_->description_bytes);
+  impl_->send(impl_->description_writer, impl_->description_bytes);
+}
+
+namespace {
+// After a reader joins: when (s) the latched samples go out again.
+constexpr std::array<double, 4> kRelatchDelays{0.5, 2.0, 5.0, 10.0};
+}  // namespace
+
+void DdsBridge::relatchForNewReaders() {
+  std::int32_t joins = 0;
+  for (dds::DataWriter* w : {impl_->tf_static_writer, impl_->description_writer}) {
+    dds::PublicationMatchedStatus status;
+    if (w != nullptr && w->get_publication_matched_status(status) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      joins += status.total_count;
+  }
+  const auto now = std::chrono::steady_clock::now();
+  if (joins > impl_->latched_joins) {  // a new reader: start over
+    impl_->latched_joins = joins;
+    impl_->joined_at = now;
+    impl_->relatches_sent = 0;
+  }
+  if (impl_->latched_joins == 0 || impl_->relatches_sent == kRelatchDelays.size()) return;
+  if (std::chrono::duration<double>(now - impl_->joined_at).count() < kRelatchDelays[impl_->relatches_sent]) return;
+  ++impl_->relatches_sent;
+  if (!impl_->static_bytes.empty()) impl_->send(impl_->tf_static_writer, impl_->static_bytes);
+  if (!impl_->description_bytes.empty()) impl_->send(impl_->description_writer, impl_->description_bytes);
 }
 void DdsBridge::publish(const ros::Clock& m) {
   ros::encode(m, impl_->scratch);

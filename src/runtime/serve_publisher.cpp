@@ -87,6 +87,7 @@ void ServePublisher::publishState(const LiveRobot& live, const plant::PlantState
     joints_.effort[static_cast<std::size_t>(j)] = sensed.tau[j];
   }
   bridge_.publish(joints_);
+  bridge_.relatchForNewReaders();
   publishHealthIfDue(live, sensed.time, wall_now);
 }
 

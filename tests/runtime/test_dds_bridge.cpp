@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
 
 #include "leggo/runtime/dds_bridge.hpp"
@@ -186,6 +187,42 @@ TEST(DdsBridge, TheFirstActiveWriterOwnsCmdVelUntilItFallsSilent) {
     return robot.takeCommand(got) && got.linear.x == -0.5;
   }, 5.0));
   EXPECT_EQ(robot.counters().handovers, 1u);
+}
+
+// A reader that joins after the robot published its fixed frames and URDF
+// (an rviz started late) gets both, and then gets them again: each join is
+// answered by the latched samples once more, as Fast-DDS 2.9 now and then
+// never hands a late joiner the sample its writer holds
+// (eProsima/Fast-DDS#3822). Without relatchForNewReaders the operator would
+// count exactly two.
+TEST(DdsBridge, ALateReaderGetsTheFixedFramesAndTheUrdfAndThenThemAgain) {
+  DdsOptions options;
+  options.domain = 76;
+  DdsBridge robot(BridgeRole::Robot, options);
+  ros::TFMessage fixed;
+  fixed.transforms.resize(3);
+  fixed.transforms[2].child_frame_id = "imu";
+  robot.publishStatic(fixed);
+  robot.publishRobotDescription("<robot name=\"late\"/>");
+  DdsBridge op(BridgeRole::Operator, options);
+  ros::TFMessage live, dynamic, got;
+  live.transforms.resize(1);
+  std::string urdf;
+  const auto tick = [&] {  // as the serve loop does at 50 Hz: live tf, then the check for joins
+    robot.publish(live);
+    robot.relatchForNewReaders();
+  };
+  ASSERT_TRUE(waitFor([&] {
+    tick();
+    return op.latestTransforms(dynamic, got) && op.robotDescription(urdf);
+  }, 20.0));
+  ASSERT_EQ(got.transforms.size(), 3u);
+  EXPECT_EQ(got.transforms[2].child_frame_id, "imu");
+  EXPECT_EQ(urdf, "<robot name=\"late\"/>");
+  EXPECT_TRUE(waitFor([&] {
+    tick();
+    return op.counters().latched_received >= 4;
+  }, 15.0)) << op.counters().latched_received << " latched samples";
 }
 
 }  // namespace

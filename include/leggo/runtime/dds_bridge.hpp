@@ -61,6 +61,7 @@ struct BridgeCounters {
   std::uint64_t slam_malformed = 0;  ///< of those, the ones that did not decode
   std::uint64_t path_received = 0;   ///< rt/goal_pose and rt/plan samples that arrived (robot role)
   std::uint64_t path_malformed = 0;  ///< of those, the ones that did not decode
+  std::uint64_t latched_received = 0;  ///< rt/tf_static and rt/robot_description samples (operator role)
 };
 
 /// What takePathRequest() found.
@@ -82,6 +83,11 @@ class DdsBridge {
   void publish(const ros::TFMessage& m);            ///< on rt/tf
   void publishStatic(const ros::TFMessage& m);      ///< on rt/tf_static (latched)
   void publishRobotDescription(const std::string& urdf);  ///< on rt/robot_description (latched)
+  /// Call now and then (the serve loop does, at its 50 Hz): once a reader
+  /// joins rt/tf_static or rt/robot_description, sends their latched
+  /// samples again 0.5, 2, 5 and 10 s later, as Fast-DDS 2.9 may not hand
+  /// the held sample to a late joiner. Allocates nothing.
+  void relatchForNewReaders();
   void publish(const ros::Clock& m);                ///< on rt/clock
   void publish(const ros::DiagnosticArray& m);      ///< on rt/diagnostics
 
