@@ -3,7 +3,10 @@ title: Where each controller fails, speed against rock height
 about: >-
   Each run walks 10 m of rough ground (`rocks_10cm` with its tallest rock
   set per cell) at the commanded speed, the paper's controller and the
-  closed loop on the realistic plant; each seed draws the plant and the
+  closed loop on the realistic plant, each blind (perception off, the
+  shipped controller file) and perceptive (`perception.enabled`: the
+  plant's height scan into the elevation map, which places footholds off
+  edges and sets each swing's apex); each seed draws the plant and the
   rocks. A run succeeds when it walks the 10 m without a fall, at least
   90 % of the commanded speed and within 0.3 m of its path (the campaign
   file's `success`). Per cell: the runs that succeeded, with the 95 %
