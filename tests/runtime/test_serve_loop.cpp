@@ -181,7 +181,8 @@ TEST(ServeLoop, TakesASlamsPosesOverDdsFusingTheGoodAndCountingTheRest) {
   }
   // The map → odom transform on rt/tf beside odom → base_link.
   // Up to 15 s of wall time: under the sanitizers, beside another test, a
-  // late joiner's latched tf_static can wait for the writer's heartbeats.
+  // late joiner's latched tf_static can wait for the writer's heartbeats,
+  // or for the re-sends after its join (DdsBridge::relatchForNewReaders).
   ros::TFMessage dynamic, fixed;
   bool heard = false;
   const bool both = tickUntil(
