@@ -21,4 +21,5 @@ grid:
   controller: [paper, closed_loop]
   variant:                             # the climbing issue: blind and perceptive side by side
     blind: {}                          # config/controller.yaml: perception off
-    perceptive: {controller.perception.enabled: true}  # the plant's height_scan into the elevation map
+    perceptive: {controller.perception.enabled: true}  # the plant's height_scan into the elevation map;
+                                       # closed loop only: the paper's perceptive cells repeat its blind ones
