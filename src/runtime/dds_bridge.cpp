@@ -114,9 +114,9 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   // writer holds (eProsima/Fast-DDS#3822; on a loaded 2-core machine, 3 of
   // 300 late joins went 12 s without rt/tf_static or rt/robot_description
   // while rt/tf, written live, arrived; 0 of 200 with the samples sent
-  // again). A live write reaches every matched reader,
-  // so each join is answered by the same sample again, a few times, until
-  // discovery has surely finished on both sides.
+  // again). A live write reaches every matched reader, so each join is
+  // answered by the same samples again, a few times, until discovery has
+  // surely finished on both sides.
   ros::Bytes static_bytes, description_bytes;
   std::int32_t latched_joins = 0;  // readers matched so far by the two latched writers
   std::chrono::steady_clock::time_point joined_at;
