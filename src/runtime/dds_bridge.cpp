@@ -31,6 +31,10 @@ namespace {
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
+// After a reader joins rt/tf_static or rt/robot_description: when (s) their
+// latched samples go out again (DdsBridge::relatchForNewReaders).
+constexpr std::array<double, 4> kRelatchDelays{0.5, 2.0, 5.0, 10.0};
+
 // Type support for bytes already in CDR (ros_messages.cpp makes them): the
 // payload is the sample itself, encapsulation header included.
 class CdrBytesType : public dds::TopicDataType {
@@ -120,7 +124,7 @@ struct DdsBridge::Impl : public dds::DataReaderListener {
   ros::Bytes static_bytes, description_bytes;
   std::int32_t latched_joins = 0;  // readers matched so far by the two latched writers
   std::chrono::steady_clock::time_point joined_at;
-  std::size_t relatches_sent = 0;
+  std::size_t relatches_sent = kRelatchDelays.size();  // none due before the first join
 
   std::set<std::string> registered;  // a type is registered once, whatever its topics
 
@@ -351,11 +355,6 @@ void DdsBridge::publishRobotDescription(const std::string& urdf) {
   impl_->send(impl_->description_writer, impl_->description_bytes);
 }
 
-namespace {
-// After a reader joins: when (s) the latched samples go out again.
-constexpr std::array<double, 4> kRelatchDelays{0.5, 2.0, 5.0, 10.0};
-}  // namespace
-
 void DdsBridge::relatchForNewReaders() {
   std::int32_t joins = 0;
   for (dds::DataWriter* w : {impl_->tf_static_writer, impl_->description_writer}) {
@@ -369,7 +368,7 @@ void DdsBridge::relatchForNewReaders() {
     impl_->joined_at = now;
     impl_->relatches_sent = 0;
   }
-  if (impl_->latched_joins == 0 || impl_->relatches_sent == kRelatchDelays.size()) return;
+  if (impl_->relatches_sent == kRelatchDelays.size()) return;
   if (std::chrono::duration<double>(now - impl_->joined_at).count() < kRelatchDelays[impl_->relatches_sent]) return;
   ++impl_->relatches_sent;
   if (!impl_->static_bytes.empty()) impl_->send(impl_->tf_static_writer, impl_->static_bytes);
